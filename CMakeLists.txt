@@ -1,0 +1,41 @@
+cmake_minimum_required(VERSION 3.20)
+# C must be enabled: PCL's VTK config fails otherwise (MPI::MPI_C).
+project(baseplan VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(BASEPLAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(BASEPLAN_BUILD_TESTS "Build the gtest suites" ON)
+option(BASEPLAN_BUILD_BENCH "Build the Google Benchmark programs in test/bench" ON)
+option(BASEPLAN_BUILD_APPS "Build the command-line tools in apps/" ON)
+option(BASEPLAN_BUILD_PYTHON "Build the pybind11 extension in bindings/python" OFF)
+set(BASEPLAN_SHARED_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data" CACHE PATH
+    "Real data used by some tests (tests skip when it is absent)")
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(BaseplanHelpers)
+
+if(BASEPLAN_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+add_subdirectory(core)
+add_subdirectory(perception)
+if(BASEPLAN_BUILD_APPS)
+  add_subdirectory(apps)
+endif()
+if(BASEPLAN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(test)
+endif()
+if(BASEPLAN_BUILD_PYTHON)
+  add_subdirectory(bindings/python)
+endif()

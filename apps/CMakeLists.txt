@@ -1,0 +1,10 @@
+# One small main() per executable: parsing and printing only. Every apps/<name>.cpp becomes <name>.
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+file(GLOB app_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
+foreach(src ${app_sources})
+  get_filename_component(app ${src} NAME_WE)
+  add_executable(${app} ${src})
+  target_link_libraries(${app} PRIVATE baseplan::perception baseplan::core CLI11::CLI11 nlohmann_json::nlohmann_json)
+  baseplan_warnings(${app})
+endforeach()

@@ -1,0 +1,3 @@
+target_sources(baseplan_core PRIVATE
+  base_grid.cpp
+)
