@@ -14,7 +14,7 @@ target_include_directories(baseplan_perception SYSTEM PRIVATE ${PCL_INCLUDE_DIRS
 target_compile_definitions(baseplan_perception PRIVATE ${PCL_DEFINITIONS})
 target_link_libraries(baseplan_perception
   PUBLIC baseplan::core ${OpenCV_LIBS}
-  PRIVATE ${PCL_LIBRARIES} apriltag::apriltag Ceres::ceres ${OCTOMAP_LIBRARIES})
+  PRIVATE ${PCL_LIBRARIES} apriltag::apriltag apriltag::apriltag-utils Ceres::ceres ${OCTOMAP_LIBRARIES})
 baseplan_warnings(baseplan_perception)
 
 foreach(module depth render cuboid graspability tags octomap)
