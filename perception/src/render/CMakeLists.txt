@@ -1,0 +1,4 @@
+target_sources(baseplan_perception PRIVATE
+  render_scene.cpp
+  depth_renderer.cpp
+)
