@@ -22,7 +22,7 @@ target_link_libraries(baseplan_core
 baseplan_warnings(baseplan_core)
 
 # Each module lists its own sources (target_sources) in core/src/<module>/CMakeLists.txt.
-foreach(module common robot reach scene grasp region plan io)
+foreach(module common robot reach ik scene grasp region plan io)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/${module}/CMakeLists.txt")
     add_subdirectory(src/${module})
   endif()

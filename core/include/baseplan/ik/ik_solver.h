@@ -1,0 +1,37 @@
+#pragma once
+// The small IK interface that region computation uses: candidate arm configurations for a tip pose.
+//
+// Two implementations: DbIkQuery (the paper's IK query: every configuration in the pose's database
+// voxel, approximate) and KdlIkSolver (a standard numerical solver with random restarts: few, exact
+// solutions; the "IK solver" baseline of the paper's figures). Implementations are immutable and
+// thread-safe (const methods keep their scratch on the stack).
+
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <functional>
+#include <limits>
+
+namespace baseplan::ik {
+
+/// Identifies a candidate: the database ConfigIndex for DbIkQuery, kNoConfigId for solver solutions.
+/// Lets callers cache per-configuration results (e.g. self-collision, which does not depend on the base).
+inline constexpr std::uint32_t kNoConfigId = std::numeric_limits<std::uint32_t>::max();
+
+class IkSolver {
+ public:
+  virtual ~IkSolver() = default;
+
+  /// Calls visit(q, id) for candidate configurations for the tip pose X_RootTip (root frame) until visit
+  /// returns true. Returns true when some visit returned true.
+  virtual bool forEachCandidate(
+      const Eigen::Isometry3d& X_RootTip,
+      const std::function<bool(const Eigen::VectorXd& q, std::uint32_t id)>& visit) const = 0;
+
+  /// A cheap necessary condition for any candidate to exist (e.g. the database voxel is non-empty);
+  /// lets callers skip a cell before any collision work. Default: true.
+  virtual bool mayHaveCandidates(const Eigen::Isometry3d& X_RootTip) const { return true; }
+
+  virtual const char* name() const = 0;
+};
+
+}  // namespace baseplan::ik

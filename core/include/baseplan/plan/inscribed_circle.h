@@ -1,0 +1,58 @@
+#pragma once
+// Largest inscribed circle of a region mask on a BaseGrid (paper section V-D: the most robust base
+// position is the centre of the intersection's inscribed circle).
+//
+// Definition used throughout core/plan. Let d(c) be the Euclidean distance, in cells, from the
+// centre of member cell c to the centre of the nearest non-member cell, where every cell outside
+// the grid counts as a non-member (the mask is padded with a false border). The region is taken as
+// the union of its member cells' squares, so the boundary edge facing the nearest non-member cell
+// lies half a cell before that cell's centre:
+//
+//     radius = step * (max_c d(c) - 1/2),   centre = cell centre of the maximising cell.
+//
+// d is computed exactly with OpenCV's distanceTransform (DIST_L2, DIST_MASK_PRECISE, an exact
+// Euclidean transform) on the mask's bounding box plus a one-cell false border.
+// Accuracy: if the mask samples a continuous region at the cell centres, that region's boundary
+// lies anywhere between the last member centre and the first non-member centre, so the radius is
+// within ±step/2 of the continuous region's inscribed radius at that centre (and the centre is
+// restricted to cell centres unless sub-cell refinement is on). A single isolated cell has radius
+// step/2. Ties (several cells with the same max d, within 1e-4 cell) are broken towards the
+// mask's centroid, then by the lowest cell index, so the result is deterministic.
+
+#include <Eigen/Core>
+#include <limits>
+#include <string>
+
+#include "baseplan/region/base_grid.h"
+
+namespace baseplan::plan {
+
+struct InscribedCircleOptions {
+  /// Refines the centre (and radius) by a parabolic fit of d over the maximising cell and its two
+  /// neighbours along x and along y; the offset is clamped to ±step/2. Off by default: the centre
+  /// then is exactly a member cell centre.
+  bool subcell_refine = false;
+
+  std::string validate() const { return {}; }
+};
+
+struct InscribedCircle {
+  bool found = false;  ///< false when the mask is empty (radius 0, centre NaN)
+  double radius = 0.0;  ///< [m], per the definition above
+  Eigen::Vector2d centre{Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN())};  ///< Map [m]
+  int cell = -1;  ///< BaseGrid index of the maximising cell
+  Eigen::Vector2d centroid{Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN())};  ///< Map [m], mean of member cell centres
+  int cell_count = 0;  ///< number of member cells
+};
+
+/// Largest inscribed circle of `mask` on `grid`. Throws InputError when mask.size() != grid.size()
+/// or the grid is invalid.
+InscribedCircle inscribedCircle(const region::BaseGrid& grid, const region::RegionMask& mask,
+                                const InscribedCircleOptions& options = {});
+
+/// Member cell nearest to a Map point (Euclidean between cell centres; lowest index on ties), or -1
+/// for an empty mask.
+int nearestMemberCell(const region::BaseGrid& grid, const region::RegionMask& mask,
+                      const Eigen::Vector2d& p_Map);
+
+}  // namespace baseplan::plan

@@ -1,0 +1,123 @@
+#pragma once
+// The reachability database of the paper (section IV-A): every configuration of a uniform joint grid,
+// binned by the 6D voxel of its tip pose, so that a pose's voxel lists many diverse approximate IK
+// solutions (the paper's "IK query").
+//
+// Frame: tip poses are in the robot's root frame (base_link), with the torso held at the model's fixed
+// value (recorded in the file). Immutable once built or loaded; share as shared_ptr<const ...>; all
+// queries are const and thread-safe.
+//
+// File format (little-endian), version 1:
+//   header   magic "BPRDB\0\0\1", version, robot hash (RobotModel::hash), joint grid (dof, per joint
+//            first/step/count), voxel resolutions, torso height, voxel count V, configuration count N,
+//            checksum (FNV-1a 64 over everything after the header)
+//   voxels   V entries {VoxelKey key; uint64 offset} sorted by key, then one sentinel offset = N
+//   configs  N ConfigIndex (4 bytes each), grouped by voxel in key order
+// Written to "<path>.tmp.<pid>" and renamed, so no half-written database is ever visible. Loaded with
+// mmap; a missing, truncated or corrupt file, a wrong magic or version, or a file built for another
+// robot is refused with an InputError naming the file and the problem.
+
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "baseplan/reach/joint_grid.h"
+#include "baseplan/reach/voxel_grid.h"
+#include "baseplan/robot/robot_model.h"
+
+namespace baseplan::reach {
+
+struct DbBuildOptions {
+  double joint_step = 0.35;      ///< [rad] (the paper); see JointGrid for the sample placement
+  VoxelGrid voxels;              ///< default 0.1 m / 0.26 rad (the paper)
+  int threads = 0;               ///< 0: all hardware threads
+  /// Called now and then with the fraction done in [0, 1] and a stage name; may be empty.
+  std::function<void(double fraction, const char* stage)> progress;
+
+  std::string validate() const;
+};
+
+struct DbBuildSummary {
+  std::uint64_t poses = 0;   ///< configurations sampled (all are stored)
+  std::uint64_t voxels = 0;  ///< non-empty voxels
+  double seconds = 0.0;      ///< wall time of the build
+};
+
+/// A contiguous run of configuration indices inside the database (valid while the database lives).
+struct ConfigSpan {
+  const ConfigIndex* data = nullptr;
+  std::size_t size = 0;
+  const ConfigIndex* begin() const { return data; }
+  const ConfigIndex* end() const { return data + size; }
+  bool empty() const { return size == 0; }
+};
+
+class ReachabilityDb {
+ public:
+  ~ReachabilityDb();
+  ReachabilityDb(const ReachabilityDb&) = delete;
+  ReachabilityDb& operator=(const ReachabilityDb&) = delete;
+
+  /// Samples the joint grid of `model`'s arm, computes each tip pose and bins it.
+  static std::shared_ptr<const ReachabilityDb> build(std::shared_ptr<const robot::RobotModel> model,
+                                                     const DbBuildOptions& options,
+                                                     DbBuildSummary* summary = nullptr);
+  /// Writes the database atomically (temporary file + rename). Throws InputError on I/O failure.
+  void save(const std::string& path) const;
+  /// Maps a database file; `model` must be the robot it was built for (hash compared).
+  static std::shared_ptr<const ReachabilityDb> load(const std::string& path,
+                                                    std::shared_ptr<const robot::RobotModel> model);
+
+  const robot::RobotModel& model() const { return *model_; }
+  std::shared_ptr<const robot::RobotModel> modelPtr() const { return model_; }
+  const JointGrid& jointGrid() const { return grid_; }
+  const VoxelGrid& voxelGrid() const { return voxels_; }
+  std::uint64_t poseCount() const { return config_count_; }
+  std::uint64_t voxelCount() const { return voxel_count_; }
+  /// Bytes of the file this database saves to (header + tables).
+  std::uint64_t fileBytes() const;
+
+  /// The paper's IK query: the configurations whose tip pose lies in the voxel of X_RootTip.
+  ConfigSpan query(const Eigen::Isometry3d& X_RootTip) const { return voxel(voxels_.keyOf(X_RootTip)); }
+  /// Configurations of one voxel (empty span when the voxel holds none). O(log V).
+  ConfigSpan voxel(VoxelKey key) const;
+  /// Configurations of the voxel of X_RootTip and its 3^6 - 1 neighbours (±1 in every coordinate).
+  std::vector<ConfigIndex> queryNeighbourhood(const Eigen::Isometry3d& X_RootTip) const;
+
+  /// Joint values of a configuration (size armDof()).
+  Eigen::VectorXd configuration(ConfigIndex index) const { return grid_.decode(index); }
+
+  /// Horizontal reach: the largest distance from the root's z axis of any voxel's far corner [m], and the
+  /// z range of the voxels [m]. Used to size the base grid around a tray.
+  double maxHorizontalReach() const { return max_reach_xy_; }
+  double minZ() const { return min_z_; }
+  double maxZ() const { return max_z_; }
+
+  /// Keys of all non-empty voxels, sorted (V entries).
+  std::vector<VoxelKey> voxelKeys() const;
+
+ private:
+  ReachabilityDb() = default;
+  void computeExtents();
+
+  std::shared_ptr<const robot::RobotModel> model_;
+  JointGrid grid_;
+  VoxelGrid voxels_;
+  std::uint64_t voxel_count_ = 0;
+  std::uint64_t config_count_ = 0;
+  // Either owned vectors (after build) or views into an mmap'ed file (after load).
+  std::vector<VoxelKey> owned_keys_;
+  std::vector<std::uint64_t> owned_offsets_;
+  std::vector<ConfigIndex> owned_configs_;
+  const VoxelKey* keys_ = nullptr;
+  const std::uint64_t* offsets_ = nullptr;  ///< voxel_count_ + 1 entries
+  const ConfigIndex* configs_ = nullptr;
+  void* mapping_ = nullptr;
+  std::size_t mapping_bytes_ = 0;
+  double max_reach_xy_ = 0.0, min_z_ = 0.0, max_z_ = 0.0;
+};
+
+}  // namespace baseplan::reach

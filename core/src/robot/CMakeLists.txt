@@ -1,0 +1,4 @@
+target_sources(baseplan_core PRIVATE
+  robot_model.cpp
+  kinematics.cpp
+)

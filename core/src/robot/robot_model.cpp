@@ -1,0 +1,270 @@
+#include "baseplan/robot/robot_model.h"
+
+#include <urdf_model/model.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <functional>
+#include <sstream>
+
+#include "baseplan/common/error.h"
+
+namespace baseplan::robot {
+namespace {
+
+std::uint64_t fnv1a(const std::string& text, std::uint64_t h = 1469598103934665603ull) {
+  for (unsigned char c : text) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
+Eigen::Isometry3d toIsometry(const urdf::Pose& p) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z)
+                   .normalized()
+                   .toRotationMatrix();
+  X.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
+  return X;
+}
+
+std::string formatNumber(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+}  // namespace
+
+std::string RobotModelOptions::validate() const {
+  if (root_link.empty()) return "root_link: expected a link name, got an empty string";
+  if (tip_link.empty()) return "tip_link: expected a link name, got an empty string";
+  for (const auto& [name, value] : fixed_joint_values)
+    if (!std::isfinite(value)) return "fixed_joint_values[" + name + "]: expected a finite number";
+  return {};
+}
+
+std::shared_ptr<const RobotModel> RobotModel::fromUrdfFile(const std::string& path,
+                                                           const RobotModelOptions& options) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open the URDF file (missing or unreadable)");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return fromUrdfString(buffer.str(), options, path);
+}
+
+std::shared_ptr<const RobotModel> RobotModel::fromUrdfString(const std::string& xml,
+                                                             const RobotModelOptions& options,
+                                                             const std::string& source) {
+  if (const std::string why = options.validate(); !why.empty())
+    throw InputError(source + ": robot options: " + why);
+  if (xml.find("<robot") == std::string::npos)
+    throw InputError(source + ": expected URDF XML with a <robot> element, got none");
+  // urdfdom prints its own diagnostics on failure and returns null.
+  const urdf::ModelInterfaceSharedPtr urdf = urdf::parseURDF(xml);
+  if (!urdf) throw InputError(source + ": malformed URDF (urdfdom could not parse it)");
+
+  std::shared_ptr<RobotModel> model(new RobotModel());
+  model->name_ = urdf->getName();
+  model->options_ = options;
+
+  const urdf::LinkConstSharedPtr root = urdf->getRoot();
+  if (!root) throw InputError(source + ": the URDF has no root link");
+  if (root->name != options.root_link)
+    throw InputError::field(source, "root_link", "the URDF's root link '" + root->name + "'",
+                            "'" + options.root_link + "'");
+
+  // Depth-first walk from the root: parents always precede children.
+  std::function<void(const urdf::LinkConstSharedPtr&, int)> visit =
+      [&](const urdf::LinkConstSharedPtr& ulink, int parent_joint) {
+        const int link_index = static_cast<int>(model->links_.size());
+        Link link;
+        link.name = ulink->name;
+        link.parent_joint = parent_joint;
+        for (const auto& col : ulink->collision_array) {
+          if (!col || !col->geometry) continue;
+          CollisionShape shape;
+          shape.X_LinkShape = toIsometry(col->origin);
+          switch (col->geometry->type) {
+            case urdf::Geometry::BOX: {
+              const auto& b = static_cast<const urdf::Box&>(*col->geometry);
+              shape.kind = CollisionShape::Kind::kBox;
+              shape.size = Eigen::Vector3d(b.dim.x, b.dim.y, b.dim.z);
+              break;
+            }
+            case urdf::Geometry::CYLINDER: {
+              const auto& c = static_cast<const urdf::Cylinder&>(*col->geometry);
+              shape.kind = CollisionShape::Kind::kCylinder;
+              shape.size = Eigen::Vector3d(c.radius, c.radius, c.length);
+              break;
+            }
+            case urdf::Geometry::SPHERE: {
+              const auto& s = static_cast<const urdf::Sphere&>(*col->geometry);
+              shape.kind = CollisionShape::Kind::kSphere;
+              shape.size = Eigen::Vector3d::Constant(s.radius);
+              break;
+            }
+            default:
+              throw InputError::field(source, "link '" + ulink->name + "' collision geometry",
+                                      "box, cylinder or sphere", "a mesh");
+          }
+          if ((shape.size.array() <= 0).any())
+            throw InputError::field(source, "link '" + ulink->name + "' collision size",
+                                    "positive dimensions", "a zero or negative size");
+          link.collision.push_back(shape);
+        }
+        model->links_.push_back(link);
+        model->link_order_.push_back(link_index);
+        for (const auto& child : ulink->child_links) {
+          const urdf::JointConstSharedPtr& uj = child->parent_joint;
+          Joint joint;
+          joint.name = uj->name;
+          joint.parent_link = link_index;
+          joint.X_ParentJoint = toIsometry(uj->parent_to_joint_origin_transform);
+          joint.axis = Eigen::Vector3d(uj->axis.x, uj->axis.y, uj->axis.z);
+          switch (uj->type) {
+            case urdf::Joint::FIXED: joint.type = JointType::kFixed; break;
+            case urdf::Joint::REVOLUTE: joint.type = JointType::kRevolute; break;
+            case urdf::Joint::CONTINUOUS: joint.type = JointType::kContinuous; break;
+            case urdf::Joint::PRISMATIC: joint.type = JointType::kPrismatic; break;
+            default:
+              throw InputError::field(source, "joint '" + uj->name + "' type",
+                                      "fixed, revolute, continuous or prismatic",
+                                      "a floating or planar joint");
+          }
+          if (joint.movable()) {
+            if (joint.axis.norm() < 1e-9)
+              throw InputError::field(source, "joint '" + uj->name + "' axis", "a non-zero vector",
+                                      "0 0 0");
+            joint.axis.normalize();
+          }
+          if (joint.type == JointType::kContinuous) {
+            joint.lower = -M_PI;
+            joint.upper = M_PI;
+          } else if (uj->limits) {
+            joint.lower = uj->limits->lower;
+            joint.upper = uj->limits->upper;
+          }
+          if (uj->limits) joint.velocity = uj->limits->velocity;
+          if ((joint.type == JointType::kRevolute || joint.type == JointType::kPrismatic) &&
+              !(joint.lower <= joint.upper))
+            throw InputError::field(source, "joint '" + uj->name + "' limits", "lower <= upper",
+                                    formatNumber(joint.lower) + " / " + formatNumber(joint.upper));
+          const int joint_index = static_cast<int>(model->joints_.size());
+          model->joints_.push_back(joint);
+          const int child_index = static_cast<int>(model->links_.size());
+          model->joints_[joint_index].child_link = child_index;
+          visit(child, joint_index);
+        }
+      };
+  visit(root, -1);
+
+  model->root_link_ = model->linkIndex(options.root_link);
+  model->tip_link_ = model->linkIndex(options.tip_link);
+  if (model->tip_link_ < 0)
+    throw InputError::field(source, "tip_link", "a link of the URDF", "'" + options.tip_link + "'");
+
+  // Held values for every movable joint, and the arm joints on the root→tip path.
+  model->held_values_.assign(model->joints_.size(), 0.0);
+  for (const auto& [name, value] : options.fixed_joint_values) {
+    const int j = model->jointIndex(name);
+    if (j < 0)
+      throw InputError::field(source, "fixed_joint_values", "names of joints of the URDF",
+                              "'" + name + "'");
+    const Joint& joint = model->joints_[j];
+    if (joint.type != JointType::kContinuous && (value < joint.lower || value > joint.upper))
+      throw InputError::field(source, "fixed_joint_values[" + name + "]",
+                              "a value in [" + formatNumber(joint.lower) + ", " +
+                                  formatNumber(joint.upper) + "]",
+                              formatNumber(value));
+    model->held_values_[j] = value;
+  }
+  for (size_t j = 0; j < model->joints_.size(); ++j) {
+    const Joint& joint = model->joints_[j];
+    if (joint.movable() && !options.fixed_joint_values.count(joint.name))
+      model->held_values_[j] = std::clamp(0.0, joint.lower, joint.upper);
+  }
+
+  std::vector<int> path;
+  for (int link = model->tip_link_; link != model->root_link_;) {
+    const int j = model->links_[link].parent_joint;
+    assert(j >= 0);
+    path.push_back(j);
+    link = model->joints_[j].parent_link;
+  }
+  std::reverse(path.begin(), path.end());
+  for (int j : path) {
+    const Joint& joint = model->joints_[j];
+    const bool held = std::find(options.fixed_chain_joints.begin(), options.fixed_chain_joints.end(),
+                                joint.name) != options.fixed_chain_joints.end();
+    if (joint.movable() && !held) model->arm_joints_.push_back(j);
+  }
+  if (model->arm_joints_.empty())
+    throw InputError(source + ": no movable arm joint between '" + options.root_link + "' and '" +
+                     options.tip_link + "'");
+
+  // For each link, the first arm joint above it (walk up to the root).
+  model->arm_joint_above_.assign(model->links_.size(), -1);
+  for (int link : model->link_order_) {
+    const int j = model->links_[link].parent_joint;
+    if (j < 0) continue;
+    const auto it = std::find(model->arm_joints_.begin(), model->arm_joints_.end(), j);
+    const int above = model->arm_joint_above_[model->joints_[j].parent_link];
+    if (above >= 0)
+      model->arm_joint_above_[link] = above;
+    else if (it != model->arm_joints_.end())
+      model->arm_joint_above_[link] = j;
+  }
+
+  std::uint64_t h = fnv1a(xml);
+  h = fnv1a(options.root_link + "\n" + options.tip_link, h);
+  for (size_t j = 0; j < model->joints_.size(); ++j)
+    if (model->joints_[j].movable()) {
+      std::uint64_t bits;
+      std::memcpy(&bits, &model->held_values_[j], sizeof bits);
+      h = fnv1a(std::to_string(bits), h);
+    }
+  model->hash_ = h;
+  return model;
+}
+
+int RobotModel::linkIndex(const std::string& name) const {
+  for (size_t i = 0; i < links_.size(); ++i)
+    if (links_[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+int RobotModel::jointIndex(const std::string& name) const {
+  for (size_t i = 0; i < joints_.size(); ++i)
+    if (joints_[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+std::vector<std::string> RobotModel::armJointNames() const {
+  std::vector<std::string> names;
+  for (int j : arm_joints_) names.push_back(joints_[j].name);
+  return names;
+}
+
+Eigen::VectorXd RobotModel::armLower() const {
+  Eigen::VectorXd v(armDof());
+  for (int i = 0; i < armDof(); ++i) v[i] = joints_[arm_joints_[i]].lower;
+  return v;
+}
+
+Eigen::VectorXd RobotModel::armUpper() const {
+  Eigen::VectorXd v(armDof());
+  for (int i = 0; i < armDof(); ++i) v[i] = joints_[arm_joints_[i]].upper;
+  return v;
+}
+
+bool RobotModel::armJointIsContinuous(int arm_index) const {
+  return joints_[arm_joints_[arm_index]].type == JointType::kContinuous;
+}
+
+}  // namespace baseplan::robot
