@@ -5,6 +5,7 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
 find_package(apriltag REQUIRED)
 find_package(Ceres REQUIRED)
 find_package(octomap REQUIRED)
+find_package(yaml-cpp REQUIRED)
 
 add_library(baseplan_perception STATIC)
 add_library(baseplan::perception ALIAS baseplan_perception)
@@ -14,7 +15,7 @@ target_include_directories(baseplan_perception SYSTEM PRIVATE ${PCL_INCLUDE_DIRS
 target_compile_definitions(baseplan_perception PRIVATE ${PCL_DEFINITIONS})
 target_link_libraries(baseplan_perception
   PUBLIC baseplan::core ${OpenCV_LIBS}
-  PRIVATE ${PCL_LIBRARIES} apriltag::apriltag apriltag::apriltag-utils Ceres::ceres ${OCTOMAP_LIBRARIES})
+  PRIVATE ${PCL_LIBRARIES} apriltag::apriltag apriltag::apriltag-utils Ceres::ceres ${OCTOMAP_LIBRARIES} yaml-cpp)
 baseplan_warnings(baseplan_perception)
 
 foreach(module depth render cuboid graspability tags octomap)

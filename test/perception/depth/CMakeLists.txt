@@ -1,0 +1,7 @@
+find_package(PCL REQUIRED COMPONENTS common io)
+baseplan_add_test(test_depth_io SOURCES test_depth_io.cpp test_camera_intrinsics.cpp
+                  LIBS baseplan::perception baseplan::core)
+baseplan_add_test(test_back_projection SOURCES test_back_projection.cpp
+                  LIBS baseplan::perception baseplan::core ${PCL_LIBRARIES})
+target_include_directories(test_back_projection SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+target_compile_definitions(test_back_projection PRIVATE ${PCL_DEFINITIONS})

@@ -1,0 +1,81 @@
+// Loading CameraIntrinsics from camera_info-style YAML: the three accepted layouts give the same
+// numbers, and bad files give InputErrors naming the file and field.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "baseplan/common/error.h"
+#include "baseplan/perception/camera_intrinsics.h"
+#include "test_utils/test_paths.h"
+
+using namespace baseplan::perception;
+
+namespace {
+std::string writeFile(const std::string& dir, const std::string& name, const std::string& text) {
+  const std::string path = dir + "/" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+std::string errorOf(const std::string& path) {
+  try {
+    loadCameraIntrinsics(path);
+  } catch (const baseplan::InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST(CameraIntrinsicsYaml, AcceptedLayoutsGiveTheSameNumbers) {
+  const std::string dir = baseplan::test::makeTempDir();
+  const std::string ros =
+      writeFile(dir, "calib.yaml",
+                "image_width: 640\nimage_height: 480\ncamera_name: kinect\n"
+                "camera_matrix:\n  rows: 3\n  cols: 3\n"
+                "  data: [525.0, 0.0, 320.0, 0.0, 526.0, 240.5, 0.0, 0.0, 1.0]\n"
+                "distortion_model: plumb_bob\n"
+                "distortion_coefficients: {rows: 1, cols: 5, data: [0, 0, 0, 0, 0]}\n");
+  const std::string info = writeFile(
+      dir, "info.yaml", "height: 480\nwidth: 640\nK: [525, 0, 320, 0, 526, 240.5, 0, 0, 1]\n");
+  const std::string plain = writeFile(
+      dir, "plain.yaml", "width: 640\nheight: 480\nfx: 525\nfy: 526\ncx: 320\ncy: 240.5\n");
+  for (const std::string& p : {ros, info, plain}) {
+    const CameraIntrinsics K = loadCameraIntrinsics(p);
+    EXPECT_EQ(K.width, 640) << p;
+    EXPECT_EQ(K.height, 480) << p;
+    EXPECT_DOUBLE_EQ(K.fx, 525) << p;
+    EXPECT_DOUBLE_EQ(K.fy, 526) << p;
+    EXPECT_DOUBLE_EQ(K.cx, 320) << p;
+    EXPECT_DOUBLE_EQ(K.cy, 240.5) << p;
+  }
+}
+
+TEST(CameraIntrinsicsYaml, BadFilesNameFileAndField) {
+  const std::string dir = baseplan::test::makeTempDir();
+  std::string e = errorOf(dir + "/missing.yaml");
+  EXPECT_NE(e.find("missing.yaml"), std::string::npos) << e;
+  EXPECT_NE(e.find("no such file"), std::string::npos) << e;
+
+  e = errorOf(
+      writeFile(dir, "nowidth.yaml", "height: 480\nK: [525, 0, 320, 0, 525, 240, 0, 0, 1]\n"));
+  EXPECT_NE(e.find("nowidth.yaml: width"), std::string::npos) << e;
+  EXPECT_NE(e.find("key missing"), std::string::npos) << e;
+
+  e = errorOf(writeFile(dir, "shortk.yaml", "width: 640\nheight: 480\nK: [525, 0, 320]\n"));
+  EXPECT_NE(e.find("K: expected a list of 9 numbers"), std::string::npos) << e;
+  EXPECT_NE(e.find("3 items"), std::string::npos) << e;
+
+  e = errorOf(
+      writeFile(dir, "text.yaml", "width: 640\nheight: 480\nfx: abc\nfy: 1\ncx: 1\ncy: 1\n"));
+  EXPECT_NE(e.find("fx: expected a number, got 'abc'"), std::string::npos) << e;
+
+  e = errorOf(writeFile(dir, "neg.yaml", "width: -640\nheight: 480\nfx: 1\nfy: 1\ncx: 1\ncy: 1\n"));
+  EXPECT_NE(e.find("width: expected a positive integer, got -640"), std::string::npos) << e;
+
+  e = errorOf(
+      writeFile(dir, "zerof.yaml", "width: 640\nheight: 480\nfx: 0\nfy: 1\ncx: 1\ncy: 1\n"));
+  EXPECT_NE(e.find("fx, fy"), std::string::npos) << e;
+
+  e = errorOf(writeFile(dir, "broken.yaml", "width: [640\n"));
+  EXPECT_NE(e.find("broken.yaml"), std::string::npos) << e;
+}
