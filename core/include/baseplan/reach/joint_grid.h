@@ -6,7 +6,7 @@
 //    centred in the range: value(i) = lower + (range - (n - 1) s) / 2 + i s;
 //  - continuous joint: n = floor(2 pi / s) + 1 samples spread evenly round the circle without repeating
 //    the ends: value(i) = -pi + i * 2 pi / n (the effective step 2 pi / n is <= s).
-// For Fetch at s = 0.35 this gives 10, 8, 18, 13, 18, 13, 18 samples: 78,834,240 configurations.
+// For Fetch at s = 0.35 this gives 10, 8, 18, 13, 18, 13, 18 samples: 78,848,640 configurations.
 //
 // A configuration is stored as its index in mixed radix over the sample counts, the first arm joint most
 // significant: index = (((i0 * n1 + i1) * n2 + i2) ...). It fits in 32 bits (checked at construction).
@@ -31,7 +31,7 @@ struct JointGrid {
   static JointGrid forModel(const robot::RobotModel& model, double step);
 
   int dof() const { return static_cast<int>(count.size()); }
-  /// Total number of configurations (product of the counts).
+  /// Total number of configurations.(product of the counts).
   std::uint64_t size() const;
   double value(int joint, int sample) const { return first[joint] + step[joint] * sample; }
   /// Joint values of configuration `index` (q must have size dof()).

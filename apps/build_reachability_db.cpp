@@ -1,0 +1,86 @@
+// build_reachability_db: samples the arm's joint grid and writes the reachability database.
+// Prints progress on stderr and, last on stdout, one JSON line with poses, voxels, bytes, seconds and
+// peak_rss_mb.
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "baseplan/common/error.h"
+#include "baseplan/reach/reachability_db.h"
+#include "baseplan/robot/robot_model.h"
+
+namespace {
+
+double peakRssMb() {
+  std::ifstream status("/proc/self/status");
+  for (std::string line; std::getline(status, line);)
+    if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
+  return -1.0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "Builds the reachability database: uniform samples of the arm joints, each configuration binned "
+      "by the 6D voxel (x y z roll pitch yaw, base_link frame) of its gripper pose."};
+  std::string urdf, out;
+  double step = 0.35, xyz = 0.1, rpy = 0.26, torso = 0.0;
+  int threads = 0;
+  bool quiet = false;
+  app.add_option("--urdf", urdf, "robot URDF")->required();
+  app.add_option("--out", out, "database file to write (atomically)")->required();
+  app.add_option("--step", step, "joint sampling step [rad]")->capture_default_str();
+  app.add_option("--xyz-res", xyz, "voxel size along x, y, z [m]")->capture_default_str();
+  app.add_option("--rpy-res", rpy, "voxel size in roll, pitch, yaw [rad]")->capture_default_str();
+  app.add_option("--torso", torso, "fixed torso_lift_joint height [m]")->capture_default_str();
+  app.add_option("--threads", threads, "worker threads (0: all cores)")->capture_default_str();
+  app.add_flag("--quiet", quiet, "no progress output");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+
+  try {
+    baseplan::robot::RobotModelOptions robot_options;
+    robot_options.fixed_joint_values["torso_lift_joint"] = torso;
+    const auto model = baseplan::robot::RobotModel::fromUrdfFile(urdf, robot_options);
+
+    baseplan::reach::DbBuildOptions options;
+    options.joint_step = step;
+    options.voxels.xyz_resolution = xyz;
+    options.voxels.rpy_resolution = rpy;
+    options.threads = threads;
+    const auto grid = baseplan::reach::JointGrid::forModel(*model, step);
+    if (!quiet) {
+      std::cerr << "sampling " << grid.size() << " configurations (samples per joint:";
+      for (int c : grid.count) std::cerr << ' ' << c;
+      std::cerr << ")\n";
+      int last_percent = -1;
+      options.progress = [&last_percent](double fraction, const char* stage) {
+        const int percent = static_cast<int>(fraction * 100);
+        if (percent / 5 != last_percent / 5) {
+          std::cerr << "\r  " << percent << "% " << stage << "          " << std::flush;
+          last_percent = percent;
+        }
+      };
+    }
+    baseplan::reach::DbBuildSummary summary;
+    const auto db = baseplan::reach::ReachabilityDb::build(model, options, &summary);
+    if (!quiet) std::cerr << "\nwriting " << out << "\n";
+    db->save(out);
+    nlohmann::json line = {{"poses", summary.poses},       {"voxels", summary.voxels},
+                           {"bytes", db->fileBytes()},     {"seconds", summary.seconds},
+                           {"peak_rss_mb", peakRssMb()},   {"out", out}};
+    std::cout << line.dump() << std::endl;
+    return 0;
+  } catch (const baseplan::InputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 3;
+  }
+}

@@ -1,0 +1,73 @@
+// query_reachability: the paper's IK query. Prints, as JSON, the voxel of a gripper pose and every
+// configuration stored in it (joint values and FK pose), optionally over the ±1 neighbourhood and
+// refined to the exact pose.
+
+#include <CLI/CLI.hpp>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "baseplan/common/error.h"
+#include "baseplan/common/pose.h"
+#include "baseplan/reach/reachability_db.h"
+#include "baseplan/robot/kinematics.h"
+#include "baseplan/robot/robot_model.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"Queries the reachability database with a gripper pose (x y z roll pitch yaw in the "
+               "database frame, base_link) and prints the configurations of its voxel as JSON."};
+  std::string db_path, urdf = "data/robots/fetch/fetch.urdf";
+  std::vector<double> pose;
+  double torso = 0.0;
+  bool neighbours = false;
+  app.add_option("--db", db_path, "reachability database file")->required();
+  app.add_option("--urdf", urdf, "robot URDF the database was built for")->capture_default_str();
+  app.add_option("--torso", torso, "torso height the database was built with [m]")->capture_default_str();
+  app.add_option("--pose", pose, "x y z [m] roll pitch yaw [rad]")->required()->expected(6);
+  app.add_flag("--neighbours", neighbours, "also the 3^6 - 1 neighbouring voxels");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  try {
+    baseplan::robot::RobotModelOptions robot_options;
+    robot_options.fixed_joint_values["torso_lift_joint"] = torso;
+    const auto model = baseplan::robot::RobotModel::fromUrdfFile(urdf, robot_options);
+    const auto db = baseplan::reach::ReachabilityDb::load(db_path, model);
+    const baseplan::Pose6 target{pose[0], pose[1], pose[2], pose[3], pose[4], pose[5]};
+    const Eigen::Isometry3d X_BaseTarget = baseplan::toIsometry(target);
+    const auto coords = db->voxelGrid().coordsOf(target);
+
+    std::vector<baseplan::reach::ConfigIndex> configs;
+    if (neighbours) {
+      configs = db->queryNeighbourhood(X_BaseTarget);
+    } else {
+      const auto span = db->query(X_BaseTarget);
+      configs.assign(span.begin(), span.end());
+    }
+    nlohmann::json out;
+    out["frame"] = model->links()[model->rootLink()].name;
+    out["tip"] = model->links()[model->tipLink()].name;
+    out["pose"] = pose;
+    out["voxel"] = {{"coords", coords.c},
+                    {"lower", db->voxelGrid().lowerCorner(coords)},
+                    {"upper", db->voxelGrid().upperCorner(coords)}};
+    out["neighbours"] = neighbours;
+    out["joint_names"] = model->armJointNames();
+    out["count"] = configs.size();
+    nlohmann::json list = nlohmann::json::array();
+    for (const auto index : configs) {
+      const Eigen::VectorXd q = db->configuration(index);
+      const baseplan::Pose6 fk = baseplan::fromIsometry(baseplan::robot::tipPose(*model, q));
+      list.push_back({{"index", index},
+                      {"q", std::vector<double>(q.data(), q.data() + q.size())},
+                      {"fk_pose", fk.asArray()}});
+    }
+    out["configurations"] = list;
+    std::cout << out.dump() << std::endl;
+    return 0;
+  } catch (const baseplan::InputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 3;
+  }
+}

@@ -1,0 +1,7 @@
+target_sources(baseplan_core PRIVATE
+  joint_grid.cpp
+  voxel_grid.cpp
+  reachability_db.cpp
+  reachability_db_build.cpp
+  db_ik_query.cpp
+)

@@ -1,0 +1,29 @@
+#include "baseplan/reach/db_ik_query.h"
+
+namespace baseplan::reach {
+
+bool DbIkQuery::forEachCandidate(
+    const Eigen::Isometry3d& X_RootTip,
+    const std::function<bool(const Eigen::VectorXd& q, std::uint32_t id)>& visit) const {
+  Eigen::VectorXd q(db_->jointGrid().dof());
+  auto visitAll = [&](const ConfigIndex* begin, const ConfigIndex* end) {
+    for (const ConfigIndex* it = begin; it != end; ++it) {
+      db_->jointGrid().decode(*it, q);
+      if (visit(q, *it)) return true;
+    }
+    return false;
+  };
+  if (!neighbourhood_) {
+    const ConfigSpan span = db_->query(X_RootTip);
+    return visitAll(span.begin(), span.end());
+  }
+  const std::vector<ConfigIndex> all = db_->queryNeighbourhood(X_RootTip);
+  return visitAll(all.data(), all.data() + all.size());
+}
+
+bool DbIkQuery::mayHaveCandidates(const Eigen::Isometry3d& X_RootTip) const {
+  if (!neighbourhood_) return !db_->query(X_RootTip).empty();
+  return !db_->queryNeighbourhood(X_RootTip).empty();
+}
+
+}  // namespace baseplan::reach

@@ -1,0 +1,247 @@
+// Saving, loading (mmap) and querying the reachability database. Building is in
+// reachability_db_build.cpp.
+
+#include "baseplan/reach/reachability_db.h"
+
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+
+#include "baseplan/common/error.h"
+
+namespace baseplan::reach {
+namespace {
+
+constexpr char kMagic[8] = {'B', 'P', 'R', 'D', 'B', '\0', '\0', '\1'};
+constexpr std::uint32_t kVersion = 1;
+
+// Fixed part of the header; the per-joint grid (JointRecord × dof) follows it.
+struct FileHeader {
+  char magic[8];
+  std::uint32_t version;
+  std::uint32_t dof;
+  std::uint64_t robot_hash;
+  double xyz_resolution;
+  double rpy_resolution;
+  double torso_height;
+  std::uint64_t voxel_count;
+  std::uint64_t config_count;
+  std::uint64_t checksum;  ///< FNV-1a 64 over the header (this field zero) and the payload
+};
+struct JointRecord {
+  double first;
+  double step;
+  std::uint32_t count;
+  std::uint32_t padding;
+};
+static_assert(sizeof(FileHeader) == 72, "unexpected header layout");
+static_assert(sizeof(JointRecord) == 24, "unexpected joint record layout");
+
+// FNV-1a over 64-bit words (a trailing partial word is zero-padded): fast enough to verify a
+// several-hundred-megabyte file on every load.
+struct Checksum {
+  std::uint64_t h = 1469598103934665603ull;
+  void add(const void* data, std::size_t bytes) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    std::size_t i = 0;
+    for (; i + 8 <= bytes; i += 8) {
+      std::uint64_t w;
+      std::memcpy(&w, p + i, 8);
+      h = (h ^ w) * 1099511628211ull;
+    }
+    if (i < bytes) {
+      std::uint64_t w = 0;
+      std::memcpy(&w, p + i, bytes - i);
+      h = (h ^ w) * 1099511628211ull;
+    }
+  }
+};
+
+double torsoHeight(const robot::RobotModel& model) {
+  const int j = model.jointIndex("torso_lift_joint");
+  return j >= 0 ? model.heldJointValues()[j] : 0.0;
+}
+
+std::size_t headerBytes(std::uint32_t dof) { return sizeof(FileHeader) + dof * sizeof(JointRecord); }
+
+std::uint64_t payloadBytes(std::uint64_t voxels, std::uint64_t configs) {
+  return voxels * 8 + (voxels + 1) * 8 + configs * 4;
+}
+
+}  // namespace
+
+ReachabilityDb::~ReachabilityDb() {
+  if (mapping_) munmap(mapping_, mapping_bytes_);
+}
+
+std::uint64_t ReachabilityDb::fileBytes() const {
+  return headerBytes(grid_.dof()) + payloadBytes(voxel_count_, config_count_);
+}
+
+void ReachabilityDb::save(const std::string& path) const {
+  FileHeader header{};
+  std::memcpy(header.magic, kMagic, 8);
+  header.version = kVersion;
+  header.dof = static_cast<std::uint32_t>(grid_.dof());
+  header.robot_hash = model_->hash();
+  header.xyz_resolution = voxels_.xyz_resolution;
+  header.rpy_resolution = voxels_.rpy_resolution;
+  header.torso_height = torsoHeight(*model_);
+  header.voxel_count = voxel_count_;
+  header.config_count = config_count_;
+  std::vector<JointRecord> records(grid_.dof());
+  for (int j = 0; j < grid_.dof(); ++j)
+    records[j] = {grid_.first[j], grid_.step[j], static_cast<std::uint32_t>(grid_.count[j]), 0};
+
+  Checksum sum;
+  sum.add(&header, sizeof header);
+  sum.add(records.data(), records.size() * sizeof(JointRecord));
+  sum.add(keys_, voxel_count_ * 8);
+  sum.add(offsets_, (voxel_count_ + 1) * 8);
+  sum.add(configs_, config_count_ * 4);
+  header.checksum = sum.h;
+
+  const std::string tmp = path + ".tmp." + std::to_string(getpid());
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw InputError(path + ": cannot write the database (cannot create " + tmp + ")");
+    out.write(reinterpret_cast<const char*>(&header), sizeof header);
+    out.write(reinterpret_cast<const char*>(records.data()), records.size() * sizeof(JointRecord));
+    out.write(reinterpret_cast<const char*>(keys_), voxel_count_ * 8);
+    out.write(reinterpret_cast<const char*>(offsets_), (voxel_count_ + 1) * 8);
+    out.write(reinterpret_cast<const char*>(configs_), config_count_ * 4);
+    out.flush();
+    if (!out) {
+      out.close();
+      std::remove(tmp.c_str());
+      throw InputError(path + ": writing the database failed (disk full or I/O error)");
+    }
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw InputError(path + ": cannot rename " + tmp + " to the database path");
+  }
+}
+
+std::shared_ptr<const ReachabilityDb> ReachabilityDb::load(
+    const std::string& path, std::shared_ptr<const robot::RobotModel> model) {
+  if (!model) throw InputError(path + ": load: expected a robot model, got null");
+  const int fd = ::open(path.c_str(), O_RDONLY);
+  if (fd < 0) throw InputError(path + ": cannot open the reachability database (missing or unreadable)");
+  struct stat st {};
+  if (fstat(fd, &st) != 0) {
+    ::close(fd);
+    throw InputError(path + ": cannot stat the reachability database");
+  }
+  const std::size_t bytes = static_cast<std::size_t>(st.st_size);
+  if (bytes < sizeof(FileHeader)) {
+    ::close(fd);
+    throw InputError(path + ": not a reachability database or truncated: " + std::to_string(bytes) +
+                     " bytes, the header alone needs " + std::to_string(sizeof(FileHeader)));
+  }
+  void* map = mmap(nullptr, bytes, PROT_READ, MAP_PRIVATE, fd, 0);
+  ::close(fd);
+  if (map == MAP_FAILED) throw InputError(path + ": cannot mmap the reachability database");
+
+  std::shared_ptr<ReachabilityDb> db(new ReachabilityDb());
+  db->mapping_ = map;
+  db->mapping_bytes_ = bytes;
+  const auto* base = static_cast<const unsigned char*>(map);
+  FileHeader header;
+  std::memcpy(&header, base, sizeof header);
+  if (std::memcmp(header.magic, kMagic, 8) != 0)
+    throw InputError(path + ": not a baseplan reachability database (wrong magic number)");
+  if (header.version != kVersion)
+    throw InputError::field(path, "format version", std::to_string(kVersion),
+                            std::to_string(header.version));
+  if (header.dof == 0 || header.dof > 64)
+    throw InputError(path + ": corrupt header: dof " + std::to_string(header.dof));
+  const std::size_t head = headerBytes(header.dof);
+  if (header.voxel_count > bytes || header.config_count > bytes)
+    throw InputError(path + ": corrupt header: voxel/configuration counts exceed the file size");
+  const std::uint64_t expected = head + payloadBytes(header.voxel_count, header.config_count);
+  if (bytes != expected)
+    throw InputError(path + ": truncated or corrupt: the header announces " + std::to_string(expected) +
+                     " bytes, the file has " + std::to_string(bytes));
+
+  std::vector<JointRecord> records(header.dof);
+  std::memcpy(records.data(), base + sizeof header, header.dof * sizeof(JointRecord));
+  Checksum sum;
+  FileHeader zeroed = header;
+  zeroed.checksum = 0;
+  sum.add(&zeroed, sizeof zeroed);
+  sum.add(base + sizeof header, bytes - sizeof header);
+  if (sum.h != header.checksum)
+    throw InputError(path + ": corrupt: checksum mismatch (the file was damaged or modified)");
+
+  if (header.robot_hash != model->hash())
+    throw InputError(path + ": built for another robot: the URDF, the chain or the held joint values "
+                     "differ (database torso height " + std::to_string(header.torso_height) +
+                     " m, model " + std::to_string(torsoHeight(*model)) + " m)");
+  if (static_cast<int>(header.dof) != model->armDof())
+    throw InputError::field(path, "dof", std::to_string(model->armDof()), std::to_string(header.dof));
+
+  db->model_ = model;
+  for (const JointRecord& r : records) {
+    db->grid_.first.push_back(r.first);
+    db->grid_.step.push_back(r.step);
+    db->grid_.count.push_back(static_cast<int>(r.count));
+  }
+  if (db->grid_.size() != header.config_count)
+    throw InputError(path + ": corrupt: joint grid size does not match the configuration count");
+  db->voxels_.xyz_resolution = header.xyz_resolution;
+  db->voxels_.rpy_resolution = header.rpy_resolution;
+  db->voxel_count_ = header.voxel_count;
+  db->config_count_ = header.config_count;
+  db->keys_ = reinterpret_cast<const VoxelKey*>(base + head);
+  db->offsets_ = reinterpret_cast<const std::uint64_t*>(base + head + header.voxel_count * 8);
+  db->configs_ = reinterpret_cast<const ConfigIndex*>(base + head + header.voxel_count * 16 + 8);
+  db->computeExtents();
+  return db;
+}
+
+ConfigSpan ReachabilityDb::voxel(VoxelKey key) const {
+  const VoxelKey* end = keys_ + voxel_count_;
+  const VoxelKey* it = std::lower_bound(keys_, end, key);
+  if (it == end || *it != key) return {};
+  const std::size_t i = static_cast<std::size_t>(it - keys_);
+  return {configs_ + offsets_[i], static_cast<std::size_t>(offsets_[i + 1] - offsets_[i])};
+}
+
+std::vector<ConfigIndex> ReachabilityDb::queryNeighbourhood(const Eigen::Isometry3d& X_RootTip) const {
+  const VoxelCoords centre = voxels_.coordsOf(X_RootTip);
+  std::vector<ConfigIndex> out;
+  for (int code = 0; code < 729; ++code) {
+    VoxelCoords v = centre;
+    for (int d = 0, c = code; d < 6; ++d, c /= 3) v.c[d] += c % 3 - 1;
+    const ConfigSpan span = voxel(VoxelGrid::pack(v));
+    out.insert(out.end(), span.begin(), span.end());
+  }
+  return out;
+}
+
+std::vector<VoxelKey> ReachabilityDb::voxelKeys() const { return {keys_, keys_ + voxel_count_}; }
+
+void ReachabilityDb::computeExtents() {
+  max_reach_xy_ = 0.0;
+  min_z_ = 1e9;
+  max_z_ = -1e9;
+  const double dx = voxels_.xyz_resolution;
+  for (std::uint64_t i = 0; i < voxel_count_; ++i) {
+    const VoxelCoords v = VoxelGrid::unpack(keys_[i]);
+    const double x = std::max(std::abs(v.c[0] * dx), std::abs((v.c[0] + 1) * dx));
+    const double y = std::max(std::abs(v.c[1] * dx), std::abs((v.c[1] + 1) * dx));
+    max_reach_xy_ = std::max(max_reach_xy_, std::hypot(x, y));
+    min_z_ = std::min(min_z_, v.c[2] * dx);
+    max_z_ = std::max(max_z_, (v.c[2] + 1) * dx);
+  }
+}
+
+}  // namespace baseplan::reach
