@@ -44,7 +44,8 @@ struct FloorFootprint {
 struct FloorMapOptions {
   double step = 0.05;              ///< cell size [m]
   double inflation_radius = 0.30;  ///< base radius [m] (Fetch: 0.30)
-  double snap_radius = 0.15;       ///< a blocked endpoint is moved to the nearest free cell within this [m]
+  double snap_radius =
+      0.15;  ///< a blocked endpoint is moved to the nearest free cell within this [m]
 
   std::string validate() const;
 };
@@ -53,7 +54,7 @@ struct FloorPath {
   enum class Status { kOk, kStartBlocked, kGoalBlocked, kUnreachable };
   Status status = Status::kOk;
   std::string message;
-  double length = 0.0;                  ///< [m]; +inf when not kOk
+  double length = 0.0;                    ///< [m]; +inf when not kOk
   std::vector<Eigen::Vector2d> polyline;  ///< Map [m], from the query start to the query goal
 };
 
@@ -61,10 +62,12 @@ class FloorMap {
  public:
   /// Empty map (everything free) covering [min, max] in the Map frame. Throws InputError on bad
   /// bounds or options.
-  FloorMap(const Eigen::Vector2d& min_Map, const Eigen::Vector2d& max_Map, const FloorMapOptions& options = {});
+  FloorMap(const Eigen::Vector2d& min_Map, const Eigen::Vector2d& max_Map,
+           const FloorMapOptions& options = {});
   /// Map covering the footprint's bounding box grown by `margin` [m] and by the extra points.
-  static FloorMap fromFootprint(const FloorFootprint& footprint, const std::vector<Eigen::Vector2d>& extra_points,
-                                double margin, const FloorMapOptions& options = {});
+  static FloorMap fromFootprint(const FloorFootprint& footprint,
+                                const std::vector<Eigen::Vector2d>& extra_points, double margin,
+                                const FloorMapOptions& options = {});
 
   /// Blocks every cell whose centre is within inflation_radius of the shape.
   void addRect(const FloorRect& rect);
@@ -82,7 +85,9 @@ class FloorMap {
   bool blocked(int ix, int iy) const { return !inside(ix, iy) || blocked_[iy * nx_ + ix] != 0; }
   /// Cell containing a Map point (may be outside the map).
   Eigen::Vector2i cellOf(const Eigen::Vector2d& p_Map) const;
-  Eigen::Vector2d cellCentre(int ix, int iy) const { return origin_ + options_.step * Eigen::Vector2d(ix, iy); }
+  Eigen::Vector2d cellCentre(int ix, int iy) const {
+    return origin_ + options_.step * Eigen::Vector2d(ix, iy);
+  }
   /// True when the point's cell is inside the map and free.
   bool isFree(const Eigen::Vector2d& p_Map) const;
   /// True when every cell the segment a-b passes through is free (supercover traversal).

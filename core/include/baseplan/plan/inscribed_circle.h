@@ -37,12 +37,14 @@ struct InscribedCircleOptions {
 };
 
 struct InscribedCircle {
-  bool found = false;  ///< false when the mask is empty (radius 0, centre NaN)
+  bool found = false;   ///< false when the mask is empty (radius 0, centre NaN)
   double radius = 0.0;  ///< [m], per the definition above
-  Eigen::Vector2d centre{Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN())};  ///< Map [m]
+  Eigen::Vector2d centre{
+      Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN())};  ///< Map [m]
   int cell = -1;  ///< BaseGrid index of the maximising cell
-  Eigen::Vector2d centroid{Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN())};  ///< Map [m], mean of member cell centres
-  int cell_count = 0;  ///< number of member cells
+  Eigen::Vector2d centroid{Eigen::Vector2d::Constant(
+      std::numeric_limits<double>::quiet_NaN())};  ///< Map [m], mean of member cell centres
+  int cell_count = 0;                              ///< number of member cells
 };
 
 /// Largest inscribed circle of `mask` on `grid`. Throws InputError when mask.size() != grid.size()

@@ -2,12 +2,12 @@
 // k-th order intersections of the trays' base regions (paper section V-C, V-E).
 //
 // Given one RegionMask per tray on one BaseGrid, enumerates the intersections of every subset of
-// k trays, k = 1 .. max_order (the paper's λ), level by level (Apriori style): a k-subset is visited
-// only if all of its (k-1)-subsets were kept, so no superset of an empty intersection is ever
-// formed, and, with prune_thin (default), no superset of an intersection whose inscribed radius is
-// below sigma (the inscribed radius can only shrink under AND). Each visited intersection carries
-// its inscribed circle (see inscribed_circle.h for the exact definition) and a `robust` flag
-// (radius >= sigma).
+// k trays, k = 1 .. max_order (the paper's λ), level by level (Apriori style): a k-subset is
+// visited only if all of its (k-1)-subsets were kept, so no superset of an empty intersection is
+// ever formed, and, with prune_thin (default), no superset of an intersection whose inscribed
+// radius is below sigma (the inscribed radius can only shrink under AND). Each visited intersection
+// carries its inscribed circle (see inscribed_circle.h for the exact definition) and a `robust`
+// flag (radius >= sigma).
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -21,25 +21,25 @@ namespace baseplan::plan {
 
 /// One tray's base region.
 struct TrayRegion {
-  int tray_id = 0;             ///< caller's tray id (unique)
-  region::RegionMask mask;     ///< on the scenario's BaseGrid
+  int tray_id = 0;          ///< caller's tray id (unique)
+  region::RegionMask mask;  ///< on the scenario's BaseGrid
 };
 
 struct Intersection {
-  std::vector<int> trays;       ///< tray ids, ascending
-  std::uint64_t tray_bits = 0;  ///< bit i set for the i-th TrayRegion of the input
-  region::RegionMask mask;      ///< AND of the trays' masks
-  double inscribed_radius = 0;  ///< [m]
-  Eigen::Vector2d centre{0, 0};     ///< inscribed circle centre, Map [m]
-  Eigen::Vector2d centroid{0, 0};   ///< mean of member cell centres, Map [m]
+  std::vector<int> trays;          ///< tray ids, ascending
+  std::uint64_t tray_bits = 0;     ///< bit i set for the i-th TrayRegion of the input
+  region::RegionMask mask;         ///< AND of the trays' masks
+  double inscribed_radius = 0;     ///< [m]
+  Eigen::Vector2d centre{0, 0};    ///< inscribed circle centre, Map [m]
+  Eigen::Vector2d centroid{0, 0};  ///< mean of member cell centres, Map [m]
   int cell_count = 0;
-  bool robust = false;          ///< inscribed_radius >= sigma
+  bool robust = false;  ///< inscribed_radius >= sigma
 };
 
 struct IntersectionOptions {
-  double sigma = 0.10;      ///< base positioning uncertainty [m] (the paper's σ̄)
-  int max_order = 0;        ///< λ: largest k visited; 0 = number of trays
-  bool prune_thin = true;   ///< do not extend intersections with radius < sigma
+  double sigma = 0.10;     ///< base positioning uncertainty [m] (the paper's σ̄)
+  int max_order = 0;       ///< λ: largest k visited; 0 = number of trays
+  bool prune_thin = true;  ///< do not extend intersections with radius < sigma
   InscribedCircleOptions circle;
 
   std::string validate() const;
@@ -51,10 +51,12 @@ struct IntersectionResult {
   std::string message;
   /// Every visited non-empty intersection, ordered by k, then lexicographically by input index.
   std::vector<Intersection> intersections;
-  int visited = 0;        ///< subsets whose AND was formed (including empty ones)
-  int empty = 0;          ///< of those, empty
-  int thin = 0;           ///< non-empty but radius < sigma
+  int visited = 0;          ///< subsets whose AND was formed (including empty ones)
+  int empty = 0;            ///< of those, empty
+  int thin = 0;             ///< non-empty but radius < sigma
   int max_order_found = 0;  ///< largest k with a robust intersection
+  double explore_s = 0;     ///< wall time forming the ANDs and bookkeeping [s]
+  double circles_s = 0;     ///< wall time in the inscribed circles [s]
 
   /// Indices (into intersections) of the robust ones.
   std::vector<int> robustIndices() const;

@@ -1,0 +1,84 @@
+#pragma once
+// Stop selection: the paper's 0-1 program (section V-E) — choose the fewest robust intersections
+// such that every target tray is covered exactly once — solved exactly, and, among all
+// minimum-stop choices, the one whose route start -> stops -> goal is shortest (the paper takes
+// any).
+//
+// Exact cover by depth-first branch and bound (Algorithm X style): branch on the uncovered tray
+// with the fewest usable candidates, try each candidate containing it that is disjoint from the
+// trays already covered, bound by count + ceil(uncovered / largest candidate size). Phase 1 finds
+// the minimum m, phase 2 enumerates every exact cover with m stops (up to max_covers), and each is
+// routed (route.h) on the pluggable distance (distance.h).
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "baseplan/plan/distance.h"
+#include "baseplan/plan/route.h"
+
+namespace baseplan::plan {
+
+struct CoverOptions {
+  int max_covers = 100000;  ///< phase 2 stops after this many minimum covers (result.truncated)
+
+  std::string validate() const;
+};
+
+struct CoverResult {
+  enum class Status { kOk, kNothingToCover };
+  Status status = Status::kOk;
+  std::string message;
+  std::vector<int>
+      uncoverable_trays;  ///< targets in no candidate (ascending ids); the covers skip them
+  int min_stops = 0;
+  /// Every exact cover of the coverable targets with min_stops candidates: candidate indices
+  /// ascending; covers in lexicographic order.
+  std::vector<std::vector<int>> covers;
+  bool truncated = false;  ///< more minimum covers exist than max_covers
+  long nodes = 0;          ///< search nodes expanded (both phases)
+};
+
+/// candidate_trays[i]: the tray ids intersection i reaches. Candidates holding a tray that is not a
+/// target are not used. Throws InputError on duplicate target ids or more than 64 targets.
+CoverResult minimumExactCovers(const std::vector<std::vector<int>>& candidate_trays,
+                               const std::vector<int>& target_trays,
+                               const CoverOptions& options = {});
+
+struct StopSelectionOptions {
+  CoverOptions cover;
+  RouteOptions route;
+
+  std::string validate() const;
+};
+
+struct StopSelection {
+  enum class Status { kOk, kNothingToCover, kUnreachable };
+  Status status = Status::kOk;
+  std::string message;
+  std::vector<int> stops;  ///< candidate indices in visiting order
+  Route route;             ///< order indexes `stops` as sorted ascending (cover order); length [m]
+  int min_stops = 0;
+  int covers_evaluated = 0;
+  bool truncated = false;
+  std::vector<int> uncoverable_trays;
+  long nodes = 0;
+};
+
+/// Selects and orders the stops. candidate_positions[i] is intersection i's stop position (Map,
+/// m). The distance model is queried once, for start, goal and the candidates that appear in some
+/// minimum cover. Ties in route length (within 1e-9 m) go to the lexicographically first cover.
+StopSelection selectStops(const std::vector<std::vector<int>>& candidate_trays,
+                          const std::vector<Eigen::Vector2d>& candidate_positions,
+                          const std::vector<int>& target_trays, const Eigen::Vector2d& start_Map,
+                          const Eigen::Vector2d& goal_Map, const DistanceModel& distance,
+                          const StopSelectionOptions& options = {});
+
+/// Same, from covers already computed by minimumExactCovers (routes them only).
+StopSelection selectStopsFromCovers(const CoverResult& covers,
+                                    const std::vector<Eigen::Vector2d>& candidate_positions,
+                                    const Eigen::Vector2d& start_Map,
+                                    const Eigen::Vector2d& goal_Map, const DistanceModel& distance,
+                                    const RouteOptions& options = {});
+
+}  // namespace baseplan::plan

@@ -1,0 +1,12 @@
+target_sources(baseplan_core PRIVATE
+  distance.cpp
+  execution_check.cpp
+  floor_map.cpp
+  inscribed_circle.cpp
+  intersections.cpp
+  plan.cpp
+  plan_writer.cpp
+  route.cpp
+  stop_selection.cpp
+  update_schemes.cpp
+)

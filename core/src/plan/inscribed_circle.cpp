@@ -1,0 +1,125 @@
+#include "baseplan/plan/inscribed_circle.h"
+
+#include <algorithm>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+
+#include "baseplan/common/error.h"
+
+namespace baseplan::plan {
+
+namespace {
+
+void checkMask(const region::BaseGrid& grid, const region::RegionMask& mask, const char* what) {
+  const std::string err = grid.validate();
+  if (!err.empty()) throw InputError::field(what, "grid", "a valid BaseGrid", err);
+  if (mask.size() != grid.size())
+    throw InputError::field(what, "mask.size()",
+                            std::to_string(grid.size()) + " cells (grid nx*ny)",
+                            std::to_string(mask.size()));
+}
+
+}  // namespace
+
+int nearestMemberCell(const region::BaseGrid& grid, const region::RegionMask& mask,
+                      const Eigen::Vector2d& p_Map) {
+  checkMask(grid, mask, "nearestMemberCell");
+  int best = -1;
+  double best_d2 = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < mask.size(); ++i) {
+    if (!mask.test(i)) continue;
+    const double d2 = (grid.cellCentre(i) - p_Map).squaredNorm();
+    if (d2 < best_d2) {
+      best_d2 = d2;
+      best = i;
+    }
+  }
+  return best;
+}
+
+InscribedCircle inscribedCircle(const region::BaseGrid& grid, const region::RegionMask& mask,
+                                const InscribedCircleOptions& options) {
+  checkMask(grid, mask, "inscribedCircle");
+  InscribedCircle out;
+  // Bounding box and centroid of the members.
+  int x0 = grid.nx, x1 = -1, y0 = grid.ny, y1 = -1;
+  double sx = 0, sy = 0;
+  int n = 0;
+  for (int iy = 0; iy < grid.ny; ++iy) {
+    const std::uint8_t* row = mask.cells.data() + static_cast<size_t>(iy) * grid.nx;
+    for (int ix = 0; ix < grid.nx; ++ix) {
+      if (!row[ix]) continue;
+      x0 = std::min(x0, ix);
+      x1 = std::max(x1, ix);
+      y0 = std::min(y0, iy);
+      y1 = std::max(y1, iy);
+      sx += ix;
+      sy += iy;
+      ++n;
+    }
+  }
+  out.cell_count = n;
+  if (n == 0) return out;
+  const double cx = sx / n, cy = sy / n;  // centroid in cell units
+  out.centroid = grid.cellCentre(0) + grid.step * Eigen::Vector2d(cx, cy);
+
+  // Bounding box plus a one-cell false border: cells outside the grid are non-members.
+  const int w = x1 - x0 + 3, h = y1 - y0 + 3;
+  cv::Mat src(h, w, CV_8UC1, cv::Scalar(0));
+  for (int iy = y0; iy <= y1; ++iy) {
+    const std::uint8_t* row = mask.cells.data() + static_cast<size_t>(iy) * grid.nx;
+    std::uint8_t* dst = src.ptr<std::uint8_t>(iy - y0 + 1);
+    for (int ix = x0; ix <= x1; ++ix) dst[ix - x0 + 1] = row[ix] ? 255 : 0;
+  }
+  cv::Mat dist;
+  cv::distanceTransform(src, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+
+  float dmax = 0.f;
+  for (int r = 1; r < h - 1; ++r) {
+    const float* d = dist.ptr<float>(r);
+    for (int c = 1; c < w - 1; ++c) dmax = std::max(dmax, d[c]);
+  }
+  // Ties within 1e-4 cell: nearest to the centroid, then lowest grid index (row-major scan order).
+  int best_r = -1, best_c = -1;
+  double best_c2 = std::numeric_limits<double>::infinity();
+  for (int r = 1; r < h - 1; ++r) {
+    const float* d = dist.ptr<float>(r);
+    for (int c = 1; c < w - 1; ++c) {
+      if (d[c] < dmax - 1e-4f) continue;
+      const double ex = (x0 + c - 1) - cx, ey = (y0 + r - 1) - cy;
+      const double c2 = ex * ex + ey * ey;
+      if (c2 < best_c2 - 1e-12) {
+        best_c2 = c2;
+        best_r = r;
+        best_c = c;
+      }
+    }
+  }
+  const int ix = x0 + best_c - 1, iy = y0 + best_r - 1;
+  out.found = true;
+  out.cell = grid.index(ix, iy);
+  double peak = dmax;
+  Eigen::Vector2d offset(0, 0);
+  if (options.subcell_refine) {
+    // Parabola through (-1, a), (0, b), (1, c): vertex at (a - c) / (2 (a - 2b + c)).
+    auto fit = [&](float a, float b, float c, double& off) {
+      const double den = a - 2.0 * b + c;
+      if (den >= -1e-9) return 0.0;  // not a strict maximum along this axis
+      off = std::clamp((a - c) / (2.0 * den), -0.5, 0.5);
+      return b - 0.25 * (a - c) * off;  // parabola value at the vertex minus b
+    };
+    const float b = dist.at<float>(best_r, best_c);
+    double ox = 0, oy = 0;
+    const double gx =
+        fit(dist.at<float>(best_r, best_c - 1), b, dist.at<float>(best_r, best_c + 1), ox);
+    const double gy =
+        fit(dist.at<float>(best_r - 1, best_c), b, dist.at<float>(best_r + 1, best_c), oy);
+    offset = Eigen::Vector2d(ox, oy);
+    peak = std::max({static_cast<double>(b), gx, gy});
+  }
+  out.radius = grid.step * (peak - 0.5);
+  out.centre = grid.cellCentre(ix, iy) + grid.step * offset;
+  return out;
+}
+
+}  // namespace baseplan::plan

@@ -1,0 +1,191 @@
+#include "baseplan/plan/plan.h"
+
+#include <chrono>
+#include <cmath>
+#include <map>
+
+#include "baseplan/common/error.h"
+
+namespace baseplan::plan {
+
+namespace {
+double since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+}  // namespace
+
+std::string PlanOptions::validate() const {
+  std::string e = intersections.validate();
+  if (!e.empty()) return "intersections." + e;
+  e = selection.validate();
+  if (!e.empty()) return "selection." + e;
+  return {};
+}
+
+double Plan::meanInscribedRadius() const {
+  if (stops.empty()) return 0.0;
+  double s = 0;
+  for (const auto& st : stops) s += st.inscribed_radius;
+  return s / stops.size();
+}
+
+const char* toString(Plan::Status s) {
+  switch (s) {
+    case Plan::Status::kOk:
+      return "ok";
+    case Plan::Status::kPartial:
+      return "partial";
+    case Plan::Status::kNoPlan:
+      return "no_plan";
+  }
+  return "?";
+}
+
+const char* toString(TrayStatus::Status s) {
+  switch (s) {
+    case TrayStatus::Status::kCovered:
+      return "covered";
+    case TrayStatus::Status::kEmptyRegion:
+      return "empty_region";
+    case TrayStatus::Status::kThinRegion:
+      return "thin_region";
+    case TrayStatus::Status::kUnreachable:
+      return "unreachable";
+  }
+  return "?";
+}
+
+Plan planSequence(const region::BaseGrid& grid, const std::vector<TrayTarget>& trays,
+                  const Eigen::Vector2d& start_Map, const Eigen::Vector2d& goal_Map,
+                  const DistanceModel& distance, const PlanOptions& options) {
+  const std::string err = options.validate();
+  if (!err.empty()) throw InputError("planSequence: options." + err);
+  if (!start_Map.allFinite() || !goal_Map.allFinite())
+    throw InputError::field("planSequence", "start/goal", "finite Map positions",
+                            "a NaN or infinite value");
+  for (size_t i = 0; i < trays.size(); ++i)
+    if (!std::isfinite(trays[i].yaw))
+      throw InputError::field("planSequence", "trays[" + std::to_string(i) + "].yaw",
+                              "a finite angle [rad]", std::to_string(trays[i].yaw));
+  Plan plan;
+  plan.start = start_Map;
+  plan.goal = goal_Map;
+
+  std::vector<TrayRegion> regions;
+  std::map<int, int> index_of;  // tray id -> input index
+  for (size_t i = 0; i < trays.size(); ++i) {
+    regions.push_back({trays[i].tray_id, trays[i].mask});
+    index_of[trays[i].tray_id] = static_cast<int>(i);
+  }
+  plan.intersections = enumerateIntersections(grid, regions, options.intersections);
+  plan.timings.explore_s = plan.intersections.explore_s;
+  plan.timings.robust_s = plan.intersections.circles_s;
+
+  // Per-tray status from its own (first-order) region.
+  const double sigma = options.intersections.sigma;
+  std::vector<TrayStatus> status(trays.size());
+  std::vector<int> targets;
+  for (size_t i = 0; i < trays.size(); ++i) {
+    status[i].tray_id = trays[i].tray_id;
+    status[i].status = TrayStatus::Status::kEmptyRegion;
+    status[i].message = "tray " + std::to_string(trays[i].tray_id) + ": base region is empty";
+    targets.push_back(trays[i].tray_id);
+  }
+  std::vector<std::vector<int>> cand_trays;
+  std::vector<Eigen::Vector2d> cand_pos;
+  std::vector<int> cand_index;
+  for (int k = 0; k < static_cast<int>(plan.intersections.intersections.size()); ++k) {
+    const Intersection& x = plan.intersections.intersections[k];
+    if (x.trays.size() == 1) {
+      TrayStatus& s = status[index_of[x.trays[0]]];
+      if (x.robust) {
+        s.status = TrayStatus::Status::kCovered;
+        s.message.clear();
+      } else {
+        s.status = TrayStatus::Status::kThinRegion;
+        s.message = "tray " + std::to_string(x.trays[0]) + ": base region's inscribed radius " +
+                    std::to_string(x.inscribed_radius) +
+                    " m is below sigma = " + std::to_string(sigma) + " m";
+      }
+    }
+    if (!x.robust) continue;
+    cand_trays.push_back(x.trays);
+    cand_pos.push_back(x.centre);
+    cand_index.push_back(k);
+  }
+
+  auto t0 = std::chrono::steady_clock::now();
+  // Stop selection proper (exact cover) is timed alone; selectStops then routes the covers.
+  const CoverResult covers = minimumExactCovers(cand_trays, targets, options.selection.cover);
+  plan.timings.select_s = since(t0);
+  t0 = std::chrono::steady_clock::now();
+  StopSelection sel;
+  if (covers.status == CoverResult::Status::kOk)
+    sel = selectStopsFromCovers(covers, cand_pos, start_Map, goal_Map, distance,
+                                options.selection.route);
+  else
+    sel.status = StopSelection::Status::kNothingToCover;
+  plan.min_stops = covers.min_stops;
+  plan.covers_evaluated = sel.covers_evaluated;
+
+  if (sel.status == StopSelection::Status::kOk) {
+    plan.route_length = sel.route.length;
+    plan.route_exact = sel.route.exact;
+    std::vector<Eigen::Vector2d> waypoints{start_Map};
+    for (int c : sel.stops) {
+      const Intersection& x = plan.intersections.intersections[cand_index[c]];
+      PlanStop st;
+      st.position = x.centre;
+      st.trays = x.trays;
+      for (int id : x.trays) {
+        st.yaws.push_back(trays[index_of[id]].yaw);
+        st.objects.push_back(trays[index_of[id]].objects);
+      }
+      st.inscribed_radius = x.inscribed_radius;
+      st.cell_count = x.cell_count;
+      st.intersection = cand_index[c];
+      // Naive stop: the centroid, or the member cell nearest to it when the centroid's cell is
+      // outside.
+      const Eigen::Vector2d f = (x.centroid - grid.cellCentre(0)) / grid.step;
+      const int cx = static_cast<int>(std::lround(f.x())),
+                cy = static_cast<int>(std::lround(f.y()));
+      const bool inside =
+          cx >= 0 && cy >= 0 && cx < grid.nx && cy < grid.ny && x.mask.test(grid.index(cx, cy));
+      st.naive_position =
+          inside ? x.centroid : grid.cellCentre(nearestMemberCell(grid, x.mask, x.centroid));
+      waypoints.push_back(st.position);
+      plan.stops.push_back(std::move(st));
+    }
+    waypoints.push_back(goal_Map);
+    for (size_t k = 1; k < waypoints.size(); ++k) {
+      std::vector<Eigen::Vector2d> leg = distance.path(waypoints[k - 1], waypoints[k]);
+      if (!plan.polyline.empty() && !leg.empty()) leg.erase(leg.begin());
+      plan.polyline.insert(plan.polyline.end(), leg.begin(), leg.end());
+    }
+  } else if (sel.status == StopSelection::Status::kUnreachable) {
+    for (auto& s : status)
+      if (s.status == TrayStatus::Status::kCovered) {
+        s.status = TrayStatus::Status::kUnreachable;
+        s.message = "tray " + std::to_string(s.tray_id) + ": " + sel.message;
+      }
+  }
+  plan.timings.route_s = since(t0);
+  plan.trays = std::move(status);
+
+  int covered = 0;
+  for (const auto& s : plan.trays) covered += s.status == TrayStatus::Status::kCovered;
+  if (covered == 0) {
+    plan.status = Plan::Status::kNoPlan;
+    plan.message =
+        trays.empty() ? "no target trays" : "no tray can be served (see trays[].message)";
+    if (sel.status == StopSelection::Status::kUnreachable) plan.message = sel.message;
+  } else if (covered < static_cast<int>(plan.trays.size())) {
+    plan.status = Plan::Status::kPartial;
+    plan.message = std::to_string(plan.trays.size() - covered) + " of " +
+                   std::to_string(plan.trays.size()) +
+                   " trays cannot be served (see trays[].message); the plan covers the rest";
+  }
+  return plan;
+}
+
+}  // namespace baseplan::plan

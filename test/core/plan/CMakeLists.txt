@@ -1,0 +1,12 @@
+find_package(nlohmann_json REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
+baseplan_add_test(test_plan_inscribed_circle SOURCES test_inscribed_circle.cpp LIBS baseplan::core)
+baseplan_add_test(test_plan_intersections SOURCES test_intersections.cpp LIBS baseplan::core)
+baseplan_add_test(test_plan_route SOURCES test_route.cpp LIBS baseplan::core)
+baseplan_add_test(test_plan_floor_map SOURCES test_floor_map.cpp LIBS baseplan::core)
+baseplan_add_test(test_plan_stop_selection SOURCES test_stop_selection.cpp LIBS baseplan::core)
+baseplan_add_test(test_plan_sequence SOURCES test_plan_sequence.cpp LIBS baseplan::core)
+baseplan_add_test(test_plan_update_schemes SOURCES test_update_schemes.cpp LIBS baseplan::core)
+baseplan_add_test(test_plan_execution_check SOURCES test_execution_check.cpp LIBS baseplan::core)
+baseplan_add_test(test_plan_writer SOURCES test_plan_writer.cpp
+                  LIBS baseplan::core nlohmann_json::nlohmann_json ${OpenCV_LIBS})

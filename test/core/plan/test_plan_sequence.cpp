@@ -1,0 +1,101 @@
+#include <gtest/gtest.h>
+
+#include "baseplan/common/error.h"
+#include "baseplan/plan/plan.h"
+#include "core/plan/synthetic_regions.h"
+
+namespace baseplan::plan {
+namespace {
+
+TEST(PlanSequence, PaperExp1StopsAtTrays1And2ThenTray4) {
+  // Trays 1..4 in a row 0.5 m apart; the targets are trays 1, 2 and 4 (as in the paper's first
+  // experiment): 1 and 2 share a robust intersection, 4 is alone.
+  const test::Row9 row;
+  std::vector<TrayTarget> trays;
+  for (int id : {1, 2, 4}) trays.push_back({id, row.trayMask(id - 1), row.kYaw, {0, 1, 2}});
+  const Plan plan =
+      planSequence(row.grid, trays, {-0.5, -1.5}, {2.5, -1.5}, StraightLineDistance());
+  ASSERT_EQ(plan.status, Plan::Status::kOk) << plan.message;
+  ASSERT_EQ(plan.stops.size(), 2u);
+  EXPECT_EQ(plan.stops[0].trays, (std::vector<int>{1, 2}));
+  EXPECT_EQ(plan.stops[1].trays, (std::vector<int>{4}));
+  // The first stop lies midway between the two regions' centres (symmetric lens).
+  EXPECT_NEAR(plan.stops[0].position.x(), 0.25, 0.011);
+  EXPECT_NEAR(plan.stops[0].position.y(), -0.6, 0.011);
+  EXPECT_GE(plan.stops[0].inscribed_radius, 0.10);
+  EXPECT_EQ(plan.stops[0].yaws, (std::vector<double>{row.kYaw, row.kYaw}));
+  EXPECT_EQ(plan.stops[1].objects, (std::vector<std::vector<int>>{{0, 1, 2}}));
+  const double expected = (plan.stops[0].position - plan.start).norm() +
+                          (plan.stops[1].position - plan.stops[0].position).norm() +
+                          (plan.goal - plan.stops[1].position).norm();
+  EXPECT_NEAR(plan.route_length, expected, 1e-9);
+  EXPECT_EQ(plan.polyline.size(), 4u);
+}
+
+TEST(PlanSequence, Row9NeedsFiveStopsAndCoversEveryTrayOnce) {
+  const test::Row9 row;
+  std::vector<TrayTarget> trays;
+  for (int i = 0; i < row.kTrays; ++i) trays.push_back({i + 1, row.trayMask(i), row.kYaw, {}});
+  const Plan plan = planSequence(row.grid, trays, row.start(), row.goal(), StraightLineDistance());
+  ASSERT_EQ(plan.status, Plan::Status::kOk);
+  EXPECT_EQ(plan.min_stops, 5);
+  EXPECT_EQ(plan.covers_evaluated, 5);  // the single tray at position 1, 3, 5, 7 or 9
+  std::vector<int> count(10, 0);
+  for (const auto& s : plan.stops)
+    for (int t : s.trays) ++count[t];
+  for (int t = 1; t <= 9; ++t) EXPECT_EQ(count[t], 1) << "tray " << t;
+  EXPECT_TRUE(plan.route_exact);
+}
+
+TEST(PlanSequence, ThinAndEmptyTraysAreReported) {
+  const test::Row9 row;
+  std::vector<TrayTarget> trays;
+  trays.push_back({1, row.trayMask(0), row.kYaw, {}});
+  trays.push_back({2, test::discMask(row.grid, row.regionCentre(3), 0.05), row.kYaw, {}});  // thin
+  trays.push_back({3, region::RegionMask(row.grid.size()), row.kYaw, {}});                  // empty
+  const Plan plan = planSequence(row.grid, trays, row.start(), row.goal(), StraightLineDistance());
+  EXPECT_EQ(plan.status, Plan::Status::kPartial);
+  ASSERT_EQ(plan.trays.size(), 3u);
+  EXPECT_EQ(plan.trays[0].status, TrayStatus::Status::kCovered);
+  EXPECT_EQ(plan.trays[1].status, TrayStatus::Status::kThinRegion);
+  EXPECT_NE(plan.trays[1].message.find("below sigma"), std::string::npos);
+  EXPECT_EQ(plan.trays[2].status, TrayStatus::Status::kEmptyRegion);
+  ASSERT_EQ(plan.stops.size(), 1u);
+  EXPECT_EQ(plan.stops[0].trays, std::vector<int>{1});
+
+  std::vector<TrayTarget> none{{5, region::RegionMask(row.grid.size()), 0.0, {}}};
+  const Plan empty = planSequence(row.grid, none, row.start(), row.goal(), StraightLineDistance());
+  EXPECT_EQ(empty.status, Plan::Status::kNoPlan);
+  EXPECT_TRUE(empty.stops.empty());
+  EXPECT_THROW(planSequence(row.grid, trays, {NAN, 0}, row.goal(), StraightLineDistance()),
+               InputError);
+}
+
+TEST(PlanSequence, RouteGoesAroundATable) {
+  // Two trays far apart so they need two stops; a table between the two regions.
+  const test::Row9 row;
+  std::vector<TrayTarget> trays{{1, row.trayMask(0), row.kYaw, {}},
+                                {2, row.trayMask(6), row.kYaw, {}}};
+  FloorFootprint fp;
+  fp.rects.push_back({{1.5, -0.9}, {0.1, 0.9}, 0.0});  // a table reaching down to y = -1.8
+  auto map = std::make_shared<FloorMap>(Eigen::Vector2d(-1.5, -3.0), Eigen::Vector2d(5.5, 1.0));
+  map->addFootprint(fp);
+  const FloorMapDistance dist(map);
+  const Eigen::Vector2d start(-1.0, -0.6), goal(4.0, -0.6);
+  const Plan plan = planSequence(row.grid, trays, start, goal, dist);
+  ASSERT_EQ(plan.status, Plan::Status::kOk);
+  ASSERT_EQ(plan.stops.size(), 2u);
+  const double straight = (plan.stops[0].position - start).norm() +
+                          (plan.stops[1].position - plan.stops[0].position).norm() +
+                          (goal - plan.stops[1].position).norm();
+  EXPECT_GT(plan.route_length, straight + 0.5);
+  for (size_t k = 1; k < plan.polyline.size(); ++k)
+    EXPECT_TRUE(map->lineOfSight(plan.polyline[k - 1], plan.polyline[k]));
+  double poly = 0;
+  for (size_t k = 1; k < plan.polyline.size(); ++k)
+    poly += (plan.polyline[k] - plan.polyline[k - 1]).norm();
+  EXPECT_NEAR(poly, plan.route_length, 1e-9);
+}
+
+}  // namespace
+}  // namespace baseplan::plan
