@@ -1,0 +1,217 @@
+// The reachability database on a coarse grid: every stored pose lies in its voxel, the query is
+// complete against a brute-force scan, save/load round-trips, bad files are refused.
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <random>
+
+#include "baseplan/common/error.h"
+#include "baseplan/reach/db_ik_query.h"
+#include "baseplan/reach/reachability_db.h"
+#include "baseplan/robot/kinematics.h"
+#include "test_utils/test_paths.h"
+
+namespace baseplan::reach {
+namespace {
+
+using ::testing::HasSubstr;
+
+std::shared_ptr<const robot::RobotModel> fetch(double torso = 0.0) {
+  robot::RobotModelOptions options;
+  options.fixed_joint_values["torso_lift_joint"] = torso;
+  return robot::RobotModel::fromUrdfFile(test::sourcePath("data/robots/fetch/fetch.urdf"), options);
+}
+
+DbBuildOptions coarse() {
+  DbBuildOptions options;
+  options.joint_step = 0.8;  // 5 4 8 6 8 6 8 samples: 368,640 configurations
+  options.voxels.xyz_resolution = 0.2;
+  options.voxels.rpy_resolution = 0.5;
+  return options;
+}
+
+class CoarseDb : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    model_ = fetch();
+    DbBuildSummary summary;
+    db_ = ReachabilityDb::build(model_, coarse(), &summary);
+    summary_ = summary;
+  }
+  static std::shared_ptr<const robot::RobotModel> model_;
+  static std::shared_ptr<const ReachabilityDb> db_;
+  static DbBuildSummary summary_;
+};
+std::shared_ptr<const robot::RobotModel> CoarseDb::model_;
+std::shared_ptr<const ReachabilityDb> CoarseDb::db_;
+DbBuildSummary CoarseDb::summary_;
+
+TEST_F(CoarseDb, CountsAreConsistent) {
+  EXPECT_EQ(summary_.poses, db_->jointGrid().size());
+  EXPECT_EQ(db_->poseCount(), summary_.poses);
+  EXPECT_EQ(db_->voxelCount(), summary_.voxels);
+  std::uint64_t total = 0;
+  for (VoxelKey key : db_->voxelKeys()) {
+    const ConfigSpan span = db_->voxel(key);
+    EXPECT_FALSE(span.empty());
+    total += span.size;
+  }
+  EXPECT_EQ(total, db_->poseCount());
+}
+
+TEST_F(CoarseDb, EveryStoredPoseLiesInItsVoxel) {
+  const auto keys = db_->voxelKeys();
+  std::mt19937 rng(1);
+  std::uniform_int_distribution<std::size_t> pick(0, keys.size() - 1);
+  for (int i = 0; i < 300; ++i) {
+    const VoxelKey key = keys[pick(rng)];
+    const VoxelCoords v = VoxelGrid::unpack(key);
+    for (ConfigIndex c : db_->voxel(key)) {
+      const Pose6 p = fromIsometry(robot::tipPose(*model_, db_->configuration(c)));
+      ASSERT_TRUE(db_->voxelGrid().contains(v, p)) << "configuration " << c;
+    }
+  }
+}
+
+TEST_F(CoarseDb, QueryIsCompleteAgainstBruteForce) {
+  // Brute force: FK every grid configuration (full FK of all links, an independent code path) and
+  // group by voxel.
+  std::map<VoxelKey, std::vector<ConfigIndex>> expected;
+  robot::RobotData data(*model_);
+  for (ConfigIndex c = 0; c < db_->poseCount(); ++c) {
+    robot::forwardKinematics(*model_, data, db_->jointGrid().decode(c));
+    expected[db_->voxelGrid().keyOf(data.X_RootLink[model_->tipLink()])].push_back(c);
+  }
+  EXPECT_EQ(expected.size(), db_->voxelCount());
+  for (const auto& [key, configs] : expected) {
+    const ConfigSpan span = db_->voxel(key);
+    ASSERT_EQ(std::vector<ConfigIndex>(span.begin(), span.end()), configs);
+  }
+  // And a pose's query returns its voxel's configurations.
+  const Eigen::Isometry3d X = robot::tipPose(*model_, db_->configuration(12345));
+  const ConfigSpan span = db_->query(X);
+  EXPECT_NE(std::find(span.begin(), span.end(), 12345u), span.end());
+}
+
+TEST_F(CoarseDb, NeighbourhoodContainsTheVoxelAndItsNeighbours) {
+  const Eigen::Isometry3d X = robot::tipPose(*model_, db_->configuration(4242));
+  const ConfigSpan centre = db_->query(X);
+  const std::vector<ConfigIndex> all = db_->queryNeighbourhood(X);
+  EXPECT_GT(all.size(), centre.size);
+  for (ConfigIndex c : centre) EXPECT_NE(std::find(all.begin(), all.end(), c), all.end());
+  const VoxelCoords v0 = db_->voxelGrid().coordsOf(X);
+  for (ConfigIndex c : all) {
+    const VoxelCoords v = db_->voxelGrid().coordsOf(robot::tipPose(*model_, db_->configuration(c)));
+    for (int d = 0; d < 6; ++d) ASSERT_LE(std::abs(v.c[d] - v0.c[d]), 1);
+  }
+}
+
+TEST_F(CoarseDb, IkQueryVisitsTheVoxelInOrderAndStopsEarly) {
+  const DbIkQuery query(db_);
+  const Eigen::Isometry3d X = robot::tipPose(*model_, db_->configuration(777));
+  const ConfigSpan span = db_->query(X);
+  std::vector<std::uint32_t> seen;
+  EXPECT_FALSE(query.forEachCandidate(X, [&](const Eigen::VectorXd& q, std::uint32_t id) {
+    EXPECT_TRUE(q.isApprox(db_->configuration(id)));
+    seen.push_back(id);
+    return false;
+  }));
+  EXPECT_EQ(seen, std::vector<std::uint32_t>(span.begin(), span.end()));
+  int visits = 0;
+  EXPECT_TRUE(query.forEachCandidate(X, [&](const Eigen::VectorXd&, std::uint32_t) {
+    return ++visits == 1;
+  }));
+  EXPECT_EQ(visits, 1);
+  EXPECT_TRUE(query.mayHaveCandidates(X));
+  EXPECT_FALSE(query.mayHaveCandidates(Eigen::Isometry3d(Eigen::Translation3d(5, 5, 5))));
+}
+
+TEST_F(CoarseDb, BuildDoesNotDependOnThreadCount) {
+  DbBuildOptions one = coarse();
+  one.threads = 1;
+  const auto single = ReachabilityDb::build(model_, one);
+  ASSERT_EQ(single->voxelKeys(), db_->voxelKeys());
+  for (VoxelKey key : db_->voxelKeys()) {
+    const ConfigSpan a = db_->voxel(key), b = single->voxel(key);
+    ASSERT_TRUE(std::equal(a.begin(), a.end(), b.begin(), b.end()));
+  }
+}
+
+class DbFiles : public CoarseDb {
+ protected:
+  void SetUp() override {
+    dir_ = test::makeTempDir("baseplan_db");
+    path_ = dir_ + "/fetch.bpdb";
+    db_->save(path_);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  std::string expectLoadError(const std::string& path, std::shared_ptr<const robot::RobotModel> m) {
+    try {
+      ReachabilityDb::load(path, m);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    ADD_FAILURE() << "load of " << path << " succeeded";
+    return {};
+  }
+  std::vector<char> bytes() {
+    std::ifstream in(path_, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), {}};
+  }
+  void write(const std::string& path, const std::vector<char>& b) {
+    std::ofstream(path, std::ios::binary).write(b.data(), static_cast<std::streamsize>(b.size()));
+  }
+  std::string dir_, path_;
+};
+
+TEST_F(DbFiles, RoundTripGivesIdenticalQueries) {
+  EXPECT_EQ(std::filesystem::file_size(path_), db_->fileBytes());
+  const auto loaded = ReachabilityDb::load(path_, model_);
+  EXPECT_EQ(loaded->poseCount(), db_->poseCount());
+  EXPECT_EQ(loaded->jointGrid().count, db_->jointGrid().count);
+  EXPECT_EQ(loaded->voxelKeys(), db_->voxelKeys());
+  for (VoxelKey key : db_->voxelKeys()) {
+    const ConfigSpan a = db_->voxel(key), b = loaded->voxel(key);
+    ASSERT_TRUE(std::equal(a.begin(), a.end(), b.begin(), b.end()));
+  }
+  EXPECT_DOUBLE_EQ(loaded->maxHorizontalReach(), db_->maxHorizontalReach());
+  // No temporary file is left beside the database.
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir_)) files += entry.is_regular_file();
+  EXPECT_EQ(files, 1);
+}
+
+TEST_F(DbFiles, CorruptTruncatedAndForeignFilesAreRefused) {
+  std::vector<char> b = bytes();
+  std::vector<char> corrupt = b;
+  corrupt[corrupt.size() / 2] ^= 0x5a;
+  write(dir_ + "/corrupt.bpdb", corrupt);
+  EXPECT_THAT(expectLoadError(dir_ + "/corrupt.bpdb", model_), HasSubstr("checksum mismatch"));
+
+  write(dir_ + "/truncated.bpdb", std::vector<char>(b.begin(), b.begin() + b.size() - 100));
+  EXPECT_THAT(expectLoadError(dir_ + "/truncated.bpdb", model_), HasSubstr("truncated"));
+
+  write(dir_ + "/tiny.bpdb", std::vector<char>(b.begin(), b.begin() + 10));
+  EXPECT_THAT(expectLoadError(dir_ + "/tiny.bpdb", model_), HasSubstr("truncated"));
+
+  std::vector<char> magic = b;
+  magic[0] = 'X';
+  write(dir_ + "/magic.bpdb", magic);
+  EXPECT_THAT(expectLoadError(dir_ + "/magic.bpdb", model_), HasSubstr("wrong magic"));
+
+  std::vector<char> version = b;
+  version[8] = 7;
+  write(dir_ + "/version.bpdb", version);
+  EXPECT_THAT(expectLoadError(dir_ + "/version.bpdb", model_),
+              HasSubstr("format version: expected 1, got 7"));
+
+  EXPECT_THAT(expectLoadError(path_, fetch(0.2)), HasSubstr("built for another robot"));
+  EXPECT_THAT(expectLoadError(dir_ + "/missing.bpdb", model_), HasSubstr("cannot open"));
+}
+
+}  // namespace
+}  // namespace baseplan::reach
