@@ -1,0 +1,5 @@
+target_sources(baseplan_core PRIVATE
+  arm_chain.cpp
+  ik_refine.cpp
+  kdl_ik_solver.cpp
+)
