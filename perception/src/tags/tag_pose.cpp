@@ -1,0 +1,122 @@
+#include "baseplan/perception/tag_pose.h"
+
+#include <ceres/ceres.h>
+#include <ceres/rotation.h>
+#include <opencv2/calib3d.hpp>
+
+#include <cmath>
+#include <sstream>
+#include <vector>
+
+#include "baseplan/common/error.h"
+
+namespace baseplan::perception {
+namespace {
+
+// Reprojection residual of one tag corner; parameters: angle-axis (3) and translation (3) of
+// X_CameraTag.
+struct CornerResidual {
+  CornerResidual(const Eigen::Vector3d& p_T, const Eigen::Vector2d& uv, const CameraIntrinsics& K)
+      : p_T_(p_T), uv_(uv), K_(K) {}
+  template <typename T>
+  bool operator()(const T* const aa, const T* const t, T* r) const {
+    const T p[3] = {T(p_T_.x()), T(p_T_.y()), T(p_T_.z())};
+    T q[3];
+    ceres::AngleAxisRotatePoint(aa, p, q);
+    for (int i = 0; i < 3; ++i) q[i] += t[i];
+    r[0] = T(K_.fx) * q[0] / q[2] + T(K_.cx) - T(uv_.x());
+    r[1] = T(K_.fy) * q[1] / q[2] + T(K_.cy) - T(uv_.y());
+    return true;
+  }
+  Eigen::Vector3d p_T_;
+  Eigen::Vector2d uv_;
+  CameraIntrinsics K_;
+};
+
+double rmsError(const TagDetection& d, const CameraIntrinsics& K, const Eigen::Isometry3d& X,
+                double size) {
+  double sum = 0;
+  for (int k = 0; k < 4; ++k)
+    sum += (K.project(X * tagCorner(k, size)) - d.corners[k]).squaredNorm();
+  return std::sqrt(sum / 4);
+}
+
+}  // namespace
+
+std::string TagPoseOptions::validate() const {
+  std::ostringstream s;
+  if (!(tag_size > 0) || !std::isfinite(tag_size))
+    s << "tag_size must be > 0 [m], got " << tag_size;
+  else if (max_iterations < 1)
+    s << "max_iterations must be >= 1, got " << max_iterations;
+  return s.str();
+}
+
+Eigen::Vector3d tagCorner(int k, double size) {
+  const double h = size / 2;
+  static const int sx[4] = {-1, 1, 1, -1}, sy[4] = {-1, -1, 1, 1};
+  return {sx[k & 3] * h, sy[k & 3] * h, 0};
+}
+
+TagPose estimateTagPose(const TagDetection& detection, const CameraIntrinsics& intrinsics,
+                        const TagPoseOptions& options) {
+  if (const std::string e = intrinsics.validate(); !e.empty())
+    throw InputError::field("estimateTagPose", "intrinsics", "valid intrinsics", e);
+  if (const std::string e = options.validate(); !e.empty())
+    throw InputError::field("estimateTagPose", "options", "valid options", e);
+  // SOLVEPNP_IPPE_SQUARE wants the object points (-s/2, s/2), (s/2, s/2), (s/2, -s/2), (-s/2,
+  // -s/2): our corners 3, 2, 1, 0.
+  std::vector<cv::Point3d> object;
+  std::vector<cv::Point2d> image;
+  for (int k : {3, 2, 1, 0}) {
+    const Eigen::Vector3d p = tagCorner(k, options.tag_size);
+    object.emplace_back(p.x(), p.y(), p.z());
+    image.emplace_back(detection.corners[k].x(), detection.corners[k].y());
+  }
+  const cv::Matx33d K(intrinsics.fx, 0, intrinsics.cx, 0, intrinsics.fy, intrinsics.cy, 0, 0, 1);
+  cv::Vec3d rvec, tvec;
+  cv::solvePnP(object, image, K, cv::noArray(), rvec, tvec, false, cv::SOLVEPNP_IPPE_SQUARE);
+
+  TagPose pose;
+  pose.id = detection.id;
+  double aa[3] = {rvec[0], rvec[1], rvec[2]}, t[3] = {tvec[0], tvec[1], tvec[2]};
+  auto toIsometry = [&]() {
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    const Eigen::Vector3d a(aa[0], aa[1], aa[2]);
+    if (a.norm() > 0) X.linear() = Eigen::AngleAxisd(a.norm(), a.normalized()).toRotationMatrix();
+    X.translation() = Eigen::Vector3d(t[0], t[1], t[2]);
+    return X;
+  };
+  pose.X_CameraTag = toIsometry();
+  pose.ippe_rms_reprojection_error =
+      rmsError(detection, intrinsics, pose.X_CameraTag, options.tag_size);
+  pose.rms_reprojection_error = pose.ippe_rms_reprojection_error;
+  if (!options.refine) return pose;
+
+  ceres::Problem problem;
+  for (int k = 0; k < 4; ++k) {
+    problem.AddResidualBlock(
+        new ceres::AutoDiffCostFunction<CornerResidual, 2, 3, 3>(
+            new CornerResidual(tagCorner(k, options.tag_size), detection.corners[k], intrinsics)),
+        nullptr, aa, t);
+  }
+  ceres::Solver::Options so;
+  so.linear_solver_type = ceres::DENSE_QR;
+  so.max_num_iterations = options.max_iterations;
+  so.logging_type = ceres::SILENT;
+  so.minimizer_progress_to_stdout = false;
+  ceres::Solver::Summary summary;
+  ceres::Solve(so, &problem, &summary);
+  const Eigen::Isometry3d refined = toIsometry();
+  const double rms = rmsError(detection, intrinsics, refined, options.tag_size);
+  // Keep the refinement only when it is usable and not worse (it starts at the IPPE pose).
+  if (summary.IsSolutionUsable() && refined.translation().z() > 0 &&
+      rms <= pose.ippe_rms_reprojection_error + 1e-12) {
+    pose.X_CameraTag = refined;
+    pose.rms_reprojection_error = rms;
+    pose.refined = true;
+  }
+  return pose;
+}
+
+}  // namespace baseplan::perception
