@@ -1,3 +1,4 @@
 target_sources(baseplan_core PRIVATE
   base_grid.cpp
+  region_builder.cpp
 )

@@ -1,0 +1,134 @@
+#pragma once
+// Base regions (the paper, section V-B): for every object, the cells of the scenario's BaseGrid from
+// which the robot can grasp it without collision; for every tray, the AND over its target objects.
+//
+// A cell (x, y) of the grid with the tray's base yaw (scene::Tray::baseYaw) gives the base pose
+// X_MapBase = planarPose(x, y, yaw). Object j is graspable from it when the fixed part of the robot
+// (base, torso, head) is collision-free there and one of the object's grasps, expressed in the base
+// frame,
+//     X_BaseGrasp = X_MapBase^-1 * X_MapTray * X_TrayObject * X_ObjectGrasp,
+// has a candidate configuration (ik::IkSolver::forEachCandidate: the database configurations of its
+// voxel for the IK query, the solver's solutions for KDL) that the ConfigurationChecker accepts with
+// the object excluded from the scene and the fingers opened to the grasp's width. The first accepted
+// candidate ends the search; cells where no grasp passes IkSolver::mayHaveCandidates are rejected
+// before any collision work.
+//
+// Sampling area per tray: the cells within reach_radius + half the tray's diagonal of the tray
+// centre (reach_radius: the database's horizontal reach, ReachabilityDb::maxHorizontalReach()).
+// The grid covers every computed tray's area; its origin is snapped to multiples of the step.
+//
+// Parallel over (tray, grid row) with std::thread; each cell's answer is independent of the others, so
+// the result does not depend on the number of threads. This header never includes FCL.
+
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "baseplan/grasp/grasp_set.h"
+#include "baseplan/ik/ik_solver.h"
+#include "baseplan/region/base_grid.h"
+#include "baseplan/region/configuration_checker.h"
+#include "baseplan/scene/scene.h"
+
+namespace baseplan::region {
+
+struct RegionOptions {
+  double grid_step = 0.02;    ///< [m]
+  double reach_radius = 0.0;  ///< horizontal reach of the arm from base_link's z axis [m]; > 0
+  int threads = 0;            ///< 0: all hardware threads
+  std::vector<int> trays;     ///< indices of the trays to compute; empty: all trays
+  /// Called from the calling thread now and then with the fraction of grid rows done.
+  std::function<void(double fraction)> progress;
+
+  std::string validate() const;
+};
+
+/// Everything the region computation reads. Pointers are not owned and must outlive the calls.
+struct RegionProblem {
+  const scene::Scenario* scenario = nullptr;
+  /// One GraspSet per object, indexed by scene::Scenario::globalObjectIndex (X_ObjectGrasp poses).
+  std::vector<grasp::GraspSet> grasps;
+  const ik::IkSolver* ik = nullptr;
+  const ConfigurationChecker* checker = nullptr;
+
+  /// Empty when complete and consistent (sizes match the scenario).
+  std::string validate() const;
+};
+
+/// Model-based grasps (grasp::cuboidGrasps with scenario.grasps) for every object of the scenario,
+/// indexed by the global object index.
+std::vector<grasp::GraspSet> modelBasedGrasps(const scene::Scenario& scenario);
+
+/// The BaseGrid covering the sampling areas of options.trays (all trays when empty).
+BaseGrid makeBaseGrid(const scene::Scenario& scenario, const RegionOptions& options);
+
+struct ObjectRegion {
+  int tray = -1;           ///< index into Scenario::trays
+  int object = -1;         ///< index into Tray::objects
+  int global_object = -1;  ///< Scenario::globalObjectIndex
+  std::string tray_id, object_id;
+  RegionMask mask;  ///< cells from which the object is graspable
+};
+
+struct TrayRegion {
+  int tray = -1;
+  std::string tray_id;
+  double yaw = 0.0;                 ///< base yaw at this tray (Map) [rad]
+  std::vector<int> target_objects;  ///< indices into Tray::objects
+  RegionMask domain;                ///< cells sampled for this tray
+  RegionMask mask;                  ///< AND of the target objects' masks
+};
+
+enum class RegionStatus {
+  kOk,                 ///< every target object has a non-empty region, every tray region non-empty
+  kUnreachableObject,  ///< some object cannot be grasped from any cell (message names it)
+  kEmptyTrayRegion,    ///< every object is reachable but no cell reaches all targets of some tray
+};
+const char* toString(RegionStatus status);
+
+struct RegionCounts {
+  std::uint64_t cells = 0;            ///< (tray, cell) pairs sampled
+  std::uint64_t base_collisions = 0;  ///< (tray, cell) pairs where the fixed links collide
+  std::uint64_t grasp_tests = 0;      ///< (cell, object, grasp) triples tested
+  std::uint64_t voxel_skips = 0;      ///< of which rejected by mayHaveCandidates
+  std::uint64_t candidates = 0;       ///< candidate configurations collision-checked
+  std::uint64_t graspable = 0;        ///< (cell, object) pairs found graspable
+};
+
+struct RegionSet {
+  BaseGrid grid;
+  std::vector<TrayRegion> trays;      ///< one per computed tray, in options.trays order
+  std::vector<ObjectRegion> objects;  ///< every object of every computed tray, tray by tray
+  RegionStatus status = RegionStatus::kOk;
+  std::string message;  ///< empty when kOk; names the object and tray (or the tray) otherwise
+  RegionCounts counts;
+  double seconds = 0.0;  ///< wall time
+  int threads = 0;       ///< threads used
+
+  const TrayRegion* tray(const std::string& tray_id) const;  ///< nullptr when absent
+  const ObjectRegion* object(const std::string& tray_id, const std::string& object_id) const;
+  /// Area of a mask on this grid [m^2].
+  double area(const RegionMask& mask) const { return mask.count() * grid.step * grid.step; }
+};
+
+/// Computes every object's and tray's region. Throws InputError when the problem or options are
+/// invalid; "no region" is reported in the status, never thrown.
+RegionSet computeRegions(const RegionProblem& problem, const RegionOptions& options);
+
+/// The configuration that made an object graspable.
+struct GraspWitness {
+  int grasp = -1;  ///< index into the object's GraspSet
+  Eigen::VectorXd q;
+  std::uint32_t config_id = ik::kNoConfigId;
+  Eigen::Isometry3d X_BaseGrasp = Eigen::Isometry3d::Identity();  ///< the exact grasp in base_link
+};
+
+/// Off-grid test at an arbitrary base pose (e.g. a Monte Carlo arrival): whether object `object` of
+/// tray `tray` is graspable from X_MapBase (the same test as one cell of computeRegions, including the
+/// fixed links' collision). `scratch` from problem.checker->makeScratch(), one per thread.
+bool objectGraspableAt(const RegionProblem& problem, const Eigen::Isometry3d& X_MapBase, int tray,
+                       int object, CheckerScratch& scratch, GraspWitness* witness = nullptr);
+
+}  // namespace baseplan::region

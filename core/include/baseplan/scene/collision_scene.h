@@ -1,0 +1,66 @@
+#pragma once
+// Collision checking of the robot against a Scenario with FCL 0.7: the robot's primitive links (posed by
+// robot::forwardKinematics and X_MapBase) against the trays, tables, shelves, obstacles, the objects
+// other than the grasp's target, and the OctoMap (fcl::OcTree); and self collision between link pairs
+// not in the allowed-collision list.
+//
+// Immutable once built and shared between threads; per-thread FCL objects live in the scratch
+// (makeScratch()). The scene's primitives sit in a dynamic AABB tree (broadphase). Self collision is
+// cached per database configuration id in a lazily filled table of 2 bits per configuration (atomic,
+// shared by all threads); it uses the fingers at the model's held value. For the scene check the
+// fingers are opened to the grasp's opening width (see CollisionOptions::closed_finger_gap).
+//
+// FCL types never appear in this header.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "baseplan/region/configuration_checker.h"
+#include "baseplan/robot/robot_model.h"
+#include "baseplan/scene/allowed_collisions.h"
+#include "baseplan/scene/scene.h"
+
+namespace baseplan::scene {
+
+struct CollisionOptions {
+  /// Number of configuration ids to cache self collision for (ReachabilityDb::jointGrid().size());
+  /// 0: no cache. Ids >= this are checked uncached.
+  std::uint64_t config_id_count = 0;
+  /// Gap between the finger pads when the finger joints are at 0 [m] (Fetch: 2 x 0.015425). A grasp's
+  /// opening width w sets each finger joint to clamp((w - closed_finger_gap) / 2, lower, upper).
+  double closed_finger_gap = 0.03085;
+  bool check_self_collision = true;
+  std::string validate() const;
+};
+
+class CollisionScene final : public region::ConfigurationChecker {
+ public:
+  /// Builds the FCL geometry of `scenario` (reads its OctoMap, if any). Throws InputError when the
+  /// OctoMap cannot be read or the options are invalid.
+  CollisionScene(std::shared_ptr<const robot::RobotModel> model, const Scenario& scenario,
+                 AllowedCollisions allowed, const CollisionOptions& options = {});
+  ~CollisionScene() override;
+
+  std::unique_ptr<region::CheckerScratch> makeScratch() const override;
+  bool isBaseCollisionFree(const Eigen::Isometry3d& X_MapBase,
+                           region::CheckerScratch& scratch) const override;
+  bool isArmCollisionFree(const Eigen::Isometry3d& X_MapBase, const Eigen::VectorXd& q,
+                          std::uint32_t config_id, const region::GraspContext& grasp,
+                          region::CheckerScratch& scratch) const override;
+
+  /// Self collision only (cached when config_id is below config_id_count).
+  bool isSelfCollisionFree(const Eigen::VectorXd& q, std::uint32_t config_id,
+                           region::CheckerScratch& scratch) const;
+  /// Number of scene primitives (boxes, cylinders, the octree counts as one).
+  int primitiveCount() const;
+  /// Self-collision cache statistics: lookups that hit the cache, and entries filled.
+  std::uint64_t selfCacheHits() const;
+  std::uint64_t selfCacheFills() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace baseplan::scene

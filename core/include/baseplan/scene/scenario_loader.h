@@ -1,0 +1,50 @@
+#pragma once
+// Loads a Scenario (scene.h) from a YAML file. Format (all lengths m, angles rad; poses are
+// [x, y, z, roll, pitch, yaw] with R = Rz(yaw) Ry(pitch) Rx(roll), or [x, y, z] for no rotation;
+// planar poses are [x, y, yaw]):
+//
+//   name: paper_row9                     # optional, default: the file name
+//   robot:                               # required
+//     urdf: ../robots/fetch/fetch.urdf   # relative paths are resolved against the YAML's folder
+//     allowed_collisions: ../robots/fetch/allowed_collisions.yaml   # optional
+//     torso_height: 0.0                  # optional, default 0
+//   grasps: {max_opening: 0.1, clearance: 0.01, depth: 0.02, top_down: true, yaw_count: 1,
+//            side: false, max_grasps: 1}  # optional, CuboidGraspOptions
+//   tables:    [{id, pose, size: [l, w], thickness: 0.03, leg: 0.05}]   # pose: top surface centre
+//   shelves:   [{id, pose, size: [d, w, h], thickness: 0.02, boards: [h1, ...]}]
+//   boxes:     [{id, pose, size: [x, y, z]}]
+//   cylinders: [{id, pose, radius, length}]
+//   octomap: env.bt                      # optional; must be a readable OctoMap binary file
+//   trays:                               # required, at least one
+//     - id: tray1
+//       pose: [...]                      # X_MapTray
+//       size: [0.4, 0.3, 0.1]            # optional, default
+//       wall_thickness: 0.01             # optional
+//       floor_thickness: 0.01            # optional
+//       approach_yaw: 0.0                # optional (see scene.h)
+//       tag: {id: 3, pose: [...]}        # optional, X_TagTray
+//       objects: [{id, pose, size}]      # pose: X_TrayObject
+//       targets: [o1, o2]                # optional, default all objects
+//   start: [x, y, yaw]                   # optional
+//   goal: [x, y, yaw]                    # optional
+//   target_trays: [tray1, tray2]         # optional, default all trays
+//   sigma: 0.1                           # optional
+//
+// Unknown keys are refused (they are usually typos). Every error is an InputError
+// "<file>: <field>: expected <...>, got <...>".
+
+#include <string>
+
+#include "baseplan/scene/scene.h"
+
+namespace baseplan::scene {
+
+/// Reads and validates a scenario file. Throws InputError (missing or unreadable file, malformed YAML,
+/// missing field, wrong type, non-positive size, unknown tray or object id, unreadable OctoMap...).
+Scenario loadScenario(const std::string& path);
+
+/// Same from YAML text; relative paths are resolved against `base_dir`; `source` names it in errors.
+Scenario loadScenarioFromString(const std::string& yaml, const std::string& base_dir,
+                                const std::string& source = "<scenario>");
+
+}  // namespace baseplan::scene

@@ -1,0 +1,130 @@
+#pragma once
+// The environment of a scenario as plain structs in the Map frame (x forward, y left, z up; the floor
+// at z = 0): trays with box objects, tables, shelves, box and cylinder obstacles and an optional
+// OctoMap, plus the robot settings and the planning inputs (start, goal, target trays, sigma).
+// Loaded from YAML by loadScenario (scenario_loader.h); collision geometry by CollisionScene
+// (collision_scene.h). Units m, rad.
+//
+// Tray frame ("Tray"): origin at the centre of the floor's top surface, x along the tray's length
+// (size.x, default the 0.4 m side), y along its width (size.y, 0.3 m), z up. The floor occupies
+// z in [-floor_thickness, 0]; the four walls stand on the floor's rim, wall_thickness thick, their tops
+// at z = size.z - floor_thickness (size.z is the outer height, default 0.1 m).
+// Object frame ("Object"): the centre of the object box, axes along its edges.
+// Approach: the robot works at a tray with base yaw approach_yaw (Map frame). Default (NaN): it stands
+// on the tray's -y side facing along the tray's +y axis, i.e. approach_yaw = yaw(X_MapTray) + pi/2,
+// so the tray's long side faces the robot.
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "baseplan/grasp/cuboid_grasps.h"
+
+namespace baseplan::scene {
+
+/// A solid box: X_MapBox at its centre, full edge lengths `size` [m].
+struct BoxShape {
+  std::string id;
+  Eigen::Isometry3d X_MapBox = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();
+};
+
+/// A solid cylinder: X_MapCylinder at its centre, axis along its z [m].
+struct CylinderShape {
+  std::string id;
+  Eigen::Isometry3d X_MapCylinder = Eigen::Isometry3d::Identity();
+  double radius = 0.0;
+  double length = 0.0;
+};
+
+/// A box-shaped part lying in a tray.
+struct TrayObject {
+  std::string id;
+  Eigen::Isometry3d X_TrayObject = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();  ///< full edge lengths [m]
+};
+
+struct Tray {
+  std::string id;
+  Eigen::Isometry3d X_MapTray = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d size{0.4, 0.3, 0.1};  ///< outer length (x), width (y), height (z) [m]
+  double wall_thickness = 0.01;         ///< [m]
+  double floor_thickness = 0.01;        ///< [m]
+  std::vector<TrayObject> objects;
+  /// Ids of the objects that must be graspable from the tray's region; empty: all objects.
+  std::vector<std::string> target_objects;
+  /// Map yaw of the base when working at this tray [rad]; NaN: the default (see above).
+  double approach_yaw = std::numeric_limits<double>::quiet_NaN();
+  int tag_id = -1;  ///< AprilTag id on the tray, -1 when none
+  Eigen::Isometry3d X_TagTray = Eigen::Isometry3d::Identity();
+
+  /// Floor and four walls as boxes in the Tray frame (ids "<tray>/floor", "<tray>/wall_{-x,+x,-y,+y}").
+  std::vector<BoxShape> partsInTrayFrame() const;
+  /// The base yaw to use at this tray (approach_yaw or the default).
+  double baseYaw() const;
+  /// Indices into `objects` of the target objects (all when target_objects is empty).
+  std::vector<int> targetIndices() const;
+  int objectIndex(const std::string& object_id) const;  ///< -1 when absent
+};
+
+/// A table: X_MapTable at the centre of the top surface (its z is the table height), a top slab of
+/// `thickness` below that surface and four square legs of side `leg` at the corners down to the floor.
+struct Table {
+  std::string id;
+  Eigen::Isometry3d X_MapTable = Eigen::Isometry3d::Identity();
+  Eigen::Vector2d size{1.0, 0.6};  ///< top length (x), width (y) [m]
+  double thickness = 0.03;         ///< [m]
+  double leg = 0.05;               ///< [m]; 0: a solid block down to the floor
+  std::vector<BoxShape> parts() const;  ///< Map frame
+};
+
+/// A shelf: X_MapShelf at the centre of its footprint on the floor, open towards its -x side; two side
+/// panels (+-y), a back panel (+x), a top and horizontal boards whose top surfaces are at the given
+/// heights above the floor.
+struct Shelf {
+  std::string id;
+  Eigen::Isometry3d X_MapShelf = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d size{0.4, 0.8, 1.5};  ///< depth (x), width (y), height (z) [m]
+  double thickness = 0.02;              ///< panel thickness [m]
+  std::vector<double> board_heights;    ///< [m], each in (0, size.z)
+  std::vector<BoxShape> parts() const;  ///< Map frame
+};
+
+/// The robot of the scenario.
+struct RobotSettings {
+  std::string urdf;                ///< absolute path
+  std::string allowed_collisions;  ///< absolute path of the allowed-collision list, may be empty
+  double torso_height = 0.0;       ///< torso_lift_joint value [m]; must match the database's
+};
+
+struct Scenario {
+  std::string name;
+  std::string source;  ///< the YAML file it was loaded from ("" when built in code)
+  RobotSettings robot;
+  std::vector<Tray> trays;
+  std::vector<Table> tables;
+  std::vector<Shelf> shelves;
+  std::vector<BoxShape> boxes;
+  std::vector<CylinderShape> cylinders;
+  std::string octomap;  ///< absolute path of an OctoMap .bt file, "" when none
+  bool has_start = false, has_goal = false;
+  Eigen::Vector3d start = Eigen::Vector3d::Zero();  ///< (x, y, yaw) in Map [m, rad]
+  Eigen::Vector3d goal = Eigen::Vector3d::Zero();
+  std::vector<std::string> target_trays;  ///< trays the task picks from (empty: all)
+  double sigma = 0.1;  ///< base positioning uncertainty for the planner [m]
+  grasp::CuboidGraspOptions grasps;  ///< model-based grasps for the box objects
+
+  int trayIndex(const std::string& id) const;  ///< -1 when absent
+  /// Objects over all trays, numbered tray by tray in order: the "global object index" used by the
+  /// collision checker to exclude a grasp's target.
+  int objectCount() const;
+  int globalObjectIndex(int tray, int object) const;
+  /// Indices of target_trays (all trays when empty).
+  std::vector<int> targetTrayIndices() const;
+  /// Empty when consistent (unique ids, positive sizes, targets exist, objects inside their tray...).
+  std::string validate() const;
+};
+
+}  // namespace baseplan::scene

@@ -1,0 +1,340 @@
+#include "baseplan/region/region_builder.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <mutex>
+#include <thread>
+
+#include "baseplan/common/error.h"
+#include "baseplan/common/pose.h"
+#include "baseplan/grasp/cuboid_grasps.h"
+
+namespace baseplan::region {
+namespace {
+
+double trayHalfDiagonal(const scene::Tray& t) {
+  return 0.5 * std::hypot(t.size.x(), t.size.y());
+}
+
+std::vector<int> trayList(const scene::Scenario& s, const RegionOptions& o) {
+  if (!o.trays.empty()) return o.trays;
+  std::vector<int> all(s.trays.size());
+  for (size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
+  return all;
+}
+
+// Grasps of one object in the Map frame.
+std::vector<Eigen::Isometry3d> mapGrasps(const RegionProblem& p, int tray, int object) {
+  const scene::Tray& t = p.scenario->trays[tray];
+  const Eigen::Isometry3d X_MapObject = t.X_MapTray * t.objects[object].X_TrayObject;
+  std::vector<Eigen::Isometry3d> out;
+  for (const grasp::Grasp& g : p.grasps[p.scenario->globalObjectIndex(tray, object)].grasps)
+    out.push_back(X_MapObject * g.X_ObjectGrasp);
+  return out;
+}
+
+struct LocalCounts {
+  RegionCounts c;
+  void add(const LocalCounts& o) {
+    c.cells += o.c.cells;
+    c.base_collisions += o.c.base_collisions;
+    c.grasp_tests += o.c.grasp_tests;
+    c.voxel_skips += o.c.voxel_skips;
+    c.candidates += o.c.candidates;
+    c.graspable += o.c.graspable;
+  }
+};
+
+// The arm part of the test (the fixed links are checked by the caller).
+bool graspableByArm(const RegionProblem& p, const Eigen::Isometry3d& X_MapBase,
+                    const std::vector<Eigen::Isometry3d>& X_MapGrasps, const grasp::GraspSet& set,
+                    int global_object, CheckerScratch& scratch, LocalCounts& counts,
+                    GraspWitness* witness) {
+  const Eigen::Isometry3d X_BaseMap = X_MapBase.inverse();
+  for (size_t g = 0; g < X_MapGrasps.size(); ++g) {
+    const Eigen::Isometry3d X_BaseGrasp = X_BaseMap * X_MapGrasps[g];
+    ++counts.c.grasp_tests;
+    if (!p.ik->mayHaveCandidates(X_BaseGrasp)) {
+      ++counts.c.voxel_skips;
+      continue;
+    }
+    GraspContext context;
+    context.target_object = global_object;
+    context.opening_width = set.grasps[g].opening_width;
+    const bool found =
+        p.ik->forEachCandidate(X_BaseGrasp, [&](const Eigen::VectorXd& q, std::uint32_t id) {
+          ++counts.c.candidates;
+          if (!p.checker->isArmCollisionFree(X_MapBase, q, id, context, scratch)) return false;
+          if (witness) {
+            witness->grasp = static_cast<int>(g);
+            witness->q = q;
+            witness->config_id = id;
+            witness->X_BaseGrasp = X_BaseGrasp;
+          }
+          return true;
+        });
+    if (found) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+std::string RegionOptions::validate() const {
+  if (!(grid_step > 0) || !std::isfinite(grid_step)) return "grid_step: expected > 0";
+  if (!(reach_radius > 0) || !std::isfinite(reach_radius))
+    return "reach_radius: expected > 0 (ReachabilityDb::maxHorizontalReach())";
+  if (threads < 0) return "threads: expected >= 0";
+  return {};
+}
+
+std::string RegionProblem::validate() const {
+  if (!scenario) return "scenario: expected a scenario";
+  if (!ik) return "ik: expected an IK solver";
+  if (!checker) return "checker: expected a configuration checker";
+  if (static_cast<int>(grasps.size()) != scenario->objectCount())
+    return "grasps: expected one GraspSet per object (" + std::to_string(scenario->objectCount()) +
+           "), got " + std::to_string(grasps.size());
+  return {};
+}
+
+const char* toString(RegionStatus status) {
+  switch (status) {
+    case RegionStatus::kOk:
+      return "ok";
+    case RegionStatus::kUnreachableObject:
+      return "unreachable_object";
+    case RegionStatus::kEmptyTrayRegion:
+      return "empty_tray_region";
+  }
+  return "?";
+}
+
+std::vector<grasp::GraspSet> modelBasedGrasps(const scene::Scenario& scenario) {
+  std::vector<grasp::GraspSet> out;
+  for (const scene::Tray& t : scenario.trays)
+    for (const scene::TrayObject& o : t.objects)
+      out.push_back(grasp::cuboidGrasps(o.id, o.size, scenario.grasps));
+  return out;
+}
+
+BaseGrid makeBaseGrid(const scene::Scenario& scenario, const RegionOptions& options) {
+  if (const std::string e = options.validate(); !e.empty())
+    throw InputError("makeBaseGrid: options." + e);
+  double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
+  for (int t : trayList(scenario, options)) {
+    if (t < 0 || t >= static_cast<int>(scenario.trays.size()))
+      throw InputError::field("makeBaseGrid", "options.trays", "tray indices of the scenario",
+                              std::to_string(t));
+    const scene::Tray& tray = scenario.trays[t];
+    const Eigen::Vector3d c = tray.X_MapTray.translation();
+    const double r = options.reach_radius + trayHalfDiagonal(tray);
+    x0 = std::min(x0, c.x() - r), x1 = std::max(x1, c.x() + r);
+    y0 = std::min(y0, c.y() - r), y1 = std::max(y1, c.y() + r);
+  }
+  BaseGrid g;
+  g.step = options.grid_step;
+  const double s = options.grid_step;
+  const long ix0 = static_cast<long>(std::floor(x0 / s)), ix1 = static_cast<long>(std::ceil(x1 / s));
+  const long iy0 = static_cast<long>(std::floor(y0 / s)), iy1 = static_cast<long>(std::ceil(y1 / s));
+  g.origin_x = ix0 * s;
+  g.origin_y = iy0 * s;
+  g.nx = static_cast<int>(ix1 - ix0 + 1);
+  g.ny = static_cast<int>(iy1 - iy0 + 1);
+  return g;
+}
+
+const TrayRegion* RegionSet::tray(const std::string& tray_id) const {
+  for (const TrayRegion& t : trays)
+    if (t.tray_id == tray_id) return &t;
+  return nullptr;
+}
+
+const ObjectRegion* RegionSet::object(const std::string& tray_id,
+                                      const std::string& object_id) const {
+  for (const ObjectRegion& o : objects)
+    if (o.tray_id == tray_id && o.object_id == object_id) return &o;
+  return nullptr;
+}
+
+bool objectGraspableAt(const RegionProblem& problem, const Eigen::Isometry3d& X_MapBase, int tray,
+                       int object, CheckerScratch& scratch, GraspWitness* witness) {
+  if (const std::string e = problem.validate(); !e.empty())
+    throw InputError("objectGraspableAt: problem." + e);
+  const scene::Scenario& s = *problem.scenario;
+  if (tray < 0 || tray >= static_cast<int>(s.trays.size()) || object < 0 ||
+      object >= static_cast<int>(s.trays[tray].objects.size()))
+    throw InputError::field("objectGraspableAt", "tray, object", "indices of the scenario",
+                            std::to_string(tray) + ", " + std::to_string(object));
+  if (!problem.checker->isBaseCollisionFree(X_MapBase, scratch)) return false;
+  const int global = s.globalObjectIndex(tray, object);
+  LocalCounts counts;
+  return graspableByArm(problem, X_MapBase, mapGrasps(problem, tray, object), problem.grasps[global],
+                        global, scratch, counts, witness);
+}
+
+RegionSet computeRegions(const RegionProblem& problem, const RegionOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (const std::string e = problem.validate(); !e.empty())
+    throw InputError("computeRegions: problem." + e);
+  if (const std::string e = options.validate(); !e.empty())
+    throw InputError("computeRegions: options." + e);
+  const scene::Scenario& s = *problem.scenario;
+  RegionSet out;
+  out.grid = makeBaseGrid(s, options);
+  const BaseGrid& grid = out.grid;
+  const std::vector<int> trays = trayList(s, options);
+
+  // Per tray: domain and object slots.
+  struct TrayWork {
+    int tray;
+    double yaw;
+    std::vector<int> objects;  // indices into out.objects
+    std::vector<std::vector<Eigen::Isometry3d>> X_MapGrasps;
+  };
+  std::vector<TrayWork> work;
+  for (int t : trays) {
+    const scene::Tray& tray = s.trays[t];
+    TrayRegion tr;
+    tr.tray = t;
+    tr.tray_id = tray.id;
+    tr.yaw = tray.baseYaw();
+    tr.target_objects = tray.targetIndices();
+    tr.domain = RegionMask(grid.size());
+    const Eigen::Vector2d c = tray.X_MapTray.translation().head<2>();
+    const double r = options.reach_radius + trayHalfDiagonal(tray);
+    for (int i = 0; i < grid.size(); ++i)
+      if ((grid.cellCentre(i) - c).norm() <= r) tr.domain.set(i);
+    TrayWork w;
+    w.tray = t;
+    w.yaw = tr.yaw;
+    for (int o = 0; o < static_cast<int>(tray.objects.size()); ++o) {
+      ObjectRegion orr;
+      orr.tray = t;
+      orr.object = o;
+      orr.global_object = s.globalObjectIndex(t, o);
+      orr.tray_id = tray.id;
+      orr.object_id = tray.objects[o].id;
+      orr.mask = RegionMask(grid.size());
+      w.objects.push_back(static_cast<int>(out.objects.size()));
+      w.X_MapGrasps.push_back(mapGrasps(problem, t, o));
+      out.objects.push_back(std::move(orr));
+    }
+    out.trays.push_back(std::move(tr));
+    work.push_back(std::move(w));
+  }
+
+  // Work items: (tray slot, grid row). Each item writes only its own cells.
+  const int items = static_cast<int>(work.size()) * grid.ny;
+  int threads = options.threads > 0 ? options.threads
+                                    : std::max(1u, std::thread::hardware_concurrency());
+  threads = std::max(1, std::min(threads, items));
+  out.threads = threads;
+  std::atomic<int> next{0}, done{0};
+  std::mutex counts_mutex;
+  LocalCounts total;
+  auto worker = [&]() {
+    auto scratch = problem.checker->makeScratch();
+    LocalCounts counts;
+    for (int item = next++; item < items; item = next++) {
+      const int slot = item / grid.ny, iy = item % grid.ny;
+      const TrayWork& w = work[slot];
+      const RegionMask& domain = out.trays[slot].domain;
+      for (int ix = 0; ix < grid.nx; ++ix) {
+        const int cell = grid.index(ix, iy);
+        if (!domain.test(cell)) continue;
+        ++counts.c.cells;
+        const Eigen::Vector2d p = grid.cellCentre(cell);
+        const Eigen::Isometry3d X_MapBase = planarPose(p.x(), p.y(), w.yaw);
+        const Eigen::Isometry3d X_BaseMap = X_MapBase.inverse();
+        // Voxel prefilter for every object before the (per cell) fixed-link collision check.
+        bool any = false;
+        std::vector<char> maybe(w.objects.size(), 0);
+        for (size_t k = 0; k < w.objects.size(); ++k)
+          for (const Eigen::Isometry3d& X_MapGrasp : w.X_MapGrasps[k])
+            if (problem.ik->mayHaveCandidates(X_BaseMap * X_MapGrasp)) {
+              maybe[k] = 1;
+              any = true;
+              break;
+            }
+        if (!any) {
+          for (size_t k = 0; k < w.objects.size(); ++k) {
+            counts.c.grasp_tests += w.X_MapGrasps[k].size();
+            counts.c.voxel_skips += w.X_MapGrasps[k].size();
+          }
+          continue;
+        }
+        if (!problem.checker->isBaseCollisionFree(X_MapBase, *scratch)) {
+          ++counts.c.base_collisions;
+          continue;
+        }
+        for (size_t k = 0; k < w.objects.size(); ++k) {
+          if (!maybe[k]) {
+            counts.c.grasp_tests += w.X_MapGrasps[k].size();
+            counts.c.voxel_skips += w.X_MapGrasps[k].size();
+            continue;
+          }
+          ObjectRegion& orr = out.objects[w.objects[k]];
+          if (graspableByArm(problem, X_MapBase, w.X_MapGrasps[k], problem.grasps[orr.global_object],
+                             orr.global_object, *scratch, counts, nullptr)) {
+            orr.mask.set(cell);  // distinct cells per item: no two threads write the same byte
+            ++counts.c.graspable;
+          }
+        }
+      }
+      ++done;
+    }
+    std::lock_guard<std::mutex> lock(counts_mutex);
+    total.add(counts);
+  };
+  std::vector<std::thread> pool;
+  for (int i = 1; i < threads; ++i) pool.emplace_back(worker);
+  if (options.progress) {
+    // The calling thread reports progress while the others work, then joins in.
+    std::thread reporter_worker(worker);
+    while (done.load() < items) {
+      options.progress(static_cast<double>(done.load()) / items);
+      std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    }
+    reporter_worker.join();
+    options.progress(1.0);
+  } else {
+    worker();
+  }
+  for (std::thread& t : pool) t.join();
+  out.counts = total.c;
+
+  // Tray regions and status.
+  for (size_t slot = 0; slot < work.size(); ++slot) {
+    TrayRegion& tr = out.trays[slot];
+    tr.mask = tr.domain;
+    for (int o : tr.target_objects) tr.mask &= out.objects[work[slot].objects[o]].mask;
+  }
+  for (size_t slot = 0; slot < work.size() && out.status == RegionStatus::kOk; ++slot)
+    for (int o : out.trays[slot].target_objects) {
+      const ObjectRegion& orr = out.objects[work[slot].objects[o]];
+      if (orr.mask.empty()) {
+        out.status = RegionStatus::kUnreachableObject;
+        out.message = "object \"" + orr.object_id + "\" in tray \"" + orr.tray_id +
+                      "\" cannot be grasped from any base position (" +
+                      std::to_string(grasp::GraspSet(problem.grasps[orr.global_object]).grasps.size()) +
+                      " grasps tested)";
+        break;
+      }
+    }
+  if (out.status == RegionStatus::kOk)
+    for (const TrayRegion& tr : out.trays)
+      if (tr.mask.empty()) {
+        out.status = RegionStatus::kEmptyTrayRegion;
+        out.message = "tray \"" + tr.tray_id +
+                      "\": no base position reaches all its target objects (each one alone is "
+                      "reachable)";
+        break;
+      }
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+}  // namespace baseplan::region

@@ -1,0 +1,300 @@
+#include "baseplan/scene/collision_scene.h"
+
+#include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
+#include <fcl/geometry/octree/octree.h>
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/cylinder.h>
+#include <fcl/narrowphase/collision.h>
+#include <octomap/OcTree.h>
+
+#include <atomic>
+#include <cstdint>
+
+#include "baseplan/common/error.h"
+#include "baseplan/robot/kinematics.h"
+#include "robot_geometry.h"
+
+namespace baseplan::scene {
+namespace {
+
+constexpr std::intptr_t kStaticTag = 1;  // user data of scene primitives that are not tray objects
+std::intptr_t objectTag(int global_object) { return global_object + 2; }
+
+struct QueryData {
+  std::intptr_t exclude_tag = -1;
+  bool hit = false;
+};
+
+bool narrowphaseCallback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* cdata) {
+  auto* d = static_cast<QueryData*>(cdata);
+  fcl::CollisionObjectd* scene = o1->getUserData() ? o1 : o2;
+  if (reinterpret_cast<std::intptr_t>(scene->getUserData()) == d->exclude_tag) return false;
+  fcl::CollisionRequestd request;
+  fcl::CollisionResultd result;
+  if (fcl::collide(o1, o2, request, result) > 0) {
+    d->hit = true;
+    return true;  // stop
+  }
+  return false;
+}
+
+struct FingerLink {
+  int link = -1;
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitY();  // in the link frame
+  double lower = 0, upper = 0, held = 0;
+};
+
+class Scratch final : public region::CheckerScratch {
+ public:
+  Scratch(const robot::RobotModel& model, const detail::RobotGeometry& geometry) : data(model) {
+    for (const detail::RobotShape& s : geometry.shapes)
+      objects.push_back(std::make_unique<fcl::CollisionObjectd>(s.geometry));
+  }
+  robot::RobotData data;
+  std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects;  // one per robot shape
+};
+
+}  // namespace
+
+std::string CollisionOptions::validate() const {
+  if (!(closed_finger_gap >= 0)) return "closed_finger_gap: expected >= 0";
+  if (config_id_count > (std::uint64_t{1} << 32)) return "config_id_count: expected <= 2^32";
+  return {};
+}
+
+struct CollisionScene::Impl {
+  std::shared_ptr<const robot::RobotModel> model;
+  detail::RobotGeometry geometry;
+  CollisionOptions options;
+  std::vector<std::unique_ptr<fcl::CollisionObjectd>> scene_objects;
+  fcl::DynamicAABBTreeCollisionManagerd manager;
+  std::shared_ptr<const octomap::OcTree> octomap;
+  std::unique_ptr<fcl::CollisionObjectd> octree_object;
+  fcl::AABBd octree_aabb;
+
+  std::vector<int> base_shapes, arm_shapes;             // indices into geometry.shapes
+  std::vector<Eigen::Isometry3d> X_RootShape_fixed;     // per shape; valid for base shapes
+  std::vector<std::pair<int, int>> self_pairs;          // link pairs that can change with the arm
+  bool static_self_collision = false;                   // fixed links collide with each other
+  std::vector<int> finger_of_link;                      // per link: index into fingers or -1
+  std::vector<FingerLink> fingers;
+
+  std::unique_ptr<std::atomic<std::uint32_t>[]> self_cache;  // 2 bits per config: 0 ?, 1 free, 2 hit
+  mutable std::atomic<std::uint64_t> cache_hits{0}, cache_fills{0};
+
+  Impl(std::shared_ptr<const robot::RobotModel> m, const CollisionOptions& o)
+      : model(std::move(m)), geometry(*model), options(o) {}
+
+  void addBox(const BoxShape& b, std::intptr_t tag) {
+    auto g = std::make_shared<fcl::Boxd>(b.size.x(), b.size.y(), b.size.z());
+    auto obj = std::make_unique<fcl::CollisionObjectd>(g, b.X_MapBox);
+    obj->setUserData(reinterpret_cast<void*>(tag));
+    obj->computeAABB();
+    scene_objects.push_back(std::move(obj));
+  }
+
+  bool selfFree(const robot::RobotData& data) const {
+    if (static_self_collision) return false;
+    for (const auto& [a, b] : self_pairs)
+      if (detail::linksCollide(geometry, a, data.X_RootLink[a], b, data.X_RootLink[b])) return false;
+    return true;
+  }
+
+  // Self collision of the posed robot in `data`, through the per-configuration cache.
+  bool selfFreeCached(const robot::RobotData& data, std::uint32_t config_id) const {
+    if (!options.check_self_collision) return true;
+    const bool cached = self_cache && config_id < options.config_id_count;
+    if (cached) {
+      const std::uint32_t word = self_cache[config_id / 16].load(std::memory_order_relaxed);
+      const std::uint32_t bits = (word >> (2 * (config_id % 16))) & 3u;
+      if (bits != 0) {
+        cache_hits.fetch_add(1, std::memory_order_relaxed);
+        return bits == 1;
+      }
+    }
+    const bool free = selfFree(data);
+    if (cached) {
+      self_cache[config_id / 16].fetch_or((free ? 1u : 2u) << (2 * (config_id % 16)),
+                                          std::memory_order_relaxed);
+      cache_fills.fetch_add(1, std::memory_order_relaxed);
+    }
+    return free;
+  }
+
+  // Poses one robot shape in the Map frame and queries the scene; true when it collides.
+  bool shapeHitsScene(Scratch& s, int shape, const Eigen::Isometry3d& X_MapShape,
+                      std::intptr_t exclude_tag) const {
+    fcl::CollisionObjectd& obj = *s.objects[shape];
+    obj.setTransform(X_MapShape);
+    obj.computeAABB();
+    QueryData d;
+    d.exclude_tag = exclude_tag;
+    manager.collide(&obj, &d, narrowphaseCallback);
+    if (d.hit) return true;
+    if (octree_object && obj.getAABB().overlap(octree_aabb)) {
+      fcl::CollisionRequestd request;
+      fcl::CollisionResultd result;
+      if (fcl::collide(&obj, octree_object.get(), request, result) > 0) return true;
+    }
+    return false;
+  }
+};
+
+CollisionScene::CollisionScene(std::shared_ptr<const robot::RobotModel> model,
+                               const Scenario& scenario, AllowedCollisions allowed,
+                               const CollisionOptions& options)
+    : impl_(std::make_unique<Impl>(std::move(model), options)) {
+  if (const std::string e = options.validate(); !e.empty())
+    throw InputError("CollisionScene: options." + e);
+  Impl& I = *impl_;
+  const robot::RobotModel& M = *I.model;
+
+  // Scene primitives.
+  for (int t = 0; t < static_cast<int>(scenario.trays.size()); ++t) {
+    const Tray& tray = scenario.trays[t];
+    for (BoxShape b : tray.partsInTrayFrame()) {
+      b.X_MapBox = tray.X_MapTray * b.X_MapBox;
+      I.addBox(b, kStaticTag);
+    }
+    for (int o = 0; o < static_cast<int>(tray.objects.size()); ++o) {
+      BoxShape b;
+      b.id = tray.objects[o].id;
+      b.X_MapBox = tray.X_MapTray * tray.objects[o].X_TrayObject;
+      b.size = tray.objects[o].size;
+      I.addBox(b, objectTag(scenario.globalObjectIndex(t, o)));
+    }
+  }
+  for (const Table& t : scenario.tables)
+    for (const BoxShape& b : t.parts()) I.addBox(b, kStaticTag);
+  for (const Shelf& s : scenario.shelves)
+    for (const BoxShape& b : s.parts()) I.addBox(b, kStaticTag);
+  for (const BoxShape& b : scenario.boxes) I.addBox(b, kStaticTag);
+  for (const CylinderShape& c : scenario.cylinders) {
+    auto g = std::make_shared<fcl::Cylinderd>(c.radius, c.length);
+    auto obj = std::make_unique<fcl::CollisionObjectd>(g, c.X_MapCylinder);
+    obj->setUserData(reinterpret_cast<void*>(kStaticTag));
+    obj->computeAABB();
+    I.scene_objects.push_back(std::move(obj));
+  }
+  std::vector<fcl::CollisionObjectd*> raw;
+  for (auto& o : I.scene_objects) raw.push_back(o.get());
+  I.manager.registerObjects(raw);
+  I.manager.setup();
+
+  if (!scenario.octomap.empty()) {
+    auto tree = std::make_shared<octomap::OcTree>(0.1);
+    if (!tree->readBinary(scenario.octomap))
+      throw InputError::field(scenario.source.empty() ? "<scenario>" : scenario.source, "octomap",
+                              "a readable OctoMap binary (.bt) file",
+                              "\"" + scenario.octomap + "\"");
+    I.octomap = tree;
+    auto g = std::make_shared<fcl::OcTreed>(I.octomap);
+    I.octree_object = std::make_unique<fcl::CollisionObjectd>(g, Eigen::Isometry3d::Identity());
+    I.octree_object->setUserData(reinterpret_cast<void*>(kStaticTag));
+    I.octree_object->computeAABB();
+    I.octree_aabb = I.octree_object->getAABB();
+  }
+
+  // Robot shapes: fixed (base, torso, head) or moving with the arm.
+  robot::RobotData data(M);
+  robot::forwardKinematics(M, data, defaultConfiguration(M));
+  I.X_RootShape_fixed.resize(I.geometry.shapes.size());
+  for (int s = 0; s < static_cast<int>(I.geometry.shapes.size()); ++s) {
+    const int link = I.geometry.shapes[s].link;
+    if (M.firstArmJointAbove(link) < 0) {
+      I.base_shapes.push_back(s);
+      I.X_RootShape_fixed[s] = data.X_RootLink[link] * I.geometry.shapes[s].X_LinkShape;
+    } else {
+      I.arm_shapes.push_back(s);
+    }
+  }
+  // Fingers: links hanging from the tip by a movable joint that is not an arm joint.
+  I.finger_of_link.assign(M.links().size(), -1);
+  for (int l = 0; l < static_cast<int>(M.links().size()); ++l) {
+    const int j = M.links()[l].parent_joint;
+    if (j < 0) continue;
+    const robot::Joint& J = M.joints()[j];
+    if (J.type != robot::JointType::kPrismatic || J.parent_link != M.tipLink()) continue;
+    FingerLink f;
+    f.link = l;
+    f.axis = J.axis;
+    f.lower = J.lower;
+    f.upper = J.upper;
+    f.held = M.heldJointValues()[j];
+    I.finger_of_link[l] = static_cast<int>(I.fingers.size());
+    I.fingers.push_back(f);
+  }
+  // Self-collision pairs.
+  const int n = static_cast<int>(M.links().size());
+  for (int a = 0; a < n; ++a)
+    for (int b = a + 1; b < n; ++b) {
+      if (I.geometry.link_shapes[a].empty() || I.geometry.link_shapes[b].empty()) continue;
+      if (allowed.allowed(M.links()[a].name, M.links()[b].name)) continue;
+      const int ja = M.firstArmJointAbove(a), jb = M.firstArmJointAbove(b);
+      if (ja < 0 && jb < 0) {
+        // Rigidly attached to each other whatever q: check once.
+        if (detail::linksCollide(I.geometry, a, data.X_RootLink[a], b, data.X_RootLink[b]))
+          I.static_self_collision = true;
+        continue;
+      }
+      I.self_pairs.emplace_back(a, b);
+    }
+  if (options.check_self_collision && options.config_id_count > 0) {
+    const std::uint64_t words = (options.config_id_count + 15) / 16;
+    I.self_cache.reset(new std::atomic<std::uint32_t>[words]());
+  }
+}
+
+CollisionScene::~CollisionScene() = default;
+
+std::unique_ptr<region::CheckerScratch> CollisionScene::makeScratch() const {
+  return std::make_unique<Scratch>(*impl_->model, impl_->geometry);
+}
+
+bool CollisionScene::isBaseCollisionFree(const Eigen::Isometry3d& X_MapBase,
+                                         region::CheckerScratch& scratch) const {
+  const Impl& I = *impl_;
+  auto& s = static_cast<Scratch&>(scratch);
+  for (int shape : I.base_shapes)
+    if (I.shapeHitsScene(s, shape, X_MapBase * I.X_RootShape_fixed[shape], -1)) return false;
+  return true;
+}
+
+bool CollisionScene::isSelfCollisionFree(const Eigen::VectorXd& q, std::uint32_t config_id,
+                                         region::CheckerScratch& scratch) const {
+  auto& s = static_cast<Scratch&>(scratch);
+  robot::forwardKinematics(*impl_->model, s.data, q);
+  return impl_->selfFreeCached(s.data, config_id);
+}
+
+bool CollisionScene::isArmCollisionFree(const Eigen::Isometry3d& X_MapBase,
+                                        const Eigen::VectorXd& q, std::uint32_t config_id,
+                                        const region::GraspContext& grasp,
+                                        region::CheckerScratch& scratch) const {
+  const Impl& I = *impl_;
+  auto& s = static_cast<Scratch&>(scratch);
+  robot::forwardKinematics(*I.model, s.data, q);
+  if (!I.selfFreeCached(s.data, config_id)) return false;
+  const std::intptr_t exclude = grasp.target_object >= 0 ? objectTag(grasp.target_object) : -1;
+  for (int shape : I.arm_shapes) {
+    const detail::RobotShape& rs = I.geometry.shapes[shape];
+    Eigen::Isometry3d X_RootLink = s.data.X_RootLink[rs.link];
+    const int f = I.finger_of_link[rs.link];
+    if (f >= 0 && grasp.opening_width >= 0) {
+      const FingerLink& F = I.fingers[f];
+      const double v = std::clamp(0.5 * (grasp.opening_width - I.options.closed_finger_gap),
+                                  F.lower, F.upper);
+      X_RootLink = X_RootLink * Eigen::Translation3d((v - F.held) * F.axis);
+    }
+    if (I.shapeHitsScene(s, shape, X_MapBase * X_RootLink * rs.X_LinkShape, exclude)) return false;
+  }
+  return true;
+}
+
+int CollisionScene::primitiveCount() const {
+  return static_cast<int>(impl_->scene_objects.size()) + (impl_->octree_object ? 1 : 0);
+}
+std::uint64_t CollisionScene::selfCacheHits() const { return impl_->cache_hits.load(); }
+std::uint64_t CollisionScene::selfCacheFills() const { return impl_->cache_fills.load(); }
+
+}  // namespace baseplan::scene

@@ -1,0 +1,341 @@
+#include "baseplan/scene/scenario_loader.h"
+
+#include <octomap/OcTree.h>
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "baseplan/common/error.h"
+#include "baseplan/common/pose.h"
+
+namespace baseplan::scene {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string show(const YAML::Node& n) {
+  if (!n.IsDefined() || n.IsNull()) return "nothing";
+  YAML::Emitter e;
+  e << YAML::Flow << n;
+  std::string s = e.c_str();
+  if (s.size() > 80) s = s.substr(0, 77) + "...";
+  return s;
+}
+
+class Reader {
+ public:
+  Reader(std::string source, std::string base_dir)
+      : source_(std::move(source)), base_dir_(std::move(base_dir)) {}
+
+  [[noreturn]] void fail(const std::string& field, const std::string& expected,
+                         const std::string& got) const {
+    throw InputError::field(source_, field, expected, got);
+  }
+
+  void checkKeys(const YAML::Node& n, const std::string& field,
+                 const std::set<std::string>& allowed) const {
+    if (!n.IsMap()) fail(field, "a mapping", show(n));
+    for (const auto& kv : n) {
+      const std::string key = kv.first.as<std::string>();
+      if (!allowed.count(key)) {
+        std::string list;
+        for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
+        fail(field.empty() ? key : field + "." + key, "one of the keys {" + list + "}",
+             "unknown key \"" + key + "\"");
+      }
+    }
+  }
+
+  YAML::Node required(const YAML::Node& n, const std::string& key, const std::string& field) const {
+    YAML::Node c = n[key];
+    if (!c.IsDefined() || c.IsNull()) fail(join(field, key), "a value", "a missing field");
+    return c;
+  }
+
+  static std::string join(const std::string& field, const std::string& key) {
+    return field.empty() ? key : field + "." + key;
+  }
+
+  double number(const YAML::Node& n, const std::string& field) const {
+    if (!n.IsScalar()) fail(field, "a number", show(n));
+    try {
+      return n.as<double>();
+    } catch (const YAML::Exception&) {
+      fail(field, "a number", show(n));
+    }
+  }
+  double positive(const YAML::Node& n, const std::string& field) const {
+    const double v = number(n, field);
+    if (!(v > 0) || !std::isfinite(v)) fail(field, "a positive number", show(n));
+    return v;
+  }
+  double nonNegative(const YAML::Node& n, const std::string& field) const {
+    const double v = number(n, field);
+    if (!(v >= 0) || !std::isfinite(v)) fail(field, "a non-negative number", show(n));
+    return v;
+  }
+  int integer(const YAML::Node& n, const std::string& field) const {
+    if (!n.IsScalar()) fail(field, "an integer", show(n));
+    try {
+      return n.as<int>();
+    } catch (const YAML::Exception&) {
+      fail(field, "an integer", show(n));
+    }
+  }
+  bool boolean(const YAML::Node& n, const std::string& field) const {
+    if (!n.IsScalar()) fail(field, "true or false", show(n));
+    try {
+      return n.as<bool>();
+    } catch (const YAML::Exception&) {
+      fail(field, "true or false", show(n));
+    }
+  }
+  std::string string(const YAML::Node& n, const std::string& field) const {
+    if (!n.IsScalar() || n.as<std::string>().empty()) fail(field, "a non-empty string", show(n));
+    return n.as<std::string>();
+  }
+  std::vector<double> numbers(const YAML::Node& n, const std::string& field, size_t count,
+                              const std::string& what) const {
+    if (!n.IsSequence() || n.size() != count) fail(field, what, show(n));
+    std::vector<double> v;
+    for (size_t i = 0; i < count; ++i) {
+      if (!n[i].IsScalar()) fail(field, what, show(n));
+      try {
+        v.push_back(n[i].as<double>());
+      } catch (const YAML::Exception&) {
+        fail(field, what, show(n));
+      }
+      if (!std::isfinite(v.back())) fail(field, what, show(n));
+    }
+    return v;
+  }
+  Eigen::Vector3d positiveSize3(const YAML::Node& n, const std::string& field) const {
+    const std::string what = "three positive numbers [x, y, z]";
+    const auto v = numbers(n, field, 3, what);
+    for (double x : v)
+      if (!(x > 0)) fail(field, what, show(n));
+    return {v[0], v[1], v[2]};
+  }
+  Eigen::Isometry3d pose(const YAML::Node& n, const std::string& field) const {
+    const std::string what = "[x, y, z, roll, pitch, yaw] or [x, y, z]";
+    if (!n.IsSequence() || (n.size() != 6 && n.size() != 3)) fail(field, what, show(n));
+    const auto v = numbers(n, field, n.size(), what);
+    Pose6 p;
+    p.x = v[0], p.y = v[1], p.z = v[2];
+    if (v.size() == 6) p.roll = v[3], p.pitch = v[4], p.yaw = v[5];
+    return toIsometry(p);
+  }
+  Eigen::Vector3d planar(const YAML::Node& n, const std::string& field) const {
+    const auto v = numbers(n, field, 3, "[x, y, yaw]");
+    return {v[0], v[1], v[2]};
+  }
+  std::vector<std::string> strings(const YAML::Node& n, const std::string& field) const {
+    if (!n.IsSequence()) fail(field, "a list of ids", show(n));
+    std::vector<std::string> out;
+    for (size_t i = 0; i < n.size(); ++i)
+      out.push_back(string(n[i], field + "[" + std::to_string(i) + "]"));
+    return out;
+  }
+  const YAML::Node& sequence(const YAML::Node& n, const std::string& field) const {
+    if (!n.IsSequence()) fail(field, "a list", show(n));
+    return n;
+  }
+  /// Resolves a relative path against the YAML's folder; the file must exist and be readable.
+  std::string file(const YAML::Node& n, const std::string& field) const {
+    const std::string s = string(n, field);
+    fs::path p(s);
+    if (p.is_relative()) p = fs::path(base_dir_) / p;
+    p = p.lexically_normal();
+    std::ifstream in(p, std::ios::binary);
+    if (!in) fail(field, "a readable file", "\"" + s + "\" (" + p.string() + " cannot be opened)");
+    return p.string();
+  }
+  const std::string& source() const { return source_; }
+
+ private:
+  std::string source_;
+  std::string base_dir_;
+};
+
+BoxShape readBox(const Reader& r, const YAML::Node& n, const std::string& f) {
+  r.checkKeys(n, f, {"id", "pose", "size"});
+  BoxShape b;
+  b.id = r.string(r.required(n, "id", f), f + ".id");
+  b.X_MapBox = r.pose(r.required(n, "pose", f), f + ".pose");
+  b.size = r.positiveSize3(r.required(n, "size", f), f + ".size");
+  return b;
+}
+
+Tray readTray(const Reader& r, const YAML::Node& n, const std::string& f) {
+  r.checkKeys(n, f,
+              {"id", "pose", "size", "wall_thickness", "floor_thickness", "approach_yaw", "tag",
+               "objects", "targets"});
+  Tray t;
+  t.id = r.string(r.required(n, "id", f), f + ".id");
+  t.X_MapTray = r.pose(r.required(n, "pose", f), f + ".pose");
+  if (n["size"]) t.size = r.positiveSize3(n["size"], f + ".size");
+  if (n["wall_thickness"]) t.wall_thickness = r.positive(n["wall_thickness"], f + ".wall_thickness");
+  if (n["floor_thickness"])
+    t.floor_thickness = r.positive(n["floor_thickness"], f + ".floor_thickness");
+  if (n["approach_yaw"]) t.approach_yaw = r.number(n["approach_yaw"], f + ".approach_yaw");
+  if (n["tag"]) {
+    const std::string g = f + ".tag";
+    r.checkKeys(n["tag"], g, {"id", "pose"});
+    t.tag_id = r.integer(r.required(n["tag"], "id", g), g + ".id");
+    if (t.tag_id < 0) r.fail(g + ".id", "a non-negative tag id", std::to_string(t.tag_id));
+    t.X_TagTray = r.pose(r.required(n["tag"], "pose", g), g + ".pose");
+  }
+  if (n["objects"]) {
+    const YAML::Node& objs = r.sequence(n["objects"], f + ".objects");
+    for (size_t i = 0; i < objs.size(); ++i) {
+      const std::string g = f + ".objects[" + std::to_string(i) + "]";
+      r.checkKeys(objs[i], g, {"id", "pose", "size"});
+      TrayObject o;
+      o.id = r.string(r.required(objs[i], "id", g), g + ".id");
+      o.X_TrayObject = r.pose(r.required(objs[i], "pose", g), g + ".pose");
+      o.size = r.positiveSize3(r.required(objs[i], "size", g), g + ".size");
+      t.objects.push_back(o);
+    }
+  }
+  if (n["targets"]) t.target_objects = r.strings(n["targets"], f + ".targets");
+  return t;
+}
+
+Scenario read(const YAML::Node& root, const Reader& r, const std::string& default_name) {
+  if (!root.IsMap()) r.fail("(top level)", "a mapping", show(root));
+  r.checkKeys(root, "",
+              {"name", "robot", "grasps", "tables", "shelves", "boxes", "cylinders", "octomap",
+               "trays", "start", "goal", "target_trays", "sigma"});
+  Scenario s;
+  s.source = r.source();
+  s.name = root["name"] ? r.string(root["name"], "name") : default_name;
+
+  const YAML::Node robot = r.required(root, "robot", "");
+  r.checkKeys(robot, "robot", {"urdf", "allowed_collisions", "torso_height"});
+  s.robot.urdf = r.file(r.required(robot, "urdf", "robot"), "robot.urdf");
+  if (robot["allowed_collisions"])
+    s.robot.allowed_collisions = r.file(robot["allowed_collisions"], "robot.allowed_collisions");
+  if (robot["torso_height"])
+    s.robot.torso_height = r.nonNegative(robot["torso_height"], "robot.torso_height");
+
+  if (const YAML::Node g = root["grasps"]) {
+    r.checkKeys(g, "grasps",
+                {"max_opening", "clearance", "depth", "top_down", "yaw_count", "side", "max_grasps"});
+    auto& o = s.grasps;
+    if (g["max_opening"]) o.max_opening = r.positive(g["max_opening"], "grasps.max_opening");
+    if (g["clearance"]) o.clearance = r.nonNegative(g["clearance"], "grasps.clearance");
+    if (g["depth"]) o.depth = r.positive(g["depth"], "grasps.depth");
+    if (g["top_down"]) o.top_down = r.boolean(g["top_down"], "grasps.top_down");
+    if (g["yaw_count"]) o.yaw_count = r.integer(g["yaw_count"], "grasps.yaw_count");
+    if (g["side"]) o.side = r.boolean(g["side"], "grasps.side");
+    if (g["max_grasps"]) o.max_grasps = r.integer(g["max_grasps"], "grasps.max_grasps");
+  }
+
+  if (const YAML::Node n = root["tables"]) {
+    r.sequence(n, "tables");
+    for (size_t i = 0; i < n.size(); ++i) {
+      const std::string f = "tables[" + std::to_string(i) + "]";
+      r.checkKeys(n[i], f, {"id", "pose", "size", "thickness", "leg"});
+      Table t;
+      t.id = r.string(r.required(n[i], "id", f), f + ".id");
+      t.X_MapTable = r.pose(r.required(n[i], "pose", f), f + ".pose");
+      const auto v = r.numbers(r.required(n[i], "size", f), f + ".size", 2,
+                               "two positive numbers [length, width]");
+      if (!(v[0] > 0 && v[1] > 0))
+        r.fail(f + ".size", "two positive numbers [length, width]", show(n[i]["size"]));
+      t.size = {v[0], v[1]};
+      if (n[i]["thickness"]) t.thickness = r.positive(n[i]["thickness"], f + ".thickness");
+      if (n[i]["leg"]) t.leg = r.nonNegative(n[i]["leg"], f + ".leg");
+      if (!(t.X_MapTable.translation().z() > t.thickness))
+        r.fail(f + ".pose", "a top surface higher than the top's thickness",
+               "z = " + std::to_string(t.X_MapTable.translation().z()));
+      s.tables.push_back(t);
+    }
+  }
+  if (const YAML::Node n = root["shelves"]) {
+    r.sequence(n, "shelves");
+    for (size_t i = 0; i < n.size(); ++i) {
+      const std::string f = "shelves[" + std::to_string(i) + "]";
+      r.checkKeys(n[i], f, {"id", "pose", "size", "thickness", "boards"});
+      Shelf sh;
+      sh.id = r.string(r.required(n[i], "id", f), f + ".id");
+      sh.X_MapShelf = r.pose(r.required(n[i], "pose", f), f + ".pose");
+      sh.size = r.positiveSize3(r.required(n[i], "size", f), f + ".size");
+      if (n[i]["thickness"]) sh.thickness = r.positive(n[i]["thickness"], f + ".thickness");
+      if (const YAML::Node b = n[i]["boards"]) {
+        r.sequence(b, f + ".boards");
+        for (size_t j = 0; j < b.size(); ++j)
+          sh.board_heights.push_back(r.positive(b[j], f + ".boards[" + std::to_string(j) + "]"));
+      }
+      s.shelves.push_back(sh);
+    }
+  }
+  if (const YAML::Node n = root["boxes"]) {
+    r.sequence(n, "boxes");
+    for (size_t i = 0; i < n.size(); ++i)
+      s.boxes.push_back(readBox(r, n[i], "boxes[" + std::to_string(i) + "]"));
+  }
+  if (const YAML::Node n = root["cylinders"]) {
+    r.sequence(n, "cylinders");
+    for (size_t i = 0; i < n.size(); ++i) {
+      const std::string f = "cylinders[" + std::to_string(i) + "]";
+      r.checkKeys(n[i], f, {"id", "pose", "radius", "length"});
+      CylinderShape c;
+      c.id = r.string(r.required(n[i], "id", f), f + ".id");
+      c.X_MapCylinder = r.pose(r.required(n[i], "pose", f), f + ".pose");
+      c.radius = r.positive(r.required(n[i], "radius", f), f + ".radius");
+      c.length = r.positive(r.required(n[i], "length", f), f + ".length");
+      s.cylinders.push_back(c);
+    }
+  }
+  if (root["octomap"]) {
+    s.octomap = r.file(root["octomap"], "octomap");
+    octomap::OcTree tree(0.1);
+    if (!tree.readBinary(s.octomap))
+      r.fail("octomap", "a readable OctoMap binary (.bt) file",
+             "\"" + root["octomap"].as<std::string>() + "\" (not an OctoMap binary tree)");
+  }
+
+  const YAML::Node trays = r.required(root, "trays", "");
+  r.sequence(trays, "trays");
+  if (trays.size() == 0) r.fail("trays", "at least one tray", "an empty list");
+  for (size_t i = 0; i < trays.size(); ++i)
+    s.trays.push_back(readTray(r, trays[i], "trays[" + std::to_string(i) + "]"));
+
+  if (root["start"]) s.has_start = true, s.start = r.planar(root["start"], "start");
+  if (root["goal"]) s.has_goal = true, s.goal = r.planar(root["goal"], "goal");
+  if (root["target_trays"]) s.target_trays = r.strings(root["target_trays"], "target_trays");
+  if (root["sigma"]) s.sigma = r.nonNegative(root["sigma"], "sigma");
+
+  // Cross-field consistency (unique ids, targets that exist, objects inside trays, ...).
+  if (const std::string e = s.validate(); !e.empty()) throw InputError(r.source() + ": " + e);
+  return s;
+}
+
+}  // namespace
+
+Scenario loadScenarioFromString(const std::string& yaml, const std::string& base_dir,
+                                const std::string& source) {
+  const Reader r(source, base_dir);
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml);
+  } catch (const YAML::Exception& e) {
+    throw InputError(source + ": malformed YAML: " + e.what());
+  }
+  return read(root, r, fs::path(source).stem().string());
+}
+
+Scenario loadScenario(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open the scenario file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string dir = fs::absolute(fs::path(path)).parent_path().string();
+  return loadScenarioFromString(ss.str(), dir, path);
+}
+
+}  // namespace baseplan::scene
