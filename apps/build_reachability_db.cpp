@@ -1,6 +1,6 @@
 // build_reachability_db: samples the arm's joint grid and writes the reachability database.
-// Prints progress on stderr and, last on stdout, one JSON line with poses, voxels, bytes, seconds and
-// peak_rss_mb.
+// Prints progress on stderr and, last on stdout, one JSON line with poses, voxels, bytes, seconds
+// and peak_rss_mb.
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
@@ -26,7 +26,8 @@ double peakRssMb() {
 
 int main(int argc, char** argv) {
   CLI::App app{
-      "Builds the reachability database: uniform samples of the arm joints, each configuration binned "
+      "Builds the reachability database: uniform samples of the arm joints, each configuration "
+      "binned "
       "by the 6D voxel (x y z roll pitch yaw, base_link frame) of its gripper pose."};
   std::string urdf, out;
   double step = 0.35, xyz = 0.1, rpy = 0.26, torso = 0.0;
@@ -74,9 +75,9 @@ int main(int argc, char** argv) {
     const auto db = baseplan::reach::ReachabilityDb::build(model, options, &summary);
     if (!quiet) std::cerr << "\nwriting " << out << "\n";
     db->save(out);
-    nlohmann::json line = {{"poses", summary.poses},       {"voxels", summary.voxels},
-                           {"bytes", db->fileBytes()},     {"seconds", summary.seconds},
-                           {"peak_rss_mb", peakRssMb()},   {"out", out}};
+    nlohmann::json line = {{"poses", summary.poses},     {"voxels", summary.voxels},
+                           {"bytes", db->fileBytes()},   {"seconds", summary.seconds},
+                           {"peak_rss_mb", peakRssMb()}, {"out", out}};
     std::cout << line.dump() << std::endl;
     return 0;
   } catch (const baseplan::InputError& e) {

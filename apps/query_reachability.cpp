@@ -8,22 +8,28 @@
 
 #include "baseplan/common/error.h"
 #include "baseplan/common/pose.h"
+#include "baseplan/ik/arm_chain.h"
+#include "baseplan/ik/ik_refine.h"
 #include "baseplan/reach/reachability_db.h"
 #include "baseplan/robot/kinematics.h"
 #include "baseplan/robot/robot_model.h"
 
 int main(int argc, char** argv) {
-  CLI::App app{"Queries the reachability database with a gripper pose (x y z roll pitch yaw in the "
-               "database frame, base_link) and prints the configurations of its voxel as JSON."};
+  CLI::App app{
+      "Queries the reachability database with a gripper pose (x y z roll pitch yaw in the "
+      "database frame, base_link) and prints the configurations of its voxel as JSON."};
   std::string db_path, urdf = "data/robots/fetch/fetch.urdf";
   std::vector<double> pose;
   double torso = 0.0;
-  bool neighbours = false;
+  bool neighbours = false, refine = false;
   app.add_option("--db", db_path, "reachability database file")->required();
   app.add_option("--urdf", urdf, "robot URDF the database was built for")->capture_default_str();
-  app.add_option("--torso", torso, "torso height the database was built with [m]")->capture_default_str();
+  app.add_option("--torso", torso, "torso height the database was built with [m]")
+      ->capture_default_str();
   app.add_option("--pose", pose, "x y z [m] roll pitch yaw [rad]")->required()->expected(6);
   app.add_flag("--neighbours", neighbours, "also the 3^6 - 1 neighbouring voxels");
+  app.add_flag("--refine", refine,
+               "refine every configuration to the exact pose with Ceres (joint limits respected)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -56,13 +62,27 @@ int main(int argc, char** argv) {
     out["joint_names"] = model->armJointNames();
     out["count"] = configs.size();
     nlohmann::json list = nlohmann::json::array();
+    const baseplan::ik::ArmChain chain(*model);
+    int converged = 0;
     for (const auto index : configs) {
       const Eigen::VectorXd q = db->configuration(index);
       const baseplan::Pose6 fk = baseplan::fromIsometry(baseplan::robot::tipPose(*model, q));
-      list.push_back({{"index", index},
-                      {"q", std::vector<double>(q.data(), q.data() + q.size())},
-                      {"fk_pose", fk.asArray()}});
+      nlohmann::json entry = {{"index", index},
+                              {"q", std::vector<double>(q.data(), q.data() + q.size())},
+                              {"fk_pose", fk.asArray()}};
+      if (refine) {
+        const auto r = baseplan::ik::refineIk(chain, X_BaseTarget, q);
+        converged += r.converged();
+        const baseplan::Pose6 rfk = baseplan::fromIsometry(baseplan::robot::tipPose(*model, r.q));
+        entry["refined"] = {{"status", baseplan::ik::toString(r.status)},
+                            {"q", std::vector<double>(r.q.data(), r.q.data() + r.q.size())},
+                            {"fk_pose", rfk.asArray()},
+                            {"position_error", r.position_error},
+                            {"orientation_error", r.orientation_error}};
+      }
+      list.push_back(entry);
     }
+    if (refine) out["refined_converged"] = converged;
     out["configurations"] = list;
     std::cout << out.dump() << std::endl;
     return 0;

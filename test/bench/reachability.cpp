@@ -1,6 +1,6 @@
-// Reachability database benchmarks: load time and voxel lookup (the IK query) on random reachable poses.
-// DB: $BASEPLAN_DB (e.g. the paper-resolution file from build_reachability_db), else a coarse DB built
-// in-process. Run: build/test/bench/bench_reachability [--benchmark_repetitions=5]
+// Reachability database benchmarks: load time and voxel lookup (the IK query) on random reachable
+// poses. DB: $BASEPLAN_DB (e.g. the paper-resolution file from build_reachability_db), else a
+// coarse DB built in-process. Run: build/test/bench/bench_reachability [--benchmark_repetitions=5]
 
 #include <benchmark/benchmark.h>
 
@@ -22,7 +22,8 @@ std::shared_ptr<const robot::RobotModel> fetchModel() {
 std::shared_ptr<const reach::ReachabilityDb> benchDb() {
   static std::shared_ptr<const reach::ReachabilityDb> db = [] {
     const auto model = fetchModel();
-    if (const char* path = std::getenv("BASEPLAN_DB")) return reach::ReachabilityDb::load(path, model);
+    if (const char* path = std::getenv("BASEPLAN_DB"))
+      return reach::ReachabilityDb::load(path, model);
     reach::DbBuildOptions options;
     options.joint_step = 0.6;
     return reach::ReachabilityDb::build(model, options);
@@ -36,7 +37,8 @@ std::vector<Eigen::Isometry3d> randomReachablePoses(const reach::ReachabilityDb&
   const Eigen::VectorXd lo = db.model().armLower(), hi = db.model().armUpper();
   for (int i = 0; i < n; ++i) {
     Eigen::VectorXd q(lo.size());
-    for (int j = 0; j < q.size(); ++j) q[j] = std::uniform_real_distribution<double>(lo[j], hi[j])(rng);
+    for (int j = 0; j < q.size(); ++j)
+      q[j] = std::uniform_real_distribution<double>(lo[j], hi[j])(rng);
     poses.push_back(robot::tipPose(db.model(), q));
   }
   return poses;

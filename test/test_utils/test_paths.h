@@ -20,9 +20,9 @@ std::string makeTempDir(const std::string& prefix = "baseplan_test");
 
 /// Skips the current test with a clear message when a file of ../shared/data is absent;
 /// otherwise declares `const std::string var` holding its absolute path.
-#define BASEPLAN_REQUIRE_SHARED_DATA(var, relative)                                      \
-  const std::string var = ::baseplan::test::sharedDataPath(relative);                    \
-  if (var.empty()) {                                                                     \
-    GTEST_SKIP() << "shared data not found: ../shared/data/" << (relative)               \
-                 << " (tests on real data run only where ../shared/data is present)";     \
+#define BASEPLAN_REQUIRE_SHARED_DATA(var, relative)                                   \
+  const std::string var = ::baseplan::test::sharedDataPath(relative);                 \
+  if (var.empty()) {                                                                  \
+    GTEST_SKIP() << "shared data not found: ../shared/data/" << (relative)            \
+                 << " (tests on real data run only where ../shared/data is present)"; \
   }

@@ -69,7 +69,9 @@ double torsoHeight(const robot::RobotModel& model) {
   return j >= 0 ? model.heldJointValues()[j] : 0.0;
 }
 
-std::size_t headerBytes(std::uint32_t dof) { return sizeof(FileHeader) + dof * sizeof(JointRecord); }
+std::size_t headerBytes(std::uint32_t dof) {
+  return sizeof(FileHeader) + dof * sizeof(JointRecord);
+}
 
 std::uint64_t payloadBytes(std::uint64_t voxels, std::uint64_t configs) {
   return voxels * 8 + (voxels + 1) * 8 + configs * 4;
@@ -134,7 +136,8 @@ std::shared_ptr<const ReachabilityDb> ReachabilityDb::load(
     const std::string& path, std::shared_ptr<const robot::RobotModel> model) {
   if (!model) throw InputError(path + ": load: expected a robot model, got null");
   const int fd = ::open(path.c_str(), O_RDONLY);
-  if (fd < 0) throw InputError(path + ": cannot open the reachability database (missing or unreadable)");
+  if (fd < 0)
+    throw InputError(path + ": cannot open the reachability database (missing or unreadable)");
   struct stat st {};
   if (fstat(fd, &st) != 0) {
     ::close(fd);
@@ -168,8 +171,8 @@ std::shared_ptr<const ReachabilityDb> ReachabilityDb::load(
     throw InputError(path + ": corrupt header: voxel/configuration counts exceed the file size");
   const std::uint64_t expected = head + payloadBytes(header.voxel_count, header.config_count);
   if (bytes != expected)
-    throw InputError(path + ": truncated or corrupt: the header announces " + std::to_string(expected) +
-                     " bytes, the file has " + std::to_string(bytes));
+    throw InputError(path + ": truncated or corrupt: the header announces " +
+                     std::to_string(expected) + " bytes, the file has " + std::to_string(bytes));
 
   std::vector<JointRecord> records(header.dof);
   std::memcpy(records.data(), base + sizeof header, header.dof * sizeof(JointRecord));
@@ -182,11 +185,14 @@ std::shared_ptr<const ReachabilityDb> ReachabilityDb::load(
     throw InputError(path + ": corrupt: checksum mismatch (the file was damaged or modified)");
 
   if (header.robot_hash != model->hash())
-    throw InputError(path + ": built for another robot: the URDF, the chain or the held joint values "
-                     "differ (database torso height " + std::to_string(header.torso_height) +
-                     " m, model " + std::to_string(torsoHeight(*model)) + " m)");
+    throw InputError(path +
+                     ": built for another robot: the URDF, the chain or the held joint values "
+                     "differ (database torso height " +
+                     std::to_string(header.torso_height) + " m, model " +
+                     std::to_string(torsoHeight(*model)) + " m)");
   if (static_cast<int>(header.dof) != model->armDof())
-    throw InputError::field(path, "dof", std::to_string(model->armDof()), std::to_string(header.dof));
+    throw InputError::field(path, "dof", std::to_string(model->armDof()),
+                            std::to_string(header.dof));
 
   db->model_ = model;
   for (const JointRecord& r : records) {
@@ -215,7 +221,8 @@ ConfigSpan ReachabilityDb::voxel(VoxelKey key) const {
   return {configs_ + offsets_[i], static_cast<std::size_t>(offsets_[i + 1] - offsets_[i])};
 }
 
-std::vector<ConfigIndex> ReachabilityDb::queryNeighbourhood(const Eigen::Isometry3d& X_RootTip) const {
+std::vector<ConfigIndex> ReachabilityDb::queryNeighbourhood(
+    const Eigen::Isometry3d& X_RootTip) const {
   const VoxelCoords centre = voxels_.coordsOf(X_RootTip);
   std::vector<ConfigIndex> out;
   for (int code = 0; code < 729; ++code) {

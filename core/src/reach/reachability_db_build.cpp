@@ -1,11 +1,11 @@
 // Building the reachability database: sample the joint grid, FK every configuration, bin by voxel.
 //
-// Speed: FK is evaluated hierarchically — the transform up to joint i is computed once per prefix of
-// samples and reused by all deeper samples — with the per-sample joint motions precomputed, so the
-// innermost loop costs one rotation product, the rpy extraction and the binning.
-// Memory: one 64-bit entry per configuration, (dense voxel number << 32 | configuration index), written
-// at the configuration's own index, then stably radix-sorted on the voxel number (4 passes of 8 bits),
-// so configurations within a voxel stay in index order and the result does not depend on threads.
+// Speed: FK is evaluated hierarchically — the transform up to joint i is computed once per prefix
+// of samples and reused by all deeper samples — with the per-sample joint motions precomputed, so
+// the innermost loop costs one rotation product, the rpy extraction and the binning. Memory: one
+// 64-bit entry per configuration, (dense voxel number << 32 | configuration index), written at the
+// configuration's own index, then stably radix-sorted on the voxel number (4 passes of 8 bits), so
+// configurations within a voxel stay in index order and the result does not depend on threads.
 
 #include <atomic>
 #include <cassert>
@@ -56,7 +56,8 @@ struct DenseVoxels {
 }  // namespace
 
 std::string DbBuildOptions::validate() const {
-  if (!(joint_step > 0) || !std::isfinite(joint_step)) return "joint_step: expected a positive number";
+  if (!(joint_step > 0) || !std::isfinite(joint_step))
+    return "joint_step: expected a positive number";
   if (const std::string why = voxels.validate(); !why.empty()) return why;
   if (threads < 0) return "threads: expected 0 (all) or a positive count";
   return {};
@@ -78,8 +79,9 @@ std::shared_ptr<const ReachabilityDb> ReachabilityDb::build(
   const int dof = grid.dof();
   const std::uint64_t total = grid.size();
 
-  // Fixed transforms between arm joints: A[i] takes the frame after arm joint i-1's motion to the frame
-  // of arm joint i before its motion (A[0] from the root); A_tip from the last arm joint to the tip.
+  // Fixed transforms between arm joints: A[i] takes the frame after arm joint i-1's motion to the
+  // frame of arm joint i before its motion (A[0] from the root); A_tip from the last arm joint to
+  // the tip.
   const auto& joints = model->joints();
   const auto& arm = model->armJoints();
   std::vector<int> path;
@@ -103,7 +105,8 @@ std::shared_ptr<const ReachabilityDb> ReachabilityDb::build(
         Eigen::Isometry3d motion = Eigen::Isometry3d::Identity();
         const double v = model->heldJointValues()[j];
         if (joint.type == robot::JointType::kPrismatic) motion.translation() = v * joint.axis;
-        if (joint.type == robot::JointType::kRevolute || joint.type == robot::JointType::kContinuous)
+        if (joint.type == robot::JointType::kRevolute ||
+            joint.type == robot::JointType::kContinuous)
           motion.linear() = Eigen::AngleAxisd(v, joint.axis).toRotationMatrix();
         acc = acc * joint.X_ParentJoint * motion;
       }
@@ -159,8 +162,8 @@ std::shared_ptr<const ReachabilityDb> ReachabilityDb::build(
   for (int i = 0; i < outer_joints; ++i) outer *= grid.count[i];
   const std::uint64_t per_outer = total / outer;
   std::atomic<int> next_task{0}, done_tasks{0};
-  const int threads = options.threads > 0 ? options.threads
-                                          : std::max(1u, std::thread::hardware_concurrency());
+  const int threads =
+      options.threads > 0 ? options.threads : std::max(1u, std::thread::hardware_concurrency());
   auto worker = [&]() {
     std::vector<Rt> T(dof);
     std::vector<int> s(dof, 0);
@@ -181,9 +184,10 @@ std::shared_ptr<const ReachabilityDb> ReachabilityDb::build(
         for (int k = 0; k < grid.count[last]; ++k, ++index) {
           const Rt tip = (parent * B[last][k]) * A_tip;
           const Eigen::Vector3d rpy = rpyFromRotation(tip.R);
-          const std::array<int, 6> c = {voxelCoordinate(tip.p.x(), dx), voxelCoordinate(tip.p.y(), dx),
-                                        voxelCoordinate(tip.p.z(), dx), voxelCoordinate(rpy[0], da),
-                                        voxelCoordinate(rpy[1], da), voxelCoordinate(rpy[2], da)};
+          const std::array<int, 6> c = {
+              voxelCoordinate(tip.p.x(), dx), voxelCoordinate(tip.p.y(), dx),
+              voxelCoordinate(tip.p.z(), dx), voxelCoordinate(rpy[0], da),
+              voxelCoordinate(rpy[1], da),    voxelCoordinate(rpy[2], da)};
           entries[index] = (static_cast<std::uint64_t>(dense.number(c)) << 32) | index;
         }
         // Advance the odometer over joints first_inner .. last-1.
@@ -245,8 +249,7 @@ std::shared_ptr<const ReachabilityDb> ReachabilityDb::build(
   if (summary) {
     summary->poses = total;
     summary->voxels = db->voxel_count_;
-    summary->seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    summary->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
   return db;
 }

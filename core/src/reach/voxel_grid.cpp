@@ -14,7 +14,8 @@ std::string VoxelGrid::validate() const {
     return "xyz_resolution: expected a positive number of metres";
   if (!(rpy_resolution > 0) || !std::isfinite(rpy_resolution))
     return "rpy_resolution: expected a positive number of radians";
-  if (M_PI / rpy_resolution >= kOffset - 1) return "rpy_resolution: too fine (over 500 bins per half turn)";
+  if (M_PI / rpy_resolution >= kOffset - 1)
+    return "rpy_resolution: too fine (over 500 bins per half turn)";
   return {};
 }
 
@@ -26,7 +27,9 @@ VoxelCoords VoxelGrid::coordsOf(const Pose6& p) const {
   return v;
 }
 
-VoxelCoords VoxelGrid::coordsOf(const Eigen::Isometry3d& X) const { return coordsOf(fromIsometry(X)); }
+VoxelCoords VoxelGrid::coordsOf(const Eigen::Isometry3d& X) const {
+  return coordsOf(fromIsometry(X));
+}
 
 std::array<double, 6> VoxelGrid::lowerCorner(const VoxelCoords& v) const {
   std::array<double, 6> a;
@@ -46,7 +49,8 @@ bool VoxelGrid::contains(const VoxelCoords& v, const Pose6& pose) const {
 
 VoxelKey VoxelGrid::pack(const VoxelCoords& v) {
   VoxelKey key = 0;
-  for (int d = 0; d < 6; ++d) key = (key << kBits) | (static_cast<std::uint64_t>(v.c[d] + kOffset) & kMask);
+  for (int d = 0; d < 6; ++d)
+    key = (key << kBits) | (static_cast<std::uint64_t>(v.c[d] + kOffset) & kMask);
   return key;
 }
 

@@ -128,10 +128,18 @@ std::shared_ptr<const RobotModel> RobotModel::fromUrdfString(const std::string& 
           joint.X_ParentJoint = toIsometry(uj->parent_to_joint_origin_transform);
           joint.axis = Eigen::Vector3d(uj->axis.x, uj->axis.y, uj->axis.z);
           switch (uj->type) {
-            case urdf::Joint::FIXED: joint.type = JointType::kFixed; break;
-            case urdf::Joint::REVOLUTE: joint.type = JointType::kRevolute; break;
-            case urdf::Joint::CONTINUOUS: joint.type = JointType::kContinuous; break;
-            case urdf::Joint::PRISMATIC: joint.type = JointType::kPrismatic; break;
+            case urdf::Joint::FIXED:
+              joint.type = JointType::kFixed;
+              break;
+            case urdf::Joint::REVOLUTE:
+              joint.type = JointType::kRevolute;
+              break;
+            case urdf::Joint::CONTINUOUS:
+              joint.type = JointType::kContinuous;
+              break;
+            case urdf::Joint::PRISMATIC:
+              joint.type = JointType::kPrismatic;
+              break;
             default:
               throw InputError::field(source, "joint '" + uj->name + "' type",
                                       "fixed, revolute, continuous or prismatic",
@@ -178,10 +186,10 @@ std::shared_ptr<const RobotModel> RobotModel::fromUrdfString(const std::string& 
                               "'" + name + "'");
     const Joint& joint = model->joints_[j];
     if (joint.type != JointType::kContinuous && (value < joint.lower || value > joint.upper))
-      throw InputError::field(source, "fixed_joint_values[" + name + "]",
-                              "a value in [" + formatNumber(joint.lower) + ", " +
-                                  formatNumber(joint.upper) + "]",
-                              formatNumber(value));
+      throw InputError::field(
+          source, "fixed_joint_values[" + name + "]",
+          "a value in [" + formatNumber(joint.lower) + ", " + formatNumber(joint.upper) + "]",
+          formatNumber(value));
     model->held_values_[j] = value;
   }
   for (size_t j = 0; j < model->joints_.size(); ++j) {
@@ -200,8 +208,9 @@ std::shared_ptr<const RobotModel> RobotModel::fromUrdfString(const std::string& 
   std::reverse(path.begin(), path.end());
   for (int j : path) {
     const Joint& joint = model->joints_[j];
-    const bool held = std::find(options.fixed_chain_joints.begin(), options.fixed_chain_joints.end(),
-                                joint.name) != options.fixed_chain_joints.end();
+    const bool held =
+        std::find(options.fixed_chain_joints.begin(), options.fixed_chain_joints.end(),
+                  joint.name) != options.fixed_chain_joints.end();
     if (joint.movable() && !held) model->arm_joints_.push_back(j);
   }
   if (model->arm_joints_.empty())

@@ -10,7 +10,8 @@ namespace baseplan::reach {
 namespace {
 
 TEST(JointGrid, PaperStepGivesTheCountsOfTheFloorRule) {
-  const auto model = robot::RobotModel::fromUrdfFile(test::sourcePath("data/robots/fetch/fetch.urdf"));
+  const auto model =
+      robot::RobotModel::fromUrdfFile(test::sourcePath("data/robots/fetch/fetch.urdf"));
   const JointGrid grid = JointGrid::forModel(*model, 0.35);
   // fetch_kinematics.md: floor(range / step) + 1 gives 10, 8, 18, 13, 18, 13, 18 (78.8 million).
   EXPECT_EQ(grid.count, (std::vector<int>{10, 8, 18, 13, 18, 13, 18}));
@@ -33,7 +34,8 @@ TEST(JointGrid, PaperStepGivesTheCountsOfTheFloorRule) {
 }
 
 TEST(JointGrid, EncodeDecodeRoundTrip) {
-  const auto model = robot::RobotModel::fromUrdfFile(test::sourcePath("data/robots/fetch/fetch.urdf"));
+  const auto model =
+      robot::RobotModel::fromUrdfFile(test::sourcePath("data/robots/fetch/fetch.urdf"));
   const JointGrid grid = JointGrid::forModel(*model, 0.35);
   std::mt19937 rng(5);
   std::uniform_int_distribution<std::uint64_t> pick(0, grid.size() - 1);

@@ -122,9 +122,8 @@ TEST_F(CoarseDb, IkQueryVisitsTheVoxelInOrderAndStopsEarly) {
   }));
   EXPECT_EQ(seen, std::vector<std::uint32_t>(span.begin(), span.end()));
   int visits = 0;
-  EXPECT_TRUE(query.forEachCandidate(X, [&](const Eigen::VectorXd&, std::uint32_t) {
-    return ++visits == 1;
-  }));
+  EXPECT_TRUE(query.forEachCandidate(
+      X, [&](const Eigen::VectorXd&, std::uint32_t) { return ++visits == 1; }));
   EXPECT_EQ(visits, 1);
   EXPECT_TRUE(query.mayHaveCandidates(X));
   EXPECT_FALSE(query.mayHaveCandidates(Eigen::Isometry3d(Eigen::Translation3d(5, 5, 5))));
@@ -181,7 +180,8 @@ TEST_F(DbFiles, RoundTripGivesIdenticalQueries) {
   EXPECT_DOUBLE_EQ(loaded->maxHorizontalReach(), db_->maxHorizontalReach());
   // No temporary file is left beside the database.
   int files = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(dir_)) files += entry.is_regular_file();
+  for (const auto& entry : std::filesystem::directory_iterator(dir_))
+    files += entry.is_regular_file();
   EXPECT_EQ(files, 1);
 }
 

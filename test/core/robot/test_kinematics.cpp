@@ -20,12 +20,14 @@ std::shared_ptr<const RobotModel> loadFetch(double torso = 0.0) {
 Eigen::VectorXd randomConfiguration(const RobotModel& model, std::mt19937& rng) {
   Eigen::VectorXd q(model.armDof());
   const Eigen::VectorXd lo = model.armLower(), hi = model.armUpper();
-  for (int i = 0; i < q.size(); ++i) q[i] = std::uniform_real_distribution<double>(lo[i], hi[i])(rng);
+  for (int i = 0; i < q.size(); ++i)
+    q[i] = std::uniform_real_distribution<double>(lo[i], hi[i])(rng);
   return q;
 }
 
 TEST(Kinematics, ZeroPoseMatchesHandDerivedValues) {
-  // Sum of the joint origins (fetch_kinematics.md): x = -0.086875 + 0.119525 + 0.117 + 0.219 + 0.133
+  // Sum of the joint origins (fetch_kinematics.md): x = -0.086875 + 0.119525 + 0.117 + 0.219 +
+  // 0.133
   // + 0.197 + 0.1245 + 0.1385 + 0.16645 = 1.128100, z = 0.37743 + 0.34858 + 0.06 = 0.786010.
   const auto model = loadFetch();
   RobotData data(*model);
@@ -35,7 +37,8 @@ TEST(Kinematics, ZeroPoseMatchesHandDerivedValues) {
       << X.translation().transpose();
   EXPECT_TRUE(X.linear().isIdentity(1e-12));
   // The shoulder lift axis at (0.150, 0, 0.786).
-  const Eigen::Vector3d shoulder = data.X_RootLink[model->linkIndex("shoulder_lift_link")].translation();
+  const Eigen::Vector3d shoulder =
+      data.X_RootLink[model->linkIndex("shoulder_lift_link")].translation();
   EXPECT_TRUE(shoulder.isApprox(Eigen::Vector3d(0.14965, 0, 0.78601), 1e-9));
   // The torso raises everything above it.
   const auto raised = loadFetch(0.3);
@@ -50,15 +53,15 @@ TEST(Kinematics, QuarterTurnsMatchHandDerivedValues) {
   q[0] = M_PI / 2;
   const Eigen::Vector3d pan_axis(-0.086875 + 0.119525, 0, 0);
   const double arm = 0.117 + 0.219 + 0.133 + 0.197 + 0.1245 + 0.1385 + 0.16645;
-  EXPECT_TRUE(tipPose(*model, q).translation().isApprox(pan_axis + Eigen::Vector3d(0, arm, 0.78601),
-                                                        1e-9));
+  EXPECT_TRUE(
+      tipPose(*model, q).translation().isApprox(pan_axis + Eigen::Vector3d(0, arm, 0.78601), 1e-9));
   // Elbow flex +90 deg (axis y): the forearm points down (-z) from the elbow.
   q.setZero();
   q[3] = M_PI / 2;
   const double elbow_x = -0.086875 + 0.119525 + 0.117 + 0.219 + 0.133;
   const double forearm = 0.197 + 0.1245 + 0.1385 + 0.16645;
-  EXPECT_TRUE(tipPose(*model, q).translation().isApprox(Eigen::Vector3d(elbow_x, 0, 0.78601 - forearm),
-                                                        1e-9));
+  EXPECT_TRUE(tipPose(*model, q).translation().isApprox(
+      Eigen::Vector3d(elbow_x, 0, 0.78601 - forearm), 1e-9));
 }
 
 TEST(Kinematics, TipPoseEqualsFullForwardKinematics) {
@@ -89,7 +92,8 @@ TEST(Kinematics, JacobianMatchesFiniteDifferences) {
       const Eigen::AngleAxisd d(Xp.linear() * Xm.linear().transpose());
       const Eigen::Vector3d w = d.axis() * d.angle() / (2 * h);
       EXPECT_TRUE(J.col(i).head<3>().isApprox(v, 1e-5) || (J.col(i).head<3>() - v).norm() < 1e-7)
-          << "joint " << i << " linear: " << J.col(i).head<3>().transpose() << " vs " << v.transpose();
+          << "joint " << i << " linear: " << J.col(i).head<3>().transpose() << " vs "
+          << v.transpose();
       EXPECT_LT((J.col(i).tail<3>() - w).norm(), 1e-6) << "joint " << i << " angular";
     }
   }

@@ -120,8 +120,9 @@ TEST(RobotModel, ArmChainIsTheSevenArmJoints) {
 
 TEST(RobotModel, EveryLinkWithAMeshFreeShapeHasPrimitiveCollision) {
   const auto model = loadFetch();
-  for (const char* name : {"base_link", "torso_lift_link", "shoulder_pan_link", "upperarm_roll_link",
-                           "wrist_roll_link", "gripper_link", "r_gripper_finger_link"}) {
+  for (const char* name :
+       {"base_link", "torso_lift_link", "shoulder_pan_link", "upperarm_roll_link",
+        "wrist_roll_link", "gripper_link", "r_gripper_finger_link"}) {
     const int link = model->linkIndex(name);
     ASSERT_GE(link, 0) << name;
     EXPECT_FALSE(model->links()[link].collision.empty()) << name;
@@ -147,17 +148,21 @@ TEST(RobotModel, BadUrdfsGiveClearErrors) {
     }
   };
   expectError([] { RobotModel::fromUrdfFile("/nonexistent/robot.urdf"); }, "cannot open");
-  expectError([] { RobotModel::fromUrdfString("<robot name='r'><link name='a'>", {}, "broken.urdf"); },
-              "broken.urdf: malformed URDF");
+  expectError(
+      [] { RobotModel::fromUrdfString("<robot name='r'><link name='a'>", {}, "broken.urdf"); },
+      "broken.urdf: malformed URDF");
   expectError([] { RobotModel::fromUrdfString("not xml at all", {}, "text.urdf"); }, "<robot>");
   RobotModelOptions no_tip;
   no_tip.tip_link = "hand_link";
-  expectError([&] { RobotModel::fromUrdfFile(test::sourcePath("data/robots/fetch/fetch.urdf"), no_tip); },
-              "tip_link: expected a link of the URDF, got 'hand_link'");
+  expectError(
+      [&] { RobotModel::fromUrdfFile(test::sourcePath("data/robots/fetch/fetch.urdf"), no_tip); },
+      "tip_link: expected a link of the URDF, got 'hand_link'");
   RobotModelOptions torso_too_high;
   torso_too_high.fixed_joint_values["torso_lift_joint"] = 0.5;
   expectError(
-      [&] { RobotModel::fromUrdfFile(test::sourcePath("data/robots/fetch/fetch.urdf"), torso_too_high); },
+      [&] {
+        RobotModel::fromUrdfFile(test::sourcePath("data/robots/fetch/fetch.urdf"), torso_too_high);
+      },
       "fixed_joint_values[torso_lift_joint]");
   // A link that is not below the root: urdfdom refuses two roots.
   const std::string two_roots =
@@ -168,17 +173,21 @@ TEST(RobotModel, BadUrdfsGiveClearErrors) {
   tip.tip_link = "tip";
   tip.fixed_joint_values.clear();
   tip.fixed_chain_joints.clear();
-  expectError([&] { RobotModel::fromUrdfString(two_roots, tip, "two_roots.urdf"); }, "two_roots.urdf");
+  expectError([&] { RobotModel::fromUrdfString(two_roots, tip, "two_roots.urdf"); },
+              "two_roots.urdf");
   // No movable joint between root and tip.
   const std::string rigid =
       "<robot name='r'><link name='base_link'/><link name='tip'/>"
       "<joint name='j' type='fixed'><parent link='base_link'/><child link='tip'/></joint></robot>";
-  expectError([&] { RobotModel::fromUrdfString(rigid, tip, "rigid.urdf"); }, "no movable arm joint");
+  expectError([&] { RobotModel::fromUrdfString(rigid, tip, "rigid.urdf"); },
+              "no movable arm joint");
   // Meshes are not supported: only primitives.
   const std::string mesh =
-      "<robot name='r'><link name='base_link'><collision><geometry><mesh filename='a.stl'/></geometry>"
+      "<robot name='r'><link name='base_link'><collision><geometry><mesh "
+      "filename='a.stl'/></geometry>"
       "</collision></link></robot>";
-  expectError([&] { RobotModel::fromUrdfString(mesh, tip, "mesh.urdf"); }, "box, cylinder or sphere");
+  expectError([&] { RobotModel::fromUrdfString(mesh, tip, "mesh.urdf"); },
+              "box, cylinder or sphere");
 }
 
 }  // namespace

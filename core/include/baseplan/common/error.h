@@ -9,8 +9,8 @@
 
 namespace baseplan {
 
-/// Bad input at an API or file boundary. The message names the source (file or argument), the field,
-/// what was expected and what was found, e.g.
+/// Bad input at an API or file boundary. The message names the source (file or argument), the
+/// field, what was expected and what was found, e.g.
 ///   "scene.yaml: trays[2].size: expected three positive numbers, got [0.4, -0.3, 0.1]".
 class InputError : public std::runtime_error {
  public:

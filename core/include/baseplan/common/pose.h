@@ -2,7 +2,8 @@
 // 6D poses as (x, y, z, roll, pitch, yaw) and their conversion to Eigen::Isometry3d.
 //
 // Convention (the URDF one): R = Rz(yaw) * Ry(pitch) * Rx(roll), i.e. fixed-axis X-Y-Z rotations.
-// Angles in rad, positions in m. fromIsometry returns roll, yaw in [-pi, pi] and pitch in [-pi/2, pi/2].
+// Angles in rad, positions in m. fromIsometry returns roll, yaw in [-pi, pi] and pitch in [-pi/2,
+// pi/2].
 
 #include <Eigen/Geometry>
 #include <array>
@@ -15,13 +16,16 @@ struct Pose6 {
   double x = 0, y = 0, z = 0, roll = 0, pitch = 0, yaw = 0;
 
   std::array<double, 6> asArray() const { return {x, y, z, roll, pitch, yaw}; }
-  static Pose6 fromArray(const std::array<double, 6>& a) { return {a[0], a[1], a[2], a[3], a[4], a[5]}; }
+  static Pose6 fromArray(const std::array<double, 6>& a) {
+    return {a[0], a[1], a[2], a[3], a[4], a[5]};
+  }
 };
 
 /// Rotation matrix from roll, pitch, yaw (R = Rz(yaw) Ry(pitch) Rx(roll)).
 Eigen::Matrix3d rotationFromRpy(double roll, double pitch, double yaw);
 
-/// roll, pitch, yaw of a rotation matrix; pitch in [-pi/2, pi/2]. At pitch = ±pi/2 roll is set to 0.
+/// roll, pitch, yaw of a rotation matrix; pitch in [-pi/2, pi/2]. At pitch = ±pi/2 roll is set to
+/// 0.
 Eigen::Vector3d rpyFromRotation(const Eigen::Matrix3d& R);
 
 Eigen::Isometry3d toIsometry(const Pose6& pose);

@@ -1,6 +1,6 @@
 #pragma once
-// The paper's IK query as an ik::IkSolver: the candidates for a tip pose are the configurations stored in
-// the pose's database voxel (optionally its ±1 neighbourhood), in database order.
+// The paper's IK query as an ik::IkSolver: the candidates for a tip pose are the configurations
+// stored in the pose's database voxel (optionally its ±1 neighbourhood), in database order.
 
 #include <memory>
 

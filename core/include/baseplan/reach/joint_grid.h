@@ -1,15 +1,18 @@
 #pragma once
-// The uniform grid over the arm joints that the reachability database samples (the paper: 0.35 rad).
+// The uniform grid over the arm joints that the reachability database samples (the paper: 0.35
+// rad).
 //
 // Sample placement, per arm joint j with requested step s:
 //  - bounded joint [lower, upper]: n = floor((upper - lower) / s) + 1 samples at exactly step s,
 //    centred in the range: value(i) = lower + (range - (n - 1) s) / 2 + i s;
-//  - continuous joint: n = floor(2 pi / s) + 1 samples spread evenly round the circle without repeating
+//  - continuous joint: n = floor(2 pi / s) + 1 samples spread evenly round the circle without
+//  repeating
 //    the ends: value(i) = -pi + i * 2 pi / n (the effective step 2 pi / n is <= s).
 // For Fetch at s = 0.35 this gives 10, 8, 18, 13, 18, 13, 18 samples: 78,848,640 configurations.
 //
-// A configuration is stored as its index in mixed radix over the sample counts, the first arm joint most
-// significant: index = (((i0 * n1 + i1) * n2 + i2) ...). It fits in 32 bits (checked at construction).
+// A configuration is stored as its index in mixed radix over the sample counts, the first arm joint
+// most significant: index = (((i0 * n1 + i1) * n2 + i2) ...). It fits in 32 bits (checked at
+// construction).
 
 #include <Eigen/Core>
 #include <cstdint>

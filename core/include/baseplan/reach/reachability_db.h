@@ -1,21 +1,22 @@
 #pragma once
-// The reachability database of the paper (section IV-A): every configuration of a uniform joint grid,
-// binned by the 6D voxel of its tip pose, so that a pose's voxel lists many diverse approximate IK
-// solutions (the paper's "IK query").
+// The reachability database of the paper (section IV-A): every configuration of a uniform joint
+// grid, binned by the 6D voxel of its tip pose, so that a pose's voxel lists many diverse
+// approximate IK solutions (the paper's "IK query").
 //
-// Frame: tip poses are in the robot's root frame (base_link), with the torso held at the model's fixed
-// value (recorded in the file). Immutable once built or loaded; share as shared_ptr<const ...>; all
-// queries are const and thread-safe.
+// Frame: tip poses are in the robot's root frame (base_link), with the torso held at the model's
+// fixed value (recorded in the file). Immutable once built or loaded; share as shared_ptr<const
+// ...>; all queries are const and thread-safe.
 //
 // File format (little-endian), version 1:
-//   header   magic "BPRDB\0\0\1", version, robot hash (RobotModel::hash), joint grid (dof, per joint
-//            first/step/count), voxel resolutions, torso height, voxel count V, configuration count N,
-//            checksum (FNV-1a 64 over everything after the header)
+//   header   magic "BPRDB\0\0\1", version, robot hash (RobotModel::hash), joint grid (dof, per
+//   joint
+//            first/step/count), voxel resolutions, torso height, voxel count V, configuration count
+//            N, checksum (FNV-1a 64 over everything after the header)
 //   voxels   V entries {VoxelKey key; uint64 offset} sorted by key, then one sentinel offset = N
 //   configs  N ConfigIndex (4 bytes each), grouped by voxel in key order
-// Written to "<path>.tmp.<pid>" and renamed, so no half-written database is ever visible. Loaded with
-// mmap; a missing, truncated or corrupt file, a wrong magic or version, or a file built for another
-// robot is refused with an InputError naming the file and the problem.
+// Written to "<path>.tmp.<pid>" and renamed, so no half-written database is ever visible. Loaded
+// with mmap; a missing, truncated or corrupt file, a wrong magic or version, or a file built for
+// another robot is refused with an InputError naming the file and the problem.
 
 #include <Eigen/Geometry>
 #include <cstdint>
@@ -31,9 +32,9 @@
 namespace baseplan::reach {
 
 struct DbBuildOptions {
-  double joint_step = 0.35;      ///< [rad] (the paper); see JointGrid for the sample placement
-  VoxelGrid voxels;              ///< default 0.1 m / 0.26 rad (the paper)
-  int threads = 0;               ///< 0: all hardware threads
+  double joint_step = 0.35;  ///< [rad] (the paper); see JointGrid for the sample placement
+  VoxelGrid voxels;          ///< default 0.1 m / 0.26 rad (the paper)
+  int threads = 0;           ///< 0: all hardware threads
   /// Called now and then with the fraction done in [0, 1] and a stage name; may be empty.
   std::function<void(double fraction, const char* stage)> progress;
 
@@ -81,7 +82,9 @@ class ReachabilityDb {
   std::uint64_t fileBytes() const;
 
   /// The paper's IK query: the configurations whose tip pose lies in the voxel of X_RootTip.
-  ConfigSpan query(const Eigen::Isometry3d& X_RootTip) const { return voxel(voxels_.keyOf(X_RootTip)); }
+  ConfigSpan query(const Eigen::Isometry3d& X_RootTip) const {
+    return voxel(voxels_.keyOf(X_RootTip));
+  }
   /// Configurations of one voxel (empty span when the voxel holds none). O(log V).
   ConfigSpan voxel(VoxelKey key) const;
   /// Configurations of the voxel of X_RootTip and its 3^6 - 1 neighbours (±1 in every coordinate).
@@ -90,8 +93,8 @@ class ReachabilityDb {
   /// Joint values of a configuration (size armDof()).
   Eigen::VectorXd configuration(ConfigIndex index) const { return grid_.decode(index); }
 
-  /// Horizontal reach: the largest distance from the root's z axis of any voxel's far corner [m], and the
-  /// z range of the voxels [m]. Used to size the base grid around a tray.
+  /// Horizontal reach: the largest distance from the root's z axis of any voxel's far corner [m],
+  /// and the z range of the voxels [m]. Used to size the base grid around a tray.
   double maxHorizontalReach() const { return max_reach_xy_; }
   double minZ() const { return min_z_; }
   double maxZ() const { return max_z_; }

@@ -1,5 +1,6 @@
 #pragma once
-// Forward kinematics and the tip Jacobian of a RobotModel (Pinocchio-style: algorithm(model, data, q)).
+// Forward kinematics and the tip Jacobian of a RobotModel (Pinocchio-style: algorithm(model, data,
+// q)).
 //
 // q: the arm joint values in the order of RobotModel::armJoints() [rad or m], size armDof().
 // All poses are in the model's root frame (default base_link).
@@ -23,12 +24,13 @@ struct RobotData {
 /// Computes the pose of every link for arm values q (links off the root→tip path use held values).
 void forwardKinematics(const RobotModel& model, RobotData& data, const Eigen::VectorXd& q);
 
-/// Pose of the tip link (default gripper_link) in the root frame for arm values q. Cheaper than full FK:
-/// only the root→tip path is evaluated.
+/// Pose of the tip link (default gripper_link) in the root frame for arm values q. Cheaper than
+/// full FK: only the root→tip path is evaluated.
 Eigen::Isometry3d tipPose(const RobotModel& model, const Eigen::VectorXd& q);
 
-/// Geometric Jacobian of the tip, 6 x armDof, in the root frame: rows 0-2 the linear velocity of the tip
-/// origin, rows 3-5 the angular velocity, per unit joint velocity.
-Eigen::Matrix<double, 6, Eigen::Dynamic> tipJacobian(const RobotModel& model, const Eigen::VectorXd& q);
+/// Geometric Jacobian of the tip, 6 x armDof, in the root frame: rows 0-2 the linear velocity of
+/// the tip origin, rows 3-5 the angular velocity, per unit joint velocity.
+Eigen::Matrix<double, 6, Eigen::Dynamic> tipJacobian(const RobotModel& model,
+                                                     const Eigen::VectorXd& q);
 
 }  // namespace baseplan::robot

@@ -6,9 +6,9 @@
 // base_link: x forward, y left, z up; the floor about 5 mm below). Units m, rad.
 //
 // The *arm chain* is the sequence of movable joints from root_link to tip_link (default
-// base_link → gripper_link: Fetch's 7 arm joints; torso_lift_joint is on that path but is held at the
-// fixed value given in the options, as the paper keeps the torso fixed). Every other movable joint
-// (head, fingers, wheels) is held at its fixed value (default 0, or the value in
+// base_link → gripper_link: Fetch's 7 arm joints; torso_lift_joint is on that path but is held at
+// the fixed value given in the options, as the paper keeps the torso fixed). Every other movable
+// joint (head, fingers, wheels) is held at its fixed value (default 0, or the value in
 // RobotModelOptions::fixed_joint_values).
 
 #include <Eigen/Geometry>
@@ -28,7 +28,7 @@ struct Joint {
   int parent_link = -1;  ///< index into RobotModel::links()
   int child_link = -1;
   Eigen::Isometry3d X_ParentJoint = Eigen::Isometry3d::Identity();  ///< the URDF <origin>
-  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();                   ///< unit, in the joint frame
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();                  ///< unit, in the joint frame
   double lower = 0.0;     ///< [rad] or [m]; -pi for continuous joints
   double upper = 0.0;     ///< [rad] or [m]; +pi for continuous joints
   double velocity = 0.0;  ///< [rad/s] or [m/s]
@@ -39,8 +39,8 @@ struct Joint {
 struct CollisionShape {
   enum class Kind { kBox, kCylinder, kSphere };
   Kind kind = Kind::kBox;
-  /// kBox: full edge lengths (x, y, z); kCylinder: (radius, radius, length), axis along the shape's z;
-  /// kSphere: (radius, radius, radius). [m]
+  /// kBox: full edge lengths (x, y, z); kCylinder: (radius, radius, length), axis along the shape's
+  /// z; kSphere: (radius, radius, radius). [m]
   Eigen::Vector3d size = Eigen::Vector3d::Zero();
   Eigen::Isometry3d X_LinkShape = Eigen::Isometry3d::Identity();
 };
@@ -67,7 +67,8 @@ struct RobotModelOptions {
 class RobotModel {
  public:
   /// Loads a URDF file. Throws InputError naming the file and what is wrong: missing or unreadable
-  /// file, malformed XML, no such root or tip link, tip not below root, a fixed value outside limits.
+  /// file, malformed XML, no such root or tip link, tip not below root, a fixed value outside
+  /// limits.
   static std::shared_ptr<const RobotModel> fromUrdfFile(const std::string& path,
                                                         const RobotModelOptions& options = {});
   /// Same from URDF text; `source` names it in error messages.
@@ -97,8 +98,8 @@ class RobotModel {
   const std::vector<double>& heldJointValues() const { return held_values_; }
   /// Links in an order where each link's parent comes first (root first).
   const std::vector<int>& linkOrder() const { return link_order_; }
-  /// For each link, the index of the first arm joint at or above it, or -1 when the link does not move
-  /// with the arm (base, torso, head).
+  /// For each link, the index of the first arm joint at or above it, or -1 when the link does not
+  /// move with the arm (base, torso, head).
   int firstArmJointAbove(int link) const { return arm_joint_above_[link]; }
 
   /// 64-bit FNV-1a hash of the URDF text, the root/tip names and the held joint values; the

@@ -1,0 +1,7 @@
+# End-to-end tests of the command-line tools: they run the built executables.
+find_package(nlohmann_json REQUIRED)
+baseplan_add_test(test_reachability_apps SOURCES test_reachability_apps.cpp app_runner.cpp
+                  LIBS baseplan::core nlohmann_json::nlohmann_json)
+target_compile_definitions(test_reachability_apps PRIVATE
+  BUILD_DB_APP="$<TARGET_FILE:build_reachability_db>"
+  QUERY_APP="$<TARGET_FILE:query_reachability>")

@@ -1,0 +1,94 @@
+// build_reachability_db and query_reachability, end to end on a coarse database.
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "app_runner.h"
+#include "baseplan/common/pose.h"
+#include "baseplan/reach/voxel_grid.h"
+#include "test_utils/test_paths.h"
+
+namespace baseplan::test {
+namespace {
+
+using ::testing::HasSubstr;
+
+class ReachabilityApps : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = makeTempDir("baseplan_apps");
+    db_ = dir_ + "/coarse.bpdb";
+    build_ = runApp(std::string(BUILD_DB_APP) + " --urdf " + shellQuote(urdf()) +
+                    " --step 0.8 --xyz-res 0.2 --rpy-res 0.5 --quiet --out " + shellQuote(db_));
+  }
+  static void TearDownTestSuite() { std::filesystem::remove_all(dir_); }
+  static std::string urdf() { return sourcePath("data/robots/fetch/fetch.urdf"); }
+  static std::string query(const std::string& args) {
+    return std::string(QUERY_APP) + " --urdf " + shellQuote(urdf()) + " --db " + shellQuote(db_) +
+           " " + args;
+  }
+  static std::string dir_, db_;
+  static AppRun build_;
+};
+std::string ReachabilityApps::dir_, ReachabilityApps::db_;
+AppRun ReachabilityApps::build_;
+
+TEST_F(ReachabilityApps, BuildPrintsItsFiguresLast) {
+  ASSERT_EQ(build_.exit_code, 0) << build_.err;
+  const auto line = nlohmann::json::parse(build_.lastLine());
+  // 5 4 8 6 8 6 8 samples at 0.8 rad.
+  EXPECT_EQ(line.at("poses").get<long>(), 5L * 4 * 8 * 6 * 8 * 6 * 8);
+  EXPECT_GT(line.at("voxels").get<long>(), 1000);
+  EXPECT_EQ(line.at("bytes").get<std::uintmax_t>(), std::filesystem::file_size(db_));
+  EXPECT_GT(line.at("peak_rss_mb").get<double>(), 0.0);
+  EXPECT_GE(line.at("seconds").get<double>(), 0.0);
+}
+
+TEST_F(ReachabilityApps, QueryReturnsConfigurationsInsideTheVoxel) {
+  ASSERT_EQ(build_.exit_code, 0) << build_.err;
+  const AppRun run = runApp(query("--pose 0.6 0 0.8 0 0.5 0.5 --refine"));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto out = nlohmann::json::parse(run.out);
+  EXPECT_EQ(out.at("frame"), "base_link");
+  EXPECT_EQ(out.at("joint_names").size(), 7u);
+  ASSERT_GT(out.at("count").get<int>(), 0);
+  reach::VoxelGrid voxels;
+  voxels.xyz_resolution = 0.2;
+  voxels.rpy_resolution = 0.5;
+  reach::VoxelCoords v;
+  for (int d = 0; d < 6; ++d) v.c[d] = out.at("voxel").at("coords")[d].get<int>();
+  EXPECT_EQ(v.c, voxels.coordsOf(Pose6{0.6, 0, 0.8, 0, 0.5, 0.5}).c);
+  for (const auto& c : out.at("configurations")) {
+    const auto p = c.at("fk_pose").get<std::array<double, 6>>();
+    EXPECT_TRUE(voxels.contains(v, Pose6::fromArray(p)));
+    const auto& refined = c.at("refined");
+    if (refined.at("status") == "converged") {
+      EXPECT_LT(refined.at("position_error").get<double>(), 1e-6);
+    }
+  }
+}
+
+TEST_F(ReachabilityApps, UsageAndInputErrorsHaveTheirExitCodes) {
+  EXPECT_EQ(runApp(std::string(BUILD_DB_APP) + " --help").exit_code, 0);
+  EXPECT_EQ(runApp(std::string(QUERY_APP) + " --help").exit_code, 0);
+  EXPECT_EQ(runApp(std::string(BUILD_DB_APP) + " --step").exit_code, 2);
+  EXPECT_EQ(runApp(query("--pose 1 2 3")).exit_code, 2);
+  const AppRun missing = runApp(std::string(QUERY_APP) + " --db /nonexistent.bpdb --urdf " +
+                                shellQuote(urdf()) + " --pose 0.6 0 0.8 0 0.5 0.5");
+  EXPECT_EQ(missing.exit_code, 3);
+  EXPECT_THAT(missing.err, HasSubstr("/nonexistent.bpdb: cannot open"));
+  const AppRun foreign = runApp(query("--torso 0.2 --pose 0.6 0 0.8 0 0.5 0.5"));
+  EXPECT_EQ(foreign.exit_code, 3);
+  EXPECT_THAT(foreign.err, HasSubstr("built for another robot"));
+  const AppRun bad_step = runApp(std::string(BUILD_DB_APP) + " --urdf " + shellQuote(urdf()) +
+                                 " --step -1 --out " + shellQuote(dir_ + "/x.bpdb"));
+  EXPECT_EQ(bad_step.exit_code, 3);
+  EXPECT_FALSE(std::filesystem::exists(dir_ + "/x.bpdb"));
+}
+
+}  // namespace
+}  // namespace baseplan::test
