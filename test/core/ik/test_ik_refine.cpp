@@ -189,7 +189,11 @@ TEST(RefineIk, RespectsJointLimits) {
         EXPECT_LE(pos, 1e-6);
         EXPECT_LE(ori, 1e-5);
       }
-      EXPECT_EQ(res.solves, res.converged() && (!retry || res.solves == 1) ? 1 : (retry ? 3 : 1));
+      // One bounded solve; with the retry, three solves unless the first converged.
+      if (!retry)
+        EXPECT_EQ(res.solves, 1);
+      else
+        EXPECT_TRUE(res.solves == 3 || (res.solves == 1 && res.converged())) << res.solves;
     }
   }
 }
