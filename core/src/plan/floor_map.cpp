@@ -196,6 +196,7 @@ std::vector<FloorPath> FloorMap::shortestPaths(const Eigen::Vector2d& source,
                                                const std::vector<Eigen::Vector2d>& targets) const {
   std::vector<FloorPath> out(targets.size());
   const int s = snap(source);
+  const bool source_free = isFree(source);
   std::vector<int> goal_cells(targets.size(), -1);
   int pending = 0;
   for (size_t i = 0; i < targets.size(); ++i) {
@@ -211,6 +212,13 @@ std::vector<FloorPath> FloorMap::shortestPaths(const Eigen::Vector2d& source,
       out[i].status = FloorPath::Status::kGoalBlocked;
       out[i].message = "goal " + vec(targets[i]) +
                        " is blocked or outside the floor map (no free cell within snap_radius)";
+      continue;
+    }
+    // A free straight segment is the shortest path there is: no search needed.
+    if (source_free && isFree(targets[i]) && lineOfSight(source, targets[i])) {
+      out[i].length = (targets[i] - source).norm();
+      out[i].polyline = {source, targets[i]};
+      goal_cells[i] = -1;
       continue;
     }
     ++pending;
@@ -254,7 +262,7 @@ std::vector<FloorPath> FloorMap::shortestPaths(const Eigen::Vector2d& source,
   }
 
   for (size_t i = 0; i < targets.size(); ++i) {
-    if (goal_cells[i] < 0) continue;
+    if (goal_cells[i] < 0) continue;  // blocked, or answered by line of sight
     FloorPath& p = out[i];
     if (!std::isfinite(dist[goal_cells[i]])) {
       p.status = FloorPath::Status::kUnreachable;

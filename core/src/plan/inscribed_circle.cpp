@@ -37,17 +37,40 @@ int nearestMemberCell(const region::BaseGrid& grid, const region::RegionMask& ma
   return best;
 }
 
-InscribedCircle inscribedCircle(const region::BaseGrid& grid, const region::RegionMask& mask,
-                                const InscribedCircleOptions& options) {
-  checkMask(grid, mask, "inscribedCircle");
-  InscribedCircle out;
-  // Bounding box and centroid of the members.
-  int x0 = grid.nx, x1 = -1, y0 = grid.ny, y1 = -1;
-  double sx = 0, sy = 0;
-  int n = 0;
+CellBox boundingBox(const region::BaseGrid& grid, const region::RegionMask& mask) {
+  checkMask(grid, mask, "boundingBox");
+  CellBox b{grid.nx, -1, grid.ny, -1};
   for (int iy = 0; iy < grid.ny; ++iy) {
     const std::uint8_t* row = mask.cells.data() + static_cast<size_t>(iy) * grid.nx;
     for (int ix = 0; ix < grid.nx; ++ix) {
+      if (!row[ix]) continue;
+      b.x0 = std::min(b.x0, ix);
+      b.x1 = std::max(b.x1, ix);
+      b.y0 = std::min(b.y0, iy);
+      b.y1 = std::max(b.y1, iy);
+    }
+  }
+  return b;
+}
+
+InscribedCircle inscribedCircle(const region::BaseGrid& grid, const region::RegionMask& mask,
+                                const InscribedCircleOptions& options) {
+  checkMask(grid, mask, "inscribedCircle");
+  return inscribedCircleInBox(grid, mask, CellBox{0, grid.nx - 1, 0, grid.ny - 1}, options);
+}
+
+InscribedCircle inscribedCircleInBox(const region::BaseGrid& grid, const region::RegionMask& mask,
+                                     const CellBox& box, const InscribedCircleOptions& options) {
+  checkMask(grid, mask, "inscribedCircleInBox");
+  InscribedCircle out;
+  const CellBox in = box.intersect(CellBox{0, grid.nx - 1, 0, grid.ny - 1});
+  // Tight bounding box and centroid of the members.
+  int x0 = grid.nx, x1 = -1, y0 = grid.ny, y1 = -1;
+  double sx = 0, sy = 0;
+  int n = 0;
+  for (int iy = in.y0; iy <= in.y1; ++iy) {
+    const std::uint8_t* row = mask.cells.data() + static_cast<size_t>(iy) * grid.nx;
+    for (int ix = in.x0; ix <= in.x1; ++ix) {
       if (!row[ix]) continue;
       x0 = std::min(x0, ix);
       x1 = std::max(x1, ix);
@@ -60,6 +83,7 @@ InscribedCircle inscribedCircle(const region::BaseGrid& grid, const region::Regi
   }
   out.cell_count = n;
   if (n == 0) return out;
+  out.box = CellBox{x0, x1, y0, y1};
   const double cx = sx / n, cy = sy / n;  // centroid in cell units
   out.centroid = grid.cellCentre(0) + grid.step * Eigen::Vector2d(cx, cy);
 
@@ -98,26 +122,20 @@ InscribedCircle inscribedCircle(const region::BaseGrid& grid, const region::Regi
   const int ix = x0 + best_c - 1, iy = y0 + best_r - 1;
   out.found = true;
   out.cell = grid.index(ix, iy);
-  double peak = dmax;
   Eigen::Vector2d offset(0, 0);
   if (options.subcell_refine) {
-    // Parabola through (-1, a), (0, b), (1, c): vertex at (a - c) / (2 (a - 2b + c)).
-    auto fit = [&](float a, float b, float c, double& off) {
+    // Parabola through (-1, a), (0, b), (1, c): vertex at (a - c) / (2 (a - 2b + c)), per axis.
+    auto fit = [](float a, float b, float c) {
       const double den = a - 2.0 * b + c;
-      if (den >= -1e-9) return 0.0;  // not a strict maximum along this axis
-      off = std::clamp((a - c) / (2.0 * den), -0.5, 0.5);
-      return b - 0.25 * (a - c) * off;  // parabola value at the vertex minus b
+      if (den >= -1e-9) return 0.0;  // flat along this axis: keep the cell centre
+      return std::clamp((a - c) / (2.0 * den), -0.5, 0.5);
     };
     const float b = dist.at<float>(best_r, best_c);
-    double ox = 0, oy = 0;
-    const double gx =
-        fit(dist.at<float>(best_r, best_c - 1), b, dist.at<float>(best_r, best_c + 1), ox);
-    const double gy =
-        fit(dist.at<float>(best_r - 1, best_c), b, dist.at<float>(best_r + 1, best_c), oy);
-    offset = Eigen::Vector2d(ox, oy);
-    peak = std::max({static_cast<double>(b), gx, gy});
+    offset = Eigen::Vector2d(
+        fit(dist.at<float>(best_r, best_c - 1), b, dist.at<float>(best_r, best_c + 1)),
+        fit(dist.at<float>(best_r - 1, best_c), b, dist.at<float>(best_r + 1, best_c)));
   }
-  out.radius = grid.step * (peak - 0.5);
+  out.radius = grid.step * (dmax - 0.5);
   out.centre = grid.cellCentre(ix, iy) + grid.step * offset;
   return out;
 }

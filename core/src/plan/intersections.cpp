@@ -50,14 +50,15 @@ IntersectionResult enumerateIntersections(const region::BaseGrid& grid,
 
   const auto t_begin = std::chrono::steady_clock::now();
   IntersectionResult result;
-  auto make = [&](std::vector<int> members, std::uint64_t bits, region::RegionMask mask) {
+  auto make = [&](std::vector<int> members, std::uint64_t bits, region::RegionMask mask,
+                  const CellBox& box) {
     Intersection x;
     for (int m : members) x.trays.push_back(trays[m].tray_id);
     std::sort(x.trays.begin(), x.trays.end());
     x.tray_bits = bits;
     x.mask = std::move(mask);
     const auto t0 = std::chrono::steady_clock::now();
-    const InscribedCircle c = inscribedCircle(grid, x.mask, options.circle);
+    const InscribedCircle c = inscribedCircleInBox(grid, x.mask, box, options.circle);
     result.circles_s +=
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     x.inscribed_radius = c.radius;
@@ -65,6 +66,7 @@ IntersectionResult enumerateIntersections(const region::BaseGrid& grid,
     x.centroid = c.centroid;
     x.cell_count = c.cell_count;
     x.robust = c.found && c.radius >= options.sigma;
+    x.box = c.box;
     return x;
   };
 
@@ -77,7 +79,8 @@ IntersectionResult enumerateIntersections(const region::BaseGrid& grid,
   std::unordered_map<std::uint64_t, int> kept;  // bits -> intersection index (extendable ones)
   for (int i = 0; i < n; ++i) {
     ++result.visited;
-    Intersection x = make({i}, std::uint64_t{1} << i, trays[i].mask);
+    Intersection x =
+        make({i}, std::uint64_t{1} << i, trays[i].mask, CellBox{0, grid.nx - 1, 0, grid.ny - 1});
     if (x.cell_count == 0) {
       ++result.empty;
       continue;
@@ -90,6 +93,8 @@ IntersectionResult enumerateIntersections(const region::BaseGrid& grid,
       kept[std::uint64_t{1} << i] = level.back().index;
     }
   }
+  std::vector<CellBox> tray_box(n);
+  for (const Intersection& x : result.intersections) tray_box[__builtin_ctzll(x.tray_bits)] = x.box;
   for (int k = 2; k <= max_order && level.size() >= 2; ++k) {
     std::vector<Node> next;
     std::unordered_map<std::uint64_t, int> next_kept;
@@ -113,8 +118,21 @@ IntersectionResult enumerateIntersections(const region::BaseGrid& grid,
           }
         if (!all) continue;
         ++result.visited;
-        Intersection x =
-            make(members, bits, result.intersections[level[a].index].mask & trays[mb.back()].mask);
+        // AND only inside the overlap of the operands' member boxes; disjoint boxes: empty.
+        const Intersection& xa = result.intersections[level[a].index];
+        const CellBox box = xa.box.intersect(tray_box[mb.back()]);
+        if (box.empty()) {
+          ++result.empty;
+          continue;
+        }
+        region::RegionMask mask(grid.size());
+        const region::RegionMask& mt = trays[mb.back()].mask;
+        for (int iy = box.y0; iy <= box.y1; ++iy)
+          for (int ix = box.x0; ix <= box.x1; ++ix) {
+            const int c = iy * grid.nx + ix;
+            mask.cells[c] = xa.mask.cells[c] & mt.cells[c];
+          }
+        Intersection x = make(members, bits, std::move(mask), box);
         if (x.cell_count == 0) {
           ++result.empty;
           continue;

@@ -33,12 +33,13 @@ TEST(FloorMap, WallForcesADetour) {
   const FloorPath p = map.shortestPath(a, b);
   ASSERT_EQ(p.status, FloorPath::Status::kOk);
   EXPECT_GT(p.length, 2.0 + 0.5);
-  // The shortest detour goes round a wall end inflated by 0.30 m: the blocked zone ends at
-  // y = 1.30, so the path is at least the two segments through (0, ±1.30) and at most the
-  // 8-connected length of the same detour.
+  // The detour goes round a wall end inflated by 0.30 m: the blocked zone ends at y = 1.30, so
+  // the path is at least the two segments through (0, ±1.30), and at most the 8-connected
+  // (octile) length through the first free cell centre above it, (0, 1.35): 2 (sqrt(2) + 0.35).
   const double lower = 2.0 * std::hypot(1.0, 1.30);
+  const double octile = 2.0 * (std::sqrt(2.0) * 1.0 + 0.35);
   EXPECT_GE(p.length, lower - 1e-9);
-  EXPECT_LE(p.length, lower + 0.15);
+  EXPECT_LE(p.length, octile + 1e-9);
   EXPECT_EQ((p.polyline.front() - a).norm(), 0.0);
   EXPECT_EQ((p.polyline.back() - b).norm(), 0.0);
   expectPolylineFree(map, p.polyline);

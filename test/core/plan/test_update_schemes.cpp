@@ -48,7 +48,9 @@ TEST(UpdateSchemes, RoundsCombineTheRightMasks) {
   const SchemeResult t =
       runRegularScheme(Scheme::kRegUpdateT, row.grid, trays, row.start(), row.goal(), d);
   for (const auto& x : t.rounds[2].plan.intersections.intersections)
-    if (x.trays == std::vector<int>{2}) EXPECT_EQ(x.mask, trays[1].object_masks[3]);
+    if (x.trays == std::vector<int>{2}) {
+      EXPECT_EQ(x.mask, trays[1].object_masks[3]);
+    }
   // Average = mean of the per-round means.
   double s = 0;
   for (const auto& round : t.rounds) s += round.plan.meanInscribedRadius();
@@ -134,7 +136,9 @@ TEST(UpdateSchemes, RandomPlacement) {
   EXPECT_LE(all.average_robustness, upR.average_robustness);
   // Round 7 (1/8 remaining) uses the 25 % level of tray 1.
   for (const auto& x : upR.rounds[7].plan.intersections.intersections)
-    if (x.trays == std::vector<int>{1}) EXPECT_EQ(x.mask, trays[0].level_masks[3]);
+    if (x.trays == std::vector<int>{1}) {
+      EXPECT_EQ(x.mask, trays[0].level_masks[3]);
+    }
   trays[0].level_masks.pop_back();
   EXPECT_THROW(runRandomScheme(Scheme::kRandUpdateR, row.grid, trays, row.start(), row.goal(), d),
                InputError);

@@ -8,13 +8,16 @@
 // point (e.g. the OctoMap's occupied voxels between floor + ε and robot height projected to xy,
 // fed from outside). All in the Map frame, metres.
 //
-// Shortest paths: Dijkstra with 8-connectivity (a diagonal move needs both orthogonal neighbours
-// free, so a path never squeezes between two diagonal blocked cells), followed by string pulling:
-// from each anchor the path jumps to the farthest later path cell in line of sight (every cell the
-// segment passes through, supercover, is free). The returned length is that polyline's length: at
-// most the 8-connected length, at least the true any-angle shortest length within the free cells.
-// Every vertex and every segment of the polyline lies in free cells, except the first and last
-// segments when an endpoint had to be snapped (see snap_radius).
+// Shortest paths: when both endpoints are free and the straight segment is in line of sight
+// (every cell it passes through, supercover, is free) that segment is the answer. Otherwise
+// Dijkstra with 8-connectivity (a diagonal move needs both orthogonal neighbours free, so a path
+// never squeezes between two diagonal blocked cells), followed by greedy string pulling: from each
+// anchor the path advances along its cells while the segment from the anchor stays in line of
+// sight, and takes the last such cell as the next vertex (an any-angle approximation, not Theta*).
+// The returned length is that polyline's length: at most the 8-connected length, at least the true
+// any-angle shortest length within the free cells. Every vertex and every segment of the polyline
+// lies in free cells, except the first and last segments when an endpoint had to be snapped (see
+// snap_radius).
 
 #include <Eigen/Core>
 #include <cstdint>

@@ -20,6 +20,7 @@
 // mask's centroid, then by the lowest cell index, so the result is deterministic.
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <limits>
 #include <string>
 
@@ -28,12 +29,23 @@
 namespace baseplan::plan {
 
 struct InscribedCircleOptions {
-  /// Refines the centre (and radius) by a parabolic fit of d over the maximising cell and its two
-  /// neighbours along x and along y; the offset is clamped to ±step/2. Off by default: the centre
-  /// then is exactly a member cell centre.
+  /// Refines the centre by a parabolic fit of d over the maximising cell and its two neighbours
+  /// along x and along y (offset clamped to ±step/2, so the centre stays in the maximising cell).
+  /// The radius stays the maximising cell's (a distance field peaks as a cone, which a parabola
+  /// does not model, so no refined radius is claimed). Off by default: the centre then is exactly
+  /// a member cell centre.
   bool subcell_refine = false;
 
   std::string validate() const { return {}; }
+};
+
+/// Inclusive cell bounds [x0, x1] x [y0, y1]; empty when x0 > x1 or y0 > y1.
+struct CellBox {
+  int x0 = 0, x1 = -1, y0 = 0, y1 = -1;
+  bool empty() const { return x0 > x1 || y0 > y1; }
+  CellBox intersect(const CellBox& o) const {
+    return {std::max(x0, o.x0), std::min(x1, o.x1), std::max(y0, o.y0), std::min(y1, o.y1)};
+  }
 };
 
 struct InscribedCircle {
@@ -45,12 +57,22 @@ struct InscribedCircle {
   Eigen::Vector2d centroid{Eigen::Vector2d::Constant(
       std::numeric_limits<double>::quiet_NaN())};  ///< Map [m], mean of member cell centres
   int cell_count = 0;                              ///< number of member cells
+  CellBox box;                                     ///< tight bounding box of the members
 };
 
 /// Largest inscribed circle of `mask` on `grid`. Throws InputError when mask.size() != grid.size()
 /// or the grid is invalid.
 InscribedCircle inscribedCircle(const region::BaseGrid& grid, const region::RegionMask& mask,
                                 const InscribedCircleOptions& options = {});
+
+/// The tight bounding box of the mask's members (empty box for an empty mask).
+CellBox boundingBox(const region::BaseGrid& grid, const region::RegionMask& mask);
+
+/// inscribedCircle() looking only at the cells in `box`, which must contain every member (cells
+/// outside it are not read). Same result as inscribedCircle() when that holds.
+InscribedCircle inscribedCircleInBox(const region::BaseGrid& grid, const region::RegionMask& mask,
+                                     const CellBox& box,
+                                     const InscribedCircleOptions& options = {});
 
 /// Member cell nearest to a Map point (Euclidean between cell centres; lowest index on ties), or -1
 /// for an empty mask.

@@ -33,6 +33,7 @@ struct Intersection {
   Eigen::Vector2d centre{0, 0};    ///< inscribed circle centre, Map [m]
   Eigen::Vector2d centroid{0, 0};  ///< mean of member cell centres, Map [m]
   int cell_count = 0;
+  CellBox box;          ///< tight bounding box of the members (grid cells)
   bool robust = false;  ///< inscribed_radius >= sigma
 };
 

@@ -1,0 +1,266 @@
+// Timings of the sequencing stages (paper Table I) on a synthetic paper_row9-like instance, the
+// route heuristic's gap to Held-Karp, synthetic Table II robustness per update scheme, and the
+// Monte Carlo success rate of the row's plan (centre vs centroid).
+//
+//   build/test/bench/bench_plan_stages --benchmark_repetitions=5
+//   --benchmark_report_aggregates_only=true
+//
+// Instance (test/core/plan/synthetic_regions.h): 9 trays in a row 0.5 m apart, each tray's region
+// an ellipse of semi-axes 0.38 x 0.30 m 0.6 m in front of it, on a 350 x 150 grid of 0.02 m; per
+// object (3 x 4 per tray) an ellipse shifted by the object's offset and shrinking with depth.
+
+#include <benchmark/benchmark.h>
+
+#include <random>
+
+#include "baseplan/plan/execution_check.h"
+#include "baseplan/plan/plan.h"
+#include "baseplan/plan/update_schemes.h"
+#include "core/plan/synthetic_regions.h"
+
+namespace {
+
+using namespace baseplan;
+using namespace baseplan::plan;
+
+struct Row9Fixture {
+  test::Row9 row;
+  std::vector<TrayRegion> regions;
+  std::vector<TrayTarget> targets;
+  IntersectionResult inter;
+  std::vector<std::vector<int>> cand_trays;
+  std::vector<Eigen::Vector2d> cand_pos;
+  std::vector<int> ids;
+  std::shared_ptr<FloorMap> floor;
+  std::shared_ptr<FloorMap> pillars;  // floor plus three pillars between the row and start/goal
+
+  Row9Fixture() {
+    for (int i = 0; i < row.kTrays; ++i) {
+      regions.push_back({i + 1, row.trayMask(i)});
+      targets.push_back({i + 1, row.trayMask(i), row.kYaw, {}});
+      ids.push_back(i + 1);
+    }
+    inter = enumerateIntersections(row.grid, regions);
+    for (const auto& x : inter.intersections)
+      if (x.robust) {
+        cand_trays.push_back(x.trays);
+        cand_pos.push_back(x.centre);
+      }
+    // The trays as tables (0.4 x 0.3 m) on the floor, 0.05 m cells, inflated by 0.30 m.
+    floor = std::make_shared<FloorMap>(Eigen::Vector2d(-1.5, -2.0), Eigen::Vector2d(5.5, 1.0));
+    for (int i = 0; i < row.kTrays; ++i) floor->addRect({row.trayCentre(i), {0.2, 0.15}, 0.0});
+    pillars = std::make_shared<FloorMap>(*floor);
+    for (double x : {0.5, 2.0, 3.5}) pillars->addCircle({{x, -1.2}, 0.05});
+  }
+};
+
+const Row9Fixture& fixture() {
+  static const Row9Fixture f;
+  return f;
+}
+
+void BM_ExploreIntersections(benchmark::State& state) {
+  const auto& f = fixture();
+  double explore = 0, circles = 0;
+  for (auto _ : state) {
+    IntersectionResult r = enumerateIntersections(f.row.grid, f.regions);
+    explore += r.explore_s;
+    circles += r.circles_s;
+    benchmark::DoNotOptimize(r);
+  }
+  state.counters["and_ms"] = 1e3 * explore / state.iterations();
+  state.counters["circles_ms"] = 1e3 * circles / state.iterations();
+  state.counters["visited"] = f.inter.visited;
+  state.counters["nonempty"] = f.inter.intersections.size();
+}
+BENCHMARK(BM_ExploreIntersections)->Unit(benchmark::kMillisecond);
+
+void BM_RobustPositions(benchmark::State& state) {
+  const auto& f = fixture();
+  for (auto _ : state)
+    for (const auto& x : f.inter.intersections)
+      benchmark::DoNotOptimize(inscribedCircle(f.row.grid, x.mask));
+  state.counters["circles"] = f.inter.intersections.size();
+}
+BENCHMARK(BM_RobustPositions)->Unit(benchmark::kMillisecond);
+
+void BM_StopSelection(benchmark::State& state) {
+  const auto& f = fixture();
+  CoverResult c;
+  for (auto _ : state) {
+    c = minimumExactCovers(f.cand_trays, f.ids);
+    benchmark::DoNotOptimize(c);
+  }
+  state.counters["min_stops"] = c.min_stops;
+  state.counters["covers"] = c.covers.size();
+  state.counters["candidates"] = f.cand_trays.size();
+}
+BENCHMARK(BM_StopSelection)->Unit(benchmark::kMillisecond);
+
+template <int kFloor>
+void BM_ShortestPath(benchmark::State& state) {
+  const auto& f = fixture();
+  const CoverResult c = minimumExactCovers(f.cand_trays, f.ids);
+  const StraightLineDistance line;
+  const FloorMapDistance floor(kFloor == 2 ? f.pillars : f.floor);
+  const DistanceModel& d = kFloor ? static_cast<const DistanceModel&>(floor) : line;
+  StopSelection s;
+  for (auto _ : state) {
+    s = selectStopsFromCovers(c, f.cand_pos, f.row.start(), f.row.goal(), d);
+    benchmark::DoNotOptimize(s);
+  }
+  state.counters["route_m"] = s.route.length;
+  state.counters["covers_routed"] = s.covers_evaluated;
+}
+BENCHMARK_TEMPLATE(BM_ShortestPath, 0)
+    ->Name("BM_ShortestPath_StraightLine")
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_ShortestPath, 1)
+    ->Name("BM_ShortestPath_FloorMap")
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_ShortestPath, 2)
+    ->Name("BM_ShortestPath_FloorMapPillars")
+    ->Unit(benchmark::kMillisecond);
+
+void BM_PlanSequence_FloorMap(benchmark::State& state) {
+  const auto& f = fixture();
+  const FloorMapDistance floor(f.floor);
+  Plan p;
+  for (auto _ : state) {
+    p = planSequence(f.row.grid, f.targets, f.row.start(), f.row.goal(), floor);
+    benchmark::DoNotOptimize(p);
+  }
+  state.counters["stops"] = p.stops.size();
+  state.counters["route_m"] = p.route_length;
+  state.counters["mean_radius_m"] = p.meanInscribedRadius();
+}
+BENCHMARK(BM_PlanSequence_FloorMap)->Unit(benchmark::kMillisecond);
+
+Eigen::MatrixXd randomInstance(int n, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0, 10);
+  std::vector<Eigen::Vector2d> p;
+  for (int i = 0; i < n + 2; ++i) p.emplace_back(u(rng), u(rng));
+  return StraightLineDistance().matrix(p);
+}
+
+void BM_HeldKarp(benchmark::State& state) {
+  const Eigen::MatrixXd d = randomInstance(static_cast<int>(state.range(0)), 1);
+  RouteOptions o;
+  o.method = RouteOptions::Method::kExact;
+  for (auto _ : state) benchmark::DoNotOptimize(orderStops(d, o));
+}
+BENCHMARK(BM_HeldKarp)
+    ->Arg(8)
+    ->Arg(12)
+    ->Arg(16)
+    ->Arg(20)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+
+void BM_Heuristic(benchmark::State& state) {
+  const Eigen::MatrixXd d = randomInstance(static_cast<int>(state.range(0)), 1);
+  RouteOptions o;
+  o.method = RouteOptions::Method::kHeuristic;
+  for (auto _ : state) benchmark::DoNotOptimize(orderStops(d, o));
+}
+BENCHMARK(BM_Heuristic)->Arg(8)->Arg(12)->Arg(16)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond);
+
+// Gap of the heuristic (default options) to Held-Karp over 5 random instances per size.
+void BM_HeuristicGap(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  double worst = 0, mean = 0;
+  int optimal = 0;
+  for (auto _ : state) {
+    worst = mean = 0;
+    optimal = 0;
+    for (std::uint64_t seed = 100; seed < 105; ++seed) {
+      const Eigen::MatrixXd d = randomInstance(n, seed);
+      RouteOptions e, h;
+      e.method = RouteOptions::Method::kExact;
+      h.method = RouteOptions::Method::kHeuristic;
+      const double le = orderStops(d, e).length, lh = orderStops(d, h).length;
+      const double gap = lh / le - 1;
+      worst = std::max(worst, gap);
+      mean += gap / 5;
+      optimal += gap < 1e-9;
+    }
+  }
+  state.counters["gap_mean_pct"] = 100 * mean;
+  state.counters["gap_worst_pct"] = 100 * worst;
+  state.counters["optimal_of_5"] = optimal;
+}
+BENCHMARK(BM_HeuristicGap)->Arg(12)->Arg(16)->Arg(20)->Unit(benchmark::kSecond)->Iterations(1);
+
+std::vector<RegularTray> regularTrays(const test::Row9& row) {
+  std::vector<RegularTray> trays;
+  for (int i = 0; i < row.kTrays; ++i) {
+    RegularTray t;
+    t.tray_id = i + 1;
+    t.yaw = row.kYaw;
+    for (int j = 0; j < 12; ++j) t.object_masks.push_back(row.objectMask(i, j));
+    trays.push_back(std::move(t));
+  }
+  return trays;
+}
+
+// Synthetic Table II: average robustness per regular scheme (straight-line distances).
+void BM_SchemeRobustness(benchmark::State& state) {
+  const test::Row9 row;
+  const auto trays = regularTrays(row);
+  const Scheme scheme = static_cast<Scheme>(state.range(0));
+  SchemeResult r;
+  for (auto _ : state)
+    r = runRegularScheme(scheme, row.grid, trays, row.start(), row.goal(), StraightLineDistance());
+  state.SetLabel(toString(scheme));
+  state.counters["avg_robustness_m"] = r.average_robustness;
+  double stops = 0;
+  for (const auto& round : r.rounds) stops += round.plan.stops.size();
+  state.counters["mean_stops"] = stops / r.rounds.size();
+}
+BENCHMARK(BM_SchemeRobustness)
+    ->Arg(static_cast<int>(Scheme::kRegAll))
+    ->Arg(static_cast<int>(Scheme::kRegUpdateR))
+    ->Arg(static_cast<int>(Scheme::kRegUpdateT))
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+
+// Monte Carlo execution check of the Reg/ALL row plan at sigma = 0.10 m. Off-grid predicate: an
+// object is graspable when the base lies inside that object's (continuous) ellipse.
+void BM_ExecutionCheck(benchmark::State& state) {
+  const test::Row9 row;
+  const auto trays = regularTrays(row);
+  const SchemeResult all = runRegularScheme(Scheme::kRegAll, row.grid, trays, row.start(),
+                                            row.goal(), StraightLineDistance());
+  const Plan& plan = all.rounds[0].plan;
+  const auto pred = [&](const Eigen::Vector2d& p, double, int tray_id, int j) {
+    const Eigen::Vector2d o = row.objectOffset(j);
+    const Eigen::Vector2d c = row.regionCentre(tray_id - 1) + Eigen::Vector2d(o.x(), 0.0);
+    const double a = 0.50 + 0.2 * (0.08 - o.y()), b = 0.30 + 0.25 * (0.08 - o.y());
+    const Eigen::Vector2d d = p - c;
+    return d.x() * d.x() / (a * a) + d.y() * d.y() / (b * b) <= 1.0;
+  };
+  ExecutionCheckOptions o;
+  o.sigma = 0.10;
+  o.trials = 10000;
+  ExecutionCheck r;
+  for (auto _ : state) r = checkExecution(plan, pred, o);
+  state.counters["stops"] = plan.stops.size();
+  state.counters["plan_success_centre"] = r.plan_success_centre;
+  state.counters["plan_success_centroid"] = r.plan_success_naive;
+  double mc = 0, mn = 0, centroid_off = 0;
+  for (size_t k = 0; k < r.stops.size(); ++k) {
+    mc += r.stops[k].success_centre / r.stops.size();
+    mn += r.stops[k].success_naive / r.stops.size();
+    centroid_off += (plan.stops[k].naive_position - plan.stops[k].position).norm() / r.stops.size();
+  }
+  state.counters["stop_success_centre"] = mc;
+  state.counters["stop_success_centroid"] = mn;
+  state.counters["centroid_offset_m"] = centroid_off;
+  state.counters["mean_radius_m"] = plan.meanInscribedRadius();
+}
+BENCHMARK(BM_ExecutionCheck)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+}  // namespace
+
+BENCHMARK_MAIN();
