@@ -261,6 +261,50 @@ void BM_ExecutionCheck(benchmark::State& state) {
 }
 BENCHMARK(BM_ExecutionCheck)->Unit(benchmark::kMillisecond)->Iterations(1);
 
+// Same check on asymmetric regions, where the centroid and the inscribed centre differ: each
+// tray's region is its ellipse plus a lobe (semi-axes 0.22 x 0.16 m) 0.16 m to the side and 0.34 m
+// further from the tray. Tray-level predicate: the base inside the continuous shape.
+void BM_ExecutionCheckLobed(benchmark::State& state) {
+  const test::Row9 row;
+  auto inside = [&](const Eigen::Vector2d& p, int i) {
+    const Eigen::Vector2d c = row.regionCentre(i);
+    const Eigen::Vector2d d1 = p - c, d2 = p - (c + Eigen::Vector2d(0.16, -0.34));
+    return d1.x() * d1.x() / (0.38 * 0.38) + d1.y() * d1.y() / (0.30 * 0.30) <= 1.0 ||
+           d2.x() * d2.x() / (0.22 * 0.22) + d2.y() * d2.y() / (0.16 * 0.16) <= 1.0;
+  };
+  std::vector<TrayTarget> targets;
+  for (int i = 0; i < row.kTrays; ++i) {
+    region::RegionMask m = row.trayMask(i);
+    m |=
+        test::ellipseMask(row.grid, row.regionCentre(i) + Eigen::Vector2d(0.16, -0.34), 0.22, 0.16);
+    targets.push_back({i + 1, m, row.kYaw, {}});
+  }
+  const Plan plan =
+      planSequence(row.grid, targets, row.start(), row.goal(), StraightLineDistance());
+  const auto pred = [&](const Eigen::Vector2d& p, double, int tray_id, int) {
+    return inside(p, tray_id - 1);
+  };
+  ExecutionCheckOptions o;
+  o.sigma = 0.10;
+  o.trials = 10000;
+  ExecutionCheck r;
+  for (auto _ : state) r = checkExecution(plan, pred, o);
+  state.counters["stops"] = plan.stops.size();
+  state.counters["plan_success_centre"] = r.plan_success_centre;
+  state.counters["plan_success_centroid"] = r.plan_success_naive;
+  double mc = 0, mn = 0, off = 0;
+  for (size_t k = 0; k < r.stops.size(); ++k) {
+    mc += r.stops[k].success_centre / r.stops.size();
+    mn += r.stops[k].success_naive / r.stops.size();
+    off += (plan.stops[k].naive_position - plan.stops[k].position).norm() / r.stops.size();
+  }
+  state.counters["stop_success_centre"] = mc;
+  state.counters["stop_success_centroid"] = mn;
+  state.counters["centroid_offset_m"] = off;
+  state.counters["mean_radius_m"] = plan.meanInscribedRadius();
+}
+BENCHMARK(BM_ExecutionCheckLobed)->Unit(benchmark::kMillisecond)->Iterations(1);
+
 }  // namespace
 
 BENCHMARK_MAIN();

@@ -97,5 +97,29 @@ TEST(PlanSequence, RouteGoesAroundATable) {
   EXPECT_NEAR(poly, plan.route_length, 1e-9);
 }
 
+TEST(PlanSequence, NaiveStopIsSnappedIntoTheRegion) {
+  // An annulus (0.20 .. 0.55 m): its centroid is the centre, outside the region; the naive stop is
+  // the member cell nearest to it, just beyond the inner radius.
+  const test::Row9 row;
+  const Eigen::Vector2d c = row.regionCentre(4);
+  region::RegionMask ring = test::discMask(row.grid, c, 0.55);
+  const region::RegionMask hole = test::discMask(row.grid, c, 0.20);
+  for (int i = 0; i < ring.size(); ++i)
+    if (hole.test(i)) ring.set(i, false);
+  const Plan plan = planSequence(row.grid, {{7, ring, row.kYaw, {}}}, row.start(), row.goal(),
+                                 StraightLineDistance());
+  ASSERT_EQ(plan.stops.size(), 1u);
+  const PlanStop& s = plan.stops[0];
+  const double dn = (s.naive_position - c).norm();
+  EXPECT_GT(dn, 0.20);
+  EXPECT_LT(dn, 0.20 + row.grid.step * 1.5);
+  const Eigen::Vector2d f = (s.naive_position - row.grid.cellCentre(0)) / row.grid.step;
+  EXPECT_TRUE(ring.test(
+      row.grid.index(static_cast<int>(std::lround(f.x())), static_cast<int>(std::lround(f.y())))));
+  // The inscribed circle sits in the ring: radius about half its width, centre mid-ring.
+  EXPECT_NEAR(s.inscribed_radius, 0.175, row.grid.step);
+  EXPECT_NEAR((s.position - c).norm(), 0.375, 2 * row.grid.step);
+}
+
 }  // namespace
 }  // namespace baseplan::plan
