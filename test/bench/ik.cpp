@@ -8,6 +8,7 @@
 //   per_query    CPU time per pose (iteration CPU time / kTargets; single-threaded work, so CPU
 //   time
 //                is robust to other load on the machine)
+//   per_solved   CPU time per solved pose (all the time spent / poses solved)
 //   candidates   mean configurations in the pose's voxel (query methods)
 //   empty_voxel  fraction of poses whose voxel holds no configuration (query methods)
 // Methods: query_only (voxel lookup, no refinement; success = voxel non-empty, approximate),
@@ -144,6 +145,9 @@ void report(benchmark::State& state, int solved, double candidates, int empty) {
   state.counters["success"] = solved / (passes * kTargets);
   state.counters["per_query"] = benchmark::Counter(
       kTargets, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  if (solved > 0)
+    state.counters["per_solved"] =
+        benchmark::Counter(solved, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   if (candidates >= 0) {
     state.counters["candidates"] = candidates / (passes * kTargets);
     state.counters["empty_voxel"] = empty / (passes * kTargets);

@@ -244,6 +244,9 @@ TEST(RefineIk, InvalidInput) {
   o.max_iterations = 0;
   EXPECT_NE(o.validate().find("max_iterations"), std::string::npos);
   o = RefineOptions{};
+  o.limit_penalty_weight = -1;
+  EXPECT_NE(o.validate().find("limit_penalty_weight"), std::string::npos);
+  o = RefineOptions{};
   o.position_tolerance = -1;
   EXPECT_NE(o.validate().find("position_tolerance"), std::string::npos);
 }
