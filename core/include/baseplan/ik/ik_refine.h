@@ -8,7 +8,9 @@
 // rotation vector [rad] and w = RefineOptions::orientation_weight [m/rad]. Levenberg-Marquardt with
 // the analytic Jacobian (geometric tip Jacobian mapped through the inverse left Jacobian of SO(3)).
 // Bounded joints are kept inside [lower, upper] by Ceres parameter bounds; continuous joints are
-// free during the solve and wrapped into [-pi, pi) afterwards.
+// free during the solve and wrapped into [-pi, pi) afterwards. When the seed's nearest solution
+// lies beyond a limit the bounded solve stalls; RefineOptions::limit_retry then walks the redundant
+// arm back inside the limits (see there).
 
 #include <Eigen/Geometry>
 #include <string>
@@ -39,11 +41,12 @@ struct RefineOptions {
 };
 
 enum class RefineStatus {
-  kConverged,     ///< both errors within tolerance; q within limits
-  kNotConverged,  ///< the solver stopped (local minimum, joint limit, iteration cap) above
-                  ///< tolerance
-  kInvalidInput,  ///< seed of the wrong size or not finite, or target not finite; q = seed, errors
-                  ///< inf
+  /// Both errors within tolerance; q within limits.
+  kConverged,
+  /// The solver stopped above tolerance (local minimum, joint limit, iteration cap).
+  kNotConverged,
+  /// Seed of the wrong size or not finite, or target not finite; q = seed, errors infinite.
+  kInvalidInput,
 };
 
 const char* toString(RefineStatus status);
