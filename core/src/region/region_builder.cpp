@@ -205,8 +205,11 @@ RegionSet computeRegions(const RegionProblem& problem, const RegionOptions& opti
     tr.domain = RegionMask(grid.size());
     const Eigen::Vector2d c = tray.X_MapTray.translation().head<2>();
     const double r = options.reach_radius + trayHalfDiagonal(tray);
-    for (int i = 0; i < grid.size(); ++i)
-      if ((grid.cellCentre(i) - c).norm() <= r) tr.domain.set(i);
+    const Eigen::Vector2d heading(std::cos(tr.yaw), std::sin(tr.yaw));
+    for (int i = 0; i < grid.size(); ++i) {
+      const Eigen::Vector2d d = c - grid.cellCentre(i);
+      if (d.norm() <= r && heading.dot(d) > 0) tr.domain.set(i);
+    }
     TrayWork w;
     w.tray = t;
     w.yaw = tr.yaw;
@@ -319,7 +322,7 @@ RegionSet computeRegions(const RegionProblem& problem, const RegionOptions& opti
         out.status = RegionStatus::kUnreachableObject;
         out.message = "object \"" + orr.object_id + "\" in tray \"" + orr.tray_id +
                       "\" cannot be grasped from any base position (" +
-                      std::to_string(grasp::GraspSet(problem.grasps[orr.global_object]).grasps.size()) +
+                      std::to_string(problem.grasps[orr.global_object].grasps.size()) +
                       " grasps tested)";
         break;
       }

@@ -208,6 +208,12 @@ CollisionScene::CollisionScene(std::shared_ptr<const robot::RobotModel> model,
       I.arm_shapes.push_back(s);
     }
   }
+  // Check the links nearest the tip first: the gripper and fingers, close to the tray and the
+  // neighbouring objects, collide most often, so rejected configurations are rejected early.
+  std::stable_sort(I.arm_shapes.begin(), I.arm_shapes.end(), [&](int a, int b) {
+    return M.firstArmJointAbove(I.geometry.shapes[a].link) >
+           M.firstArmJointAbove(I.geometry.shapes[b].link);
+  });
   // Fingers: links hanging from the tip by a movable joint that is not an arm joint.
   I.finger_of_link.assign(M.links().size(), -1);
   for (int l = 0; l < static_cast<int>(M.links().size()); ++l) {
@@ -296,5 +302,22 @@ int CollisionScene::primitiveCount() const {
 }
 std::uint64_t CollisionScene::selfCacheHits() const { return impl_->cache_hits.load(); }
 std::uint64_t CollisionScene::selfCacheFills() const { return impl_->cache_fills.load(); }
+
+std::shared_ptr<const robot::RobotModel> loadScenarioRobot(const Scenario& scenario) {
+  robot::RobotModelOptions options;
+  options.fixed_joint_values["torso_lift_joint"] = scenario.robot.torso_height;
+  return robot::RobotModel::fromUrdfFile(scenario.robot.urdf, options);
+}
+
+std::shared_ptr<const CollisionScene> makeCollisionScene(
+    std::shared_ptr<const robot::RobotModel> model, const Scenario& scenario,
+    std::uint64_t config_id_count) {
+  AllowedCollisions allowed;
+  if (!scenario.robot.allowed_collisions.empty())
+    allowed = AllowedCollisions::load(scenario.robot.allowed_collisions, *model);
+  CollisionOptions options;
+  options.config_id_count = config_id_count;
+  return std::make_shared<CollisionScene>(std::move(model), scenario, std::move(allowed), options);
+}
 
 }  // namespace baseplan::scene

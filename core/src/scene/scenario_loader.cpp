@@ -139,7 +139,7 @@ class Reader {
       out.push_back(string(n[i], field + "[" + std::to_string(i) + "]"));
     return out;
   }
-  const YAML::Node& sequence(const YAML::Node& n, const std::string& field) const {
+  YAML::Node sequence(const YAML::Node& n, const std::string& field) const {
     if (!n.IsSequence()) fail(field, "a list", show(n));
     return n;
   }

@@ -14,7 +14,8 @@
 // before any collision work.
 //
 // Sampling area per tray: the cells within reach_radius + half the tray's diagonal of the tray
-// centre (reach_radius: the database's horizontal reach, ReachabilityDb::maxHorizontalReach()).
+// centre (reach_radius: the database's horizontal reach, ReachabilityDb::maxHorizontalReach()) from
+// which the tray centre lies ahead of the base (positive component along the base heading).
 // The grid covers every computed tray's area; its origin is snapped to multiples of the step.
 //
 // Parallel over (tray, grid row) with std::thread; each cell's answer is independent of the others, so

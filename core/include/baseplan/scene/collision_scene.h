@@ -63,4 +63,14 @@ class CollisionScene final : public region::ConfigurationChecker {
   std::unique_ptr<Impl> impl_;
 };
 
+/// The scenario's robot: its URDF with the torso held at robot.torso_height (the database must be
+/// built for the same value; the model hash differs otherwise). Throws InputError.
+std::shared_ptr<const robot::RobotModel> loadScenarioRobot(const Scenario& scenario);
+
+/// A CollisionScene for the scenario with its allowed-collision list (none when the scenario names
+/// none) and a self-collision cache for `config_id_count` configuration ids.
+std::shared_ptr<const CollisionScene> makeCollisionScene(
+    std::shared_ptr<const robot::RobotModel> model, const Scenario& scenario,
+    std::uint64_t config_id_count = 0);
+
 }  // namespace baseplan::scene

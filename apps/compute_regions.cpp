@@ -1,0 +1,144 @@
+// compute_regions --scenario FILE --out DIR [--ik query|kdl] [--db FILE] [--grid-step 0.02]
+// Computes every object's and tray's base region of a scenario and writes DIR/regions.json,
+// DIR/regions.png (all trays) and DIR/objects_<tray>.png (per tray: how many objects each cell
+// reaches). Progress on stderr; last, on stdout, one JSON line with cells, areas and seconds.
+// Parsing and printing only; the work is in baseplan::region / scene / reach / ik.
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "baseplan/common/error.h"
+#include "baseplan/ik/kdl_ik_solver.h"
+#include "baseplan/reach/db_ik_query.h"
+#include "baseplan/reach/reachability_db.h"
+#include "baseplan/region/filtered_ik.h"
+#include "baseplan/region/region_builder.h"
+#include "baseplan/region/region_io.h"
+#include "baseplan/scene/collision_scene.h"
+#include "baseplan/scene/scenario_loader.h"
+
+namespace bp = baseplan;
+
+int main(int argc, char** argv) {
+  CLI::App app{"Base regions (per object and per tray) of a scenario"};
+  std::string scenario_path, out_dir, ik_name = "query", db_path;
+  double grid_step = 0.02, db_step = 0.6, db_xyz = 0.2, db_rpy = 0.5;
+  int threads = 0;
+  bool neighbourhood = false;
+  bp::ik::KdlIkOptions kdl_options;
+  kdl_options.max_attempts = 10;
+  app.add_option("--scenario", scenario_path, "scenario YAML")->required();
+  app.add_option("--out", out_dir, "output folder (created)")->required();
+  app.add_option("--ik", ik_name, "query (the database's IK query: the grasp's voxel), query_filtered (the voxel's "
+                 "neighbourhood, configurations within one voxel size of the grasp) or kdl (KDL LMA "
+                 "solver)")
+      ->check(CLI::IsMember({"query", "query_filtered", "kdl"}))
+      ->capture_default_str();
+  app.add_option("--db", db_path,
+                 "reachability database file; without it a coarse one is built in memory "
+                 "(--db-step, --db-xyz, --db-rpy)");
+  app.add_option("--db-step", db_step, "joint step of the in-memory database [rad]")
+      ->capture_default_str();
+  app.add_option("--db-xyz", db_xyz, "voxel size of the in-memory database [m]")
+      ->capture_default_str();
+  app.add_option("--db-rpy", db_rpy, "voxel angle of the in-memory database [rad]")
+      ->capture_default_str();
+  app.add_option("--grid-step", grid_step, "base grid step [m]")->capture_default_str();
+  app.add_flag("--neighbourhood", neighbourhood,
+               "IK query: also the 3^6 - 1 neighbouring voxels of each grasp");
+  app.add_option("--kdl-attempts", kdl_options.max_attempts, "KDL: LMA solves per grasp at most")
+      ->capture_default_str();
+  app.add_option("--threads", threads, "threads (0: all cores)")->capture_default_str();
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+  try {
+    const auto t0 = std::chrono::steady_clock::now();
+    const bp::scene::Scenario scenario = bp::scene::loadScenario(scenario_path);
+    const auto model = bp::scene::loadScenarioRobot(scenario);
+    std::shared_ptr<const bp::reach::ReachabilityDb> db;
+    if (!db_path.empty()) {
+      std::cerr << "loading " << db_path << "\n";
+      db = bp::reach::ReachabilityDb::load(db_path, model);
+    } else {
+      bp::reach::DbBuildOptions o;
+      o.joint_step = db_step;
+      o.voxels.xyz_resolution = db_xyz;
+      o.voxels.rpy_resolution = db_rpy;
+      std::cerr << "building an in-memory database (step " << db_step << ")\n";
+      db = bp::reach::ReachabilityDb::build(model, o);
+    }
+    const auto checker = bp::scene::makeCollisionScene(model, scenario, db->jointGrid().size());
+    std::unique_ptr<bp::ik::IkSolver> ik;
+    std::unique_ptr<bp::ik::IkSolver> inner, kdl;
+    if (ik_name == "kdl") {
+      // KDL solves only where the database's voxel neighbourhood is non-empty.
+      kdl = std::make_unique<bp::ik::KdlIkSolver>(model, kdl_options);
+      inner = std::make_unique<bp::reach::DbIkQuery>(db, true);
+      ik = std::make_unique<bp::region::PrefilteredIk>(*kdl, *inner);
+    } else if (ik_name == "query") {
+      ik = std::make_unique<bp::reach::DbIkQuery>(db, neighbourhood);
+    } else {
+      // query_filtered: the voxel neighbourhood, keeping configurations within one voxel size.
+      inner = std::make_unique<bp::reach::DbIkQuery>(db, true);
+      ik = std::make_unique<bp::region::FilteredIk>(*inner, model,
+                                                    db->voxelGrid().xyz_resolution,
+                                                    db->voxelGrid().rpy_resolution);
+    }
+
+    bp::region::RegionProblem problem;
+    problem.scenario = &scenario;
+    problem.grasps = bp::region::modelBasedGrasps(scenario);
+    problem.ik = ik.get();
+    problem.checker = checker.get();
+    bp::region::RegionOptions options;
+    options.grid_step = grid_step;
+    options.reach_radius = db->maxHorizontalReach();
+    options.threads = threads;
+    int last = -1;
+    options.progress = [&](double f) {
+      const int pct = static_cast<int>(100 * f);
+      if (pct / 10 != last / 10) std::cerr << "regions: " << pct << "%\n";
+      last = pct;
+    };
+    const bp::region::RegionSet regions = bp::region::computeRegions(problem, options);
+
+    std::filesystem::create_directories(out_dir);
+    bp::region::writeRegionsJson(out_dir + "/regions.json", regions, scenario);
+    bp::region::writeRegionsPng(out_dir + "/regions.png", regions, scenario);
+    for (const auto& t : regions.trays) {
+      bp::region::RegionImageOptions io;
+      io.object_tray = t.tray;
+      bp::region::writeRegionsPng(out_dir + "/objects_" + t.tray_id + ".png", regions, scenario,
+                                  io);
+    }
+    if (regions.status != bp::region::RegionStatus::kOk)
+      std::cerr << "warning: " << regions.message << "\n";
+
+    nlohmann::json summary;
+    summary["scenario"] = scenario.name;
+    summary["ik"] = ik->name();
+    summary["status"] = bp::region::toString(regions.status);
+    summary["message"] = regions.message;
+    summary["grid_cells"] = regions.grid.size();
+    summary["cells_sampled"] = regions.counts.cells;
+    summary["candidates"] = regions.counts.candidates;
+    nlohmann::json areas = nlohmann::json::object();
+    for (const auto& t : regions.trays) areas[t.tray_id] = regions.area(t.mask);
+    summary["tray_area_m2"] = areas;
+    summary["region_seconds"] = regions.seconds;
+    summary["threads"] = regions.threads;
+    summary["seconds"] =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::cout << summary.dump() << std::endl;
+    return regions.status == bp::region::RegionStatus::kOk ? 0 : 3;
+  } catch (const bp::InputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  }
+}

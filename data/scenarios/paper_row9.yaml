@@ -1,0 +1,161 @@
+# The paper's Table I/II setting: 9 trays 0.4 x 0.3 x 0.1 m in a row, 0.5 m apart centre to
+# centre, 12 box objects per tray in a 3 x 4 grid, one top-down grasp per object.
+name: paper_row9
+robot:
+  urdf: ../robots/fetch/fetch.urdf
+  allowed_collisions: ../robots/fetch/allowed_collisions.yaml
+  torso_height: 0.0   # own choice: the torso held down, as the default reachability database (torso 0)
+# One top-down grasp per object (the paper: "every object is provided with one candidate grasp"):
+# fingers closing across the object's 0.04 m side (the tray's x), 0.01 m clearance each side,
+# fingertips 0.02 m below the top face.
+grasps: {max_opening: 0.1, clearance: 0.01, depth: 0.02, top_down: true, yaw_count: 1, side: false,
+         max_grasps: 1}
+# Trays: 0.4 x 0.3 x 0.1 m (the paper), walls and floor 0.01 m (own choice), on a workbench.
+# Tray frame: origin at the centre of the floor's top surface, x along the 0.4 m side. Each tray has yaw
+# -pi/2, so its x runs along Map -y and the robot (default approach: facing the tray's +y) works with
+# base yaw 0, looking along Map +x at the trays' long side.
+# Workbench: a solid block (leg: 0), top surface 0.55 m high (own choice: the paper does not give it;
+# with the torso down Fetch's shoulder is at about 0.79 m, and top-down grasps into 0.1 m deep trays on
+# a 0.55 m bench are well inside its workspace). Front edge at Map x = 0.45; tray centres at x = 0.62.
+# Objects: 12 boxes 0.04 x 0.06 x 0.05 m per tray in a 3 x 4 grid (own choice of size and pitch:
+# columns 0.08 m apart along the tray's x, rows 0.09 m apart along y, so that the open fingers and the
+# 0.126 m wide palm clear the neighbours and the walls).
+tables:
+  - {id: bench, pose: [0.75, 0.0, 0.55], size: [0.6, 5.0], leg: 0}
+trays:
+  - id: tray1
+    pose: [0.62, -2.00, 0.56, 0, 0, -1.5707963267948966]
+    objects:
+      - {id: o1, pose: [-0.12, -0.09, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o2, pose: [-0.04, -0.09, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o3, pose: [0.04, -0.09, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o4, pose: [0.12, -0.09, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o5, pose: [-0.12, 0.00, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o6, pose: [-0.04, 0.00, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o7, pose: [0.04, 0.00, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o8, pose: [0.12, 0.00, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o9, pose: [-0.12, 0.09, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o10, pose: [-0.04, 0.09, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o11, pose: [0.04, 0.09, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o12, pose: [0.12, 0.09, 0.025], size: [0.04, 0.06, 0.05]}
+  - id: tray2
+    pose: [0.62, -1.50, 0.56, 0, 0, -1.5707963267948966]
+    objects:
+      - {id: o1, pose: [-0.12, -0.09, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o2, pose: [-0.04, -0.09, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o3, pose: [0.04, -0.09, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o4, pose: [0.12, -0.09, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o5, pose: [-0.12, 0.00, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o6, pose: [-0.04, 0.00, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o7, pose: [0.04, 0.00, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o8, pose: [0.12, 0.00, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o9, pose: [-0.12, 0.09, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o10, pose: [-0.04, 0.09, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o11, pose: [0.04, 0.09, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o12, pose: [0.12, 0.09, 0.025], size: [0.04, 0.06, 0.05]}
+  - id: tray3
+    pose: [0.62, -1.00, 0.56, 0, 0, -1.5707963267948966]
+    objects:
+      - {id: o1, pose: [-0.12, -0.09, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o2, pose: [-0.04, -0.09, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o3, pose: [0.04, -0.09, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o4, pose: [0.12, -0.09, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o5, pose: [-0.12, 0.00, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o6, pose: [-0.04, 0.00, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o7, pose: [0.04, 0.00, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o8, pose: [0.12, 0.00, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o9, pose: [-0.12, 0.09, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o10, pose: [-0.04, 0.09, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o11, pose: [0.04, 0.09, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o12, pose: [0.12, 0.09, 0.025], size: [0.04, 0.06, 0.05]}
+  - id: tray4
+    pose: [0.62, -0.50, 0.56, 0, 0, -1.5707963267948966]
+    objects:
+      - {id: o1, pose: [-0.12, -0.09, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o2, pose: [-0.04, -0.09, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o3, pose: [0.04, -0.09, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o4, pose: [0.12, -0.09, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o5, pose: [-0.12, 0.00, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o6, pose: [-0.04, 0.00, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o7, pose: [0.04, 0.00, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o8, pose: [0.12, 0.00, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o9, pose: [-0.12, 0.09, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o10, pose: [-0.04, 0.09, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o11, pose: [0.04, 0.09, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o12, pose: [0.12, 0.09, 0.025], size: [0.04, 0.06, 0.05]}
+  - id: tray5
+    pose: [0.62, 0.00, 0.56, 0, 0, -1.5707963267948966]
+    objects:
+      - {id: o1, pose: [-0.12, -0.09, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o2, pose: [-0.04, -0.09, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o3, pose: [0.04, -0.09, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o4, pose: [0.12, -0.09, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o5, pose: [-0.12, 0.00, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o6, pose: [-0.04, 0.00, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o7, pose: [0.04, 0.00, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o8, pose: [0.12, 0.00, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o9, pose: [-0.12, 0.09, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o10, pose: [-0.04, 0.09, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o11, pose: [0.04, 0.09, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o12, pose: [0.12, 0.09, 0.025], size: [0.04, 0.06, 0.05]}
+  - id: tray6
+    pose: [0.62, 0.50, 0.56, 0, 0, -1.5707963267948966]
+    objects:
+      - {id: o1, pose: [-0.12, -0.09, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o2, pose: [-0.04, -0.09, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o3, pose: [0.04, -0.09, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o4, pose: [0.12, -0.09, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o5, pose: [-0.12, 0.00, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o6, pose: [-0.04, 0.00, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o7, pose: [0.04, 0.00, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o8, pose: [0.12, 0.00, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o9, pose: [-0.12, 0.09, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o10, pose: [-0.04, 0.09, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o11, pose: [0.04, 0.09, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o12, pose: [0.12, 0.09, 0.025], size: [0.04, 0.06, 0.05]}
+  - id: tray7
+    pose: [0.62, 1.00, 0.56, 0, 0, -1.5707963267948966]
+    objects:
+      - {id: o1, pose: [-0.12, -0.09, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o2, pose: [-0.04, -0.09, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o3, pose: [0.04, -0.09, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o4, pose: [0.12, -0.09, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o5, pose: [-0.12, 0.00, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o6, pose: [-0.04, 0.00, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o7, pose: [0.04, 0.00, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o8, pose: [0.12, 0.00, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o9, pose: [-0.12, 0.09, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o10, pose: [-0.04, 0.09, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o11, pose: [0.04, 0.09, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o12, pose: [0.12, 0.09, 0.025], size: [0.04, 0.06, 0.05]}
+  - id: tray8
+    pose: [0.62, 1.50, 0.56, 0, 0, -1.5707963267948966]
+    objects:
+      - {id: o1, pose: [-0.12, -0.09, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o2, pose: [-0.04, -0.09, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o3, pose: [0.04, -0.09, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o4, pose: [0.12, -0.09, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o5, pose: [-0.12, 0.00, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o6, pose: [-0.04, 0.00, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o7, pose: [0.04, 0.00, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o8, pose: [0.12, 0.00, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o9, pose: [-0.12, 0.09, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o10, pose: [-0.04, 0.09, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o11, pose: [0.04, 0.09, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o12, pose: [0.12, 0.09, 0.025], size: [0.04, 0.06, 0.05]}
+  - id: tray9
+    pose: [0.62, 2.00, 0.56, 0, 0, -1.5707963267948966]
+    objects:
+      - {id: o1, pose: [-0.12, -0.09, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o2, pose: [-0.04, -0.09, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o3, pose: [0.04, -0.09, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o4, pose: [0.12, -0.09, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o5, pose: [-0.12, 0.00, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o6, pose: [-0.04, 0.00, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o7, pose: [0.04, 0.00, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o8, pose: [0.12, 0.00, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o9, pose: [-0.12, 0.09, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o10, pose: [-0.04, 0.09, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o11, pose: [0.04, 0.09, 0.025], size: [0.04, 0.06, 0.05]}
+      - {id: o12, pose: [0.12, 0.09, 0.025], size: [0.04, 0.06, 0.05]}
+sigma: 0.1   # the paper's base positioning uncertainty
