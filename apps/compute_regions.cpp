@@ -31,9 +31,11 @@ int main(int argc, char** argv) {
   kdl_options.max_attempts = 10;
   app.add_option("--scenario", scenario_path, "scenario YAML")->required();
   app.add_option("--out", out_dir, "output folder (created)")->required();
-  app.add_option("--ik", ik_name, "query (the database's IK query: the grasp's voxel), query_filtered (the voxel's "
-                 "neighbourhood, configurations within one voxel size of the grasp) or kdl (KDL LMA "
-                 "solver)")
+  app.add_option(
+         "--ik", ik_name,
+         "query (the database's IK query: the grasp's voxel), query_filtered (the voxel's "
+         "neighbourhood, configurations within one voxel size of the grasp) or kdl (KDL LMA "
+         "solver)")
       ->check(CLI::IsMember({"query", "query_filtered", "kdl"}))
       ->capture_default_str();
   app.add_option("--db", db_path,
@@ -86,8 +88,7 @@ int main(int argc, char** argv) {
     } else {
       // query_filtered: the voxel neighbourhood, keeping configurations within one voxel size.
       inner = std::make_unique<bp::reach::DbIkQuery>(db, true);
-      ik = std::make_unique<bp::region::FilteredIk>(*inner, model,
-                                                    db->voxelGrid().xyz_resolution,
+      ik = std::make_unique<bp::region::FilteredIk>(*inner, model, db->voxelGrid().xyz_resolution,
                                                     db->voxelGrid().rpy_resolution);
     }
 

@@ -15,7 +15,8 @@ struct Candidate {
   int kind = 0;  // 0 top-down, 1 side
 };
 
-Eigen::Isometry3d frame(const Eigen::Vector3d& x, const Eigen::Vector3d& y, const Eigen::Vector3d& p) {
+Eigen::Isometry3d frame(const Eigen::Vector3d& x, const Eigen::Vector3d& y,
+                        const Eigen::Vector3d& p) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.linear().col(0) = x;
   X.linear().col(1) = y;
@@ -84,10 +85,11 @@ GraspSet cuboidGrasps(const std::string& object_id, const Eigen::Vector3d& size,
       }
     }
   }
-  std::stable_sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
-    if (a.kind != b.kind) return a.kind < b.kind;
-    return a.grasp.opening_width < b.grasp.opening_width;
-  });
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const Candidate& a, const Candidate& b) {
+                     if (a.kind != b.kind) return a.kind < b.kind;
+                     return a.grasp.opening_width < b.grasp.opening_width;
+                   });
   GraspSet set;
   set.object_id = object_id;
   for (const Candidate& c : candidates) {

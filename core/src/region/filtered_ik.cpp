@@ -13,10 +13,9 @@ FilteredIk::FilteredIk(const ik::IkSolver& inner, std::shared_ptr<const robot::R
       position_tolerance_(position_tolerance),
       rotation_tolerance_(rotation_tolerance) {
   if (!(position_tolerance > 0) || !(rotation_tolerance > 0))
-    throw InputError::field("FilteredIk", "position_tolerance, rotation_tolerance",
-                            "two positive numbers",
-                            std::to_string(position_tolerance) + ", " +
-                                std::to_string(rotation_tolerance));
+    throw InputError::field(
+        "FilteredIk", "position_tolerance, rotation_tolerance", "two positive numbers",
+        std::to_string(position_tolerance) + ", " + std::to_string(rotation_tolerance));
 }
 
 bool FilteredIk::forEachCandidate(

@@ -14,9 +14,7 @@
 namespace baseplan::region {
 namespace {
 
-double trayHalfDiagonal(const scene::Tray& t) {
-  return 0.5 * std::hypot(t.size.x(), t.size.y());
-}
+double trayHalfDiagonal(const scene::Tray& t) { return 0.5 * std::hypot(t.size.x(), t.size.y()); }
 
 std::vector<int> trayList(const scene::Scenario& s, const RegionOptions& o) {
   if (!o.trays.empty()) return o.trays;
@@ -137,8 +135,10 @@ BaseGrid makeBaseGrid(const scene::Scenario& scenario, const RegionOptions& opti
   BaseGrid g;
   g.step = options.grid_step;
   const double s = options.grid_step;
-  const long ix0 = static_cast<long>(std::floor(x0 / s)), ix1 = static_cast<long>(std::ceil(x1 / s));
-  const long iy0 = static_cast<long>(std::floor(y0 / s)), iy1 = static_cast<long>(std::ceil(y1 / s));
+  const long ix0 = static_cast<long>(std::floor(x0 / s)),
+             ix1 = static_cast<long>(std::ceil(x1 / s));
+  const long iy0 = static_cast<long>(std::floor(y0 / s)),
+             iy1 = static_cast<long>(std::ceil(y1 / s));
   g.origin_x = ix0 * s;
   g.origin_y = iy0 * s;
   g.nx = static_cast<int>(ix1 - ix0 + 1);
@@ -171,8 +171,8 @@ bool objectGraspableAt(const RegionProblem& problem, const Eigen::Isometry3d& X_
   if (!problem.checker->isBaseCollisionFree(X_MapBase, scratch)) return false;
   const int global = s.globalObjectIndex(tray, object);
   LocalCounts counts;
-  return graspableByArm(problem, X_MapBase, mapGrasps(problem, tray, object), problem.grasps[global],
-                        global, scratch, counts, witness);
+  return graspableByArm(problem, X_MapBase, mapGrasps(problem, tray, object),
+                        problem.grasps[global], global, scratch, counts, witness);
 }
 
 RegionSet computeRegions(const RegionProblem& problem, const RegionOptions& options) {
@@ -231,8 +231,8 @@ RegionSet computeRegions(const RegionProblem& problem, const RegionOptions& opti
 
   // Work items: (tray slot, grid row). Each item writes only its own cells.
   const int items = static_cast<int>(work.size()) * grid.ny;
-  int threads = options.threads > 0 ? options.threads
-                                    : std::max(1u, std::thread::hardware_concurrency());
+  int threads =
+      options.threads > 0 ? options.threads : std::max(1u, std::thread::hardware_concurrency());
   threads = std::max(1, std::min(threads, items));
   out.threads = threads;
   std::atomic<int> next{0}, done{0};
@@ -280,8 +280,9 @@ RegionSet computeRegions(const RegionProblem& problem, const RegionOptions& opti
             continue;
           }
           ObjectRegion& orr = out.objects[w.objects[k]];
-          if (graspableByArm(problem, X_MapBase, w.X_MapGrasps[k], problem.grasps[orr.global_object],
-                             orr.global_object, *scratch, counts, nullptr)) {
+          if (graspableByArm(problem, X_MapBase, w.X_MapGrasps[k],
+                             problem.grasps[orr.global_object], orr.global_object, *scratch, counts,
+                             nullptr)) {
             orr.mask.set(cell);  // distinct cells per item: no two threads write the same byte
             ++counts.c.graspable;
           }

@@ -12,10 +12,9 @@ namespace {
 
 cv::Scalar trayColour(int i) {
   // Distinct hues (BGR).
-  static const cv::Scalar palette[] = {{230, 25, 75},  {60, 180, 75},  {0, 130, 200},
-                                       {245, 130, 48}, {145, 30, 180}, {70, 240, 240},
-                                       {240, 50, 230}, {128, 128, 0},  {0, 0, 128},
-                                       {170, 110, 40}};
+  static const cv::Scalar palette[] = {
+      {230, 25, 75},  {60, 180, 75},  {0, 130, 200}, {245, 130, 48}, {145, 30, 180},
+      {70, 240, 240}, {240, 50, 230}, {128, 128, 0}, {0, 0, 128},    {170, 110, 40}};
   return palette[i % 10];
 }
 
@@ -43,8 +42,9 @@ RegionMask decodeRle(const std::vector<int>& runs, int size) {
   bool value = false;
   for (int run : runs) {
     if (run < 0 || i + run > size)
-      throw InputError::field("decodeRle", "runs", "non-negative runs adding up to " +
-                              std::to_string(size), "more cells");
+      throw InputError::field("decodeRle", "runs",
+                              "non-negative runs adding up to " + std::to_string(size),
+                              "more cells");
     for (int k = 0; k < run; ++k) mask.set(i++, value);
     value = !value;
   }

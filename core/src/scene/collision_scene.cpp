@@ -72,14 +72,15 @@ struct CollisionScene::Impl {
   std::unique_ptr<fcl::CollisionObjectd> octree_object;
   fcl::AABBd octree_aabb;
 
-  std::vector<int> base_shapes, arm_shapes;             // indices into geometry.shapes
-  std::vector<Eigen::Isometry3d> X_RootShape_fixed;     // per shape; valid for base shapes
-  std::vector<std::pair<int, int>> self_pairs;          // link pairs that can change with the arm
-  bool static_self_collision = false;                   // fixed links collide with each other
-  std::vector<int> finger_of_link;                      // per link: index into fingers or -1
+  std::vector<int> base_shapes, arm_shapes;          // indices into geometry.shapes
+  std::vector<Eigen::Isometry3d> X_RootShape_fixed;  // per shape; valid for base shapes
+  std::vector<std::pair<int, int>> self_pairs;       // link pairs that can change with the arm
+  bool static_self_collision = false;                // fixed links collide with each other
+  std::vector<int> finger_of_link;                   // per link: index into fingers or -1
   std::vector<FingerLink> fingers;
 
-  std::unique_ptr<std::atomic<std::uint32_t>[]> self_cache;  // 2 bits per config: 0 ?, 1 free, 2 hit
+  std::unique_ptr<std::atomic<std::uint32_t>[]>
+      self_cache;  // 2 bits per config: 0 ?, 1 free, 2 hit
   mutable std::atomic<std::uint64_t> cache_hits{0}, cache_fills{0};
 
   Impl(std::shared_ptr<const robot::RobotModel> m, const CollisionOptions& o)
@@ -96,7 +97,8 @@ struct CollisionScene::Impl {
   bool selfFree(const robot::RobotData& data) const {
     if (static_self_collision) return false;
     for (const auto& [a, b] : self_pairs)
-      if (detail::linksCollide(geometry, a, data.X_RootLink[a], b, data.X_RootLink[b])) return false;
+      if (detail::linksCollide(geometry, a, data.X_RootLink[a], b, data.X_RootLink[b]))
+        return false;
     return true;
   }
 
@@ -288,8 +290,8 @@ bool CollisionScene::isArmCollisionFree(const Eigen::Isometry3d& X_MapBase,
     const int f = I.finger_of_link[rs.link];
     if (f >= 0 && grasp.opening_width >= 0) {
       const FingerLink& F = I.fingers[f];
-      const double v = std::clamp(0.5 * (grasp.opening_width - I.options.closed_finger_gap),
-                                  F.lower, F.upper);
+      const double v =
+          std::clamp(0.5 * (grasp.opening_width - I.options.closed_finger_gap), F.lower, F.upper);
       X_RootLink = X_RootLink * Eigen::Translation3d((v - F.held) * F.axis);
     }
     if (I.shapeHitsScene(s, shape, X_MapBase * X_RootLink * rs.X_LinkShape, exclude)) return false;

@@ -32,8 +32,8 @@ std::shared_ptr<fcl::CollisionGeometryd> makeGeometry(const robot::CollisionShap
 bool linksCollide(const RobotGeometry& geometry, int a, const Eigen::Isometry3d& X_WA, int b,
                   const Eigen::Isometry3d& X_WB);
 
-/// Links connected by one joint, skipping links without collision geometry (a link's nearest ancestor
-/// with geometry counts as its parent).
+/// Links connected by one joint, skipping links without collision geometry (a link's nearest
+/// ancestor with geometry counts as its parent).
 std::vector<std::pair<int, int>> adjacentLinkPairs(const robot::RobotModel& model,
                                                    const RobotGeometry& geometry);
 

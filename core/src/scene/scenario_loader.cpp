@@ -177,7 +177,8 @@ Tray readTray(const Reader& r, const YAML::Node& n, const std::string& f) {
   t.id = r.string(r.required(n, "id", f), f + ".id");
   t.X_MapTray = r.pose(r.required(n, "pose", f), f + ".pose");
   if (n["size"]) t.size = r.positiveSize3(n["size"], f + ".size");
-  if (n["wall_thickness"]) t.wall_thickness = r.positive(n["wall_thickness"], f + ".wall_thickness");
+  if (n["wall_thickness"])
+    t.wall_thickness = r.positive(n["wall_thickness"], f + ".wall_thickness");
   if (n["floor_thickness"])
     t.floor_thickness = r.positive(n["floor_thickness"], f + ".floor_thickness");
   if (n["approach_yaw"]) t.approach_yaw = r.number(n["approach_yaw"], f + ".approach_yaw");
@@ -222,8 +223,9 @@ Scenario read(const YAML::Node& root, const Reader& r, const std::string& defaul
     s.robot.torso_height = r.nonNegative(robot["torso_height"], "robot.torso_height");
 
   if (const YAML::Node g = root["grasps"]) {
-    r.checkKeys(g, "grasps",
-                {"max_opening", "clearance", "depth", "top_down", "yaw_count", "side", "max_grasps"});
+    r.checkKeys(
+        g, "grasps",
+        {"max_opening", "clearance", "depth", "top_down", "yaw_count", "side", "max_grasps"});
     auto& o = s.grasps;
     if (g["max_opening"]) o.max_opening = r.positive(g["max_opening"], "grasps.max_opening");
     if (g["clearance"]) o.clearance = r.nonNegative(g["clearance"], "grasps.clearance");

@@ -6,8 +6,8 @@
 namespace baseplan::scene {
 namespace {
 
-BoxShape box(const std::string& id, const Eigen::Isometry3d& X_WFrame, const Eigen::Vector3d& centre,
-             const Eigen::Vector3d& size) {
+BoxShape box(const std::string& id, const Eigen::Isometry3d& X_WFrame,
+             const Eigen::Vector3d& centre, const Eigen::Vector3d& size) {
   BoxShape b;
   b.id = id;
   b.X_MapBox = X_WFrame * Eigen::Translation3d(centre);
@@ -62,11 +62,12 @@ std::vector<BoxShape> Table::parts() const {
   std::vector<BoxShape> parts;
   const double height = X_MapTable.translation().z();
   if (leg <= 0) {
-    parts.push_back(box(id + "/block", X_MapTable, {0, 0, -0.5 * height}, {size.x(), size.y(), height}));
+    parts.push_back(
+        box(id + "/block", X_MapTable, {0, 0, -0.5 * height}, {size.x(), size.y(), height}));
     return parts;
   }
-  parts.push_back(box(id + "/top", X_MapTable, {0, 0, -0.5 * thickness},
-                      {size.x(), size.y(), thickness}));
+  parts.push_back(
+      box(id + "/top", X_MapTable, {0, 0, -0.5 * thickness}, {size.x(), size.y(), thickness}));
   const double leg_h = height - thickness;
   for (int sx : {-1, 1})
     for (int sy : {-1, 1}) {
@@ -82,7 +83,8 @@ std::vector<BoxShape> Shelf::parts() const {
   const double D = size.x(), W = size.y(), H = size.z(), t = thickness;
   parts.push_back(box(id + "/side_-y", X_MapShelf, {0, -0.5 * W + 0.5 * t, 0.5 * H}, {D, t, H}));
   parts.push_back(box(id + "/side_+y", X_MapShelf, {0, 0.5 * W - 0.5 * t, 0.5 * H}, {D, t, H}));
-  parts.push_back(box(id + "/back", X_MapShelf, {0.5 * D - 0.5 * t, 0, 0.5 * H}, {t, W - 2 * t, H}));
+  parts.push_back(
+      box(id + "/back", X_MapShelf, {0.5 * D - 0.5 * t, 0, 0.5 * H}, {t, W - 2 * t, H}));
   parts.push_back(box(id + "/top", X_MapShelf, {0, 0, H - 0.5 * t}, {D, W - 2 * t, t}));
   for (double h : board_heights)
     parts.push_back(box(id + "/board", X_MapShelf, {0, 0, h - 0.5 * t}, {D - t, W - 2 * t, t}));
@@ -123,7 +125,8 @@ std::string Scenario::validate() const {
     const Tray& t = trays[i];
     const std::string f = "trays[" + std::to_string(i) + "]";
     if (t.id.empty()) return f + ".id: expected a non-empty string, got \"\"";
-    if (!tray_ids.insert(t.id).second) return f + ".id: expected a unique id, got duplicate \"" + t.id + "\"";
+    if (!tray_ids.insert(t.id).second)
+      return f + ".id: expected a unique id, got duplicate \"" + t.id + "\"";
     if (!(t.size.minCoeff() > 0) || !t.size.allFinite())
       return f + ".size: expected three positive numbers, got " + vec(t.size);
     if (!(t.wall_thickness > 0) || 2 * t.wall_thickness >= std::min(t.size.x(), t.size.y()))
@@ -142,9 +145,11 @@ std::string Scenario::validate() const {
       if (!(o.size.minCoeff() > 0) || !o.size.allFinite())
         return g + ".size: expected three positive numbers, got " + vec(o.size);
       const Eigen::Vector3d p = o.X_TrayObject.translation();
-      const double hx = 0.5 * t.size.x() - t.wall_thickness, hy = 0.5 * t.size.y() - t.wall_thickness;
+      const double hx = 0.5 * t.size.x() - t.wall_thickness,
+                   hy = 0.5 * t.size.y() - t.wall_thickness;
       if (std::abs(p.x()) > hx || std::abs(p.y()) > hy || p.z() < 0)
-        return g + ".pose: expected the object centre inside the tray (|x| <= " + std::to_string(hx) +
+        return g +
+               ".pose: expected the object centre inside the tray (|x| <= " + std::to_string(hx) +
                ", |y| <= " + std::to_string(hy) + ", z >= 0), got " + vec(p);
     }
     for (size_t j = 0; j < t.target_objects.size(); ++j)
@@ -154,20 +159,22 @@ std::string Scenario::validate() const {
   }
   for (size_t i = 0; i < target_trays.size(); ++i)
     if (trayIndex(target_trays[i]) < 0)
-      return "target_trays[" + std::to_string(i) + "]: expected a tray id, got \"" + target_trays[i] +
-             "\"";
+      return "target_trays[" + std::to_string(i) + "]: expected a tray id, got \"" +
+             target_trays[i] + "\"";
   for (size_t i = 0; i < tables.size(); ++i) {
     const Table& t = tables[i];
     const std::string f = "tables[" + std::to_string(i) + "]";
     if (!(t.size.minCoeff() > 0)) return f + ".size: expected two positive numbers";
     if (!(t.X_MapTable.translation().z() > t.thickness) || !(t.thickness > 0))
       return f + ".height: expected a height above the top's thickness";
-    if (t.leg < 0 || 2 * t.leg > t.size.minCoeff()) return f + ".leg: expected 0 <= leg <= size / 2";
+    if (t.leg < 0 || 2 * t.leg > t.size.minCoeff())
+      return f + ".leg: expected 0 <= leg <= size / 2";
   }
   for (size_t i = 0; i < shelves.size(); ++i) {
     const Shelf& s = shelves[i];
     const std::string f = "shelves[" + std::to_string(i) + "]";
-    if (!(s.size.minCoeff() > 0)) return f + ".size: expected three positive numbers, got " + vec(s.size);
+    if (!(s.size.minCoeff() > 0))
+      return f + ".size: expected three positive numbers, got " + vec(s.size);
     if (!(s.thickness > 0) || 2 * s.thickness >= s.size.minCoeff())
       return f + ".thickness: expected a positive number below half the smallest size";
     for (double h : s.board_heights)

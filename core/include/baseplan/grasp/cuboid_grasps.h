@@ -3,17 +3,17 @@
 // boxes need no perception (the paper, section V-A: model-based grasp planning).
 //
 // Object frame: the box centre, axes along the box edges; size = full edge lengths (x, y, z) [m].
-// Gripper frame: Fetch's gripper_link (see grasp_set.h): x = approach, y = closing axis, origin between
-// the fingertips.
+// Gripper frame: Fetch's gripper_link (see grasp_set.h): x = approach, y = closing axis, origin
+// between the fingertips.
 //
-// Top-down grasps: approach along -z of the object (gripper x = -z_Object); the fingers close across a
-// horizontal pair of faces (x or y) whose width plus 2 * clearance fits max_opening. The fingertips sit
-// `depth` below the top face (clamped to half the box height). For each fitting closing axis, `yaw_count`
-// gripper yaws are generated: 0 and pi about the approach axis (the two hand orientations giving the
-// same finger placement) when yaw_count = 2, one when 1.
-// Side grasps (optional): approach horizontally along +-x or +-y of the object at its centre height,
-// closing across the other horizontal side if it fits.
-// Order: narrower closing width first (more clearance for the fingers), top-down before side.
+// Top-down grasps: approach along -z of the object (gripper x = -z_Object); the fingers close
+// across a horizontal pair of faces (x or y) whose width plus 2 * clearance fits max_opening. The
+// fingertips sit `depth` below the top face (clamped to half the box height). For each fitting
+// closing axis, `yaw_count` gripper yaws are generated: 0 and pi about the approach axis (the two
+// hand orientations giving the same finger placement) when yaw_count = 2, one when 1. Side grasps
+// (optional): approach horizontally along +-x or +-y of the object at its centre height, closing
+// across the other horizontal side if it fits. Order: narrower closing width first (more clearance
+// for the fingers), top-down before side.
 
 #include <Eigen/Core>
 #include <string>
@@ -27,16 +27,16 @@ struct CuboidGraspOptions {
   double clearance = 0.01;   ///< extra gap on each side of the object before closing [m]
   double depth = 0.02;       ///< fingertips below the top face (top-down) [m]
   bool top_down = true;
-  int yaw_count = 1;         ///< 1 or 2 gripper yaws per closing axis (see above)
-  bool side = false;         ///< also generate side grasps
-  int max_grasps = 0;        ///< keep at most this many (0: all), after ordering
+  int yaw_count = 1;   ///< 1 or 2 gripper yaws per closing axis (see above)
+  bool side = false;   ///< also generate side grasps
+  int max_grasps = 0;  ///< keep at most this many (0: all), after ordering
 
   /// Empty when valid.
   std::string validate() const;
 };
 
-/// Grasps for a box of `size` (full edge lengths, object frame at its centre). Empty when no side fits
-/// the opening. Throws InputError when the options or the size are invalid.
+/// Grasps for a box of `size` (full edge lengths, object frame at its centre). Empty when no side
+/// fits the opening. Throws InputError when the options or the size are invalid.
 GraspSet cuboidGrasps(const std::string& object_id, const Eigen::Vector3d& size,
                       const CuboidGraspOptions& options = {});
 

@@ -1,6 +1,7 @@
 #pragma once
-// Base regions (the paper, section V-B): for every object, the cells of the scenario's BaseGrid from
-// which the robot can grasp it without collision; for every tray, the AND over its target objects.
+// Base regions (the paper, section V-B): for every object, the cells of the scenario's BaseGrid
+// from which the robot can grasp it without collision; for every tray, the AND over its target
+// objects.
 //
 // A cell (x, y) of the grid with the tray's base yaw (scene::Tray::baseYaw) gives the base pose
 // X_MapBase = planarPose(x, y, yaw). Object j is graspable from it when the fixed part of the robot
@@ -8,18 +9,18 @@
 // frame,
 //     X_BaseGrasp = X_MapBase^-1 * X_MapTray * X_TrayObject * X_ObjectGrasp,
 // has a candidate configuration (ik::IkSolver::forEachCandidate: the database configurations of its
-// voxel for the IK query, the solver's solutions for KDL) that the ConfigurationChecker accepts with
-// the object excluded from the scene and the fingers opened to the grasp's width. The first accepted
-// candidate ends the search; cells where no grasp passes IkSolver::mayHaveCandidates are rejected
-// before any collision work.
+// voxel for the IK query, the solver's solutions for KDL) that the ConfigurationChecker accepts
+// with the object excluded from the scene and the fingers opened to the grasp's width. The first
+// accepted candidate ends the search; cells where no grasp passes IkSolver::mayHaveCandidates are
+// rejected before any collision work.
 //
 // Sampling area per tray: the cells within reach_radius + half the tray's diagonal of the tray
 // centre (reach_radius: the database's horizontal reach, ReachabilityDb::maxHorizontalReach()) from
 // which the tray centre lies ahead of the base (positive component along the base heading).
 // The grid covers every computed tray's area; its origin is snapped to multiples of the step.
 //
-// Parallel over (tray, grid row) with std::thread; each cell's answer is independent of the others, so
-// the result does not depend on the number of threads. This header never includes FCL.
+// Parallel over (tray, grid row) with std::thread; each cell's answer is independent of the others,
+// so the result does not depend on the number of threads. This header never includes FCL.
 
 #include <Eigen/Geometry>
 #include <cstdint>
@@ -127,8 +128,8 @@ struct GraspWitness {
 };
 
 /// Off-grid test at an arbitrary base pose (e.g. a Monte Carlo arrival): whether object `object` of
-/// tray `tray` is graspable from X_MapBase (the same test as one cell of computeRegions, including the
-/// fixed links' collision). `scratch` from problem.checker->makeScratch(), one per thread.
+/// tray `tray` is graspable from X_MapBase (the same test as one cell of computeRegions, including
+/// the fixed links' collision). `scratch` from problem.checker->makeScratch(), one per thread.
 bool objectGraspableAt(const RegionProblem& problem, const Eigen::Isometry3d& X_MapBase, int tray,
                        int object, CheckerScratch& scratch, GraspWitness* witness = nullptr);
 

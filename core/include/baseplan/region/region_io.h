@@ -4,15 +4,16 @@
 // JSON (regions.json):
 //   {"scenario": name, "status": "ok"|..., "message": "",
 //    "grid": {"origin_x", "origin_y", "step", "nx", "ny"},      // BaseGrid, Map frame [m]
-//    "encoding": "rle",   // run lengths over the row-major cells (index = iy * nx + ix), alternating
+//    "encoding": "rle",   // run lengths over the row-major cells (index = iy * nx + ix),
+//    alternating
 //                         // runs of 0s and 1s, starting with a (possibly empty) run of 0s
 //    "trays":   [{"id", "yaw", "targets": [object ids], "cells", "area_m2", "rle": [...]}],
 //    "objects": [{"tray", "id", "cells", "area_m2", "rle": [...]}],
 //    "counts": {...}, "seconds", "threads"}
 //
 // PNG top view: Map x to the right, Map y up; `pixels_per_cell` pixels per cell; each tray's region
-// filled in its own colour (blended where regions overlap), each tray's outline drawn in that colour
-// and its id written next to it.
+// filled in its own colour (blended where regions overlap), each tray's outline drawn in that
+// colour and its id written next to it.
 
 #include <string>
 #include <vector>

@@ -1,7 +1,9 @@
 #pragma once
-// Link pairs of the robot exempt from the self-collision check, generated once MoveIt-setup-assistant
-// style and committed as robot data (data/robots/fetch/allowed_collisions.yaml):
-//  - "adjacent": links joined by one joint (parent and child in the tree, after skipping links without
+// Link pairs of the robot exempt from the self-collision check, generated once
+// MoveIt-setup-assistant style and committed as robot data
+// (data/robots/fetch/allowed_collisions.yaml):
+//  - "adjacent": links joined by one joint (parent and child in the tree, after skipping links
+//  without
 //    collision geometry);
 //  - "default": links in collision at the default configuration (arm at 0 clamped into its limits,
 //    other joints at their held values);
@@ -36,8 +38,8 @@ struct AllowedCollisions {
 };
 
 struct AllowedCollisionOptions {
-  int samples = 2000;       ///< random arm configurations for "always"
-  std::uint64_t seed = 1;   ///< seed of the random configurations
+  int samples = 2000;      ///< random arm configurations for "always"
+  std::uint64_t seed = 1;  ///< seed of the random configurations
   std::string validate() const;
 };
 
@@ -45,8 +47,8 @@ struct AllowedCollisionOptions {
 AllowedCollisions generateAllowedCollisions(const robot::RobotModel& model,
                                             const AllowedCollisionOptions& options = {});
 
-/// Link pairs (names, a < b) in collision for arm values q, ignoring allowed pairs when `allowed` is
-/// given. Used to test the list and by the generator.
+/// Link pairs (names, a < b) in collision for arm values q, ignoring allowed pairs when `allowed`
+/// is given. Used to test the list and by the generator.
 std::vector<std::pair<std::string, std::string>> selfCollidingPairs(
     const robot::RobotModel& model, const Eigen::VectorXd& q,
     const AllowedCollisions* allowed = nullptr);

@@ -1,14 +1,15 @@
 #pragma once
-// Collision checking of the robot against a Scenario with FCL 0.7: the robot's primitive links (posed by
-// robot::forwardKinematics and X_MapBase) against the trays, tables, shelves, obstacles, the objects
-// other than the grasp's target, and the OctoMap (fcl::OcTree); and self collision between link pairs
-// not in the allowed-collision list.
+// Collision checking of the robot against a Scenario with FCL 0.7: the robot's primitive links
+// (posed by robot::forwardKinematics and X_MapBase) against the trays, tables, shelves, obstacles,
+// the objects other than the grasp's target, and the OctoMap (fcl::OcTree); and self collision
+// between link pairs not in the allowed-collision list.
 //
 // Immutable once built and shared between threads; per-thread FCL objects live in the scratch
-// (makeScratch()). The scene's primitives sit in a dynamic AABB tree (broadphase). Self collision is
-// cached per database configuration id in a lazily filled table of 2 bits per configuration (atomic,
-// shared by all threads); it uses the fingers at the model's held value. For the scene check the
-// fingers are opened to the grasp's opening width (see CollisionOptions::closed_finger_gap).
+// (makeScratch()). The scene's primitives sit in a dynamic AABB tree (broadphase). Self collision
+// is cached per database configuration id in a lazily filled table of 2 bits per configuration
+// (atomic, shared by all threads); it uses the fingers at the model's held value. For the scene
+// check the fingers are opened to the grasp's opening width (see
+// CollisionOptions::closed_finger_gap).
 //
 // FCL types never appear in this header.
 
@@ -27,8 +28,9 @@ struct CollisionOptions {
   /// Number of configuration ids to cache self collision for (ReachabilityDb::jointGrid().size());
   /// 0: no cache. Ids >= this are checked uncached.
   std::uint64_t config_id_count = 0;
-  /// Gap between the finger pads when the finger joints are at 0 [m] (Fetch: 2 x 0.015425). A grasp's
-  /// opening width w sets each finger joint to clamp((w - closed_finger_gap) / 2, lower, upper).
+  /// Gap between the finger pads when the finger joints are at 0 [m] (Fetch: 2 x 0.015425). A
+  /// grasp's opening width w sets each finger joint to clamp((w - closed_finger_gap) / 2, lower,
+  /// upper).
   double closed_finger_gap = 0.03085;
   bool check_self_collision = true;
   std::string validate() const;

@@ -39,11 +39,13 @@
 
 namespace baseplan::scene {
 
-/// Reads and validates a scenario file. Throws InputError (missing or unreadable file, malformed YAML,
-/// missing field, wrong type, non-positive size, unknown tray or object id, unreadable OctoMap...).
+/// Reads and validates a scenario file. Throws InputError (missing or unreadable file, malformed
+/// YAML, missing field, wrong type, non-positive size, unknown tray or object id, unreadable
+/// OctoMap...).
 Scenario loadScenario(const std::string& path);
 
-/// Same from YAML text; relative paths are resolved against `base_dir`; `source` names it in errors.
+/// Same from YAML text; relative paths are resolved against `base_dir`; `source` names it in
+/// errors.
 Scenario loadScenarioFromString(const std::string& yaml, const std::string& base_dir,
                                 const std::string& source = "<scenario>");
 

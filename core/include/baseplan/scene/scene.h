@@ -1,18 +1,18 @@
 #pragma once
-// The environment of a scenario as plain structs in the Map frame (x forward, y left, z up; the floor
-// at z = 0): trays with box objects, tables, shelves, box and cylinder obstacles and an optional
-// OctoMap, plus the robot settings and the planning inputs (start, goal, target trays, sigma).
-// Loaded from YAML by loadScenario (scenario_loader.h); collision geometry by CollisionScene
-// (collision_scene.h). Units m, rad.
+// The environment of a scenario as plain structs in the Map frame (x forward, y left, z up; the
+// floor at z = 0): trays with box objects, tables, shelves, box and cylinder obstacles and an
+// optional OctoMap, plus the robot settings and the planning inputs (start, goal, target trays,
+// sigma). Loaded from YAML by loadScenario (scenario_loader.h); collision geometry by
+// CollisionScene (collision_scene.h). Units m, rad.
 //
 // Tray frame ("Tray"): origin at the centre of the floor's top surface, x along the tray's length
 // (size.x, default the 0.4 m side), y along its width (size.y, 0.3 m), z up. The floor occupies
-// z in [-floor_thickness, 0]; the four walls stand on the floor's rim, wall_thickness thick, their tops
-// at z = size.z - floor_thickness (size.z is the outer height, default 0.1 m).
-// Object frame ("Object"): the centre of the object box, axes along its edges.
-// Approach: the robot works at a tray with base yaw approach_yaw (Map frame). Default (NaN): it stands
-// on the tray's -y side facing along the tray's +y axis, i.e. approach_yaw = yaw(X_MapTray) + pi/2,
-// so the tray's long side faces the robot.
+// z in [-floor_thickness, 0]; the four walls stand on the floor's rim, wall_thickness thick, their
+// tops at z = size.z - floor_thickness (size.z is the outer height, default 0.1 m). Object frame
+// ("Object"): the centre of the object box, axes along its edges. Approach: the robot works at a
+// tray with base yaw approach_yaw (Map frame). Default (NaN): it stands on the tray's -y side
+// facing along the tray's +y axis, i.e. approach_yaw = yaw(X_MapTray) + pi/2, so the tray's long
+// side faces the robot.
 
 #include <Eigen/Geometry>
 #include <cmath>
@@ -60,7 +60,8 @@ struct Tray {
   int tag_id = -1;  ///< AprilTag id on the tray, -1 when none
   Eigen::Isometry3d X_TagTray = Eigen::Isometry3d::Identity();
 
-  /// Floor and four walls as boxes in the Tray frame (ids "<tray>/floor", "<tray>/wall_{-x,+x,-y,+y}").
+  /// Floor and four walls as boxes in the Tray frame (ids "<tray>/floor",
+  /// "<tray>/wall_{-x,+x,-y,+y}").
   std::vector<BoxShape> partsInTrayFrame() const;
   /// The base yaw to use at this tray (approach_yaw or the default).
   double baseYaw() const;
@@ -70,19 +71,20 @@ struct Tray {
 };
 
 /// A table: X_MapTable at the centre of the top surface (its z is the table height), a top slab of
-/// `thickness` below that surface and four square legs of side `leg` at the corners down to the floor.
+/// `thickness` below that surface and four square legs of side `leg` at the corners down to the
+/// floor.
 struct Table {
   std::string id;
   Eigen::Isometry3d X_MapTable = Eigen::Isometry3d::Identity();
-  Eigen::Vector2d size{1.0, 0.6};  ///< top length (x), width (y) [m]
-  double thickness = 0.03;         ///< [m]
-  double leg = 0.05;               ///< [m]; 0: a solid block down to the floor
+  Eigen::Vector2d size{1.0, 0.6};       ///< top length (x), width (y) [m]
+  double thickness = 0.03;              ///< [m]
+  double leg = 0.05;                    ///< [m]; 0: a solid block down to the floor
   std::vector<BoxShape> parts() const;  ///< Map frame
 };
 
-/// A shelf: X_MapShelf at the centre of its footprint on the floor, open towards its -x side; two side
-/// panels (+-y), a back panel (+x), a top and horizontal boards whose top surfaces are at the given
-/// heights above the floor.
+/// A shelf: X_MapShelf at the centre of its footprint on the floor, open towards its -x side; two
+/// side panels (+-y), a back panel (+x), a top and horizontal boards whose top surfaces are at the
+/// given heights above the floor.
 struct Shelf {
   std::string id;
   Eigen::Isometry3d X_MapShelf = Eigen::Isometry3d::Identity();
@@ -113,8 +115,8 @@ struct Scenario {
   Eigen::Vector3d start = Eigen::Vector3d::Zero();  ///< (x, y, yaw) in Map [m, rad]
   Eigen::Vector3d goal = Eigen::Vector3d::Zero();
   std::vector<std::string> target_trays;  ///< trays the task picks from (empty: all)
-  double sigma = 0.1;  ///< base positioning uncertainty for the planner [m]
-  grasp::CuboidGraspOptions grasps;  ///< model-based grasps for the box objects
+  double sigma = 0.1;                     ///< base positioning uncertainty for the planner [m]
+  grasp::CuboidGraspOptions grasps;       ///< model-based grasps for the box objects
 
   int trayIndex(const std::string& id) const;  ///< -1 when absent
   /// Objects over all trays, numbered tray by tray in order: the "global object index" used by the
@@ -123,7 +125,8 @@ struct Scenario {
   int globalObjectIndex(int tray, int object) const;
   /// Indices of target_trays (all trays when empty).
   std::vector<int> targetTrayIndices() const;
-  /// Empty when consistent (unique ids, positive sizes, targets exist, objects inside their tray...).
+  /// Empty when consistent (unique ids, positive sizes, targets exist, objects inside their
+  /// tray...).
   std::string validate() const;
 };
 

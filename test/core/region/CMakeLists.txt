@@ -1,0 +1,2 @@
+baseplan_add_test(test_regions SOURCES test_regions.cpp LIBS baseplan::core)
+baseplan_add_test(test_region_io SOURCES test_region_io.cpp LIBS baseplan::core)

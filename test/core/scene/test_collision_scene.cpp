@@ -1,0 +1,146 @@
+// Collision scene: the committed allowed-collision list, self collision against a second code path,
+// the base against the scene, the grasp's target exclusion and the finger opening.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "baseplan/common/pose.h"
+#include "baseplan/ik/ik_solver.h"
+#include "baseplan/robot/kinematics.h"
+#include "baseplan/scene/collision_scene.h"
+#include "test_utils/test_paths.h"
+
+namespace baseplan::scene {
+namespace {
+
+std::shared_ptr<const robot::RobotModel> fetch() {
+  static auto model =
+      robot::RobotModel::fromUrdfFile(test::sourcePath("data/robots/fetch/fetch.urdf"));
+  return model;
+}
+
+AllowedCollisions committedList() {
+  return AllowedCollisions::load(test::sourcePath("data/robots/fetch/allowed_collisions.yaml"),
+                                 *fetch());
+}
+
+TEST(AllowedCollisions, CommittedListIsTheGeneratedOne) {
+  const AllowedCollisions generated = generateAllowedCollisions(*fetch());
+  const AllowedCollisions committed = committedList();
+  ASSERT_EQ(generated.pairs.size(), committed.pairs.size());
+  for (size_t i = 0; i < generated.pairs.size(); ++i) {
+    EXPECT_EQ(generated.pairs[i].a, committed.pairs[i].a);
+    EXPECT_EQ(generated.pairs[i].b, committed.pairs[i].b);
+    EXPECT_EQ(generated.pairs[i].reason, committed.pairs[i].reason);
+  }
+  // Parent-child links are in it, two arm links far apart are not.
+  EXPECT_TRUE(committed.allowed("shoulder_pan_link", "shoulder_lift_link"));
+  EXPECT_TRUE(committed.allowed("shoulder_lift_link", "shoulder_pan_link"));
+  EXPECT_FALSE(committed.allowed("base_link", "gripper_link"));
+}
+
+TEST(AllowedCollisions, DefaultPoseIsFreeWithTheListButNotWithout) {
+  const Eigen::VectorXd q0 = defaultConfiguration(*fetch());
+  const AllowedCollisions list = committedList();
+  EXPECT_TRUE(selfCollidingPairs(*fetch(), q0, &list).empty());
+  // Without the list, the torso parts touch each other (that is why they are listed).
+  EXPECT_FALSE(selfCollidingPairs(*fetch(), q0).empty());
+}
+
+Scenario emptyScenario() {
+  Scenario s;
+  s.name = "empty";
+  return s;
+}
+
+TEST(CollisionScene, SelfCollisionAgreesWithPairwiseCheckAndCache) {
+  const AllowedCollisions list = committedList();
+  CollisionOptions options;
+  options.config_id_count = 1000;
+  CollisionScene scene(fetch(), emptyScenario(), list, options);
+  auto scratch = scene.makeScratch();
+  std::mt19937_64 rng(7);
+  const Eigen::VectorXd lo = fetch()->armLower(), hi = fetch()->armUpper();
+  int colliding = 0;
+  std::vector<Eigen::VectorXd> qs;
+  std::vector<bool> expected;
+  for (int i = 0; i < 300; ++i) {
+    Eigen::VectorXd q(fetch()->armDof());
+    for (int j = 0; j < q.size(); ++j)
+      q[j] = std::uniform_real_distribution<double>(lo[j], hi[j])(rng);
+    const bool free = selfCollidingPairs(*fetch(), q, &list).empty();
+    colliding += !free;
+    EXPECT_EQ(scene.isSelfCollisionFree(q, static_cast<std::uint32_t>(i), *scratch), free) << i;
+    qs.push_back(q);
+    expected.push_back(free);
+  }
+  EXPECT_GT(colliding, 10);  // the arm can hit the base/torso: the check is not vacuous
+  EXPECT_LT(colliding, 290);
+  // Second pass answers from the cache, identically.
+  for (int i = 0; i < 300; ++i)
+    EXPECT_EQ(scene.isSelfCollisionFree(qs[i], static_cast<std::uint32_t>(i), *scratch),
+              expected[i]);
+  EXPECT_EQ(scene.selfCacheFills(), 300u);
+  EXPECT_EQ(scene.selfCacheHits(), 300u);
+}
+
+TEST(CollisionScene, BaseAgainstATable) {
+  Scenario s = emptyScenario();
+  Table t;
+  t.id = "table";
+  t.X_MapTable.translation() = Eigen::Vector3d(1.0, 0, 0.7);
+  t.size = {0.6, 1.0};
+  t.leg = 0;  // solid block from x = 0.7 to 1.3
+  s.tables.push_back(t);
+  CollisionScene scene(fetch(), s, committedList());
+  auto scratch = scene.makeScratch();
+  // Base radius 0.29: centre at x = 0.40 touches the block face at 0.70 only beyond 0.41.
+  EXPECT_TRUE(scene.isBaseCollisionFree(planarPose(0.38, 0, 0), *scratch));
+  EXPECT_FALSE(scene.isBaseCollisionFree(planarPose(0.45, 0, 0), *scratch));
+  EXPECT_FALSE(scene.isBaseCollisionFree(planarPose(1.0, 0, 0), *scratch));
+}
+
+// A tray object placed exactly between the fingertips of the stretched-out arm (q = 0).
+TEST(CollisionScene, TargetIsExcludedAndFingersOpen) {
+  const Eigen::VectorXd q = Eigen::VectorXd::Zero(fetch()->armDof());
+  const Eigen::Isometry3d X_BaseTip = robot::tipPose(*fetch(), q);
+  Scenario s = emptyScenario();
+  Tray tray;
+  tray.id = "tray";
+  tray.size = {0.4, 0.3, 0.02};  // low walls (tops 0.01 above the floor), well below the arm
+  // Tray frame 0.1 below the gripper, axes of the gripper frame (its x forward, z up at q = 0).
+  tray.X_MapTray = X_BaseTip * Eigen::Translation3d(0, 0, -0.1);
+  TrayObject target{
+      "target", Eigen::Isometry3d(Eigen::Translation3d(0, 0, 0.1)), {0.04, 0.04, 0.04}};
+  tray.objects.push_back(target);
+  s.trays.push_back(tray);
+  CollisionScene scene(fetch(), s, committedList());
+  auto scratch = scene.makeScratch();
+  const Eigen::Isometry3d X_MapBase = Eigen::Isometry3d::Identity();
+  ASSERT_TRUE(scene.isBaseCollisionFree(X_MapBase, *scratch));
+  region::GraspContext closed_other;  // fingers closed (pads 0.0154 from the centre), no target
+  EXPECT_FALSE(scene.isArmCollisionFree(X_MapBase, q, ik::kNoConfigId, closed_other, *scratch));
+  region::GraspContext closed_target;
+  closed_target.target_object = 0;
+  EXPECT_TRUE(scene.isArmCollisionFree(X_MapBase, q, ik::kNoConfigId, closed_target, *scratch));
+  region::GraspContext open_other;  // pads at +-0.03: clear of the 0.04 box
+  open_other.opening_width = 0.06;
+  EXPECT_TRUE(scene.isArmCollisionFree(X_MapBase, q, ik::kNoConfigId, open_other, *scratch));
+
+  // A neighbour 0.05 m to the side (its faces at 0.03 .. 0.07) is hit by an open finger pad
+  // (0.03 .. 0.0443), even when the grasp's target is excluded.
+  s.trays[0].objects.push_back(
+      {"neighbour", Eigen::Isometry3d(Eigen::Translation3d(0, 0.05, 0.1)), {0.04, 0.04, 0.04}});
+  CollisionScene with_neighbour(fetch(), s, committedList());
+  auto scratch2 = with_neighbour.makeScratch();
+  region::GraspContext open_target = open_other;
+  open_target.target_object = 0;
+  EXPECT_FALSE(
+      with_neighbour.isArmCollisionFree(X_MapBase, q, ik::kNoConfigId, open_target, *scratch2));
+  // Closed fingers (pads up to 0.0297) clear the neighbour; the target is excluded.
+  EXPECT_TRUE(
+      with_neighbour.isArmCollisionFree(X_MapBase, q, ik::kNoConfigId, closed_target, *scratch2));
+}
+
+}  // namespace
+}  // namespace baseplan::scene
