@@ -5,7 +5,8 @@
 // memory) up to `exact_max_stops` stops; beyond, a seeded heuristic: nearest-neighbour start, then
 // local search with 2-opt (segment reversal) and Or-opt (moving a block of 1-3 stops), iterated
 // from random double-bridge perturbations of the best tour (iterated local search) for
-// `restarts` rounds. Distances come as a matrix (see distance.h); they need not be metric.
+// `restarts` rounds. Distances come as a matrix (see distance.h); they need not be metric or
+// symmetric. Up to 3 stops are always solved exactly, whatever the method.
 
 #include <Eigen/Core>
 #include <cstdint>
