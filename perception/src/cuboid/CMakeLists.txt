@@ -1,0 +1,4 @@
+target_sources(baseplan_perception PRIVATE
+  plane_fit.cpp
+  cuboid_fit.cpp
+)
