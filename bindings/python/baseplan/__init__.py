@@ -1,0 +1,45 @@
+"""baseplan: plans the sequence of base positions for a mobile manipulator picking parts from
+many trays (Xu et al., "Planning a Sequence of Base Positions for a Mobile Manipulator to Perform
+Multiple Pick-and-Place Tasks").
+
+Conventions: SI units (m, rad, s); frames REP 103 (x forward, y left, z up); a pose X_AB (frame B
+in frame A) is a float64 (4, 4) numpy array; depth images are float32 (H, W) arrays in metres with
+NaN for invalid pixels; region masks are uint8 arrays over a region.BaseGrid (flat, index
+iy * nx + ix; BaseGrid.reshape gives the (ny, nx) image). Bad input raises baseplan.InputError
+(a ValueError).
+
+Submodules mirror the C++ modules: robot, reach, ik, scene, grasp, region, plan, perception.
+"""
+
+from ._baseplan import (  # noqa: F401
+    InputError,
+    __version__,
+    from_isometry,
+    planar_pose,
+    rotation_distance,
+    rotation_from_rpy,
+    rpy_from_rotation,
+    to_isometry,
+    wrap_angle,
+)
+from . import grasp, ik, perception, plan, reach, region, robot, scene  # noqa: F401
+
+__all__ = [
+    "InputError",
+    "__version__",
+    "from_isometry",
+    "planar_pose",
+    "rotation_distance",
+    "rotation_from_rpy",
+    "rpy_from_rotation",
+    "to_isometry",
+    "wrap_angle",
+    "grasp",
+    "ik",
+    "perception",
+    "plan",
+    "reach",
+    "region",
+    "robot",
+    "scene",
+]

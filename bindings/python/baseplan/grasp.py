@@ -1,0 +1,10 @@
+"""Grasps (gripper poses in object frames) and model-based cuboid grasps (core/grasp).
+
+Re-exports the extension submodule baseplan._baseplan.grasp; see help() of each name for units
+and frames.
+"""
+
+from ._baseplan import grasp as _ext
+
+__all__ = [n for n in dir(_ext) if not n.startswith("_")]
+globals().update({n: getattr(_ext, n) for n in __all__})

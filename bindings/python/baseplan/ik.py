@@ -1,0 +1,10 @@
+"""IK: arm chain, Ceres refinement (refine_ik), KDL baseline solver, DB query solver (core/ik).
+
+Re-exports the extension submodule baseplan._baseplan.ik; see help() of each name for units
+and frames.
+"""
+
+from ._baseplan import ik as _ext
+
+__all__ = [n for n in dir(_ext) if not n.startswith("_")]
+globals().update({n: getattr(_ext, n) for n in __all__})

@@ -1,0 +1,10 @@
+"""Perception on numpy arrays: depth I/O, rendering, cuboid fitting, graspability, AprilTags, tray localisation, OctoMap.
+
+Re-exports the extension submodule baseplan._baseplan.perception; see help() of each name for units
+and frames.
+"""
+
+from ._baseplan import perception as _ext
+
+__all__ = [n for n in dir(_ext) if not n.startswith("_")]
+globals().update({n: getattr(_ext, n) for n in __all__})

@@ -1,0 +1,10 @@
+"""Intersections, inscribed circles, stop selection, routes, update schemes, Monte Carlo check, writers (core/plan).
+
+Re-exports the extension submodule baseplan._baseplan.plan; see help() of each name for units
+and frames.
+"""
+
+from ._baseplan import plan as _ext
+
+__all__ = [n for n in dir(_ext) if not n.startswith("_")]
+globals().update({n: getattr(_ext, n) for n in __all__})

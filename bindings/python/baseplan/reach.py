@@ -1,0 +1,10 @@
+"""Reachability database: joint grid, 6D voxels, build/save/load/query (core/reach).
+
+Re-exports the extension submodule baseplan._baseplan.reach; see help() of each name for units
+and frames.
+"""
+
+from ._baseplan import reach as _ext
+
+__all__ = [n for n in dir(_ext) if not n.startswith("_")]
+globals().update({n: getattr(_ext, n) for n in __all__})

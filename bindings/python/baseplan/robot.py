@@ -1,0 +1,10 @@
+"""Robot model (URDF), forward kinematics and the tip Jacobian (core/robot).
+
+Re-exports the extension submodule baseplan._baseplan.robot; see help() of each name for units
+and frames.
+"""
+
+from ._baseplan import robot as _ext
+
+__all__ = [n for n in dir(_ext) if not n.startswith("_")]
+globals().update({n: getattr(_ext, n) for n in __all__})

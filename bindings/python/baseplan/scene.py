@@ -1,0 +1,10 @@
+"""Scenarios (YAML loader, plain structs in the Map frame) and the FCL collision scene (core/scene).
+
+Re-exports the extension submodule baseplan._baseplan.scene; see help() of each name for units
+and frames.
+"""
+
+from ._baseplan import scene as _ext
+
+__all__ = [n for n in dir(_ext) if not n.startswith("_")]
+globals().update({n: getattr(_ext, n) for n in __all__})

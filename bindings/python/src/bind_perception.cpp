@@ -1,0 +1,632 @@
+// Bindings of perception/: depth I/O and back-projection, the synthetic renderer, cuboid fitting,
+// graspability, bin interior, AprilTag detection / pose / rendering, tray localisation, OctoMap.
+//
+// Images: cv::Mat <-> numpy. Input arrays of dtype uint8, uint16, int32, float32 or float64 with
+// shape (H, W) or (H, W, C) are wrapped without a copy when their rows are contiguous (a copy is
+// made otherwise); the C++ functions check the type (depth: float32 [m], NaN invalid; grey: uint8).
+// Output images share the cv::Mat's buffer (no copy): the numpy array keeps it alive.
+
+#include "bindings.h"
+
+#include <opencv2/core.hpp>
+
+#include <map>
+#include <memory>
+
+#include "baseplan/perception/bin_interior.h"
+#include "baseplan/perception/camera_intrinsics.h"
+#include "baseplan/perception/cuboid_fit.h"
+#include "baseplan/perception/depth_image.h"
+#include "baseplan/perception/depth_io.h"
+#include "baseplan/perception/depth_renderer.h"
+#include "baseplan/perception/graspability.h"
+#include "baseplan/perception/graspability_overlay.h"
+#include "baseplan/perception/hand_model.h"
+#include "baseplan/perception/octomap_builder.h"
+#include "baseplan/perception/plane_fit.h"
+#include "baseplan/perception/point_cloud.h"
+#include "baseplan/perception/render_scene.h"
+#include "baseplan/perception/tag_detector.h"
+#include "baseplan/perception/tag_pose.h"
+#include "baseplan/perception/tag_renderer.h"
+#include "baseplan/perception/tray_localizer.h"
+
+namespace pybind11::detail {
+
+template <>
+struct type_caster<cv::Mat> {
+ public:
+  PYBIND11_TYPE_CASTER(cv::Mat, const_name("numpy.ndarray"));
+
+  bool load(handle src, bool convert) {
+    if (!isinstance<array>(src)) return false;
+    array a = reinterpret_borrow<array>(src);
+    int depth;
+    const auto kind = a.dtype().kind();
+    const auto size = a.itemsize();
+    if (kind == 'u' && size == 1)
+      depth = CV_8U;
+    else if (kind == 'b' && size == 1)
+      depth = CV_8U;
+    else if (kind == 'u' && size == 2)
+      depth = CV_16U;
+    else if (kind == 'i' && size == 2)
+      depth = CV_16S;
+    else if (kind == 'i' && size == 4)
+      depth = CV_32S;
+    else if (kind == 'f' && size == 4)
+      depth = CV_32F;
+    else if (kind == 'f' && size == 8)
+      depth = CV_64F;
+    else
+      throw baseplan::InputError::field("<python>", "image dtype",
+                                        "uint8, uint16, int16, int32, float32 or float64",
+                                        std::string(str(a.dtype())));
+    if (a.ndim() != 2 && a.ndim() != 3)
+      throw baseplan::InputError::field("<python>", "image shape", "(H, W) or (H, W, C)",
+                                        std::to_string(a.ndim()) + " dimensions");
+    const int channels = a.ndim() == 3 ? static_cast<int>(a.shape(2)) : 1;
+    if (channels < 1 || channels > 4)
+      throw baseplan::InputError::field("<python>", "image channels", "1 to 4",
+                                        std::to_string(channels));
+    const bool rows_contiguous =
+        a.strides(a.ndim() - 1) == size &&
+        (a.ndim() == 2 || a.strides(1) == static_cast<ssize_t>(size) * channels) &&
+        a.strides(0) > 0 && reinterpret_cast<std::uintptr_t>(a.data()) % size == 0;
+    if (!rows_contiguous) {
+      if (!convert) return false;
+      a = reinterpret_steal<array>(PyArray_FromAny_Proxy(a));  // C-contiguous copy
+    }
+    ref_ = a;
+    value = cv::Mat(static_cast<int>(a.shape(0)), static_cast<int>(a.shape(1)),
+                    CV_MAKETYPE(depth, channels), const_cast<void*>(a.data()),
+                    static_cast<std::size_t>(a.strides(0)));
+    return true;
+  }
+
+  static handle cast(const cv::Mat& m_in, return_value_policy, handle) {
+    cv::Mat m = m_in;
+    std::string format;
+    switch (m.depth()) {
+      case CV_8U:
+        format = format_descriptor<std::uint8_t>::format();
+        break;
+      case CV_8S:
+        format = format_descriptor<std::int8_t>::format();
+        break;
+      case CV_16U:
+        format = format_descriptor<std::uint16_t>::format();
+        break;
+      case CV_16S:
+        format = format_descriptor<std::int16_t>::format();
+        break;
+      case CV_32S:
+        format = format_descriptor<std::int32_t>::format();
+        break;
+      case CV_32F:
+        format = format_descriptor<float>::format();
+        break;
+      case CV_64F:
+        format = format_descriptor<double>::format();
+        break;
+      default:
+        throw std::runtime_error("cv::Mat depth not supported");
+    }
+    if (m.empty()) return array(dtype(format), std::vector<ssize_t>{0, 0}).release();
+    // A Mat that does not own its buffer (a view of caller memory) is copied; an owned one is
+    // shared through its reference count.
+    if (m.u == nullptr || m.dims != 2) m = m.clone();
+    auto* keep = new cv::Mat(m);
+    capsule owner(keep, [](void* p) { delete static_cast<cv::Mat*>(p); });
+    std::vector<ssize_t> shape{m.rows, m.cols};
+    std::vector<ssize_t> strides{static_cast<ssize_t>(m.step[0]),
+                                 static_cast<ssize_t>(m.elemSize())};
+    if (m.channels() > 1) {
+      shape.push_back(m.channels());
+      strides.push_back(static_cast<ssize_t>(m.elemSize1()));
+    }
+    return array(dtype(format), shape, strides, m.data, owner).release();
+  }
+
+ private:
+  static PyObject* PyArray_FromAny_Proxy(const array& a) {
+    return module_::import("numpy").attr("ascontiguousarray")(a).release().ptr();
+  }
+  array ref_;  // keeps the wrapped numpy buffer alive while the call runs
+};
+
+}  // namespace pybind11::detail
+
+namespace baseplan::python {
+
+namespace {
+
+using namespace perception;
+
+py::array_t<float> pointsF(const std::vector<Eigen::Vector3f>& p) {
+  py::array_t<float> a({static_cast<py::ssize_t>(p.size()), py::ssize_t{3}});
+  auto r = a.mutable_unchecked<2>();
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (int j = 0; j < 3; ++j) r(i, j) = p[i](j);
+  return a;
+}
+
+void bindDepth(py::module_& m) {
+  py::class_<CameraIntrinsics>(m, "CameraIntrinsics",
+                               "Pinhole intrinsics; optical frame x right, y down, z forward.")
+      .def(py::init<>())
+      .def(py::init([](int w, int h, double fx, double fy, double cx, double cy) {
+             return CameraIntrinsics{w, h, fx, fy, cx, cy};
+           }),
+           py::arg("width"), py::arg("height"), py::arg("fx"), py::arg("fy"), py::arg("cx"),
+           py::arg("cy"))
+      .def_readwrite("width", &CameraIntrinsics::width, "[px]")
+      .def_readwrite("height", &CameraIntrinsics::height, "[px]")
+      .def_readwrite("fx", &CameraIntrinsics::fx, "[px]")
+      .def_readwrite("fy", &CameraIntrinsics::fy, "[px]")
+      .def_readwrite("cx", &CameraIntrinsics::cx, "[px]")
+      .def_readwrite("cy", &CameraIntrinsics::cy, "[px]")
+      .def("validate", &CameraIntrinsics::validate)
+      .def("back_project", &CameraIntrinsics::backProject, py::arg("u"), py::arg("v"), py::arg("z"),
+           "Camera-frame point [m] at depth z seen at pixel (u, v).")
+      .def("project", &CameraIntrinsics::project, py::arg("p_C"), "Pixel (u, v) of a point.");
+  m.def("load_camera_intrinsics", &loadCameraIntrinsics, py::arg("path"),
+        "Reads camera_info-style YAML. Raises InputError naming the field.");
+
+  py::class_<DepthLoadOptions>(m, "DepthLoadOptions")
+      .def(py::init<>())
+      .def_readwrite("scale", &DepthLoadOptions::scale, "metres per unit of 16-bit images")
+      .def_readwrite("min_depth", &DepthLoadOptions::min_depth, "[m]")
+      .def_readwrite("max_depth", &DepthLoadOptions::max_depth, "[m]");
+  m.def("load_depth", py::overload_cast<const std::string&, const DepthLoadOptions&>(&loadDepth),
+        py::arg("path"), py::arg("options") = DepthLoadOptions{},
+        "Depth file (16-bit PNG/TIFF, float TIFF, .npy) as a float32 HxW array [m], NaN invalid.");
+  m.def("read_npy_float32", &readNpyFloat32, py::arg("path"),
+        "A .npy float32 (H, W) file as a float32 array, values unchanged.");
+  m.def("save_depth_png16", &saveDepthPng16, py::arg("path"), py::arg("depth"),
+        py::arg("scale") = 0.001, "Writes float32 depth [m] as 16-bit PNG in units of scale m.");
+  m.def("count_valid_depth", &countValidDepth, py::arg("depth"), "Finite pixels of a depth image.");
+  m.def(
+      "check_depth_image",
+      [](const cv::Mat& d, const CameraIntrinsics& k) { checkDepthImage(d, k, "<python>"); },
+      py::arg("depth"), py::arg("intrinsics"),
+      "Raises InputError unless depth is float32 of the intrinsics' size.");
+  m.def(
+      "back_project_depth",
+      [](const cv::Mat& d, const CameraIntrinsics& k, const Eigen::Isometry3d& X) {
+        auto p = backProjectDepth(d, k, X);
+        return pointsF(p).reshape(
+            {static_cast<py::ssize_t>(d.rows), static_cast<py::ssize_t>(d.cols), py::ssize_t{3}});
+      },
+      py::arg("depth"), py::arg("intrinsics"),
+      py::arg("X_WorldCamera") = Eigen::Isometry3d::Identity(),
+      "(H, W, 3) float32 points in World [m] (NaN where the depth is).");
+  m.def(
+      "back_project_valid_depth",
+      [](const cv::Mat& d, const CameraIntrinsics& k, const Eigen::Isometry3d& X) {
+        return pointsF(backProjectValidDepth(d, k, X));
+      },
+      py::arg("depth"), py::arg("intrinsics"),
+      py::arg("X_WorldCamera") = Eigen::Isometry3d::Identity(),
+      "(N, 3) float32 finite points in World [m], row-major pixel order.");
+}
+
+void bindRender(py::module_& m) {
+  py::class_<RenderBox>(m, "RenderBox")
+      .def(py::init<>())
+      .def(py::init([](const Eigen::Isometry3d& X, const Eigen::Vector3d& s, int id) {
+             return RenderBox{X, s, id};
+           }),
+           py::arg("X_WorldBox"), py::arg("size"), py::arg("id") = 0)
+      .def_readwrite("X_WorldBox", &RenderBox::X_WorldBox)
+      .def_readwrite("size", &RenderBox::size, "[m]")
+      .def_readwrite("id", &RenderBox::id);
+  py::class_<RenderCylinder>(m, "RenderCylinder")
+      .def(py::init<>())
+      .def_readwrite("X_WorldCylinder", &RenderCylinder::X_WorldCylinder)
+      .def_readwrite("radius", &RenderCylinder::radius, "[m]")
+      .def_readwrite("length", &RenderCylinder::length, "[m]")
+      .def_readwrite("id", &RenderCylinder::id);
+  py::class_<RenderScene>(m, "RenderScene", "Boxes and cylinders in World for the renderer.")
+      .def(py::init<>())
+      .def_readwrite("boxes", &RenderScene::boxes)
+      .def_readwrite("cylinders", &RenderScene::cylinders);
+  m.attr("NO_HIT_ID") = kNoHitId;
+  m.attr("TABLE_ID") = kTableId;
+  m.attr("TRAY_ID") = kTrayId;
+  m.attr("FIRST_PART_ID") = kFirstPartId;
+  py::class_<TrayGeometry>(m, "TrayGeometry")
+      .def(py::init<>())
+      .def_readwrite("outer_size", &TrayGeometry::outer_size, "[m]")
+      .def_readwrite("wall_thickness", &TrayGeometry::wall_thickness, "[m]")
+      .def_readwrite("bottom_thickness", &TrayGeometry::bottom_thickness, "[m]")
+      .def("inner_size", &TrayGeometry::innerSize, "inner floor (x, y) [m]");
+  m.def("add_tray", &addTray, py::arg("scene"), py::arg("X_WorldTray"),
+        py::arg("tray") = TrayGeometry{}, py::arg("id") = kTrayId, "Adds a tray (5 boxes).");
+  m.def("add_table", &addTable, py::arg("scene"), py::arg("X_WorldTableTop"),
+        py::arg("size_xy") = Eigen::Vector2d(1.2, 0.8), py::arg("thickness") = 0.04,
+        py::arg("id") = kTableId);
+  m.def("add_box_grid", &addBoxGrid, py::arg("scene"), py::arg("X_WorldTray"), py::arg("tray"),
+        py::arg("rows"), py::arg("cols"), py::arg("box_size"), py::arg("gap") = 0.003,
+        py::arg("yaw") = 0.0, py::arg("first_id") = kFirstPartId,
+        "rows x cols boxes standing in the tray; returns their ids.");
+  py::class_<PileOptions>(m, "PileOptions")
+      .def(py::init<>())
+      .def_readwrite("part_count", &PileOptions::part_count)
+      .def_readwrite("cylinder_fraction", &PileOptions::cylinder_fraction)
+      .def_readwrite("max_height", &PileOptions::max_height, "[m]")
+      .def_readwrite("seed", &PileOptions::seed)
+      .def_readwrite("first_id", &PileOptions::first_id);
+  m.def("add_random_pile", &addRandomPile, py::arg("scene"), py::arg("X_WorldTray"),
+        py::arg("tray") = TrayGeometry{}, py::arg("options") = PileOptions{},
+        "Random pile of parts in the tray; returns the number placed.");
+
+  py::class_<DepthRenderOptions>(m, "DepthRenderOptions")
+      .def(py::init<>())
+      .def_readwrite("noise_sigma", &DepthRenderOptions::noise_sigma, "[m]")
+      .def_readwrite("dropped_fraction", &DepthRenderOptions::dropped_fraction)
+      .def_readwrite("min_range", &DepthRenderOptions::min_range, "[m]")
+      .def_readwrite("max_range", &DepthRenderOptions::max_range, "[m]")
+      .def_readwrite("seed", &DepthRenderOptions::seed);
+  py::class_<DepthRender>(m, "DepthRender")
+      .def_readonly("depth", &DepthRender::depth, "float32 HxW [m], NaN = no hit")
+      .def_readonly("ids", &DepthRender::ids, "int32 HxW primitive ids")
+      .def_readonly("true_depth", &DepthRender::true_depth, "noiseless float32 [m]")
+      .def_readonly("scene", &DepthRender::scene)
+      .def_readonly("X_WorldCamera", &DepthRender::X_WorldCamera)
+      .def_readonly("hit_pixels", &DepthRender::hit_pixels)
+      .def_readonly("dropped_pixels", &DepthRender::dropped_pixels);
+  m.def("render_depth", &renderDepth, py::arg("scene"), py::arg("intrinsics"),
+        py::arg("X_WorldCamera"), py::arg("options") = DepthRenderOptions{},
+        py::call_guard<py::gil_scoped_release>(),
+        "Ray-cast depth image of the scene seen from X_WorldCamera (optical frame).");
+  m.def("look_at", &lookAt, py::arg("eye"), py::arg("target"),
+        py::arg("up") = Eigen::Vector3d::UnitZ(),
+        "Camera pose (optical frame) at eye looking at target, image up near `up`.");
+}
+
+void bindCuboids(py::module_& m) {
+  py::class_<PlaneFitOptions>(m, "PlaneFitOptions")
+      .def(py::init<>())
+      .def_readwrite("distance_threshold", &PlaneFitOptions::distance_threshold, "[m]")
+      .def_readwrite("max_iterations", &PlaneFitOptions::max_iterations)
+      .def_readwrite("refine", &PlaneFitOptions::refine)
+      .def_readwrite("axis", &PlaneFitOptions::axis)
+      .def_readwrite("max_axis_angle", &PlaneFitOptions::max_axis_angle, "[rad]")
+      .def_readwrite("viewpoint", &PlaneFitOptions::viewpoint);
+  py::class_<PlaneFitResult>(m, "PlaneFitResult")
+      .def_readonly("found", &PlaneFitResult::found)
+      .def_readonly("coefficients", &PlaneFitResult::coefficients, "(a, b, c, d), unit normal")
+      .def_readonly("inliers", &PlaneFitResult::inliers)
+      .def_readonly("message", &PlaneFitResult::message);
+  m.def(
+      "fit_plane",
+      [](const py::object& pts, const PlaneFitOptions& o) {
+        const auto p = arrayPoints<3>(pts);
+        std::vector<Eigen::Vector3f> f(p.size());
+        for (std::size_t i = 0; i < p.size(); ++i) f[i] = p[i].cast<float>();
+        py::gil_scoped_release release;
+        return fitPlane(f, o);
+      },
+      py::arg("points"), py::arg("options") = PlaneFitOptions{},
+      "Dominant plane of (N, 3) points by RANSAC (PCL), NaN points skipped.");
+
+  py::class_<CuboidFitOptions>(m, "CuboidFitOptions", "Options of fit_cuboids (see cuboid_fit.h).")
+      .def(py::init<>())
+      .def_readwrite("crop_margin", &CuboidFitOptions::crop_margin, "[m]")
+      .def_readwrite("max_height", &CuboidFitOptions::max_height, "[m]")
+      .def_readwrite("min_object_height", &CuboidFitOptions::min_object_height, "[m]")
+      .def_readwrite("edge_height_step", &CuboidFitOptions::edge_height_step, "[m]")
+      .def_readwrite("min_segment_pixels", &CuboidFitOptions::min_segment_pixels)
+      .def_readwrite("refine", &CuboidFitOptions::refine)
+      .def("validate", &CuboidFitOptions::validate);
+  py::class_<FittedCuboid>(m, "FittedCuboid", "A fitted box in the tray frame.")
+      .def_readonly("X_TrayBox", &FittedCuboid::X_TrayBox, "4x4 box centre pose")
+      .def_readonly("size", &FittedCuboid::size, "length >= width, height [m]")
+      .def_readonly("point_count", &FittedCuboid::point_count)
+      .def_readonly("top_point_count", &FittedCuboid::top_point_count)
+      .def_readonly("rms_residual", &FittedCuboid::rms_residual, "[m]");
+  py::enum_<CuboidFitStatus>(m, "CuboidFitStatus")
+      .value("OK", CuboidFitStatus::kOk)
+      .value("NO_POINTS", CuboidFitStatus::kNoPoints)
+      .value("NO_OBJECTS", CuboidFitStatus::kNoObjects);
+  py::class_<CuboidFitResult>(m, "CuboidFitResult")
+      .def_readonly("status", &CuboidFitResult::status)
+      .def_readonly("message", &CuboidFitResult::message)
+      .def_readonly("cuboids", &CuboidFitResult::cuboids, "sorted by centre x, then y")
+      .def_readonly("floor_plane_Tray", &CuboidFitResult::floor_plane_Tray)
+      .def_readonly("floor_fitted", &CuboidFitResult::floor_fitted)
+      .def_readonly("cropped_points", &CuboidFitResult::cropped_points)
+      .def_readonly("floor_inliers", &CuboidFitResult::floor_inliers)
+      .def_readonly("object_points", &CuboidFitResult::object_points)
+      .def_readonly("segment_count", &CuboidFitResult::segment_count);
+  m.def("fit_cuboids", &fitCuboids, py::arg("depth"), py::arg("intrinsics"),
+        py::arg("X_TrayCamera"), py::arg("tray_inner_size"),
+        py::arg("options") = CuboidFitOptions{}, py::call_guard<py::gil_scoped_release>(),
+        "Boxes standing on a tray floor from one float32 depth image [m]; poses in the tray "
+        "frame.");
+}
+
+void bindGraspability(py::module_& m) {
+  py::class_<HandModel>(m, "HandModel", "Two-finger hand for graspability [m].")
+      .def(py::init<>())
+      .def_readwrite("opening_width", &HandModel::opening_width, "[m]")
+      .def_readwrite("finger_width", &HandModel::finger_width, "[m]")
+      .def_readwrite("finger_thickness", &HandModel::finger_thickness, "[m]")
+      .def_readwrite("insertion_depth", &HandModel::insertion_depth, "[m]")
+      .def("validate", &HandModel::validate);
+  py::class_<GraspabilityOptions> go(m, "GraspabilityOptions",
+                                     "Options of evaluate_graspability (Domae et al. 2014).");
+  py::enum_<GraspabilityOptions::Method>(go, "Method")
+      .value("MIN_FILTER", GraspabilityOptions::Method::MinFilter)
+      .value("FILTER_2D", GraspabilityOptions::Method::Filter2D);
+  go.def(py::init<>())
+      .def_readwrite("hand", &GraspabilityOptions::hand)
+      .def_readwrite("num_rotations", &GraspabilityOptions::num_rotations)
+      .def_readwrite("theta_offset", &GraspabilityOptions::theta_offset, "[rad]")
+      .def_readwrite("num_levels", &GraspabilityOptions::num_levels)
+      .def_readwrite("level_step", &GraspabilityOptions::level_step, "[m]")
+      .def_readwrite("top_quantile", &GraspabilityOptions::top_quantile)
+      .def_readwrite("working_depth", &GraspabilityOptions::working_depth, "[m]; 0: median")
+      .def_readwrite("smoothing_sigma", &GraspabilityOptions::smoothing_sigma, "[m]")
+      .def_readwrite("nms_radius", &GraspabilityOptions::nms_radius, "[m]")
+      .def_readwrite("min_score", &GraspabilityOptions::min_score)
+      .def_readwrite("max_grasps", &GraspabilityOptions::max_grasps, "0: all")
+      .def_readwrite("invalid_is_obstacle", &GraspabilityOptions::invalid_is_obstacle)
+      .def_property(
+          "roi_mask", [](const GraspabilityOptions& o) { return o.roi_mask; },
+          [](GraspabilityOptions& o, const cv::Mat& mask) { o.roi_mask = mask.clone(); },
+          "uint8 HxW mask of allowed grasp centres (copied); empty array: everywhere")
+      .def_property(
+          "roi_rect",
+          [](const GraspabilityOptions& o) {
+            return std::array<int, 4>{o.roi_rect.x, o.roi_rect.y, o.roi_rect.width,
+                                      o.roi_rect.height};
+          },
+          [](GraspabilityOptions& o, const std::array<int, 4>& r) {
+            o.roi_rect = cv::Rect(r[0], r[1], r[2], r[3]);
+          },
+          "(x, y, width, height) [px], used when roi_mask is empty")
+      .def_readwrite("method", &GraspabilityOptions::method)
+      .def("validate", &GraspabilityOptions::validate);
+  py::class_<ImageGrasp>(m, "ImageGrasp", "A grasp in image and camera terms.")
+      .def(py::init<>())
+      .def_readwrite("u", &ImageGrasp::u, "[px]")
+      .def_readwrite("v", &ImageGrasp::v, "[px]")
+      .def_readwrite("theta", &ImageGrasp::theta, "[rad]")
+      .def_readwrite("level", &ImageGrasp::level)
+      .def_readwrite("cut_depth", &ImageGrasp::cut_depth, "[m]")
+      .def_readwrite("score", &ImageGrasp::score)
+      .def_readwrite("X_CameraGrasp", &ImageGrasp::X_CameraGrasp, "4x4 in the optical frame")
+      .def_readwrite("opening_width", &ImageGrasp::opening_width, "[m]");
+  py::class_<GraspabilityResult> gr(m, "GraspabilityResult");
+  py::enum_<GraspabilityResult::Status>(gr, "Status")
+      .value("OK", GraspabilityResult::Status::Ok)
+      .value("NO_VALID_DEPTH", GraspabilityResult::Status::NoValidDepth)
+      .value("NO_GRASP", GraspabilityResult::Status::NoGrasp);
+  gr.def_readonly("status", &GraspabilityResult::status)
+      .def_readonly("message", &GraspabilityResult::message)
+      .def_readonly("grasps", &GraspabilityResult::grasps, "best first")
+      .def_readonly("z_top", &GraspabilityResult::z_top, "[m]")
+      .def_readonly("working_depth", &GraspabilityResult::working_depth, "[m]")
+      .def_readonly("px_per_m", &GraspabilityResult::px_per_m)
+      .def_readonly("cut_depths", &GraspabilityResult::cut_depths, "[m]")
+      .def_readonly("thetas", &GraspabilityResult::thetas, "[rad]")
+      .def_readonly("graspable", &GraspabilityResult::graspable,
+                    "uint8 maps, index rotation * num_levels + level (keep_maps=True)");
+  m.def("evaluate_graspability", &evaluateGraspability, py::arg("depth"), py::arg("intrinsics"),
+        py::arg("options") = GraspabilityOptions{}, py::arg("keep_maps") = false,
+        py::call_guard<py::gil_scoped_release>(),
+        "Graspability grasps on a float32 depth image [m]; grasps in the camera optical frame.");
+  m.def("grasp_pose_in_camera", &graspPoseInCamera, py::arg("intrinsics"), py::arg("u"),
+        py::arg("v"), py::arg("theta"), py::arg("z"),
+        "4x4 gripper pose in the camera of a grasp at pixel (u, v), angle theta, depth z [m].");
+  py::class_<GraspUnionOptions>(m, "GraspUnionOptions")
+      .def(py::init<>())
+      .def_readwrite("position_tolerance", &GraspUnionOptions::position_tolerance, "[m]")
+      .def_readwrite("angle_tolerance", &GraspUnionOptions::angle_tolerance, "[rad]");
+  py::class_<GraspCapture>(m, "GraspCapture", "A capture's grasps and X_TrayCamera.")
+      .def(py::init<>())
+      .def(py::init([](std::vector<ImageGrasp> g, const Eigen::Isometry3d& X) {
+             return GraspCapture{std::move(g), X};
+           }),
+           py::arg("grasps"), py::arg("X_TrayCamera"))
+      .def_readwrite("grasps", &GraspCapture::grasps)
+      .def_readwrite("X_TrayCamera", &GraspCapture::X_TrayCamera);
+  m.def("unite_grasp_sets", &uniteGraspSets, py::arg("captures"), py::arg("object_id"),
+        py::arg("options") = GraspUnionOptions{},
+        "Union of the captures' grasps in the tray frame as a grasp.GraspSet.");
+  m.def("draw_graspability_overlay", &drawGraspabilityOverlay, py::arg("depth"), py::arg("result"),
+        py::arg("hand"), py::arg("roi") = cv::Mat(),
+        "uint8 HxWx3 BGR overlay of the grasps on the depth.");
+
+  py::class_<BinInteriorOptions>(m, "BinInteriorOptions")
+      .def(py::init<>())
+      .def_readwrite("margin", &BinInteriorOptions::margin, "[m]")
+      .def_readwrite("floor_band", &BinInteriorOptions::floor_band, "[m]")
+      .def_readwrite("object_height", &BinInteriorOptions::object_height, "[m]");
+  py::class_<BinInterior> bi(m, "BinInterior");
+  py::enum_<BinInterior::Status>(bi, "Status")
+      .value("OK", BinInterior::Status::Ok)
+      .value("NO_VALID_DEPTH", BinInterior::Status::NoValidDepth)
+      .value("NO_FLOOR", BinInterior::Status::NoFloor);
+  bi.def_readonly("status", &BinInterior::status)
+      .def_readonly("message", &BinInterior::message)
+      .def_readonly("mask", &BinInterior::mask, "uint8, 255 inside")
+      .def_readonly("objects", &BinInterior::objects, "uint8, 255 on objects")
+      .def_readonly("rim", &BinInterior::rim, "uint8, 255 on the rim")
+      .def_readonly("height", &BinInterior::height, "float32 heights [m]")
+      .def_readonly("rim_height", &BinInterior::rim_height, "[m]")
+      .def_readonly("floor_height", &BinInterior::floor_height, "[m]")
+      .def_readonly("area", &BinInterior::area, "[px]");
+  m.def("find_bin_interior", &findBinInterior, py::arg("depth"), py::arg("intrinsics"),
+        py::arg("X_WorldCamera"), py::arg("options") = BinInteriorOptions{},
+        "Bin interior from heights (World z up).");
+}
+
+void bindTags(py::module_& m) {
+  py::class_<TagDetectorOptions>(m, "TagDetectorOptions")
+      .def(py::init<>())
+      .def_readwrite("quad_decimate", &TagDetectorOptions::quad_decimate)
+      .def_readwrite("quad_sigma", &TagDetectorOptions::quad_sigma, "[px]")
+      .def_readwrite("refine_edges", &TagDetectorOptions::refine_edges)
+      .def_readwrite("decode_sharpening", &TagDetectorOptions::decode_sharpening)
+      .def_readwrite("threads", &TagDetectorOptions::threads)
+      .def_readwrite("max_hamming", &TagDetectorOptions::max_hamming)
+      .def_static("reference", &TagDetectorOptions::reference);
+  py::class_<TagDetection>(m, "TagDetection", "A tag36h11 detection; pixels x right, y down.")
+      .def(py::init<>())
+      .def_readwrite("id", &TagDetection::id)
+      .def_readwrite("hamming", &TagDetection::hamming)
+      .def_readwrite("decision_margin", &TagDetection::decision_margin)
+      .def_property(
+          "corners",
+          [](const TagDetection& d) {
+            return pointsArray<2>(std::vector<Eigen::Vector2d>(d.corners.begin(), d.corners.end()));
+          },
+          [](TagDetection& d, const py::object& c) {
+            const auto p = arrayPoints<2>(c);
+            if (p.size() != 4)
+              throw InputError::field("<python>", "corners", "4 points", std::to_string(p.size()));
+            for (int k = 0; k < 4; ++k) d.corners[k] = p[k];
+          },
+          "(4, 2) corners p0..p3 [px] (bottom-left, bottom-right, top-right, top-left)")
+      .def_readwrite("centre", &TagDetection::centre, "[px]")
+      .def_readwrite("H", &TagDetection::H, "tag (-1..1) to image homography");
+  py::class_<TagDetector>(m, "TagDetector", "AprilTag tag36h11 detector (one per thread).")
+      .def(py::init<const TagDetectorOptions&>(), py::arg("options") = TagDetectorOptions{})
+      .def("detect", &TagDetector::detect, py::arg("image"),
+           "Detections in a uint8 HxW grey image, sorted by id.");
+  py::class_<TagPoseOptions>(m, "TagPoseOptions")
+      .def(py::init<>())
+      .def_readwrite("tag_size", &TagPoseOptions::tag_size, "[m]")
+      .def_readwrite("refine", &TagPoseOptions::refine)
+      .def_readwrite("max_iterations", &TagPoseOptions::max_iterations);
+  py::class_<TagPose>(m, "TagPose")
+      .def_readonly("id", &TagPose::id)
+      .def_readonly("X_CameraTag", &TagPose::X_CameraTag, "4x4, optical frame")
+      .def_readonly("rms_reprojection_error", &TagPose::rms_reprojection_error, "[px]")
+      .def_readonly("ippe_rms_reprojection_error", &TagPose::ippe_rms_reprojection_error, "[px]")
+      .def_readonly("refined", &TagPose::refined);
+  m.def("tag_corner", &tagCorner, py::arg("k"), py::arg("size"),
+        "Corner k of a tag of edge `size` in the tag frame [m].");
+  m.def("estimate_tag_pose", &estimateTagPose, py::arg("detection"), py::arg("intrinsics"),
+        py::arg("options") = TagPoseOptions{}, "IPPE + Ceres pose of a detected tag.");
+
+  py::class_<TagPlacement>(m, "TagPlacement")
+      .def(py::init<>())
+      .def(py::init([](int id, double size, const Eigen::Isometry3d& X) {
+             return TagPlacement{id, size, X};
+           }),
+           py::arg("id"), py::arg("size"), py::arg("X_CameraTag"))
+      .def_readwrite("id", &TagPlacement::id)
+      .def_readwrite("size", &TagPlacement::size, "[m]")
+      .def_readwrite("X_CameraTag", &TagPlacement::X_CameraTag);
+  py::class_<TagRenderOptions>(m, "TagRenderOptions")
+      .def(py::init<>())
+      .def_readwrite("background", &TagRenderOptions::background)
+      .def_readwrite("extra_white_cells", &TagRenderOptions::extra_white_cells)
+      .def_readwrite("supersampling", &TagRenderOptions::supersampling)
+      .def_readwrite("blur_sigma", &TagRenderOptions::blur_sigma, "[px]")
+      .def_readwrite("noise_sigma", &TagRenderOptions::noise_sigma)
+      .def_readwrite("seed", &TagRenderOptions::seed);
+  py::class_<TagGroundTruth>(m, "TagGroundTruth")
+      .def_readonly("id", &TagGroundTruth::id)
+      .def_readonly("size", &TagGroundTruth::size)
+      .def_readonly("X_CameraTag", &TagGroundTruth::X_CameraTag)
+      .def_property_readonly("corners", [](const TagGroundTruth& g) {
+        return pointsArray<2>(std::vector<Eigen::Vector2d>(g.corners.begin(), g.corners.end()));
+      });
+  py::class_<TagRender>(m, "TagRender")
+      .def_readonly("image", &TagRender::image, "uint8 HxW")
+      .def_readonly("tags", &TagRender::tags);
+  m.def("render_tags", &renderTags, py::arg("tags"), py::arg("intrinsics"),
+        py::arg("options") = TagRenderOptions{}, "Synthetic grey image of tag36h11 markers.");
+
+  py::class_<TrayTag>(m, "TrayTag")
+      .def(py::init<>())
+      .def(py::init([](double size, const Eigen::Isometry3d& X) {
+             return TrayTag{size, X};
+           }),
+           py::arg("size"), py::arg("X_TagTray"))
+      .def_readwrite("size", &TrayTag::size, "[m]")
+      .def_readwrite("X_TagTray", &TrayTag::X_TagTray, "tray pose in the tag frame");
+  py::class_<TrayLocalizerOptions>(m, "TrayLocalizerOptions")
+      .def(py::init<>())
+      .def_readwrite("refine", &TrayLocalizerOptions::refine)
+      .def_readwrite("max_iterations", &TrayLocalizerOptions::max_iterations);
+  py::class_<TrayLocalization> tl(m, "TrayLocalization");
+  py::enum_<TrayLocalization::Status>(tl, "Status")
+      .value("OK", TrayLocalization::Status::Ok)
+      .value("NO_TAG_FOUND", TrayLocalization::Status::NoTagFound)
+      .value("UNKNOWN_TAG_ID", TrayLocalization::Status::UnknownTagId);
+  tl.def_readonly("status", &TrayLocalization::status)
+      .def_readonly("message", &TrayLocalization::message)
+      .def_readonly("X_CameraTray", &TrayLocalization::X_CameraTray)
+      .def_readonly("X_BaseTray", &TrayLocalization::X_BaseTray)
+      .def_readonly("X_MapTray", &TrayLocalization::X_MapTray)
+      .def_readonly("tag_poses", &TrayLocalization::tag_poses)
+      .def_readonly("unknown_ids", &TrayLocalization::unknown_ids)
+      .def_readonly("max_position_spread", &TrayLocalization::max_position_spread, "[m]")
+      .def_readonly("max_angle_spread", &TrayLocalization::max_angle_spread, "[rad]")
+      .def_property_readonly("ok", &TrayLocalization::ok);
+  py::class_<TrayLocalizer>(m, "TrayLocalizer", "Tray pose from its AprilTags.")
+      .def(py::init<std::map<int, TrayTag>, const TrayLocalizerOptions&>(), py::arg("tags"),
+           py::arg("options") = TrayLocalizerOptions{})
+      .def("localize", &TrayLocalizer::localize, py::arg("detections"), py::arg("intrinsics"),
+           py::arg("X_BaseCamera"), py::arg("X_MapBase") = Eigen::Isometry3d::Identity(),
+           "X_CameraTray, X_BaseTray, X_MapTray from the tray's detected tags.");
+  m.def("average_rotations", &averageRotations, py::arg("rotations"),
+        "Chordal L2 mean of 3x3 rotations.");
+}
+
+void bindOctoMap(py::module_& m) {
+  py::class_<OctoMapOptions>(m, "OctoMapOptions")
+      .def(py::init<>())
+      .def_readwrite("resolution", &OctoMapOptions::resolution, "[m]")
+      .def_readwrite("max_range", &OctoMapOptions::max_range, "[m]; <= 0: none")
+      .def_readwrite("pixel_stride", &OctoMapOptions::pixel_stride)
+      .def_readwrite("prob_hit", &OctoMapOptions::prob_hit)
+      .def_readwrite("prob_miss", &OctoMapOptions::prob_miss);
+  py::class_<OctoMapBuilder>(m, "OctoMapBuilder", "OctoMap from depth frames (World frame).")
+      .def(py::init<const OctoMapOptions&>(), py::arg("options") = OctoMapOptions{})
+      .def("insert_depth", &OctoMapBuilder::insertDepth, py::arg("depth"), py::arg("intrinsics"),
+           py::arg("X_WorldCamera"), py::call_guard<py::gil_scoped_release>(),
+           "Inserts a float32 depth frame; returns the rays inserted.")
+      .def_property_readonly("frame_count", &OctoMapBuilder::frameCount)
+      .def("leaf_count", [](const OctoMapBuilder& b) { return b.tree().getNumLeafNodes(); })
+      .def(
+          "is_occupied",
+          [](const OctoMapBuilder& b, const Eigen::Vector3d& p) {
+            const auto* n = b.tree().search(p.x(), p.y(), p.z());
+            return n != nullptr && b.tree().isNodeOccupied(n);
+          },
+          py::arg("p_World"), "Whether the leaf at a World point [m] is known and occupied.")
+      .def(
+          "is_known",
+          [](const OctoMapBuilder& b, const Eigen::Vector3d& p) {
+            return b.tree().search(p.x(), p.y(), p.z()) != nullptr;
+          },
+          py::arg("p_World"))
+      .def(
+          "save",
+          [](const OctoMapBuilder& b, const std::string& path) { saveOcTree(b.tree(), path); },
+          py::arg("path"), "Writes a binary .bt file.");
+  m.def(
+      "octree_leaf_count",
+      [](const std::string& path) { return loadOcTree(path)->getNumLeafNodes(); }, py::arg("path"),
+      "Leaves of a .bt file (raises InputError when unreadable).");
+}
+
+}  // namespace
+
+void bindPerception(py::module_& m) {
+  bindDepth(m);
+  bindRender(m);
+  bindCuboids(m);
+  bindGraspability(m);
+  bindTags(m);
+  bindOctoMap(m);
+}
+
+}  // namespace baseplan::python

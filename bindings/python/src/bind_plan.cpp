@@ -1,0 +1,456 @@
+// Bindings of core/plan: inscribed circles, intersections, stop selection, routes, floor maps,
+// the whole sequencing stage, update schemes, the Monte Carlo check and the writers.
+
+#include "bindings.h"
+
+#include <memory>
+
+#include "baseplan/plan/distance.h"
+#include "baseplan/plan/execution_check.h"
+#include "baseplan/plan/floor_map.h"
+#include "baseplan/plan/inscribed_circle.h"
+#include "baseplan/plan/intersections.h"
+#include "baseplan/plan/plan.h"
+#include "baseplan/plan/plan_writer.h"
+#include "baseplan/plan/route.h"
+#include "baseplan/plan/stop_selection.h"
+#include "baseplan/plan/update_schemes.h"
+
+namespace baseplan::python {
+
+namespace {
+
+using namespace plan;
+using region::BaseGrid;
+
+void bindCircles(py::module_& m) {
+  py::class_<InscribedCircleOptions>(m, "InscribedCircleOptions")
+      .def(py::init<>())
+      .def_readwrite("subcell_refine", &InscribedCircleOptions::subcell_refine,
+                     "parabolic sub-cell refinement of the centre (radius unchanged)");
+  py::class_<InscribedCircle>(m, "InscribedCircle",
+                              "Largest inscribed circle of a mask: radius = step (max d - 1/2).")
+      .def_readonly("found", &InscribedCircle::found, "False for an empty mask")
+      .def_readonly("radius", &InscribedCircle::radius, "[m]")
+      .def_readonly("centre", &InscribedCircle::centre, "Map (x, y) [m]")
+      .def_readonly("cell", &InscribedCircle::cell, "BaseGrid index of the maximising cell")
+      .def_readonly("centroid", &InscribedCircle::centroid, "mean of member cell centres [m]")
+      .def_readonly("cell_count", &InscribedCircle::cell_count);
+  m.def("inscribed_circle", &inscribedCircle, py::arg("grid"), py::arg("mask"),
+        py::arg("options") = InscribedCircleOptions{},
+        "Largest inscribed circle of a mask (flat or (ny, nx) uint8) on grid (paper V-D).");
+  m.def("nearest_member_cell", &nearestMemberCell, py::arg("grid"), py::arg("mask"),
+        py::arg("p_Map"), "Member cell index nearest to a Map point, -1 for an empty mask.");
+}
+
+void bindIntersections(py::module_& m) {
+  py::class_<TrayRegion>(m, "TrayRegion", "One tray's base region for sequencing.")
+      .def(py::init<>())
+      .def(py::init([](int id, region::RegionMask mask) {
+             return TrayRegion{id, std::move(mask)};
+           }),
+           py::arg("tray_id"), py::arg("mask"))
+      .def_readwrite("tray_id", &TrayRegion::tray_id)
+      .def_readwrite("mask", &TrayRegion::mask, "uint8 mask on the grid");
+  py::class_<Intersection>(m, "Intersection", "The AND of a subset of trays' regions.")
+      .def_readonly("trays", &Intersection::trays, "tray ids, ascending")
+      .def_readonly("tray_bits", &Intersection::tray_bits)
+      .def_readonly("mask", &Intersection::mask, "flat uint8 mask")
+      .def_readonly("inscribed_radius", &Intersection::inscribed_radius, "[m]")
+      .def_readonly("centre", &Intersection::centre, "Map [m]")
+      .def_readonly("centroid", &Intersection::centroid, "Map [m]")
+      .def_readonly("cell_count", &Intersection::cell_count)
+      .def_readonly("robust", &Intersection::robust, "inscribed_radius >= sigma");
+  py::class_<IntersectionOptions>(m, "IntersectionOptions")
+      .def(py::init<>())
+      .def_readwrite("sigma", &IntersectionOptions::sigma, "[m]")
+      .def_readwrite("max_order", &IntersectionOptions::max_order, "lambda; 0: number of trays")
+      .def_readwrite("prune_thin", &IntersectionOptions::prune_thin)
+      .def_readwrite("circle", &IntersectionOptions::circle)
+      .def("validate", &IntersectionOptions::validate);
+  py::class_<IntersectionResult> ir(m, "IntersectionResult");
+  py::enum_<IntersectionResult::Status>(ir, "Status")
+      .value("OK", IntersectionResult::Status::kOk)
+      .value("NO_ROBUST", IntersectionResult::Status::kNoRobust);
+  ir.def_readonly("status", &IntersectionResult::status)
+      .def_readonly("message", &IntersectionResult::message)
+      .def_readonly("intersections", &IntersectionResult::intersections)
+      .def_readonly("visited", &IntersectionResult::visited)
+      .def_readonly("empty", &IntersectionResult::empty)
+      .def_readonly("thin", &IntersectionResult::thin)
+      .def_readonly("max_order_found", &IntersectionResult::max_order_found)
+      .def("robust_indices", &IntersectionResult::robustIndices);
+  m.def("enumerate_intersections", &enumerateIntersections, py::arg("grid"), py::arg("trays"),
+        py::arg("options") = IntersectionOptions{},
+        "k-th order intersections of the trays' regions, Apriori style (paper V-C).");
+}
+
+void bindRoutes(py::module_& m) {
+  py::class_<RouteOptions> ro(m, "RouteOptions", "Visiting order: Held-Karp or seeded ILS.");
+  py::enum_<RouteOptions::Method>(ro, "Method")
+      .value("AUTO", RouteOptions::Method::kAuto)
+      .value("EXACT", RouteOptions::Method::kExact)
+      .value("HEURISTIC", RouteOptions::Method::kHeuristic);
+  ro.def(py::init<>())
+      .def_readwrite("method", &RouteOptions::method)
+      .def_readwrite("exact_max_stops", &RouteOptions::exact_max_stops)
+      .def_readwrite("restarts", &RouteOptions::restarts)
+      .def_readwrite("seed", &RouteOptions::seed)
+      .def("validate", &RouteOptions::validate);
+  py::class_<Route> route(m, "Route");
+  py::enum_<Route::Status>(route, "Status")
+      .value("OK", Route::Status::kOk)
+      .value("UNREACHABLE", Route::Status::kUnreachable);
+  route.def_readonly("status", &Route::status)
+      .def_readonly("message", &Route::message)
+      .def_readonly("order", &Route::order, "stop indices in visiting order")
+      .def_readonly("length", &Route::length, "[m]")
+      .def_readonly("exact", &Route::exact);
+  m.def("order_stops", &orderStops, py::arg("d"), py::arg("options") = RouteOptions{},
+        "Shortest open path start -> stops -> goal; d is (n+2)x(n+2) (0 start, n+1 goal) [m].");
+  m.def("route_length", &routeLength, py::arg("d"), py::arg("order"));
+
+  py::class_<DistanceModel, std::shared_ptr<DistanceModel>>(m, "DistanceModel",
+                                                            "Travel distance on the floor [m].")
+      .def(
+          "matrix",
+          [](const DistanceModel& d, const py::object& pts) {
+            return d.matrix(arrayPoints<2>(pts));
+          },
+          py::arg("points_Map"), "Symmetric distance matrix of (N, 2) Map points [m] (inf: none).")
+      .def(
+          "path",
+          [](const DistanceModel& d, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+            return pointsArray<2>(d.path(a, b));
+          },
+          py::arg("a_Map"), py::arg("b_Map"), "(K, 2) polyline a -> b [m]; empty when none.")
+      .def_property_readonly("name", &DistanceModel::name);
+  py::class_<StraightLineDistance, DistanceModel, std::shared_ptr<StraightLineDistance>>(
+      m, "StraightLineDistance", "Straight lines (ignores obstacles).")
+      .def(py::init<>());
+
+  py::class_<FloorRect>(m, "FloorRect", "Oriented rectangle on the floor (Map).")
+      .def(py::init<>())
+      .def(py::init([](const Eigen::Vector2d& c, const Eigen::Vector2d& h, double yaw) {
+             return FloorRect{c, h, yaw};
+           }),
+           py::arg("centre"), py::arg("half_extents"), py::arg("yaw") = 0.0)
+      .def_readwrite("centre", &FloorRect::centre, "[m]")
+      .def_readwrite("half_extents", &FloorRect::half_extents, "[m]")
+      .def_readwrite("yaw", &FloorRect::yaw, "[rad]");
+  py::class_<FloorCircle>(m, "FloorCircle")
+      .def(py::init<>())
+      .def(py::init([](const Eigen::Vector2d& c, double r) {
+             return FloorCircle{c, r};
+           }),
+           py::arg("centre"), py::arg("radius"))
+      .def_readwrite("centre", &FloorCircle::centre, "[m]")
+      .def_readwrite("radius", &FloorCircle::radius, "[m]");
+  py::class_<FloorFootprint>(m, "FloorFootprint")
+      .def(py::init<>())
+      .def_readwrite("rects", &FloorFootprint::rects)
+      .def_readwrite("circles", &FloorFootprint::circles);
+  py::class_<FloorMapOptions>(m, "FloorMapOptions")
+      .def(py::init<>())
+      .def_readwrite("step", &FloorMapOptions::step, "[m]")
+      .def_readwrite("inflation_radius", &FloorMapOptions::inflation_radius, "base radius [m]")
+      .def_readwrite("snap_radius", &FloorMapOptions::snap_radius, "[m]")
+      .def("validate", &FloorMapOptions::validate);
+  py::class_<FloorPath> fp(m, "FloorPath");
+  py::enum_<FloorPath::Status>(fp, "Status")
+      .value("OK", FloorPath::Status::kOk)
+      .value("START_BLOCKED", FloorPath::Status::kStartBlocked)
+      .value("GOAL_BLOCKED", FloorPath::Status::kGoalBlocked)
+      .value("UNREACHABLE", FloorPath::Status::kUnreachable);
+  fp.def_readonly("status", &FloorPath::status)
+      .def_readonly("message", &FloorPath::message)
+      .def_readonly("length", &FloorPath::length, "[m]; inf when not OK")
+      .def_property_readonly(
+          "polyline", [](const FloorPath& p) { return pointsArray<2>(p.polyline); }, "(K, 2) [m]");
+  py::class_<FloorMap, std::shared_ptr<FloorMap>>(
+      m, "FloorMap", "Occupancy grid of the base centre's free space (Map) for routing.")
+      .def(py::init<const Eigen::Vector2d&, const Eigen::Vector2d&, const FloorMapOptions&>(),
+           py::arg("min_Map"), py::arg("max_Map"), py::arg("options") = FloorMapOptions{})
+      .def_static(
+          "from_footprint",
+          [](const FloorFootprint& f, const py::object& extra, double margin,
+             const FloorMapOptions& o) {
+            return std::make_shared<FloorMap>(
+                FloorMap::fromFootprint(f, arrayPoints<2>(extra), margin, o));
+          },
+          py::arg("footprint"), py::arg("extra_points") = py::list(), py::arg("margin") = 1.0,
+          py::arg("options") = FloorMapOptions{})
+      .def("add_rect", &FloorMap::addRect, py::arg("rect"))
+      .def("add_circle", &FloorMap::addCircle, py::arg("circle"))
+      .def("add_footprint", &FloorMap::addFootprint, py::arg("footprint"))
+      .def(
+          "add_occupied_points",
+          [](FloorMap& f, const py::object& p) { f.addOccupiedPoints(arrayPoints<2>(p)); },
+          py::arg("points_Map"))
+      .def_property_readonly("nx", &FloorMap::nx)
+      .def_property_readonly("ny", &FloorMap::ny)
+      .def_property_readonly("step", &FloorMap::step)
+      .def_property_readonly("origin", &FloorMap::origin, "centre of cell (0, 0) [m]")
+      .def("blocked", &FloorMap::blocked, py::arg("ix"), py::arg("iy"))
+      .def("is_free", &FloorMap::isFree, py::arg("p_Map"))
+      .def("line_of_sight", &FloorMap::lineOfSight, py::arg("a_Map"), py::arg("b_Map"))
+      .def("blocked_count", &FloorMap::blockedCount)
+      .def(
+          "occupancy",
+          [](const FloorMap& f) {
+            py::array_t<std::uint8_t> a({f.ny(), f.nx()});
+            auto r = a.mutable_unchecked<2>();
+            for (int y = 0; y < f.ny(); ++y)
+              for (int x = 0; x < f.nx(); ++x) r(y, x) = f.blocked(x, y) ? 1 : 0;
+            return a;
+          },
+          "(ny, nx) uint8 image, 1 = blocked.")
+      .def("shortest_path", &FloorMap::shortestPath, py::arg("a_Map"), py::arg("b_Map"));
+  py::class_<FloorMapDistance, DistanceModel, std::shared_ptr<FloorMapDistance>>(
+      m, "FloorMapDistance", "Shortest paths on a FloorMap.")
+      .def(py::init([](std::shared_ptr<FloorMap> map) {
+             return std::make_shared<FloorMapDistance>(std::move(map));
+           }),
+           py::arg("map"));
+}
+
+void bindSelection(py::module_& m) {
+  py::class_<CoverOptions>(m, "CoverOptions")
+      .def(py::init<>())
+      .def_readwrite("max_covers", &CoverOptions::max_covers);
+  py::class_<CoverResult> cr(m, "CoverResult");
+  py::enum_<CoverResult::Status>(cr, "Status")
+      .value("OK", CoverResult::Status::kOk)
+      .value("NOTHING_TO_COVER", CoverResult::Status::kNothingToCover);
+  cr.def_readonly("status", &CoverResult::status)
+      .def_readonly("message", &CoverResult::message)
+      .def_readonly("uncoverable_trays", &CoverResult::uncoverable_trays)
+      .def_readonly("min_stops", &CoverResult::min_stops)
+      .def_readonly("covers", &CoverResult::covers)
+      .def_readonly("truncated", &CoverResult::truncated)
+      .def_readonly("nodes", &CoverResult::nodes);
+  m.def("minimum_exact_covers", &minimumExactCovers, py::arg("candidate_trays"),
+        py::arg("target_trays"), py::arg("options") = CoverOptions{},
+        "Every exact cover of the targets with the fewest candidates (branch and bound).");
+  py::class_<StopSelectionOptions>(m, "StopSelectionOptions")
+      .def(py::init<>())
+      .def_readwrite("cover", &StopSelectionOptions::cover)
+      .def_readwrite("route", &StopSelectionOptions::route);
+  py::class_<StopSelection> ss(m, "StopSelection");
+  py::enum_<StopSelection::Status>(ss, "Status")
+      .value("OK", StopSelection::Status::kOk)
+      .value("NOTHING_TO_COVER", StopSelection::Status::kNothingToCover)
+      .value("UNREACHABLE", StopSelection::Status::kUnreachable);
+  ss.def_readonly("status", &StopSelection::status)
+      .def_readonly("message", &StopSelection::message)
+      .def_readonly("stops", &StopSelection::stops, "candidate indices in visiting order")
+      .def_readonly("route", &StopSelection::route)
+      .def_readonly("min_stops", &StopSelection::min_stops)
+      .def_readonly("covers_evaluated", &StopSelection::covers_evaluated)
+      .def_readonly("uncoverable_trays", &StopSelection::uncoverable_trays);
+  m.def(
+      "select_stops",
+      [](const std::vector<std::vector<int>>& ct, const py::object& pos,
+         const std::vector<int>& targets, const Eigen::Vector2d& start, const Eigen::Vector2d& goal,
+         const DistanceModel& d, const StopSelectionOptions& o) {
+        return selectStops(ct, arrayPoints<2>(pos), targets, start, goal, d, o);
+      },
+      py::arg("candidate_trays"), py::arg("candidate_positions"), py::arg("target_trays"),
+      py::arg("start_Map"), py::arg("goal_Map"), py::arg("distance"),
+      py::arg("options") = StopSelectionOptions{},
+      "Fewest stops covering every target tray once, shortest route among them (paper V-E).");
+}
+
+void bindPlanStage(py::module_& m) {
+  py::class_<TrayTarget>(m, "TrayTarget", "One target tray for plan_sequence.")
+      .def(py::init<>())
+      .def(py::init([](int id, region::RegionMask mask, double yaw, std::vector<int> objects) {
+             return TrayTarget{id, std::move(mask), yaw, std::move(objects)};
+           }),
+           py::arg("tray_id"), py::arg("mask"), py::arg("yaw") = 0.0,
+           py::arg("objects") = std::vector<int>{})
+      .def_readwrite("tray_id", &TrayTarget::tray_id)
+      .def_readwrite("mask", &TrayTarget::mask, "uint8 mask on the grid")
+      .def_readwrite("yaw", &TrayTarget::yaw, "base yaw facing the tray, Map [rad]")
+      .def_readwrite("objects", &TrayTarget::objects, "object indices picked at this tray");
+  py::class_<PlanOptions>(m, "PlanOptions")
+      .def(py::init<>())
+      .def(py::init([](double sigma) {
+             PlanOptions o;
+             o.intersections.sigma = sigma;
+             return o;
+           }),
+           py::arg("sigma"))
+      .def_readwrite("intersections", &PlanOptions::intersections, "sigma lives here [m]")
+      .def_readwrite("selection", &PlanOptions::selection)
+      .def_property(
+          "sigma", [](const PlanOptions& o) { return o.intersections.sigma; },
+          [](PlanOptions& o, double s) { o.intersections.sigma = s; },
+          "shortcut for intersections.sigma [m]")
+      .def("validate", &PlanOptions::validate);
+  py::class_<PlanStop>(m, "PlanStop", "One base stop.")
+      .def_readonly("position", &PlanStop::position, "inscribed circle centre, Map [m]")
+      .def_readonly("naive_position", &PlanStop::naive_position, "centroid stop, Map [m]")
+      .def_readonly("trays", &PlanStop::trays, "tray ids served (ascending)")
+      .def_readonly("yaws", &PlanStop::yaws, "base yaw per tray [rad]")
+      .def_readonly("objects", &PlanStop::objects)
+      .def_readonly("inscribed_radius", &PlanStop::inscribed_radius, "[m]")
+      .def_readonly("cell_count", &PlanStop::cell_count)
+      .def_readonly("intersection", &PlanStop::intersection);
+  py::class_<TrayStatus> ts(m, "TrayStatus");
+  py::enum_<TrayStatus::Status>(ts, "Status")
+      .value("COVERED", TrayStatus::Status::kCovered)
+      .value("EMPTY_REGION", TrayStatus::Status::kEmptyRegion)
+      .value("THIN_REGION", TrayStatus::Status::kThinRegion)
+      .value("UNREACHABLE", TrayStatus::Status::kUnreachable);
+  ts.def_readonly("tray_id", &TrayStatus::tray_id)
+      .def_readonly("status", &TrayStatus::status)
+      .def_readonly("message", &TrayStatus::message);
+  py::class_<StageTimings>(m, "StageTimings", "[s]")
+      .def_readonly("explore_s", &StageTimings::explore_s)
+      .def_readonly("robust_s", &StageTimings::robust_s)
+      .def_readonly("select_s", &StageTimings::select_s)
+      .def_readonly("route_s", &StageTimings::route_s);
+  py::class_<Plan> plan(m, "Plan", "Stops in visiting order, route and per-tray status.");
+  py::enum_<Plan::Status>(plan, "Status")
+      .value("OK", Plan::Status::kOk)
+      .value("PARTIAL", Plan::Status::kPartial)
+      .value("NO_PLAN", Plan::Status::kNoPlan);
+  plan.def_readonly("status", &Plan::status)
+      .def_readonly("message", &Plan::message)
+      .def_readonly("start", &Plan::start, "Map [m]")
+      .def_readonly("goal", &Plan::goal, "Map [m]")
+      .def_readonly("stops", &Plan::stops)
+      .def_readonly("route_length", &Plan::route_length, "[m]")
+      .def_readonly("route_exact", &Plan::route_exact)
+      .def_property_readonly(
+          "polyline", [](const Plan& p) { return pointsArray<2>(p.polyline); },
+          "(K, 2) travelled path, Map [m]")
+      .def_readonly("trays", &Plan::trays)
+      .def_readonly("min_stops", &Plan::min_stops)
+      .def_readonly("covers_evaluated", &Plan::covers_evaluated)
+      .def_readonly("intersections", &Plan::intersections)
+      .def_readonly("timings", &Plan::timings)
+      .def("mean_inscribed_radius", &Plan::meanInscribedRadius, "[m]")
+      .def("to_json", &planToJson, py::arg("indent") = 2, "plan.json text (see plan_writer.h)");
+  m.def("plan_sequence", &planSequence, py::arg("grid"), py::arg("trays"), py::arg("start_Map"),
+        py::arg("goal_Map"), py::arg("distance"), py::arg("options") = PlanOptions{},
+        py::call_guard<py::gil_scoped_release>(),
+        "Tray regions -> intersections -> robust stops -> fewest-stop, shortest-route plan.");
+}
+
+void bindSchemes(py::module_& m) {
+  py::class_<RegularTray>(m, "RegularTray", "A regularly filled tray: one mask per object.")
+      .def(py::init<>())
+      .def_readwrite("tray_id", &RegularTray::tray_id)
+      .def_readwrite("yaw", &RegularTray::yaw, "[rad]")
+      .def_readwrite("object_masks", &RegularTray::object_masks, "list of uint8 masks")
+      .def_readwrite("pick_order", &RegularTray::pick_order, "object indices; empty: 0, 1, ...");
+  py::class_<RandomTray>(m, "RandomTray", "A randomly filled tray: masks per fill level.")
+      .def(py::init<>())
+      .def_readwrite("tray_id", &RandomTray::tray_id)
+      .def_readwrite("yaw", &RandomTray::yaw, "[rad]")
+      .def_readwrite("all_mask", &RandomTray::all_mask)
+      .def_readwrite("fill_levels", &RandomTray::fill_levels, "fractions in (0, 1]")
+      .def_readwrite("level_masks", &RandomTray::level_masks)
+      .def_readwrite("objects", &RandomTray::objects);
+  py::enum_<Scheme>(m, "Scheme", "Update schemes of paper section VI.")
+      .value("REG_ALL", Scheme::kRegAll)
+      .value("REG_UPDATE_R", Scheme::kRegUpdateR)
+      .value("REG_UPDATE_T", Scheme::kRegUpdateT)
+      .value("RAND_ALL", Scheme::kRandAll)
+      .value("RAND_UPDATE_R", Scheme::kRandUpdateR);
+  py::class_<SchemeRound>(m, "SchemeRound")
+      .def_readonly("round", &SchemeRound::round)
+      .def_readonly("plan", &SchemeRound::plan)
+      .def_readonly("robustness", &SchemeRound::robustness, "[m]");
+  py::class_<SchemeResult> sr(m, "SchemeResult");
+  py::enum_<SchemeResult::Status>(sr, "Status")
+      .value("OK", SchemeResult::Status::kOk)
+      .value("PARTIAL", SchemeResult::Status::kPartial)
+      .value("NO_PLAN", SchemeResult::Status::kNoPlan);
+  sr.def_readonly("status", &SchemeResult::status)
+      .def_readonly("message", &SchemeResult::message)
+      .def_readonly("scheme", &SchemeResult::scheme)
+      .def_readonly("static_plan", &SchemeResult::static_plan)
+      .def_readonly("rounds", &SchemeResult::rounds)
+      .def_readonly("average_robustness", &SchemeResult::average_robustness, "[m]")
+      .def("to_json", &schemeToJson, py::arg("indent") = 2);
+  m.def("run_regular_scheme", &runRegularScheme, py::arg("scheme"), py::arg("grid"),
+        py::arg("trays"), py::arg("start_Map"), py::arg("goal_Map"), py::arg("distance"),
+        py::arg("options") = PlanOptions{}, py::call_guard<py::gil_scoped_release>(),
+        "Plans every round of REG_ALL / REG_UPDATE_R / REG_UPDATE_T.");
+  m.def("run_random_scheme", &runRandomScheme, py::arg("scheme"), py::arg("grid"), py::arg("trays"),
+        py::arg("start_Map"), py::arg("goal_Map"), py::arg("distance"),
+        py::arg("options") = PlanOptions{}, py::call_guard<py::gil_scoped_release>(),
+        "Plans RAND_ALL / RAND_UPDATE_R.");
+  m.def(
+      "pairing_pick_order",
+      [](const std::vector<py::object>& trays) {
+        std::vector<std::vector<Eigen::Vector2d>> p;
+        for (const auto& t : trays) p.push_back(arrayPoints<2>(t));
+        return pairingPickOrder(p);
+      },
+      py::arg("p_TrayObject"),
+      "The paper's pairing pick order; one (N_k, 2) array of object positions per tray [m].");
+  m.def("fill_level_for", &fillLevelFor, py::arg("fill_levels"), py::arg("remaining_fraction"));
+}
+
+void bindExecution(py::module_& m) {
+  py::class_<ExecutionCheckOptions>(m, "ExecutionCheckOptions")
+      .def(py::init<>())
+      .def_readwrite("sigma", &ExecutionCheckOptions::sigma, "mean deviation [m]")
+      .def_readwrite("yaw_std", &ExecutionCheckOptions::yaw_std, "[rad]")
+      .def_readwrite("trials", &ExecutionCheckOptions::trials)
+      .def_readwrite("seed", &ExecutionCheckOptions::seed)
+      .def("axis_std", &ExecutionCheckOptions::axisStd, "sigma / sqrt(pi/2) [m]");
+  py::class_<StopExecution>(m, "StopExecution")
+      .def_readonly("success_centre", &StopExecution::success_centre)
+      .def_readonly("success_naive", &StopExecution::success_naive)
+      .def_readonly("centre_ok_without_error", &StopExecution::centre_ok_without_error)
+      .def_readonly("naive_ok_without_error", &StopExecution::naive_ok_without_error);
+  py::class_<ExecutionCheck>(m, "ExecutionCheck")
+      .def_readonly("stops", &ExecutionCheck::stops)
+      .def_readonly("plan_success_centre", &ExecutionCheck::plan_success_centre)
+      .def_readonly("plan_success_naive", &ExecutionCheck::plan_success_naive)
+      .def_readonly("axis_std", &ExecutionCheck::axis_std, "[m]")
+      .def_readonly("trials", &ExecutionCheck::trials);
+  m.def("check_execution", &checkExecution, py::arg("plan"), py::arg("graspable"),
+        py::arg("options") = ExecutionCheckOptions{},
+        "Monte Carlo check under base error; graspable(p_MapBase (2,), yaw, tray_id, "
+        "object_index) -> bool is called from this thread.");
+}
+
+void bindWriters(py::module_& m) {
+  m.def("plan_to_json", &planToJson, py::arg("plan"), py::arg("indent") = 2);
+  m.def("scheme_to_json", &schemeToJson, py::arg("scheme"), py::arg("indent") = 2);
+  m.def("write_plan_json", &writePlanJson, py::arg("path"), py::arg("plan"),
+        "Writes plan.json atomically.");
+  m.def("write_scheme_json", &writeSchemeJson, py::arg("path"), py::arg("scheme"));
+  py::class_<TopViewOptions>(m, "TopViewOptions")
+      .def(py::init<>())
+      .def_readwrite("pixels_per_cell", &TopViewOptions::pixels_per_cell);
+  m.def(
+      "render_top_view_png",
+      [](const BaseGrid& g, const std::vector<TrayRegion>& t, const Plan& p,
+         const TopViewOptions& o) { return py::bytes(renderTopViewPng(g, t, p, o)); },
+      py::arg("grid"), py::arg("trays"), py::arg("plan"), py::arg("options") = TopViewOptions{},
+      "PNG bytes of the top view (regions, intersections, circles, route).");
+  m.def("write_top_view_png", &writeTopViewPng, py::arg("path"), py::arg("grid"), py::arg("trays"),
+        py::arg("plan"), py::arg("options") = TopViewOptions{});
+}
+
+}  // namespace
+
+void bindPlan(py::module_& m) {
+  bindCircles(m);
+  bindIntersections(m);
+  bindRoutes(m);
+  bindSelection(m);
+  bindPlanStage(m);
+  bindSchemes(m);
+  bindExecution(m);
+  bindWriters(m);
+}
+
+}  // namespace baseplan::python

@@ -1,0 +1,443 @@
+// Bindings of core/scene, core/grasp and core/region.
+
+#include "bindings.h"
+
+#include <memory>
+
+#include "baseplan/grasp/cuboid_grasps.h"
+#include "baseplan/grasp/grasp_set.h"
+#include "baseplan/ik/ik_solver.h"
+#include "baseplan/region/base_grid.h"
+#include "baseplan/region/configuration_checker.h"
+#include "baseplan/region/filtered_ik.h"
+#include "baseplan/region/region_builder.h"
+#include "baseplan/region/region_io.h"
+#include "baseplan/scene/allowed_collisions.h"
+#include "baseplan/scene/collision_scene.h"
+#include "baseplan/scene/scenario_loader.h"
+#include "baseplan/scene/scene.h"
+
+namespace baseplan::python {
+
+namespace {
+
+using robot::RobotModel;
+using ModelPtr = std::shared_ptr<RobotModel>;
+
+void bindSceneModule(py::module_& m) {
+  using namespace scene;
+  py::class_<BoxShape>(m, "BoxShape",
+                       "A solid box: X_MapBox (4x4) at its centre, edge lengths [m].")
+      .def(py::init<>())
+      .def_readwrite("id", &BoxShape::id)
+      .def_readwrite("X_MapBox", &BoxShape::X_MapBox)
+      .def_readwrite("size", &BoxShape::size, "full edge lengths (x, y, z) [m]");
+  py::class_<CylinderShape>(m, "CylinderShape", "A solid cylinder, axis along its z [m].")
+      .def(py::init<>())
+      .def_readwrite("id", &CylinderShape::id)
+      .def_readwrite("X_MapCylinder", &CylinderShape::X_MapCylinder)
+      .def_readwrite("radius", &CylinderShape::radius)
+      .def_readwrite("length", &CylinderShape::length);
+  py::class_<TrayObject>(m, "TrayObject",
+                         "A box-shaped part in a tray (X_TrayObject at its centre).")
+      .def(py::init<>())
+      .def_readwrite("id", &TrayObject::id)
+      .def_readwrite("X_TrayObject", &TrayObject::X_TrayObject)
+      .def_readwrite("size", &TrayObject::size, "full edge lengths [m]");
+  py::class_<Tray>(m, "Tray",
+                   "A tray; frame at the centre of the floor's top surface, x along its length.")
+      .def(py::init<>())
+      .def_readwrite("id", &Tray::id)
+      .def_readwrite("X_MapTray", &Tray::X_MapTray)
+      .def_readwrite("size", &Tray::size, "outer length, width, height [m]")
+      .def_readwrite("wall_thickness", &Tray::wall_thickness, "[m]")
+      .def_readwrite("floor_thickness", &Tray::floor_thickness, "[m]")
+      .def_readwrite("objects", &Tray::objects, "list of TrayObject (assign a whole list)")
+      .def_readwrite("target_objects", &Tray::target_objects, "ids; empty: all objects")
+      .def_readwrite("approach_yaw", &Tray::approach_yaw, "Map base yaw [rad]; NaN: default")
+      .def_readwrite("tag_id", &Tray::tag_id, "-1: none")
+      .def_readwrite("X_TagTray", &Tray::X_TagTray)
+      .def("parts_in_tray_frame", &Tray::partsInTrayFrame, "floor and four walls as BoxShapes")
+      .def("base_yaw", &Tray::baseYaw, "base yaw used at this tray [rad]")
+      .def("target_indices", &Tray::targetIndices)
+      .def("object_index", &Tray::objectIndex, py::arg("object_id"));
+  py::class_<Table>(m, "Table", "A table: X_MapTable at the top surface centre.")
+      .def(py::init<>())
+      .def_readwrite("id", &Table::id)
+      .def_readwrite("X_MapTable", &Table::X_MapTable)
+      .def_readwrite("size", &Table::size, "top length, width [m]")
+      .def_readwrite("thickness", &Table::thickness, "[m]")
+      .def_readwrite("leg", &Table::leg, "[m]; 0: solid block")
+      .def("parts", &Table::parts, "boxes in the Map frame");
+  py::class_<Shelf>(m, "Shelf", "A shelf open towards -x; X_MapShelf at the footprint centre.")
+      .def(py::init<>())
+      .def_readwrite("id", &Shelf::id)
+      .def_readwrite("X_MapShelf", &Shelf::X_MapShelf)
+      .def_readwrite("size", &Shelf::size, "depth, width, height [m]")
+      .def_readwrite("thickness", &Shelf::thickness, "[m]")
+      .def_readwrite("board_heights", &Shelf::board_heights, "[m]")
+      .def("parts", &Shelf::parts, "boxes in the Map frame");
+  py::class_<RobotSettings>(m, "RobotSettings")
+      .def(py::init<>())
+      .def_readwrite("urdf", &RobotSettings::urdf, "absolute path")
+      .def_readwrite("allowed_collisions", &RobotSettings::allowed_collisions, "path or ''")
+      .def_readwrite("torso_height", &RobotSettings::torso_height, "[m]");
+  py::class_<Scenario>(m, "Scenario",
+                       "The environment in the Map frame plus the planning inputs (start, goal as "
+                       "(x, y, yaw), target trays, sigma [m]).")
+      .def(py::init<>())
+      .def_readwrite("name", &Scenario::name)
+      .def_readwrite("source", &Scenario::source)
+      .def_readwrite("robot", &Scenario::robot)
+      .def_readwrite("trays", &Scenario::trays)
+      .def_readwrite("tables", &Scenario::tables)
+      .def_readwrite("shelves", &Scenario::shelves)
+      .def_readwrite("boxes", &Scenario::boxes)
+      .def_readwrite("cylinders", &Scenario::cylinders)
+      .def_readwrite("octomap", &Scenario::octomap)
+      .def_readwrite("has_start", &Scenario::has_start)
+      .def_readwrite("has_goal", &Scenario::has_goal)
+      .def_readwrite("start", &Scenario::start, "(x, y, yaw) in Map [m, rad]")
+      .def_readwrite("goal", &Scenario::goal, "(x, y, yaw) in Map [m, rad]")
+      .def_readwrite("target_trays", &Scenario::target_trays)
+      .def_readwrite("sigma", &Scenario::sigma, "base positioning uncertainty [m]")
+      .def_readwrite("grasps", &Scenario::grasps, "CuboidGraspOptions")
+      .def("tray_index", &Scenario::trayIndex, py::arg("id"), "-1 when absent")
+      .def("object_count", &Scenario::objectCount)
+      .def("global_object_index", &Scenario::globalObjectIndex, py::arg("tray"), py::arg("object"))
+      .def("target_tray_indices", &Scenario::targetTrayIndices)
+      .def("validate", &Scenario::validate, "Empty string when consistent.");
+
+  m.def("load_scenario", &loadScenario, py::arg("path"),
+        "Reads and validates a scenario YAML file. Raises InputError naming file and field.");
+  m.def("load_scenario_from_string", &loadScenarioFromString, py::arg("yaml"), py::arg("base_dir"),
+        py::arg("source") = "<scenario>",
+        "Same from YAML text; relative paths are resolved against base_dir.");
+
+  py::class_<AllowedCollisionPair>(m, "AllowedCollisionPair")
+      .def(py::init<>())
+      .def_readwrite("a", &AllowedCollisionPair::a)
+      .def_readwrite("b", &AllowedCollisionPair::b)
+      .def_readwrite("reason", &AllowedCollisionPair::reason);
+  py::class_<AllowedCollisions>(m, "AllowedCollisions",
+                                "Robot link pairs exempt from the self-collision check.")
+      .def(py::init<>())
+      .def_readwrite("pairs", &AllowedCollisions::pairs)
+      .def("allowed", &AllowedCollisions::allowed, py::arg("a"), py::arg("b"))
+      .def_static("load", &AllowedCollisions::load, py::arg("path"), py::arg("model"),
+                  "Reads the YAML list. Raises InputError when malformed or a link is unknown.")
+      .def("save", &AllowedCollisions::save, py::arg("path"), py::arg("robot_name"));
+  py::class_<AllowedCollisionOptions>(m, "AllowedCollisionOptions")
+      .def(py::init<>())
+      .def_readwrite("samples", &AllowedCollisionOptions::samples)
+      .def_readwrite("seed", &AllowedCollisionOptions::seed);
+  m.def("generate_allowed_collisions", &generateAllowedCollisions, py::arg("model"),
+        py::arg("options") = AllowedCollisionOptions{}, py::call_guard<py::gil_scoped_release>(),
+        "Adjacent, default-colliding and always-colliding link pairs of the model.");
+  m.def("self_colliding_pairs", &selfCollidingPairs, py::arg("model"), py::arg("q"),
+        py::arg("allowed") = nullptr,
+        "Link-name pairs in collision for arm values q [rad], skipping allowed pairs.");
+  m.def("default_configuration", &defaultConfiguration, py::arg("model"),
+        "0 clamped into each arm joint's limits [rad].");
+
+  py::class_<CollisionOptions>(m, "CollisionOptions")
+      .def(py::init<>())
+      .def_readwrite("config_id_count", &CollisionOptions::config_id_count,
+                     "configuration ids to cache self collision for (db.joint_grid.size())")
+      .def_readwrite("closed_finger_gap", &CollisionOptions::closed_finger_gap, "[m]")
+      .def_readwrite("check_self_collision", &CollisionOptions::check_self_collision)
+      .def("validate", &CollisionOptions::validate);
+
+  py::class_<region::ConfigurationChecker, std::shared_ptr<region::ConfigurationChecker>>(
+      m, "ConfigurationChecker", "Collision validity of robot configurations (abstract).");
+  py::class_<CollisionScene, region::ConfigurationChecker, std::shared_ptr<CollisionScene>>(
+      m, "CollisionScene",
+      "FCL collision checking of the robot against a Scenario (trays, tables, obstacles, objects, "
+      "OctoMap) and itself. X_MapBase: base_link in Map (4x4); q: arm values [rad].")
+      .def(py::init([](ModelPtr model, const Scenario& s, AllowedCollisions a,
+                       const CollisionOptions& o) {
+             return std::make_shared<CollisionScene>(model, s, std::move(a), o);
+           }),
+           py::arg("model"), py::arg("scenario"), py::arg("allowed") = AllowedCollisions{},
+           py::arg("options") = CollisionOptions{})
+      .def(
+          "is_base_collision_free",
+          [](const CollisionScene& c, const Eigen::Isometry3d& X) {
+            auto s = c.makeScratch();
+            return c.isBaseCollisionFree(X, *s);
+          },
+          py::arg("X_MapBase"), "Base, torso and head free of the scene at X_MapBase.")
+      .def(
+          "is_arm_collision_free",
+          [](const CollisionScene& c, const Eigen::Isometry3d& X, const Eigen::VectorXd& q,
+             int target_object, double opening_width) {
+            auto s = c.makeScratch();
+            region::GraspContext g{target_object, opening_width};
+            return c.isArmCollisionFree(X, q, ik::kNoConfigId, g, *s);
+          },
+          py::arg("X_MapBase"), py::arg("q"), py::arg("target_object") = -1,
+          py::arg("opening_width") = -1.0,
+          "Arm links free of the scene (minus global object target_object) and no self collision; "
+          "fingers opened to opening_width [m] (< 0: held value).")
+      .def(
+          "is_self_collision_free",
+          [](const CollisionScene& c, const Eigen::VectorXd& q) {
+            auto s = c.makeScratch();
+            return c.isSelfCollisionFree(q, ik::kNoConfigId, *s);
+          },
+          py::arg("q"))
+      .def("primitive_count", &CollisionScene::primitiveCount);
+
+  m.def(
+      "load_scenario_robot",
+      [](const Scenario& s) { return std::const_pointer_cast<RobotModel>(loadScenarioRobot(s)); },
+      py::arg("scenario"),
+      "The scenario's RobotModel: its URDF with the torso at robot.torso_height [m].");
+  m.def(
+      "make_collision_scene",
+      [](ModelPtr model, const Scenario& s, std::uint64_t n) {
+        return std::const_pointer_cast<CollisionScene>(makeCollisionScene(model, s, n));
+      },
+      py::arg("model"), py::arg("scenario"), py::arg("config_id_count") = 0,
+      "CollisionScene with the scenario's allowed-collision list and a self-collision cache for "
+      "config_id_count ids (db.joint_grid.size()), as the C++ apps build it.");
+}
+
+void bindGrasp(py::module_& m) {
+  using namespace grasp;
+  py::class_<Grasp>(m, "Grasp",
+                    "A gripper pose X_ObjectGrasp (4x4, gripper_link: x approach, y closing axis) "
+                    "in the object frame, with the finger opening [m] and a score.")
+      .def(py::init<>())
+      .def(py::init([](const Eigen::Isometry3d& X, double w, double s) {
+             return Grasp{X, w, s};
+           }),
+           py::arg("X_ObjectGrasp"), py::arg("opening_width") = 0.0, py::arg("score") = 1.0)
+      .def_readwrite("X_ObjectGrasp", &Grasp::X_ObjectGrasp)
+      .def_readwrite("opening_width", &Grasp::opening_width, "[m]")
+      .def_readwrite("score", &Grasp::score);
+  py::class_<GraspSet>(m, "GraspSet", "All grasps of one object.")
+      .def(py::init<>())
+      .def(py::init([](const std::string& id, std::vector<Grasp> g) {
+             return GraspSet{id, std::move(g)};
+           }),
+           py::arg("object_id"), py::arg("grasps"))
+      .def_readwrite("object_id", &GraspSet::object_id)
+      .def_readwrite("grasps", &GraspSet::grasps)
+      .def("__len__", [](const GraspSet& g) { return g.grasps.size(); });
+  py::class_<CuboidGraspOptions>(m, "CuboidGraspOptions", "Model-based grasps of boxes.")
+      .def(py::init<>())
+      .def_readwrite("max_opening", &CuboidGraspOptions::max_opening, "[m]")
+      .def_readwrite("clearance", &CuboidGraspOptions::clearance, "[m]")
+      .def_readwrite("depth", &CuboidGraspOptions::depth, "fingertips below the top face [m]")
+      .def_readwrite("top_down", &CuboidGraspOptions::top_down)
+      .def_readwrite("yaw_count", &CuboidGraspOptions::yaw_count, "1 or 2")
+      .def_readwrite("side", &CuboidGraspOptions::side)
+      .def_readwrite("max_grasps", &CuboidGraspOptions::max_grasps, "0: all")
+      .def("validate", &CuboidGraspOptions::validate);
+  m.def("cuboid_grasps", &cuboidGrasps, py::arg("object_id"), py::arg("size"),
+        py::arg("options") = CuboidGraspOptions{},
+        "Grasps of a box of full edge lengths `size` [m] (object frame at its centre).");
+}
+
+void bindRegion(py::module_& m) {
+  using namespace region;
+  py::class_<BaseGrid>(m, "BaseGrid",
+                       "Grid of candidate base positions in Map: cell (ix, iy) centre at "
+                       "(origin_x + step ix, origin_y + step iy) [m]; index iy * nx + ix. A "
+                       "RegionMask is a uint8 array of size nx * ny (reshape(ny, nx) = image).")
+      .def(py::init<>())
+      .def(py::init([](double ox, double oy, double step, int nx, int ny) {
+             return BaseGrid{ox, oy, step, nx, ny};
+           }),
+           py::arg("origin_x"), py::arg("origin_y"), py::arg("step"), py::arg("nx"), py::arg("ny"))
+      .def_readwrite("origin_x", &BaseGrid::origin_x, "[m]")
+      .def_readwrite("origin_y", &BaseGrid::origin_y, "[m]")
+      .def_readwrite("step", &BaseGrid::step, "[m]")
+      .def_readwrite("nx", &BaseGrid::nx)
+      .def_readwrite("ny", &BaseGrid::ny)
+      .def("size", &BaseGrid::size)
+      .def("index", &BaseGrid::index, py::arg("ix"), py::arg("iy"))
+      .def(
+          "cell_centre", [](const BaseGrid& g, int i) { return g.cellCentre(i); }, py::arg("index"),
+          "Map (x, y) of a cell centre [m].")
+      .def(
+          "cell_centres",
+          [](const BaseGrid& g) {
+            std::vector<Eigen::Vector2d> c(static_cast<std::size_t>(g.size()));
+            for (int i = 0; i < g.size(); ++i) c[i] = g.cellCentre(i);
+            return pointsArray<2>(c);
+          },
+          "(nx * ny, 2) array of all cell centres [m], index order.")
+      .def("reshape", &maskImage, py::arg("mask"), "A flat mask as a (ny, nx) uint8 image.")
+      .def(
+          "extent",
+          [](const BaseGrid& g) {
+            return std::array<double, 4>{
+                g.origin_x - g.step / 2, g.origin_x + g.step * (g.nx - 0.5),
+                g.origin_y - g.step / 2, g.origin_y + g.step * (g.ny - 0.5)};
+          },
+          "(xmin, xmax, ymin, ymax) of the cells' outer edges [m] (matplotlib imshow extent).")
+      .def("validate", &BaseGrid::validate);
+
+  m.def(
+      "mask_count", [](const RegionMask& m) { return m.count(); }, py::arg("mask"),
+      "Number of member cells.");
+
+  py::class_<RegionOptions>(m, "RegionOptions", "Options of compute_regions.")
+      .def(py::init<>())
+      .def_readwrite("grid_step", &RegionOptions::grid_step, "[m]")
+      .def_readwrite("reach_radius", &RegionOptions::reach_radius,
+                     "horizontal arm reach [m], > 0 (db.max_horizontal_reach)")
+      .def_readwrite("threads", &RegionOptions::threads, "0: all hardware threads")
+      .def_readwrite("trays", &RegionOptions::trays, "tray indices; empty: all")
+      .def("validate", &RegionOptions::validate);
+
+  py::class_<ObjectRegion>(m, "ObjectRegion", "Cells from which one object is graspable.")
+      .def_readonly("tray", &ObjectRegion::tray)
+      .def_readonly("object", &ObjectRegion::object)
+      .def_readonly("global_object", &ObjectRegion::global_object)
+      .def_readonly("tray_id", &ObjectRegion::tray_id)
+      .def_readonly("object_id", &ObjectRegion::object_id)
+      .def_readonly("mask", &ObjectRegion::mask, "flat uint8 mask on RegionSet.grid");
+  py::class_<TrayRegion>(m, "TrayRegion", "A tray's base region: AND of its target objects'.")
+      .def_readonly("tray", &TrayRegion::tray)
+      .def_readonly("tray_id", &TrayRegion::tray_id)
+      .def_readonly("yaw", &TrayRegion::yaw, "base yaw at this tray, Map [rad]")
+      .def_readonly("target_objects", &TrayRegion::target_objects)
+      .def_readonly("domain", &TrayRegion::domain, "cells sampled (flat mask)")
+      .def_readonly("mask", &TrayRegion::mask, "flat uint8 mask on RegionSet.grid");
+  py::enum_<RegionStatus>(m, "RegionStatus")
+      .value("OK", RegionStatus::kOk)
+      .value("UNREACHABLE_OBJECT", RegionStatus::kUnreachableObject)
+      .value("EMPTY_TRAY_REGION", RegionStatus::kEmptyTrayRegion);
+  py::class_<RegionCounts>(m, "RegionCounts")
+      .def_readonly("cells", &RegionCounts::cells)
+      .def_readonly("base_collisions", &RegionCounts::base_collisions)
+      .def_readonly("grasp_tests", &RegionCounts::grasp_tests)
+      .def_readonly("voxel_skips", &RegionCounts::voxel_skips)
+      .def_readonly("candidates", &RegionCounts::candidates)
+      .def_readonly("graspable", &RegionCounts::graspable);
+  py::class_<RegionSet>(m, "RegionSet", "Every computed object's and tray's region on one grid.")
+      .def_readonly("grid", &RegionSet::grid)
+      .def_readonly("trays", &RegionSet::trays)
+      .def_readonly("objects", &RegionSet::objects)
+      .def_readonly("status", &RegionSet::status)
+      .def_readonly("message", &RegionSet::message)
+      .def_readonly("counts", &RegionSet::counts)
+      .def_readonly("seconds", &RegionSet::seconds, "wall time [s]")
+      .def_readonly("threads", &RegionSet::threads)
+      .def(
+          "tray_mask",
+          [](const RegionSet& r, const std::string& id) {
+            const auto* t = r.tray(id);
+            if (!t) throw InputError::field("<python>", "tray_id", "a computed tray", id);
+            return maskImage(r.grid, t->mask);
+          },
+          py::arg("tray_id"), "The tray's region as a (ny, nx) uint8 image.")
+      .def(
+          "object_mask",
+          [](const RegionSet& r, const std::string& tray, const std::string& object) {
+            const auto* o = r.object(tray, object);
+            if (!o)
+              throw InputError::field("<python>", "object", "a computed object",
+                                      tray + "/" + object);
+            return maskImage(r.grid, o->mask);
+          },
+          py::arg("tray_id"), py::arg("object_id"), "An object's region as a (ny, nx) image.")
+      .def("area", &RegionSet::area, py::arg("mask"), "Area of a mask [m^2].");
+
+  py::class_<FilteredIk, ik::IkSolver, std::shared_ptr<FilteredIk>>(
+      m, "FilteredIk",
+      "Candidates of `inner` whose tip pose lies within position_tolerance [m] and "
+      "rotation_tolerance [rad] of the target (with DbIkQuery(db, True): a voxel-free query).")
+      .def(py::init([](const ik::IkSolver& inner, ModelPtr model, double p, double r) {
+             return std::make_shared<FilteredIk>(inner, model, p, r);
+           }),
+           py::arg("inner"), py::arg("model"), py::arg("position_tolerance"),
+           py::arg("rotation_tolerance"), py::keep_alive<1, 2>());
+  py::class_<PrefilteredIk, ik::IkSolver, std::shared_ptr<PrefilteredIk>>(
+      m, "PrefilteredIk", "Candidates of `solver` where `prefilter` may have candidates.")
+      .def(py::init([](const ik::IkSolver& s, const ik::IkSolver& f) {
+             return std::make_shared<PrefilteredIk>(s, f);
+           }),
+           py::arg("solver"), py::arg("prefilter"), py::keep_alive<1, 2>(), py::keep_alive<1, 3>());
+
+  m.def("encode_rle", &encodeRle, py::arg("mask"),
+        "Run lengths of a mask (alternating 0s and 1s, starting with 0s), as regions.json.");
+  m.def("decode_rle", &decodeRle, py::arg("runs"), py::arg("size"),
+        "Flat uint8 mask of `size` cells from run lengths.");
+  m.def("regions_json", &regionsJson, py::arg("regions"), py::arg("scenario"),
+        "regions.json text (see region_io.h).");
+  m.def("write_regions_json", &writeRegionsJson, py::arg("path"), py::arg("regions"),
+        py::arg("scenario"));
+  py::class_<RegionImageOptions>(m, "RegionImageOptions")
+      .def(py::init<>())
+      .def_readwrite("pixels_per_cell", &RegionImageOptions::pixels_per_cell)
+      .def_readwrite("object_tray", &RegionImageOptions::object_tray, "-1: all trays' regions");
+  m.def("write_regions_png", &writeRegionsPng, py::arg("path"), py::arg("regions"),
+        py::arg("scenario"), py::arg("options") = RegionImageOptions{},
+        "PNG top view of the regions (Map x right, y up).");
+
+  m.def("model_based_grasps", &modelBasedGrasps, py::arg("scenario"),
+        "cuboid_grasps(scenario.grasps) for every object, indexed by global object index.");
+  m.def("make_base_grid", &makeBaseGrid, py::arg("scenario"), py::arg("options"),
+        "The BaseGrid covering the sampling areas of options.trays.");
+  m.def(
+      "compute_regions",
+      [](const scene::Scenario& s, std::vector<grasp::GraspSet> grasps,
+         const ik::IkSolver& ik_solver, const ConfigurationChecker& checker,
+         const RegionOptions& o) {
+        RegionProblem p;
+        p.scenario = &s;
+        p.grasps = std::move(grasps);
+        p.ik = &ik_solver;
+        p.checker = &checker;
+        return computeRegions(p, o);
+      },
+      py::arg("scenario"), py::arg("grasps"), py::arg("ik"), py::arg("checker"), py::arg("options"),
+      py::call_guard<py::gil_scoped_release>(),
+      "Every object's and tray's base region (paper V-B). grasps: one GraspSet per object by "
+      "global object index (model_based_grasps). Status, not an exception, when a region is "
+      "empty.");
+
+  py::class_<GraspWitness>(m, "GraspWitness", "The configuration that made an object graspable.")
+      .def_readonly("grasp", &GraspWitness::grasp, "index into the object's GraspSet")
+      .def_readonly("q", &GraspWitness::q, "[rad]")
+      .def_readonly("config_id", &GraspWitness::config_id)
+      .def_readonly("X_BaseGrasp", &GraspWitness::X_BaseGrasp, "4x4 grasp in base_link");
+  m.def(
+      "object_graspable_at",
+      [](const scene::Scenario& s, std::vector<grasp::GraspSet> grasps,
+         const ik::IkSolver& ik_solver, const ConfigurationChecker& checker,
+         const Eigen::Isometry3d& X, int tray, int object) -> py::object {
+        RegionProblem p;
+        p.scenario = &s;
+        p.grasps = std::move(grasps);
+        p.ik = &ik_solver;
+        p.checker = &checker;
+        GraspWitness w;
+        bool ok;
+        {
+          py::gil_scoped_release release;
+          auto scratch = checker.makeScratch();
+          ok = objectGraspableAt(p, X, tray, object, *scratch, &w);
+        }
+        if (!ok) return py::none();
+        return py::cast(w);
+      },
+      py::arg("scenario"), py::arg("grasps"), py::arg("ik"), py::arg("checker"),
+      py::arg("X_MapBase"), py::arg("tray"), py::arg("object"),
+      "Off-grid test at a 4x4 base pose: a GraspWitness when object `object` of tray `tray` "
+      "(indices) is graspable, else None.");
+}
+
+}  // namespace
+
+void bindScene(py::module_& scene, py::module_& grasp, py::module_& region) {
+  bindGrasp(grasp);  // before scene: Scenario.grasps is a CuboidGraspOptions
+  bindRegion(region);
+  bindSceneModule(scene);
+}
+
+}  // namespace baseplan::python

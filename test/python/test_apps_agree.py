@@ -1,0 +1,122 @@
+"""Python results equal the C++ apps' on the same inputs: the database built by
+build_reachability_db, FK and the IK query (with refinement) of query_reachability, the regions of
+compute_regions and the plan of plan_scenario. Skips with a message when the apps are not built
+(BASEPLAN_APPS_DIR, default build/apps)."""
+
+import json
+import subprocess
+
+import numpy as np
+import pytest
+
+import baseplan
+from baseplan import ik, reach, region, robot, scene
+from conftest import COARSE, ROOT, app_path, run_app
+
+POSES = [
+    [0.7, 0.1, 0.9, 0.0, 0.0, 0.0],
+    [0.6, -0.3, 0.7, 0.3, 0.5, -0.8],
+    [0.5, 0.2, 1.1, -1.0, 0.2, 1.5],
+]
+
+
+@pytest.fixture(scope="module")
+def app_db(tmp_path_factory, urdf):
+    path = tmp_path_factory.mktemp("appdb") / "app.bpdb"
+    info = run_app(
+        "build_reachability_db",
+        "--urdf", urdf, "--out", path, "--step", COARSE["joint_step"],
+        "--xyz-res", COARSE["xyz_resolution"], "--rpy-res", COARSE["rpy_resolution"], "--quiet",
+    )
+    return path, info
+
+
+def test_app_database_equals_python_database(app_db, model, coarse_db, coarse_db_file):
+    path, info = app_db
+    assert info["poses"] == coarse_db.pose_count
+    assert info["voxels"] == coarse_db.voxel_count
+    assert info["bytes"] == coarse_db.file_bytes
+    # the same bytes: the app's file and the one Python saved hold the same tables
+    assert path.read_bytes() == coarse_db_file.read_bytes()
+    loaded = reach.ReachabilityDb.load(str(path), model)
+    assert loaded.voxel_keys() == coarse_db.voxel_keys()
+
+
+@pytest.mark.parametrize("pose", POSES)
+def test_query_and_fk_equal_query_reachability(app_db, model, pose):
+    path, _ = app_db
+    out = run_app("query_reachability", "--db", path, "--pose", *pose, "--refine")
+    db = reach.ReachabilityDb.load(str(path), model)
+    X = baseplan.to_isometry(pose)
+    found = db.query(X).tolist()
+    assert out["count"] == len(found)
+    assert out["voxel"]["coords"] == db.voxel_grid.coords_of(X)
+    assert out["joint_names"] == model.arm_joint_names
+    assert [c["index"] for c in out["configurations"]] == found
+    chain = ik.ArmChain(model)
+    for c in out["configurations"]:
+        q = db.configuration(c["index"])
+        np.testing.assert_allclose(c["q"], q, rtol=0, atol=1e-12)
+        fk = baseplan.from_isometry(robot.tip_pose(model, q))
+        np.testing.assert_allclose(c["fk_pose"], fk, rtol=0, atol=1e-12)
+        r = ik.refine_ik(model, X, q)
+        assert c["refined"]["status"] == r.status_name
+        np.testing.assert_allclose(c["refined"]["q"], r.q, rtol=0, atol=1e-9)
+        np.testing.assert_allclose(c["refined"]["position_error"], r.position_error, atol=1e-9)
+
+
+def test_neighbourhood_query_equals_app(app_db, model):
+    path, _ = app_db
+    pose = POSES[1]
+    out = run_app("query_reachability", "--db", path, "--pose", *pose, "--neighbours")
+    db = reach.ReachabilityDb.load(str(path), model)
+    assert [c["index"] for c in out["configurations"]] == db.query_neighbourhood(
+        baseplan.to_isometry(pose)
+    )
+
+
+def region_inputs(scenario_path, db_path):
+    sc = scene.load_scenario(str(scenario_path))
+    model = scene.load_scenario_robot(sc)
+    db = reach.ReachabilityDb.load(str(db_path), model)
+    checker = scene.make_collision_scene(model, sc, db.joint_grid.size())
+    return sc, model, db, checker
+
+
+def test_regions_equal_compute_regions(app_db, tmp_path):
+    path, _ = app_db
+    scenario_path = ROOT / "data" / "scenarios" / "paper_exp1.yaml"
+    if not scenario_path.is_file():
+        pytest.skip("data/scenarios/paper_exp1.yaml is absent")
+    app = app_path("compute_regions")
+    out_dir = tmp_path / "regions"
+    proc = subprocess.run(
+        [str(app), "--scenario", str(scenario_path), "--db", str(path), "--grid-step", "0.05",
+         "--out", str(out_dir)],
+        capture_output=True, text=True, timeout=300, cwd=str(ROOT),
+    )
+    assert proc.returncode in (0, 3), proc.stderr
+    doc = json.loads((out_dir / "regions.json").read_text())
+
+    sc, model, db, checker = region_inputs(scenario_path, path)
+    opts = region.RegionOptions()
+    opts.grid_step = 0.05
+    opts.reach_radius = db.max_horizontal_reach
+    regions = region.compute_regions(
+        sc, region.model_based_grasps(sc), ik.DbIkQuery(db), checker, opts
+    )
+    g = regions.grid
+    assert doc["grid"] == pytest.approx(
+        {"origin_x": g.origin_x, "origin_y": g.origin_y, "step": g.step, "nx": g.nx, "ny": g.ny}
+    )
+    assert [t["id"] for t in doc["trays"]] == [t.tray_id for t in regions.trays]
+    for t_doc, t in zip(doc["trays"], regions.trays):
+        mask = region.decode_rle(t_doc["rle"], g.size())
+        np.testing.assert_array_equal(mask, t.mask)
+        assert t_doc["cells"] == region.mask_count(t.mask)
+    for o_doc, o in zip(doc["objects"], regions.objects):
+        np.testing.assert_array_equal(region.decode_rle(o_doc["rle"], g.size()), o.mask)
+    # and the JSON Python writes is the app's, apart from the timings
+    mine = json.loads(region.regions_json(regions, sc))
+    for key in ("grid", "trays", "objects", "status", "message"):
+        assert mine[key] == doc[key]

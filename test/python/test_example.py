@@ -1,0 +1,33 @@
+"""The example script plans the demo scenario and writes its plot."""
+
+import pathlib
+import subprocess
+import sys
+
+import pytest
+
+from conftest import ROOT
+
+EXAMPLE = ROOT / "bindings" / "python" / "examples" / "plan_demo.py"
+SCENARIO = ROOT / "data" / "scenarios" / "paper_exp1.yaml"
+
+
+def test_plan_demo_writes_its_plot(tmp_path, coarse_db_file):
+    if not SCENARIO.is_file():
+        pytest.skip("data/scenarios/paper_exp1.yaml is absent")
+    out = tmp_path / "plan_demo.png"
+    proc = subprocess.run(
+        [sys.executable, str(EXAMPLE), "--db", str(coarse_db_file), "--grid-step", "0.05",
+         "--out", str(out)],
+        capture_output=True, text=True, timeout=600, cwd=str(tmp_path),
+    )
+    assert proc.returncode in (0, 4), proc.stdout + proc.stderr
+    assert f"wrote {out}" in proc.stdout
+    data = out.read_bytes()
+    assert data[:8] == b"\x89PNG\r\n\x1a\n" and len(data) > 10000
+    import matplotlib.image
+
+    img = matplotlib.image.imread(str(out))
+    assert img.shape[0] > 500 and img.shape[1] > 400
+    # the summary names the stops it drew
+    assert "stops" in proc.stdout
