@@ -1,0 +1,214 @@
+// Region generation on paper_row9 (9 trays x 12 objects x 1 top-down grasp) at 0.02 m, with the IK
+// query over the paper-resolution database (single voxel, as the paper, and with the voxel
+// neighbourhood) and with KDL's LMA IK solver instead, side by side in one run. After the timed
+// runs it prints, per method, each tray's region area and the time ratio to the IK query, and the
+// agreement of an independent check (Ceres refinement of the chosen configuration to the exact
+// grasp, FK, FCL) on a sample of interior and border cells.
+//
+// Environment:
+//   BASEPLAN_PAPER_DB      database file (default /work/main/build-db/fetch_paper.bpdb; torso 0)
+//   BASEPLAN_KDL_ATTEMPTS  KDL LMA solves per grasp at most (default 5)
+//   BASEPLAN_BENCH_TRAYS   number of trays to compute (default all 9)
+//   BASEPLAN_CHECK_CELLS   cells per method for the independent check (default 200)
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <memory>
+#include <random>
+#include <string>
+
+#include "baseplan/common/pose.h"
+#include "baseplan/ik/ik_refine.h"
+#include "baseplan/ik/kdl_ik_solver.h"
+#include "baseplan/reach/db_ik_query.h"
+#include "baseplan/reach/reachability_db.h"
+#include "baseplan/region/filtered_ik.h"
+#include "baseplan/region/region_builder.h"
+#include "baseplan/robot/kinematics.h"
+#include "baseplan/scene/collision_scene.h"
+#include "baseplan/scene/scenario_loader.h"
+
+namespace bp = baseplan;
+
+namespace {
+
+std::string env(const char* name, const std::string& fallback) {
+  const char* v = std::getenv(name);
+  return v && *v ? v : fallback;
+}
+
+struct Setup {
+  bp::scene::Scenario scenario;
+  std::shared_ptr<const bp::robot::RobotModel> model;
+  std::shared_ptr<const bp::reach::ReachabilityDb> db;
+  std::unique_ptr<bp::reach::DbIkQuery> query, neighbourhood;
+  std::unique_ptr<bp::ik::KdlIkSolver> kdl;
+  std::unique_ptr<bp::region::PrefilteredIk> kdl_prefiltered;
+  std::vector<bp::grasp::GraspSet> grasps;
+  std::vector<int> trays;
+};
+
+Setup& setup() {
+  static Setup s = [] {
+    Setup out;
+    out.scenario = bp::scene::loadScenario(std::string(BASEPLAN_SOURCE_DIR) +
+                                           "/data/scenarios/paper_row9.yaml");
+    out.model = bp::scene::loadScenarioRobot(out.scenario);
+    out.db = bp::reach::ReachabilityDb::load(
+        env("BASEPLAN_PAPER_DB", "/work/main/build-db/fetch_paper.bpdb"), out.model);
+    out.query = std::make_unique<bp::reach::DbIkQuery>(out.db, false);
+    out.neighbourhood = std::make_unique<bp::reach::DbIkQuery>(out.db, true);
+    bp::ik::KdlIkOptions ko;
+    ko.max_attempts = std::stoi(env("BASEPLAN_KDL_ATTEMPTS", "5"));
+    out.kdl = std::make_unique<bp::ik::KdlIkSolver>(out.model, ko);
+    // KDL solves only where the database's voxel neighbourhood is non-empty.
+    out.kdl_prefiltered = std::make_unique<bp::region::PrefilteredIk>(*out.kdl, *out.neighbourhood);
+    out.grasps = bp::region::modelBasedGrasps(out.scenario);
+    const int n = std::stoi(env("BASEPLAN_BENCH_TRAYS", "9"));
+    for (int t = 0; t < n && t < static_cast<int>(out.scenario.trays.size()); ++t)
+      out.trays.push_back(t);
+    std::fprintf(stderr, "database: %llu poses, %llu voxels, reach %.3f m\n",
+                 static_cast<unsigned long long>(out.db->poseCount()),
+                 static_cast<unsigned long long>(out.db->voxelCount()),
+                 out.db->maxHorizontalReach());
+    return out;
+  }();
+  return s;
+}
+
+struct Outcome {
+  double seconds = 0;
+  std::vector<double> areas;
+  int checked = 0, confirmed = 0, border = 0, border_confirmed = 0;
+  std::uint64_t candidates = 0;
+};
+std::map<std::string, Outcome>& outcomes() {
+  static std::map<std::string, Outcome> m;
+  return m;
+}
+
+// Independent check on up to `limit` sampled (cell, object) pairs of the object regions.
+void independentCheck(const bp::region::RegionProblem& problem, const bp::region::RegionSet& r,
+                      Outcome& out) {
+  const int limit = std::stoi(env("BASEPLAN_CHECK_CELLS", "200"));
+  const auto fresh = bp::scene::makeCollisionScene(setup().model, setup().scenario, 0);
+  auto scratch = problem.checker->makeScratch();
+  auto fresh_scratch = fresh->makeScratch();
+  const bp::ik::ArmChain chain(*setup().model);
+  std::vector<std::pair<int, int>> members;  // (object slot, cell)
+  for (size_t o = 0; o < r.objects.size(); ++o)
+    for (int c = 0; c < r.grid.size(); ++c)
+      if (r.objects[o].mask.test(c)) members.emplace_back(static_cast<int>(o), c);
+  std::mt19937 rng(11);
+  std::shuffle(members.begin(), members.end(), rng);
+  if (static_cast<int>(members.size()) > limit) members.resize(limit);
+  for (auto [o, c] : members) {
+    const bp::region::ObjectRegion& orr = r.objects[o];
+    const int ix = r.grid.ix(c), iy = r.grid.iy(c);
+    bool is_border = false;
+    for (auto [dx, dy] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}}) {
+      const int jx = ix + dx, jy = iy + dy;
+      if (jx < 0 || jy < 0 || jx >= r.grid.nx || jy >= r.grid.ny ||
+          !orr.mask.test(r.grid.index(jx, jy)))
+        is_border = true;
+    }
+    const Eigen::Vector2d p = r.grid.cellCentre(c);
+    const Eigen::Isometry3d X_MapBase = bp::planarPose(p.x(), p.y(), r.trays[0].yaw);
+    bp::region::GraspWitness w;
+    if (!bp::region::objectGraspableAt(problem, X_MapBase, orr.tray, orr.object, *scratch, &w))
+      continue;  // cannot happen: the same test as the grid
+    const bp::ik::RefineResult refined = bp::ik::refineIk(chain, w.X_BaseGrasp, w.q);
+    bp::region::GraspContext context{
+        orr.global_object, problem.grasps[orr.global_object].grasps[w.grasp].opening_width};
+    const bool ok =
+        refined.converged() &&
+        fresh->isCollisionFree(X_MapBase, refined.q, bp::ik::kNoConfigId, context, *fresh_scratch);
+    ++out.checked;
+    out.confirmed += ok;
+    out.border += is_border;
+    out.border_confirmed += ok && is_border;
+  }
+}
+
+void runRegions(benchmark::State& state, const std::string& method) {
+  Setup& s = setup();
+  const bp::ik::IkSolver* ik = method == "query" ? s.query.get()
+                               : method == "query_nbhd"
+                                   ? static_cast<const bp::ik::IkSolver*>(s.neighbourhood.get())
+                                   : s.kdl_prefiltered.get();
+  bp::region::RegionSet last;
+  bp::region::RegionProblem problem;
+  std::shared_ptr<const bp::scene::CollisionScene> checker;
+  for (auto _ : state) {
+    // A fresh checker per run: the self-collision cache starts empty every time.
+    checker = bp::scene::makeCollisionScene(s.model, s.scenario, s.db->jointGrid().size());
+    problem.scenario = &s.scenario;
+    problem.grasps = s.grasps;
+    problem.ik = ik;
+    problem.checker = checker.get();
+    bp::region::RegionOptions options;
+    options.grid_step = 0.02;
+    options.reach_radius = s.db->maxHorizontalReach();
+    options.trays = s.trays;
+    last = bp::region::computeRegions(problem, options);
+    benchmark::DoNotOptimize(last.counts.graspable);
+  }
+  Outcome& out = outcomes()[method];
+  out.seconds = last.seconds;
+  out.candidates = last.counts.candidates;
+  out.areas.clear();
+  for (const auto& t : last.trays) {
+    out.areas.push_back(last.area(t.mask));
+    state.counters[t.tray_id + "_m2"] = last.area(t.mask);
+  }
+  state.counters["cells"] = static_cast<double>(last.counts.cells);
+  state.counters["candidates"] = static_cast<double>(last.counts.candidates);
+  state.counters["threads"] = last.threads;
+  state.SetLabel(std::string(bp::region::toString(last.status)));
+  independentCheck(problem, last, out);
+}
+
+}  // namespace
+
+BENCHMARK_CAPTURE(runRegions, query, std::string("query"))
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(runRegions, query_nbhd, std::string("query_nbhd"))
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(runRegions, kdl, std::string("kdl"))
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1)
+    ->UseRealTime();
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  // Side by side.
+  const auto& m = outcomes();
+  if (m.empty()) return 0;
+  std::printf("\nregion area per tray [m^2] (paper_row9, grid 0.02 m):\n%-6s", "tray");
+  for (const auto& [name, o] : m) std::printf(" %12s", name.c_str());
+  std::printf("\n");
+  const size_t n = m.begin()->second.areas.size();
+  for (size_t t = 0; t < n; ++t) {
+    std::printf("tray%-2zu", t + 1);
+    for (const auto& [name, o] : m) std::printf(" %12.4f", t < o.areas.size() ? o.areas[t] : -1.0);
+    std::printf("\n");
+  }
+  const double ref = m.count("query") ? m.at("query").seconds : 0.0;
+  for (const auto& [name, o] : m) {
+    std::printf(
+        "%-10s %8.2f s  (x%.2f of query)  candidates %llu  independent check %d/%d = %.3f"
+        " (border %d/%d)\n",
+        name.c_str(), o.seconds, ref > 0 ? o.seconds / ref : 0.0,
+        static_cast<unsigned long long>(o.candidates), o.confirmed, o.checked,
+        o.checked ? double(o.confirmed) / o.checked : 0.0, o.border_confirmed, o.border);
+  }
+  return 0;
+}
