@@ -78,6 +78,7 @@ std::string CuboidFitOptions::validate() const {
   if (!positive(edge_height_step)) return "edge_height_step: expected positive";
   if (min_segment_pixels < 3) return "min_segment_pixels: expected >= 3";
   if (!positive(top_band)) return "top_band: expected positive";
+  if (!positive(attach_margin)) return "attach_margin: expected positive";
   if (normal_step < 1) return "normal_step: expected >= 1, got " + std::to_string(normal_step);
   if (!(max_flat_tilt > 0 && max_flat_tilt < M_PI / 2))
     return "max_flat_tilt: expected in (0, pi/2)";
@@ -194,36 +195,53 @@ CuboidFitResult fitCuboids(const cv::Mat& depth, const CameraIntrinsics& K,
       }
     }
   }
-  // Segments too small to be a top face are dropped; the remaining object pixels (sides, edges,
-  // gaps) join the nearest large segment through object pixels (multi-source breadth-first search).
+  // Segments too small to be a top face are dropped. The other object pixels (side faces, edges,
+  // gaps) join the segment whose seed footprint (min-area rectangle of its flat pixels in the floor
+  // plane) they lie deepest inside, within attach_margin, and not above its top face: assigning by
+  // footprint keeps a side face that continues across two touching boxes apart.
   std::vector<int> top_count(segments.size());
-  for (size_t s = 0; s < segments.size(); ++s) top_count[s] = static_cast<int>(segments[s].size());
-  queue.clear();
+  struct Seed {
+    double cx, cy, c, s, hx, hy, top;
+  };
+  std::vector<Seed> seeds(segments.size());
   for (size_t s = 0; s < segments.size(); ++s) {
-    const bool keep = top_count[s] >= opt.min_segment_pixels;
+    top_count[s] = static_cast<int>(segments[s].size());
+    if (top_count[s] < opt.min_segment_pixels) {
+      for (int i : segments[s]) label[static_cast<size_t>(i)] = -1;
+      segments[s].clear();
+      continue;
+    }
+    std::vector<cv::Point2f> xy;
+    double top = -1e9;
     for (int i : segments[s]) {
-      if (keep) {
-        queue.push_back(i);
-      } else {
-        label[static_cast<size_t>(i)] = -1;
+      xy.emplace_back(p_F[static_cast<size_t>(i)].x(), p_F[static_cast<size_t>(i)].y());
+      top = std::max(top, double(p_F[static_cast<size_t>(i)].z()));
+    }
+    const cv::RotatedRect r = cv::minAreaRect(xy);
+    const double a = r.angle * M_PI / 180.0;
+    seeds[s] = {r.center.x,         r.center.y,          std::cos(a), std::sin(a),
+                r.size.width / 2.0, r.size.height / 2.0, top};
+  }
+  for (size_t i = 0; i < N; ++i) {
+    if (!object[i] || label[i] >= 0) continue;
+    int best = -1;
+    double best_sdf = opt.attach_margin;
+    for (size_t s = 0; s < segments.size(); ++s) {
+      if (segments[s].empty() || p_F[i].z() > seeds[s].top + opt.top_band) continue;
+      const Seed& q = seeds[s];
+      const double dx = p_F[i].x() - q.cx, dy = p_F[i].y() - q.cy;
+      const double lx = std::abs(q.c * dx + q.s * dy) - q.hx,
+                   ly = std::abs(-q.s * dx + q.c * dy) - q.hy;
+      const double sdf = (lx > 0 && ly > 0) ? std::hypot(lx, ly) : std::max(lx, ly);
+      if (sdf < best_sdf) {
+        best_sdf = sdf;
+        best = static_cast<int>(s);
       }
     }
-    if (!keep) segments[s].clear();
-  }
-  while (!queue.empty()) {
-    const int i = queue.front();
-    queue.pop_front();
-    const int u = i % W, v = i / W;
-    for (int dv = -1; dv <= 1; ++dv)
-      for (int du = -1; du <= 1; ++du) {
-        const int uu = u + du, vv = v + dv;
-        if (uu < 0 || uu >= W || vv < 0 || vv >= H) continue;
-        const int j = vv * W + uu;
-        if (!object[j] || label[j] >= 0) continue;
-        label[j] = label[i];
-        segments[static_cast<size_t>(label[i])].push_back(j);
-        queue.push_back(j);
-      }
+    if (best >= 0) {
+      label[i] = best;
+      segments[static_cast<size_t>(best)].push_back(static_cast<int>(i));
+    }
   }
   result.segment_count = static_cast<int>(segments.size());
 

@@ -55,6 +55,10 @@ TEST(CuboidFitReal, BoxBesideLaptop) {
   const CuboidFitResult r =
       fitCuboidsOnDominantPlane(depth, K, {4.0, 4.0}, 0.02, opt, &X_FloorCamera);
   ASSERT_EQ(r.status, CuboidFitStatus::kOk) << r.message;
+  const Eigen::Isometry3d X_CameraFloor = X_FloorCamera.inverse();
+  const Eigen::Vector3d n_C = X_CameraFloor.linear().col(2);
+  std::cout << "floor plane (camera frame): n = (" << n_C.transpose()
+            << "), d = " << -n_C.dot(X_CameraFloor.translation()) << "; " << r.message << "\n";
   // The box is seen at about u 375-505, v 178-315 (README): pick the fit whose top centre projects
   // there.
   const FittedCuboid* box = nullptr;

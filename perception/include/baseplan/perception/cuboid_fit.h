@@ -35,6 +35,8 @@ struct CuboidFitOptions {
       0.005;                   ///< neighbouring pixels farther apart in height are not joined [m]
   int normal_step = 3;         ///< surface normals from neighbours +-this many pixels away
   double max_flat_tilt = 0.6;  ///< flat (top-face) pixels: normal within this of the floor's [rad]
+  double attach_margin =
+      0.012;  ///< non-flat pixels join a top face whose footprint is this close [m]
   int min_segment_pixels = 150;  ///< segments with fewer flat (top-face) pixels are ignored
   double top_band = 0.008;       ///< top face: points within this of the segment's top height [m]
   bool refine = true;            ///< Ceres refinement of each box
