@@ -3,13 +3,16 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "app_runner.h"
 #include "baseplan/common/pose.h"
+#include "baseplan/reach/joint_grid.h"
 #include "baseplan/reach/voxel_grid.h"
+#include "baseplan/robot/kinematics.h"
 #include "test_utils/test_paths.h"
 
 namespace baseplan::test {
@@ -50,7 +53,16 @@ TEST_F(ReachabilityApps, BuildPrintsItsFiguresLast) {
 
 TEST_F(ReachabilityApps, QueryReturnsConfigurationsInsideTheVoxel) {
   ASSERT_EQ(build_.exit_code, 0) << build_.err;
-  const AppRun run = runApp(query("--pose 0.6 0 0.8 0 0.5 0.5 --refine"));
+  // A pose the grid reaches exactly: the FK of one of its configurations, which the query must
+  // return.
+  const auto model = robot::RobotModel::fromUrdfFile(urdf());
+  const reach::JointGrid grid = reach::JointGrid::forModel(*model, 0.8);
+  const reach::ConfigIndex index = 123457;
+  const Pose6 target = fromIsometry(robot::tipPose(*model, grid.decode(index)));
+  char pose[256];
+  std::snprintf(pose, sizeof pose, "--pose %.17g %.17g %.17g %.17g %.17g %.17g --refine", target.x,
+                target.y, target.z, target.roll, target.pitch, target.yaw);
+  const AppRun run = runApp(query(pose));
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const auto out = nlohmann::json::parse(run.out);
   EXPECT_EQ(out.at("frame"), "base_link");
@@ -61,8 +73,10 @@ TEST_F(ReachabilityApps, QueryReturnsConfigurationsInsideTheVoxel) {
   voxels.rpy_resolution = 0.5;
   reach::VoxelCoords v;
   for (int d = 0; d < 6; ++d) v.c[d] = out.at("voxel").at("coords")[d].get<int>();
-  EXPECT_EQ(v.c, voxels.coordsOf(Pose6{0.6, 0, 0.8, 0, 0.5, 0.5}).c);
+  EXPECT_EQ(v.c, voxels.coordsOf(target).c);
+  bool found = false;
   for (const auto& c : out.at("configurations")) {
+    found = found || c.at("index").get<reach::ConfigIndex>() == index;
     const auto p = c.at("fk_pose").get<std::array<double, 6>>();
     EXPECT_TRUE(voxels.contains(v, Pose6::fromArray(p)));
     const auto& refined = c.at("refined");
@@ -70,6 +84,7 @@ TEST_F(ReachabilityApps, QueryReturnsConfigurationsInsideTheVoxel) {
       EXPECT_LT(refined.at("position_error").get<double>(), 1e-6);
     }
   }
+  EXPECT_TRUE(found) << "the configuration whose pose was queried is missing";
 }
 
 TEST_F(ReachabilityApps, UsageAndInputErrorsHaveTheirExitCodes) {

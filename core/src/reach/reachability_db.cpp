@@ -30,6 +30,7 @@ struct FileHeader {
   std::uint64_t robot_hash;
   double xyz_resolution;
   double rpy_resolution;
+  double binning_rpy[3];  ///< the binning frame in the tip frame (voxel_grid.h)
   double torso_height;
   std::uint64_t voxel_count;
   std::uint64_t config_count;
@@ -41,7 +42,7 @@ struct JointRecord {
   std::uint32_t count;
   std::uint32_t padding;
 };
-static_assert(sizeof(FileHeader) == 72, "unexpected header layout");
+static_assert(sizeof(FileHeader) == 96, "unexpected header layout");
 static_assert(sizeof(JointRecord) == 24, "unexpected joint record layout");
 
 // FNV-1a over 64-bit words (a trailing partial word is zero-padded): fast enough to verify a
@@ -95,6 +96,7 @@ void ReachabilityDb::save(const std::string& path) const {
   header.robot_hash = model_->hash();
   header.xyz_resolution = voxels_.xyz_resolution;
   header.rpy_resolution = voxels_.rpy_resolution;
+  for (int i = 0; i < 3; ++i) header.binning_rpy[i] = voxels_.binning_rpy[i];
   header.torso_height = torsoHeight(*model_);
   header.voxel_count = voxel_count_;
   header.config_count = config_count_;
@@ -204,6 +206,8 @@ std::shared_ptr<const ReachabilityDb> ReachabilityDb::load(
     throw InputError(path + ": corrupt: joint grid size does not match the configuration count");
   db->voxels_.xyz_resolution = header.xyz_resolution;
   db->voxels_.rpy_resolution = header.rpy_resolution;
+  db->voxels_.binning_rpy =
+      Eigen::Vector3d(header.binning_rpy[0], header.binning_rpy[1], header.binning_rpy[2]);
   db->voxel_count_ = header.voxel_count;
   db->config_count_ = header.config_count;
   db->keys_ = reinterpret_cast<const VoxelKey*>(base + head);

@@ -112,6 +112,9 @@ std::shared_ptr<const ReachabilityDb> ReachabilityDb::build(
       }
     }
     A_tip = toRt(acc);
+    // Bin the binning frame (see voxel_grid.h): a rotation on the right leaves the position alone.
+    const Eigen::Vector3d& b = options.voxels.binning_rpy;
+    A_tip.R = A_tip.R * rotationFromRpy(b[0], b[1], b[2]);
   }
   // B[i][s] = A[i] * motion of arm joint i at sample s.
   std::vector<std::vector<Rt>> B(dof);

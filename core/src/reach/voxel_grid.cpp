@@ -16,19 +16,24 @@ std::string VoxelGrid::validate() const {
     return "rpy_resolution: expected a positive number of radians";
   if (M_PI / rpy_resolution >= kOffset - 1)
     return "rpy_resolution: too fine (over 500 bins per half turn)";
+  if (!binning_rpy.allFinite()) return "binning_rpy: expected three finite angles";
   return {};
 }
 
-VoxelCoords VoxelGrid::coordsOf(const Pose6& p) const {
+Pose6 VoxelGrid::binningPose(const Eigen::Isometry3d& X_RootTip) const {
+  Eigen::Isometry3d X_RootBin = X_RootTip;
+  X_RootBin.linear() =
+      X_RootTip.linear() * rotationFromRpy(binning_rpy[0], binning_rpy[1], binning_rpy[2]);
+  return fromIsometry(X_RootBin);
+}
+
+VoxelCoords VoxelGrid::coordsOf(const Eigen::Isometry3d& X_RootTip) const {
+  const Pose6 p = binningPose(X_RootTip);
   VoxelCoords v;
   const double values[6] = {p.x, p.y, p.z, p.roll, p.pitch, p.yaw};
   for (int d = 0; d < 6; ++d)
     v.c[d] = voxelCoordinate(values[d], d < 3 ? xyz_resolution : rpy_resolution);
   return v;
-}
-
-VoxelCoords VoxelGrid::coordsOf(const Eigen::Isometry3d& X) const {
-  return coordsOf(fromIsometry(X));
 }
 
 std::array<double, 6> VoxelGrid::lowerCorner(const VoxelCoords& v) const {
@@ -43,8 +48,8 @@ std::array<double, 6> VoxelGrid::upperCorner(const VoxelCoords& v) const {
   return a;
 }
 
-bool VoxelGrid::contains(const VoxelCoords& v, const Pose6& pose) const {
-  return coordsOf(pose) == v;
+bool VoxelGrid::contains(const VoxelCoords& v, const Pose6& tip_pose) const {
+  return coordsOf(tip_pose) == v;
 }
 
 VoxelKey VoxelGrid::pack(const VoxelCoords& v) {

@@ -52,7 +52,8 @@ TEST(JointGrid, EncodeDecodeRoundTrip) {
 }
 
 TEST(VoxelGrid, PackUnpackAndBoundaries) {
-  const VoxelGrid voxels;
+  VoxelGrid voxels;
+  voxels.binning_rpy.setZero();  // bin the tip frame itself
   std::mt19937 rng(9);
   std::uniform_int_distribution<int> c(-400, 400);
   for (int i = 0; i < 1000; ++i) {
@@ -69,6 +70,22 @@ TEST(VoxelGrid, PackUnpackAndBoundaries) {
   a.c = {0, 5, 5, 5, 5, 5};
   b.c = {1, -5, -5, -5, -5, -5};
   EXPECT_LT(VoxelGrid::pack(a), VoxelGrid::pack(b));
+}
+
+TEST(VoxelGrid, BinningFrameMovesTopDownGraspsAwayFromTheSingularity) {
+  const VoxelGrid voxels;  // default binning frame: the tip pitched by -pi/4
+  // Top-down: gripper x pointing down (pitch pi/2 in the tip frame, the RPY singularity).
+  const Pose6 top_down{0.6, 0.1, 0.8, 0.0, M_PI / 2, 0.3};
+  const Pose6 bin = voxels.binningPose(toIsometry(top_down));
+  EXPECT_NEAR(bin.pitch, M_PI / 4, 1e-9);
+  EXPECT_NEAR(bin.yaw, 0.3, 1e-9);
+  EXPECT_NEAR(bin.roll, 0.0, 1e-9);
+  EXPECT_DOUBLE_EQ(bin.x, 0.6);
+  // Horizontal, pointing forward: pitch -pi/4.
+  EXPECT_NEAR(voxels.binningPose(toIsometry(Pose6{0.6, 0, 0.8, 0, 0, 0})).pitch, -M_PI / 4, 1e-9);
+  // Voxel coordinates are those of the binning pose.
+  EXPECT_EQ(voxels.coordsOf(top_down).c[4], voxelCoordinate(M_PI / 4, voxels.rpy_resolution));
+  EXPECT_TRUE(voxels.contains(voxels.coordsOf(top_down), top_down));
 }
 
 }  // namespace

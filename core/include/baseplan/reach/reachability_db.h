@@ -10,8 +10,8 @@
 // File format (little-endian), version 1:
 //   header   magic "BPRDB\0\0\1", version, robot hash (RobotModel::hash), joint grid (dof, per
 //   joint
-//            first/step/count), voxel resolutions, torso height, voxel count V, configuration count
-//            N, checksum (FNV-1a 64 over everything after the header)
+//            first/step/count), voxel resolutions and binning frame, torso height, voxel count V,
+//            configuration count N, checksum (FNV-1a 64 over everything after the header)
 //   voxels   V entries {VoxelKey key; uint64 offset} sorted by key, then one sentinel offset = N
 //   configs  N ConfigIndex (4 bytes each), grouped by voxel in key order
 // Written to "<path>.tmp.<pid>" and renamed, so no half-written database is ever visible. Loaded

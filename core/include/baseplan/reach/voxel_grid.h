@@ -8,6 +8,13 @@
 // with dx = xyz_resolution [m], da = rpy_resolution [rad], and (roll, pitch, yaw) from
 // baseplan::rpyFromRotation (URDF convention, roll/yaw in (-pi, pi], pitch in [-pi/2, pi/2]).
 // The paper: dx = 0.1 m, da = 0.26 rad.
+//
+// Why a binning frame: roll-pitch-yaw is singular at pitch = ±pi/2, where the voxels degenerate
+// (the last pitch bin is a 0.01 rad sliver and roll/yaw are ill-defined), and Fetch's gripper_link
+// has pitch = pi/2 exactly for the most common grasp, top-down (gripper x pointing down). Binning
+// the tip rotated by pitch -pi/4 puts top-down grasps at pitch pi/4 and horizontal forward grasps
+// at -pi/4, both far from the singularity (it moves to the gripper pointing 45 deg upwards).
+// binning_rpy = 0 bins the tip frame itself.
 
 #include <Eigen/Geometry>
 #include <array>
@@ -38,20 +45,26 @@ struct VoxelCoords {
 struct VoxelGrid {
   double xyz_resolution = 0.1;   ///< [m]
   double rpy_resolution = 0.26;  ///< [rad]
+  /// Rotation of the binning frame in the tip frame (roll, pitch, yaw) [rad]; see above.
+  Eigen::Vector3d binning_rpy{0.0, -M_PI / 4, 0.0};
 
   /// Empty when valid (both positive; coordinates must fit the 10-bit fields: |x| / dx < 500 …).
   std::string validate() const;
 
-  VoxelCoords coordsOf(const Pose6& pose) const;
+  /// Voxel of a tip pose (given as an isometry, or as six numbers of the tip frame).
   VoxelCoords coordsOf(const Eigen::Isometry3d& X_RootTip) const;
+  VoxelCoords coordsOf(const Pose6& tip_pose) const { return coordsOf(toIsometry(tip_pose)); }
   VoxelKey keyOf(const Eigen::Isometry3d& X_RootTip) const { return pack(coordsOf(X_RootTip)); }
   VoxelKey keyOf(const Pose6& pose) const { return pack(coordsOf(pose)); }
 
-  /// Lower and upper corners of a voxel in (x, y, z, roll, pitch, yaw).
+  /// The pose of the binning frame for a tip pose, as six numbers.
+  Pose6 binningPose(const Eigen::Isometry3d& X_RootTip) const;
+
+  /// Lower and upper corners of a voxel in the binning frame's (x, y, z, roll, pitch, yaw).
   std::array<double, 6> lowerCorner(const VoxelCoords& v) const;
   std::array<double, 6> upperCorner(const VoxelCoords& v) const;
-  /// Whether a pose's 6 numbers lie in the voxel (lower <= value < upper).
-  bool contains(const VoxelCoords& v, const Pose6& pose) const;
+  /// Whether a tip pose (given as six numbers of the tip frame) lies in the voxel.
+  bool contains(const VoxelCoords& v, const Pose6& tip_pose) const;
 
   static VoxelKey pack(const VoxelCoords& v);
   static VoxelCoords unpack(VoxelKey key);
