@@ -16,7 +16,10 @@ Eigen::Vector3d rpyFromRotation(const Eigen::Matrix3d& R) {
   const double s = std::max(-1.0, std::min(1.0, -R(2, 0)));
   const double pitch = std::asin(s);
   double roll, yaw;
-  if (std::abs(s) < 1.0 - 1e-12) {
+  // Within 1.4e-5 rad of pitch = ±pi/2 (|sin| > 1 - 1e-10) roll and yaw are so ill-conditioned that
+  // rounding noise of 1e-16 in R would move them by whole radians; there the pose is treated as
+  // locked (roll = 0), which reproduces R within 1.4e-5 rad and is stable under rounding.
+  if (std::abs(s) < 1.0 - 1e-10) {
     roll = std::atan2(R(2, 1), R(2, 2));
     yaw = std::atan2(R(1, 0), R(0, 0));
   } else {

@@ -189,8 +189,8 @@ std::shared_ptr<const ReachabilityDb> ReachabilityDb::build(
           const Eigen::Vector3d rpy = rpyFromRotation(tip.R);
           const std::array<int, 6> c = {
               voxelCoordinate(tip.p.x(), dx), voxelCoordinate(tip.p.y(), dx),
-              voxelCoordinate(tip.p.z(), dx), voxelCoordinate(rpy[0], da),
-              voxelCoordinate(rpy[1], da),    voxelCoordinate(rpy[2], da)};
+              voxelCoordinate(tip.p.z(), dx), angleVoxelCoordinate(rpy[0], da),
+              voxelCoordinate(rpy[1], da),    angleVoxelCoordinate(rpy[2], da)};
           entries[index] = (static_cast<std::uint64_t>(dense.number(c)) << 32) | index;
         }
         // Advance the odometer over joints first_inner .. last-1.

@@ -30,9 +30,9 @@ Pose6 VoxelGrid::binningPose(const Eigen::Isometry3d& X_RootTip) const {
 VoxelCoords VoxelGrid::coordsOf(const Eigen::Isometry3d& X_RootTip) const {
   const Pose6 p = binningPose(X_RootTip);
   VoxelCoords v;
-  const double values[6] = {p.x, p.y, p.z, p.roll, p.pitch, p.yaw};
-  for (int d = 0; d < 6; ++d)
-    v.c[d] = voxelCoordinate(values[d], d < 3 ? xyz_resolution : rpy_resolution);
+  v.c = {voxelCoordinate(p.x, xyz_resolution),     voxelCoordinate(p.y, xyz_resolution),
+         voxelCoordinate(p.z, xyz_resolution),     angleVoxelCoordinate(p.roll, rpy_resolution),
+         voxelCoordinate(p.pitch, rpy_resolution), angleVoxelCoordinate(p.yaw, rpy_resolution)};
   return v;
 }
 

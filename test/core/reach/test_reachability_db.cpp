@@ -72,7 +72,11 @@ TEST_F(CoarseDb, EveryStoredPoseLiesInItsVoxel) {
     const VoxelCoords v = VoxelGrid::unpack(key);
     for (ConfigIndex c : db_->voxel(key)) {
       const Pose6 p = fromIsometry(robot::tipPose(*model_, db_->configuration(c)));
-      ASSERT_TRUE(db_->voxelGrid().contains(v, p)) << "configuration " << c;
+      const Pose6 b = db_->voxelGrid().binningPose(robot::tipPose(*model_, db_->configuration(c)));
+      ASSERT_TRUE(db_->voxelGrid().contains(v, p))
+          << "configuration " << c << " binning pose " << b.x << " " << b.y << " " << b.z << " "
+          << b.roll << " " << b.pitch << " " << b.yaw << " voxel " << v.c[0] << " " << v.c[1] << " "
+          << v.c[2] << " " << v.c[3] << " " << v.c[4] << " " << v.c[5];
     }
   }
 }

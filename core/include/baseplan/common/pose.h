@@ -24,8 +24,8 @@ struct Pose6 {
 /// Rotation matrix from roll, pitch, yaw (R = Rz(yaw) Ry(pitch) Rx(roll)).
 Eigen::Matrix3d rotationFromRpy(double roll, double pitch, double yaw);
 
-/// roll, pitch, yaw of a rotation matrix; pitch in [-pi/2, pi/2]. At pitch = ±pi/2 roll is set to
-/// 0.
+/// roll, pitch, yaw of a rotation matrix; pitch in [-pi/2, pi/2]. Within 1.4e-5 rad of pitch =
+/// ±pi/2 roll is set to 0.
 Eigen::Vector3d rpyFromRotation(const Eigen::Matrix3d& R);
 
 Eigen::Isometry3d toIsometry(const Pose6& pose);

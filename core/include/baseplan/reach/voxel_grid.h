@@ -33,6 +33,14 @@ inline int voxelCoordinate(double value, double resolution) {
   return static_cast<int>(std::floor(value / resolution + 1e-9));
 }
 
+/// The voxel number of a periodic angle (roll, yaw): voxelCoordinate after mapping angles within
+/// 1e-9 of -pi to +pi, so that -pi and +pi (the same angle, which rounding turns into either) share
+/// a voxel.
+inline int angleVoxelCoordinate(double angle, double resolution) {
+  if (angle < -M_PI + 1e-9) angle += 2.0 * M_PI;
+  return voxelCoordinate(angle, resolution);
+}
+
 /// Packed voxel coordinates: six signed 10-bit fields (offset by 512), x most significant. Sorting
 /// keys sorts voxels lexicographically by (x, y, z, roll, pitch, yaw).
 using VoxelKey = std::uint64_t;
