@@ -88,11 +88,15 @@ PixelRect projectBounds(const CameraIntrinsics& K, const Eigen::Isometry3d& X_CP
   }
   if (zmax < min_range || zmin > max_range) return {0, 0, 0, 0};
   if (behind) return {0, K.width, 0, K.height};  // straddles the camera plane: test every pixel
+  // Clamp in double first: corners just in front of the camera project far outside the image.
+  auto clampTo = [](double x, int hi) {
+    return static_cast<int>(std::min<double>(std::max<double>(x, -1.0), hi + 1.0));
+  };
   PixelRect r;
-  r.u0 = std::max(0, static_cast<int>(std::floor(umin)));
-  r.u1 = std::min(K.width, static_cast<int>(std::ceil(umax)) + 1);
-  r.v0 = std::max(0, static_cast<int>(std::floor(vmin)));
-  r.v1 = std::min(K.height, static_cast<int>(std::ceil(vmax)) + 1);
+  r.u0 = std::max(0, clampTo(std::floor(umin), K.width));
+  r.u1 = std::min(K.width, clampTo(std::ceil(umax), K.width) + 1);
+  r.v0 = std::max(0, clampTo(std::floor(vmin), K.height));
+  r.v1 = std::min(K.height, clampTo(std::ceil(vmax), K.height) + 1);
   return r;
 }
 

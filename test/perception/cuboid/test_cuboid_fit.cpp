@@ -147,6 +147,37 @@ TEST(CuboidFit, TouchingBoxesInAGridSplit) {
             << " mm, yaw " << e2.yaw_deg << " deg, size " << e2.size * 1000 << " mm\n";
 }
 
+TEST(CuboidFit, DroppedPixelsAndTwoBoxesAtDifferentYaws) {
+  // 5 % of the pixels missing (holes inside the top faces must not move the footprint).
+  RenderScene scene;
+  addTray(scene, Eigen::Isometry3d::Identity());
+  const RenderBox a = box(-0.08, 0.05, 0.5, {0.11, 0.07, 0.045}, 10);
+  const RenderBox b = box(0.07, -0.04, -0.2, {0.09, 0.09, 0.06}, 11);  // square top: yaw mod 90 deg
+  scene.boxes.push_back(a);
+  scene.boxes.push_back(b);
+  DepthRenderOptions ropt;
+  ropt.noise_sigma = 0.001;
+  ropt.dropped_fraction = 0.05;
+  const Eigen::Isometry3d X_TC = lookAt({0.0, -0.12, 0.6}, {0, 0, 0});
+  const CuboidFitResult r =
+      fitCuboids(renderDepth(scene, vga(), X_TC, ropt).depth, vga(), X_TC, {0.38, 0.28});
+  ASSERT_EQ(r.cuboids.size(), 2u) << r.message;
+  const Errors ea = compare(*nearest(r, a.X_WorldBox.translation()), a);
+  EXPECT_LE(ea.position, 0.005);
+  EXPECT_LE(ea.yaw_deg, 2.0);
+  EXPECT_LE(ea.size, 0.005);
+  const FittedCuboid& fb = *nearest(r, b.X_WorldBox.translation());
+  EXPECT_LE((fb.X_TrayBox.translation() - b.X_WorldBox.translation()).norm(), 0.005);
+  EXPECT_LE((fb.size - b.size).cwiseAbs().maxCoeff(), 0.005);
+  const double yaw_b = std::atan2(fb.X_TrayBox.linear()(1, 0), fb.X_TrayBox.linear()(0, 0));
+  double d = std::fmod(std::abs(yaw_b - (-0.2)), M_PI / 2);
+  d = std::min(d, M_PI / 2 - d);
+  EXPECT_LE(d * 180 / M_PI, 2.0);
+  std::cout << "5% dropped pixels: box a errors " << ea.position * 1000 << " mm, " << ea.yaw_deg
+            << " deg, " << ea.size * 1000 << " mm; square box b yaw error (mod 90) "
+            << d * 180 / M_PI << " deg\n";
+}
+
 TEST(CuboidFit, EmptyTrayAndBadInput) {
   RenderScene scene;
   addTray(scene, Eigen::Isometry3d::Identity());
