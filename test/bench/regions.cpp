@@ -8,10 +8,13 @@
 // Environment:
 //   BASEPLAN_PAPER_DB      database file (default /work/main/build-db/fetch_paper.bpdb; torso 0)
 //   BASEPLAN_KDL_ATTEMPTS  KDL LMA solves per grasp at most (default 5)
-//   BASEPLAN_BENCH_TRAYS   number of trays to compute (default all 9)
+//   BASEPLAN_BENCH_TRAYS   number of trays for the slower methods (query_nbhd, kdl; default all 9);
+//                          the single-voxel query always computes all 9. Times are compared per
+//                          tray.
 //   BASEPLAN_CHECK_CELLS   cells per method for the independent check (default 200)
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <map>
@@ -47,7 +50,7 @@ struct Setup {
   std::unique_ptr<bp::ik::KdlIkSolver> kdl;
   std::unique_ptr<bp::region::PrefilteredIk> kdl_prefiltered;
   std::vector<bp::grasp::GraspSet> grasps;
-  std::vector<int> trays;
+  std::vector<int> trays, all_trays;
 };
 
 Setup& setup() {
@@ -67,8 +70,10 @@ Setup& setup() {
     out.kdl_prefiltered = std::make_unique<bp::region::PrefilteredIk>(*out.kdl, *out.neighbourhood);
     out.grasps = bp::region::modelBasedGrasps(out.scenario);
     const int n = std::stoi(env("BASEPLAN_BENCH_TRAYS", "9"));
-    for (int t = 0; t < n && t < static_cast<int>(out.scenario.trays.size()); ++t)
-      out.trays.push_back(t);
+    for (int t = 0; t < static_cast<int>(out.scenario.trays.size()); ++t) {
+      out.all_trays.push_back(t);
+      if (t < n) out.trays.push_back(t);
+    }
     std::fprintf(stderr, "database: %llu poses, %llu voxels, reach %.3f m\n",
                  static_cast<unsigned long long>(out.db->poseCount()),
                  static_cast<unsigned long long>(out.db->voxelCount()),
@@ -79,7 +84,7 @@ Setup& setup() {
 }
 
 struct Outcome {
-  double seconds = 0;
+  double seconds = 0, seconds_per_tray = 0;
   std::vector<double> areas;
   int checked = 0, confirmed = 0, border = 0, border_confirmed = 0;
   std::uint64_t candidates = 0;
@@ -151,12 +156,13 @@ void runRegions(benchmark::State& state, const std::string& method) {
     bp::region::RegionOptions options;
     options.grid_step = 0.02;
     options.reach_radius = s.db->maxHorizontalReach();
-    options.trays = s.trays;
+    options.trays = method == "query" ? s.all_trays : s.trays;
     last = bp::region::computeRegions(problem, options);
     benchmark::DoNotOptimize(last.counts.graspable);
   }
   Outcome& out = outcomes()[method];
   out.seconds = last.seconds;
+  out.seconds_per_tray = last.seconds / std::max<size_t>(1, last.trays.size());
   out.candidates = last.counts.candidates;
   out.areas.clear();
   for (const auto& t : last.trays) {

@@ -1,7 +1,7 @@
 // Base regions on small synthetic scenes with known answers, on a coarse reachability database
 // (joint step 0.6 rad, voxels 0.2 m / 0.5 rad) and a coarse base grid (0.05 m), so that the whole
-// binary runs in seconds. The IK query uses the voxel neighbourhood (DbIkQuery(db, true)): top-down
-// grasps lie at pitch = pi/2, where single RPY voxels are nearly empty (see filtered_ik.h).
+// binary runs in seconds. Most tests use the IK query with the voxel neighbourhood
+// (DbIkQuery(db, true)): on this coarse database single voxels give regions of a few cells only.
 #include <gtest/gtest.h>
 
 #include <octomap/OcTree.h>

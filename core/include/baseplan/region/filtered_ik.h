@@ -3,8 +3,8 @@
 // within a position and rotation tolerance of the target: with the IK query's voxel neighbourhood
 // (reach::DbIkQuery(db, true)) as the inner solver this is a query "every database configuration
 // within (position_tolerance, rotation_tolerance) of the target", centred on the target and
-// measured by distance and rotation angle, so it has neither voxel boundaries nor the roll/yaw
-// singularity of RPY voxels at pitch = +-pi/2 (where every top-down grasp lies: gripper x down).
+// measured by distance and rotation angle, so a grasp near a voxel boundary is not penalised and
+// candidates far from the grasp in the neighbouring voxels are dropped.
 //
 // Candidates keep their ids (database configuration indices). Thread-safe if the inner solver is.
 
