@@ -159,6 +159,7 @@ CollisionScene::CollisionScene(std::shared_ptr<const robot::RobotModel> model,
       I.addBox(b, kStaticTag);
     }
     for (int o = 0; o < static_cast<int>(tray.objects.size()); ++o) {
+      if (!tray.objects[o].solid) continue;
       BoxShape b;
       b.id = tray.objects[o].id;
       b.X_MapBox = tray.X_MapTray * tray.objects[o].X_TrayObject;

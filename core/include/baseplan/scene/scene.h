@@ -44,6 +44,10 @@ struct TrayObject {
   std::string id;
   Eigen::Isometry3d X_TrayObject = Eigen::Isometry3d::Identity();
   Eigen::Vector3d size = Eigen::Vector3d::Zero();  ///< full edge lengths [m]
+  /// false: a grasp target without collision geometry — a group of grasps on a randomly filled bin,
+  /// whose parts' shapes are unknown (perception/random_bin_targets.h); size is then the group's
+  /// extent, used only for drawing.
+  bool solid = true;
 };
 
 struct Tray {
