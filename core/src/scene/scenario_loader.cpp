@@ -184,7 +184,8 @@ Tray readTray(const Reader& r, const YAML::Node& n, const std::string& f) {
   if (n["approach_yaw"]) t.approach_yaw = r.number(n["approach_yaw"], f + ".approach_yaw");
   if (n["tag"]) {
     const std::string g = f + ".tag";
-    r.checkKeys(n["tag"], g, {"id", "pose"});
+    r.checkKeys(n["tag"], g, {"id", "pose", "size"});
+    if (n["tag"]["size"]) t.tag_size = r.positive(n["tag"]["size"], g + ".size");
     t.tag_id = r.integer(r.required(n["tag"], "id", g), g + ".id");
     if (t.tag_id < 0) r.fail(g + ".id", "a non-negative tag id", std::to_string(t.tag_id));
     t.X_TagTray = r.pose(r.required(n["tag"], "pose", g), g + ".pose");

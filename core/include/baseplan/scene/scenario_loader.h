@@ -22,7 +22,7 @@
 //       wall_thickness: 0.01             # optional
 //       floor_thickness: 0.01            # optional
 //       approach_yaw: 0.0                # optional (see scene.h)
-//       tag: {id: 3, pose: [...]}        # optional, X_TagTray
+//       tag: {id: 3, pose: [...], size: 0.08}   # optional; pose: X_TagTray; size: black square [m]
 //       objects: [{id, pose, size}]      # pose: X_TrayObject
 //       targets: [o1, o2]                # optional, default all objects
 //   start: [x, y, yaw]                   # optional

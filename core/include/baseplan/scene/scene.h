@@ -61,8 +61,9 @@ struct Tray {
   std::vector<std::string> target_objects;
   /// Map yaw of the base when working at this tray [rad]; NaN: the default (see above).
   double approach_yaw = std::numeric_limits<double>::quiet_NaN();
-  int tag_id = -1;  ///< AprilTag id on the tray, -1 when none
+  int tag_id = -1;  ///< AprilTag (tag36h11) id on the tray, -1 when none
   Eigen::Isometry3d X_TagTray = Eigen::Isometry3d::Identity();
+  double tag_size = 0.08;  ///< edge of the tag's black square [m]
 
   /// Floor and four walls as boxes in the Tray frame (ids "<tray>/floor",
   /// "<tray>/wall_{-x,+x,-y,+y}").
