@@ -3,4 +3,5 @@ target_sources(baseplan_core PRIVATE
   region_builder.cpp
   region_io.cpp
   filtered_ik.cpp
+  random_bin_targets.cpp
 )
