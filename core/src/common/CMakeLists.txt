@@ -1,3 +1,4 @@
 target_sources(baseplan_core PRIVATE
   pose.cpp
+  yaml_reader.cpp
 )

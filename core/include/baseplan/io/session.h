@@ -1,0 +1,94 @@
+#pragma once
+// A recorded session: the plain data plan_session works from. Loaded from <folder>/session.yaml.
+//
+// Format (paths relative to the session folder; lengths m, angles rad; poses [x, y, z, roll, pitch,
+// yaw] with R = Rz(yaw) Ry(pitch) Rx(roll)):
+//
+//   name: demo_regular                 # optional, default: the folder name
+//   scenario: scenario.yaml            # required: the scene (scene::loadScenario format): nominal
+//                                      #   tray poses with their tags, tables, obstacles, octomap,
+//                                      #   start, goal, target_trays, sigma. Objects listed in a
+//                                      #   *regular* tray are ground truth, used only by --ground-truth.
+//   database:                          # optional
+//     path: fetch.bpdb                 # default: $BASEPLAN_CACHE_DIR (or ~/.cache/baseplan)/
+//                                      #   fetch_<hash of the parameters and robot>.bpdb
+//     joint_step: 0.35                 # build parameters used when the file is missing
+//     xyz_resolution: 0.1
+//     rpy_resolution: 0.26
+//   task:                              # optional
+//     scheme: all                      # all | updateR | updateT
+//     objects_per_round: 1             # objects picked per tray per round (update schemes)
+//     sigma: 0.1                       # overrides the scenario's sigma
+//   recordings:                        # required: one entry per tray to perceive
+//     - tray: tray1                    # a tray id of the scenario
+//       placement: regular             # regular (cuboid fitting) | random (graspability)
+//       tag_images:                    # at least one; used to localise the tray
+//         - {image: tray1/tags.png, intrinsics: camera.yaml, camera_pose: [...]}   # X_MapCamera
+//       depth_frames:                  # at least one
+//         - {image: tray1/depth_0.png, intrinsics: camera.yaml, camera_pose: [...], scale: 0.001}
+//
+// camera_pose is the camera's optical frame (x right, y down, z forward) in the Map frame.
+// Every error is an InputError "<file>: <field>: expected <...>, got <...>"; every referenced file
+// must exist (checked at load).
+
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "baseplan/scene/scene.h"
+
+namespace baseplan::io {
+
+enum class Placement { kRegular, kRandom };
+const char* toString(Placement placement);
+
+/// One recorded image with its camera.
+struct CameraFrame {
+  std::string image;       ///< absolute path (PNG/TIFF/.npy)
+  std::string intrinsics;  ///< absolute path of the camera_info-style YAML
+  Eigen::Isometry3d X_MapCamera = Eigen::Isometry3d::Identity();
+  double depth_scale = 0.001;  ///< metres per unit of a 16-bit depth image
+};
+
+struct TrayRecording {
+  std::string tray_id;
+  Placement placement = Placement::kRegular;
+  std::vector<CameraFrame> tag_images;
+  std::vector<CameraFrame> depth_frames;
+};
+
+struct DatabaseSettings {
+  std::string path;  ///< absolute path (resolved default when the YAML gives none)
+  double joint_step = 0.35;
+  double xyz_resolution = 0.1;
+  double rpy_resolution = 0.26;
+};
+
+struct SessionTask {
+  std::string scheme = "all";  ///< all | updateR | updateT
+  int objects_per_round = 1;
+};
+
+struct Session {
+  std::string name;
+  std::string folder;  ///< absolute path of the session folder
+  std::string source;  ///< absolute path of session.yaml
+  scene::Scenario scenario;
+  DatabaseSettings database;
+  SessionTask task;
+  std::vector<TrayRecording> recordings;
+
+  /// The recording of a tray, nullptr when none.
+  const TrayRecording* recording(const std::string& tray_id) const;
+};
+
+/// Loads <folder>/session.yaml (or the YAML file itself when `path` is a file). Throws InputError.
+Session loadSession(const std::string& path);
+
+/// The default database file for these build parameters and robot:
+/// $BASEPLAN_CACHE_DIR or $XDG_CACHE_HOME/baseplan or ~/.cache/baseplan, then
+/// "fetch_<16 hex digits of a hash of the parameters and the robot's hash>.bpdb".
+std::string defaultDatabasePath(const DatabaseSettings& settings, std::uint64_t robot_hash);
+
+}  // namespace baseplan::io

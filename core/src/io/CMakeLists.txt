@@ -1,0 +1,3 @@
+target_sources(baseplan_core PRIVATE
+  session_loader.cpp
+)

@@ -1,0 +1,187 @@
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "../common/yaml_reader.h"
+#include "baseplan/common/error.h"
+#include "baseplan/io/session.h"
+#include "baseplan/robot/robot_model.h"
+#include "baseplan/scene/scenario_loader.h"
+
+namespace baseplan::io {
+namespace {
+
+namespace fs = std::filesystem;
+using detail::showYaml;
+using detail::YamlReader;
+
+CameraFrame readFrame(const YamlReader& r, const YAML::Node& n, const std::string& f, bool depth) {
+  if (depth)
+    r.checkKeys(n, f, {"image", "intrinsics", "camera_pose", "scale"});
+  else
+    r.checkKeys(n, f, {"image", "intrinsics", "camera_pose"});
+  CameraFrame c;
+  c.image = r.file(r.required(n, "image", f), f + ".image");
+  c.intrinsics = r.file(r.required(n, "intrinsics", f), f + ".intrinsics");
+  c.X_MapCamera = r.pose(r.required(n, "camera_pose", f), f + ".camera_pose");
+  if (depth && n["scale"]) c.depth_scale = r.positive(n["scale"], f + ".scale");
+  return c;
+}
+
+std::vector<CameraFrame> readFrames(const YamlReader& r, const YAML::Node& rec,
+                                    const std::string& key, const std::string& f, bool depth) {
+  const std::string g = f + "." + key;
+  const YAML::Node n = r.required(rec, key, f);
+  r.sequence(n, g);
+  if (n.size() == 0) r.fail(g, "at least one frame", "an empty list");
+  std::vector<CameraFrame> out;
+  for (size_t i = 0; i < n.size(); ++i)
+    out.push_back(readFrame(r, n[i], g + "[" + std::to_string(i) + "]", depth));
+  return out;
+}
+
+Session read(const YAML::Node& root, const YamlReader& r, const std::string& folder) {
+  if (!root.IsMap()) r.fail("(top level)", "a mapping", showYaml(root));
+  r.checkKeys(root, "", {"name", "scenario", "database", "task", "recordings"});
+  Session s;
+  s.folder = folder;
+  s.source = r.source();
+  s.name = root["name"] ? r.string(root["name"], "name") : fs::path(folder).filename().string();
+
+  const std::string scenario_file = r.file(r.required(root, "scenario", ""), "scenario");
+  s.scenario = scene::loadScenario(scenario_file);
+
+  double sigma_override = -1.0;
+  if (const YAML::Node t = root["task"]) {
+    r.checkKeys(t, "task", {"scheme", "objects_per_round", "sigma"});
+    if (t["scheme"])
+      s.task.scheme = r.choice(t["scheme"], "task.scheme", {"all", "updateR", "updateT"});
+    if (t["objects_per_round"]) {
+      s.task.objects_per_round = r.integer(t["objects_per_round"], "task.objects_per_round");
+      if (s.task.objects_per_round < 1)
+        r.fail("task.objects_per_round", "a positive integer", showYaml(t["objects_per_round"]));
+    }
+    if (t["sigma"]) sigma_override = r.nonNegative(t["sigma"], "task.sigma");
+  }
+  if (sigma_override >= 0) s.scenario.sigma = sigma_override;
+
+  std::string db_path;
+  if (const YAML::Node d = root["database"]) {
+    r.checkKeys(d, "database", {"path", "joint_step", "xyz_resolution", "rpy_resolution"});
+    if (d["path"]) {
+      fs::path p(r.string(d["path"], "database.path"));
+      if (p.is_relative()) p = fs::path(folder) / p;
+      db_path = p.lexically_normal().string();
+    }
+    if (d["joint_step"]) s.database.joint_step = r.positive(d["joint_step"], "database.joint_step");
+    if (d["xyz_resolution"])
+      s.database.xyz_resolution = r.positive(d["xyz_resolution"], "database.xyz_resolution");
+    if (d["rpy_resolution"])
+      s.database.rpy_resolution = r.positive(d["rpy_resolution"], "database.rpy_resolution");
+  }
+
+  const YAML::Node recs = r.required(root, "recordings", "");
+  r.sequence(recs, "recordings");
+  if (recs.size() == 0) r.fail("recordings", "at least one tray recording", "an empty list");
+  std::set<std::string> seen;
+  for (size_t i = 0; i < recs.size(); ++i) {
+    const std::string f = "recordings[" + std::to_string(i) + "]";
+    const YAML::Node n = recs[i];
+    r.checkKeys(n, f, {"tray", "placement", "tag_images", "depth_frames"});
+    TrayRecording t;
+    t.tray_id = r.string(r.required(n, "tray", f), f + ".tray");
+    if (s.scenario.trayIndex(t.tray_id) < 0) {
+      std::string ids;
+      for (const auto& tray : s.scenario.trays) ids += (ids.empty() ? "" : ", ") + tray.id;
+      r.fail(f + ".tray", "a tray id of the scenario {" + ids + "}", "\"" + t.tray_id + "\"");
+    }
+    if (!seen.insert(t.tray_id).second)
+      r.fail(f + ".tray", "one recording per tray", "a second recording of \"" + t.tray_id + "\"");
+    const std::string placement =
+        r.choice(r.required(n, "placement", f), f + ".placement", {"regular", "random"});
+    t.placement = placement == "regular" ? Placement::kRegular : Placement::kRandom;
+    t.tag_images = readFrames(r, n, "tag_images", f, false);
+    t.depth_frames = readFrames(r, n, "depth_frames", f, true);
+    s.recordings.push_back(std::move(t));
+  }
+
+  if (db_path.empty()) {
+    robot::RobotModelOptions options;
+    options.fixed_joint_values["torso_lift_joint"] = s.scenario.robot.torso_height;
+    const auto model = robot::RobotModel::fromUrdfFile(s.scenario.robot.urdf, options);
+    db_path = defaultDatabasePath(s.database, model->hash());
+  }
+  s.database.path = db_path;
+  return s;
+}
+
+std::uint64_t fnv1a(std::uint64_t h, const void* data, size_t n) {
+  const auto* p = static_cast<const unsigned char*>(data);
+  for (size_t i = 0; i < n; ++i) {
+    h ^= p[i];
+    h *= 1099511628211ULL;
+  }
+  return h;
+}
+
+std::string envOr(const char* name) {
+  const char* v = std::getenv(name);
+  return v && *v ? std::string(v) : std::string();
+}
+
+}  // namespace
+
+const char* toString(Placement placement) {
+  return placement == Placement::kRegular ? "regular" : "random";
+}
+
+const TrayRecording* Session::recording(const std::string& tray_id) const {
+  for (const TrayRecording& r : recordings)
+    if (r.tray_id == tray_id) return &r;
+  return nullptr;
+}
+
+Session loadSession(const std::string& path) {
+  std::error_code ec;
+  fs::path file(path);
+  if (fs::is_directory(file, ec)) file /= "session.yaml";
+  file = fs::absolute(file, ec).lexically_normal();
+  std::ifstream in(file);
+  if (!in) throw InputError(file.string() + ": cannot open the session file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string folder = file.parent_path().string();
+  const YamlReader r(file.string(), folder);
+  YAML::Node root;
+  try {
+    root = YAML::Load(ss.str());
+  } catch (const YAML::Exception& e) {
+    throw InputError(file.string() + ": malformed YAML: " + e.what());
+  }
+  return read(root, r, folder);
+}
+
+std::string defaultDatabasePath(const DatabaseSettings& settings, std::uint64_t robot_hash) {
+  std::uint64_t h = 14695981039346656037ULL;
+  h = fnv1a(h, &robot_hash, sizeof robot_hash);
+  for (double v : {settings.joint_step, settings.xyz_resolution, settings.rpy_resolution})
+    h = fnv1a(h, &v, sizeof v);
+  fs::path dir;
+  if (const std::string d = envOr("BASEPLAN_CACHE_DIR"); !d.empty())
+    dir = d;
+  else if (const std::string x = envOr("XDG_CACHE_HOME"); !x.empty())
+    dir = fs::path(x) / "baseplan";
+  else if (const std::string home = envOr("HOME"); !home.empty())
+    dir = fs::path(home) / ".cache" / "baseplan";
+  else
+    dir = fs::temp_directory_path() / "baseplan";
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  return (dir / ("fetch_" + std::string(hex) + ".bpdb")).string();
+}
+
+}  // namespace baseplan::io
