@@ -4,4 +4,5 @@ target_sources(baseplan_core PRIVATE
   reachability_db.cpp
   reachability_db_build.cpp
   db_ik_query.cpp
+  database_cache.cpp
 )
