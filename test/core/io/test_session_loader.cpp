@@ -1,0 +1,247 @@
+// Session loading: a hand-written session loads with the values written in it; each kind of bad
+// session gives an InputError naming the file and the field.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+
+#include "baseplan/common/error.h"
+#include "baseplan/common/pose.h"
+#include "baseplan/io/session.h"
+#include "baseplan/robot/robot_model.h"
+#include "test_utils/test_paths.h"
+
+namespace baseplan::io {
+namespace {
+
+namespace fs = std::filesystem;
+
+void writeFile(const fs::path& p, const std::string& text) {
+  fs::create_directories(p.parent_path());
+  std::ofstream(p) << text;
+}
+
+const char* kRecordings = R"(recordings:
+  - tray: tray1
+    placement: regular
+    tag_images:
+      - {image: tray1/tags.png, intrinsics: camera.yaml, camera_pose: [0.1, 0.2, 1.0, 0.3, -0.2, 0.5]}
+    depth_frames:
+      - {image: tray1/depth_0.png, intrinsics: camera.yaml, camera_pose: [0.1, 0.2, 1.0], scale: 0.0005}
+  - tray: tray2
+    placement: random
+    tag_images:
+      - {image: tray1/tags.png, intrinsics: camera.yaml, camera_pose: [0, 0, 1, 0, 0, 0]}
+    depth_frames:
+      - {image: tray1/depth_0.png, intrinsics: camera.yaml, camera_pose: [0, 0, 1, 0, 0, 0]}
+      - {image: tray1/depth_0.png, intrinsics: camera.yaml, camera_pose: [0, 0, 1, 0, 0, 0]}
+)";
+
+/// A session folder with a two-tray scenario, a camera file and two image files (the loader only
+/// checks that they exist), and session.yaml = `session`.
+fs::path makeSession(const std::string& session) {
+  const fs::path dir = fs::path(test::makeTempDir("session")) / "my_session";
+  writeFile(dir / "scenario.yaml",
+            "robot: {urdf: " + test::sourcePath("data/robots/fetch/fetch.urdf") +
+                ", torso_height: 0.1}\n"
+                "trays:\n"
+                "  - {id: tray1, pose: [0.6, 0, 0.5], tag: {id: 3, pose: [0, 0.16, 0.05]}}\n"
+                "  - {id: tray2, pose: [0.6, 0.6, 0.5]}\n"
+                "sigma: 0.1\n");
+  writeFile(dir / "camera.yaml", "image_width: 640\nimage_height: 480\n");
+  writeFile(dir / "tray1" / "tags.png", "x");
+  writeFile(dir / "tray1" / "depth_0.png", "x");
+  writeFile(dir / "session.yaml", session);
+  return dir;
+}
+
+std::string errorOf(const std::string& session) {
+  const fs::path dir = makeSession(session);
+  try {
+    loadSession(dir.string());
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(SessionLoader, ValidSessionHasTheWrittenValues) {
+  const std::string text = std::string("name: demo\nscenario: scenario.yaml\n") +
+                           "database: {path: db/fetch.bpdb, joint_step: 0.5}\n" +
+                           "task: {scheme: updateR, objects_per_round: 2, sigma: 0.05}\n" +
+                           kRecordings;
+  const fs::path dir = makeSession(text);
+  const Session s = loadSession(dir.string());
+  EXPECT_EQ(s.name, "demo");
+  EXPECT_EQ(fs::path(s.folder), dir);
+  EXPECT_EQ(fs::path(s.source), dir / "session.yaml");
+  ASSERT_EQ(s.scenario.trays.size(), 2u);
+  EXPECT_EQ(s.scenario.trays[0].tag_id, 3);
+  EXPECT_DOUBLE_EQ(s.scenario.sigma, 0.05);  // the task overrides the scenario's 0.1
+  EXPECT_DOUBLE_EQ(s.scenario.robot.torso_height, 0.1);
+  EXPECT_EQ(fs::path(s.database.path), dir / "db" / "fetch.bpdb");
+  EXPECT_DOUBLE_EQ(s.database.joint_step, 0.5);
+  EXPECT_DOUBLE_EQ(s.database.xyz_resolution, 0.1);  // default
+  EXPECT_EQ(s.task.scheme, "updateR");
+  EXPECT_EQ(s.task.objects_per_round, 2);
+
+  ASSERT_EQ(s.recordings.size(), 2u);
+  const TrayRecording* r1 = s.recording("tray1");
+  const TrayRecording* r2 = s.recording("tray2");
+  ASSERT_TRUE(r1 && r2);
+  EXPECT_EQ(s.recording("tray3"), nullptr);
+  EXPECT_EQ(r1->placement, Placement::kRegular);
+  EXPECT_EQ(r2->placement, Placement::kRandom);
+  EXPECT_STREQ(toString(r2->placement), "random");
+  ASSERT_EQ(r1->tag_images.size(), 1u);
+  ASSERT_EQ(r1->depth_frames.size(), 1u);
+  EXPECT_EQ(r2->depth_frames.size(), 2u);
+  EXPECT_EQ(fs::path(r1->tag_images[0].image), dir / "tray1" / "tags.png");
+  EXPECT_EQ(fs::path(r1->tag_images[0].intrinsics), dir / "camera.yaml");
+  // Pose: R = Rz(0.5) Ry(-0.2) Rx(0.3), built here from axis-angle products.
+  const Eigen::Matrix3d R = (Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitZ()) *
+                             Eigen::AngleAxisd(-0.2, Eigen::Vector3d::UnitY()) *
+                             Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX()))
+                                .toRotationMatrix();
+  EXPECT_TRUE(r1->tag_images[0].X_MapCamera.linear().isApprox(R, 1e-12));
+  EXPECT_TRUE(r1->tag_images[0].X_MapCamera.translation().isApprox(Eigen::Vector3d(0.1, 0.2, 1.0)));
+  EXPECT_DOUBLE_EQ(r1->depth_frames[0].depth_scale, 0.0005);
+  EXPECT_DOUBLE_EQ(r2->depth_frames[0].depth_scale, 0.001);  // default
+  EXPECT_TRUE(r1->depth_frames[0].X_MapCamera.linear().isIdentity(1e-15));
+
+  // The session file itself may be given instead of the folder.
+  EXPECT_EQ(loadSession((dir / "session.yaml").string()).name, "demo");
+}
+
+TEST(SessionLoader, DefaultsAndDefaultDatabasePath) {
+  const std::string cache = test::makeTempDir("cache");
+  setenv("BASEPLAN_CACHE_DIR", cache.c_str(), 1);
+  const fs::path dir = makeSession(std::string("scenario: scenario.yaml\n") + kRecordings);
+  const Session s = loadSession(dir.string());
+  EXPECT_EQ(s.name, "my_session");  // the folder name
+  EXPECT_EQ(s.task.scheme, "all");
+  EXPECT_EQ(s.task.objects_per_round, 1);
+  EXPECT_DOUBLE_EQ(s.scenario.sigma, 0.1);
+  // The default database: in the cache dir, named by the parameters and the robot (torso 0.1).
+  robot::RobotModelOptions o;
+  o.fixed_joint_values["torso_lift_joint"] = 0.1;
+  const auto model =
+      robot::RobotModel::fromUrdfFile(test::sourcePath("data/robots/fetch/fetch.urdf"), o);
+  EXPECT_EQ(s.database.path, defaultDatabasePath(s.database, model->hash()));
+  EXPECT_EQ(fs::path(s.database.path).parent_path(), fs::path(cache));
+  EXPECT_TRUE(std::regex_match(fs::path(s.database.path).filename().string(),
+                               std::regex("fetch_[0-9a-f]{16}\\.bpdb")));
+  // Another robot hash or another parameter: another file.
+  DatabaseSettings d = s.database;
+  EXPECT_NE(defaultDatabasePath(d, model->hash() + 1), s.database.path);
+  d.xyz_resolution = 0.05;
+  EXPECT_NE(defaultDatabasePath(d, model->hash()), s.database.path);
+  unsetenv("BASEPLAN_CACHE_DIR");
+}
+
+void expectError(const std::string& message, const std::vector<std::string>& parts) {
+  EXPECT_NE(message.find("session.yaml: "), std::string::npos) << message;
+  for (const std::string& p : parts) EXPECT_NE(message.find(p), std::string::npos) << message;
+}
+
+std::string replaced(std::string s, const std::string& from, const std::string& to) {
+  const size_t i = s.find(from);
+  EXPECT_NE(i, std::string::npos) << from;
+  return s.replace(i, from.size(), to);
+}
+
+TEST(SessionLoader, MissingImageFile) {
+  expectError(errorOf(std::string("scenario: scenario.yaml\n") +
+                      replaced(kRecordings, "tray1/depth_0.png", "tray1/depth_9.png")),
+              {"recordings[0].depth_frames[0].image", "a readable file", "depth_9.png"});
+}
+
+TEST(SessionLoader, MissingScenarioFile) {
+  expectError(errorOf(std::string("scenario: nowhere.yaml\n") + kRecordings),
+              {"scenario: expected a readable file", "nowhere.yaml"});
+}
+
+TEST(SessionLoader, UnknownTrayId) {
+  expectError(errorOf(std::string("scenario: scenario.yaml\n") +
+                      replaced(kRecordings, "tray: tray2", "tray: tray7")),
+              {"recordings[1].tray", "a tray id of the scenario {tray1, tray2}", "\"tray7\""});
+}
+
+TEST(SessionLoader, DuplicateTray) {
+  expectError(errorOf(std::string("scenario: scenario.yaml\n") +
+                      replaced(kRecordings, "tray: tray2", "tray: tray1")),
+              {"recordings[1].tray", "one recording per tray"});
+}
+
+TEST(SessionLoader, BadPlacement) {
+  expectError(errorOf(std::string("scenario: scenario.yaml\n") +
+                      replaced(kRecordings, "placement: random", "placement: heap")),
+              {"recordings[1].placement", "expected regular | random", "got heap"});
+}
+
+TEST(SessionLoader, BadPose) {
+  expectError(errorOf(std::string("scenario: scenario.yaml\n") +
+                      replaced(kRecordings, "[0.1, 0.2, 1.0], scale", "[0.1, 0.2], scale")),
+              {"recordings[0].depth_frames[0].camera_pose", "[x, y, z, roll, pitch, yaw]",
+               "got [0.1, 0.2]"});
+  expectError(errorOf(std::string("scenario: scenario.yaml\n") +
+                      replaced(kRecordings, "[0.1, 0.2, 1.0], scale", "[0.1, a, 1], scale")),
+              {"recordings[0].depth_frames[0].camera_pose"});
+}
+
+TEST(SessionLoader, BadNumbers) {
+  expectError(errorOf(std::string("scenario: scenario.yaml\n") +
+                      replaced(kRecordings, "scale: 0.0005", "scale: -1")),
+              {"recordings[0].depth_frames[0].scale", "a positive number", "got -1"});
+  expectError(
+      errorOf(std::string("scenario: scenario.yaml\ntask: {objects_per_round: 0}\n") + kRecordings),
+      {"task.objects_per_round", "a positive integer", "got 0"});
+  expectError(
+      errorOf(std::string("scenario: scenario.yaml\ntask: {scheme: greedy}\n") + kRecordings),
+      {"task.scheme", "all | updateR | updateT", "got greedy"});
+}
+
+TEST(SessionLoader, UnknownKeys) {
+  expectError(errorOf(std::string("scenario: scenario.yaml\nrobots: x\n") + kRecordings),
+              {"robots: expected one of the keys", "unknown key \"robots\""});
+  expectError(errorOf(std::string("scenario: scenario.yaml\n") +
+                      replaced(kRecordings, "scale: 0.0005", "scal: 0.0005")),
+              {"recordings[0].depth_frames[0].scal", "unknown key \"scal\""});
+  // A tag image has no depth scale.
+  expectError(errorOf(std::string("scenario: scenario.yaml\n") +
+                      replaced(kRecordings, "0.3, -0.2, 0.5]}", "0.3, -0.2, 0.5], scale: 1}")),
+              {"recordings[0].tag_images[0].scale", "unknown key"});
+}
+
+TEST(SessionLoader, MissingOrEmptyRecordings) {
+  expectError(errorOf("scenario: scenario.yaml\n"),
+              {"recordings: expected a value, got a missing field"});
+  expectError(errorOf("scenario: scenario.yaml\nrecordings: []\n"),
+              {"recordings: expected at least one tray recording, got an empty list"});
+  expectError(errorOf(std::string("scenario: scenario.yaml\n") +
+                      replaced(kRecordings,
+                               "    depth_frames:\n      - {image: tray1/depth_0.png, "
+                               "intrinsics: camera.yaml, camera_pose: [0.1, 0.2, 1.0], scale: "
+                               "0.0005}\n",
+                               "    depth_frames: []\n")),
+              {"recordings[0].depth_frames: expected at least one frame"});
+}
+
+TEST(SessionLoader, MissingSessionFileAndMalformedYaml) {
+  const std::string dir = test::makeTempDir("empty_session");
+  try {
+    loadSession(dir);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("session.yaml: cannot open the session file"),
+              std::string::npos)
+        << e.what();
+  }
+  expectError(errorOf("scenario: [unclosed\n"), {"malformed YAML"});
+}
+
+}  // namespace
+}  // namespace baseplan::io
