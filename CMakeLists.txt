@@ -25,6 +25,11 @@ include(BaseplanHelpers)
 if(BASEPLAN_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # Under ASan Eigen switches to its own aligned malloc (header-only, so per translation unit), while
+  # the uninstrumented shared libraries built with Eigen (KDL, Ceres) use plain malloc; Eigen template
+  # code interposed across the two then frees with the wrong scheme (heap-buffer-overflow in
+  # KDL::ChainIkSolverPos_LMA). glibc malloc is 16-byte aligned on x86-64: keep Eigen on plain malloc.
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
 
 add_subdirectory(core)
