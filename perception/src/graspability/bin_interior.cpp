@@ -121,6 +121,7 @@ BinInterior findBinInterior(const cv::Mat& depth, const CameraIntrinsics& intrin
         inside.push_back(out.height.at<float>(v, u));
   out.floor_height = inside.empty() ? 0 : quantileOf(inside, 0.05);
   out.objects = out.mask & (out.height > out.floor_height + options.object_height);
+  out.rim &= ~out.mask;  // tall parts inside the bin are not rim
   std::ostringstream msg;
   msg << "interior of " << out.area << " px (hull of " << floor_area << " floor px), rim at "
       << out.rim_height << " m, floor at " << out.floor_height << " m";

@@ -208,7 +208,7 @@ GraspabilityResult evaluateGraspability(const cv::Mat& depth, const CameraIntrin
     cv::Point contact_anchor, collision_anchor;
     if (options.method == GraspabilityOptions::Method::MinFilter) {
       // Contact = seg_u (+) seg_v, so its min filter is two 1D min filters; same for a finger.
-      const cv::Mat c = minFilter(minFilter(q_pad, m.seg_u_opening), m.seg_v_width);
+      const cv::Mat c = minFilter(minFilter(q_pad, m.seg_u_opening), m.seg_v_contact);
       min_contact = shifted(c, pad, {0, 0}, size);
       const cv::Mat f = minFilter(minFilter(q_obs_pad, m.seg_u_thickness), m.seg_v_width);
       cv::min(shifted(f, pad, m.finger_offset, size), shifted(f, pad, -m.finger_offset, size),

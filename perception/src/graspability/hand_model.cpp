@@ -35,17 +35,31 @@ std::string HandModel::validate() const {
     s << "finger_width must be > 0 [m], got " << finger_width;
   else if (!positive(finger_thickness))
     s << "finger_thickness must be > 0 [m], got " << finger_thickness;
+  else if (!(contact_width >= 0 && contact_width <= finger_width))
+    s << "contact_width must be in [0, finger_width] [m], got " << contact_width;
   else if (!std::isfinite(insertion_depth) || insertion_depth < 0)
     s << "insertion_depth must be >= 0 [m], got " << insertion_depth;
   return s.str();
 }
 
 PixelOffsets digitalSegment(int half, double angle) {
-  PixelOffsets out;
+  // The half t >= 0, made 4-connected (a diagonal step gets the pixel (next.x, prev.y) in between,
+  // so Minkowski sums of two segments have no holes), then mirrored: the segment is point
+  // symmetric, and angle + pi gives the same set.
   const double c = std::cos(angle), s = std::sin(angle);
-  for (int k = -2 * half; k <= 2 * half; ++k) {
+  PixelOffsets half_segment{{0, 0}};
+  for (int k = 1; k <= 2 * half; ++k) {
     const double t = 0.5 * k;
-    out.emplace_back(static_cast<int>(std::lround(t * c)), static_cast<int>(std::lround(t * s)));
+    const cv::Point q(static_cast<int>(std::lround(t * c)), static_cast<int>(std::lround(t * s)));
+    const cv::Point p = half_segment.back();
+    if (q == p) continue;
+    if (q.x != p.x && q.y != p.y) half_segment.emplace_back(q.x, p.y);
+    half_segment.push_back(q);
+  }
+  PixelOffsets out;
+  for (const auto& p : half_segment) {
+    out.push_back(p);
+    out.push_back(-p);
   }
   sortUnique(out);
   return out;
@@ -69,6 +83,7 @@ HandMasks makeHandMasks(const HandModel& hand, double theta, double px_per_m) {
   m.theta = theta;
   m.half_opening = halfExtent(hand.opening_width, px_per_m);
   m.half_width = halfExtent(hand.finger_width, px_per_m);
+  m.half_contact_width = halfExtent(hand.contact_width, px_per_m);
   m.half_thickness = halfExtent(hand.finger_thickness, px_per_m);
   const double d = m.half_opening + 1 + m.half_thickness;  // finger centre along u [px]
   m.finger_offset = {static_cast<int>(std::lround(d * std::cos(theta))),
@@ -76,7 +91,8 @@ HandMasks makeHandMasks(const HandModel& hand, double theta, double px_per_m) {
   m.seg_u_opening = digitalSegment(m.half_opening, theta);
   m.seg_u_thickness = digitalSegment(m.half_thickness, theta);
   m.seg_v_width = digitalSegment(m.half_width, theta + M_PI / 2);
-  m.contact = minkowskiSum(m.seg_u_opening, m.seg_v_width);
+  m.seg_v_contact = digitalSegment(m.half_contact_width, theta + M_PI / 2);
+  m.contact = minkowskiSum(m.seg_u_opening, m.seg_v_contact);
   m.finger = minkowskiSum(m.seg_u_thickness, m.seg_v_width);
   m.collision.clear();
   for (const auto& p : m.finger) {

@@ -110,10 +110,16 @@ std::vector<TagDetection> TagDetector::detect(const cv::Mat& image) const {
     t.id = d->id;
     t.hamming = d->hamming;
     t.decision_margin = d->decision_margin;
-    for (int k = 0; k < 4; ++k) t.corners[k] = {d->p[k][0], d->p[k][1]};
-    t.centre = {d->c[0], d->c[1]};
+    // apriltag puts the centre of pixel (0, 0) at (0.5, 0.5); ours (CameraIntrinsics) at (0, 0).
+    for (int k = 0; k < 4; ++k)
+      t.corners[k] = {d->p[k][0] - kApriltagPixelOffset, d->p[k][1] - kApriltagPixelOffset};
+    t.centre = {d->c[0] - kApriltagPixelOffset, d->c[1] - kApriltagPixelOffset};
+    Eigen::Matrix3d H;
     for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 3; ++c) t.H(r, c) = MATD_EL(d->H, r, c);
+      for (int c = 0; c < 3; ++c) H(r, c) = MATD_EL(d->H, r, c);
+    Eigen::Matrix3d shift = Eigen::Matrix3d::Identity();
+    shift(0, 2) = shift(1, 2) = -kApriltagPixelOffset;
+    t.H = shift * H;
     out.push_back(t);
   }
   std::sort(out.begin(), out.end(), [](const TagDetection& a, const TagDetection& b) {

@@ -74,49 +74,77 @@ TagPose estimateTagPose(const TagDetection& detection, const CameraIntrinsics& i
     image.emplace_back(detection.corners[k].x(), detection.corners[k].y());
   }
   const cv::Matx33d K(intrinsics.fx, 0, intrinsics.cx, 0, intrinsics.fy, intrinsics.cy, 0, 0, 1);
-  cv::Vec3d rvec, tvec;
-  cv::solvePnP(object, image, K, cv::noArray(), rvec, tvec, false, cv::SOLVEPNP_IPPE_SQUARE);
-
-  TagPose pose;
-  pose.id = detection.id;
-  double aa[3] = {rvec[0], rvec[1], rvec[2]}, t[3] = {tvec[0], tvec[1], tvec[2]};
-  auto toIsometry = [&]() {
+  // Both IPPE solutions (the planar ambiguity) and SQPnP's. OpenCV 4.6 can return IPPE's second
+  // solution with a right translation but a wrong rotation (measured: rotation vector of norm 89),
+  // so every candidate is scored here, refined, and the best kept.
+  std::vector<cv::Mat> rvecs, tvecs;
+  cv::solvePnPGeneric(object, image, K, cv::noArray(), rvecs, tvecs, false,
+                      cv::SOLVEPNP_IPPE_SQUARE);
+  {  // SQPnP (globally optimal) as a further start: it covers OpenCV 4.6's broken IPPE branch.
+    std::vector<cv::Mat> r2, t2;
+    cv::solvePnPGeneric(object, image, K, cv::noArray(), r2, t2, false, cv::SOLVEPNP_SQPNP);
+    rvecs.insert(rvecs.end(), r2.begin(), r2.end());
+    tvecs.insert(tvecs.end(), t2.begin(), t2.end());
+  }
+  TagPose best;
+  best.id = detection.id;
+  bool have = false;
+  for (size_t i = 0; i < rvecs.size(); ++i) {
+    cv::Mat R_cv;
+    cv::Rodrigues(rvecs[i], R_cv);
+    Eigen::Matrix3d R;
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) R(r, c) = R_cv.at<double>(r, c);
     Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-    const Eigen::Vector3d a(aa[0], aa[1], aa[2]);
-    if (a.norm() > 0) X.linear() = Eigen::AngleAxisd(a.norm(), a.normalized()).toRotationMatrix();
-    X.translation() = Eigen::Vector3d(t[0], t[1], t[2]);
-    return X;
-  };
-  pose.X_CameraTag = toIsometry();
-  pose.ippe_rms_reprojection_error =
-      rmsError(detection, intrinsics, pose.X_CameraTag, options.tag_size);
-  pose.rms_reprojection_error = pose.ippe_rms_reprojection_error;
-  if (!options.refine) return pose;
-
-  ceres::Problem problem;
-  for (int k = 0; k < 4; ++k) {
-    problem.AddResidualBlock(
-        new ceres::AutoDiffCostFunction<CornerResidual, 2, 3, 3>(
-            new CornerResidual(tagCorner(k, options.tag_size), detection.corners[k], intrinsics)),
-        nullptr, aa, t);
+    X.linear() = R;
+    X.translation() =
+        Eigen::Vector3d(tvecs[i].at<double>(0), tvecs[i].at<double>(1), tvecs[i].at<double>(2));
+    if (!(X.translation().z() > 0) || !X.matrix().allFinite()) continue;
+    TagPose pose;
+    pose.id = detection.id;
+    pose.X_CameraTag = X;
+    pose.ippe_rms_reprojection_error = rmsError(detection, intrinsics, X, options.tag_size);
+    pose.rms_reprojection_error = pose.ippe_rms_reprojection_error;
+    if (options.refine) {
+      const Eigen::AngleAxisd aa0(R);
+      const Eigen::Vector3d a0 = aa0.angle() * aa0.axis();
+      double aa[3] = {a0.x(), a0.y(), a0.z()};
+      double t[3] = {X.translation().x(), X.translation().y(), X.translation().z()};
+      ceres::Problem problem;
+      for (int k = 0; k < 4; ++k) {
+        problem.AddResidualBlock(
+            new ceres::AutoDiffCostFunction<CornerResidual, 2, 3, 3>(new CornerResidual(
+                tagCorner(k, options.tag_size), detection.corners[k], intrinsics)),
+            nullptr, aa, t);
+      }
+      ceres::Solver::Options so;
+      so.linear_solver_type = ceres::DENSE_QR;
+      so.max_num_iterations = options.max_iterations;
+      so.logging_type = ceres::SILENT;
+      ceres::Solver::Summary summary;
+      ceres::Solve(so, &problem, &summary);
+      Eigen::Isometry3d Xr = Eigen::Isometry3d::Identity();
+      const Eigen::Vector3d a(aa[0], aa[1], aa[2]);
+      if (a.norm() > 0)
+        Xr.linear() = Eigen::AngleAxisd(a.norm(), a.normalized()).toRotationMatrix();
+      Xr.translation() = Eigen::Vector3d(t[0], t[1], t[2]);
+      const double rms = rmsError(detection, intrinsics, Xr, options.tag_size);
+      // Keep the refinement only when usable and not worse (it starts at the IPPE pose).
+      if (summary.IsSolutionUsable() && Xr.translation().z() > 0 &&
+          rms <= pose.ippe_rms_reprojection_error) {
+        pose.X_CameraTag = Xr;
+        pose.rms_reprojection_error = rms;
+        pose.refined = true;
+      }
+    }
+    if (!have || pose.rms_reprojection_error < best.rms_reprojection_error)
+      best = pose, have = true;
   }
-  ceres::Solver::Options so;
-  so.linear_solver_type = ceres::DENSE_QR;
-  so.max_num_iterations = options.max_iterations;
-  so.logging_type = ceres::SILENT;
-  so.minimizer_progress_to_stdout = false;
-  ceres::Solver::Summary summary;
-  ceres::Solve(so, &problem, &summary);
-  const Eigen::Isometry3d refined = toIsometry();
-  const double rms = rmsError(detection, intrinsics, refined, options.tag_size);
-  // Keep the refinement only when it is usable and not worse (it starts at the IPPE pose).
-  if (summary.IsSolutionUsable() && refined.translation().z() > 0 &&
-      rms <= pose.ippe_rms_reprojection_error + 1e-12) {
-    pose.X_CameraTag = refined;
-    pose.rms_reprojection_error = rms;
-    pose.refined = true;
-  }
-  return pose;
+  if (!have)
+    throw InputError::field("estimateTagPose", "detection",
+                            "four corners of a square seen in front",
+                            "corners without a pose in front of the camera");
+  return best;
 }
 
 }  // namespace baseplan::perception

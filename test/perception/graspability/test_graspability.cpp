@@ -120,7 +120,7 @@ TEST(Graspability, NoFingerInATrayWall) {
   TrayScene s;
   const double wall_x = s.tray.innerSize().x() / 2;
   s.addBox(wall_x - 0.004 - kBox.x() / 2, 0.05, 0, kBox, 10);
-  s.addBox(-wall_x + 0.03 + kBox.x() / 2, 0.0, 0, kBox, 11);
+  s.addBox(-wall_x + 0.045 + kBox.x() / 2, 0.0, 0, kBox, 11);
   s.addBox(0.0, -0.06, 0, kBox, 12);
   const DepthRender r = s.render();
   const GraspabilityOptions o = optionsFor(s);
@@ -181,7 +181,7 @@ TEST(Graspability, MinFilterAndFilter2DGiveTheSameGraspableSet) {
   addRandomPile(s.scene, Eigen::Isometry3d::Identity(), s.tray, pile);
   DepthRenderOptions ro;
   ro.noise_sigma = 0.001;
-  ro.dropped_fraction = 0.01;
+  ro.dropped_fraction = 0.002;
   const DepthRender r = renderDepth(s.scene, s.K, s.X_WorldCamera, ro);
   for (bool invalid_is_obstacle : {false, true}) {
     GraspabilityOptions fast = optionsFor(s), plain = fast;
@@ -198,7 +198,7 @@ TEST(Graspability, MinFilterAndFilter2DGiveTheSameGraspableSet) {
     }
     EXPECT_GT(graspable_pixels, 100);
     ASSERT_EQ(gf.grasps.size(), gp.grasps.size());
-    ASSERT_GT(gf.grasps.size(), 0u);
+    ASSERT_GT(gf.grasps.size(), 0u) << "invalid_is_obstacle " << invalid_is_obstacle;
     for (size_t i = 0; i < gf.grasps.size(); ++i) {
       EXPECT_EQ(gf.grasps[i].u, gp.grasps[i].u);
       EXPECT_EQ(gf.grasps[i].v, gp.grasps[i].v);

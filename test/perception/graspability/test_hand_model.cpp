@@ -19,7 +19,8 @@ std::set<std::pair<int, int>> asSet(const PixelOffsets& p) {
 }  // namespace
 
 TEST(HandModel, AxisAlignedMasksHaveTheHandDerivedSizes) {
-  HandModel hand;  // 0.05 opening, 0.02 finger width, 0.01 thickness
+  HandModel hand;                          // 0.05 opening, 0.02 finger width, 0.01 thickness
+  hand.contact_width = hand.finger_width;  // the whole region between the fingers
   // 700 px/m: opening 35 px -> half 17 (35 px), width 14 px -> half round(6.5) = 7 (15 px),
   // thickness 7 px -> half 3 (7 px).
   const HandMasks m = makeHandMasks(hand, 0.0, 700.0);
@@ -45,6 +46,7 @@ TEST(HandModel, AxisAlignedMasksHaveTheHandDerivedSizes) {
 
 TEST(HandModel, MasksArePointSymmetricAndEqualForThetaAndThetaPlusPi) {
   HandModel hand;
+  hand.contact_width = hand.finger_width;
   for (int k = 0; k < 16; ++k) {
     const double theta = M_PI * k / 16;
     const HandMasks a = makeHandMasks(hand, theta, 650.0);
@@ -54,28 +56,49 @@ TEST(HandModel, MasksArePointSymmetricAndEqualForThetaAndThetaPlusPi) {
     PixelOffsets reflected;
     for (const auto& p : a.contact) reflected.push_back(-p);
     EXPECT_EQ(asSet(reflected), asSet(a.contact)) << k;
-    // A rotated rectangle keeps its area within the digitisation (about its perimeter).
-    const double area = 35.0 * 15.0 * std::pow(650.0 / 700.0, 2);
-    EXPECT_NEAR(static_cast<double>(a.contact.size()), area, 0.35 * area) << k;
-    // No pixel of a finger lies in the contact region.
+    // A rotated rectangle keeps its area within the digitisation (4-connected staircase edges
+    // thicken it by up to about its perimeter), and has no holes: every pixel inside the bounding
+    // parallelogram of the ideal rectangle shrunk by one pixel belongs to it.
+    const double area = (2 * a.half_opening + 1) * (2 * a.half_width + 1);
+    EXPECT_GE(static_cast<double>(a.contact.size()), 0.9 * area) << k;
+    EXPECT_LE(static_cast<double>(a.contact.size()), 1.6 * area) << k;
+    const double cu = std::cos(theta), su = std::sin(theta);
+    const auto contact_set = asSet(a.contact);
+    for (int y = -30; y <= 30; ++y)
+      for (int x = -30; x <= 30; ++x) {
+        const double pu = x * cu + y * su, pv = -x * su + y * cu;
+        if (std::abs(pu) <= a.half_opening - 1 && std::abs(pv) <= a.half_width - 1) {
+          EXPECT_EQ(contact_set.count({x, y}), 1u) << k << " hole at " << x << "," << y;
+        }
+      }
+    // Fingers and contact region touch: at most one digitised boundary line of each finger
+    // (2 x (2 half_width + 1) px) is shared, and the fingers lie beyond the contact centre line.
     const auto contact = asSet(a.contact);
-    for (const auto& p : a.collision) EXPECT_EQ(contact.count({p.x, p.y}), 0u) << k;
+    size_t shared = 0;
+    for (const auto& p : a.collision) shared += contact.count({p.x, p.y});
+    EXPECT_LE(shared, 2u * (2u * a.half_width + 1u)) << k;
+    const double c = std::cos(theta), s = std::sin(theta);
+    for (const auto& p : a.collision)
+      EXPECT_GE(std::abs(p.x * c + p.y * s), a.half_opening - 1.0) << k;
   }
 }
 
 TEST(HandModel, DigitalSegmentHasNoGaps) {
   for (int k = 0; k < 8; ++k) {
     const PixelOffsets s = digitalSegment(10, M_PI * k / 8);
-    // Consecutive samples (sorted along the direction) are 8-neighbours: the segment is connected.
+    // Every pixel has a 4-neighbour in the segment (4-connected, so sums of segments have no
+    // holes).
     std::set<std::pair<int, int>> set = asSet(s);
     for (const auto& p : s) {
       int neighbours = 0;
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx)
-          if ((dx || dy) && set.count({p.x + dx, p.y + dy})) ++neighbours;
+      for (const auto& d : {cv::Point(1, 0), cv::Point(-1, 0), cv::Point(0, 1), cv::Point(0, -1)})
+        if (set.count({p.x + d.x, p.y + d.y})) ++neighbours;
       EXPECT_GE(neighbours, 1);
     }
-    EXPECT_GE(s.size(), 21u);
+    // Half-pixel steps: at least as many pixels as the longer axis extent (21 px at 0 deg, 15 at
+    // 45).
+    const double c = std::abs(std::cos(M_PI * k / 8)), sn = std::abs(std::sin(M_PI * k / 8));
+    EXPECT_GE(s.size(), static_cast<size_t>(2 * std::lround(10 * std::max(c, sn)) + 1));
   }
 }
 

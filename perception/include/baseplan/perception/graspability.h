@@ -52,10 +52,11 @@ struct GraspabilityOptions {
   double top_quantile = 0.005;  ///< z_top = this quantile of the valid depths inside the ROI (skips
                                 ///< outliers); 0 = the minimum
   double working_depth = 0;  ///< depth for metres -> pixels [m]; 0 = median valid depth in the ROI
-  double smoothing_sigma = 0.004;  ///< Gaussian smoothing of the graspable maps [m]
-  double nms_radius = 0.01;        ///< local maxima: largest in a (2r+1)^2 window [m]
-  double min_score = 0.5;          ///< smoothed graspability in [0, 1] a maximum must reach
-  int max_grasps = 200;            ///< best grasps kept (by score), 0 = all
+  double smoothing_sigma = 0.01;  ///< Gaussian smoothing of the graspable maps [m]; favours wide
+                                  ///< graspable regions over narrow ones (corners)
+  double nms_radius = 0.01;       ///< local maxima: largest in a (2r+1)^2 window [m]
+  double min_score = 0.5;         ///< smoothed graspability in [0, 1] a maximum must reach
+  int max_grasps = 200;           ///< best grasps kept (by score), 0 = all
   /// Invalid pixels count as obstacles (never under a finger). Off: they are treated as far away.
   bool invalid_is_obstacle = false;
   /// Grasp centres are kept only where this CV_8UC1 mask is non-zero (same size as the depth);

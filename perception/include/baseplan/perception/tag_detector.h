@@ -17,6 +17,9 @@
 
 namespace baseplan::perception {
 
+/// apriltag's raw pixel coordinates minus ours [px].
+constexpr double kApriltagPixelOffset = 0.5;
+
 /// Detector settings; the defaults are apriltag_detector_create()'s (3.3), threads aside.
 struct TagDetectorOptions {
   float quad_decimate = 2.0f;       ///< detect quads on an image decimated by this factor (>= 1)
@@ -39,7 +42,7 @@ struct TagDetection {
   double decision_margin = 0;              ///< apriltag's decoding confidence (higher is better)
   std::array<Eigen::Vector2d, 4> corners;  ///< p[0..3] [px], order above
   Eigen::Vector2d centre = Eigen::Vector2d::Zero();  ///< apriltag's c (homography centre) [px]
-  Eigen::Matrix3d H = Eigen::Matrix3d::Identity();   ///< tag (-1..1) to image homography
+  Eigen::Matrix3d H = Eigen::Matrix3d::Identity();   ///< tag (-1..1) to image (our pixels)
 };
 
 /// A tag36h11 detector. Not copyable (owns C handles), movable. detect() is not thread safe on one

@@ -1,6 +1,6 @@
 #pragma once
-// Pose of a square tag from its four detected corners: IPPE square PnP (cv::solvePnP with
-// SOLVEPNP_IPPE_SQUARE) refined with Ceres on the reprojection error.
+// Pose of a square tag from its four detected corners: IPPE square PnP (SOLVEPNP_IPPE_SQUARE, with
+// SQPnP as a further start) refined with Ceres on the reprojection error.
 //
 // Tag frame: origin at the tag centre, x to the printed tag's right, y to its top, z out of the
 // printed face (towards a camera that sees it). Corner k of a detection (TagDetection::corners) is
@@ -27,15 +27,17 @@ struct TagPose {
   int id = -1;
   Eigen::Isometry3d X_CameraTag = Eigen::Isometry3d::Identity();
   double rms_reprojection_error = 0;       ///< over the 4 corners [px], after refinement
-  double ippe_rms_reprojection_error = 0;  ///< of the IPPE pose alone [px]
+  double ippe_rms_reprojection_error = 0;  ///< of the kept IPPE solution alone [px]
   bool refined = false;
 };
 
 /// Corner k (0..3, detection order) of a tag of edge `size` in the tag frame [m].
 Eigen::Vector3d tagCorner(int k, double size);
 
-/// Estimates the tag's pose from a detection seen with `intrinsics`. Throws InputError on invalid
-/// intrinsics or options.
+/// Estimates the tag's pose from a detection seen with `intrinsics`: the IPPE square solutions and
+/// SQPnP's (cv::solvePnPGeneric), each refined with Ceres (options.refine), the one of least
+/// reprojection error kept. Throws InputError on invalid
+/// intrinsics or options, or corners that admit no pose in front of the camera.
 TagPose estimateTagPose(const TagDetection& detection, const CameraIntrinsics& intrinsics,
                         const TagPoseOptions& options = {});
 
