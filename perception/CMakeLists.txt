@@ -6,6 +6,7 @@ find_package(apriltag REQUIRED)
 find_package(Ceres REQUIRED)
 find_package(octomap REQUIRED)
 find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json REQUIRED)
 
 add_library(baseplan_perception STATIC)
 add_library(baseplan::perception ALIAS baseplan_perception)
@@ -15,10 +16,11 @@ target_include_directories(baseplan_perception SYSTEM PRIVATE ${PCL_INCLUDE_DIRS
 target_compile_definitions(baseplan_perception PRIVATE ${PCL_DEFINITIONS})
 target_link_libraries(baseplan_perception
   PUBLIC baseplan::core ${OpenCV_LIBS}
-  PRIVATE ${PCL_LIBRARIES} apriltag::apriltag apriltag::apriltag-utils Ceres::ceres ${OCTOMAP_LIBRARIES} yaml-cpp)
+  PRIVATE ${PCL_LIBRARIES} apriltag::apriltag apriltag::apriltag-utils Ceres::ceres ${OCTOMAP_LIBRARIES} yaml-cpp
+          nlohmann_json::nlohmann_json)
 baseplan_warnings(baseplan_perception)
 
-foreach(module depth render cuboid graspability tags octomap)
+foreach(module depth render cuboid graspability tags octomap session pipeline)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/${module}/CMakeLists.txt")
     add_subdirectory(src/${module})
   endif()

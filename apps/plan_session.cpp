@@ -1,0 +1,124 @@
+// plan_session: plans the stops for a recorded session (tag images, depth frames, scene):
+// perception per tray, base regions, the plan with the session's scheme. Writes plan.json,
+// plan.png, perception overlays and report.html into --out; prints progress, a summary table and,
+// last, one JSON line. Exit codes: 0 planned, 2 usage, 3 bad input, 4 no feasible plan (with the
+// reason).
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "baseplan/common/error.h"
+#include "baseplan/io/session.h"
+#include "baseplan/perception/session_plan.h"
+#include "baseplan/reach/database_cache.h"
+#include "baseplan/scene/collision_scene.h"
+
+namespace bp = baseplan;
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "Plans a sequence of base positions for a recorded session: localises every tray from its "
+      "AprilTag images, fits boxes (regular trays) or finds grasps (random bins) in its depth "
+      "frames, "
+      "computes the base regions and plans the fewest, most robust stops and the shortest route."};
+  std::string session_path, out_dir, db_path;
+  bool ground_truth = false, quiet = false;
+  double grid_step = 0.02, sigma = -1.0;
+  int threads = 0;
+  app.add_option("session", session_path, "session folder (with session.yaml) or its YAML file")
+      ->required();
+  app.add_option("--out", out_dir, "output folder (replaced atomically when done)")->required();
+  app.add_option(
+      "--db", db_path,
+      "reachability database file (default: the session's; built and cached when missing)");
+  app.add_option("--grid-step", grid_step, "base grid step [m]")->capture_default_str();
+  app.add_option("--sigma", sigma, "base positioning uncertainty [m] (default: the session's)");
+  app.add_option("--threads", threads, "worker threads (0: all cores)")->capture_default_str();
+  app.add_flag("--ground-truth", ground_truth,
+               "skip perception: plan with the scenario's own tray poses and objects");
+  app.add_flag("--quiet", quiet, "no progress output");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+
+  const auto t0 = std::chrono::steady_clock::now();
+  auto log = [&](const std::string& s) {
+    if (!quiet) std::cerr << s << std::endl;
+  };
+  try {
+    const bp::io::Session session = bp::io::loadSession(session_path);
+    log("session " + session.name + ": " + std::to_string(session.recordings.size()) +
+        " recorded trays, scheme " + session.task.scheme);
+
+    const auto model = bp::scene::loadScenarioRobot(session.scenario);
+    bp::reach::DbBuildOptions build;
+    build.joint_step = session.database.joint_step;
+    build.voxels.xyz_resolution = session.database.xyz_resolution;
+    build.voxels.rpy_resolution = session.database.rpy_resolution;
+    build.threads = threads;
+    int last_percent = -1;
+    if (!quiet)
+      build.progress = [&](double f, const char* stage) {
+        const int percent = static_cast<int>(100 * f);
+        if (percent / 10 != last_percent / 10)
+          std::cerr << "  database: " << percent << "% " << stage << "\n";
+        last_percent = percent;
+      };
+    const bp::reach::CachedDb cached = bp::reach::loadOrBuildDb(
+        db_path.empty() ? session.database.path : db_path, model, build, log);
+    log("  database: " + std::to_string(cached.db->poseCount()) + " configurations in " +
+        std::to_string(cached.db->voxelCount()) + " voxels (" +
+        std::to_string(cached.seconds).substr(0, 5) + " s)");
+
+    bp::perception::SessionPlanOptions options;
+    options.grid_step = grid_step;
+    options.threads = threads;
+    options.sigma = sigma;
+    options.perception.ground_truth = ground_truth;
+    std::string last_stage;
+    int last_tenth = -1;
+    options.progress = [&](const std::string& stage, double f) {
+      if (stage != last_stage) {
+        log(stage + "…");
+        last_stage = stage;
+        last_tenth = -1;
+      }
+      const int tenth = static_cast<int>(10 * f);
+      if (stage == "regions" && tenth != last_tenth && tenth > 0 && !quiet)
+        std::cerr << "  regions: " << 10 * tenth << "%\n";
+      last_tenth = tenth;
+    };
+    const bp::perception::SessionPlan result =
+        bp::perception::planSession(session, {model, cached.db}, options);
+    bp::perception::writeSessionOutput(out_dir, session, result);
+
+    std::cout << "plan for " << session.name << ": " << bp::perception::toString(result.status)
+              << (result.message.empty() ? "" : " (" + result.message + ")") << "\n"
+              << bp::perception::sessionSummary(result) << "  wrote " << out_dir
+              << "/{plan.json,plan.png,report.html,overlays/}\n";
+    nlohmann::json line = {
+        {"status", bp::perception::toString(result.status)},
+        {"stops",
+         result.plan.scheme.rounds.empty() ? 0 : result.plan.scheme.rounds[0].plan.stops.size()},
+        {"route_length_m",
+         result.plan.scheme.rounds.empty() ? 0.0 : result.plan.scheme.rounds[0].plan.route_length},
+        {"average_robustness_m", result.plan.scheme.average_robustness},
+        {"database_built", cached.built},
+        {"seconds",
+         {{"database", cached.seconds},
+          {"perception", result.timings.perception_s},
+          {"regions", result.timings.regions_s},
+          {"plan", result.timings.plan_s},
+          {"total",
+           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()}}}};
+    std::cout << line.dump() << std::endl;
+    return result.status == bp::perception::SessionPlan::Status::kPlanned ? 0 : 4;
+  } catch (const bp::InputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 3;
+  }
+}

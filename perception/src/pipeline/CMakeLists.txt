@@ -1,0 +1,4 @@
+target_sources(baseplan_perception PRIVATE
+  session_perception.cpp
+  session_plan.cpp
+)
