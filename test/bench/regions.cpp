@@ -201,20 +201,27 @@ int main(int argc, char** argv) {
   std::printf("\nregion area per tray [m^2] (paper_row9, grid 0.02 m):\n%-6s", "tray");
   for (const auto& [name, o] : m) std::printf(" %12s", name.c_str());
   std::printf("\n");
-  const size_t n = m.begin()->second.areas.size();
+  size_t n = 0;
+  for (const auto& [name, o] : m) n = std::max(n, o.areas.size());
   for (size_t t = 0; t < n; ++t) {
     std::printf("tray%-2zu", t + 1);
-    for (const auto& [name, o] : m) std::printf(" %12.4f", t < o.areas.size() ? o.areas[t] : -1.0);
+    for (const auto& [name, o] : m) {
+      if (t < o.areas.size())
+        std::printf(" %12.4f", o.areas[t]);
+      else
+        std::printf(" %12s", "-");
+    }
     std::printf("\n");
   }
-  const double ref = m.count("query") ? m.at("query").seconds : 0.0;
+  const double ref = m.count("query") ? m.at("query").seconds_per_tray : 0.0;
   for (const auto& [name, o] : m) {
     std::printf(
-        "%-10s %8.2f s  (x%.2f of query)  candidates %llu  independent check %d/%d = %.3f"
-        " (border %d/%d)\n",
-        name.c_str(), o.seconds, ref > 0 ? o.seconds / ref : 0.0,
-        static_cast<unsigned long long>(o.candidates), o.confirmed, o.checked,
-        o.checked ? double(o.confirmed) / o.checked : 0.0, o.border_confirmed, o.border);
+        "%-10s %8.2f s for %zu trays = %.3f s per tray (x%.1f of query)  candidates %llu"
+        "  independent check %d/%d = %.3f (border %d/%d)\n",
+        name.c_str(), o.seconds, o.areas.size(), o.seconds_per_tray,
+        ref > 0 ? o.seconds_per_tray / ref : 0.0, static_cast<unsigned long long>(o.candidates),
+        o.confirmed, o.checked, o.checked ? double(o.confirmed) / o.checked : 0.0,
+        o.border_confirmed, o.border);
   }
   return 0;
 }
