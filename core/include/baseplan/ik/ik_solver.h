@@ -13,16 +13,17 @@
 
 namespace baseplan::ik {
 
-/// Identifies a candidate: the database ConfigIndex for DbIkQuery, kNoConfigId for solver solutions.
-/// Lets callers cache per-configuration results (e.g. self-collision, which does not depend on the base).
+/// Identifies a candidate: the database ConfigIndex for DbIkQuery, kNoConfigId for solver
+/// solutions. Lets callers cache per-configuration results (e.g. self-collision, which does not
+/// depend on the base).
 inline constexpr std::uint32_t kNoConfigId = std::numeric_limits<std::uint32_t>::max();
 
 class IkSolver {
  public:
   virtual ~IkSolver() = default;
 
-  /// Calls visit(q, id) for candidate configurations for the tip pose X_RootTip (root frame) until visit
-  /// returns true. Returns true when some visit returned true.
+  /// Calls visit(q, id) for candidate configurations for the tip pose X_RootTip (root frame) until
+  /// visit returns true. Returns true when some visit returned true.
   virtual bool forEachCandidate(
       const Eigen::Isometry3d& X_RootTip,
       const std::function<bool(const Eigen::VectorXd& q, std::uint32_t id)>& visit) const = 0;
