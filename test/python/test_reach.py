@@ -21,11 +21,20 @@ def expected_counts(model, step):
     return counts
 
 
-def voxel_of(X, dx, da):
-    """The 6D voxel numbers of a pose, computed in Python from from_isometry."""
-    p = baseplan.from_isometry(X)
+def voxel_of(X, dx, da, binning_rpy):
+    """The 6D voxel numbers of a tip pose, computed in Python: the RPY of the binning frame
+    (the tip rotated by binning_rpy, voxel_grid.h) floored by the resolutions."""
+    B = np.eye(4)
+    B[:3, :3] = baseplan.rotation_from_rpy(*binning_rpy)
+    p = baseplan.from_isometry(X @ B)
     res = [dx] * 3 + [da] * 3
     return [int(math.floor(v / r + 1e-9)) for v, r in zip(p, res)]
+
+
+def binning(rpy):
+    B = np.eye(4)
+    B[:3, :3] = baseplan.rotation_from_rpy(*rpy)
+    return B
 
 
 def test_joint_grid_follows_the_placement_rule(model):
@@ -55,18 +64,22 @@ def test_query_returns_exactly_the_configurations_of_the_voxel(model, coarse_db,
     configuration the query returns has its FK pose in that voxel."""
     grid = coarse_db.joint_grid
     dx, da = COARSE["xyz_resolution"], COARSE["rpy_resolution"]
+    b = coarse_db.voxel_grid.binning_rpy
+    np.testing.assert_allclose(b, [0, -math.pi / 4, 0])
     for index in rng.integers(0, coarse_db.pose_count, 20):
         q = grid.decode(int(index))
         X = robot.tip_pose(model, q)
         found = coarse_db.query(X)
         assert found.dtype == np.uint32
         assert int(index) in set(found.tolist())
-        v = voxel_of(X, dx, da)
+        v = voxel_of(X, dx, da, b)
         assert coarse_db.voxel_grid.coords_of(X) == v
+        np.testing.assert_allclose(
+            coarse_db.voxel_grid.binning_pose(X)[3:], baseplan.from_isometry(X @ binning(b))[3:])
         Q = coarse_db.configurations(found.tolist())
         assert Q.shape == (len(found), 7)
         for qi in Q:
-            assert voxel_of(robot.tip_pose(model, qi), dx, da) == v
+            assert voxel_of(robot.tip_pose(model, qi), dx, da, b) == v
 
 
 def test_save_load_round_trip_and_refusals(model, coarse_db, coarse_db_file, urdf, tmp_path):

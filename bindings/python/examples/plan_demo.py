@@ -36,6 +36,9 @@ def parse_args(argv):
     ap.add_argument("--db-step", type=float, default=0.5, help="in-memory DB joint step [rad]")
     ap.add_argument("--db-xyz", type=float, default=0.1, help="in-memory DB voxel size [m]")
     ap.add_argument("--db-rpy", type=float, default=0.26, help="in-memory DB voxel angle [rad]")
+    ap.add_argument("--ik", choices=["query", "neighbourhood", "filtered"], default="neighbourhood",
+                    help="IK query: the grasp's voxel, its 3^6 neighbourhood, or the neighbourhood "
+                    "filtered to one voxel size around the grasp")
     ap.add_argument("--grid-step", type=float, default=0.02, help="base grid step [m]")
     ap.add_argument("--sigma", type=float, help="positioning uncertainty [m] (default: scenario's)")
     ap.add_argument("--out", default="plan_demo.png", help="PNG to write")
@@ -59,11 +62,15 @@ def compute(args):
             model, reach.DbBuildOptions(args.db_step, args.db_xyz, args.db_rpy))
     print(f"database: {db.pose_count} configurations in {db.voxel_count} voxels")
     checker = scene.make_collision_scene(model, sc, db.joint_grid.size())
-    # The IK query over the voxel neighbourhood, keeping configurations within one voxel size of
-    # the grasp (top-down grasps sit at the RPY singularity pitch = pi/2, see region/filtered_ik.h).
-    inner = ik.DbIkQuery(db, True)
-    solver = region.FilteredIk(inner, model, db.voxel_grid.xyz_resolution,
-                               db.voxel_grid.rpy_resolution)
+    # Top-down grasps sit at the RPY singularity pitch = pi/2 where single voxels are sparse, so
+    # the default queries the voxel's neighbourhood (see region/filtered_ik.h).
+    if args.ik == "query":
+        solver = ik.DbIkQuery(db)
+    elif args.ik == "neighbourhood":
+        solver = ik.DbIkQuery(db, True)
+    else:
+        solver = region.FilteredIk(ik.DbIkQuery(db, True), model, db.voxel_grid.xyz_resolution,
+                                   db.voxel_grid.rpy_resolution)
     options = region.RegionOptions()
     options.grid_step = args.grid_step
     options.reach_radius = db.max_horizontal_reach

@@ -166,14 +166,15 @@ void bindDepth(py::module_& m) {
       .def_readwrite("fy", &CameraIntrinsics::fy, "[px]")
       .def_readwrite("cx", &CameraIntrinsics::cx, "[px]")
       .def_readwrite("cy", &CameraIntrinsics::cy, "[px]")
-      .def("validate", &CameraIntrinsics::validate)
+      .def("validate", &CameraIntrinsics::validate, "Empty string when valid, else what is wrong.")
       .def("back_project", &CameraIntrinsics::backProject, py::arg("u"), py::arg("v"), py::arg("z"),
            "Camera-frame point [m] at depth z seen at pixel (u, v).")
       .def("project", &CameraIntrinsics::project, py::arg("p_C"), "Pixel (u, v) of a point.");
   m.def("load_camera_intrinsics", &loadCameraIntrinsics, py::arg("path"),
         "Reads camera_info-style YAML. Raises InputError naming the field.");
 
-  py::class_<DepthLoadOptions>(m, "DepthLoadOptions")
+  py::class_<DepthLoadOptions>(m, "DepthLoadOptions",
+                               "Options of load_depth: 16-bit scale [m/unit], valid range [m].")
       .def(py::init<>())
       .def_readwrite("scale", &DepthLoadOptions::scale, "metres per unit of 16-bit images")
       .def_readwrite("min_depth", &DepthLoadOptions::min_depth, "[m]")
@@ -212,30 +213,36 @@ void bindDepth(py::module_& m) {
 }
 
 void bindRender(py::module_& m) {
-  py::class_<RenderBox>(m, "RenderBox")
+  py::class_<RenderBox>(
+      m, "RenderBox", "A solid box for the renderer: pose X_WorldBox (4x4), edge lengths [m], id.")
       .def(py::init<>())
       .def(py::init([](const Eigen::Isometry3d& X, const Eigen::Vector3d& s, int id) {
              return RenderBox{X, s, id};
            }),
            py::arg("X_WorldBox"), py::arg("size"), py::arg("id") = 0)
-      .def_readwrite("X_WorldBox", &RenderBox::X_WorldBox)
+      .def_readwrite("X_WorldBox", &RenderBox::X_WorldBox, "4x4 box centre pose in World")
       .def_readwrite("size", &RenderBox::size, "[m]")
-      .def_readwrite("id", &RenderBox::id);
-  py::class_<RenderCylinder>(m, "RenderCylinder")
+      .def_readwrite("id", &RenderBox::id, "identifier");
+  py::class_<RenderCylinder>(
+      m, "RenderCylinder",
+      "A solid capped cylinder for the renderer (axis z of X_WorldCylinder) [m].")
       .def(py::init<>())
-      .def_readwrite("X_WorldCylinder", &RenderCylinder::X_WorldCylinder)
+      .def_readwrite("X_WorldCylinder", &RenderCylinder::X_WorldCylinder,
+                     "4x4 cylinder centre pose in World (axis z)")
       .def_readwrite("radius", &RenderCylinder::radius, "[m]")
       .def_readwrite("length", &RenderCylinder::length, "[m]")
-      .def_readwrite("id", &RenderCylinder::id);
+      .def_readwrite("id", &RenderCylinder::id, "identifier");
   py::class_<RenderScene>(m, "RenderScene", "Boxes and cylinders in World for the renderer.")
       .def(py::init<>())
-      .def_readwrite("boxes", &RenderScene::boxes)
-      .def_readwrite("cylinders", &RenderScene::cylinders);
+      .def_readwrite("boxes", &RenderScene::boxes, "boxes")
+      .def_readwrite("cylinders", &RenderScene::cylinders, "cylinders");
   m.attr("NO_HIT_ID") = kNoHitId;
   m.attr("TABLE_ID") = kTableId;
   m.attr("TRAY_ID") = kTrayId;
   m.attr("FIRST_PART_ID") = kFirstPartId;
-  py::class_<TrayGeometry>(m, "TrayGeometry")
+  py::class_<TrayGeometry>(
+      m, "TrayGeometry",
+      "An open tray for the renderer: outer size, wall and bottom thickness [m].")
       .def(py::init<>())
       .def_readwrite("outer_size", &TrayGeometry::outer_size, "[m]")
       .def_readwrite("wall_thickness", &TrayGeometry::wall_thickness, "[m]")
@@ -245,37 +252,43 @@ void bindRender(py::module_& m) {
         py::arg("tray") = TrayGeometry{}, py::arg("id") = kTrayId, "Adds a tray (5 boxes).");
   m.def("add_table", &addTable, py::arg("scene"), py::arg("X_WorldTableTop"),
         py::arg("size_xy") = Eigen::Vector2d(1.2, 0.8), py::arg("thickness") = 0.04,
-        py::arg("id") = kTableId);
+        py::arg("id") = kTableId, "Adds a table slab (top face centre X_WorldTableTop) [m].");
   m.def("add_box_grid", &addBoxGrid, py::arg("scene"), py::arg("X_WorldTray"), py::arg("tray"),
         py::arg("rows"), py::arg("cols"), py::arg("box_size"), py::arg("gap") = 0.003,
         py::arg("yaw") = 0.0, py::arg("first_id") = kFirstPartId,
         "rows x cols boxes standing in the tray; returns their ids.");
-  py::class_<PileOptions>(m, "PileOptions")
+  py::class_<PileOptions>(m, "PileOptions",
+                          "Random pile of boxes and cylinders in a bin (sizes in m, seed).")
       .def(py::init<>())
-      .def_readwrite("part_count", &PileOptions::part_count)
-      .def_readwrite("cylinder_fraction", &PileOptions::cylinder_fraction)
+      .def_readwrite("part_count", &PileOptions::part_count, "parts to drop")
+      .def_readwrite("cylinder_fraction", &PileOptions::cylinder_fraction,
+                     "probability a part is a cylinder")
       .def_readwrite("max_height", &PileOptions::max_height, "[m]")
-      .def_readwrite("seed", &PileOptions::seed)
-      .def_readwrite("first_id", &PileOptions::first_id);
+      .def_readwrite("seed", &PileOptions::seed, "random seed (same seed, same result)")
+      .def_readwrite("first_id", &PileOptions::first_id, "id of the first part");
   m.def("add_random_pile", &addRandomPile, py::arg("scene"), py::arg("X_WorldTray"),
         py::arg("tray") = TrayGeometry{}, py::arg("options") = PileOptions{},
         "Random pile of parts in the tray; returns the number placed.");
 
-  py::class_<DepthRenderOptions>(m, "DepthRenderOptions")
+  py::class_<DepthRenderOptions>(m, "DepthRenderOptions",
+                                 "Renderer noise [m], dropped pixels, range [m], seed.")
       .def(py::init<>())
       .def_readwrite("noise_sigma", &DepthRenderOptions::noise_sigma, "[m]")
-      .def_readwrite("dropped_fraction", &DepthRenderOptions::dropped_fraction)
+      .def_readwrite("dropped_fraction", &DepthRenderOptions::dropped_fraction,
+                     "fraction of hit pixels dropped, [0, 1)")
       .def_readwrite("min_range", &DepthRenderOptions::min_range, "[m]")
       .def_readwrite("max_range", &DepthRenderOptions::max_range, "[m]")
-      .def_readwrite("seed", &DepthRenderOptions::seed);
-  py::class_<DepthRender>(m, "DepthRender")
+      .def_readwrite("seed", &DepthRenderOptions::seed, "random seed (same seed, same result)");
+  py::class_<DepthRender>(m, "DepthRender",
+                          "A synthetic depth image (float32 [m]), id image and ground truth.")
       .def_readonly("depth", &DepthRender::depth, "float32 HxW [m], NaN = no hit")
       .def_readonly("ids", &DepthRender::ids, "int32 HxW primitive ids")
       .def_readonly("true_depth", &DepthRender::true_depth, "noiseless float32 [m]")
-      .def_readonly("scene", &DepthRender::scene)
-      .def_readonly("X_WorldCamera", &DepthRender::X_WorldCamera)
-      .def_readonly("hit_pixels", &DepthRender::hit_pixels)
-      .def_readonly("dropped_pixels", &DepthRender::dropped_pixels);
+      .def_readonly("scene", &DepthRender::scene, "primitives rendered (ground truth)")
+      .def_readonly("X_WorldCamera", &DepthRender::X_WorldCamera,
+                    "4x4 camera optical frame in World")
+      .def_readonly("hit_pixels", &DepthRender::hit_pixels, "pixels that hit a primitive")
+      .def_readonly("dropped_pixels", &DepthRender::dropped_pixels, "hit pixels set to NaN");
   m.def("render_depth", &renderDepth, py::arg("scene"), py::arg("intrinsics"),
         py::arg("X_WorldCamera"), py::arg("options") = DepthRenderOptions{},
         py::call_guard<py::gil_scoped_release>(),
@@ -286,19 +299,21 @@ void bindRender(py::module_& m) {
 }
 
 void bindCuboids(py::module_& m) {
-  py::class_<PlaneFitOptions>(m, "PlaneFitOptions")
+  py::class_<PlaneFitOptions>(m, "PlaneFitOptions",
+                              "RANSAC plane fit options (threshold [m], axis constraint [rad]).")
       .def(py::init<>())
       .def_readwrite("distance_threshold", &PlaneFitOptions::distance_threshold, "[m]")
-      .def_readwrite("max_iterations", &PlaneFitOptions::max_iterations)
-      .def_readwrite("refine", &PlaneFitOptions::refine)
-      .def_readwrite("axis", &PlaneFitOptions::axis)
+      .def_readwrite("max_iterations", &PlaneFitOptions::max_iterations, "iteration cap")
+      .def_readwrite("refine", &PlaneFitOptions::refine, "refine with Ceres")
+      .def_readwrite("axis", &PlaneFitOptions::axis, "unit axis")
       .def_readwrite("max_axis_angle", &PlaneFitOptions::max_axis_angle, "[rad]")
-      .def_readwrite("viewpoint", &PlaneFitOptions::viewpoint);
-  py::class_<PlaneFitResult>(m, "PlaneFitResult")
-      .def_readonly("found", &PlaneFitResult::found)
+      .def_readwrite("viewpoint", &PlaneFitOptions::viewpoint, "normal points to this side");
+  py::class_<PlaneFitResult>(m, "PlaneFitResult",
+                             "The plane a x + b y + c z + d = 0 (unit normal) and its inliers.")
+      .def_readonly("found", &PlaneFitResult::found, "a solution was found")
       .def_readonly("coefficients", &PlaneFitResult::coefficients, "(a, b, c, d), unit normal")
-      .def_readonly("inliers", &PlaneFitResult::inliers)
-      .def_readonly("message", &PlaneFitResult::message);
+      .def_readonly("inliers", &PlaneFitResult::inliers, "indices of the inlier points")
+      .def_readonly("message", &PlaneFitResult::message, "why (empty when OK)");
   m.def(
       "fit_plane",
       [](const py::object& pts, const PlaneFitOptions& o) {
@@ -317,29 +332,35 @@ void bindCuboids(py::module_& m) {
       .def_readwrite("max_height", &CuboidFitOptions::max_height, "[m]")
       .def_readwrite("min_object_height", &CuboidFitOptions::min_object_height, "[m]")
       .def_readwrite("edge_height_step", &CuboidFitOptions::edge_height_step, "[m]")
-      .def_readwrite("min_segment_pixels", &CuboidFitOptions::min_segment_pixels)
-      .def_readwrite("refine", &CuboidFitOptions::refine)
-      .def("validate", &CuboidFitOptions::validate);
+      .def_readwrite("min_segment_pixels", &CuboidFitOptions::min_segment_pixels,
+                     "smaller segments are ignored")
+      .def_readwrite("refine", &CuboidFitOptions::refine, "refine with Ceres")
+      .def("validate", &CuboidFitOptions::validate, "Empty string when valid, else what is wrong.");
   py::class_<FittedCuboid>(m, "FittedCuboid", "A fitted box in the tray frame.")
       .def_readonly("X_TrayBox", &FittedCuboid::X_TrayBox, "4x4 box centre pose")
       .def_readonly("size", &FittedCuboid::size, "length >= width, height [m]")
-      .def_readonly("point_count", &FittedCuboid::point_count)
-      .def_readonly("top_point_count", &FittedCuboid::top_point_count)
+      .def_readonly("point_count", &FittedCuboid::point_count, "points of the segment")
+      .def_readonly("top_point_count", &FittedCuboid::top_point_count, "points on the top face")
       .def_readonly("rms_residual", &FittedCuboid::rms_residual, "[m]");
   py::enum_<CuboidFitStatus>(m, "CuboidFitStatus")
       .value("OK", CuboidFitStatus::kOk)
       .value("NO_POINTS", CuboidFitStatus::kNoPoints)
       .value("NO_OBJECTS", CuboidFitStatus::kNoObjects);
-  py::class_<CuboidFitResult>(m, "CuboidFitResult")
-      .def_readonly("status", &CuboidFitResult::status)
-      .def_readonly("message", &CuboidFitResult::message)
+  py::class_<CuboidFitResult>(m, "CuboidFitResult",
+                              "Fitted boxes (tray frame), floor plane and point counts.")
+      .def_readonly("status", &CuboidFitResult::status, "status enum")
+      .def_readonly("message", &CuboidFitResult::message, "why (empty when OK)")
       .def_readonly("cuboids", &CuboidFitResult::cuboids, "sorted by centre x, then y")
-      .def_readonly("floor_plane_Tray", &CuboidFitResult::floor_plane_Tray)
-      .def_readonly("floor_fitted", &CuboidFitResult::floor_fitted)
-      .def_readonly("cropped_points", &CuboidFitResult::cropped_points)
-      .def_readonly("floor_inliers", &CuboidFitResult::floor_inliers)
-      .def_readonly("object_points", &CuboidFitResult::object_points)
-      .def_readonly("segment_count", &CuboidFitResult::segment_count);
+      .def_readonly("floor_plane_Tray", &CuboidFitResult::floor_plane_Tray,
+                    "floor (a, b, c, d) in the tray frame, normal up")
+      .def_readonly("floor_fitted", &CuboidFitResult::floor_fitted,
+                    "False: too few floor points, z = 0 assumed")
+      .def_readonly("cropped_points", &CuboidFitResult::cropped_points,
+                    "valid points inside the crop")
+      .def_readonly("floor_inliers", &CuboidFitResult::floor_inliers, "floor RANSAC inliers")
+      .def_readonly("object_points", &CuboidFitResult::object_points, "points above the floor")
+      .def_readonly("segment_count", &CuboidFitResult::segment_count,
+                    "segments before the size filter");
   m.def("fit_cuboids", &fitCuboids, py::arg("depth"), py::arg("intrinsics"),
         py::arg("X_TrayCamera"), py::arg("tray_inner_size"),
         py::arg("options") = CuboidFitOptions{}, py::call_guard<py::gil_scoped_release>(),
@@ -354,25 +375,30 @@ void bindGraspability(py::module_& m) {
       .def_readwrite("finger_width", &HandModel::finger_width, "[m]")
       .def_readwrite("finger_thickness", &HandModel::finger_thickness, "[m]")
       .def_readwrite("insertion_depth", &HandModel::insertion_depth, "[m]")
-      .def("validate", &HandModel::validate);
+      .def("validate", &HandModel::validate, "Empty string when valid, else what is wrong.");
   py::class_<GraspabilityOptions> go(m, "GraspabilityOptions",
                                      "Options of evaluate_graspability (Domae et al. 2014).");
-  py::enum_<GraspabilityOptions::Method>(go, "Method")
+  py::enum_<GraspabilityOptions::Method>(go, "Method", "Algorithm.")
       .value("MIN_FILTER", GraspabilityOptions::Method::MinFilter)
       .value("FILTER_2D", GraspabilityOptions::Method::Filter2D);
   go.def(py::init<>())
-      .def_readwrite("hand", &GraspabilityOptions::hand)
-      .def_readwrite("num_rotations", &GraspabilityOptions::num_rotations)
+      .def_readwrite("hand", &GraspabilityOptions::hand, "hand model")
+      .def_readwrite("num_rotations", &GraspabilityOptions::num_rotations,
+                     "hand rotations over 180 deg")
       .def_readwrite("theta_offset", &GraspabilityOptions::theta_offset, "[rad]")
-      .def_readwrite("num_levels", &GraspabilityOptions::num_levels)
+      .def_readwrite("num_levels", &GraspabilityOptions::num_levels,
+                     "depth levels from the top down")
       .def_readwrite("level_step", &GraspabilityOptions::level_step, "[m]")
-      .def_readwrite("top_quantile", &GraspabilityOptions::top_quantile)
+      .def_readwrite("top_quantile", &GraspabilityOptions::top_quantile,
+                     "z_top quantile of valid depths")
       .def_readwrite("working_depth", &GraspabilityOptions::working_depth, "[m]; 0: median")
       .def_readwrite("smoothing_sigma", &GraspabilityOptions::smoothing_sigma, "[m]")
       .def_readwrite("nms_radius", &GraspabilityOptions::nms_radius, "[m]")
-      .def_readwrite("min_score", &GraspabilityOptions::min_score)
+      .def_readwrite("min_score", &GraspabilityOptions::min_score,
+                     "smallest smoothed graspability kept")
       .def_readwrite("max_grasps", &GraspabilityOptions::max_grasps, "0: all")
-      .def_readwrite("invalid_is_obstacle", &GraspabilityOptions::invalid_is_obstacle)
+      .def_readwrite("invalid_is_obstacle", &GraspabilityOptions::invalid_is_obstacle,
+                     "invalid pixels count as obstacles")
       .def_property(
           "roi_mask", [](const GraspabilityOptions& o) { return o.roi_mask; },
           [](GraspabilityOptions& o, const cv::Mat& mask) { o.roi_mask = mask.clone(); },
@@ -387,29 +413,32 @@ void bindGraspability(py::module_& m) {
             o.roi_rect = cv::Rect(r[0], r[1], r[2], r[3]);
           },
           "(x, y, width, height) [px], used when roi_mask is empty")
-      .def_readwrite("method", &GraspabilityOptions::method)
-      .def("validate", &GraspabilityOptions::validate);
+      .def_readwrite("method", &GraspabilityOptions::method, "algorithm choice")
+      .def("validate", &GraspabilityOptions::validate,
+           "Empty string when valid, else what is wrong.");
   py::class_<ImageGrasp>(m, "ImageGrasp", "A grasp in image and camera terms.")
       .def(py::init<>())
       .def_readwrite("u", &ImageGrasp::u, "[px]")
       .def_readwrite("v", &ImageGrasp::v, "[px]")
       .def_readwrite("theta", &ImageGrasp::theta, "[rad]")
-      .def_readwrite("level", &ImageGrasp::level)
+      .def_readwrite("level", &ImageGrasp::level, "depth level index")
       .def_readwrite("cut_depth", &ImageGrasp::cut_depth, "[m]")
-      .def_readwrite("score", &ImageGrasp::score)
+      .def_readwrite("score", &ImageGrasp::score, "quality, higher is better")
       .def_readwrite("X_CameraGrasp", &ImageGrasp::X_CameraGrasp, "4x4 in the optical frame")
       .def_readwrite("opening_width", &ImageGrasp::opening_width, "[m]");
-  py::class_<GraspabilityResult> gr(m, "GraspabilityResult");
-  py::enum_<GraspabilityResult::Status>(gr, "Status")
+  py::class_<GraspabilityResult> gr(
+      m, "GraspabilityResult",
+      "Grasps (best first, camera optical frame) and the evaluation scales.");
+  py::enum_<GraspabilityResult::Status>(gr, "Status", "Status of the result.")
       .value("OK", GraspabilityResult::Status::Ok)
       .value("NO_VALID_DEPTH", GraspabilityResult::Status::NoValidDepth)
       .value("NO_GRASP", GraspabilityResult::Status::NoGrasp);
-  gr.def_readonly("status", &GraspabilityResult::status)
-      .def_readonly("message", &GraspabilityResult::message)
+  gr.def_readonly("status", &GraspabilityResult::status, "status enum")
+      .def_readonly("message", &GraspabilityResult::message, "why (empty when OK)")
       .def_readonly("grasps", &GraspabilityResult::grasps, "best first")
       .def_readonly("z_top", &GraspabilityResult::z_top, "[m]")
       .def_readonly("working_depth", &GraspabilityResult::working_depth, "[m]")
-      .def_readonly("px_per_m", &GraspabilityResult::px_per_m)
+      .def_readonly("px_per_m", &GraspabilityResult::px_per_m, "mask scale [px/m]")
       .def_readonly("cut_depths", &GraspabilityResult::cut_depths, "[m]")
       .def_readonly("thetas", &GraspabilityResult::thetas, "[rad]")
       .def_readonly("graspable", &GraspabilityResult::graspable,
@@ -421,7 +450,8 @@ void bindGraspability(py::module_& m) {
   m.def("grasp_pose_in_camera", &graspPoseInCamera, py::arg("intrinsics"), py::arg("u"),
         py::arg("v"), py::arg("theta"), py::arg("z"),
         "4x4 gripper pose in the camera of a grasp at pixel (u, v), angle theta, depth z [m].");
-  py::class_<GraspUnionOptions>(m, "GraspUnionOptions")
+  py::class_<GraspUnionOptions>(m, "GraspUnionOptions",
+                                "Tolerances for merging grasps of several captures [m, rad].")
       .def(py::init<>())
       .def_readwrite("position_tolerance", &GraspUnionOptions::position_tolerance, "[m]")
       .def_readwrite("angle_tolerance", &GraspUnionOptions::angle_tolerance, "[rad]");
@@ -431,8 +461,9 @@ void bindGraspability(py::module_& m) {
              return GraspCapture{std::move(g), X};
            }),
            py::arg("grasps"), py::arg("X_TrayCamera"))
-      .def_readwrite("grasps", &GraspCapture::grasps)
-      .def_readwrite("X_TrayCamera", &GraspCapture::X_TrayCamera);
+      .def_readwrite("grasps", &GraspCapture::grasps, "grasps")
+      .def_readwrite("X_TrayCamera", &GraspCapture::X_TrayCamera,
+                     "4x4 camera optical frame in the tray frame");
   m.def("unite_grasp_sets", &uniteGraspSets, py::arg("captures"), py::arg("object_id"),
         py::arg("options") = GraspUnionOptions{},
         "Union of the captures' grasps in the tray frame as a grasp.GraspSet.");
@@ -440,18 +471,20 @@ void bindGraspability(py::module_& m) {
         py::arg("hand"), py::arg("roi") = cv::Mat(),
         "uint8 HxWx3 BGR overlay of the grasps on the depth.");
 
-  py::class_<BinInteriorOptions>(m, "BinInteriorOptions")
+  py::class_<BinInteriorOptions>(m, "BinInteriorOptions",
+                                 "Options of find_bin_interior (heights and radii in m).")
       .def(py::init<>())
       .def_readwrite("margin", &BinInteriorOptions::margin, "[m]")
       .def_readwrite("floor_band", &BinInteriorOptions::floor_band, "[m]")
       .def_readwrite("object_height", &BinInteriorOptions::object_height, "[m]");
-  py::class_<BinInterior> bi(m, "BinInterior");
-  py::enum_<BinInterior::Status>(bi, "Status")
+  py::class_<BinInterior> bi(m, "BinInterior",
+                             "The bin interior found in a depth image (uint8 masks, heights [m]).");
+  py::enum_<BinInterior::Status>(bi, "Status", "Status of the result.")
       .value("OK", BinInterior::Status::Ok)
       .value("NO_VALID_DEPTH", BinInterior::Status::NoValidDepth)
       .value("NO_FLOOR", BinInterior::Status::NoFloor);
-  bi.def_readonly("status", &BinInterior::status)
-      .def_readonly("message", &BinInterior::message)
+  bi.def_readonly("status", &BinInterior::status, "status enum")
+      .def_readonly("message", &BinInterior::message, "why (empty when OK)")
       .def_readonly("mask", &BinInterior::mask, "uint8, 255 inside")
       .def_readonly("objects", &BinInterior::objects, "uint8, 255 on objects")
       .def_readonly("rim", &BinInterior::rim, "uint8, 255 on the rim")
@@ -465,20 +498,24 @@ void bindGraspability(py::module_& m) {
 }
 
 void bindTags(py::module_& m) {
-  py::class_<TagDetectorOptions>(m, "TagDetectorOptions")
+  py::class_<TagDetectorOptions>(m, "TagDetectorOptions",
+                                 "AprilTag detector settings (apriltag 3.3 defaults).")
       .def(py::init<>())
-      .def_readwrite("quad_decimate", &TagDetectorOptions::quad_decimate)
+      .def_readwrite("quad_decimate", &TagDetectorOptions::quad_decimate,
+                     "decimation factor (>= 1)")
       .def_readwrite("quad_sigma", &TagDetectorOptions::quad_sigma, "[px]")
-      .def_readwrite("refine_edges", &TagDetectorOptions::refine_edges)
-      .def_readwrite("decode_sharpening", &TagDetectorOptions::decode_sharpening)
-      .def_readwrite("threads", &TagDetectorOptions::threads)
-      .def_readwrite("max_hamming", &TagDetectorOptions::max_hamming)
+      .def_readwrite("refine_edges", &TagDetectorOptions::refine_edges,
+                     "snap quad edges to gradients")
+      .def_readwrite("decode_sharpening", &TagDetectorOptions::decode_sharpening,
+                     "sharpening of decoded bits")
+      .def_readwrite("threads", &TagDetectorOptions::threads, "worker threads (0: all cores)")
+      .def_readwrite("max_hamming", &TagDetectorOptions::max_hamming, "bits corrected, 0..3")
       .def_static("reference", &TagDetectorOptions::reference);
   py::class_<TagDetection>(m, "TagDetection", "A tag36h11 detection; pixels x right, y down.")
       .def(py::init<>())
-      .def_readwrite("id", &TagDetection::id)
-      .def_readwrite("hamming", &TagDetection::hamming)
-      .def_readwrite("decision_margin", &TagDetection::decision_margin)
+      .def_readwrite("id", &TagDetection::id, "identifier")
+      .def_readwrite("hamming", &TagDetection::hamming, "bits corrected")
+      .def_readwrite("decision_margin", &TagDetection::decision_margin, "decoding confidence")
       .def_property(
           "corners",
           [](const TagDetection& d) {
@@ -497,53 +534,66 @@ void bindTags(py::module_& m) {
       .def(py::init<const TagDetectorOptions&>(), py::arg("options") = TagDetectorOptions{})
       .def("detect", &TagDetector::detect, py::arg("image"),
            "Detections in a uint8 HxW grey image, sorted by id.");
-  py::class_<TagPoseOptions>(m, "TagPoseOptions")
+  py::class_<TagPoseOptions>(m, "TagPoseOptions",
+                             "Tag edge [m] and Ceres refinement of the IPPE pose.")
       .def(py::init<>())
       .def_readwrite("tag_size", &TagPoseOptions::tag_size, "[m]")
-      .def_readwrite("refine", &TagPoseOptions::refine)
-      .def_readwrite("max_iterations", &TagPoseOptions::max_iterations);
-  py::class_<TagPose>(m, "TagPose")
-      .def_readonly("id", &TagPose::id)
+      .def_readwrite("refine", &TagPoseOptions::refine, "refine with Ceres")
+      .def_readwrite("max_iterations", &TagPoseOptions::max_iterations, "iteration cap");
+  py::class_<TagPose>(
+      m, "TagPose", "Pose of a detected tag in the camera optical frame, reprojection errors [px].")
+      .def_readonly("id", &TagPose::id, "identifier")
       .def_readonly("X_CameraTag", &TagPose::X_CameraTag, "4x4, optical frame")
       .def_readonly("rms_reprojection_error", &TagPose::rms_reprojection_error, "[px]")
       .def_readonly("ippe_rms_reprojection_error", &TagPose::ippe_rms_reprojection_error, "[px]")
-      .def_readonly("refined", &TagPose::refined);
+      .def_readonly("refined", &TagPose::refined, "refined with Ceres");
   m.def("tag_corner", &tagCorner, py::arg("k"), py::arg("size"),
         "Corner k of a tag of edge `size` in the tag frame [m].");
   m.def("estimate_tag_pose", &estimateTagPose, py::arg("detection"), py::arg("intrinsics"),
         py::arg("options") = TagPoseOptions{}, "IPPE + Ceres pose of a detected tag.");
 
-  py::class_<TagPlacement>(m, "TagPlacement")
+  py::class_<TagPlacement>(m, "TagPlacement",
+                           "A tag to render: id, edge [m], X_CameraTag (4x4, optical frame).")
       .def(py::init<>())
       .def(py::init([](int id, double size, const Eigen::Isometry3d& X) {
              return TagPlacement{id, size, X};
            }),
            py::arg("id"), py::arg("size"), py::arg("X_CameraTag"))
-      .def_readwrite("id", &TagPlacement::id)
+      .def_readwrite("id", &TagPlacement::id, "identifier")
       .def_readwrite("size", &TagPlacement::size, "[m]")
-      .def_readwrite("X_CameraTag", &TagPlacement::X_CameraTag);
-  py::class_<TagRenderOptions>(m, "TagRenderOptions")
+      .def_readwrite("X_CameraTag", &TagPlacement::X_CameraTag,
+                     "4x4 tag pose in the camera optical frame");
+  py::class_<TagRenderOptions>(
+      m, "TagRenderOptions",
+      "Tag rendering: background, margin, supersampling, blur [px], noise, seed.")
       .def(py::init<>())
-      .def_readwrite("background", &TagRenderOptions::background)
-      .def_readwrite("extra_white_cells", &TagRenderOptions::extra_white_cells)
-      .def_readwrite("supersampling", &TagRenderOptions::supersampling)
+      .def_readwrite("background", &TagRenderOptions::background, "grey level 0..255")
+      .def_readwrite("extra_white_cells", &TagRenderOptions::extra_white_cells,
+                     "white margin beyond the library's [cells]")
+      .def_readwrite("supersampling", &TagRenderOptions::supersampling,
+                     "rendering resolution factor 1..8")
       .def_readwrite("blur_sigma", &TagRenderOptions::blur_sigma, "[px]")
-      .def_readwrite("noise_sigma", &TagRenderOptions::noise_sigma)
-      .def_readwrite("seed", &TagRenderOptions::seed);
-  py::class_<TagGroundTruth>(m, "TagGroundTruth")
-      .def_readonly("id", &TagGroundTruth::id)
-      .def_readonly("size", &TagGroundTruth::size)
-      .def_readonly("X_CameraTag", &TagGroundTruth::X_CameraTag)
-      .def_property_readonly("corners", [](const TagGroundTruth& g) {
-        return pointsArray<2>(std::vector<Eigen::Vector2d>(g.corners.begin(), g.corners.end()));
-      });
-  py::class_<TagRender>(m, "TagRender")
+      .def_readwrite("noise_sigma", &TagRenderOptions::noise_sigma, "Gaussian noise std")
+      .def_readwrite("seed", &TagRenderOptions::seed, "random seed (same seed, same result)");
+  py::class_<TagGroundTruth>(m, "TagGroundTruth",
+                             "Ground truth of a rendered tag: pose and projected corners [px].")
+      .def_readonly("id", &TagGroundTruth::id, "identifier")
+      .def_readonly("size", &TagGroundTruth::size, "full edge lengths [m]")
+      .def_readonly("X_CameraTag", &TagGroundTruth::X_CameraTag,
+                    "4x4 tag pose in the camera optical frame")
+      .def_property_readonly(
+          "corners",
+          [](const TagGroundTruth& g) {
+            return pointsArray<2>(std::vector<Eigen::Vector2d>(g.corners.begin(), g.corners.end()));
+          },
+          "(4, 2) projected corners [px], TagDetection order");
+  py::class_<TagRender>(m, "TagRender", "A rendered uint8 grey image and the tags' ground truth.")
       .def_readonly("image", &TagRender::image, "uint8 HxW")
-      .def_readonly("tags", &TagRender::tags);
+      .def_readonly("tags", &TagRender::tags, "ground truth per tag");
   m.def("render_tags", &renderTags, py::arg("tags"), py::arg("intrinsics"),
         py::arg("options") = TagRenderOptions{}, "Synthetic grey image of tag36h11 markers.");
 
-  py::class_<TrayTag>(m, "TrayTag")
+  py::class_<TrayTag>(m, "TrayTag", "A tag fixed to a tray: edge [m] and X_TagTray (4x4).")
       .def(py::init<>())
       .def(py::init([](double size, const Eigen::Isometry3d& X) {
              return TrayTag{size, X};
@@ -551,25 +601,27 @@ void bindTags(py::module_& m) {
            py::arg("size"), py::arg("X_TagTray"))
       .def_readwrite("size", &TrayTag::size, "[m]")
       .def_readwrite("X_TagTray", &TrayTag::X_TagTray, "tray pose in the tag frame");
-  py::class_<TrayLocalizerOptions>(m, "TrayLocalizerOptions")
+  py::class_<TrayLocalizerOptions>(m, "TrayLocalizerOptions", "Ceres refinement of the tag poses.")
       .def(py::init<>())
-      .def_readwrite("refine", &TrayLocalizerOptions::refine)
-      .def_readwrite("max_iterations", &TrayLocalizerOptions::max_iterations);
-  py::class_<TrayLocalization> tl(m, "TrayLocalization");
-  py::enum_<TrayLocalization::Status>(tl, "Status")
+      .def_readwrite("refine", &TrayLocalizerOptions::refine, "refine with Ceres")
+      .def_readwrite("max_iterations", &TrayLocalizerOptions::max_iterations, "iteration cap");
+  py::class_<TrayLocalization> tl(m, "TrayLocalization",
+                                  "The tray pose in camera, base and map frames from its tags.");
+  py::enum_<TrayLocalization::Status>(tl, "Status", "Status of the result.")
       .value("OK", TrayLocalization::Status::Ok)
       .value("NO_TAG_FOUND", TrayLocalization::Status::NoTagFound)
       .value("UNKNOWN_TAG_ID", TrayLocalization::Status::UnknownTagId);
-  tl.def_readonly("status", &TrayLocalization::status)
-      .def_readonly("message", &TrayLocalization::message)
-      .def_readonly("X_CameraTray", &TrayLocalization::X_CameraTray)
-      .def_readonly("X_BaseTray", &TrayLocalization::X_BaseTray)
-      .def_readonly("X_MapTray", &TrayLocalization::X_MapTray)
-      .def_readonly("tag_poses", &TrayLocalization::tag_poses)
-      .def_readonly("unknown_ids", &TrayLocalization::unknown_ids)
+  tl.def_readonly("status", &TrayLocalization::status, "status enum")
+      .def_readonly("message", &TrayLocalization::message, "why (empty when OK)")
+      .def_readonly("X_CameraTray", &TrayLocalization::X_CameraTray,
+                    "4x4 tray pose in the camera optical frame")
+      .def_readonly("X_BaseTray", &TrayLocalization::X_BaseTray, "4x4 tray pose in base_link")
+      .def_readonly("X_MapTray", &TrayLocalization::X_MapTray, "4x4 tray pose in Map")
+      .def_readonly("tag_poses", &TrayLocalization::tag_poses, "poses of the tags used")
+      .def_readonly("unknown_ids", &TrayLocalization::unknown_ids, "detected ids not this tray's")
       .def_readonly("max_position_spread", &TrayLocalization::max_position_spread, "[m]")
       .def_readonly("max_angle_spread", &TrayLocalization::max_angle_spread, "[rad]")
-      .def_property_readonly("ok", &TrayLocalization::ok);
+      .def_property_readonly("ok", &TrayLocalization::ok, "status is OK");
   py::class_<TrayLocalizer>(m, "TrayLocalizer", "Tray pose from its AprilTags.")
       .def(py::init<std::map<int, TrayTag>, const TrayLocalizerOptions&>(), py::arg("tags"),
            py::arg("options") = TrayLocalizerOptions{})
@@ -581,20 +633,23 @@ void bindTags(py::module_& m) {
 }
 
 void bindOctoMap(py::module_& m) {
-  py::class_<OctoMapOptions>(m, "OctoMapOptions")
+  py::class_<OctoMapOptions>(m, "OctoMapOptions",
+                             "OctoMap resolution [m], range [m], pixel stride, sensor model.")
       .def(py::init<>())
       .def_readwrite("resolution", &OctoMapOptions::resolution, "[m]")
       .def_readwrite("max_range", &OctoMapOptions::max_range, "[m]; <= 0: none")
-      .def_readwrite("pixel_stride", &OctoMapOptions::pixel_stride)
-      .def_readwrite("prob_hit", &OctoMapOptions::prob_hit)
-      .def_readwrite("prob_miss", &OctoMapOptions::prob_miss);
+      .def_readwrite("pixel_stride", &OctoMapOptions::pixel_stride, "use every n-th pixel")
+      .def_readwrite("prob_hit", &OctoMapOptions::prob_hit, "octomap hit probability")
+      .def_readwrite("prob_miss", &OctoMapOptions::prob_miss, "octomap miss probability");
   py::class_<OctoMapBuilder>(m, "OctoMapBuilder", "OctoMap from depth frames (World frame).")
       .def(py::init<const OctoMapOptions&>(), py::arg("options") = OctoMapOptions{})
       .def("insert_depth", &OctoMapBuilder::insertDepth, py::arg("depth"), py::arg("intrinsics"),
            py::arg("X_WorldCamera"), py::call_guard<py::gil_scoped_release>(),
            "Inserts a float32 depth frame; returns the rays inserted.")
-      .def_property_readonly("frame_count", &OctoMapBuilder::frameCount)
-      .def("leaf_count", [](const OctoMapBuilder& b) { return b.tree().getNumLeafNodes(); })
+      .def_property_readonly("frame_count", &OctoMapBuilder::frameCount, "frames inserted")
+      .def(
+          "leaf_count", [](const OctoMapBuilder& b) { return b.tree().getNumLeafNodes(); },
+          "Leaves of the tree.")
       .def(
           "is_occupied",
           [](const OctoMapBuilder& b, const Eigen::Vector3d& p) {
@@ -607,7 +662,7 @@ void bindOctoMap(py::module_& m) {
           [](const OctoMapBuilder& b, const Eigen::Vector3d& p) {
             return b.tree().search(p.x(), p.y(), p.z()) != nullptr;
           },
-          py::arg("p_World"))
+          py::arg("p_World"), "Whether the leaf at a World point [m] is known (observed).")
       .def(
           "save",
           [](const OctoMapBuilder& b, const std::string& path) { saveOcTree(b.tree(), path); },

@@ -24,7 +24,7 @@ using namespace plan;
 using region::BaseGrid;
 
 void bindCircles(py::module_& m) {
-  py::class_<InscribedCircleOptions>(m, "InscribedCircleOptions")
+  py::class_<InscribedCircleOptions>(m, "InscribedCircleOptions", "Options of inscribed_circle.")
       .def(py::init<>())
       .def_readwrite("subcell_refine", &InscribedCircleOptions::subcell_refine,
                      "parabolic sub-cell refinement of the centre (radius unchanged)");
@@ -35,7 +35,7 @@ void bindCircles(py::module_& m) {
       .def_readonly("centre", &InscribedCircle::centre, "Map (x, y) [m]")
       .def_readonly("cell", &InscribedCircle::cell, "BaseGrid index of the maximising cell")
       .def_readonly("centroid", &InscribedCircle::centroid, "mean of member cell centres [m]")
-      .def_readonly("cell_count", &InscribedCircle::cell_count);
+      .def_readonly("cell_count", &InscribedCircle::cell_count, "member cells");
   m.def("inscribed_circle", &inscribedCircle, py::arg("grid"), py::arg("mask"),
         py::arg("options") = InscribedCircleOptions{},
         "Largest inscribed circle of a mask (flat or (ny, nx) uint8) on grid (paper V-D).");
@@ -50,36 +50,44 @@ void bindIntersections(py::module_& m) {
              return TrayRegion{id, std::move(mask)};
            }),
            py::arg("tray_id"), py::arg("mask"))
-      .def_readwrite("tray_id", &TrayRegion::tray_id)
+      .def_readwrite("tray_id", &TrayRegion::tray_id, "tray id")
       .def_readwrite("mask", &TrayRegion::mask, "uint8 mask on the grid");
   py::class_<Intersection>(m, "Intersection", "The AND of a subset of trays' regions.")
       .def_readonly("trays", &Intersection::trays, "tray ids, ascending")
-      .def_readonly("tray_bits", &Intersection::tray_bits)
+      .def_readonly("tray_bits", &Intersection::tray_bits, "bit i: i-th input tray")
       .def_readonly("mask", &Intersection::mask, "flat uint8 mask")
       .def_readonly("inscribed_radius", &Intersection::inscribed_radius, "[m]")
       .def_readonly("centre", &Intersection::centre, "Map [m]")
       .def_readonly("centroid", &Intersection::centroid, "Map [m]")
-      .def_readonly("cell_count", &Intersection::cell_count)
+      .def_readonly("cell_count", &Intersection::cell_count, "member cells")
       .def_readonly("robust", &Intersection::robust, "inscribed_radius >= sigma");
-  py::class_<IntersectionOptions>(m, "IntersectionOptions")
+  py::class_<IntersectionOptions>(
+      m, "IntersectionOptions",
+      "Options of enumerate_intersections: sigma [m], max order (lambda), pruning.")
       .def(py::init<>())
       .def_readwrite("sigma", &IntersectionOptions::sigma, "[m]")
       .def_readwrite("max_order", &IntersectionOptions::max_order, "lambda; 0: number of trays")
-      .def_readwrite("prune_thin", &IntersectionOptions::prune_thin)
-      .def_readwrite("circle", &IntersectionOptions::circle)
-      .def("validate", &IntersectionOptions::validate);
-  py::class_<IntersectionResult> ir(m, "IntersectionResult");
-  py::enum_<IntersectionResult::Status>(ir, "Status")
+      .def_readwrite("prune_thin", &IntersectionOptions::prune_thin,
+                     "do not extend intersections with radius < sigma")
+      .def_readwrite("circle", &IntersectionOptions::circle, "inscribed circle options")
+      .def("validate", &IntersectionOptions::validate,
+           "Empty string when valid, else what is wrong.");
+  py::class_<IntersectionResult> ir(
+      m, "IntersectionResult", "Every visited non-empty intersection, with counts and timings.");
+  py::enum_<IntersectionResult::Status>(ir, "Status", "Status of the result.")
       .value("OK", IntersectionResult::Status::kOk)
       .value("NO_ROBUST", IntersectionResult::Status::kNoRobust);
-  ir.def_readonly("status", &IntersectionResult::status)
-      .def_readonly("message", &IntersectionResult::message)
-      .def_readonly("intersections", &IntersectionResult::intersections)
-      .def_readonly("visited", &IntersectionResult::visited)
-      .def_readonly("empty", &IntersectionResult::empty)
-      .def_readonly("thin", &IntersectionResult::thin)
-      .def_readonly("max_order_found", &IntersectionResult::max_order_found)
-      .def("robust_indices", &IntersectionResult::robustIndices);
+  ir.def_readonly("status", &IntersectionResult::status, "status enum")
+      .def_readonly("message", &IntersectionResult::message, "why (empty when OK)")
+      .def_readonly("intersections", &IntersectionResult::intersections,
+                    "intersection enumeration (options or result)")
+      .def_readonly("visited", &IntersectionResult::visited, "subsets whose AND was formed")
+      .def_readonly("empty", &IntersectionResult::empty, "visited subsets with an empty AND")
+      .def_readonly("thin", &IntersectionResult::thin, "non-empty but radius < sigma")
+      .def_readonly("max_order_found", &IntersectionResult::max_order_found,
+                    "largest k with a robust intersection")
+      .def("robust_indices", &IntersectionResult::robustIndices,
+           "Indices of the robust intersections.");
   m.def("enumerate_intersections", &enumerateIntersections, py::arg("grid"), py::arg("trays"),
         py::arg("options") = IntersectionOptions{},
         "k-th order intersections of the trays' regions, Apriori style (paper V-C).");
@@ -87,28 +95,29 @@ void bindIntersections(py::module_& m) {
 
 void bindRoutes(py::module_& m) {
   py::class_<RouteOptions> ro(m, "RouteOptions", "Visiting order: Held-Karp or seeded ILS.");
-  py::enum_<RouteOptions::Method>(ro, "Method")
+  py::enum_<RouteOptions::Method>(ro, "Method", "Algorithm.")
       .value("AUTO", RouteOptions::Method::kAuto)
       .value("EXACT", RouteOptions::Method::kExact)
       .value("HEURISTIC", RouteOptions::Method::kHeuristic);
   ro.def(py::init<>())
-      .def_readwrite("method", &RouteOptions::method)
-      .def_readwrite("exact_max_stops", &RouteOptions::exact_max_stops)
-      .def_readwrite("restarts", &RouteOptions::restarts)
-      .def_readwrite("seed", &RouteOptions::seed)
-      .def("validate", &RouteOptions::validate);
-  py::class_<Route> route(m, "Route");
-  py::enum_<Route::Status>(route, "Status")
+      .def_readwrite("method", &RouteOptions::method, "algorithm choice")
+      .def_readwrite("exact_max_stops", &RouteOptions::exact_max_stops, "Held-Karp limit for AUTO")
+      .def_readwrite("restarts", &RouteOptions::restarts, "ILS perturbation rounds")
+      .def_readwrite("seed", &RouteOptions::seed, "random seed (same seed, same result)")
+      .def("validate", &RouteOptions::validate, "Empty string when valid, else what is wrong.");
+  py::class_<Route> route(m, "Route", "Visiting order of the stops and the route length [m].");
+  py::enum_<Route::Status>(route, "Status", "Status of the result.")
       .value("OK", Route::Status::kOk)
       .value("UNREACHABLE", Route::Status::kUnreachable);
-  route.def_readonly("status", &Route::status)
-      .def_readonly("message", &Route::message)
+  route.def_readonly("status", &Route::status, "status enum")
+      .def_readonly("message", &Route::message, "why (empty when OK)")
       .def_readonly("order", &Route::order, "stop indices in visiting order")
       .def_readonly("length", &Route::length, "[m]")
-      .def_readonly("exact", &Route::exact);
+      .def_readonly("exact", &Route::exact, "optimal (Held-Karp)");
   m.def("order_stops", &orderStops, py::arg("d"), py::arg("options") = RouteOptions{},
         "Shortest open path start -> stops -> goal; d is (n+2)x(n+2) (0 start, n+1 goal) [m].");
-  m.def("route_length", &routeLength, py::arg("d"), py::arg("order"));
+  m.def("route_length", &routeLength, py::arg("d"), py::arg("order"),
+        "Length [m] of start -> order -> goal in d.");
 
   py::class_<DistanceModel, std::shared_ptr<DistanceModel>>(m, "DistanceModel",
                                                             "Travel distance on the floor [m].")
@@ -124,7 +133,7 @@ void bindRoutes(py::module_& m) {
             return pointsArray<2>(d.path(a, b));
           },
           py::arg("a_Map"), py::arg("b_Map"), "(K, 2) polyline a -> b [m]; empty when none.")
-      .def_property_readonly("name", &DistanceModel::name);
+      .def_property_readonly("name", &DistanceModel::name, "name");
   py::class_<StraightLineDistance, DistanceModel, std::shared_ptr<StraightLineDistance>>(
       m, "StraightLineDistance", "Straight lines (ignores obstacles).")
       .def(py::init<>());
@@ -138,7 +147,7 @@ void bindRoutes(py::module_& m) {
       .def_readwrite("centre", &FloorRect::centre, "[m]")
       .def_readwrite("half_extents", &FloorRect::half_extents, "[m]")
       .def_readwrite("yaw", &FloorRect::yaw, "[rad]");
-  py::class_<FloorCircle>(m, "FloorCircle")
+  py::class_<FloorCircle>(m, "FloorCircle", "A circle on the floor (Map) [m].")
       .def(py::init<>())
       .def(py::init([](const Eigen::Vector2d& c, double r) {
              return FloorCircle{c, r};
@@ -146,24 +155,27 @@ void bindRoutes(py::module_& m) {
            py::arg("centre"), py::arg("radius"))
       .def_readwrite("centre", &FloorCircle::centre, "[m]")
       .def_readwrite("radius", &FloorCircle::radius, "[m]");
-  py::class_<FloorFootprint>(m, "FloorFootprint")
+  py::class_<FloorFootprint>(m, "FloorFootprint", "Floor obstacles (Map): rectangles and circles.")
       .def(py::init<>())
-      .def_readwrite("rects", &FloorFootprint::rects)
-      .def_readwrite("circles", &FloorFootprint::circles);
-  py::class_<FloorMapOptions>(m, "FloorMapOptions")
+      .def_readwrite("rects", &FloorFootprint::rects, "oriented rectangles")
+      .def_readwrite("circles", &FloorFootprint::circles, "circles");
+  py::class_<FloorMapOptions>(
+      m, "FloorMapOptions",
+      "FloorMap cell size, base radius (inflation) and endpoint snap radius [m].")
       .def(py::init<>())
       .def_readwrite("step", &FloorMapOptions::step, "[m]")
       .def_readwrite("inflation_radius", &FloorMapOptions::inflation_radius, "base radius [m]")
       .def_readwrite("snap_radius", &FloorMapOptions::snap_radius, "[m]")
-      .def("validate", &FloorMapOptions::validate);
-  py::class_<FloorPath> fp(m, "FloorPath");
-  py::enum_<FloorPath::Status>(fp, "Status")
+      .def("validate", &FloorMapOptions::validate, "Empty string when valid, else what is wrong.");
+  py::class_<FloorPath> fp(m, "FloorPath",
+                           "A shortest path on a FloorMap: status, length [m], polyline (Map).");
+  py::enum_<FloorPath::Status>(fp, "Status", "Status of the result.")
       .value("OK", FloorPath::Status::kOk)
       .value("START_BLOCKED", FloorPath::Status::kStartBlocked)
       .value("GOAL_BLOCKED", FloorPath::Status::kGoalBlocked)
       .value("UNREACHABLE", FloorPath::Status::kUnreachable);
-  fp.def_readonly("status", &FloorPath::status)
-      .def_readonly("message", &FloorPath::message)
+  fp.def_readonly("status", &FloorPath::status, "status enum")
+      .def_readonly("message", &FloorPath::message, "why (empty when OK)")
       .def_readonly("length", &FloorPath::length, "[m]; inf when not OK")
       .def_property_readonly(
           "polyline", [](const FloorPath& p) { return pointsArray<2>(p.polyline); }, "(K, 2) [m]");
@@ -180,21 +192,26 @@ void bindRoutes(py::module_& m) {
           },
           py::arg("footprint"), py::arg("extra_points") = py::list(), py::arg("margin") = 1.0,
           py::arg("options") = FloorMapOptions{})
-      .def("add_rect", &FloorMap::addRect, py::arg("rect"))
-      .def("add_circle", &FloorMap::addCircle, py::arg("circle"))
-      .def("add_footprint", &FloorMap::addFootprint, py::arg("footprint"))
+      .def("add_rect", &FloorMap::addRect, py::arg("rect"),
+           "Blocks cells within the base radius of a rectangle.")
+      .def("add_circle", &FloorMap::addCircle, py::arg("circle"),
+           "Blocks cells within the base radius of a circle.")
+      .def("add_footprint", &FloorMap::addFootprint, py::arg("footprint"),
+           "Blocks every shape of a footprint.")
       .def(
           "add_occupied_points",
           [](FloorMap& f, const py::object& p) { f.addOccupiedPoints(arrayPoints<2>(p)); },
-          py::arg("points_Map"))
-      .def_property_readonly("nx", &FloorMap::nx)
-      .def_property_readonly("ny", &FloorMap::ny)
-      .def_property_readonly("step", &FloorMap::step)
+          py::arg("points_Map"), "Blocks cells within the base radius of (N, 2) Map points [m].")
+      .def_property_readonly("nx", &FloorMap::nx, "columns (along Map x)")
+      .def_property_readonly("ny", &FloorMap::ny, "rows (along Map y)")
+      .def_property_readonly("step", &FloorMap::step, "spacing")
       .def_property_readonly("origin", &FloorMap::origin, "centre of cell (0, 0) [m]")
-      .def("blocked", &FloorMap::blocked, py::arg("ix"), py::arg("iy"))
-      .def("is_free", &FloorMap::isFree, py::arg("p_Map"))
-      .def("line_of_sight", &FloorMap::lineOfSight, py::arg("a_Map"), py::arg("b_Map"))
-      .def("blocked_count", &FloorMap::blockedCount)
+      .def("blocked", &FloorMap::blocked, py::arg("ix"), py::arg("iy"),
+           "Cell blocked (or outside the map).")
+      .def("is_free", &FloorMap::isFree, py::arg("p_Map"), "The point's cell is inside and free.")
+      .def("line_of_sight", &FloorMap::lineOfSight, py::arg("a_Map"), py::arg("b_Map"),
+           "Every cell on segment a-b is free.")
+      .def("blocked_count", &FloorMap::blockedCount, "Number of blocked cells.")
       .def(
           "occupancy",
           [](const FloorMap& f) {
@@ -205,7 +222,8 @@ void bindRoutes(py::module_& m) {
             return a;
           },
           "(ny, nx) uint8 image, 1 = blocked.")
-      .def("shortest_path", &FloorMap::shortestPath, py::arg("a_Map"), py::arg("b_Map"));
+      .def("shortest_path", &FloorMap::shortestPath, py::arg("a_Map"), py::arg("b_Map"),
+           "Shortest free path a -> b (Map, m).");
   py::class_<FloorMapDistance, DistanceModel, std::shared_ptr<FloorMapDistance>>(
       m, "FloorMapDistance", "Shortest paths on a FloorMap.")
       .def(py::init([](std::shared_ptr<FloorMap> map) {
@@ -215,39 +233,44 @@ void bindRoutes(py::module_& m) {
 }
 
 void bindSelection(py::module_& m) {
-  py::class_<CoverOptions>(m, "CoverOptions")
+  py::class_<CoverOptions>(m, "CoverOptions", "Options of minimum_exact_covers.")
       .def(py::init<>())
-      .def_readwrite("max_covers", &CoverOptions::max_covers);
-  py::class_<CoverResult> cr(m, "CoverResult");
-  py::enum_<CoverResult::Status>(cr, "Status")
+      .def_readwrite("max_covers", &CoverOptions::max_covers,
+                     "phase 2 stops after this many covers");
+  py::class_<CoverResult> cr(m, "CoverResult", "Every minimum exact cover of the target trays.");
+  py::enum_<CoverResult::Status>(cr, "Status", "Status of the result.")
       .value("OK", CoverResult::Status::kOk)
       .value("NOTHING_TO_COVER", CoverResult::Status::kNothingToCover);
-  cr.def_readonly("status", &CoverResult::status)
-      .def_readonly("message", &CoverResult::message)
-      .def_readonly("uncoverable_trays", &CoverResult::uncoverable_trays)
-      .def_readonly("min_stops", &CoverResult::min_stops)
-      .def_readonly("covers", &CoverResult::covers)
-      .def_readonly("truncated", &CoverResult::truncated)
-      .def_readonly("nodes", &CoverResult::nodes);
+  cr.def_readonly("status", &CoverResult::status, "status enum")
+      .def_readonly("message", &CoverResult::message, "why (empty when OK)")
+      .def_readonly("uncoverable_trays", &CoverResult::uncoverable_trays,
+                    "tray ids in no candidate")
+      .def_readonly("min_stops", &CoverResult::min_stops, "fewest stops covering the trays")
+      .def_readonly("covers", &CoverResult::covers, "candidate index lists, one per minimum cover")
+      .def_readonly("truncated", &CoverResult::truncated, "more minimum covers than max_covers")
+      .def_readonly("nodes", &CoverResult::nodes, "search nodes expanded");
   m.def("minimum_exact_covers", &minimumExactCovers, py::arg("candidate_trays"),
         py::arg("target_trays"), py::arg("options") = CoverOptions{},
         "Every exact cover of the targets with the fewest candidates (branch and bound).");
-  py::class_<StopSelectionOptions>(m, "StopSelectionOptions")
+  py::class_<StopSelectionOptions>(m, "StopSelectionOptions",
+                                   "Options of select_stops: exact cover and route.")
       .def(py::init<>())
-      .def_readwrite("cover", &StopSelectionOptions::cover)
-      .def_readwrite("route", &StopSelectionOptions::route);
-  py::class_<StopSelection> ss(m, "StopSelection");
-  py::enum_<StopSelection::Status>(ss, "Status")
+      .def_readwrite("cover", &StopSelectionOptions::cover, "exact cover options")
+      .def_readwrite("route", &StopSelectionOptions::route, "visiting order and length");
+  py::class_<StopSelection> ss(m, "StopSelection",
+                               "Selected and ordered stops (candidate indices) with the route.");
+  py::enum_<StopSelection::Status>(ss, "Status", "Status of the result.")
       .value("OK", StopSelection::Status::kOk)
       .value("NOTHING_TO_COVER", StopSelection::Status::kNothingToCover)
       .value("UNREACHABLE", StopSelection::Status::kUnreachable);
-  ss.def_readonly("status", &StopSelection::status)
-      .def_readonly("message", &StopSelection::message)
+  ss.def_readonly("status", &StopSelection::status, "status enum")
+      .def_readonly("message", &StopSelection::message, "why (empty when OK)")
       .def_readonly("stops", &StopSelection::stops, "candidate indices in visiting order")
-      .def_readonly("route", &StopSelection::route)
-      .def_readonly("min_stops", &StopSelection::min_stops)
-      .def_readonly("covers_evaluated", &StopSelection::covers_evaluated)
-      .def_readonly("uncoverable_trays", &StopSelection::uncoverable_trays);
+      .def_readonly("route", &StopSelection::route, "visiting order and length")
+      .def_readonly("min_stops", &StopSelection::min_stops, "fewest stops covering the trays")
+      .def_readonly("covers_evaluated", &StopSelection::covers_evaluated, "minimum covers routed")
+      .def_readonly("uncoverable_trays", &StopSelection::uncoverable_trays,
+                    "tray ids in no candidate");
   m.def(
       "select_stops",
       [](const std::vector<std::vector<int>>& ct, const py::object& pos,
@@ -269,11 +292,12 @@ void bindPlanStage(py::module_& m) {
            }),
            py::arg("tray_id"), py::arg("mask"), py::arg("yaw") = 0.0,
            py::arg("objects") = std::vector<int>{})
-      .def_readwrite("tray_id", &TrayTarget::tray_id)
+      .def_readwrite("tray_id", &TrayTarget::tray_id, "tray id")
       .def_readwrite("mask", &TrayTarget::mask, "uint8 mask on the grid")
       .def_readwrite("yaw", &TrayTarget::yaw, "base yaw facing the tray, Map [rad]")
       .def_readwrite("objects", &TrayTarget::objects, "object indices picked at this tray");
-  py::class_<PlanOptions>(m, "PlanOptions")
+  py::class_<PlanOptions>(m, "PlanOptions",
+                          "Options of plan_sequence: intersections (sigma [m]) and stop selection.")
       .def(py::init<>())
       .def(py::init([](double sigma) {
              PlanOptions o;
@@ -282,55 +306,57 @@ void bindPlanStage(py::module_& m) {
            }),
            py::arg("sigma"))
       .def_readwrite("intersections", &PlanOptions::intersections, "sigma lives here [m]")
-      .def_readwrite("selection", &PlanOptions::selection)
+      .def_readwrite("selection", &PlanOptions::selection, "stop selection options")
       .def_property(
           "sigma", [](const PlanOptions& o) { return o.intersections.sigma; },
           [](PlanOptions& o, double s) { o.intersections.sigma = s; },
           "shortcut for intersections.sigma [m]")
-      .def("validate", &PlanOptions::validate);
+      .def("validate", &PlanOptions::validate, "Empty string when valid, else what is wrong.");
   py::class_<PlanStop>(m, "PlanStop", "One base stop.")
       .def_readonly("position", &PlanStop::position, "inscribed circle centre, Map [m]")
       .def_readonly("naive_position", &PlanStop::naive_position, "centroid stop, Map [m]")
       .def_readonly("trays", &PlanStop::trays, "tray ids served (ascending)")
       .def_readonly("yaws", &PlanStop::yaws, "base yaw per tray [rad]")
-      .def_readonly("objects", &PlanStop::objects)
+      .def_readonly("objects", &PlanStop::objects, "object indices per tray")
       .def_readonly("inscribed_radius", &PlanStop::inscribed_radius, "[m]")
-      .def_readonly("cell_count", &PlanStop::cell_count)
-      .def_readonly("intersection", &PlanStop::intersection);
-  py::class_<TrayStatus> ts(m, "TrayStatus");
-  py::enum_<TrayStatus::Status>(ts, "Status")
+      .def_readonly("cell_count", &PlanStop::cell_count, "member cells")
+      .def_readonly("intersection", &PlanStop::intersection,
+                    "index into Plan.intersections.intersections");
+  py::class_<TrayStatus> ts(m, "TrayStatus", "Whether a tray is covered by the plan, and why not.");
+  py::enum_<TrayStatus::Status>(ts, "Status", "Status of the result.")
       .value("COVERED", TrayStatus::Status::kCovered)
       .value("EMPTY_REGION", TrayStatus::Status::kEmptyRegion)
       .value("THIN_REGION", TrayStatus::Status::kThinRegion)
       .value("UNREACHABLE", TrayStatus::Status::kUnreachable);
-  ts.def_readonly("tray_id", &TrayStatus::tray_id)
-      .def_readonly("status", &TrayStatus::status)
-      .def_readonly("message", &TrayStatus::message);
+  ts.def_readonly("tray_id", &TrayStatus::tray_id, "tray id")
+      .def_readonly("status", &TrayStatus::status, "status enum")
+      .def_readonly("message", &TrayStatus::message, "why (empty when OK)");
   py::class_<StageTimings>(m, "StageTimings", "[s]")
-      .def_readonly("explore_s", &StageTimings::explore_s)
-      .def_readonly("robust_s", &StageTimings::robust_s)
-      .def_readonly("select_s", &StageTimings::select_s)
-      .def_readonly("route_s", &StageTimings::route_s);
+      .def_readonly("explore_s", &StageTimings::explore_s, "forming the ANDs [s]")
+      .def_readonly("robust_s", &StageTimings::robust_s, "inscribed circles [s]")
+      .def_readonly("select_s", &StageTimings::select_s, "exact cover search [s]")
+      .def_readonly("route_s", &StageTimings::route_s, "routing [s]");
   py::class_<Plan> plan(m, "Plan", "Stops in visiting order, route and per-tray status.");
-  py::enum_<Plan::Status>(plan, "Status")
+  py::enum_<Plan::Status>(plan, "Status", "Status of the result.")
       .value("OK", Plan::Status::kOk)
       .value("PARTIAL", Plan::Status::kPartial)
       .value("NO_PLAN", Plan::Status::kNoPlan);
-  plan.def_readonly("status", &Plan::status)
-      .def_readonly("message", &Plan::message)
+  plan.def_readonly("status", &Plan::status, "status enum")
+      .def_readonly("message", &Plan::message, "why (empty when OK)")
       .def_readonly("start", &Plan::start, "Map [m]")
       .def_readonly("goal", &Plan::goal, "Map [m]")
-      .def_readonly("stops", &Plan::stops)
+      .def_readonly("stops", &Plan::stops, "stops in visiting order")
       .def_readonly("route_length", &Plan::route_length, "[m]")
-      .def_readonly("route_exact", &Plan::route_exact)
+      .def_readonly("route_exact", &Plan::route_exact, "route from Held-Karp (optimal)")
       .def_property_readonly(
           "polyline", [](const Plan& p) { return pointsArray<2>(p.polyline); },
           "(K, 2) travelled path, Map [m]")
-      .def_readonly("trays", &Plan::trays)
-      .def_readonly("min_stops", &Plan::min_stops)
-      .def_readonly("covers_evaluated", &Plan::covers_evaluated)
-      .def_readonly("intersections", &Plan::intersections)
-      .def_readonly("timings", &Plan::timings)
+      .def_readonly("trays", &Plan::trays, "tray ids / trays")
+      .def_readonly("min_stops", &Plan::min_stops, "fewest stops covering the trays")
+      .def_readonly("covers_evaluated", &Plan::covers_evaluated, "minimum covers routed")
+      .def_readonly("intersections", &Plan::intersections,
+                    "intersection enumeration (options or result)")
+      .def_readonly("timings", &Plan::timings, "stage wall times [s]")
       .def("mean_inscribed_radius", &Plan::meanInscribedRadius, "[m]")
       .def("to_json", &planToJson, py::arg("indent") = 2, "plan.json text (see plan_writer.h)");
   m.def("plan_sequence", &planSequence, py::arg("grid"), py::arg("trays"), py::arg("start_Map"),
@@ -342,40 +368,43 @@ void bindPlanStage(py::module_& m) {
 void bindSchemes(py::module_& m) {
   py::class_<RegularTray>(m, "RegularTray", "A regularly filled tray: one mask per object.")
       .def(py::init<>())
-      .def_readwrite("tray_id", &RegularTray::tray_id)
+      .def_readwrite("tray_id", &RegularTray::tray_id, "tray id")
       .def_readwrite("yaw", &RegularTray::yaw, "[rad]")
       .def_readwrite("object_masks", &RegularTray::object_masks, "list of uint8 masks")
       .def_readwrite("pick_order", &RegularTray::pick_order, "object indices; empty: 0, 1, ...");
   py::class_<RandomTray>(m, "RandomTray", "A randomly filled tray: masks per fill level.")
       .def(py::init<>())
-      .def_readwrite("tray_id", &RandomTray::tray_id)
+      .def_readwrite("tray_id", &RandomTray::tray_id, "tray id")
       .def_readwrite("yaw", &RandomTray::yaw, "[rad]")
-      .def_readwrite("all_mask", &RandomTray::all_mask)
+      .def_readwrite("all_mask", &RandomTray::all_mask, "Rand/ALL mask")
       .def_readwrite("fill_levels", &RandomTray::fill_levels, "fractions in (0, 1]")
-      .def_readwrite("level_masks", &RandomTray::level_masks)
-      .def_readwrite("objects", &RandomTray::objects);
+      .def_readwrite("level_masks", &RandomTray::level_masks, "one mask per fill level")
+      .def_readwrite("objects", &RandomTray::objects, "object indices per tray");
   py::enum_<Scheme>(m, "Scheme", "Update schemes of paper section VI.")
       .value("REG_ALL", Scheme::kRegAll)
       .value("REG_UPDATE_R", Scheme::kRegUpdateR)
       .value("REG_UPDATE_T", Scheme::kRegUpdateT)
       .value("RAND_ALL", Scheme::kRandAll)
       .value("RAND_UPDATE_R", Scheme::kRandUpdateR);
-  py::class_<SchemeRound>(m, "SchemeRound")
-      .def_readonly("round", &SchemeRound::round)
-      .def_readonly("plan", &SchemeRound::plan)
+  py::class_<SchemeRound>(m, "SchemeRound",
+                          "One pick round of a scheme: its plan and robustness [m].")
+      .def_readonly("round", &SchemeRound::round, "round index (0-based)")
+      .def_readonly("plan", &SchemeRound::plan, "the round's plan")
       .def_readonly("robustness", &SchemeRound::robustness, "[m]");
-  py::class_<SchemeResult> sr(m, "SchemeResult");
-  py::enum_<SchemeResult::Status>(sr, "Status")
+  py::class_<SchemeResult> sr(m, "SchemeResult",
+                              "Every round of an update scheme and the average robustness [m].");
+  py::enum_<SchemeResult::Status>(sr, "Status", "Status of the result.")
       .value("OK", SchemeResult::Status::kOk)
       .value("PARTIAL", SchemeResult::Status::kPartial)
       .value("NO_PLAN", SchemeResult::Status::kNoPlan);
-  sr.def_readonly("status", &SchemeResult::status)
-      .def_readonly("message", &SchemeResult::message)
-      .def_readonly("scheme", &SchemeResult::scheme)
-      .def_readonly("static_plan", &SchemeResult::static_plan)
-      .def_readonly("rounds", &SchemeResult::rounds)
+  sr.def_readonly("status", &SchemeResult::status, "status enum")
+      .def_readonly("message", &SchemeResult::message, "why (empty when OK)")
+      .def_readonly("scheme", &SchemeResult::scheme, "update scheme")
+      .def_readonly("static_plan", &SchemeResult::static_plan, "one plan serves every round")
+      .def_readonly("rounds", &SchemeResult::rounds, "one per pick round")
       .def_readonly("average_robustness", &SchemeResult::average_robustness, "[m]")
-      .def("to_json", &schemeToJson, py::arg("indent") = 2);
+      .def("to_json", &schemeToJson, py::arg("indent") = 2,
+           "Scheme JSON text (see plan_writer.h).");
   m.def("run_regular_scheme", &runRegularScheme, py::arg("scheme"), py::arg("grid"),
         py::arg("trays"), py::arg("start_Map"), py::arg("goal_Map"), py::arg("distance"),
         py::arg("options") = PlanOptions{}, py::call_guard<py::gil_scoped_release>(),
@@ -393,28 +422,38 @@ void bindSchemes(py::module_& m) {
       },
       py::arg("p_TrayObject"),
       "The paper's pairing pick order; one (N_k, 2) array of object positions per tray [m].");
-  m.def("fill_level_for", &fillLevelFor, py::arg("fill_levels"), py::arg("remaining_fraction"));
+  m.def("fill_level_for", &fillLevelFor, py::arg("fill_levels"), py::arg("remaining_fraction"),
+        "Index of the fill level used when remaining_fraction of the objects remain.");
 }
 
 void bindExecution(py::module_& m) {
-  py::class_<ExecutionCheckOptions>(m, "ExecutionCheckOptions")
+  py::class_<ExecutionCheckOptions>(
+      m, "ExecutionCheckOptions",
+      "Monte Carlo check: mean deviation sigma [m], yaw std [rad], trials, seed.")
       .def(py::init<>())
       .def_readwrite("sigma", &ExecutionCheckOptions::sigma, "mean deviation [m]")
       .def_readwrite("yaw_std", &ExecutionCheckOptions::yaw_std, "[rad]")
-      .def_readwrite("trials", &ExecutionCheckOptions::trials)
-      .def_readwrite("seed", &ExecutionCheckOptions::seed)
+      .def_readwrite("trials", &ExecutionCheckOptions::trials, "Monte Carlo trials")
+      .def_readwrite("seed", &ExecutionCheckOptions::seed, "random seed (same seed, same result)")
       .def("axis_std", &ExecutionCheckOptions::axisStd, "sigma / sqrt(pi/2) [m]");
-  py::class_<StopExecution>(m, "StopExecution")
-      .def_readonly("success_centre", &StopExecution::success_centre)
-      .def_readonly("success_naive", &StopExecution::success_naive)
-      .def_readonly("centre_ok_without_error", &StopExecution::centre_ok_without_error)
-      .def_readonly("naive_ok_without_error", &StopExecution::naive_ok_without_error);
-  py::class_<ExecutionCheck>(m, "ExecutionCheck")
-      .def_readonly("stops", &ExecutionCheck::stops)
-      .def_readonly("plan_success_centre", &ExecutionCheck::plan_success_centre)
-      .def_readonly("plan_success_naive", &ExecutionCheck::plan_success_naive)
+  py::class_<StopExecution>(m, "StopExecution", "Monte Carlo success fractions of one stop.")
+      .def_readonly("success_centre", &StopExecution::success_centre,
+                    "fraction of trials OK at the circle centre")
+      .def_readonly("success_naive", &StopExecution::success_naive,
+                    "fraction of trials OK at the naive stop")
+      .def_readonly("centre_ok_without_error", &StopExecution::centre_ok_without_error,
+                    "predicate holds at the planned centre")
+      .def_readonly("naive_ok_without_error", &StopExecution::naive_ok_without_error,
+                    "predicate holds at the naive stop");
+  py::class_<ExecutionCheck>(m, "ExecutionCheck",
+                             "Monte Carlo success fractions per stop and for the whole plan.")
+      .def_readonly("stops", &ExecutionCheck::stops, "stops in visiting order")
+      .def_readonly("plan_success_centre", &ExecutionCheck::plan_success_centre,
+                    "fraction of trials where every stop succeeds")
+      .def_readonly("plan_success_naive", &ExecutionCheck::plan_success_naive,
+                    "fraction of trials where every naive stop succeeds")
       .def_readonly("axis_std", &ExecutionCheck::axis_std, "[m]")
-      .def_readonly("trials", &ExecutionCheck::trials);
+      .def_readonly("trials", &ExecutionCheck::trials, "Monte Carlo trials");
   m.def("check_execution", &checkExecution, py::arg("plan"), py::arg("graspable"),
         py::arg("options") = ExecutionCheckOptions{},
         "Monte Carlo check under base error; graspable(p_MapBase (2,), yaw, tray_id, "
@@ -422,14 +461,17 @@ void bindExecution(py::module_& m) {
 }
 
 void bindWriters(py::module_& m) {
-  m.def("plan_to_json", &planToJson, py::arg("plan"), py::arg("indent") = 2);
-  m.def("scheme_to_json", &schemeToJson, py::arg("scheme"), py::arg("indent") = 2);
+  m.def("plan_to_json", &planToJson, py::arg("plan"), py::arg("indent") = 2, "plan.json text.");
+  m.def("scheme_to_json", &schemeToJson, py::arg("scheme"), py::arg("indent") = 2,
+        "Scheme JSON text.");
   m.def("write_plan_json", &writePlanJson, py::arg("path"), py::arg("plan"),
         "Writes plan.json atomically.");
-  m.def("write_scheme_json", &writeSchemeJson, py::arg("path"), py::arg("scheme"));
-  py::class_<TopViewOptions>(m, "TopViewOptions")
+  m.def("write_scheme_json", &writeSchemeJson, py::arg("path"), py::arg("scheme"),
+        "Writes the scheme JSON atomically.");
+  py::class_<TopViewOptions>(m, "TopViewOptions", "Options of the plan top view PNG.")
       .def(py::init<>())
-      .def_readwrite("pixels_per_cell", &TopViewOptions::pixels_per_cell);
+      .def_readwrite("pixels_per_cell", &TopViewOptions::pixels_per_cell,
+                     "image pixels per grid cell");
   m.def(
       "render_top_view_png",
       [](const BaseGrid& g, const std::vector<TrayRegion>& t, const Plan& p,
@@ -437,7 +479,8 @@ void bindWriters(py::module_& m) {
       py::arg("grid"), py::arg("trays"), py::arg("plan"), py::arg("options") = TopViewOptions{},
       "PNG bytes of the top view (regions, intersections, circles, route).");
   m.def("write_top_view_png", &writeTopViewPng, py::arg("path"), py::arg("grid"), py::arg("trays"),
-        py::arg("plan"), py::arg("options") = TopViewOptions{});
+        py::arg("plan"), py::arg("options") = TopViewOptions{},
+        "Writes the top view PNG atomically.");
 }
 
 }  // namespace

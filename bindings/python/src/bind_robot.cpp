@@ -54,8 +54,8 @@ void bindRobotModule(py::module_& m) {
       .value("PRISMATIC", robot::JointType::kPrismatic);
 
   py::class_<robot::Joint>(m, "Joint", "A joint of the kinematic tree (read-only view).")
-      .def_readonly("name", &robot::Joint::name)
-      .def_readonly("type", &robot::Joint::type)
+      .def_readonly("name", &robot::Joint::name, "name")
+      .def_readonly("type", &robot::Joint::type, "joint type")
       .def_readonly("parent_link", &robot::Joint::parent_link, "index into RobotModel.links")
       .def_readonly("child_link", &robot::Joint::child_link, "index into RobotModel.links")
       .def_readonly("X_ParentJoint", &robot::Joint::X_ParentJoint, "the URDF <origin>, 4x4 [m]")
@@ -63,29 +63,29 @@ void bindRobotModule(py::module_& m) {
       .def_readonly("lower", &robot::Joint::lower, "[rad] or [m]")
       .def_readonly("upper", &robot::Joint::upper, "[rad] or [m]")
       .def_readonly("velocity", &robot::Joint::velocity, "[rad/s] or [m/s]")
-      .def_property_readonly("movable", &robot::Joint::movable);
+      .def_property_readonly("movable", &robot::Joint::movable, "not a fixed joint");
 
   py::class_<robot::CollisionShape> shape(m, "CollisionShape",
                                           "A collision primitive attached to a link.");
-  py::enum_<robot::CollisionShape::Kind>(shape, "Kind")
+  py::enum_<robot::CollisionShape::Kind>(shape, "Kind", "Kind of collision primitive.")
       .value("BOX", robot::CollisionShape::Kind::kBox)
       .value("CYLINDER", robot::CollisionShape::Kind::kCylinder)
       .value("SPHERE", robot::CollisionShape::Kind::kSphere);
-  shape.def_readonly("kind", &robot::CollisionShape::kind)
+  shape.def_readonly("kind", &robot::CollisionShape::kind, "primitive kind")
       .def_readonly("size", &robot::CollisionShape::size,
                     "box: edge lengths; cylinder: (r, r, length); sphere: (r, r, r) [m]")
       .def_readonly("X_LinkShape", &robot::CollisionShape::X_LinkShape, "4x4 in the link frame");
 
   py::class_<robot::Link>(m, "Link", "A link of the kinematic tree (read-only view).")
-      .def_readonly("name", &robot::Link::name)
+      .def_readonly("name", &robot::Link::name, "name")
       .def_readonly("parent_joint", &robot::Link::parent_joint, "-1 for the root")
-      .def_readonly("collision", &robot::Link::collision);
+      .def_readonly("collision", &robot::Link::collision, "collision primitives");
 
   py::class_<robot::RobotModelOptions>(m, "RobotModelOptions",
                                        "Root/tip links and the values of held joints.")
       .def(py::init<>())
-      .def_readwrite("root_link", &robot::RobotModelOptions::root_link)
-      .def_readwrite("tip_link", &robot::RobotModelOptions::tip_link)
+      .def_readwrite("root_link", &robot::RobotModelOptions::root_link, "root link (index or name)")
+      .def_readwrite("tip_link", &robot::RobotModelOptions::tip_link, "tip link (index or name)")
       .def_readwrite("fixed_joint_values", &robot::RobotModelOptions::fixed_joint_values,
                      "dict joint name -> held value [rad or m] (default torso_lift_joint: 0)")
       .def_readwrite("fixed_chain_joints", &robot::RobotModelOptions::fixed_chain_joints,
@@ -119,25 +119,27 @@ void bindRobotModule(py::module_& m) {
           },
           py::arg("path"), py::arg("torso_height") = 0.0,
           "Loads a URDF with torso_lift_joint held at torso_height [m] (as the C++ apps' --torso).")
-      .def_property_readonly("name", &RobotModel::name)
-      .def_property_readonly("links", &RobotModel::links)
-      .def_property_readonly("joints", &RobotModel::joints)
+      .def_property_readonly("name", &RobotModel::name, "name")
+      .def_property_readonly("links", &RobotModel::links, "links of the tree")
+      .def_property_readonly("joints", &RobotModel::joints, "joints of the tree")
       .def("link_index", &RobotModel::linkIndex, py::arg("name"), "-1 when absent")
       .def("joint_index", &RobotModel::jointIndex, py::arg("name"), "-1 when absent")
-      .def_property_readonly("root_link", &RobotModel::rootLink)
-      .def_property_readonly("tip_link", &RobotModel::tipLink)
+      .def_property_readonly("root_link", &RobotModel::rootLink, "root link (index or name)")
+      .def_property_readonly("tip_link", &RobotModel::tipLink, "tip link (index or name)")
       .def_property_readonly("arm_joints", &RobotModel::armJoints,
                              "indices into joints of the arm joints, root first")
-      .def_property_readonly("arm_dof", &RobotModel::armDof)
-      .def_property_readonly("arm_joint_names", &RobotModel::armJointNames)
+      .def_property_readonly("arm_dof", &RobotModel::armDof, "number of arm joints")
+      .def_property_readonly("arm_joint_names", &RobotModel::armJointNames,
+                             "arm joint names, root first")
       .def_property_readonly("arm_lower", &RobotModel::armLower, "arm joint lower limits [rad]")
       .def_property_readonly("arm_upper", &RobotModel::armUpper, "arm joint upper limits [rad]")
-      .def("arm_joint_is_continuous", &RobotModel::armJointIsContinuous, py::arg("arm_index"))
+      .def("arm_joint_is_continuous", &RobotModel::armJointIsContinuous, py::arg("arm_index"),
+           "Whether arm joint arm_index (0 = first arm joint) is continuous (limits [-pi, pi]).")
       .def_property_readonly("held_joint_values", &RobotModel::heldJointValues,
                              "held value per joint index (0 for fixed joints)")
       .def_property_readonly("hash", &RobotModel::hash,
                              "64-bit FNV-1a of URDF text, root/tip and held values")
-      .def_property_readonly("options", &RobotModel::options);
+      .def_property_readonly("options", &RobotModel::options, "the options used");
 
   py::class_<robot::RobotData>(m, "RobotData", "Scratch and results of forward_kinematics.")
       .def(py::init<const RobotModel&>(), py::arg("model"))
@@ -185,9 +187,10 @@ void bindReach(py::module_& m) {
       .def_readwrite("first", &reach::JointGrid::first, "value of sample 0 per joint [rad]")
       .def_readwrite("step", &reach::JointGrid::step, "spacing per joint [rad]")
       .def_readwrite("count", &reach::JointGrid::count, "samples per joint")
-      .def_property_readonly("dof", &reach::JointGrid::dof)
+      .def_property_readonly("dof", &reach::JointGrid::dof, "number of arm joints")
       .def("size", &reach::JointGrid::size, "number of configurations")
-      .def("value", &reach::JointGrid::value, py::arg("joint"), py::arg("sample"))
+      .def("value", &reach::JointGrid::value, py::arg("joint"), py::arg("sample"),
+           "Value [rad] of sample `sample` of arm joint `joint`.")
       .def(
           "decode",
           [](const reach::JointGrid& g, std::uint64_t index) {
@@ -197,8 +200,10 @@ void bindReach(py::module_& m) {
             return g.decode(static_cast<reach::ConfigIndex>(index));
           },
           py::arg("index"), "Joint values [rad] of configuration `index`.")
-      .def("samples", &reach::JointGrid::samples, py::arg("index"))
-      .def("encode", &reach::JointGrid::encode, py::arg("samples"));
+      .def("samples", &reach::JointGrid::samples, py::arg("index"),
+           "Per-joint sample numbers of configuration `index`.")
+      .def("encode", &reach::JointGrid::encode, py::arg("samples"),
+           "Configuration index of per-joint sample numbers (mixed radix).");
 
   py::class_<reach::VoxelGrid>(m, "VoxelGrid",
                                "6D voxels over tip poses (x, y, z, roll, pitch, yaw) in base_link.")
@@ -212,7 +217,16 @@ void bindReach(py::module_& m) {
            py::arg("xyz_resolution"), py::arg("rpy_resolution"))
       .def_readwrite("xyz_resolution", &reach::VoxelGrid::xyz_resolution, "[m]")
       .def_readwrite("rpy_resolution", &reach::VoxelGrid::rpy_resolution, "[rad]")
-      .def("validate", &reach::VoxelGrid::validate)
+      .def_readwrite("binning_rpy", &reach::VoxelGrid::binning_rpy,
+                     "rotation (roll, pitch, yaw) [rad] of the binning frame in the tip frame")
+      .def(
+          "binning_pose",
+          [](const reach::VoxelGrid& v, const Eigen::Isometry3d& X) {
+            return v.binningPose(X).asArray();
+          },
+          py::arg("X_RootTip"),
+          "(x, y, z [m], roll, pitch, yaw [rad]) of the binning frame of a 4x4 tip pose.")
+      .def("validate", &reach::VoxelGrid::validate, "Empty string when valid, else what is wrong.")
       .def(
           "coords_of",
           [](const reach::VoxelGrid& v, const Eigen::Isometry3d& X) { return v.coordsOf(X).c; },
@@ -231,13 +245,13 @@ void bindReach(py::module_& m) {
           [](const reach::VoxelGrid& v, const std::array<int, 6>& c) {
             return v.upperCorner(reach::VoxelCoords{c});
           },
-          py::arg("coords"))
+          py::arg("coords"), "Upper corner (x, y, z [m], roll, pitch, yaw [rad]) of a voxel.")
       .def_static(
           "pack", [](const std::array<int, 6>& c) { return reach::VoxelGrid::pack({c}); },
-          py::arg("coords"))
+          py::arg("coords"), "Packed 64-bit key of six voxel numbers.")
       .def_static(
-          "unpack", [](reach::VoxelKey k) { return reach::VoxelGrid::unpack(k).c; },
-          py::arg("key"));
+          "unpack", [](reach::VoxelKey k) { return reach::VoxelGrid::unpack(k).c; }, py::arg("key"),
+          "Six voxel numbers of a packed key.");
 
   py::class_<reach::DbBuildOptions>(m, "DbBuildOptions", "Options of ReachabilityDb.build.")
       .def(py::init<>())
@@ -252,14 +266,16 @@ void bindReach(py::module_& m) {
            py::arg("joint_step"), py::arg("xyz_resolution") = 0.1, py::arg("rpy_resolution") = 0.26,
            py::arg("threads") = 0)
       .def_readwrite("joint_step", &reach::DbBuildOptions::joint_step, "[rad] (paper: 0.35)")
-      .def_readwrite("voxels", &reach::DbBuildOptions::voxels)
+      .def_readwrite("voxels", &reach::DbBuildOptions::voxels, "non-empty voxels / voxel grid")
       .def_readwrite("threads", &reach::DbBuildOptions::threads, "0: all hardware threads")
-      .def("validate", &reach::DbBuildOptions::validate);
+      .def("validate", &reach::DbBuildOptions::validate,
+           "Empty string when valid, else what is wrong.");
 
-  py::class_<reach::DbBuildSummary>(m, "DbBuildSummary")
+  py::class_<reach::DbBuildSummary>(m, "DbBuildSummary",
+                                    "What ReachabilityDb.build did: poses, voxels, wall time [s].")
       .def(py::init<>())
-      .def_readonly("poses", &reach::DbBuildSummary::poses)
-      .def_readonly("voxels", &reach::DbBuildSummary::voxels)
+      .def_readonly("poses", &reach::DbBuildSummary::poses, "configurations sampled")
+      .def_readonly("voxels", &reach::DbBuildSummary::voxels, "non-empty voxels / voxel grid")
       .def_readonly("seconds", &reach::DbBuildSummary::seconds, "wall time [s]");
 
   py::class_<ReachabilityDb, DbPtr>(
@@ -285,12 +301,12 @@ void bindReach(py::module_& m) {
           py::arg("path"), py::arg("model"),
           "Maps a database file built for `model`. Raises InputError on a missing, truncated, "
           "corrupt file or one built for another robot.")
-      .def_property_readonly("model", &ReachabilityDb::modelPtr)
-      .def_property_readonly("joint_grid", &ReachabilityDb::jointGrid)
-      .def_property_readonly("voxel_grid", &ReachabilityDb::voxelGrid)
-      .def_property_readonly("pose_count", &ReachabilityDb::poseCount)
-      .def_property_readonly("voxel_count", &ReachabilityDb::voxelCount)
-      .def_property_readonly("file_bytes", &ReachabilityDb::fileBytes)
+      .def_property_readonly("model", &ReachabilityDb::modelPtr, "the robot model")
+      .def_property_readonly("joint_grid", &ReachabilityDb::jointGrid, "the joint grid")
+      .def_property_readonly("voxel_grid", &ReachabilityDb::voxelGrid, "the 6D voxel grid")
+      .def_property_readonly("pose_count", &ReachabilityDb::poseCount, "configurations stored")
+      .def_property_readonly("voxel_count", &ReachabilityDb::voxelCount, "non-empty voxels")
+      .def_property_readonly("file_bytes", &ReachabilityDb::fileBytes, "bytes of the saved file")
       .def(
           "query",
           [](const ReachabilityDb& db, const Eigen::Isometry3d& X) {
@@ -341,8 +357,9 @@ void bindIk(py::module_& m) {
           py::call_guard<py::gil_scoped_release>(),
           "List of (q, id) candidates for a 4x4 tip pose; id is the database index or "
           "NO_CONFIG_ID. max_candidates 0: all.")
-      .def("may_have_candidates", &ik::IkSolver::mayHaveCandidates, py::arg("X_RootTip"))
-      .def_property_readonly("name", &ik::IkSolver::name);
+      .def("may_have_candidates", &ik::IkSolver::mayHaveCandidates, py::arg("X_RootTip"),
+           "Cheap necessary condition for any candidate (e.g. the voxel is non-empty).")
+      .def_property_readonly("name", &ik::IkSolver::name, "name");
   m.attr("NO_CONFIG_ID") = ik::kNoConfigId;
 
   py::class_<reach::DbIkQuery, ik::IkSolver, std::shared_ptr<reach::DbIkQuery>>(
@@ -352,15 +369,17 @@ void bindIk(py::module_& m) {
 
   py::class_<ik::KdlIkOptions>(m, "KdlIkOptions", "Options of the KDL LMA baseline solver.")
       .def(py::init<>())
-      .def_readwrite("max_solutions", &ik::KdlIkOptions::max_solutions)
-      .def_readwrite("max_attempts", &ik::KdlIkOptions::max_attempts)
-      .def_readwrite("max_iterations", &ik::KdlIkOptions::max_iterations)
+      .def_readwrite("max_solutions", &ik::KdlIkOptions::max_solutions,
+                     "distinct solutions at most")
+      .def_readwrite("max_attempts", &ik::KdlIkOptions::max_attempts,
+                     "LMA solves per query at most")
+      .def_readwrite("max_iterations", &ik::KdlIkOptions::max_iterations, "iteration cap")
       .def_readwrite("orientation_weight", &ik::KdlIkOptions::orientation_weight, "[m/rad]")
       .def_readwrite("position_tolerance", &ik::KdlIkOptions::position_tolerance, "[m]")
       .def_readwrite("orientation_tolerance", &ik::KdlIkOptions::orientation_tolerance, "[rad]")
       .def_readwrite("distinct_tolerance", &ik::KdlIkOptions::distinct_tolerance, "[rad]")
-      .def_readwrite("seed", &ik::KdlIkOptions::seed)
-      .def("validate", &ik::KdlIkOptions::validate);
+      .def_readwrite("seed", &ik::KdlIkOptions::seed, "random seed (same seed, same result)")
+      .def("validate", &ik::KdlIkOptions::validate, "Empty string when valid, else what is wrong.");
 
   py::class_<ik::KdlIkSolver, ik::IkSolver, std::shared_ptr<ik::KdlIkSolver>>(
       m, "KdlIkSolver", "KDL ChainIkSolverPos_LMA with seeded random restarts (the baseline).")
@@ -373,11 +392,11 @@ void bindIk(py::module_& m) {
            "Distinct solutions (arm values [rad]) for a 4x4 tip pose in base_link.")
       .def("kdl_tip_pose", &ik::KdlIkSolver::kdlTipPose, py::arg("q"),
            "Tip pose (4x4, base_link) computed by KDL's FK on this solver's chain.")
-      .def_property_readonly("options", &ik::KdlIkSolver::options);
+      .def_property_readonly("options", &ik::KdlIkSolver::options, "the options used");
 
   py::class_<ik::ArmChain>(m, "ArmChain", "The arm as a serial chain with fixed offsets.")
       .def(py::init<const RobotModel&>(), py::arg("model"))
-      .def_property_readonly("dof", &ik::ArmChain::dof)
+      .def_property_readonly("dof", &ik::ArmChain::dof, "number of arm joints")
       .def(
           "tip_pose", [](const ik::ArmChain& c, const Eigen::VectorXd& q) { return c.tipPose(q); },
           py::arg("q"), "4x4 tip pose in base_link for arm values q [rad].")
@@ -396,25 +415,29 @@ void bindIk(py::module_& m) {
       .def_readwrite("orientation_weight", &ik::RefineOptions::orientation_weight, "[m/rad]")
       .def_readwrite("position_tolerance", &ik::RefineOptions::position_tolerance, "[m]")
       .def_readwrite("orientation_tolerance", &ik::RefineOptions::orientation_tolerance, "[rad]")
-      .def_readwrite("max_iterations", &ik::RefineOptions::max_iterations)
-      .def_readwrite("limit_retry", &ik::RefineOptions::limit_retry)
+      .def_readwrite("max_iterations", &ik::RefineOptions::max_iterations, "iteration cap")
+      .def_readwrite("limit_retry", &ik::RefineOptions::limit_retry,
+                     "retry without bounds + limit penalty")
       .def_readwrite("limit_penalty_weight", &ik::RefineOptions::limit_penalty_weight, "[m/rad]")
-      .def("validate", &ik::RefineOptions::validate);
+      .def("validate", &ik::RefineOptions::validate,
+           "Empty string when valid, else what is wrong.");
 
   py::enum_<ik::RefineStatus>(m, "RefineStatus")
       .value("CONVERGED", ik::RefineStatus::kConverged)
       .value("NOT_CONVERGED", ik::RefineStatus::kNotConverged)
       .value("INVALID_INPUT", ik::RefineStatus::kInvalidInput);
 
-  py::class_<ik::RefineResult>(m, "RefineResult")
-      .def_readonly("status", &ik::RefineResult::status)
+  py::class_<ik::RefineResult>(
+      m, "RefineResult", "Result of refine_ik: status, final q [rad], errors [m, rad], iterations.")
+      .def_readonly("status", &ik::RefineResult::status, "status enum")
       .def_readonly("q", &ik::RefineResult::q, "final arm values [rad], within limits")
       .def_readonly("position_error", &ik::RefineResult::position_error, "[m]")
       .def_readonly("orientation_error", &ik::RefineResult::orientation_error, "[rad]")
-      .def_readonly("iterations", &ik::RefineResult::iterations)
-      .def_readonly("solves", &ik::RefineResult::solves)
-      .def_readonly("message", &ik::RefineResult::message)
-      .def_property_readonly("converged", &ik::RefineResult::converged)
+      .def_readonly("iterations", &ik::RefineResult::iterations, "LM iterations run")
+      .def_readonly("solves", &ik::RefineResult::solves, "Ceres solves run")
+      .def_readonly("message", &ik::RefineResult::message, "why (empty when OK)")
+      .def_property_readonly("converged", &ik::RefineResult::converged,
+                             "both errors within tolerance")
       .def_property_readonly(
           "status_name", [](const ik::RefineResult& r) { return ik::toString(r.status); },
           "the C++ apps' status string");

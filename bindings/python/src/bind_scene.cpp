@@ -29,26 +29,27 @@ void bindSceneModule(py::module_& m) {
   py::class_<BoxShape>(m, "BoxShape",
                        "A solid box: X_MapBox (4x4) at its centre, edge lengths [m].")
       .def(py::init<>())
-      .def_readwrite("id", &BoxShape::id)
-      .def_readwrite("X_MapBox", &BoxShape::X_MapBox)
+      .def_readwrite("id", &BoxShape::id, "identifier")
+      .def_readwrite("X_MapBox", &BoxShape::X_MapBox, "4x4 box centre in Map")
       .def_readwrite("size", &BoxShape::size, "full edge lengths (x, y, z) [m]");
   py::class_<CylinderShape>(m, "CylinderShape", "A solid cylinder, axis along its z [m].")
       .def(py::init<>())
-      .def_readwrite("id", &CylinderShape::id)
-      .def_readwrite("X_MapCylinder", &CylinderShape::X_MapCylinder)
-      .def_readwrite("radius", &CylinderShape::radius)
-      .def_readwrite("length", &CylinderShape::length);
+      .def_readwrite("id", &CylinderShape::id, "identifier")
+      .def_readwrite("X_MapCylinder", &CylinderShape::X_MapCylinder, "4x4 cylinder centre in Map")
+      .def_readwrite("radius", &CylinderShape::radius, "[m]")
+      .def_readwrite("length", &CylinderShape::length, "[m]");
   py::class_<TrayObject>(m, "TrayObject",
                          "A box-shaped part in a tray (X_TrayObject at its centre).")
       .def(py::init<>())
-      .def_readwrite("id", &TrayObject::id)
-      .def_readwrite("X_TrayObject", &TrayObject::X_TrayObject)
+      .def_readwrite("id", &TrayObject::id, "identifier")
+      .def_readwrite("X_TrayObject", &TrayObject::X_TrayObject,
+                     "4x4 object centre pose in the tray frame")
       .def_readwrite("size", &TrayObject::size, "full edge lengths [m]");
   py::class_<Tray>(m, "Tray",
                    "A tray; frame at the centre of the floor's top surface, x along its length.")
       .def(py::init<>())
-      .def_readwrite("id", &Tray::id)
-      .def_readwrite("X_MapTray", &Tray::X_MapTray)
+      .def_readwrite("id", &Tray::id, "identifier")
+      .def_readwrite("X_MapTray", &Tray::X_MapTray, "4x4 tray pose in Map")
       .def_readwrite("size", &Tray::size, "outer length, width, height [m]")
       .def_readwrite("wall_thickness", &Tray::wall_thickness, "[m]")
       .def_readwrite("floor_thickness", &Tray::floor_thickness, "[m]")
@@ -56,28 +57,31 @@ void bindSceneModule(py::module_& m) {
       .def_readwrite("target_objects", &Tray::target_objects, "ids; empty: all objects")
       .def_readwrite("approach_yaw", &Tray::approach_yaw, "Map base yaw [rad]; NaN: default")
       .def_readwrite("tag_id", &Tray::tag_id, "-1: none")
-      .def_readwrite("X_TagTray", &Tray::X_TagTray)
+      .def_readwrite("X_TagTray", &Tray::X_TagTray, "4x4 tray pose in the tag frame")
       .def("parts_in_tray_frame", &Tray::partsInTrayFrame, "floor and four walls as BoxShapes")
       .def("base_yaw", &Tray::baseYaw, "base yaw used at this tray [rad]")
-      .def("target_indices", &Tray::targetIndices)
-      .def("object_index", &Tray::objectIndex, py::arg("object_id"));
+      .def("target_indices", &Tray::targetIndices,
+           "Indices of the target objects (all when empty).")
+      .def("object_index", &Tray::objectIndex, py::arg("object_id"), "-1 when absent");
   py::class_<Table>(m, "Table", "A table: X_MapTable at the top surface centre.")
       .def(py::init<>())
-      .def_readwrite("id", &Table::id)
-      .def_readwrite("X_MapTable", &Table::X_MapTable)
+      .def_readwrite("id", &Table::id, "identifier")
+      .def_readwrite("X_MapTable", &Table::X_MapTable, "4x4 table top centre in Map")
       .def_readwrite("size", &Table::size, "top length, width [m]")
       .def_readwrite("thickness", &Table::thickness, "[m]")
       .def_readwrite("leg", &Table::leg, "[m]; 0: solid block")
       .def("parts", &Table::parts, "boxes in the Map frame");
   py::class_<Shelf>(m, "Shelf", "A shelf open towards -x; X_MapShelf at the footprint centre.")
       .def(py::init<>())
-      .def_readwrite("id", &Shelf::id)
-      .def_readwrite("X_MapShelf", &Shelf::X_MapShelf)
+      .def_readwrite("id", &Shelf::id, "identifier")
+      .def_readwrite("X_MapShelf", &Shelf::X_MapShelf, "4x4 shelf footprint centre in Map")
       .def_readwrite("size", &Shelf::size, "depth, width, height [m]")
       .def_readwrite("thickness", &Shelf::thickness, "[m]")
       .def_readwrite("board_heights", &Shelf::board_heights, "[m]")
       .def("parts", &Shelf::parts, "boxes in the Map frame");
-  py::class_<RobotSettings>(m, "RobotSettings")
+  py::class_<RobotSettings>(
+      m, "RobotSettings",
+      "The scenario robot: URDF path, allowed-collision list, torso height [m].")
       .def(py::init<>())
       .def_readwrite("urdf", &RobotSettings::urdf, "absolute path")
       .def_readwrite("allowed_collisions", &RobotSettings::allowed_collisions, "path or ''")
@@ -86,26 +90,30 @@ void bindSceneModule(py::module_& m) {
                        "The environment in the Map frame plus the planning inputs (start, goal as "
                        "(x, y, yaw), target trays, sigma [m]).")
       .def(py::init<>())
-      .def_readwrite("name", &Scenario::name)
-      .def_readwrite("source", &Scenario::source)
-      .def_readwrite("robot", &Scenario::robot)
-      .def_readwrite("trays", &Scenario::trays)
-      .def_readwrite("tables", &Scenario::tables)
-      .def_readwrite("shelves", &Scenario::shelves)
-      .def_readwrite("boxes", &Scenario::boxes)
-      .def_readwrite("cylinders", &Scenario::cylinders)
-      .def_readwrite("octomap", &Scenario::octomap)
-      .def_readwrite("has_start", &Scenario::has_start)
-      .def_readwrite("has_goal", &Scenario::has_goal)
+      .def_readwrite("name", &Scenario::name, "name")
+      .def_readwrite("source", &Scenario::source, "file it was loaded from")
+      .def_readwrite("robot", &Scenario::robot, "robot settings")
+      .def_readwrite("trays", &Scenario::trays, "tray ids / trays")
+      .def_readwrite("tables", &Scenario::tables, "tables")
+      .def_readwrite("shelves", &Scenario::shelves, "shelves")
+      .def_readwrite("boxes", &Scenario::boxes, "boxes")
+      .def_readwrite("cylinders", &Scenario::cylinders, "cylinders")
+      .def_readwrite("octomap", &Scenario::octomap,
+                     "absolute path of a .bt file or "
+                     "")
+      .def_readwrite("has_start", &Scenario::has_start, "start given")
+      .def_readwrite("has_goal", &Scenario::has_goal, "goal given")
       .def_readwrite("start", &Scenario::start, "(x, y, yaw) in Map [m, rad]")
       .def_readwrite("goal", &Scenario::goal, "(x, y, yaw) in Map [m, rad]")
-      .def_readwrite("target_trays", &Scenario::target_trays)
+      .def_readwrite("target_trays", &Scenario::target_trays, "tray ids to pick from (empty: all)")
       .def_readwrite("sigma", &Scenario::sigma, "base positioning uncertainty [m]")
       .def_readwrite("grasps", &Scenario::grasps, "CuboidGraspOptions")
       .def("tray_index", &Scenario::trayIndex, py::arg("id"), "-1 when absent")
-      .def("object_count", &Scenario::objectCount)
-      .def("global_object_index", &Scenario::globalObjectIndex, py::arg("tray"), py::arg("object"))
-      .def("target_tray_indices", &Scenario::targetTrayIndices)
+      .def("object_count", &Scenario::objectCount, "Objects over all trays.")
+      .def("global_object_index", &Scenario::globalObjectIndex, py::arg("tray"), py::arg("object"),
+           "Index of object `object` of tray `tray` over all trays.")
+      .def("target_tray_indices", &Scenario::targetTrayIndices,
+           "Indices of target_trays (all when empty).")
       .def("validate", &Scenario::validate, "Empty string when consistent.");
 
   m.def("load_scenario", &loadScenario, py::arg("path"),
@@ -114,23 +122,30 @@ void bindSceneModule(py::module_& m) {
         py::arg("source") = "<scenario>",
         "Same from YAML text; relative paths are resolved against base_dir.");
 
-  py::class_<AllowedCollisionPair>(m, "AllowedCollisionPair")
+  py::class_<AllowedCollisionPair>(m, "AllowedCollisionPair",
+                                   "Two robot link names exempt from self collision, and why.")
       .def(py::init<>())
-      .def_readwrite("a", &AllowedCollisionPair::a)
-      .def_readwrite("b", &AllowedCollisionPair::b)
-      .def_readwrite("reason", &AllowedCollisionPair::reason);
+      .def_readwrite("a", &AllowedCollisionPair::a, "link name (a < b)")
+      .def_readwrite("b", &AllowedCollisionPair::b, "link name (a < b)")
+      .def_readwrite("reason", &AllowedCollisionPair::reason, "'adjacent', 'default' or 'always'");
   py::class_<AllowedCollisions>(m, "AllowedCollisions",
                                 "Robot link pairs exempt from the self-collision check.")
       .def(py::init<>())
-      .def_readwrite("pairs", &AllowedCollisions::pairs)
-      .def("allowed", &AllowedCollisions::allowed, py::arg("a"), py::arg("b"))
+      .def_readwrite("pairs", &AllowedCollisions::pairs, "sorted by (a, b)")
+      .def("allowed", &AllowedCollisions::allowed, py::arg("a"), py::arg("b"),
+           "Whether link pair (a, b) is exempt from the self-collision check.")
       .def_static("load", &AllowedCollisions::load, py::arg("path"), py::arg("model"),
                   "Reads the YAML list. Raises InputError when malformed or a link is unknown.")
-      .def("save", &AllowedCollisions::save, py::arg("path"), py::arg("robot_name"));
-  py::class_<AllowedCollisionOptions>(m, "AllowedCollisionOptions")
+      .def("save", &AllowedCollisions::save, py::arg("path"), py::arg("robot_name"),
+           "Writes the YAML list.");
+  py::class_<AllowedCollisionOptions>(
+      m, "AllowedCollisionOptions",
+      "Options of generate_allowed_collisions (random samples, seed).")
       .def(py::init<>())
-      .def_readwrite("samples", &AllowedCollisionOptions::samples)
-      .def_readwrite("seed", &AllowedCollisionOptions::seed);
+      .def_readwrite("samples", &AllowedCollisionOptions::samples,
+                     "random configurations for 'always'")
+      .def_readwrite("seed", &AllowedCollisionOptions::seed,
+                     "random seed (same seed, same result)");
   m.def("generate_allowed_collisions", &generateAllowedCollisions, py::arg("model"),
         py::arg("options") = AllowedCollisionOptions{}, py::call_guard<py::gil_scoped_release>(),
         "Adjacent, default-colliding and always-colliding link pairs of the model.");
@@ -140,13 +155,16 @@ void bindSceneModule(py::module_& m) {
   m.def("default_configuration", &defaultConfiguration, py::arg("model"),
         "0 clamped into each arm joint's limits [rad].");
 
-  py::class_<CollisionOptions>(m, "CollisionOptions")
+  py::class_<CollisionOptions>(
+      m, "CollisionOptions",
+      "Options of CollisionScene: self-collision cache size, finger gap [m].")
       .def(py::init<>())
       .def_readwrite("config_id_count", &CollisionOptions::config_id_count,
                      "configuration ids to cache self collision for (db.joint_grid.size())")
       .def_readwrite("closed_finger_gap", &CollisionOptions::closed_finger_gap, "[m]")
-      .def_readwrite("check_self_collision", &CollisionOptions::check_self_collision)
-      .def("validate", &CollisionOptions::validate);
+      .def_readwrite("check_self_collision", &CollisionOptions::check_self_collision,
+                     "also check self collision")
+      .def("validate", &CollisionOptions::validate, "Empty string when valid, else what is wrong.");
 
   py::class_<region::ConfigurationChecker, std::shared_ptr<region::ConfigurationChecker>>(
       m, "ConfigurationChecker", "Collision validity of robot configurations (abstract).");
@@ -185,8 +203,9 @@ void bindSceneModule(py::module_& m) {
             auto s = c.makeScratch();
             return c.isSelfCollisionFree(q, ik::kNoConfigId, *s);
           },
-          py::arg("q"))
-      .def("primitive_count", &CollisionScene::primitiveCount);
+          py::arg("q"), "No self collision for arm values q [rad] (allowed pairs skipped).")
+      .def("primitive_count", &CollisionScene::primitiveCount,
+           "Scene primitives (boxes, cylinders; the octree counts as one).");
 
   m.def(
       "load_scenario_robot",
@@ -213,28 +232,29 @@ void bindGrasp(py::module_& m) {
              return Grasp{X, w, s};
            }),
            py::arg("X_ObjectGrasp"), py::arg("opening_width") = 0.0, py::arg("score") = 1.0)
-      .def_readwrite("X_ObjectGrasp", &Grasp::X_ObjectGrasp)
+      .def_readwrite("X_ObjectGrasp", &Grasp::X_ObjectGrasp, "4x4 gripper pose in the object frame")
       .def_readwrite("opening_width", &Grasp::opening_width, "[m]")
-      .def_readwrite("score", &Grasp::score);
+      .def_readwrite("score", &Grasp::score, "quality, higher is better");
   py::class_<GraspSet>(m, "GraspSet", "All grasps of one object.")
       .def(py::init<>())
       .def(py::init([](const std::string& id, std::vector<Grasp> g) {
              return GraspSet{id, std::move(g)};
            }),
            py::arg("object_id"), py::arg("grasps"))
-      .def_readwrite("object_id", &GraspSet::object_id)
-      .def_readwrite("grasps", &GraspSet::grasps)
+      .def_readwrite("object_id", &GraspSet::object_id, "object id")
+      .def_readwrite("grasps", &GraspSet::grasps, "grasps")
       .def("__len__", [](const GraspSet& g) { return g.grasps.size(); });
   py::class_<CuboidGraspOptions>(m, "CuboidGraspOptions", "Model-based grasps of boxes.")
       .def(py::init<>())
       .def_readwrite("max_opening", &CuboidGraspOptions::max_opening, "[m]")
       .def_readwrite("clearance", &CuboidGraspOptions::clearance, "[m]")
       .def_readwrite("depth", &CuboidGraspOptions::depth, "fingertips below the top face [m]")
-      .def_readwrite("top_down", &CuboidGraspOptions::top_down)
+      .def_readwrite("top_down", &CuboidGraspOptions::top_down, "generate top-down grasps")
       .def_readwrite("yaw_count", &CuboidGraspOptions::yaw_count, "1 or 2")
-      .def_readwrite("side", &CuboidGraspOptions::side)
+      .def_readwrite("side", &CuboidGraspOptions::side, "generate side grasps")
       .def_readwrite("max_grasps", &CuboidGraspOptions::max_grasps, "0: all")
-      .def("validate", &CuboidGraspOptions::validate);
+      .def("validate", &CuboidGraspOptions::validate,
+           "Empty string when valid, else what is wrong.");
   m.def("cuboid_grasps", &cuboidGrasps, py::arg("object_id"), py::arg("size"),
         py::arg("options") = CuboidGraspOptions{},
         "Grasps of a box of full edge lengths `size` [m] (object frame at its centre).");
@@ -254,10 +274,10 @@ void bindRegion(py::module_& m) {
       .def_readwrite("origin_x", &BaseGrid::origin_x, "[m]")
       .def_readwrite("origin_y", &BaseGrid::origin_y, "[m]")
       .def_readwrite("step", &BaseGrid::step, "[m]")
-      .def_readwrite("nx", &BaseGrid::nx)
-      .def_readwrite("ny", &BaseGrid::ny)
-      .def("size", &BaseGrid::size)
-      .def("index", &BaseGrid::index, py::arg("ix"), py::arg("iy"))
+      .def_readwrite("nx", &BaseGrid::nx, "columns (along Map x)")
+      .def_readwrite("ny", &BaseGrid::ny, "rows (along Map y)")
+      .def("size", &BaseGrid::size, "Number of cells nx * ny.")
+      .def("index", &BaseGrid::index, py::arg("ix"), py::arg("iy"), "Cell index iy * nx + ix.")
       .def(
           "cell_centre", [](const BaseGrid& g, int i) { return g.cellCentre(i); }, py::arg("index"),
           "Map (x, y) of a cell centre [m].")
@@ -278,7 +298,7 @@ void bindRegion(py::module_& m) {
                 g.origin_y - g.step / 2, g.origin_y + g.step * (g.ny - 0.5)};
           },
           "(xmin, xmax, ymin, ymax) of the cells' outer edges [m] (matplotlib imshow extent).")
-      .def("validate", &BaseGrid::validate);
+      .def("validate", &BaseGrid::validate, "Empty string when valid, else what is wrong.");
 
   m.def(
       "mask_count", [](const RegionMask& m) { return m.count(); }, py::arg("mask"),
@@ -291,42 +311,46 @@ void bindRegion(py::module_& m) {
                      "horizontal arm reach [m], > 0 (db.max_horizontal_reach)")
       .def_readwrite("threads", &RegionOptions::threads, "0: all hardware threads")
       .def_readwrite("trays", &RegionOptions::trays, "tray indices; empty: all")
-      .def("validate", &RegionOptions::validate);
+      .def("validate", &RegionOptions::validate, "Empty string when valid, else what is wrong.");
 
   py::class_<ObjectRegion>(m, "ObjectRegion", "Cells from which one object is graspable.")
-      .def_readonly("tray", &ObjectRegion::tray)
-      .def_readonly("object", &ObjectRegion::object)
-      .def_readonly("global_object", &ObjectRegion::global_object)
-      .def_readonly("tray_id", &ObjectRegion::tray_id)
-      .def_readonly("object_id", &ObjectRegion::object_id)
+      .def_readonly("tray", &ObjectRegion::tray, "tray index in Scenario.trays")
+      .def_readonly("object", &ObjectRegion::object, "object index in Tray.objects")
+      .def_readonly("global_object", &ObjectRegion::global_object, "Scenario.global_object_index")
+      .def_readonly("tray_id", &ObjectRegion::tray_id, "tray id")
+      .def_readonly("object_id", &ObjectRegion::object_id, "object id")
       .def_readonly("mask", &ObjectRegion::mask, "flat uint8 mask on RegionSet.grid");
   py::class_<TrayRegion>(m, "TrayRegion", "A tray's base region: AND of its target objects'.")
-      .def_readonly("tray", &TrayRegion::tray)
-      .def_readonly("tray_id", &TrayRegion::tray_id)
+      .def_readonly("tray", &TrayRegion::tray, "tray index in Scenario.trays")
+      .def_readonly("tray_id", &TrayRegion::tray_id, "tray id")
       .def_readonly("yaw", &TrayRegion::yaw, "base yaw at this tray, Map [rad]")
-      .def_readonly("target_objects", &TrayRegion::target_objects)
+      .def_readonly("target_objects", &TrayRegion::target_objects,
+                    "object indices that must be graspable")
       .def_readonly("domain", &TrayRegion::domain, "cells sampled (flat mask)")
       .def_readonly("mask", &TrayRegion::mask, "flat uint8 mask on RegionSet.grid");
   py::enum_<RegionStatus>(m, "RegionStatus")
       .value("OK", RegionStatus::kOk)
       .value("UNREACHABLE_OBJECT", RegionStatus::kUnreachableObject)
       .value("EMPTY_TRAY_REGION", RegionStatus::kEmptyTrayRegion);
-  py::class_<RegionCounts>(m, "RegionCounts")
-      .def_readonly("cells", &RegionCounts::cells)
-      .def_readonly("base_collisions", &RegionCounts::base_collisions)
-      .def_readonly("grasp_tests", &RegionCounts::grasp_tests)
-      .def_readonly("voxel_skips", &RegionCounts::voxel_skips)
-      .def_readonly("candidates", &RegionCounts::candidates)
-      .def_readonly("graspable", &RegionCounts::graspable);
+  py::class_<RegionCounts>(m, "RegionCounts", "Work counters of compute_regions.")
+      .def_readonly("cells", &RegionCounts::cells, "(tray, cell) pairs sampled")
+      .def_readonly("base_collisions", &RegionCounts::base_collisions,
+                    "(tray, cell) pairs where base/torso/head collide")
+      .def_readonly("grasp_tests", &RegionCounts::grasp_tests,
+                    "(cell, object, grasp) triples tested")
+      .def_readonly("voxel_skips", &RegionCounts::voxel_skips,
+                    "grasp tests rejected by may_have_candidates")
+      .def_readonly("candidates", &RegionCounts::candidates, "candidate configurations checked")
+      .def_readonly("graspable", &RegionCounts::graspable, "(cell, object) pairs graspable");
   py::class_<RegionSet>(m, "RegionSet", "Every computed object's and tray's region on one grid.")
-      .def_readonly("grid", &RegionSet::grid)
-      .def_readonly("trays", &RegionSet::trays)
-      .def_readonly("objects", &RegionSet::objects)
-      .def_readonly("status", &RegionSet::status)
-      .def_readonly("message", &RegionSet::message)
-      .def_readonly("counts", &RegionSet::counts)
+      .def_readonly("grid", &RegionSet::grid, "the BaseGrid")
+      .def_readonly("trays", &RegionSet::trays, "tray ids / trays")
+      .def_readonly("objects", &RegionSet::objects, "object indices per tray")
+      .def_readonly("status", &RegionSet::status, "status enum")
+      .def_readonly("message", &RegionSet::message, "why (empty when OK)")
+      .def_readonly("counts", &RegionSet::counts, "work counters")
       .def_readonly("seconds", &RegionSet::seconds, "wall time [s]")
-      .def_readonly("threads", &RegionSet::threads)
+      .def_readonly("threads", &RegionSet::threads, "worker threads (0: all cores)")
       .def(
           "tray_mask",
           [](const RegionSet& r, const std::string& id) {
@@ -370,10 +394,11 @@ void bindRegion(py::module_& m) {
   m.def("regions_json", &regionsJson, py::arg("regions"), py::arg("scenario"),
         "regions.json text (see region_io.h).");
   m.def("write_regions_json", &writeRegionsJson, py::arg("path"), py::arg("regions"),
-        py::arg("scenario"));
-  py::class_<RegionImageOptions>(m, "RegionImageOptions")
+        py::arg("scenario"), "Writes regions.json.");
+  py::class_<RegionImageOptions>(m, "RegionImageOptions", "Options of write_regions_png.")
       .def(py::init<>())
-      .def_readwrite("pixels_per_cell", &RegionImageOptions::pixels_per_cell)
+      .def_readwrite("pixels_per_cell", &RegionImageOptions::pixels_per_cell,
+                     "image pixels per grid cell")
       .def_readwrite("object_tray", &RegionImageOptions::object_tray, "-1: all trays' regions");
   m.def("write_regions_png", &writeRegionsPng, py::arg("path"), py::arg("regions"),
         py::arg("scenario"), py::arg("options") = RegionImageOptions{},
@@ -404,7 +429,7 @@ void bindRegion(py::module_& m) {
   py::class_<GraspWitness>(m, "GraspWitness", "The configuration that made an object graspable.")
       .def_readonly("grasp", &GraspWitness::grasp, "index into the object's GraspSet")
       .def_readonly("q", &GraspWitness::q, "[rad]")
-      .def_readonly("config_id", &GraspWitness::config_id)
+      .def_readonly("config_id", &GraspWitness::config_id, "database configuration index")
       .def_readonly("X_BaseGrasp", &GraspWitness::X_BaseGrasp, "4x4 grasp in base_link");
   m.def(
       "object_graspable_at",
