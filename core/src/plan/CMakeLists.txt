@@ -7,6 +7,7 @@ target_sources(baseplan_core PRIVATE
   plan.cpp
   plan_writer.cpp
   route.cpp
+  scenario_planning.cpp
   spacing_sweep.cpp
   stop_selection.cpp
   update_schemes.cpp

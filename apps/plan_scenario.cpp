@@ -1,0 +1,293 @@
+// plan_scenario --scenario FILE --sigma 0.1 --scheme all|updateR|updateT --out DIR [--db FILE]
+//               [--grid-step 0.02] [--monte-carlo N]
+// Computes the base regions of the scenario's target trays, plans the sequence of base stops with
+// the chosen update scheme (paper section VI) on the scenario's floor map, and writes DIR/plan.json
+// and DIR/plan.png (top view of round 0: regions, the stops' intersections, inscribed circles,
+// route). Progress on stderr; last, on stdout, one JSON line with the stage timings.
+// Exit codes: 0 ok (also a partial plan, see plan.json), 2 bad usage, 3 bad input, 4 no plan.
+// Parsing and printing only; the work is in baseplan::plan (scenario_planning.h) and region.
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "baseplan/common/error.h"
+#include "baseplan/plan/execution_check.h"
+#include "baseplan/plan/plan_writer.h"
+#include "baseplan/plan/scenario_planning.h"
+#include "baseplan/scene/scenario_loader.h"
+
+namespace bp = baseplan;
+using nlohmann::json;
+
+namespace {
+
+json cellList(const bp::region::RegionMask& m) {
+  json a = json::array();
+  for (int i = 0; i < m.size(); ++i)
+    if (m.test(i)) a.push_back(i);
+  return a;
+}
+
+// planToJson plus the scenario's tray and object ids beside the indices.
+json planJson(const bp::plan::Plan& plan, const bp::scene::Scenario& sc) {
+  json j = json::parse(bp::plan::planToJson(plan, -1));
+  for (auto& stop : j["stops"]) {
+    json ids = json::array(), oids = json::array();
+    for (std::size_t k = 0; k < stop["trays"].size(); ++k) {
+      const int t = stop["trays"][k].get<int>();
+      ids.push_back(sc.trays.at(t).id);
+      json o = json::array();
+      for (const auto& idx : stop["objects"][k])
+        o.push_back(sc.trays.at(t).objects.at(idx.get<int>()).id);
+      oids.push_back(o);
+    }
+    stop["tray_ids"] = ids;
+    stop["object_ids"] = oids;
+  }
+  for (auto& t : j["trays"]) t["name"] = sc.trays.at(t["id"].get<int>()).id;
+  return j;
+}
+
+// Round 0's tray masks under the scheme (what round 0 plans with).
+std::vector<bp::plan::TrayRegion> roundZeroMasks(const bp::plan::ScenarioPlan& sp) {
+  std::vector<bp::plan::TrayRegion> out;
+  for (const auto& t : sp.trays) {
+    bp::region::RegionMask m;
+    if (sp.scheme.scheme == bp::plan::Scheme::kRegUpdateT) {
+      m = t.object_masks.at(t.pick_order.empty() ? 0 : t.pick_order[0]);
+    } else {
+      m = t.object_masks.at(0);
+      for (const auto& o : t.object_masks) m &= o;
+    }
+    out.push_back({t.tray_id, m});
+  }
+  return out;
+}
+
+const char* statusName(bp::plan::SchemeResult::Status s) {
+  switch (s) {
+    case bp::plan::SchemeResult::Status::kOk:
+      return "ok";
+    case bp::plan::SchemeResult::Status::kPartial:
+      return "partial";
+    case bp::plan::SchemeResult::Status::kNoPlan:
+      return "no_plan";
+  }
+  return "?";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Plan the base stops of a scenario (regions -> intersections -> stops -> route)"};
+  std::string scenario_path, out_dir, scheme_name = "all", ik_name = "query";
+  double sigma = -1.0, grid_step = 0.02;
+  int monte_carlo = 0, threads = 0;
+  std::uint64_t seed = 1;
+  bool straight = false, compare = false;
+  bp::plan::DatabaseOptions db;
+  app.add_option("--scenario", scenario_path, "scenario YAML")->required();
+  app.add_option("--out", out_dir, "output folder (created)")->required();
+  app.add_option("--sigma", sigma, "base positioning uncertainty [m]; default: the scenario's");
+  app.add_option("--scheme", scheme_name, "all, updateR or updateT")
+      ->check(CLI::IsMember({"all", "updateR", "updateT"}, CLI::ignore_case))
+      ->capture_default_str();
+  app.add_option("--db", db.path,
+                 "reachability database file; without it a coarse one is built in memory "
+                 "(--db-step, --db-xyz, --db-rpy)");
+  app.add_option("--db-step", db.joint_step, "in-memory database joint step [rad]")
+      ->capture_default_str();
+  app.add_option("--db-xyz", db.xyz_resolution, "in-memory voxel size [m]")->capture_default_str();
+  app.add_option("--db-rpy", db.rpy_resolution, "in-memory voxel angle [rad]")
+      ->capture_default_str();
+  app.add_option("--ik", ik_name, "query, query_neighbourhood, query_filtered or kdl")
+      ->check(CLI::IsMember({"query", "query_neighbourhood", "query_filtered", "kdl"}))
+      ->capture_default_str();
+  app.add_option("--grid-step", grid_step, "base grid step [m]")->capture_default_str();
+  app.add_option("--threads", threads, "region threads (0: all cores)")->capture_default_str();
+  app.add_option("--monte-carlo", monte_carlo,
+                 "trials of the execution check (0: none); off-grid grasp test at each arrival")
+      ->capture_default_str();
+  app.add_option("--seed", seed, "Monte Carlo seed")->capture_default_str();
+  app.add_flag("--straight-line", straight, "straight-line distances instead of the floor map");
+  app.add_flag("--compare-schemes", compare,
+               "also plan Reg/ALL, Reg/updateR and Reg/updateT on the same regions and report "
+               "their average robustness (the paper's Table II)");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+  if (monte_carlo < 0 || grid_step <= 0 || (sigma < 0 && app.count("--sigma"))) {
+    std::cerr << "error: --monte-carlo must be >= 0, --grid-step > 0, --sigma >= 0\n";
+    return 2;
+  }
+  try {
+    const auto t0 = std::chrono::steady_clock::now();
+    const bp::scene::Scenario scenario = bp::scene::loadScenario(scenario_path);
+    std::cerr << (db.path.empty() ? "building an in-memory database\n"
+                                  : "loading " + db.path + "\n");
+    const bp::plan::PlanningResources resources = bp::plan::loadPlanningResources(scenario, db);
+    const bp::plan::ScenarioRegionContext ctx(
+        scenario, resources, bp::plan::regionIkFromString(ik_name), db.kdl_attempts);
+    bp::region::RegionOptions ro;
+    ro.grid_step = grid_step;
+    ro.threads = threads;
+    ro.trays = scenario.targetTrayIndices();
+    int last = -1;
+    ro.progress = [&](double f) {
+      const int pct = static_cast<int>(100 * f);
+      if (pct / 10 != last / 10) std::cerr << "regions: " << pct << "%\n";
+      last = pct;
+    };
+    const bp::region::RegionSet regions = ctx.compute(ro);
+    std::cerr << "regions: " << regions.seconds << " s, " << regions.grid.nx << " x "
+              << regions.grid.ny << " cells\n";
+    if (regions.status != bp::region::RegionStatus::kOk)
+      std::cerr << "warning: " << regions.message << "\n";
+
+    bp::plan::ScenarioPlanOptions po;
+    po.scheme = bp::plan::regularSchemeFromString(scheme_name);
+    po.sigma = sigma;
+    po.straight_line = straight;
+    const bp::plan::ScenarioPlan sp = bp::plan::planScenario(scenario, regions, po);
+    const bp::plan::SchemeResult& res = sp.scheme;
+    std::cerr << "plan: " << statusName(res.status) << ", " << res.rounds.size()
+              << " rounds, average robustness " << res.average_robustness << " m\n";
+
+    json out;
+    out["scenario"] = scenario.name;
+    out["scheme"] = bp::plan::toString(res.scheme);
+    out["sigma"] = sp.sigma;
+    out["ik"] = ctx.ik().name();
+    out["status"] = statusName(res.status);
+    out["message"] = res.message;
+    out["static"] = res.static_plan;
+    out["average_robustness"] = res.average_robustness;
+    out["distance"] = straight ? "straight_line" : "floor_map";
+    out["grid"] = {{"origin", {regions.grid.origin_x, regions.grid.origin_y}},
+                   {"step", regions.grid.step},
+                   {"nx", regions.grid.nx},
+                   {"ny", regions.grid.ny}};
+    json tray_masks = json::array();
+    for (const auto& t : roundZeroMasks(sp))
+      tray_masks.push_back({{"tray", t.tray_id},
+                            {"name", scenario.trays.at(t.tray_id).id},
+                            {"cells", cellList(t.mask)}});
+    out["round0_tray_masks"] = tray_masks;
+    std::vector<bp::plan::Plan> plans;  // with Tray::objects indices
+    json rounds = json::array();
+    for (const auto& r : res.rounds) {
+      plans.push_back(bp::plan::withScenarioObjectIndices(r.plan, sp.trays, sp.object_index));
+      if (res.static_plan && r.round > 0) continue;
+      rounds.push_back({{"round", r.round},
+                        {"robustness", r.robustness},
+                        {"plan", planJson(plans.back(), scenario)}});
+    }
+    if (plans.empty()) throw bp::InputError("plan_scenario: the scheme produced no round");
+    out["plan"] = rounds[0]["plan"];
+    out["stops"] = rounds[0]["plan"]["stops"];
+    out["route_length"] = res.rounds[0].plan.route_length;
+    out["rounds"] = rounds;
+
+    // Stage timings: per plan the largest over the rounds, and the totals.
+    double t_explore = 0, t_robust = 0, t_select = 0, t_route = 0;
+    double s_explore = 0, s_robust = 0, s_select = 0, s_route = 0;
+    for (const auto& r : res.rounds) {
+      if (res.static_plan && r.round > 0) continue;
+      const auto& tm = r.plan.timings;
+      t_explore = std::max(t_explore, tm.explore_s), s_explore += tm.explore_s;
+      t_robust = std::max(t_robust, tm.robust_s), s_robust += tm.robust_s;
+      t_select = std::max(t_select, tm.select_s), s_select += tm.select_s;
+      t_route = std::max(t_route, tm.route_s), s_route += tm.route_s;
+    }
+
+    if (monte_carlo > 0) {
+      bp::plan::ExecutionCheckOptions eo;
+      eo.sigma = sp.sigma;
+      eo.trials = monte_carlo;
+      eo.seed = seed;
+      const auto pred = ctx.graspablePredicate();
+      json mc = json::array();
+      for (std::size_t r = 0; r < plans.size(); ++r) {
+        if (res.static_plan && r > 0) continue;
+        const auto tmc = std::chrono::steady_clock::now();
+        const bp::plan::ExecutionCheck ec = bp::plan::checkExecution(plans[r], pred, eo);
+        json stops = json::array();
+        for (const auto& s : ec.stops)
+          stops.push_back({{"success_centre", s.success_centre},
+                           {"success_centroid", s.success_naive},
+                           {"centre_ok_without_error", s.centre_ok_without_error},
+                           {"centroid_ok_without_error", s.naive_ok_without_error}});
+        const double secs =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - tmc).count();
+        mc.push_back({{"round", r},
+                      {"trials", ec.trials},
+                      {"axis_std", ec.axis_std},
+                      {"plan_success_centre", ec.plan_success_centre},
+                      {"plan_success_centroid", ec.plan_success_naive},
+                      {"stops", stops},
+                      {"seconds", secs}});
+        std::cerr << "monte carlo round " << r << ": " << mc.back().dump() << "\n";
+      }
+      out["monte_carlo"] = mc;
+    }
+
+    json comparison = json::object();
+    if (compare) {
+      for (const char* name : {"all", "updateR", "updateT"}) {
+        bp::plan::ScenarioPlanOptions co = po;
+        co.scheme = bp::plan::regularSchemeFromString(name);
+        const bp::plan::ScenarioPlan c = bp::plan::planScenario(scenario, regions, co);
+        json stops_per_round = json::array();
+        for (const auto& r : c.scheme.rounds) stops_per_round.push_back(r.plan.stops.size());
+        comparison[bp::plan::toString(co.scheme)] = {
+            {"average_robustness", c.scheme.average_robustness},
+            {"status", statusName(c.scheme.status)},
+            {"stops_per_round", stops_per_round}};
+      }
+      std::cerr << "scheme comparison: " << comparison.dump() << "\n";
+      out["scheme_comparison"] = comparison;
+    }
+
+    std::filesystem::create_directories(out_dir);
+    bp::plan::writeFileAtomic(out_dir + "/plan.json", out.dump(2) + "\n");
+    bp::plan::writeTopViewPng(out_dir + "/plan.png", regions.grid, roundZeroMasks(sp),
+                              res.rounds[0].plan);
+    std::cerr << "wrote " << out_dir << "/plan.json and plan.png\n";
+
+    json timings;
+    timings["scenario"] = scenario.name;
+    timings["scheme"] = bp::plan::toString(res.scheme);
+    timings["status"] = statusName(res.status);
+    timings["stops"] = res.rounds[0].plan.stops.size();
+    timings["route_length"] = res.rounds[0].plan.route_length;
+    timings["average_robustness"] = res.average_robustness;
+    timings["regions_s"] = regions.seconds;
+    timings["explore_intersections_s"] = t_explore;
+    timings["robust_positions_s"] = t_robust;
+    timings["stop_selection_s"] = t_select;
+    timings["shortest_path_s"] = t_route;
+    timings["floor_map_s"] = sp.floor_s;
+    timings["planned_rounds"] = res.static_plan ? 1 : res.rounds.size();
+    timings["total_over_rounds_s"] = {{"explore_intersections", s_explore},
+                                      {"robust_positions", s_robust},
+                                      {"stop_selection", s_select},
+                                      {"shortest_path", s_route}};
+    if (compare) timings["scheme_comparison"] = comparison;
+    timings["seconds"] =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::cout << timings.dump() << std::endl;
+    return res.status == bp::plan::SchemeResult::Status::kNoPlan ? 4 : 0;
+  } catch (const bp::InputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 3;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 3;
+  }
+}

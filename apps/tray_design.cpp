@@ -1,0 +1,107 @@
+// tray_design --scenario FILE [--tray ID] [--db FILE] [--sigma 0.1] [--from 0.4 --to 1.2
+//             --step 0.05] [--grid-step 0.02]
+// The tray-layout sweep of paper section V-F with real regions: two neighbouring copies of one
+// tray of the scenario (with its objects, on the scenario's furniture, every other tray removed)
+// at each centre-to-centre spacing; both trays' base regions are recomputed at every spacing (each
+// tray is an obstacle for the other), and the inscribed radius of their intersection is measured.
+// Prints a table on stderr and, last, one JSON line on stdout with the rows and the largest
+// spacing whose radius (and every smaller spacing's) is >= sigma.
+// Exit codes: 0 ok, 2 bad usage, 3 bad input.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "baseplan/common/error.h"
+#include "baseplan/plan/scenario_planning.h"
+#include "baseplan/scene/scenario_loader.h"
+
+namespace bp = baseplan;
+using nlohmann::json;
+
+int main(int argc, char** argv) {
+  CLI::App app{"Tray spacing sweep with recomputed base regions (paper section V-F)"};
+  std::string scenario_path, tray_id, ik_name = "query";
+  double sigma = -1.0, from = 0.40, to = 1.20, step = 0.05, grid_step = 0.02;
+  int threads = 0;
+  bp::plan::DatabaseOptions db;
+  app.add_option("--scenario", scenario_path, "scenario YAML (its tray, objects, furniture)")
+      ->required();
+  app.add_option("--tray", tray_id, "tray to copy (default: the middle target tray)");
+  app.add_option("--db", db.path, "reachability database; without it a coarse one is built");
+  app.add_option("--db-step", db.joint_step, "in-memory database joint step [rad]")
+      ->capture_default_str();
+  app.add_option("--db-xyz", db.xyz_resolution, "in-memory voxel size [m]")->capture_default_str();
+  app.add_option("--db-rpy", db.rpy_resolution, "in-memory voxel angle [rad]")
+      ->capture_default_str();
+  app.add_option("--ik", ik_name, "query, query_neighbourhood, query_filtered or kdl")
+      ->check(CLI::IsMember({"query", "query_neighbourhood", "query_filtered", "kdl"}))
+      ->capture_default_str();
+  app.add_option("--sigma", sigma, "required inscribed radius [m]; default: the scenario's");
+  app.add_option("--from", from, "first spacing [m]")->capture_default_str();
+  app.add_option("--to", to, "last spacing [m]")->capture_default_str();
+  app.add_option("--step", step, "spacing step [m]")->capture_default_str();
+  app.add_option("--grid-step", grid_step, "base grid step [m]")->capture_default_str();
+  app.add_option("--threads", threads, "threads (0: all cores)")->capture_default_str();
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+  if (!(from > 0) || !(to >= from) || !(step > 0) || !(grid_step > 0)) {
+    std::cerr << "error: need 0 < --from <= --to, --step > 0, --grid-step > 0\n";
+    return 2;
+  }
+  try {
+    const bp::scene::Scenario scenario = bp::scene::loadScenario(scenario_path);
+    int tray = -1;
+    if (tray_id.empty()) {
+      const auto targets = scenario.targetTrayIndices();
+      if (targets.empty()) throw bp::InputError("tray_design: the scenario has no tray");
+      tray = targets[targets.size() / 2];
+    } else {
+      tray = scenario.trayIndex(tray_id);
+      if (tray < 0)
+        throw bp::InputError::field("tray_design", "--tray", "a tray id of the scenario", tray_id);
+    }
+    bp::plan::TraySpacingOptions o;
+    o.sigma = sigma >= 0 ? sigma : scenario.sigma;
+    for (int i = 0; from + i * step <= to + 1e-9; ++i) o.spacings.push_back(from + i * step);
+    o.regions.grid_step = grid_step;
+    o.regions.threads = threads;
+    std::cerr << "tray " << scenario.trays[tray].id << ", sigma " << o.sigma << " m, "
+              << o.spacings.size() << " spacings\n";
+    const auto resources = bp::plan::loadPlanningResources(scenario, db);
+    std::fprintf(stderr, "%8s %10s %8s %8s %8s %9s\n", "spacing", "radius", "cells_a", "cells_b",
+                 "both", "region_s");
+    const auto result = bp::plan::sweepTraySpacingWithRegions(
+        scenario, tray, resources, o, bp::plan::regionIkFromString(ik_name),
+        [](const bp::plan::TraySpacingRow& r) {
+          std::fprintf(stderr, "%8.3f %10.4f %8d %8d %8d %9.2f\n", r.spacing, r.radius, r.cells_a,
+                       r.cells_b, r.cells_both, r.region_s);
+        });
+    json rows = json::array();
+    for (const auto& r : result.rows)
+      rows.push_back({{"spacing", r.spacing},
+                      {"radius", r.radius},
+                      {"cells_a", r.cells_a},
+                      {"cells_b", r.cells_b},
+                      {"cells_both", r.cells_both},
+                      {"region_s", r.region_s},
+                      {"status", bp::region::toString(r.status)}});
+    std::cerr << "largest spacing with radius >= " << o.sigma << ": " << result.largest_spacing
+              << " m\n";
+    json out{{"scenario", scenario.name},
+             {"tray", scenario.trays[tray].id},
+             {"sigma", o.sigma},
+             {"grid_step", grid_step},
+             {"largest_spacing", result.largest_spacing},
+             {"rows", rows}};
+    std::cout << out.dump() << std::endl;
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 3;
+  }
+}
