@@ -1,0 +1,50 @@
+// record_session: makes a session folder (io/session.h format) from a scenario with the synthetic
+// renderer: tag images, depth frames, intrinsics, camera poses and ground truth. Parsing and
+// printing only; the work is perception::recordSession.
+//
+// Exit codes: 0 written, 2 usage, 3 bad input.
+
+#include <CLI/CLI.hpp>
+#include <iostream>
+#include <sstream>
+#include <string>
+
+#include "baseplan/common/error.h"
+#include "baseplan/perception/session_recorder.h"
+#include "baseplan/scene/scenario_loader.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"Renders a synthetic session (tag images, depth frames) from a scenario."};
+  std::string scenario_path, out, random_list;
+  baseplan::perception::SessionRecorderOptions opt;
+  app.add_option("--scenario", scenario_path, "scenario YAML")->required();
+  app.add_option("--out", out, "session folder to write (must not exist, unless --force)")
+      ->required();
+  app.add_option("--random", random_list, "comma-separated tray ids recorded as random bins");
+  app.add_option("--captures", opt.captures, "depth captures per random bin (each a new pile)")
+      ->capture_default_str();
+  app.add_option("--seed", opt.seed, "seed of piles and noise")->capture_default_str();
+  app.add_option("--parts", opt.pile.part_count, "parts per random pile")->capture_default_str();
+  app.add_option("--name", opt.name, "session name (default: the folder name)");
+  app.add_flag("--force", opt.overwrite, "replace an existing output folder");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+  std::stringstream ss(random_list);
+  for (std::string id; std::getline(ss, id, ',');)
+    if (!id.empty()) opt.random_trays.push_back(id);
+  try {
+    const baseplan::scene::Scenario scenario = baseplan::scene::loadScenario(scenario_path);
+    const auto r = baseplan::perception::recordSession(scenario, out, opt);
+    std::cout << "record_session: " << r.folder << "\n  trays: " << r.trays
+              << "\n  tag images: " << r.tag_images << "\n  depth frames: " << r.depth_frames
+              << "\n  pile parts: " << r.pile_parts << "\n  size: " << r.bytes / 1024 << " KiB\n";
+    return 0;
+  } catch (const baseplan::InputError& e) {
+    std::cerr << "record_session: " << e.what() << "\n";
+    return 3;
+  }
+}

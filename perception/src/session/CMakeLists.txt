@@ -1,0 +1,3 @@
+target_sources(baseplan_perception PRIVATE
+  session_recorder.cpp
+)
