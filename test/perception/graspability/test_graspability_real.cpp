@@ -41,6 +41,7 @@ TEST_P(PhoxiBin, GraspsInsideTheBinAndNoFingerOnTheRim) {
 
   GraspabilityOptions o;
   o.hand.opening_width = 0.05;
+  o.level_step = 0.02;  // 5 levels over the top 10 cm of the heap (it is about 0.10 m high)
   o.roi_mask = bin.objects;
   const GraspabilityResult r = evaluateGraspability(depth, K, o);
   ASSERT_EQ(r.status, GraspabilityResult::Status::Ok) << r.message;
