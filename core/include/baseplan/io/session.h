@@ -8,7 +8,8 @@
 //   scenario: scenario.yaml            # required: the scene (scene::loadScenario format): nominal
 //                                      #   tray poses with their tags, tables, obstacles, octomap,
 //                                      #   start, goal, target_trays, sigma. Objects listed in a
-//                                      #   *regular* tray are ground truth, used only by --ground-truth.
+//                                      #   *regular* tray are ground truth, used only
+//                                      #   by --ground-truth.
 //   database:                          # optional
 //     path: fetch.bpdb                 # default: $BASEPLAN_CACHE_DIR (or ~/.cache/baseplan)/
 //                                      #   fetch_<hash of the parameters and robot>.bpdb
@@ -18,7 +19,7 @@
 //   task:                              # optional
 //     scheme: all                      # all | updateR | updateT
 //     objects_per_round: 1             # objects picked per tray per round (update schemes)
-//     sigma: 0.1                       # overrides the scenario's sigma
+//     sigma: 0.1                       # overrides the scenario's sigma (Session::scenario.sigma)
 //   recordings:                        # required: one entry per tray to perceive
 //     - tray: tray1                    # a tray id of the scenario
 //       placement: regular             # regular (cuboid fitting) | random (graspability)
@@ -28,6 +29,11 @@
 //         - {image: tray1/depth_0.png, intrinsics: camera.yaml, camera_pose: [...], scale: 0.001}
 //
 // camera_pose is the camera's optical frame (x right, y down, z forward) in the Map frame.
+// intrinsics: a camera_info-style YAML (perception/camera_intrinsics.h loadCameraIntrinsics: width/
+// height or image_width/image_height, and K, camera_matrix or fx, fy, cx, cy). Depth images: 16-bit
+// PNG/TIFF in units of `scale` metres (0 = no data), float TIFF or .npy in metres (depth_io.h).
+// Each tray id appears in at most one recording. Sessions are written by record_session
+// (perception/session_recorder.h); data/sessions/ holds two.
 // Every error is an InputError "<file>: <field>: expected <...>, got <...>"; every referenced file
 // must exist (checked at load).
 
