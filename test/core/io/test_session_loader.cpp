@@ -243,5 +243,20 @@ TEST(SessionLoader, MissingSessionFileAndMalformedYaml) {
   expectError(errorOf("scenario: [unclosed\n"), {"malformed YAML"});
 }
 
+TEST(SessionLoader, BundledSessionsLoad) {
+  const Session r = loadSession(test::sourcePath("data/sessions/demo_regular"));
+  EXPECT_EQ(r.name, "demo_regular");
+  EXPECT_EQ(r.recordings.size(), 4u);
+  EXPECT_EQ(r.scenario.targetTrayIndices(), (std::vector<int>{0, 1, 3}));
+  for (const TrayRecording& t : r.recordings) EXPECT_EQ(t.placement, Placement::kRegular);
+  const Session d = loadSession(test::sourcePath("data/sessions/demo_random"));
+  ASSERT_EQ(d.recordings.size(), 3u);
+  for (const TrayRecording& t : d.recordings) {
+    EXPECT_EQ(t.placement, Placement::kRandom);
+    EXPECT_EQ(t.depth_frames.size(), 4u);
+    EXPECT_TRUE(d.scenario.trays[d.scenario.trayIndex(t.tray_id)].objects.empty());
+  }
+}
+
 }  // namespace
 }  // namespace baseplan::io
