@@ -252,7 +252,13 @@ TEST(SessionRecorder, BundledDemoRegularIsWhatRecordSessionWrites) {
     for (const auto* frames : {&r.tag_images, &r.depth_frames})
       for (const io::CameraFrame& f : *frames) {
         const fs::path rel = fs::path(f.image).lexically_relative(bundled);
-        EXPECT_EQ(readAll(exp1Session() / rel), readAll(f.image)) << rel;
+        // Decoded pixels compared (PNG bytes may differ with another zlib).
+        const cv::Mat a = cv::imread((exp1Session() / rel).string(), cv::IMREAD_UNCHANGED);
+        const cv::Mat b = cv::imread(f.image, cv::IMREAD_UNCHANGED);
+        ASSERT_FALSE(a.empty() || b.empty()) << rel;
+        ASSERT_EQ(a.type(), b.type()) << rel;
+        ASSERT_EQ(a.size(), b.size()) << rel;
+        EXPECT_EQ(cv::countNonZero(a.reshape(1) != b.reshape(1)), 0) << rel;
       }
 }
 
