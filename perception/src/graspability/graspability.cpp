@@ -193,6 +193,9 @@ GraspabilityResult evaluateGraspability(const cv::Mat& depth, const CameraIntrin
   }
 
   const double sigma_px = options.smoothing_sigma * result.px_per_m;
+  const int box_width =
+      2 * static_cast<int>(std::lround((std::sqrt(4.0 * sigma_px * sigma_px + 1.0) - 1.0) / 2.0)) +
+      1;
   const int nms_px = static_cast<int>(std::lround(options.nms_radius * result.px_per_m));
   const cv::Mat nms_kernel =
       cv::getStructuringElement(cv::MORPH_RECT, {2 * nms_px + 1, 2 * nms_px + 1});
@@ -237,10 +240,15 @@ GraspabilityResult evaluateGraspability(const cv::Mat& depth, const CameraIntrin
       cv::bitwise_and(object_hit, ~obstacle_hit, g);  // 255 where graspable
       level_maps[i] = g.clone();
       if (keep_maps) result.graspable[k * nl + i] = g / 255;
-      if (sigma_px > 0.3)
-        cv::GaussianBlur(g, s, cv::Size(0, 0), sigma_px, sigma_px, cv::BORDER_CONSTANT);
-      else
+      // Gaussian smoothing approximated by three box filters of width w (variance 3 (w^2 - 1) / 12
+      // = sigma^2): O(1) per pixel whatever sigma, several times faster than cv::GaussianBlur here.
+      if (box_width > 1) {
+        cv::blur(g, s, {box_width, box_width}, {-1, -1}, cv::BORDER_CONSTANT);
+        cv::blur(s, s, {box_width, box_width}, {-1, -1}, cv::BORDER_CONSTANT);
+        cv::blur(s, s, {box_width, box_width}, {-1, -1}, cv::BORDER_CONSTANT);
+      } else {
         s = g;
+      }
       // Per pixel, the level of highest smoothed graspability (ties: the higher level).
       cv::compare(s, best, grow, cv::CMP_GT);
       s.copyTo(best, grow);

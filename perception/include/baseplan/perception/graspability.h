@@ -8,8 +8,8 @@
 //   obstacle map  C_i = pixels with depth < z_i + insertion_depth   (above the fingertips)
 //   graspable     G_i = (contact (*) O_i > 0)  AND  NOT (collision (*) C_i > 0)
 // i.e. something to grasp lies between the fingers and nothing lies under either finger down to the
-// fingertip depth. Each G_i is smoothed with a Gaussian, local maxima above min_score become
-// grasps.
+// fingertip depth. Each G_i is smoothed (a Gaussian approximated by three box filters), local
+// maxima above min_score become grasps.
 //
 // Two implementations give the same G_i bit for bit (a test checks this):
 //   - Method::MinFilter (default, fast): per rotation, a min filter of the depth image over the
