@@ -103,8 +103,8 @@ int main(int argc, char** argv) {
   app.add_option("--db-xyz", db.xyz_resolution, "in-memory voxel size [m]")->capture_default_str();
   app.add_option("--db-rpy", db.rpy_resolution, "in-memory voxel angle [rad]")
       ->capture_default_str();
-  app.add_option("--ik", ik_name, "query, query_neighbourhood, query_filtered or kdl")
-      ->check(CLI::IsMember({"query", "query_neighbourhood", "query_filtered", "kdl"}))
+  app.add_option("--ik", ik_name, "query, query_neighbourhood, query_filtered, query_refined or kdl")
+      ->check(CLI::IsMember({"query", "query_neighbourhood", "query_filtered", "query_refined", "kdl"}))
       ->capture_default_str();
   app.add_option("--grid-step", grid_step, "base grid step [m]")->capture_default_str();
   app.add_option("--threads", threads, "region threads (0: all cores)")->capture_default_str();

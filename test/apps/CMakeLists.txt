@@ -5,3 +5,9 @@ baseplan_add_test(test_reachability_apps SOURCES test_reachability_apps.cpp app_
 target_compile_definitions(test_reachability_apps PRIVATE
   BUILD_DB_APP="$<TARGET_FILE:build_reachability_db>"
   QUERY_APP="$<TARGET_FILE:query_reachability>")
+baseplan_add_test(test_plan_apps SOURCES test_plan_apps.cpp app_runner.cpp
+                  LIBS baseplan::core nlohmann_json::nlohmann_json)
+target_compile_definitions(test_plan_apps PRIVATE
+  PLAN_APP="$<TARGET_FILE:plan_scenario>"
+  TRAY_DESIGN_APP="$<TARGET_FILE:tray_design>")
+add_dependencies(test_plan_apps plan_scenario tray_design)

@@ -19,6 +19,7 @@
 #include "baseplan/plan/inscribed_circle.h"
 #include "baseplan/reach/db_ik_query.h"
 #include "baseplan/region/filtered_ik.h"
+#include "baseplan/region/refined_ik.h"
 
 namespace baseplan::plan {
 
@@ -77,6 +78,8 @@ const char* toString(RegionIk ik) {
       return "query_neighbourhood";
     case RegionIk::kQueryFiltered:
       return "query_filtered";
+    case RegionIk::kQueryRefined:
+      return "query_refined";
     case RegionIk::kKdl:
       return "kdl";
   }
@@ -84,11 +87,11 @@ const char* toString(RegionIk ik) {
 }
 
 RegionIk regionIkFromString(const std::string& name) {
-  for (RegionIk ik :
-       {RegionIk::kQuery, RegionIk::kQueryNeighbourhood, RegionIk::kQueryFiltered, RegionIk::kKdl})
+  for (RegionIk ik : {RegionIk::kQuery, RegionIk::kQueryNeighbourhood, RegionIk::kQueryFiltered,
+                      RegionIk::kQueryRefined, RegionIk::kKdl})
     if (name == toString(ik)) return ik;
   throw InputError::field("regionIkFromString", "ik",
-                          "query, query_neighbourhood, query_filtered or kdl", name);
+                          "query, query_neighbourhood, query_filtered, query_refined or kdl", name);
 }
 
 std::string DatabaseOptions::validate() const {
@@ -132,6 +135,13 @@ ScenarioRegionContext::ScenarioRegionContext(const scene::Scenario& scenario,
     case RegionIk::kQueryNeighbourhood:
       solvers_.push_back(std::make_unique<reach::DbIkQuery>(resources_.db, true));
       break;
+    case RegionIk::kQueryRefined:
+      solvers_.push_back(std::make_unique<reach::DbIkQuery>(resources_.db, false));
+      solvers_.push_back(std::make_unique<reach::DbIkQuery>(
+          resources_.db, reach::DbIkQuery::Voxels::kFaceNeighbours));
+      solvers_.push_back(std::make_unique<region::RefinedIk>(
+          *solvers_[0], resources_.model, region::RefinedIkOptions{}, solvers_[1].get()));
+      break;
     case RegionIk::kQueryFiltered: {
       solvers_.push_back(std::make_unique<reach::DbIkQuery>(resources_.db, true));
       const auto& vg = resources_.db->voxelGrid();
@@ -161,8 +171,8 @@ ScenarioRegionContext::~ScenarioRegionContext() = default;
 void ScenarioRegionContext::setGrasps(std::vector<grasp::GraspSet> grasps) {
   if (static_cast<int>(grasps.size()) != scenario_.objectCount())
     throw InputError("ScenarioRegionContext::setGrasps: expected " +
-                     std::to_string(scenario_.objectCount()) + " grasp sets (one per object), got " +
-                     std::to_string(grasps.size()));
+                     std::to_string(scenario_.objectCount()) +
+                     " grasp sets (one per object), got " + std::to_string(grasps.size()));
   problem_.grasps = std::move(grasps);
 }
 
@@ -255,9 +265,15 @@ std::vector<Eigen::Vector2d> octomapFloorPoints(const std::string& path, double 
     if (!tree.isNodeOccupied(*it)) continue;
     const double size = it.getSize();
     const octomap::point3d c = it.getCoordinate();
-    if (c.z() + 0.5 * size < min_z || c.z() - 0.5 * size > max_z) continue;
-    // A pruned leaf covers size/res cells per axis: project every covered column.
+    // A pruned leaf covers n = size/res voxels per axis: it counts when one of its voxel layers
+    // has its centre in [min_z, max_z], and it projects to every column it covers.
     const int n = std::max(1, static_cast<int>(std::lround(size / res)));
+    bool in_range = false;
+    for (int k = 0; k < n && !in_range; ++k) {
+      const double z = c.z() - 0.5 * size + (k + 0.5) * res;
+      in_range = z >= min_z && z <= max_z;
+    }
+    if (!in_range) continue;
     for (int i = 0; i < n; ++i)
       for (int j = 0; j < n; ++j) {
         const double x = c.x() - 0.5 * size + (i + 0.5) * res;

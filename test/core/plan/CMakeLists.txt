@@ -11,3 +11,4 @@ baseplan_add_test(test_plan_execution_check SOURCES test_execution_check.cpp LIB
 baseplan_add_test(test_plan_writer SOURCES test_plan_writer.cpp
                   LIBS baseplan::core nlohmann_json::nlohmann_json ${OpenCV_LIBS})
 baseplan_add_test(test_plan_spacing_sweep SOURCES test_spacing_sweep.cpp LIBS baseplan::core)
+baseplan_add_test(test_plan_scenario_planning SOURCES test_scenario_planning.cpp LIBS baseplan::core)

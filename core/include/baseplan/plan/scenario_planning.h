@@ -38,7 +38,8 @@ enum class RegionIk {
   kQuery,               ///< reach::DbIkQuery: the configurations of the grasp's voxel
   kQueryNeighbourhood,  ///< DbIkQuery over the voxel and its 3^6 - 1 neighbours
   kQueryFiltered,       ///< the neighbourhood, keeping configurations within one voxel size
-  kKdl                  ///< KDL LMA, only where the neighbourhood is non-empty
+  kQueryRefined,  ///< the voxel's configurations refined to the exact grasp (region/refined_ik.h)
+  kKdl            ///< KDL LMA, only where the neighbourhood is non-empty
 };
 const char* toString(RegionIk ik);
 /// Parses "query", "query_neighbourhood", "query_filtered", "kdl"; throws InputError otherwise.
@@ -120,8 +121,9 @@ struct ScenarioFloorOptions {
 /// footprint of their bounding box) and, optionally, trays.
 FloorFootprint scenarioFootprint(const scene::Scenario& scenario,
                                  const ScenarioFloorOptions& options = {});
-/// Occupied leaf centres of an OctoMap .bt file with min_z <= z <= max_z, projected to xy (one
-/// point per occupied xy column cell). Throws InputError when the file cannot be read.
+/// Occupied leaves of an OctoMap .bt file whose centre z is in [min_z, max_z], projected to xy
+/// (one point per occupied xy column at the tree's resolution; pruned leaves cover several). Throws
+/// InputError when the file cannot be read.
 std::vector<Eigen::Vector2d> octomapFloorPoints(const std::string& path, double min_z,
                                                 double max_z);
 /// The floor map covering the grid, start/goal and the footprint, grown by options.margin.

@@ -1,0 +1,185 @@
+// plan_scenario and tray_design, end to end on a small bench scenario with a coarse database built
+// here (joint step 0.6 rad, voxels 0.2 m / 0.5 rad) and a 0.05 m base grid.
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "app_runner.h"
+#include "baseplan/reach/reachability_db.h"
+#include "baseplan/robot/robot_model.h"
+#include "test_utils/test_paths.h"
+
+namespace baseplan::test {
+namespace {
+
+using nlohmann::json;
+
+std::string trayYaml(const std::string& id, double y, double z = 0.56) {
+  std::string s = "  - id: " + id + "\n    pose: [0.62, " + std::to_string(y) + ", " +
+                  std::to_string(z) + ", 0, 0, -1.5707963267948966]\n    objects:\n";
+  s += "      - {id: o1, pose: [-0.08, 0.0, 0.025], size: [0.04, 0.06, 0.05]}\n";
+  s += "      - {id: o2, pose: [0.08, 0.0, 0.025], size: [0.04, 0.06, 0.05]}\n";
+  return s;
+}
+
+// Three trays on a bench: 1 and 2 are 0.5 m apart, 3 is 3.75 m further (beyond the coarse
+// database's inflated reach from any stop that serves 1 or 2).
+std::string scenarioYaml(bool unreachable = false) {
+  std::string s =
+      "name: small_row\nrobot:\n  urdf: " + sourcePath("data/robots/fetch/fetch.urdf") +
+      "\n  allowed_collisions: " + sourcePath("data/robots/fetch/allowed_collisions.yaml") +
+      "\n  torso_height: 0.0\n"
+      "grasps: {max_opening: 0.1, clearance: 0.01, depth: 0.02, top_down: true, "
+      "yaw_count: 1, side: false, max_grasps: 1}\n"
+      "tables:\n  - {id: bench, pose: [0.75, 1.5, 0.55], size: [0.6, 8.0], leg: 0}\n";
+  if (unreachable) {
+    // A tray on a 2.5 m high shelf-top: out of reach from every base position.
+    s += "  - {id: high, pose: [0.75, -0.5, 2.50], size: [0.6, 0.6], leg: 0}\ntrays:\n";
+    s += trayYaml("tray1", -0.5, 2.51);
+  } else {
+    s += "trays:\n" + trayYaml("tray1", -0.25) + trayYaml("tray2", 0.25) + trayYaml("tray3", 4.0);
+  }
+  s += "start: [-0.5, -1.0, 0.0]\ngoal: [-0.5, 4.5, 0.0]\nsigma: 0.05\n";
+  return s;
+}
+
+class PlanApps : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = makeTempDir("baseplan_plan_apps");
+    db_ = dir_ + "/coarse.bpdb";
+    const auto model = robot::RobotModel::fromUrdfFile(sourcePath("data/robots/fetch/fetch.urdf"));
+    reach::DbBuildOptions o;
+    o.joint_step = 0.6;
+    o.voxels.xyz_resolution = 0.2;
+    o.voxels.rpy_resolution = 0.5;
+    reach::ReachabilityDb::build(model, o)->save(db_);
+    std::ofstream(dir_ + "/small.yaml") << scenarioYaml();
+    std::ofstream(dir_ + "/unreachable.yaml") << scenarioYaml(true);
+  }
+  static void TearDownTestSuite() { std::filesystem::remove_all(dir_); }
+  static std::string plan(const std::string& scenario, const std::string& args) {
+    return std::string(PLAN_APP) + " --scenario " + shellQuote(dir_ + "/" + scenario) + " --db " +
+           shellQuote(db_) + " --ik query_neighbourhood --grid-step 0.05 " + args;
+  }
+  static std::string dir_, db_;
+};
+std::string PlanApps::dir_, PlanApps::db_;
+
+TEST_F(PlanApps, PlanCoversEveryTrayOnceFromInsideItsIntersection) {
+  const std::string out = dir_ + "/all";
+  const AppRun run = runApp(plan("small.yaml", "--scheme all --monte-carlo 20 --out " + out));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_THAT(run.err, ::testing::HasSubstr("regions:"));
+  // Last line: the stage timings.
+  const json t = json::parse(run.lastLine());
+  for (const char* k : {"regions_s", "explore_intersections_s", "robust_positions_s",
+                        "stop_selection_s", "shortest_path_s"})
+    EXPECT_GE(t.at(k).get<double>(), 0.0) << k;
+  EXPECT_TRUE(std::filesystem::file_size(out + "/plan.png") > 100);
+  std::ifstream in(out + "/plan.json");
+  const json p = json::parse(in);
+  EXPECT_EQ(p.at("scheme"), "Reg/ALL");
+  const auto& grid = p.at("grid");
+  const double ox = grid.at("origin")[0], oy = grid.at("origin")[1], step = grid.at("step");
+  const int nx = grid.at("nx");
+  std::map<int, std::set<int>> masks;  // tray index -> member cells
+  for (const auto& m : p.at("round0_tray_masks"))
+    masks[m.at("tray").get<int>()] = m.at("cells").get<std::set<int>>();
+  ASSERT_EQ(masks.size(), 3u);
+  // Every target tray served exactly once; each stop's centre is a member of every served tray's
+  // region, and at least sigma (0.05) deep: its neighbours one radius away in x and y are members.
+  std::multiset<std::string> served;
+  const auto stops = p.at("stops");
+  ASSERT_GE(stops.size(), 2u);
+  for (const auto& s : stops) {
+    const double x = s.at("position")[0], y = s.at("position")[1];
+    const double r = s.at("inscribed_radius");
+    EXPECT_GE(r, 0.05);
+    const auto cell = [&](double px, double py) {
+      return static_cast<int>(std::lround((py - oy) / step)) * nx +
+             static_cast<int>(std::lround((px - ox) / step));
+    };
+    for (std::size_t k = 0; k < s.at("trays").size(); ++k) {
+      const int tray = s.at("trays")[k];
+      served.insert(s.at("tray_ids")[k].get<std::string>());
+      EXPECT_EQ(s.at("object_ids")[k], json({"o1", "o2"}));
+      const auto& m = masks.at(tray);
+      EXPECT_TRUE(m.count(cell(x, y))) << "stop outside tray " << tray;
+      for (const auto& d : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}})
+        EXPECT_TRUE(m.count(cell(x + d.first * (r - 1e-9), y + d.second * (r - 1e-9))));
+    }
+  }
+  EXPECT_EQ(served, (std::multiset<std::string>{"tray1", "tray2", "tray3"}));
+  // Trays 1 and 2 (0.5 m apart) share a stop, tray 3 has its own: two stops.
+  EXPECT_EQ(stops.size(), 2u);
+  // The route: start -> stops -> goal; its length is the polyline's.
+  const auto poly = p.at("plan").at("polyline");
+  EXPECT_NEAR(poly.front()[0].get<double>(), -0.5, 1e-9);
+  EXPECT_NEAR(poly.back()[1].get<double>(), 4.5, 1e-9);
+  double len = 0;
+  for (std::size_t i = 0; i + 1 < poly.size(); ++i)
+    len += std::hypot(poly[i + 1][0].get<double>() - poly[i][0].get<double>(),
+                      poly[i + 1][1].get<double>() - poly[i][1].get<double>());
+  EXPECT_NEAR(p.at("route_length").get<double>(), len, 1e-6);
+  // Monte Carlo: the off-grid test agrees with the region at the planned centres.
+  const auto& mc = p.at("monte_carlo").at(0);
+  EXPECT_EQ(mc.at("trials"), 20);
+  for (const auto& s : mc.at("stops")) EXPECT_TRUE(s.at("centre_ok_without_error").get<bool>());
+}
+
+TEST_F(PlanApps, UpdateTPlansOneRoundPerObject) {
+  const AppRun run = runApp(plan("small.yaml", "--scheme updateT --out " + dir_ + "/t"));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  std::ifstream in(dir_ + "/t/plan.json");
+  const json p = json::parse(in);
+  EXPECT_EQ(p.at("scheme"), "Reg/updateT");
+  ASSERT_EQ(p.at("rounds").size(), 2u);
+  for (const auto& r : p.at("rounds")) {
+    const int round = r.at("round");
+    for (const auto& s : r.at("plan").at("stops"))
+      for (const auto& objs : s.at("object_ids"))  // identity pairing order: o1, then o2
+        EXPECT_EQ(objs, json({round == 0 ? "o1" : "o2"}));
+  }
+}
+
+TEST_F(PlanApps, ExitCodes) {
+  EXPECT_EQ(runApp(std::string(PLAN_APP) + " --help").exit_code, 0);
+  EXPECT_EQ(runApp(std::string(PLAN_APP)).exit_code, 2);  // --scenario and --out missing
+  EXPECT_EQ(runApp(plan("small.yaml", "--scheme best --out " + dir_ + "/x")).exit_code, 2);
+  EXPECT_EQ(runApp(plan("small.yaml", "--grid-step -1 --out " + dir_ + "/x")).exit_code, 2);
+  const AppRun missing = runApp(plan("missing.yaml", "--out " + dir_ + "/x"));
+  EXPECT_EQ(missing.exit_code, 3);
+  EXPECT_THAT(missing.err, ::testing::HasSubstr("error:"));
+  const AppRun nodb =
+      runApp(std::string(PLAN_APP) + " --scenario " + shellQuote(dir_ + "/small.yaml") + " --db " +
+             shellQuote(dir_ + "/nothing.bpdb") + " --out " + dir_ + "/x");
+  EXPECT_EQ(nodb.exit_code, 3);
+  const AppRun none = runApp(plan("unreachable.yaml", "--out " + dir_ + "/u"));
+  EXPECT_EQ(none.exit_code, 4) << none.err;
+  EXPECT_EQ(runApp(std::string(TRAY_DESIGN_APP) + " --scenario x --step 0").exit_code, 2);
+}
+
+TEST_F(PlanApps, TrayDesignFindsTheLargestRobustSpacing) {
+  const AppRun run = runApp(std::string(TRAY_DESIGN_APP) + " --scenario " +
+                            shellQuote(dir_ + "/small.yaml") + " --db " + shellQuote(db_) +
+                            " --tray tray1 --ik query_neighbourhood --grid-step 0.05 --from 0.5 "
+                            "--to 2.5 --step 2.0");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const json j = json::parse(run.lastLine());
+  ASSERT_EQ(j.at("rows").size(), 2u);
+  const auto& near = j.at("rows")[0];
+  const auto& far = j.at("rows")[1];
+  EXPECT_GE(near.at("radius").get<double>(), 0.05);
+  EXPECT_EQ(far.at("cells_both"), 0);
+  EXPECT_DOUBLE_EQ(j.at("largest_spacing").get<double>(), 0.5);
+}
+
+}  // namespace
+}  // namespace baseplan::test
