@@ -51,22 +51,6 @@ json planJson(const bp::plan::Plan& plan, const bp::scene::Scenario& sc) {
   return j;
 }
 
-// Round 0's tray masks under the scheme (what round 0 plans with).
-std::vector<bp::plan::TrayRegion> roundZeroMasks(const bp::plan::ScenarioPlan& sp) {
-  std::vector<bp::plan::TrayRegion> out;
-  for (const auto& t : sp.trays) {
-    bp::region::RegionMask m;
-    if (sp.scheme.scheme == bp::plan::Scheme::kRegUpdateT) {
-      m = t.object_masks.at(t.pick_order.empty() ? 0 : t.pick_order[0]);
-    } else {
-      m = t.object_masks.at(0);
-      for (const auto& o : t.object_masks) m &= o;
-    }
-    out.push_back({t.tray_id, m});
-  }
-  return out;
-}
-
 const char* statusName(bp::plan::SchemeResult::Status s) {
   switch (s) {
     case bp::plan::SchemeResult::Status::kOk:
@@ -103,8 +87,10 @@ int main(int argc, char** argv) {
   app.add_option("--db-xyz", db.xyz_resolution, "in-memory voxel size [m]")->capture_default_str();
   app.add_option("--db-rpy", db.rpy_resolution, "in-memory voxel angle [rad]")
       ->capture_default_str();
-  app.add_option("--ik", ik_name, "query, query_neighbourhood, query_filtered, query_refined or kdl")
-      ->check(CLI::IsMember({"query", "query_neighbourhood", "query_filtered", "query_refined", "kdl"}))
+  app.add_option("--ik", ik_name,
+                 "query, query_neighbourhood, query_filtered, query_refined or kdl")
+      ->check(
+          CLI::IsMember({"query", "query_neighbourhood", "query_filtered", "query_refined", "kdl"}))
       ->capture_default_str();
   app.add_option("--grid-step", grid_step, "base grid step [m]")->capture_default_str();
   app.add_option("--threads", threads, "region threads (0: all cores)")->capture_default_str();
@@ -174,7 +160,7 @@ int main(int argc, char** argv) {
                    {"nx", regions.grid.nx},
                    {"ny", regions.grid.ny}};
     json tray_masks = json::array();
-    for (const auto& t : roundZeroMasks(sp))
+    for (const auto& t : bp::plan::roundTrayMasks(sp, 0))
       tray_masks.push_back({{"tray", t.tray_id},
                             {"name", scenario.trays.at(t.tray_id).id},
                             {"cells", cellList(t.mask)}});
@@ -239,14 +225,23 @@ int main(int argc, char** argv) {
 
     json comparison = json::object();
     if (compare) {
+      // The stops of this run's round 0 as a fixed partition: every scheme's rounds measured on it.
+      std::vector<std::vector<int>> partition;
+      for (const auto& stop : res.rounds[0].plan.stops) partition.push_back(stop.trays);
       for (const char* name : {"all", "updateR", "updateT"}) {
         bp::plan::ScenarioPlanOptions co = po;
         co.scheme = bp::plan::regularSchemeFromString(name);
         const bp::plan::ScenarioPlan c = bp::plan::planScenario(scenario, regions, co);
         json stops_per_round = json::array();
         for (const auto& r : c.scheme.rounds) stops_per_round.push_back(r.plan.stops.size());
+        double fixed = 0;
+        for (const auto& r : c.scheme.rounds)
+          fixed += bp::plan::partitionRobustness(regions.grid, bp::plan::roundTrayMasks(c, r.round),
+                                                 partition);
+        if (!c.scheme.rounds.empty()) fixed /= c.scheme.rounds.size();
         comparison[bp::plan::toString(co.scheme)] = {
             {"average_robustness", c.scheme.average_robustness},
+            {"fixed_partition_robustness", fixed},
             {"status", statusName(c.scheme.status)},
             {"stops_per_round", stops_per_round}};
       }
@@ -256,7 +251,7 @@ int main(int argc, char** argv) {
 
     std::filesystem::create_directories(out_dir);
     bp::plan::writeFileAtomic(out_dir + "/plan.json", out.dump(2) + "\n");
-    bp::plan::writeTopViewPng(out_dir + "/plan.png", regions.grid, roundZeroMasks(sp),
+    bp::plan::writeTopViewPng(out_dir + "/plan.png", regions.grid, bp::plan::roundTrayMasks(sp, 0),
                               res.rounds[0].plan);
     std::cerr << "wrote " << out_dir << "/plan.json and plan.png\n";
 

@@ -446,6 +446,53 @@ Plan withScenarioObjectIndices(const Plan& plan, const std::vector<RegularTray>&
   return out;
 }
 
+std::vector<TrayRegion> roundTrayMasks(const ScenarioPlan& plan, int round) {
+  if (round < 0) throw InputError::field("roundTrayMasks", "round", ">= 0", std::to_string(round));
+  std::vector<TrayRegion> out;
+  for (const auto& t : plan.trays) {
+    std::vector<int> order = t.pick_order;
+    if (order.empty())
+      for (int j = 0; j < static_cast<int>(t.object_masks.size()); ++j) order.push_back(j);
+    std::vector<int> objs;
+    switch (plan.scheme.scheme) {
+      case Scheme::kRegUpdateR:
+        objs.assign(order.begin() + std::min<std::size_t>(round, order.size()), order.end());
+        break;
+      case Scheme::kRegUpdateT:
+        if (round < static_cast<int>(order.size())) objs = {order[round]};
+        break;
+      default:
+        objs = order;
+    }
+    if (objs.empty()) continue;
+    region::RegionMask m = t.object_masks.at(objs[0]);
+    for (int j : objs) m &= t.object_masks.at(j);
+    out.push_back({t.tray_id, m});
+  }
+  return out;
+}
+
+double partitionRobustness(const region::BaseGrid& grid, const std::vector<TrayRegion>& masks,
+                           const std::vector<std::vector<int>>& partition) {
+  double sum = 0;
+  int groups = 0;
+  for (const auto& group : partition) {
+    region::RegionMask m(grid.size(), true);
+    bool any = false;
+    for (int id : group)
+      for (const auto& t : masks)
+        if (t.tray_id == id) {
+          m &= t.mask;
+          any = true;
+        }
+    if (!any) continue;
+    const InscribedCircle c = inscribedCircle(grid, m);
+    sum += c.found ? c.radius : 0.0;
+    ++groups;
+  }
+  return groups ? sum / groups : 0.0;
+}
+
 std::vector<TrayRegion> planTrayRegions(const region::RegionSet& regions) {
   std::vector<TrayRegion> out;
   for (const auto& t : regions.trays) out.push_back({t.tray, t.mask});

@@ -169,6 +169,31 @@ TEST(ScenarioPlanning, UpdateSchemesUseTheObjectMasksAndThePairingOrder) {
   EXPECT_EQ(regularSchemeFromString("UPDATER"), Scheme::kRegUpdateR);
 }
 
+TEST(ScenarioPlanning, PartitionRobustnessOfHandMadeSquares) {
+  // 21 x 21 cells of 0.1 m. Tray 1: columns 0..10, tray 2: columns 6..20, tray 3: all. The AND of
+  // 1 and 2 is columns 6..10 (5 wide): the centre column is 3 cells from the first non-member,
+  // radius 0.1 * (3 - 1/2) = 0.25. Tray 3 alone: 11 cells to the grid edge (outside counts as
+  // non-member), radius 0.1 * (11 - 1/2) = 1.05. Mean of the two groups: 0.65.
+  region::BaseGrid g;
+  g.step = 0.1;
+  g.nx = g.ny = 21;
+  std::vector<TrayRegion> masks(3);
+  for (int t = 0; t < 3; ++t) {
+    masks[t].tray_id = t + 1;
+    masks[t].mask = region::RegionMask(g.size());
+  }
+  for (int c = 0; c < g.size(); ++c) {
+    if (g.ix(c) <= 10) masks[0].mask.set(c);
+    if (g.ix(c) >= 6) masks[1].mask.set(c);
+    masks[2].mask.set(c);
+  }
+  EXPECT_NEAR(partitionRobustness(g, masks, {{1, 2}, {3}}), 0.5 * (0.25 + 1.05), 1e-9);
+  // A group of absent trays is skipped; a disjoint pair counts 0.
+  EXPECT_NEAR(partitionRobustness(g, masks, {{1, 2}, {7}}), 0.25, 1e-9);
+  masks[1].mask = region::RegionMask(g.size());
+  EXPECT_NEAR(partitionRobustness(g, masks, {{1, 2}}), 0.0, 1e-12);
+}
+
 TEST(ScenarioPlanning, OffGridPredicateAgreesWithTheRegionAtCellCentres) {
   const scene::Scenario s = benchScenario({0.0});
   const ScenarioRegionContext ctx(s, resources(), RegionIk::kQueryNeighbourhood);

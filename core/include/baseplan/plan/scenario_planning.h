@@ -182,6 +182,19 @@ ScenarioPlan planScenario(const scene::Scenario& scenario, const region::RegionS
 Plan withScenarioObjectIndices(const Plan& plan, const std::vector<RegularTray>& trays,
                                const std::vector<std::vector<int>>& object_index);
 
+/// The tray masks that round `round` of the plan's scheme plans with (ALL: AND of every object;
+/// updateR: AND of the objects still in the tray, pick_order[round..]; updateT: the round's target
+/// object). A tray whose pick order is exhausted by `round` is left out. Throws InputError for a
+/// negative round.
+std::vector<TrayRegion> roundTrayMasks(const ScenarioPlan& plan, int round);
+
+/// Mean over the groups of a fixed partition (tray ids per stop, e.g. Reg/ALL's stops) of the
+/// inscribed radius of the AND of the groups' masks [m] (0 for an empty AND; groups whose trays
+/// are all absent from `masks` are skipped). Measures how a scheme's masks widen the same stops,
+/// independently of the stop selection (which may merge more trays into fewer, thinner stops).
+double partitionRobustness(const region::BaseGrid& grid, const std::vector<TrayRegion>& masks,
+                           const std::vector<std::vector<int>>& partition);
+
 /// plan/plan_writer's tray regions (id = Scenario::trays index) of the computed trays.
 std::vector<TrayRegion> planTrayRegions(const region::RegionSet& regions);
 
