@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 import baseplan
-from baseplan import ik, reach, region, robot, scene
+from baseplan import ik, plan, reach, region, robot, scene
 from conftest import COARSE, ROOT, app_path, run_app
 
 POSES = [
@@ -120,3 +120,67 @@ def test_regions_equal_compute_regions(app_db, tmp_path):
     mine = json.loads(region.regions_json(regions, sc))
     for key in ("grid", "trays", "objects", "status", "message"):
         assert mine[key] == doc[key]
+
+
+@pytest.mark.parametrize("scheme", ["all", "updateR"])
+def test_plan_equals_plan_scenario(app_db, tmp_path, scheme):
+    """The whole pipeline from Python (regions, floor map, scheme) equals plan_scenario's plan."""
+    path, _ = app_db
+    scenario_path = ROOT / "data" / "scenarios" / "paper_exp1.yaml"
+    app = app_path("plan_scenario")
+    out_dir = tmp_path / "plan"
+    sigma = 0.05
+    proc = subprocess.run(
+        [str(app), "--scenario", str(scenario_path), "--db", str(path), "--grid-step", "0.05",
+         "--ik", "query_neighbourhood", "--scheme", scheme, "--sigma", str(sigma),
+         "--out", str(out_dir)],
+        capture_output=True, text=True, timeout=300, cwd=str(ROOT),
+    )
+    assert proc.returncode in (0, 4), proc.stderr
+    doc = json.loads((out_dir / "plan.json").read_text())
+
+    sc = scene.load_scenario(str(scenario_path))
+    db_options = plan.DatabaseOptions()
+    db_options.path = str(path)
+    ctx = plan.ScenarioRegionContext(sc, plan.load_planning_resources(sc, db_options),
+                                     plan.RegionIk.QUERY_NEIGHBOURHOOD)
+    ro = region.RegionOptions()
+    ro.grid_step = 0.05
+    ro.trays = sc.target_tray_indices()
+    regions = ctx.compute(ro)
+    po = plan.ScenarioPlanOptions()
+    po.scheme = plan.regular_scheme_from_string(scheme)
+    po.sigma = sigma
+    sp = plan.plan_scenario(sc, regions, po)
+    res = sp.scheme
+
+    g = regions.grid
+    assert doc["grid"]["nx"] == g.nx and doc["grid"]["ny"] == g.ny
+    assert doc["grid"]["origin"] == pytest.approx([g.origin_x, g.origin_y])
+    assert doc["average_robustness"] == pytest.approx(res.average_robustness, abs=1e-12)
+    assert doc["static"] == res.static_plan
+    kept = [r for r in res.rounds if not (res.static_plan and r.round > 0)]
+    assert len(doc["rounds"]) == len(kept)
+    for r_doc, r in zip(doc["rounds"], kept):
+        mine = json.loads(plan.plan_to_json(
+            plan.with_scenario_object_indices(r.plan, sp.trays, sp.object_index), -1))
+        theirs = r_doc["plan"]
+        for key in ("status", "route_exact", "min_stops"):
+            assert theirs[key] == mine[key]
+        for key in ("start", "goal", "polyline", "route_length"):
+            np.testing.assert_allclose(np.array(theirs[key]), np.array(mine[key]), atol=1e-12)
+        assert [(t["id"], t["status"]) for t in theirs["trays"]] == [
+            (t["id"], t["status"]) for t in mine["trays"]]
+        assert len(theirs["stops"]) == len(mine["stops"])
+        for s_doc, s in zip(theirs["stops"], mine["stops"]):
+            assert s_doc["trays"] == s["trays"] and s_doc["objects"] == s["objects"]
+            assert s_doc["position"] == pytest.approx(s["position"], abs=1e-12)
+            assert s_doc["inscribed_radius"] == pytest.approx(s["inscribed_radius"], abs=1e-12)
+    # round 0's tray masks as listed cells
+    for t_doc, t in zip(doc["round0_tray_masks"], sp.trays):
+        assert t_doc["tray"] == t.tray_id
+        if res.scheme == plan.Scheme.REG_ALL:
+            both = np.ones(g.size(), np.uint8)
+            for m in t.object_masks:
+                both &= m
+            assert t_doc["cells"] == np.flatnonzero(both).tolist()

@@ -13,6 +13,7 @@
 #include "baseplan/plan/plan.h"
 #include "baseplan/plan/plan_writer.h"
 #include "baseplan/plan/route.h"
+#include "baseplan/plan/scenario_planning.h"
 #include "baseplan/plan/stop_selection.h"
 #include "baseplan/plan/update_schemes.h"
 
@@ -483,6 +484,104 @@ void bindWriters(py::module_& m) {
         "Writes the top view PNG atomically.");
 }
 
+void bindScenarioPlanning(py::module_& m) {
+  py::enum_<RegionIk>(m, "RegionIk", "IK used by the region computation (compute_regions --ik).")
+      .value("QUERY", RegionIk::kQuery)
+      .value("QUERY_NEIGHBOURHOOD", RegionIk::kQueryNeighbourhood)
+      .value("QUERY_FILTERED", RegionIk::kQueryFiltered)
+      .value("KDL", RegionIk::kKdl);
+  py::class_<DatabaseOptions>(m, "DatabaseOptions",
+                              "Database file to load, or the coarse in-memory one to build.")
+      .def(py::init<>())
+      .def_readwrite("path", &DatabaseOptions::path, "file; empty: build in memory")
+      .def_readwrite("joint_step", &DatabaseOptions::joint_step, "[rad]")
+      .def_readwrite("xyz_resolution", &DatabaseOptions::xyz_resolution, "[m]")
+      .def_readwrite("rpy_resolution", &DatabaseOptions::rpy_resolution, "[rad]")
+      .def_readwrite("kdl_attempts", &DatabaseOptions::kdl_attempts, "KDL solves per grasp");
+  py::class_<PlanningResources>(m, "PlanningResources", "The scenario's robot model and database.")
+      .def_property_readonly(
+          "model",
+          [](const PlanningResources& r) {
+            return std::const_pointer_cast<robot::RobotModel>(r.model);
+          },
+          "the robot model")
+      .def_property_readonly(
+          "db",
+          [](const PlanningResources& r) {
+            return std::const_pointer_cast<reach::ReachabilityDb>(r.db);
+          },
+          "the reachability database");
+  m.def("load_planning_resources", &loadPlanningResources, py::arg("scenario"),
+        py::arg("options") = DatabaseOptions{},
+        "The scenario's robot (torso at its height) and database, loaded or built.");
+  py::class_<ScenarioRegionContext>(
+      m, "ScenarioRegionContext",
+      "Robot, database, collision scene and IK of a scenario: a complete region problem, as the "
+      "C++ apps build it.")
+      .def(py::init<const scene::Scenario&, const PlanningResources&, RegionIk, int>(),
+           py::arg("scenario"), py::arg("resources"), py::arg("ik") = RegionIk::kQuery,
+           py::arg("kdl_attempts") = 10)
+      .def("compute", &ScenarioRegionContext::compute, py::arg("options"),
+           py::call_guard<py::gil_scoped_release>(),
+           "compute_regions with reach_radius defaulted to the database's reach.")
+      .def("set_grasps", &ScenarioRegionContext::setGrasps, py::arg("grasps"),
+           "Replaces the model-based grasps (one GraspSet per global object index).");
+  py::class_<ScenarioFloorOptions>(m, "ScenarioFloorOptions", "Floor map of a scenario.")
+      .def(py::init<>())
+      .def_readwrite("map", &ScenarioFloorOptions::map, "FloorMapOptions")
+      .def_readwrite("octomap_min_z", &ScenarioFloorOptions::octomap_min_z, "[m]")
+      .def_readwrite("robot_height", &ScenarioFloorOptions::robot_height, "[m]")
+      .def_readwrite("margin", &ScenarioFloorOptions::margin, "[m]")
+      .def_readwrite("include_trays", &ScenarioFloorOptions::include_trays,
+                     "tray footprints are obstacles");
+  m.def("scenario_footprint", &scenarioFootprint, py::arg("scenario"),
+        py::arg("options") = ScenarioFloorOptions{}, "The scenario's obstacles on the floor.");
+  m.def("scenario_floor_map", &scenarioFloorMap, py::arg("scenario"), py::arg("grid"),
+        py::arg("options") = ScenarioFloorOptions{},
+        "FloorMap covering grid, start, goal and obstacles (inflated by the base radius).");
+  m.def("scenario_start", &scenarioStart, py::arg("scenario"), py::arg("grid"),
+        "Start (x, y) in Map [m] (default: the grid's (x_min, y_min) corner).");
+  m.def("scenario_goal", &scenarioGoal, py::arg("scenario"), py::arg("grid"),
+        "Goal (x, y) in Map [m] (default: the grid's (x_min, y_max) corner).");
+  m.def(
+      "regular_trays",
+      [](const scene::Scenario& s, const region::RegionSet& r) {
+        std::vector<std::vector<int>> idx;
+        auto t = regularTrays(s, r, &idx);
+        return std::make_pair(t, idx);
+      },
+      py::arg("scenario"), py::arg("regions"),
+      "(RegularTray list with tray_id = Scenario.trays index, object_index per tray).");
+  m.def("regular_scheme_from_string", &regularSchemeFromString, py::arg("name"),
+        "'all', 'updateR' or 'updateT' as a Scheme.");
+  py::class_<ScenarioPlanOptions>(m, "ScenarioPlanOptions", "Options of plan_scenario.")
+      .def(py::init<>())
+      .def_readwrite("scheme", &ScenarioPlanOptions::scheme, "regular schemes only")
+      .def_readwrite("sigma", &ScenarioPlanOptions::sigma, "[m]; < 0: the scenario's")
+      .def_readwrite("plan", &ScenarioPlanOptions::plan, "PlanOptions")
+      .def_readwrite("floor", &ScenarioPlanOptions::floor, "ScenarioFloorOptions")
+      .def_readwrite("straight_line", &ScenarioPlanOptions::straight_line,
+                     "straight-line distances instead of the floor map");
+  py::class_<ScenarioPlan>(m, "ScenarioPlan", "A scheme planned on a scenario's regions.")
+      .def_readonly("scheme", &ScenarioPlan::scheme, "SchemeResult")
+      .def_readonly("trays", &ScenarioPlan::trays, "RegularTray list as planned")
+      .def_readonly("object_index", &ScenarioPlan::object_index,
+                    "mask j of trays[t] is Tray.objects[object_index[t][j]]")
+      .def_readonly("floor", &ScenarioPlan::floor, "FloorMap or None")
+      .def_readonly("start", &ScenarioPlan::start, "Map [m]")
+      .def_readonly("goal", &ScenarioPlan::goal, "Map [m]")
+      .def_readonly("sigma", &ScenarioPlan::sigma, "[m]")
+      .def_readonly("floor_s", &ScenarioPlan::floor_s, "floor map time [s]");
+  m.def("plan_scenario", &planScenario, py::arg("scenario"), py::arg("regions"),
+        py::arg("options") = ScenarioPlanOptions{}, py::call_guard<py::gil_scoped_release>(),
+        "Plans the scheme on computed regions (the app plan_scenario's planning step).");
+  m.def("with_scenario_object_indices", &withScenarioObjectIndices, py::arg("plan"),
+        py::arg("trays"), py::arg("object_index"),
+        "The plan with stop objects as Tray.objects indices.");
+  m.def("plan_tray_regions", &planTrayRegions, py::arg("regions"),
+        "TrayRegion list (id = Scenario.trays index) of the computed trays.");
+}
+
 }  // namespace
 
 void bindPlan(py::module_& m) {
@@ -494,6 +593,7 @@ void bindPlan(py::module_& m) {
   bindSchemes(m);
   bindExecution(m);
   bindWriters(m);
+  bindScenarioPlanning(m);
 }
 
 }  // namespace baseplan::python
