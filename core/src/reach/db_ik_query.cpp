@@ -2,6 +2,19 @@
 
 namespace baseplan::reach {
 
+std::vector<ConfigIndex> DbIkQuery::candidates(const Eigen::Isometry3d& X_RootTip) const {
+  switch (voxels_) {
+    case Voxels::kFaceNeighbours:
+      return db_->queryFaceNeighbours(X_RootTip);
+    case Voxels::kNeighbourhood:
+      return db_->queryNeighbourhood(X_RootTip);
+    case Voxels::kVoxel:
+      break;
+  }
+  const ConfigSpan span = db_->query(X_RootTip);
+  return {span.begin(), span.end()};
+}
+
 bool DbIkQuery::forEachCandidate(
     const Eigen::Isometry3d& X_RootTip,
     const std::function<bool(const Eigen::VectorXd& q, std::uint32_t id)>& visit) const {
@@ -13,17 +26,17 @@ bool DbIkQuery::forEachCandidate(
     }
     return false;
   };
-  if (!neighbourhood_) {
+  if (voxels_ == Voxels::kVoxel) {  // no copy for the common case
     const ConfigSpan span = db_->query(X_RootTip);
     return visitAll(span.begin(), span.end());
   }
-  const std::vector<ConfigIndex> all = db_->queryNeighbourhood(X_RootTip);
+  const std::vector<ConfigIndex> all = candidates(X_RootTip);
   return visitAll(all.data(), all.data() + all.size());
 }
 
 bool DbIkQuery::mayHaveCandidates(const Eigen::Isometry3d& X_RootTip) const {
-  if (!neighbourhood_) return !db_->query(X_RootTip).empty();
-  return !db_->queryNeighbourhood(X_RootTip).empty();
+  if (voxels_ == Voxels::kVoxel) return !db_->query(X_RootTip).empty();
+  return !candidates(X_RootTip).empty();
 }
 
 }  // namespace baseplan::reach

@@ -238,6 +238,20 @@ std::vector<ConfigIndex> ReachabilityDb::queryNeighbourhood(
   return out;
 }
 
+std::vector<ConfigIndex> ReachabilityDb::queryFaceNeighbours(
+    const Eigen::Isometry3d& X_RootTip) const {
+  const VoxelCoords centre = voxels_.coordsOf(X_RootTip);
+  std::vector<ConfigIndex> out;
+  for (int d = 0; d < 6; ++d)
+    for (int step : {-1, 1}) {
+      VoxelCoords v = centre;
+      v.c[d] += step;
+      const ConfigSpan span = voxel(VoxelGrid::pack(v));
+      out.insert(out.end(), span.begin(), span.end());
+    }
+  return out;
+}
+
 std::vector<VoxelKey> ReachabilityDb::voxelKeys() const { return {keys_, keys_ + voxel_count_}; }
 
 void ReachabilityDb::computeExtents() {

@@ -4,4 +4,5 @@ target_sources(baseplan_core PRIVATE
   region_io.cpp
   filtered_ik.cpp
   random_bin_targets.cpp
+  refined_ik.cpp
 )

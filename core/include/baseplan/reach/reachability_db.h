@@ -89,6 +89,9 @@ class ReachabilityDb {
   ConfigSpan voxel(VoxelKey key) const;
   /// Configurations of the voxel of X_RootTip and its 3^6 - 1 neighbours (±1 in every coordinate).
   std::vector<ConfigIndex> queryNeighbourhood(const Eigen::Isometry3d& X_RootTip) const;
+  /// Configurations of the 12 voxels that share a face with the voxel of X_RootTip (±1 in exactly
+  /// one coordinate), not the voxel itself: the nearest neighbours, 12 look-ups instead of 728.
+  std::vector<ConfigIndex> queryFaceNeighbours(const Eigen::Isometry3d& X_RootTip) const;
 
   /// Joint values of a configuration (size armDof()).
   Eigen::VectorXd configuration(ConfigIndex index) const { return grid_.decode(index); }

@@ -1,0 +1,62 @@
+// RefinedIk: every offered configuration reaches the exact target (within the refinement's
+// tolerances), where the plain IK query's candidates are up to a voxel away.
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "baseplan/common/pose.h"
+#include "baseplan/reach/db_ik_query.h"
+#include "baseplan/region/refined_ik.h"
+#include "baseplan/robot/kinematics.h"
+#include "test_utils/test_paths.h"
+
+namespace baseplan::region {
+namespace {
+
+TEST(RefinedIk, OffersOnlyExactConfigurationsAndFallsBackToFaceNeighbours) {
+  const auto model =
+      robot::RobotModel::fromUrdfFile(test::sourcePath("data/robots/fetch/fetch.urdf"));
+  reach::DbBuildOptions options;
+  options.joint_step = 0.6;
+  options.voxels.xyz_resolution = 0.2;
+  options.voxels.rpy_resolution = 0.5;
+  const auto db = reach::ReachabilityDb::build(model, options);
+  const reach::DbIkQuery voxel(db), faces(db, reach::DbIkQuery::Voxels::kFaceNeighbours);
+  const RefinedIk refined(voxel, model, {}, &faces);
+
+  std::mt19937 rng(4);
+  const Eigen::VectorXd lo = model->armLower(), hi = model->armUpper();
+  int offered = 0, approximate_far = 0, from_fallback = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    Eigen::VectorXd q(7);
+    for (int j = 0; j < 7; ++j) q[j] = std::uniform_real_distribution<double>(lo[j], hi[j])(rng);
+    const Eigen::Isometry3d target = robot::tipPose(*model, q);
+    // The plain query's first candidate, for comparison.
+    voxel.forEachCandidate(target, [&](const Eigen::VectorXd& c, std::uint32_t) {
+      approximate_far +=
+          (robot::tipPose(*model, c).translation() - target.translation()).norm() > 0.01;
+      return true;
+    });
+    const bool voxel_empty = !voxel.mayHaveCandidates(target);
+    refined.forEachCandidate(target, [&](const Eigen::VectorXd& c, std::uint32_t id) {
+      const Eigen::Isometry3d X = robot::tipPose(*model, c);
+      EXPECT_LT((X.translation() - target.translation()).norm(), 5e-4);
+      EXPECT_LT(rotationDistance(X.linear(), target.linear()), 5e-3);
+      EXPECT_EQ(id, ik::kNoConfigId);
+      for (int j = 0; j < 7; ++j) {
+        EXPECT_GE(c[j], lo[j] - 1e-9);
+        EXPECT_LE(c[j], hi[j] + 1e-9);
+      }
+      ++offered;
+      from_fallback += voxel_empty;
+      return false;  // see every candidate
+    });
+  }
+  EXPECT_GT(offered, 60);          // several exact solutions per target on average
+  EXPECT_GT(approximate_far, 30);  // while raw candidates are centimetres off
+  EXPECT_GT(from_fallback, 0) << "no target exercised the face-neighbour fallback";
+}
+
+}  // namespace
+}  // namespace baseplan::region
