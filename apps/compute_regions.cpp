@@ -11,12 +11,9 @@
 
 #include "baseplan/common/error.h"
 #include "baseplan/ik/kdl_ik_solver.h"
-#include "baseplan/reach/db_ik_query.h"
-#include "baseplan/reach/reachability_db.h"
-#include "baseplan/region/filtered_ik.h"
+#include "baseplan/plan/scenario_planning.h"
 #include "baseplan/region/region_builder.h"
 #include "baseplan/region/region_io.h"
-#include "baseplan/scene/collision_scene.h"
 #include "baseplan/scene/scenario_loader.h"
 
 namespace bp = baseplan;
@@ -62,44 +59,28 @@ int main(int argc, char** argv) {
   try {
     const auto t0 = std::chrono::steady_clock::now();
     const bp::scene::Scenario scenario = bp::scene::loadScenario(scenario_path);
-    const auto model = bp::scene::loadScenarioRobot(scenario);
-    std::shared_ptr<const bp::reach::ReachabilityDb> db;
-    if (!db_path.empty()) {
-      std::cerr << "loading " << db_path << "\n";
-      db = bp::reach::ReachabilityDb::load(db_path, model);
-    } else {
-      bp::reach::DbBuildOptions o;
-      o.joint_step = db_step;
-      o.voxels.xyz_resolution = db_xyz;
-      o.voxels.rpy_resolution = db_rpy;
-      std::cerr << "building an in-memory database (step " << db_step << ")\n";
-      db = bp::reach::ReachabilityDb::build(model, o);
-    }
-    const auto checker = bp::scene::makeCollisionScene(model, scenario, db->jointGrid().size());
-    std::unique_ptr<bp::ik::IkSolver> ik;
-    std::unique_ptr<bp::ik::IkSolver> inner, kdl;
-    if (ik_name == "kdl") {
-      // KDL solves only where the database's voxel neighbourhood is non-empty.
-      kdl = std::make_unique<bp::ik::KdlIkSolver>(model, kdl_options);
-      inner = std::make_unique<bp::reach::DbIkQuery>(db, true);
-      ik = std::make_unique<bp::region::PrefilteredIk>(*kdl, *inner);
-    } else if (ik_name == "query") {
-      ik = std::make_unique<bp::reach::DbIkQuery>(db, neighbourhood);
-    } else {
-      // query_filtered: the voxel neighbourhood, keeping configurations within one voxel size.
-      inner = std::make_unique<bp::reach::DbIkQuery>(db, true);
-      ik = std::make_unique<bp::region::FilteredIk>(*inner, model, db->voxelGrid().xyz_resolution,
-                                                    db->voxelGrid().rpy_resolution);
-    }
-
-    bp::region::RegionProblem problem;
-    problem.scenario = &scenario;
-    problem.grasps = bp::region::modelBasedGrasps(scenario);
-    problem.ik = ik.get();
-    problem.checker = checker.get();
+    // Robot, database, collision scene and IK: shared with plan_scenario (scenario_planning.h).
+    bp::plan::DatabaseOptions db_options;
+    db_options.path = db_path;
+    db_options.joint_step = db_step;
+    db_options.xyz_resolution = db_xyz;
+    db_options.rpy_resolution = db_rpy;
+    db_options.kdl_attempts = kdl_options.max_attempts;
+    std::cerr << (db_path.empty()
+                      ? "building an in-memory database (step " + std::to_string(db_step) + ")\n"
+                      : "loading " + db_path + "\n");
+    const bp::plan::PlanningResources resources =
+        bp::plan::loadPlanningResources(scenario, db_options);
+    const bp::plan::RegionIk region_ik = ik_name == "kdl" ? bp::plan::RegionIk::kKdl
+                                         : ik_name == "query_filtered"
+                                             ? bp::plan::RegionIk::kQueryFiltered
+                                         : neighbourhood ? bp::plan::RegionIk::kQueryNeighbourhood
+                                                         : bp::plan::RegionIk::kQuery;
+    const bp::plan::ScenarioRegionContext context(scenario, resources, region_ik,
+                                                  db_options.kdl_attempts);
+    const bp::ik::IkSolver* ik = &context.ik();
     bp::region::RegionOptions options;
     options.grid_step = grid_step;
-    options.reach_radius = db->maxHorizontalReach();
     options.threads = threads;
     int last = -1;
     options.progress = [&](double f) {
@@ -107,7 +88,7 @@ int main(int argc, char** argv) {
       if (pct / 10 != last / 10) std::cerr << "regions: " << pct << "%\n";
       last = pct;
     };
-    const bp::region::RegionSet regions = bp::region::computeRegions(problem, options);
+    const bp::region::RegionSet regions = context.compute(options);
 
     std::filesystem::create_directories(out_dir);
     bp::region::writeRegionsJson(out_dir + "/regions.json", regions, scenario);
