@@ -21,7 +21,7 @@ def test_plan_demo_writes_its_plot(tmp_path, coarse_db_file):
          "--out", str(out)],
         capture_output=True, text=True, timeout=600, cwd=str(tmp_path),
     )
-    assert proc.returncode in (0, 4), proc.stdout + proc.stderr
+    assert proc.returncode == 0, proc.stdout + proc.stderr
     assert f"wrote {out}" in proc.stdout
     data = out.read_bytes()
     assert data[:8] == b"\x89PNG\r\n\x1a\n" and len(data) > 10000
@@ -29,5 +29,9 @@ def test_plan_demo_writes_its_plot(tmp_path, coarse_db_file):
 
     img = matplotlib.image.imread(str(out))
     assert img.shape[0] > 500 and img.shape[1] > 400
-    # the summary names the stops it drew
-    assert "stops" in proc.stdout
+    # the plan serves every target tray (1, 2, 4 of paper_exp1) at exactly one stop
+    served = []
+    for line in proc.stdout.splitlines():
+        if line.strip().startswith("stop ") and " trays " in line:
+            served += line.split(" trays ")[1].split(", inscribed")[0].split(", ")
+    assert sorted(served) == ["tray1", "tray2", "tray4"]
