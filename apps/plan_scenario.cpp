@@ -8,6 +8,7 @@
 // Parsing and printing only; the work is in baseplan::plan (scenario_planning.h) and region.
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <filesystem>
 #include <iostream>
@@ -69,7 +70,7 @@ int main(int argc, char** argv) {
   CLI::App app{"Plan the base stops of a scenario (regions -> intersections -> stops -> route)"};
   std::string scenario_path, out_dir, scheme_name = "all", ik_name = "query";
   double sigma = -1.0, grid_step = 0.02;
-  int monte_carlo = 0, threads = 0;
+  int monte_carlo = 0, threads = 0, repeat = 1;
   std::uint64_t seed = 1;
   bool straight = false, compare = false;
   bp::plan::DatabaseOptions db;
@@ -97,6 +98,9 @@ int main(int argc, char** argv) {
   app.add_option("--monte-carlo", monte_carlo,
                  "trials of the execution check (0: none); off-grid grasp test at each arrival")
       ->capture_default_str();
+  app.add_option("--repeat", repeat,
+                 "plan this many times on the same regions and report each stage's median time")
+      ->capture_default_str();
   app.add_option("--seed", seed, "Monte Carlo seed")->capture_default_str();
   app.add_flag("--straight-line", straight, "straight-line distances instead of the floor map");
   app.add_flag("--compare-schemes", compare,
@@ -108,7 +112,7 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
   }
-  if (monte_carlo < 0 || grid_step <= 0 || (sigma < 0 && app.count("--sigma"))) {
+  if (repeat < 1 || monte_carlo < 0 || grid_step <= 0 || (sigma < 0 && app.count("--sigma"))) {
     std::cerr << "error: --monte-carlo must be >= 0, --grid-step > 0, --sigma >= 0\n";
     return 2;
   }
@@ -180,17 +184,31 @@ int main(int argc, char** argv) {
     out["route_length"] = res.rounds[0].plan.route_length;
     out["rounds"] = rounds;
 
-    // Stage timings: per plan the largest over the rounds, and the totals.
-    double t_explore = 0, t_robust = 0, t_select = 0, t_route = 0;
-    double s_explore = 0, s_robust = 0, s_select = 0, s_route = 0;
-    for (const auto& r : res.rounds) {
-      if (res.static_plan && r.round > 0) continue;
-      const auto& tm = r.plan.timings;
-      t_explore = std::max(t_explore, tm.explore_s), s_explore += tm.explore_s;
-      t_robust = std::max(t_robust, tm.robust_s), s_robust += tm.robust_s;
-      t_select = std::max(t_select, tm.select_s), s_select += tm.select_s;
-      t_route = std::max(t_route, tm.route_s), s_route += tm.route_s;
+    // Stage timings: per plan the largest over the rounds, and the totals; with --repeat, the
+    // median over the repetitions of each.
+    std::vector<std::array<double, 8>> reps;
+    for (int k = 0; k < repeat; ++k) {
+      const bp::plan::ScenarioPlan again =
+          k == 0 ? bp::plan::ScenarioPlan{} : bp::plan::planScenario(scenario, regions, po);
+      const auto& rr = k == 0 ? res : again.scheme;
+      std::array<double, 8> a{};
+      for (const auto& r : rr.rounds) {
+        if (rr.static_plan && r.round > 0) continue;
+        const auto& tm = r.plan.timings;
+        const double v[4] = {tm.explore_s, tm.robust_s, tm.select_s, tm.route_s};
+        for (int i = 0; i < 4; ++i) a[i] = std::max(a[i], v[i]), a[4 + i] += v[i];
+      }
+      reps.push_back(a);
     }
+    std::array<double, 8> med{};
+    for (int i = 0; i < 8; ++i) {
+      std::vector<double> col;
+      for (const auto& a : reps) col.push_back(a[i]);
+      std::nth_element(col.begin(), col.begin() + col.size() / 2, col.end());
+      med[i] = col[col.size() / 2];
+    }
+    const double t_explore = med[0], t_robust = med[1], t_select = med[2], t_route = med[3];
+    const double s_explore = med[4], s_robust = med[5], s_select = med[6], s_route = med[7];
 
     if (monte_carlo > 0) {
       bp::plan::ExecutionCheckOptions eo;
@@ -268,6 +286,7 @@ int main(int argc, char** argv) {
     timings["stop_selection_s"] = t_select;
     timings["shortest_path_s"] = t_route;
     timings["floor_map_s"] = sp.floor_s;
+    timings["repeat"] = repeat;
     timings["planned_rounds"] = res.static_plan ? 1 : res.rounds.size();
     timings["total_over_rounds_s"] = {{"explore_intersections", s_explore},
                                       {"robust_positions", s_robust},
