@@ -23,7 +23,7 @@ int main(int argc, char** argv) {
       "AprilTag images, fits boxes (regular trays) or finds grasps (random bins) in its depth "
       "frames, "
       "computes the base regions and plans the fewest, most robust stops and the shortest route."};
-  std::string session_path, out_dir, db_path;
+  std::string session_path, out_dir, db_path, ik_name = "query_neighbourhood";
   bool ground_truth = false, quiet = false;
   double grid_step = 0.02, sigma = -1.0;
   int threads = 0;
@@ -36,6 +36,14 @@ int main(int argc, char** argv) {
   app.add_option("--grid-step", grid_step, "base grid step [m]")->capture_default_str();
   app.add_option("--sigma", sigma, "base positioning uncertainty [m] (default: the session's)");
   app.add_option("--threads", threads, "worker threads (0: all cores)")->capture_default_str();
+  app.add_option(
+         "--ik", ik_name,
+         "IK of the region test: query (the grasp's voxel), query_neighbourhood (and its "
+         "neighbours), query_filtered, query_refined (candidates refined to the exact grasp) "
+         "or kdl")
+      ->check(
+          CLI::IsMember({"query", "query_neighbourhood", "query_filtered", "query_refined", "kdl"}))
+      ->capture_default_str();
   app.add_flag("--ground-truth", ground_truth,
                "skip perception: plan with the scenario's own tray poses and objects");
   app.add_flag("--quiet", quiet, "no progress output");
@@ -79,6 +87,7 @@ int main(int argc, char** argv) {
     options.threads = threads;
     options.sigma = sigma;
     options.perception.ground_truth = ground_truth;
+    options.ik = bp::plan::regionIkFromString(ik_name);
     std::string last_stage;
     int last_tenth = -1;
     options.progress = [&](const std::string& stage, double f) {

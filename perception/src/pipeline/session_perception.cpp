@@ -264,10 +264,14 @@ bool perceiveRandom(scene::Tray& tray, const io::TrayRecording& rec,
 }  // namespace
 
 std::string SessionPerceptionOptions::validate() const {
-  for (const std::string& why :
-       {tags.validate(), localizer.validate(), cuboids.validate(), graspability.validate(),
-        grasp_union.validate(), targets.validate()})
-    if (!why.empty()) return why;
+  const std::pair<const char*, std::string> parts[] = {{"tags", tags.validate()},
+                                                       {"localizer", localizer.validate()},
+                                                       {"cuboids", cuboids.validate()},
+                                                       {"graspability", graspability.validate()},
+                                                       {"grasp_union", grasp_union.validate()},
+                                                       {"targets", targets.validate()}};
+  for (const auto& [name, why] : parts)
+    if (!why.empty()) return std::string(name) + "." + why;
   if (!(box_merge_distance > 0)) return "box_merge_distance: expected a positive number of metres";
   return {};
 }
