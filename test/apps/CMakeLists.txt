@@ -1,5 +1,6 @@
 # End-to-end tests of the command-line tools: they run the built executables.
 find_package(nlohmann_json REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
 baseplan_add_test(test_reachability_apps SOURCES test_reachability_apps.cpp app_runner.cpp
                   LIBS baseplan::core nlohmann_json::nlohmann_json)
 target_compile_definitions(test_reachability_apps PRIVATE
@@ -11,3 +12,9 @@ target_compile_definitions(test_plan_apps PRIVATE
   PLAN_APP="$<TARGET_FILE:plan_scenario>"
   TRAY_DESIGN_APP="$<TARGET_FILE:tray_design>")
 add_dependencies(test_plan_apps plan_scenario tray_design)
+baseplan_add_test(test_plan_session SOURCES test_plan_session.cpp app_runner.cpp
+                  LIBS baseplan::core nlohmann_json::nlohmann_json ${OpenCV_LIBS} TIMEOUT 600)
+target_compile_definitions(test_plan_session PRIVATE
+  PLAN_SESSION_APP="$<TARGET_FILE:plan_session>"
+  BUILD_DB_APP="$<TARGET_FILE:build_reachability_db>")
+add_dependencies(test_plan_session plan_session build_reachability_db)
