@@ -8,6 +8,7 @@
 #include <set>
 #include <sstream>
 
+#include "../common/yaml_reader.h"
 #include "baseplan/common/error.h"
 #include "baseplan/common/pose.h"
 
@@ -16,149 +17,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string show(const YAML::Node& n) {
-  if (!n.IsDefined() || n.IsNull()) return "nothing";
-  YAML::Emitter e;
-  e << YAML::Flow << n;
-  std::string s = e.c_str();
-  if (s.size() > 80) s = s.substr(0, 77) + "...";
-  return s;
-}
-
-class Reader {
- public:
-  Reader(std::string source, std::string base_dir)
-      : source_(std::move(source)), base_dir_(std::move(base_dir)) {}
-
-  [[noreturn]] void fail(const std::string& field, const std::string& expected,
-                         const std::string& got) const {
-    throw InputError::field(source_, field, expected, got);
-  }
-
-  void checkKeys(const YAML::Node& n, const std::string& field,
-                 const std::set<std::string>& allowed) const {
-    if (!n.IsMap()) fail(field, "a mapping", show(n));
-    for (const auto& kv : n) {
-      const std::string key = kv.first.as<std::string>();
-      if (!allowed.count(key)) {
-        std::string list;
-        for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
-        fail(field.empty() ? key : field + "." + key, "one of the keys {" + list + "}",
-             "unknown key \"" + key + "\"");
-      }
-    }
-  }
-
-  YAML::Node required(const YAML::Node& n, const std::string& key, const std::string& field) const {
-    YAML::Node c = n[key];
-    if (!c.IsDefined() || c.IsNull()) fail(join(field, key), "a value", "a missing field");
-    return c;
-  }
-
-  static std::string join(const std::string& field, const std::string& key) {
-    return field.empty() ? key : field + "." + key;
-  }
-
-  double number(const YAML::Node& n, const std::string& field) const {
-    if (!n.IsScalar()) fail(field, "a number", show(n));
-    try {
-      return n.as<double>();
-    } catch (const YAML::Exception&) {
-      fail(field, "a number", show(n));
-    }
-  }
-  double positive(const YAML::Node& n, const std::string& field) const {
-    const double v = number(n, field);
-    if (!(v > 0) || !std::isfinite(v)) fail(field, "a positive number", show(n));
-    return v;
-  }
-  double nonNegative(const YAML::Node& n, const std::string& field) const {
-    const double v = number(n, field);
-    if (!(v >= 0) || !std::isfinite(v)) fail(field, "a non-negative number", show(n));
-    return v;
-  }
-  int integer(const YAML::Node& n, const std::string& field) const {
-    if (!n.IsScalar()) fail(field, "an integer", show(n));
-    try {
-      return n.as<int>();
-    } catch (const YAML::Exception&) {
-      fail(field, "an integer", show(n));
-    }
-  }
-  bool boolean(const YAML::Node& n, const std::string& field) const {
-    if (!n.IsScalar()) fail(field, "true or false", show(n));
-    try {
-      return n.as<bool>();
-    } catch (const YAML::Exception&) {
-      fail(field, "true or false", show(n));
-    }
-  }
-  std::string string(const YAML::Node& n, const std::string& field) const {
-    if (!n.IsScalar() || n.as<std::string>().empty()) fail(field, "a non-empty string", show(n));
-    return n.as<std::string>();
-  }
-  std::vector<double> numbers(const YAML::Node& n, const std::string& field, size_t count,
-                              const std::string& what) const {
-    if (!n.IsSequence() || n.size() != count) fail(field, what, show(n));
-    std::vector<double> v;
-    for (size_t i = 0; i < count; ++i) {
-      if (!n[i].IsScalar()) fail(field, what, show(n));
-      try {
-        v.push_back(n[i].as<double>());
-      } catch (const YAML::Exception&) {
-        fail(field, what, show(n));
-      }
-      if (!std::isfinite(v.back())) fail(field, what, show(n));
-    }
-    return v;
-  }
-  Eigen::Vector3d positiveSize3(const YAML::Node& n, const std::string& field) const {
-    const std::string what = "three positive numbers [x, y, z]";
-    const auto v = numbers(n, field, 3, what);
-    for (double x : v)
-      if (!(x > 0)) fail(field, what, show(n));
-    return {v[0], v[1], v[2]};
-  }
-  Eigen::Isometry3d pose(const YAML::Node& n, const std::string& field) const {
-    const std::string what = "[x, y, z, roll, pitch, yaw] or [x, y, z]";
-    if (!n.IsSequence() || (n.size() != 6 && n.size() != 3)) fail(field, what, show(n));
-    const auto v = numbers(n, field, n.size(), what);
-    Pose6 p;
-    p.x = v[0], p.y = v[1], p.z = v[2];
-    if (v.size() == 6) p.roll = v[3], p.pitch = v[4], p.yaw = v[5];
-    return toIsometry(p);
-  }
-  Eigen::Vector3d planar(const YAML::Node& n, const std::string& field) const {
-    const auto v = numbers(n, field, 3, "[x, y, yaw]");
-    return {v[0], v[1], v[2]};
-  }
-  std::vector<std::string> strings(const YAML::Node& n, const std::string& field) const {
-    if (!n.IsSequence()) fail(field, "a list of ids", show(n));
-    std::vector<std::string> out;
-    for (size_t i = 0; i < n.size(); ++i)
-      out.push_back(string(n[i], field + "[" + std::to_string(i) + "]"));
-    return out;
-  }
-  YAML::Node sequence(const YAML::Node& n, const std::string& field) const {
-    if (!n.IsSequence()) fail(field, "a list", show(n));
-    return n;
-  }
-  /// Resolves a relative path against the YAML's folder; the file must exist and be readable.
-  std::string file(const YAML::Node& n, const std::string& field) const {
-    const std::string s = string(n, field);
-    fs::path p(s);
-    if (p.is_relative()) p = fs::path(base_dir_) / p;
-    p = p.lexically_normal();
-    std::ifstream in(p, std::ios::binary);
-    if (!in) fail(field, "a readable file", "\"" + s + "\" (" + p.string() + " cannot be opened)");
-    return p.string();
-  }
-  const std::string& source() const { return source_; }
-
- private:
-  std::string source_;
-  std::string base_dir_;
-};
+using detail::showYaml;
+using Reader = detail::YamlReader;
 
 BoxShape readBox(const Reader& r, const YAML::Node& n, const std::string& f) {
   r.checkKeys(n, f, {"id", "pose", "size"});
@@ -207,7 +67,7 @@ Tray readTray(const Reader& r, const YAML::Node& n, const std::string& f) {
 }
 
 Scenario read(const YAML::Node& root, const Reader& r, const std::string& default_name) {
-  if (!root.IsMap()) r.fail("(top level)", "a mapping", show(root));
+  if (!root.IsMap()) r.fail("(top level)", "a mapping", showYaml(root));
   r.checkKeys(root, "",
               {"name", "robot", "grasps", "tables", "shelves", "boxes", "cylinders", "octomap",
                "trays", "start", "goal", "target_trays", "sigma"});
@@ -248,7 +108,7 @@ Scenario read(const YAML::Node& root, const Reader& r, const std::string& defaul
       const auto v = r.numbers(r.required(n[i], "size", f), f + ".size", 2,
                                "two positive numbers [length, width]");
       if (!(v[0] > 0 && v[1] > 0))
-        r.fail(f + ".size", "two positive numbers [length, width]", show(n[i]["size"]));
+        r.fail(f + ".size", "two positive numbers [length, width]", showYaml(n[i]["size"]));
       t.size = {v[0], v[1]};
       if (n[i]["thickness"]) t.thickness = r.positive(n[i]["thickness"], f + ".thickness");
       if (n[i]["leg"]) t.leg = r.nonNegative(n[i]["leg"], f + ".leg");
