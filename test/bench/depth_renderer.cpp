@@ -7,20 +7,13 @@
 #include <limits>
 
 #include "baseplan/perception/depth_renderer.h"
+#include "test_utils/vga_camera.h"
 
 using namespace baseplan::perception;
 
 namespace {
 
-CameraIntrinsics vga() {
-  CameraIntrinsics K;
-  K.width = 640;
-  K.height = 480;
-  K.fx = K.fy = 525;
-  K.cx = 319.5;
-  K.cy = 239.5;
-  return K;
-}
+using baseplan::test::vgaCamera;
 
 RenderScene pileScene() {
   RenderScene scene;
@@ -67,7 +60,8 @@ void BM_RenderDepthCulled(benchmark::State& state) {
   const RenderScene scene = pileScene();
   DepthRenderOptions opt;
   opt.noise_sigma = 0.001;
-  for (auto _ : state) benchmark::DoNotOptimize(renderDepth(scene, vga(), kCamera, opt).hit_pixels);
+  for (auto _ : state)
+    benchmark::DoNotOptimize(renderDepth(scene, vgaCamera(), kCamera, opt).hit_pixels);
   state.counters["primitives"] = double(scene.boxes.size() + scene.cylinders.size());
 }
 BENCHMARK(BM_RenderDepthCulled)
@@ -77,7 +71,7 @@ BENCHMARK(BM_RenderDepthCulled)
 
 void BM_BruteForceBoxesOnly(benchmark::State& state) {
   const RenderScene scene = pileScene();
-  for (auto _ : state) benchmark::DoNotOptimize(bruteForceBoxes(scene, vga(), kCamera));
+  for (auto _ : state) benchmark::DoNotOptimize(bruteForceBoxes(scene, vgaCamera(), kCamera));
   state.counters["boxes"] = double(scene.boxes.size());
 }
 BENCHMARK(BM_BruteForceBoxesOnly)

@@ -8,20 +8,13 @@
 #include "baseplan/common/error.h"
 #include "baseplan/perception/cuboid_fit.h"
 #include "baseplan/perception/depth_renderer.h"
+#include "test_utils/vga_camera.h"
 
 using namespace baseplan::perception;
 
 namespace {
 
-CameraIntrinsics vga() {
-  CameraIntrinsics K;
-  K.width = 640;
-  K.height = 480;
-  K.fx = K.fy = 525;
-  K.cx = 319.5;
-  K.cy = 239.5;
-  return K;
-}
+using baseplan::test::vgaCamera;
 
 struct Errors {
   double position = 0, yaw_deg = 0, size = 0;
@@ -70,8 +63,8 @@ Errors fitAndCheck(const RenderScene& scene, const std::vector<RenderBox>& truth
   DepthRenderOptions ropt;
   ropt.noise_sigma = 0.001;
   ropt.seed = seed;
-  const DepthRender render = renderDepth(scene, vga(), X_TC, ropt);
-  const CuboidFitResult r = fitCuboids(render.depth, vga(), X_TC, TrayGeometry{}.innerSize());
+  const DepthRender render = renderDepth(scene, vgaCamera(), X_TC, ropt);
+  const CuboidFitResult r = fitCuboids(render.depth, vgaCamera(), X_TC, TrayGeometry{}.innerSize());
   EXPECT_EQ(r.status, CuboidFitStatus::kOk) << r.message;
   EXPECT_TRUE(r.floor_fitted);
   EXPECT_EQ(r.cuboids.size(), truths.size()) << r.message;
@@ -159,8 +152,8 @@ TEST(CuboidFit, DroppedPixelsAndTwoBoxesAtDifferentYaws) {
   ropt.noise_sigma = 0.001;
   ropt.dropped_fraction = 0.05;
   const Eigen::Isometry3d X_TC = lookAt({0.0, -0.12, 0.6}, {0, 0, 0});
-  const CuboidFitResult r =
-      fitCuboids(renderDepth(scene, vga(), X_TC, ropt).depth, vga(), X_TC, {0.38, 0.28});
+  const CuboidFitResult r = fitCuboids(renderDepth(scene, vgaCamera(), X_TC, ropt).depth,
+                                       vgaCamera(), X_TC, {0.38, 0.28});
   ASSERT_EQ(r.cuboids.size(), 2u) << r.message;
   const Errors ea = compare(*nearest(r, a.X_WorldBox.translation()), a);
   EXPECT_LE(ea.position, 0.005);
@@ -184,8 +177,9 @@ TEST(CuboidFit, EmptyTrayAndBadInput) {
   const Eigen::Isometry3d X_TC = lookAt({0, -0.1, 0.6}, {0, 0, 0});
   DepthRenderOptions ropt;
   ropt.noise_sigma = 0.001;
-  const DepthRender render = renderDepth(scene, vga(), X_TC, ropt);
-  const CuboidFitResult empty = fitCuboids(render.depth, vga(), X_TC, TrayGeometry{}.innerSize());
+  const DepthRender render = renderDepth(scene, vgaCamera(), X_TC, ropt);
+  const CuboidFitResult empty =
+      fitCuboids(render.depth, vgaCamera(), X_TC, TrayGeometry{}.innerSize());
   EXPECT_EQ(empty.status, CuboidFitStatus::kNoObjects) << empty.message;
   EXPECT_TRUE(empty.cuboids.empty());
   EXPECT_TRUE(empty.floor_fitted);
@@ -193,11 +187,12 @@ TEST(CuboidFit, EmptyTrayAndBadInput) {
   EXPECT_NEAR(empty.floor_plane_Tray[3], 0.0, 1e-3);
 
   cv::Mat none(480, 640, CV_32FC1, cv::Scalar(std::numeric_limits<float>::quiet_NaN()));
-  EXPECT_EQ(fitCuboids(none, vga(), X_TC, {0.38, 0.28}).status, CuboidFitStatus::kNoPoints);
-  EXPECT_THROW(fitCuboids(cv::Mat(240, 320, CV_32FC1), vga(), X_TC, {0.38, 0.28}),
+  EXPECT_EQ(fitCuboids(none, vgaCamera(), X_TC, {0.38, 0.28}).status, CuboidFitStatus::kNoPoints);
+  EXPECT_THROW(fitCuboids(cv::Mat(240, 320, CV_32FC1), vgaCamera(), X_TC, {0.38, 0.28}),
                baseplan::InputError);
-  EXPECT_THROW(fitCuboids(render.depth, vga(), X_TC, {0.0, 0.28}), baseplan::InputError);
+  EXPECT_THROW(fitCuboids(render.depth, vgaCamera(), X_TC, {0.0, 0.28}), baseplan::InputError);
   CuboidFitOptions bad;
   bad.edge_height_step = 0;
-  EXPECT_THROW(fitCuboids(render.depth, vga(), X_TC, {0.38, 0.28}, bad), baseplan::InputError);
+  EXPECT_THROW(fitCuboids(render.depth, vgaCamera(), X_TC, {0.38, 0.28}, bad),
+               baseplan::InputError);
 }

@@ -7,20 +7,13 @@
 
 #include "baseplan/common/error.h"
 #include "baseplan/perception/depth_renderer.h"
+#include "test_utils/vga_camera.h"
 
 using namespace baseplan::perception;
 
 namespace {
 
-CameraIntrinsics vga() {
-  CameraIntrinsics K;
-  K.width = 640;
-  K.height = 480;
-  K.fx = K.fy = 525;
-  K.cx = 319.5;
-  K.cy = 239.5;
-  return K;
-}
+using baseplan::test::vgaCamera;
 
 // Camera 1 m above the world origin looking straight down (image x along world x).
 Eigen::Isometry3d topDown(double height) {
@@ -61,7 +54,7 @@ TEST(DepthRenderer, BoxTopDepthAndFootprintMatchHandValues) {
   box.X_WorldBox.translation() = Eigen::Vector3d(0, 0, 0.05);
   box.id = 7;
   scene.boxes.push_back(box);
-  const CameraIntrinsics K = vga();
+  const CameraIntrinsics K = vgaCamera();
   const DepthRender r = renderDepth(scene, K, topDown(1.0));
   // Top face at z = 0.1: depth 0.9 everywhere on it.
   EXPECT_FLOAT_EQ(r.depth.at<float>(240, 320), 0.9f);
@@ -79,7 +72,7 @@ TEST(DepthRenderer, BoxTopDepthAndFootprintMatchHandValues) {
 }
 
 TEST(DepthRenderer, CylinderCapAndSideDepths) {
-  const CameraIntrinsics K = vga();
+  const CameraIntrinsics K = vgaCamera();
   RenderScene scene;
   RenderCylinder c;
   c.radius = 0.05;
@@ -106,7 +99,7 @@ TEST(DepthRenderer, EveryHitLiesOnTheSurfaceOfThePrimitiveItReports) {
   pile.seed = 4;
   addRandomPile(scene, X_WorldTray, TrayGeometry{}, pile);
   ASSERT_GT(scene.cylinders.size(), 3u);
-  const CameraIntrinsics K = vga();
+  const CameraIntrinsics K = vgaCamera();
   const Eigen::Isometry3d X_WC = lookAt({0.15, -0.35, 0.6}, {0, 0, 0.02});
   const DepthRender r = renderDepth(scene, K, X_WC);
   int checked = 0;
@@ -188,7 +181,7 @@ TEST(DepthRenderer, PileHasNoInterpenetrationAndStaysInTheTray) {
 TEST(DepthRenderer, TrayFrameIsAtTheInnerFloorAndWallsAreCorrect) {
   RenderScene scene;
   addTray(scene, Eigen::Isometry3d::Identity());
-  const DepthRender r = renderDepth(scene, vga(), topDown(1.0));
+  const DepthRender r = renderDepth(scene, vgaCamera(), topDown(1.0));
   EXPECT_FLOAT_EQ(r.depth.at<float>(240, 320), 1.0f);  // floor surface at z = 0
   // Wall top at z = 0.1; the +x wall spans x in [0.19, 0.2]: at 0.9 m, x = 0.195 -> u = 319.5 +
   // 113.75.
@@ -205,7 +198,7 @@ TEST(DepthRenderer, NoiseAndDroppedPixelsFollowTheOptions) {
   opt.noise_sigma = 0.002;
   opt.dropped_fraction = 0.1;
   opt.seed = 5;
-  const DepthRender r = renderDepth(scene, vga(), topDown(1.0), opt);
+  const DepthRender r = renderDepth(scene, vgaCamera(), topDown(1.0), opt);
   EXPECT_EQ(r.hit_pixels, 640 * 480);
   EXPECT_NEAR(r.dropped_pixels / double(r.hit_pixels), 0.1, 0.005);
   double s = 0, s2 = 0;
@@ -222,11 +215,11 @@ TEST(DepthRenderer, NoiseAndDroppedPixelsFollowTheOptions) {
   EXPECT_EQ(n, r.hit_pixels - r.dropped_pixels);
   EXPECT_NEAR(s / n, 0.0, 5e-5);
   EXPECT_NEAR(std::sqrt(s2 / n), 0.002, 5e-5);
-  const DepthRender again = renderDepth(scene, vga(), topDown(1.0), opt);
+  const DepthRender again = renderDepth(scene, vgaCamera(), topDown(1.0), opt);
   EXPECT_EQ(cv::norm(r.depth != r.depth, again.depth != again.depth, cv::NORM_L1), 0.0);
   opt.dropped_fraction = 1.0;
-  EXPECT_THROW(renderDepth(scene, vga(), topDown(1.0), opt), baseplan::InputError);
-  CameraIntrinsics bad = vga();
+  EXPECT_THROW(renderDepth(scene, vgaCamera(), topDown(1.0), opt), baseplan::InputError);
+  CameraIntrinsics bad = vgaCamera();
   bad.fx = 0;
   EXPECT_THROW(renderDepth(scene, bad, topDown(1.0)), baseplan::InputError);
 }
