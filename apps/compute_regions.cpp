@@ -20,7 +20,7 @@ namespace bp = baseplan;
 
 int main(int argc, char** argv) {
   CLI::App app{"Base regions (per object and per tray) of a scenario"};
-  std::string scenario_path, out_dir, ik_name = "query", db_path;
+  std::string scenario_path, out_dir, ik_name = "query_refined", db_path;
   double grid_step = 0.02, db_step = 0.6, db_xyz = 0.2, db_rpy = 0.5;
   int threads = 0;
   bool neighbourhood = false;
@@ -31,9 +31,10 @@ int main(int argc, char** argv) {
   app.add_option(
          "--ik", ik_name,
          "query (the database's IK query: the grasp's voxel), query_filtered (the voxel's "
-         "neighbourhood, configurations within one voxel size of the grasp) or kdl (KDL LMA "
-         "solver)")
-      ->check(CLI::IsMember({"query", "query_filtered", "kdl"}))
+         "neighbourhood, configurations within one voxel size of the grasp), query_refined (the "
+         "voxel's and its near neighbours' configurations refined to the exact grasp, with "
+         "continuation along grid rows) or kdl (KDL LMA solver)")
+      ->check(CLI::IsMember({"query", "query_filtered", "query_refined", "kdl"}))
       ->capture_default_str();
   app.add_option("--db", db_path,
                  "reachability database file; without it a coarse one is built in memory "
@@ -71,11 +72,12 @@ int main(int argc, char** argv) {
                       : "loading " + db_path + "\n");
     const bp::plan::PlanningResources resources =
         bp::plan::loadPlanningResources(scenario, db_options);
-    const bp::plan::RegionIk region_ik = ik_name == "kdl" ? bp::plan::RegionIk::kKdl
-                                         : ik_name == "query_filtered"
-                                             ? bp::plan::RegionIk::kQueryFiltered
-                                         : neighbourhood ? bp::plan::RegionIk::kQueryNeighbourhood
-                                                         : bp::plan::RegionIk::kQuery;
+    const bp::plan::RegionIk region_ik =
+        ik_name == "kdl"              ? bp::plan::RegionIk::kKdl
+        : ik_name == "query_filtered" ? bp::plan::RegionIk::kQueryFiltered
+        : ik_name == "query_refined"  ? bp::plan::RegionIk::kQueryRefined
+        : neighbourhood               ? bp::plan::RegionIk::kQueryNeighbourhood
+                                      : bp::plan::RegionIk::kQuery;
     const bp::plan::ScenarioRegionContext context(scenario, resources, region_ik,
                                                   db_options.kdl_attempts);
     const bp::ik::IkSolver* ik = &context.ik();

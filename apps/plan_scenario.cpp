@@ -68,7 +68,7 @@ const char* statusName(bp::plan::SchemeResult::Status s) {
 
 int main(int argc, char** argv) {
   CLI::App app{"Plan the base stops of a scenario (regions -> intersections -> stops -> route)"};
-  std::string scenario_path, out_dir, scheme_name = "all", ik_name = "query";
+  std::string scenario_path, out_dir, scheme_name = "all", ik_name = "query_refined";
   double sigma = -1.0, grid_step = 0.02;
   int monte_carlo = 0, threads = 0, repeat = 1;
   std::uint64_t seed = 1;
@@ -128,6 +128,7 @@ int main(int argc, char** argv) {
     ro.grid_step = grid_step;
     ro.threads = threads;
     ro.trays = scenario.targetTrayIndices();
+    ro.keep_witnesses = monte_carlo > 0;  // seeds of the off-grid tests
     int last = -1;
     ro.progress = [&](double f) {
       const int pct = static_cast<int>(100 * f);
@@ -215,7 +216,7 @@ int main(int argc, char** argv) {
       eo.sigma = sp.sigma;
       eo.trials = monte_carlo;
       eo.seed = seed;
-      const auto pred = ctx.graspablePredicate();
+      const auto pred = ctx.graspablePredicate(&regions);
       json mc = json::array();
       for (std::size_t r = 0; r < plans.size(); ++r) {
         if (res.static_plan && r > 0) continue;

@@ -23,7 +23,7 @@ int main(int argc, char** argv) {
       "AprilTag images, fits boxes (regular trays) or finds grasps (random bins) in its depth "
       "frames, "
       "computes the base regions and plans the fewest, most robust stops and the shortest route."};
-  std::string session_path, out_dir, db_path, ik_name = "query_neighbourhood";
+  std::string session_path, out_dir, db_path, ik_name = "query_refined";
   bool ground_truth = false, quiet = false;
   double grid_step = 0.02, sigma = -1.0;
   int threads = 0;

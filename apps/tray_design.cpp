@@ -21,7 +21,7 @@ using nlohmann::json;
 
 int main(int argc, char** argv) {
   CLI::App app{"Tray spacing sweep with recomputed base regions (paper section V-F)"};
-  std::string scenario_path, tray_id, ik_name = "query";
+  std::string scenario_path, tray_id, ik_name = "query_refined";
   double sigma = -1.0, from = 0.40, to = 1.20, step = 0.05, grid_step = 0.02;
   int threads = 0;
   bp::plan::DatabaseOptions db;
@@ -34,8 +34,10 @@ int main(int argc, char** argv) {
   app.add_option("--db-xyz", db.xyz_resolution, "in-memory voxel size [m]")->capture_default_str();
   app.add_option("--db-rpy", db.rpy_resolution, "in-memory voxel angle [rad]")
       ->capture_default_str();
-  app.add_option("--ik", ik_name, "query, query_neighbourhood, query_filtered or kdl")
-      ->check(CLI::IsMember({"query", "query_neighbourhood", "query_filtered", "kdl"}))
+  app.add_option("--ik", ik_name,
+                 "query, query_neighbourhood, query_filtered, query_refined or kdl")
+      ->check(
+          CLI::IsMember({"query", "query_neighbourhood", "query_filtered", "query_refined", "kdl"}))
       ->capture_default_str();
   app.add_option("--sigma", sigma, "required inscribed radius [m]; default: the scenario's");
   app.add_option("--from", from, "first spacing [m]")->capture_default_str();

@@ -4,24 +4,30 @@ name: paper_row9
 robot:
   urdf: ../robots/fetch/fetch.urdf
   allowed_collisions: ../robots/fetch/allowed_collisions.yaml
-  torso_height: 0.0   # own choice: the torso held down, as the default reachability database (torso 0)
+  # Own choice: the torso raised to 0.38 m (Fetch's range 0 to 0.386 m) for work at a bench. With
+  # exact IK (query_refined) and the torso down, one tray's region is only about 0.22 m deep (the base
+  # meets the bench, the far row is out of reach behind it) and no two trays share a stop at sigma 0.1 m.
+  # The reachability database must be built for the same height (build_reachability_db --torso 0.38).
+  torso_height: 0.38
 # One top-down grasp per object (the paper: "every object is provided with one candidate grasp"):
 # fingers closing across the object's 0.04 m side (the tray's x), 0.01 m clearance each side,
-# fingertips 0.02 m below the top face.
-grasps: {max_opening: 0.1, clearance: 0.01, depth: 0.02, top_down: true, yaw_count: 1, side: false,
-         max_grasps: 1}
+# fingertips 0.02 m below the top face. Both hand orientations of that grasp (yaw_count 2: the hand
+# turned by pi about the approach axis puts the symmetric fingers in the same places) are offered to
+# the IK, as a planner for a parallel gripper should.
+grasps: {max_opening: 0.1, clearance: 0.01, depth: 0.02, top_down: true, yaw_count: 2, side: false,
+         max_grasps: 2}
 # Trays: 0.4 x 0.3 x 0.1 m (the paper), walls and floor 0.01 m (own choice), on a workbench.
 # Tray frame: origin at the centre of the floor's top surface, x along the 0.4 m side. Each tray has yaw
 # -pi/2, so its x runs along Map -y and the robot (default approach: facing the tray's +y) works with
 # base yaw 0, looking along Map +x at the trays' long side.
-# Workbench: a solid block (leg: 0), top surface 0.55 m high (own choice: the paper does not give it;
-# with the torso down Fetch's shoulder is at about 0.79 m, and top-down grasps into 0.1 m deep trays on
-# a 0.55 m bench are well inside its workspace). Front edge at Map x = 0.45; tray centres at x = 0.62.
+# Workbench: a top 0.03 m thick on 0.05 m legs at its corners, top surface 0.55 m high (own choice: the
+# paper does not give it). Fetch's base (0.36 m tall) fits under the top, as under a factory workbench
+# with kick space, so the base can reach closer than the bench edge. Front edge at Map x = 0.45; tray centres at x = 0.62.
 # Objects: 12 boxes 0.04 x 0.06 x 0.05 m per tray in a 3 x 4 grid (own choice of size and pitch:
 # columns 0.08 m apart along the tray's x, rows 0.09 m apart along y, so that the open fingers and the
 # 0.126 m wide palm clear the neighbours and the walls).
 tables:
-  - {id: bench, pose: [0.75, 0.0, 0.55], size: [0.6, 5.0], leg: 0}
+  - {id: bench, pose: [0.75, 0.0, 0.55], size: [0.6, 5.0], leg: 0.05}
 trays:
   - id: tray1
     pose: [0.62, -2.00, 0.56, 0, 0, -1.5707963267948966]

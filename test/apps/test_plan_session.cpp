@@ -29,8 +29,11 @@ class PlanSession : public ::testing::Test {
     foreign_db_ = dir_ + "/foreign.bpdb";
     const std::string urdf = shellQuote(sourcePath("data/robots/fetch/fetch.urdf"));
     const std::string coarse = " --step 0.8 --xyz-res 0.2 --rpy-res 0.5 --quiet --urdf " + urdf;
-    ASSERT_EQ(runApp(std::string(BUILD_DB_APP) + coarse + " --out " + shellQuote(db_)).exit_code,
-              0);
+    // The bundled sessions' robot holds the torso at 0.38 m (their scenario.yaml).
+    ASSERT_EQ(
+        runApp(std::string(BUILD_DB_APP) + coarse + " --torso 0.38 --out " + shellQuote(db_))
+            .exit_code,
+        0);
     ASSERT_EQ(
         runApp(std::string(BUILD_DB_APP) + coarse + " --torso 0.2 --out " + shellQuote(foreign_db_))
             .exit_code,

@@ -1,16 +1,20 @@
-// Region generation on paper_row9 (9 trays x 12 objects x 1 top-down grasp) at 0.02 m, with the IK
-// query over the paper-resolution database (single voxel, as the paper, and with the voxel
-// neighbourhood) and with KDL's LMA IK solver instead, side by side in one run. After the timed
-// runs it prints, per method, each tray's region area and the time ratio to the IK query, and the
-// agreement of an independent check (Ceres refinement of the chosen configuration to the exact
+// Region generation on paper_row9 (9 trays x 12 objects x 1 top-down grasp in its two hand
+// orientations) at 0.02 m, with the IK query over the paper-resolution database (single voxel, as
+// the paper, and with the voxel neighbourhood), with the refined query (query_refined: database
+// seeds refined to the exact grasp by damped least squares, continuation along grid rows; the
+// default of the apps) and with KDL's LMA IK solver instead, side by side in one run. After the
+// timed runs it prints, per method, each tray's region area and the time ratio to the IK query, and
+// the agreement of an independent check (Ceres refinement of the chosen configuration to the exact
 // grasp, FK, FCL) on a sample of interior and border cells.
 //
 // Environment:
-//   BASEPLAN_PAPER_DB      database file (default /work/main/build-db/fetch_paper.bpdb; torso 0)
+//   BASEPLAN_PAPER_DB      database file for the scenario's torso height 0.38 m (default
+//                          /work/main/build-db/fetch_paper_t038.bpdb: build_reachability_db --torso
+//                          0.38)
 //   BASEPLAN_KDL_ATTEMPTS  KDL LMA solves per grasp at most (default 5)
 //   BASEPLAN_BENCH_TRAYS   number of trays for the slower methods (query_nbhd, kdl; default all 9);
-//                          the single-voxel query always computes all 9. Times are compared per
-//                          tray.
+//                          the single-voxel and refined queries always compute all 9. Times are
+//                          compared per tray.
 //   BASEPLAN_CHECK_CELLS   cells per method for the independent check (default 200)
 #include <benchmark/benchmark.h>
 
@@ -28,6 +32,7 @@
 #include "baseplan/reach/db_ik_query.h"
 #include "baseplan/reach/reachability_db.h"
 #include "baseplan/region/filtered_ik.h"
+#include "baseplan/region/refined_ik.h"
 #include "baseplan/region/region_builder.h"
 #include "baseplan/robot/kinematics.h"
 #include "baseplan/scene/collision_scene.h"
@@ -46,7 +51,8 @@ struct Setup {
   bp::scene::Scenario scenario;
   std::shared_ptr<const bp::robot::RobotModel> model;
   std::shared_ptr<const bp::reach::ReachabilityDb> db;
-  std::unique_ptr<bp::reach::DbIkQuery> query, neighbourhood;
+  std::unique_ptr<bp::reach::DbIkQuery> query, neighbourhood, near;
+  std::unique_ptr<bp::region::RefinedIk> refined;
   std::unique_ptr<bp::ik::KdlIkSolver> kdl;
   std::unique_ptr<bp::region::PrefilteredIk> kdl_prefiltered;
   std::vector<bp::grasp::GraspSet> grasps;
@@ -60,9 +66,13 @@ Setup& setup() {
                                            "/data/scenarios/paper_row9.yaml");
     out.model = bp::scene::loadScenarioRobot(out.scenario);
     out.db = bp::reach::ReachabilityDb::load(
-        env("BASEPLAN_PAPER_DB", "/work/main/build-db/fetch_paper.bpdb"), out.model);
+        env("BASEPLAN_PAPER_DB", "/work/main/build-db/fetch_paper_t038.bpdb"), out.model);
     out.query = std::make_unique<bp::reach::DbIkQuery>(out.db, false);
     out.neighbourhood = std::make_unique<bp::reach::DbIkQuery>(out.db, true);
+    out.near = std::make_unique<bp::reach::DbIkQuery>(
+        out.db, bp::reach::DbIkQuery::Voxels::kNearNeighbours);
+    out.refined = std::make_unique<bp::region::RefinedIk>(
+        *out.query, out.model, bp::region::RefinedIkOptions{}, out.near.get());
     bp::ik::KdlIkOptions ko;
     ko.max_attempts = std::stoi(env("BASEPLAN_KDL_ATTEMPTS", "5"));
     out.kdl = std::make_unique<bp::ik::KdlIkSolver>(out.model, ko);
@@ -99,7 +109,6 @@ void independentCheck(const bp::region::RegionProblem& problem, const bp::region
                       Outcome& out) {
   const int limit = std::stoi(env("BASEPLAN_CHECK_CELLS", "200"));
   const auto fresh = bp::scene::makeCollisionScene(setup().model, setup().scenario, 0);
-  auto scratch = problem.checker->makeScratch();
   auto fresh_scratch = fresh->makeScratch();
   const bp::ik::ArmChain chain(*setup().model);
   std::vector<std::pair<int, int>> members;  // (object slot, cell)
@@ -121,9 +130,11 @@ void independentCheck(const bp::region::RegionProblem& problem, const bp::region
     }
     const Eigen::Vector2d p = r.grid.cellCentre(c);
     const Eigen::Isometry3d X_MapBase = bp::planarPose(p.x(), p.y(), r.trays[0].yaw);
-    bp::region::GraspWitness w;
-    if (!bp::region::objectGraspableAt(problem, X_MapBase, orr.tray, orr.object, *scratch, &w))
-      continue;  // cannot happen: the same test as the grid
+    // The configuration the builder chose for this cell.
+    const auto it = std::lower_bound(orr.witnesses.begin(), orr.witnesses.end(), c,
+                                     [](const auto& e, int cell) { return e.first < cell; });
+    if (it == orr.witnesses.end() || it->first != c) continue;  // cannot happen: kept per cell
+    const bp::region::GraspWitness& w = it->second;
     const bp::ik::RefineResult refined = bp::ik::refineIk(chain, w.X_BaseGrasp, w.q);
     bp::region::GraspContext context{
         orr.global_object, problem.grasps[orr.global_object].grasps[w.grasp].opening_width};
@@ -139,10 +150,11 @@ void independentCheck(const bp::region::RegionProblem& problem, const bp::region
 
 void runRegions(benchmark::State& state, const std::string& method) {
   Setup& s = setup();
-  const bp::ik::IkSolver* ik = method == "query" ? s.query.get()
-                               : method == "query_nbhd"
-                                   ? static_cast<const bp::ik::IkSolver*>(s.neighbourhood.get())
-                                   : s.kdl_prefiltered.get();
+  const bp::ik::IkSolver* ik =
+      method == "query"           ? s.query.get()
+      : method == "query_nbhd"    ? static_cast<const bp::ik::IkSolver*>(s.neighbourhood.get())
+      : method == "query_refined" ? static_cast<const bp::ik::IkSolver*>(s.refined.get())
+                                  : s.kdl_prefiltered.get();
   bp::region::RegionSet last;
   bp::region::RegionProblem problem;
   std::shared_ptr<const bp::scene::CollisionScene> checker;
@@ -156,7 +168,8 @@ void runRegions(benchmark::State& state, const std::string& method) {
     bp::region::RegionOptions options;
     options.grid_step = 0.02;
     options.reach_radius = s.db->maxHorizontalReach();
-    options.trays = method == "query" ? s.all_trays : s.trays;
+    options.trays = method == "query" || method == "query_refined" ? s.all_trays : s.trays;
+    options.keep_witnesses = true;
     last = bp::region::computeRegions(problem, options);
     benchmark::DoNotOptimize(last.counts.graspable);
   }
@@ -179,6 +192,10 @@ void runRegions(benchmark::State& state, const std::string& method) {
 }  // namespace
 
 BENCHMARK_CAPTURE(runRegions, query, std::string("query"))
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(runRegions, query_refined, std::string("query_refined"))
     ->Unit(benchmark::kSecond)
     ->Iterations(1)
     ->UseRealTime();

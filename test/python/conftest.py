@@ -47,6 +47,22 @@ def coarse_db_file(coarse_db, tmp_path_factory):
     return path
 
 
+@pytest.fixture(scope="session")
+def exp1_scenario(tmp_path_factory):
+    """paper_exp1.yaml for the coarse database's robot: the bundled file holds the torso at 0.38 m,
+    the Fetch model of these tests (and its coarse database) at 0 m."""
+    source = SCENARIOS / "paper_exp1.yaml"
+    if not source.is_file():
+        pytest.skip("data/scenarios/paper_exp1.yaml is absent")
+    text = source.read_text()
+    assert "torso_height: 0.38" in text and "../robots/" in text
+    text = text.replace("torso_height: 0.38", "torso_height: 0.0")
+    text = text.replace("../robots/", str(ROOT / "data" / "robots") + "/")
+    path = tmp_path_factory.mktemp("scenarios") / "paper_exp1.yaml"
+    path.write_text(text)
+    return path
+
+
 def apps_dir():
     return pathlib.Path(os.environ.get("BASEPLAN_APPS_DIR", str(ROOT / "build" / "apps")))
 

@@ -83,16 +83,14 @@ def region_inputs(scenario_path, db_path):
     return sc, model, db, checker
 
 
-def test_regions_equal_compute_regions(app_db, tmp_path):
+def test_regions_equal_compute_regions(app_db, tmp_path, exp1_scenario):
     path, _ = app_db
-    scenario_path = ROOT / "data" / "scenarios" / "paper_exp1.yaml"
-    if not scenario_path.is_file():
-        pytest.skip("data/scenarios/paper_exp1.yaml is absent")
+    scenario_path = exp1_scenario
     app = app_path("compute_regions")
     out_dir = tmp_path / "regions"
     proc = subprocess.run(
         [str(app), "--scenario", str(scenario_path), "--db", str(path), "--grid-step", "0.05",
-         "--out", str(out_dir)],
+         "--ik", "query", "--out", str(out_dir)],
         capture_output=True, text=True, timeout=300, cwd=str(ROOT),
     )
     assert proc.returncode in (0, 3), proc.stderr
@@ -123,10 +121,10 @@ def test_regions_equal_compute_regions(app_db, tmp_path):
 
 
 @pytest.mark.parametrize("scheme", ["all", "updateR"])
-def test_plan_equals_plan_scenario(app_db, tmp_path, scheme):
+def test_plan_equals_plan_scenario(app_db, tmp_path, scheme, exp1_scenario):
     """The whole pipeline from Python (regions, floor map, scheme) equals plan_scenario's plan."""
     path, _ = app_db
-    scenario_path = ROOT / "data" / "scenarios" / "paper_exp1.yaml"
+    scenario_path = exp1_scenario
     app = app_path("plan_scenario")
     out_dir = tmp_path / "plan"
     sigma = 0.05

@@ -9,16 +9,13 @@ import pytest
 from conftest import ROOT
 
 EXAMPLE = ROOT / "bindings" / "python" / "examples" / "plan_demo.py"
-SCENARIO = ROOT / "data" / "scenarios" / "paper_exp1.yaml"
 
 
-def test_plan_demo_writes_its_plot(tmp_path, coarse_db_file):
-    if not SCENARIO.is_file():
-        pytest.skip("data/scenarios/paper_exp1.yaml is absent")
+def test_plan_demo_writes_its_plot(tmp_path, coarse_db_file, exp1_scenario):
     out = tmp_path / "plan_demo.png"
     proc = subprocess.run(
-        [sys.executable, str(EXAMPLE), "--db", str(coarse_db_file), "--grid-step", "0.05",
-         "--out", str(out)],
+        [sys.executable, str(EXAMPLE), "--db", str(coarse_db_file), "--scenario", str(exp1_scenario),
+         "--grid-step", "0.05", "--out", str(out)],
         capture_output=True, text=True, timeout=600, cwd=str(tmp_path),
     )
     assert proc.returncode == 0, proc.stdout + proc.stderr

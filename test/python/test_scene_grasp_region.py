@@ -78,9 +78,8 @@ def test_cuboid_grasps_geometry():
 
 
 @pytest.fixture(scope="module")
-def exp1_tray1(coarse_db_file):
-    path = ROOT / "data" / "scenarios" / "paper_exp1.yaml"
-    sc = scene.load_scenario(str(path))
+def exp1_tray1(coarse_db_file, exp1_scenario):
+    sc = scene.load_scenario(str(exp1_scenario))
     model = scene.load_scenario_robot(sc)
     db = baseplan.reach.ReachabilityDb.load(str(coarse_db_file), model)
     checker = scene.make_collision_scene(model, sc, db.joint_grid.size())

@@ -489,6 +489,7 @@ void bindScenarioPlanning(py::module_& m) {
       .value("QUERY", RegionIk::kQuery)
       .value("QUERY_NEIGHBOURHOOD", RegionIk::kQueryNeighbourhood)
       .value("QUERY_FILTERED", RegionIk::kQueryFiltered)
+      .value("QUERY_REFINED", RegionIk::kQueryRefined)
       .value("KDL", RegionIk::kKdl);
   py::class_<DatabaseOptions>(m, "DatabaseOptions",
                               "Database file to load, or the coarse in-memory one to build.")

@@ -138,7 +138,7 @@ ScenarioRegionContext::ScenarioRegionContext(const scene::Scenario& scenario,
     case RegionIk::kQueryRefined:
       solvers_.push_back(std::make_unique<reach::DbIkQuery>(resources_.db, false));
       solvers_.push_back(std::make_unique<reach::DbIkQuery>(
-          resources_.db, reach::DbIkQuery::Voxels::kFaceNeighbours));
+          resources_.db, reach::DbIkQuery::Voxels::kNearNeighbours));
       solvers_.push_back(std::make_unique<region::RefinedIk>(
           *solvers_[0], resources_.model, region::RefinedIkOptions{}, solvers_[1].get()));
       break;
@@ -181,14 +181,24 @@ region::RegionSet ScenarioRegionContext::compute(region::RegionOptions options) 
   return region::computeRegions(problem_, options);
 }
 
-GraspablePredicate ScenarioRegionContext::graspablePredicate() const {
+GraspablePredicate ScenarioRegionContext::graspablePredicate(const region::RegionSet* seeds) const {
   struct Scratches {
     std::mutex mutex;
     std::unordered_map<std::thread::id, std::unique_ptr<region::CheckerScratch>> by_thread;
   };
   auto scratches = std::make_shared<Scratches>();
   const ScenarioRegionContext* self = this;
-  return [self, scratches](const Eigen::Vector2d& p, double yaw, int tray, int object) {
+  // Seeds: the witness of the nearest cell of the object's region within this distance.
+  constexpr double kSeedRadius = 0.5;  // [m]
+  const auto seedFor = [seeds](const Eigen::Vector2d& p, int tray,
+                               int object) -> const region::GraspWitness* {
+    if (seeds == nullptr) return nullptr;
+    for (const region::ObjectRegion& o : seeds->objects)
+      if (o.tray == tray && o.object == object)
+        return region::nearestWitness(*seeds, o, p, kSeedRadius);
+    return nullptr;
+  };
+  return [self, scratches, seedFor](const Eigen::Vector2d& p, double yaw, int tray, int object) {
     region::CheckerScratch* scratch = nullptr;
     {
       std::lock_guard<std::mutex> lock(scratches->mutex);
@@ -202,9 +212,12 @@ GraspablePredicate ScenarioRegionContext::graspablePredicate() const {
                               std::to_string(tray));
     const Eigen::Isometry3d X_MapBase = planarPose(p.x(), p.y(), yaw);
     if (object >= 0)
-      return region::objectGraspableAt(self->problem_, X_MapBase, tray, object, *scratch);
+      return region::objectGraspableAt(self->problem_, X_MapBase, tray, object, *scratch, nullptr,
+                                       seedFor(p, tray, object));
     for (int j : sc.trays[tray].targetIndices())
-      if (!region::objectGraspableAt(self->problem_, X_MapBase, tray, j, *scratch)) return false;
+      if (!region::objectGraspableAt(self->problem_, X_MapBase, tray, j, *scratch, nullptr,
+                                     seedFor(p, tray, j)))
+        return false;
     return true;
   };
 }
@@ -214,6 +227,8 @@ std::string ScenarioFloorOptions::validate() const {
   if (!m.empty()) return m;
   if (!(robot_height > octomap_min_z)) return "robot_height must exceed octomap_min_z";
   if (!(margin >= 0)) return "margin must be >= 0";
+  if (!(base_height >= 0)) return "base_height must be >= 0";
+  if (!(upper_body_radius >= 0)) return "upper_body_radius must be >= 0";
   return "";
 }
 
@@ -228,7 +243,23 @@ FloorFootprint scenarioFootprint(const scene::Scenario& scenario,
     r.centre = t.X_MapTable.translation().head<2>();
     r.half_extents = 0.5 * t.size;
     r.yaw = yawOf(t.X_MapTable);
+    const double underside = t.X_MapTable.translation().z() - t.thickness;
+    if (t.leg <= 0 || underside <= options.base_height) {
+      fp.rects.push_back(r);
+      continue;
+    }
+    // Kick space: legs, and the top for the upper body only.
+    const double shrink = std::max(0.0, options.map.inflation_radius - options.upper_body_radius);
+    r.half_extents = (r.half_extents.array() - shrink).max(0.0).matrix();
     fp.rects.push_back(r);
+    for (const scene::BoxShape& part : t.parts()) {
+      if (part.id != t.id + "/leg") continue;
+      FloorRect leg;
+      leg.centre = part.X_MapBox.translation().head<2>();
+      leg.half_extents = 0.5 * part.size.head<2>();
+      leg.yaw = yawOf(part.X_MapBox);
+      fp.rects.push_back(leg);
+    }
   }
   for (const auto& s : scenario.shelves) {
     FloorRect r;

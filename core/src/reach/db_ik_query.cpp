@@ -6,6 +6,8 @@ std::vector<ConfigIndex> DbIkQuery::candidates(const Eigen::Isometry3d& X_RootTi
   switch (voxels_) {
     case Voxels::kFaceNeighbours:
       return db_->queryFaceNeighbours(X_RootTip);
+    case Voxels::kNearNeighbours:
+      return db_->queryNearNeighbours(X_RootTip);
     case Voxels::kNeighbourhood:
       return db_->queryNeighbourhood(X_RootTip);
     case Voxels::kVoxel:

@@ -45,12 +45,40 @@ struct LocalCounts {
   }
 };
 
-// The arm part of the test (the fixed links are checked by the caller).
+// The solution accepted for an object at the previous cell of a grid row: the seed of the
+// continuation (IkSolver::solveNear) at the next cell.
+struct ContinuationHint {
+  int grasp = -1;  // -1: none yet
+  Eigen::VectorXd q;
+};
+
+// The arm part of the test (the fixed links are checked by the caller). With a hint, the hint's
+// grasp is first solved near the hint's configuration; on success the hint is updated.
 bool graspableByArm(const RegionProblem& p, const Eigen::Isometry3d& X_MapBase,
                     const std::vector<Eigen::Isometry3d>& X_MapGrasps, const grasp::GraspSet& set,
                     int global_object, CheckerScratch& scratch, LocalCounts& counts,
-                    GraspWitness* witness) {
+                    GraspWitness* witness, ContinuationHint* hint = nullptr) {
   const Eigen::Isometry3d X_BaseMap = X_MapBase.inverse();
+  if (hint != nullptr && hint->grasp >= 0) {
+    const Eigen::Isometry3d X_BaseGrasp = X_BaseMap * X_MapGrasps[hint->grasp];
+    Eigen::VectorXd q;
+    if (p.ik->solveNear(X_BaseGrasp, hint->q, q)) {
+      ++counts.c.candidates;
+      GraspContext context;
+      context.target_object = global_object;
+      context.opening_width = set.grasps[hint->grasp].opening_width;
+      if (p.checker->isArmCollisionFree(X_MapBase, q, ik::kNoConfigId, context, scratch)) {
+        if (witness) {
+          witness->grasp = hint->grasp;
+          witness->q = q;
+          witness->config_id = ik::kNoConfigId;
+          witness->X_BaseGrasp = X_BaseGrasp;
+        }
+        hint->q = q;
+        return true;
+      }
+    }
+  }
   for (size_t g = 0; g < X_MapGrasps.size(); ++g) {
     const Eigen::Isometry3d X_BaseGrasp = X_BaseMap * X_MapGrasps[g];
     ++counts.c.grasp_tests;
@@ -70,6 +98,10 @@ bool graspableByArm(const RegionProblem& p, const Eigen::Isometry3d& X_MapBase,
             witness->q = q;
             witness->config_id = id;
             witness->X_BaseGrasp = X_BaseGrasp;
+          }
+          if (hint != nullptr) {
+            hint->grasp = static_cast<int>(g);
+            hint->q = q;
           }
           return true;
         });
@@ -160,7 +192,8 @@ const ObjectRegion* RegionSet::object(const std::string& tray_id,
 }
 
 bool objectGraspableAt(const RegionProblem& problem, const Eigen::Isometry3d& X_MapBase, int tray,
-                       int object, CheckerScratch& scratch, GraspWitness* witness) {
+                       int object, CheckerScratch& scratch, GraspWitness* witness,
+                       const GraspWitness* seed) {
   if (const std::string e = problem.validate(); !e.empty())
     throw InputError("objectGraspableAt: problem." + e);
   const scene::Scenario& s = *problem.scenario;
@@ -171,8 +204,29 @@ bool objectGraspableAt(const RegionProblem& problem, const Eigen::Isometry3d& X_
   if (!problem.checker->isBaseCollisionFree(X_MapBase, scratch)) return false;
   const int global = s.globalObjectIndex(tray, object);
   LocalCounts counts;
-  return graspableByArm(problem, X_MapBase, mapGrasps(problem, tray, object),
-                        problem.grasps[global], global, scratch, counts, witness);
+  const std::vector<Eigen::Isometry3d> grasps = mapGrasps(problem, tray, object);
+  ContinuationHint hint;
+  if (seed != nullptr && seed->grasp >= 0 && seed->grasp < static_cast<int>(grasps.size()) &&
+      seed->q.size() > 0) {
+    hint.grasp = seed->grasp;
+    hint.q = seed->q;
+  }
+  return graspableByArm(problem, X_MapBase, grasps, problem.grasps[global], global, scratch, counts,
+                        witness, &hint);
+}
+
+const GraspWitness* nearestWitness(const RegionSet& regions, const ObjectRegion& region,
+                                   const Eigen::Vector2d& p, double max_distance) {
+  const GraspWitness* best = nullptr;
+  double best_d = max_distance;
+  for (const auto& [cell, w] : region.witnesses) {
+    const double d = (regions.grid.cellCentre(cell) - p).norm();
+    if (d <= best_d) {
+      best_d = d;
+      best = &w;
+    }
+  }
+  return best;
 }
 
 RegionSet computeRegions(const RegionProblem& problem, const RegionOptions& options) {
@@ -241,10 +295,14 @@ RegionSet computeRegions(const RegionProblem& problem, const RegionOptions& opti
   auto worker = [&]() {
     auto scratch = problem.checker->makeScratch();
     LocalCounts counts;
+    std::vector<std::pair<int, std::pair<int, GraspWitness>>>
+        witnesses;  // (object slot, (cell, w))
     for (int item = next++; item < items; item = next++) {
       const int slot = item / grid.ny, iy = item % grid.ny;
       const TrayWork& w = work[slot];
       const RegionMask& domain = out.trays[slot].domain;
+      // Continuation along the row; reset per item, so results do not depend on the threads.
+      std::vector<ContinuationHint> hints(w.objects.size());
       for (int ix = 0; ix < grid.nx; ++ix) {
         const int cell = grid.index(ix, iy);
         if (!domain.test(cell)) continue;
@@ -280,11 +338,14 @@ RegionSet computeRegions(const RegionProblem& problem, const RegionOptions& opti
             continue;
           }
           ObjectRegion& orr = out.objects[w.objects[k]];
+          GraspWitness witness;
           if (graspableByArm(problem, X_MapBase, w.X_MapGrasps[k],
                              problem.grasps[orr.global_object], orr.global_object, *scratch, counts,
-                             nullptr)) {
+                             options.keep_witnesses ? &witness : nullptr, &hints[k])) {
             orr.mask.set(cell);  // distinct cells per item: no two threads write the same byte
             ++counts.c.graspable;
+            if (options.keep_witnesses)
+              witnesses.push_back({w.objects[k], {cell, std::move(witness)}});
           }
         }
       }
@@ -292,6 +353,7 @@ RegionSet computeRegions(const RegionProblem& problem, const RegionOptions& opti
     }
     std::lock_guard<std::mutex> lock(counts_mutex);
     total.add(counts);
+    for (auto& [slot, entry] : witnesses) out.objects[slot].witnesses.push_back(std::move(entry));
   };
   std::vector<std::thread> pool;
   for (int i = 1; i < threads; ++i) pool.emplace_back(worker);
@@ -309,6 +371,9 @@ RegionSet computeRegions(const RegionProblem& problem, const RegionOptions& opti
   }
   for (std::thread& t : pool) t.join();
   out.counts = total.c;
+  for (ObjectRegion& orr : out.objects)
+    std::sort(orr.witnesses.begin(), orr.witnesses.end(),
+              [](const auto& a, const auto& b) { return a.first < b.first; });
 
   // Tray regions and status.
   for (size_t slot = 0; slot < work.size(); ++slot) {

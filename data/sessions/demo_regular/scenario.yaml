@@ -5,10 +5,10 @@ name: paper_exp1
 robot:
   urdf: ../../robots/fetch/fetch.urdf
   allowed_collisions: ../../robots/fetch/allowed_collisions.yaml
-  torso_height: 0.0
-grasps: {max_opening: 0.1, clearance: 0.01, depth: 0.02, top_down: true, yaw_count: 1, side: false, max_grasps: 1}
+  torso_height: 0.38
+grasps: {max_opening: 0.1, clearance: 0.01, depth: 0.02, top_down: true, yaw_count: 2, side: false, max_grasps: 2}
 tables:
-  - {id: bench, pose: [0.75, 0.25, 0.55], size: [0.6, 3.5], leg: 0}
+  - {id: bench, pose: [0.75, 0.25, 0.55], size: [0.6, 3.5], leg: 0.05}
 trays:
   - id: tray1
     pose: [0.62, -1.00, 0.56, 0, 0, -1.5707963267948966]

@@ -258,6 +258,34 @@ TEST(ScenarioPlanning, FootprintKeepsBodyHeightObstaclesOnly) {
   EXPECT_EQ(scenarioFootprint(s, no_trays).rects.size(), 2u);
 }
 
+TEST(ScenarioPlanning, TableWithKickSpaceBlocksItsLegsAndTheUpperBodyOnly) {
+  // A bench top 0.55 m high, 0.03 m thick on 0.05 m legs, front edge at x = 0.45; the base (0.30 m
+  // inflation) may go under the top until its centre is upper_body_radius (0.10 m) from the edge.
+  scene::Scenario s;
+  scene::Table bench;
+  bench.id = "bench";
+  bench.X_MapTable.translation() = Eigen::Vector3d(0.75, 0, 0.55);
+  bench.size = {0.6, 2.0};
+  bench.thickness = 0.03;
+  bench.leg = 0.05;
+  s.tables = {bench};
+  const ScenarioFloorOptions options;
+  const FloorFootprint fp = scenarioFootprint(s, options);
+  ASSERT_EQ(fp.rects.size(), 5u);  // the shrunk top and four legs
+  FloorMap map = FloorMap::fromFootprint(fp, {}, 1.0, options.map);
+  map.addFootprint(fp);
+  EXPECT_TRUE(map.isFree({0.0, 0.0}));
+  EXPECT_TRUE(map.isFree({0.32, 0.0}));    // 0.13 m from the edge, under the top
+  EXPECT_FALSE(map.isFree({0.38, 0.0}));   // 0.07 m from the edge: the torso would hit it
+  EXPECT_FALSE(map.isFree({0.45, 0.99}));  // beside a leg (centre (0.475, 0.975))
+  // The same bench as a solid block keeps the base radius from its face.
+  s.tables[0].leg = 0;
+  FloorMap solid = FloorMap::fromFootprint(scenarioFootprint(s, options), {}, 1.0, options.map);
+  solid.addFootprint(scenarioFootprint(s, options));
+  EXPECT_TRUE(solid.isFree({0.12, 0.0}));
+  EXPECT_FALSE(solid.isFree({0.18, 0.0}));
+}
+
 TEST(ScenarioPlanning, TraySpacingSweepWithRecomputedRegions) {
   // Two copies of the bench tray: close together their regions overlap widely, 2.4 m apart they
   // cannot (the coarse database's voxels reach at most about 1.2 m from the base axis).

@@ -14,6 +14,7 @@
 #include "baseplan/ik/ik_refine.h"
 #include "baseplan/reach/db_ik_query.h"
 #include "baseplan/reach/reachability_db.h"
+#include "baseplan/region/refined_ik.h"
 #include "baseplan/region/region_builder.h"
 #include "baseplan/robot/kinematics.h"
 #include "baseplan/scene/collision_scene.h"
@@ -29,6 +30,8 @@ struct Shared {
   std::shared_ptr<const reach::ReachabilityDb> db;
   std::unique_ptr<reach::DbIkQuery> ik;        // voxel neighbourhood
   std::unique_ptr<reach::DbIkQuery> ik_voxel;  // single voxel (the paper's query)
+  std::unique_ptr<reach::DbIkQuery> ik_near;   // the 32 near neighbours (refinement fallback)
+  std::unique_ptr<RefinedIk> ik_refined;       // voxel + near neighbours, refined to the grasp
 };
 
 const Shared& shared() {
@@ -42,6 +45,10 @@ const Shared& shared() {
     out.db = reach::ReachabilityDb::build(out.model, o);
     out.ik = std::make_unique<reach::DbIkQuery>(out.db, true);
     out.ik_voxel = std::make_unique<reach::DbIkQuery>(out.db, false);
+    out.ik_near =
+        std::make_unique<reach::DbIkQuery>(out.db, reach::DbIkQuery::Voxels::kNearNeighbours);
+    out.ik_refined = std::make_unique<RefinedIk>(*out.ik_voxel, out.model, RefinedIkOptions{},
+                                                 out.ik_near.get());
     return out;
   }();
   return s;
@@ -86,14 +93,17 @@ RegionOptions coarseOptions(int threads = 0) {
   return o;
 }
 
-std::unique_ptr<Run> compute(const Scenario& s, int threads = 0, const ik::IkSolver* ik = nullptr) {
+std::unique_ptr<Run> compute(const Scenario& s, int threads = 0, const ik::IkSolver* ik = nullptr,
+                             bool keep_witnesses = false) {
   auto run = std::make_unique<Run>();
   run->checker = scene::makeCollisionScene(shared().model, s, shared().db->jointGrid().size());
   run->problem.scenario = &s;
   run->problem.grasps = modelBasedGrasps(s);
   run->problem.ik = ik ? ik : shared().ik.get();
   run->problem.checker = run->checker.get();
-  run->regions = computeRegions(run->problem, coarseOptions(threads));
+  RegionOptions options = coarseOptions(threads);
+  options.keep_witnesses = keep_witnesses;
+  run->regions = computeRegions(run->problem, options);
   return run;
 }
 
@@ -135,6 +145,17 @@ TEST(Regions, ResultsDoNotDependOnThreads) {
   }
   EXPECT_EQ(one->regions.counts.cells, two->regions.counts.cells);
   EXPECT_EQ(one->regions.counts.graspable, three->regions.counts.graspable);
+}
+
+TEST(Regions, RefinedResultsDoNotDependOnThreads) {
+  // The continuation along grid rows carries state from cell to cell: it must stay per row.
+  const Scenario s = benchScenario();
+  const auto one = compute(s, 1, shared().ik_refined.get());
+  const auto three = compute(s, 3, shared().ik_refined.get());
+  ASSERT_GT(one->regions.objects[0].mask.count(), 0);
+  for (size_t i = 0; i < one->regions.objects.size(); ++i)
+    EXPECT_EQ(one->regions.objects[i].mask, three->regions.objects[i].mask);
+  EXPECT_EQ(one->regions.counts.candidates, three->regions.counts.candidates);
 }
 
 TEST(Regions, ObjectBeyondReachHasAnEmptyRegionAndIsNamed) {
@@ -353,6 +374,45 @@ TEST(Regions, NeighbourhoodWitnessesAgreeLessAndLeastAtTheBorder) {
   // +-1 voxel (up to 0.4 m off): a minority is confirmed, the interior more often than the border.
   EXPECT_GE(double(n[0] + n[2]) / (n[1] + n[3]), 0.05);
   EXPECT_GT(double(n[0]) / n[1], double(n[2]) / n[3]);
+}
+
+// The refined query: every kept witness is an exact solution of its grasp (FK of the robot model,
+// not the chain the refinement used), Ceres confirms it as converged from there, and a fresh FCL
+// scene finds it collision-free — so the region is exact, unlike the plain query's. And seeded by
+// its own witness, the off-grid test at the cell centre says yes.
+TEST(Regions, RefinedWitnessesAreExactAndAllAgreeWithTheIndependentCheck) {
+  const Scenario s = benchScenario();
+  const auto run = compute(s, 0, shared().ik_refined.get(), /*keep_witnesses=*/true);
+  const RegionSet& r = run->regions;
+  const auto fresh = scene::makeCollisionScene(shared().model, s, 0);
+  auto scratch = run->checker->makeScratch();
+  auto fresh_scratch = fresh->makeScratch();
+  const ik::ArmChain chain(*shared().model);
+  int checked = 0, agreed = 0;
+  for (const ObjectRegion& o : r.objects) {
+    ASSERT_EQ(static_cast<int>(o.witnesses.size()), o.mask.count());
+    for (const auto& [cell, w] : o.witnesses) {
+      ASSERT_TRUE(o.mask.test(cell));
+      const Eigen::Isometry3d X = robot::tipPose(*shared().model, w.q);
+      EXPECT_LT((X.translation() - w.X_BaseGrasp.translation()).norm(), 5e-4);
+      EXPECT_LT(rotationDistance(X.linear(), w.X_BaseGrasp.linear()), 5e-3);
+      const ik::RefineResult refined = ik::refineIk(chain, w.X_BaseGrasp, w.q);
+      const Eigen::Vector2d p = r.grid.cellCentre(cell);
+      const Eigen::Isometry3d X_MapBase = planarPose(p.x(), p.y(), r.trays[0].yaw);
+      const GraspContext context{
+          o.global_object, run->problem.grasps[o.global_object].grasps[w.grasp].opening_width};
+      ++checked;
+      agreed += refined.converged() && fresh->isCollisionFree(X_MapBase, refined.q, ik::kNoConfigId,
+                                                              context, *fresh_scratch);
+      EXPECT_TRUE(
+          objectGraspableAt(run->problem, X_MapBase, o.tray, o.object, *scratch, nullptr, &w));
+    }
+  }
+  ASSERT_GT(checked, 20);
+  std::printf("independent check (query_refined): %d/%d\n", agreed, checked);
+  // Refinement from the DLS tolerance (0.5 mm) to Ceres' (1e-6 m) moves the arm by well under a
+  // millimetre: at most a stray grazing contact may flip.
+  EXPECT_GE(agreed, checked - 1);
 }
 
 }  // namespace

@@ -26,9 +26,12 @@ TEST(ScenarioLoader, PaperRow9HasNineTraysOfTwelveObjects) {
     EXPECT_TRUE(t.size.isApprox(Eigen::Vector3d(0.4, 0.3, 0.1)));
     EXPECT_NEAR(t.baseYaw(), 0.0, 1e-12);  // robot faces Map +x
   }
-  EXPECT_EQ(s.grasps.max_grasps, 1);
+  EXPECT_EQ(s.grasps.max_grasps, 2);  // the one top-down grasp in both hand orientations
+  EXPECT_EQ(s.grasps.yaw_count, 2);
   EXPECT_TRUE(s.robot.urdf.find("data/robots/fetch/fetch.urdf") != std::string::npos);
-  EXPECT_EQ(s.robot.torso_height, 0.0);
+  EXPECT_EQ(s.robot.torso_height, 0.38);
+  ASSERT_EQ(s.tables.size(), 1u);
+  EXPECT_EQ(s.tables[0].leg, 0.05);  // the base fits under the bench top
 }
 
 TEST(ScenarioLoader, PaperExp1AndFigPath) {

@@ -32,6 +32,14 @@ class IkSolver {
   /// lets callers skip a cell before any collision work. Default: true.
   virtual bool mayHaveCandidates(const Eigen::Isometry3d& X_RootTip) const { return true; }
 
+  /// Continuation: an exact solution for X_RootTip found by local descent from `seed` (e.g. the
+  /// solution accepted for the neighbouring base cell), written to q. Only solvers whose candidates
+  /// are exact solutions support it; the default (the approximate database query) returns false.
+  virtual bool solveNear(const Eigen::Isometry3d& X_RootTip, const Eigen::VectorXd& seed,
+                         Eigen::VectorXd& q) const {
+    return false;
+  }
+
   virtual const char* name() const = 0;
 };
 

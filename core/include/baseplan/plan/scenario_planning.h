@@ -93,8 +93,10 @@ class ScenarioRegionContext {
   /// A GraspablePredicate for checkExecution: tray_id = index into Scenario::trays, object_index
   /// = index into Tray::objects (-1: every target object of the tray), tested off-grid with
   /// region::objectGraspableAt at planarPose(x, y, yaw). Keeps one CheckerScratch per calling
-  /// thread. The context must outlive the predicate.
-  GraspablePredicate graspablePredicate() const;
+  /// thread. The context must outlive the predicate. With `seeds` (regions computed with
+  /// RegionOptions::keep_witnesses; must outlive the predicate too), each test first continues from
+  /// the witness of the object's nearest region cell (within 0.5 m), as the grid itself does.
+  GraspablePredicate graspablePredicate(const region::RegionSet* seeds = nullptr) const;
 
  private:
   scene::Scenario scenario_;
@@ -111,12 +113,20 @@ struct ScenarioFloorOptions {
   double robot_height = 1.10;   ///< ...and below this one block the floor (Fetch, torso down) [m]
   double margin = 1.0;          ///< the map covers the base grid, start, goal, obstacles + this
   bool include_trays = true;    ///< tray footprints are obstacles (they stand on furniture anyway)
+  /// Kick space: a table on legs whose underside is higher than base_height lets the base under its
+  /// top (Fetch's base: 0.36 m tall). Its top then blocks only the upper body: the top's rectangle
+  /// is shrunk so that, inflated by map.inflation_radius, it keeps the base centre
+  /// upper_body_radius away from the top's edge; its legs block as usual. The region computation
+  /// has checked every stop's whole robot against the table in 3D; this only lets routes reach the
+  /// stops it found under a top.
+  double base_height = 0.38;       ///< [m]
+  double upper_body_radius = 0.10;  ///< Fetch: the torso column ahead of the base centre [m]
 
   std::string validate() const;
 };
 
 /// The scenario's obstacles projected to the floor: tables and shelves (their full top/footprint
-/// rectangle), boxes (the footprint of their rotated box, when the box spans any height in
+/// rectangle; a table with kick space: its legs and its top shrunk as above), boxes (the footprint of their rotated box, when the box spans any height in
 /// [octomap_min_z, robot_height]), cylinders (a circle when the axis is vertical, else the
 /// footprint of their bounding box) and, optionally, trays.
 FloorFootprint scenarioFootprint(const scene::Scenario& scenario,

@@ -14,7 +14,9 @@ class DbIkQuery : public ik::IkSolver {
  public:
   /// Which voxels are queried: the pose's voxel; its 12 face neighbours only (not the voxel
   /// itself: a fallback for when the voxel is empty); or the voxel and all its 3^6 - 1 neighbours.
-  enum class Voxels { kVoxel, kFaceNeighbours, kNeighbourhood };
+  /// kNearNeighbours: the 26 position neighbours and 6 orientation face neighbours
+  /// (ReachabilityDb::queryNearNeighbours), a wider fallback.
+  enum class Voxels { kVoxel, kFaceNeighbours, kNearNeighbours, kNeighbourhood };
 
   explicit DbIkQuery(std::shared_ptr<const ReachabilityDb> db, bool neighbourhood = false)
       : DbIkQuery(std::move(db), neighbourhood ? Voxels::kNeighbourhood : Voxels::kVoxel) {}

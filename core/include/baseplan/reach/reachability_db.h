@@ -92,6 +92,10 @@ class ReachabilityDb {
   /// Configurations of the 12 voxels that share a face with the voxel of X_RootTip (±1 in exactly
   /// one coordinate), not the voxel itself: the nearest neighbours, 12 look-ups instead of 728.
   std::vector<ConfigIndex> queryFaceNeighbours(const Eigen::Isometry3d& X_RootTip) const;
+  /// Configurations of the 32 voxels next to the voxel of X_RootTip that a small change of the tip
+  /// pose reaches first: the 26 of the 3 x 3 x 3 position block around it with the same orientation
+  /// coordinates, and the 6 orientation face neighbours. Not the voxel itself.
+  std::vector<ConfigIndex> queryNearNeighbours(const Eigen::Isometry3d& X_RootTip) const;
 
   /// Joint values of a configuration (size armDof()).
   Eigen::VectorXd configuration(ConfigIndex index) const { return grid_.decode(index); }

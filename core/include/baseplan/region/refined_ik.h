@@ -1,6 +1,6 @@
 #pragma once
-// An IkSolver decorator that refines every candidate of an inner solver to the exact target with
-// ik::refineIk (Ceres) before offering it — the paper's footnote, made part of the region test.
+// An IkSolver decorator that refines candidates of an inner solver to the exact target before
+// offering them — the paper's footnote, made part of the region test.
 //
 // Why: a database configuration of the grasp's voxel reaches a pose up to one voxel (0.1 m, 0.26
 // rad) away from the grasp. Collision-checking it there says little about the grasp itself: with
@@ -9,30 +9,40 @@
 // the grasp, and the query still supplies the diversity (each candidate refines to the IK solution
 // of its own branch: elbow up, elbow down, wrist flipped…).
 //
-// When the inner solver offers nothing acceptable (e.g. the grasp's voxel is empty — voxel edges
-// fall anywhere), the optional fallback solver is asked (e.g. the voxel's 12 face neighbours).
-// At most `max_candidates` candidates are refined per solver and target; those that do not converge
-// are dropped. Refined configurations are not database entries: their id is ik::kNoConfigId.
+// Per target: up to `max_seeds` candidates of the inner solver are ranked by how far their tip
+// pose lies from the target (|dp| + orientation_weight * angle, by FK) and the nearest
+// `max_candidates` are refined with ik::solveDls (damped least squares); those that do not
+// converge, and duplicates of a solution already offered, are dropped. When none is accepted, the
+// optional fallback solver (e.g. the voxel's 12 face neighbours or
+// reach::DbIkQuery::Voxels::kNearNeighbours — voxel edges fall anywhere) is asked the same way.
+// solveNear refines a given seed (continuation from the neighbouring base cell, see
+// region_builder.h). Refined configurations are not database entries: their id is ik::kNoConfigId.
 // Thread-safe if the inner solver is.
 
 #include <memory>
 
 #include "baseplan/ik/arm_chain.h"
-#include "baseplan/ik/ik_refine.h"
+#include "baseplan/ik/dls_ik.h"
 #include "baseplan/ik/ik_solver.h"
 #include "baseplan/robot/robot_model.h"
 
 namespace baseplan::region {
 
 struct RefinedIkOptions {
-  int max_candidates = 8;  ///< candidates refined per target at most (> 0)
+  int max_seeds = 256;      ///< inner candidates ranked per target at most (> 0)
+  int max_candidates = 32;  ///< of which the nearest are refined (> 0)
+  /// Refined solutions closer than this (largest joint difference) to one already offered are
+  /// skipped: seeds of one branch converge to the same solution, whose check is already known
+  /// [rad or m].
+  double duplicate_distance = 0.05;
+  /// A solver's remaining seeds are given up after this many of its nearest failed to converge:
+  /// where a pose is reachable nearly every seed of its voxel converges, where it is not none does
+  /// (measured on paper_exp1), so failures mean "out of reach", not "unlucky seed".
+  int max_failures = 3;
   /// Planning-grade tolerances: 0.5 mm and 0.005 rad are far below the collision margins.
-  ik::RefineOptions refine = [] {
-    ik::RefineOptions o;
-    o.position_tolerance = 5e-4;
-    o.orientation_tolerance = 5e-3;
+  ik::DlsOptions refine = [] {
+    ik::DlsOptions o;
     o.max_iterations = 20;
-    o.limit_retry = false;
     return o;
   }();
   std::string validate() const;
@@ -51,6 +61,8 @@ class RefinedIk final : public ik::IkSolver {
     return inner_.mayHaveCandidates(X_RootTip) ||
            (fallback_ != nullptr && fallback_->mayHaveCandidates(X_RootTip));
   }
+  bool solveNear(const Eigen::Isometry3d& X_RootTip, const Eigen::VectorXd& seed,
+                 Eigen::VectorXd& q) const override;
   const char* name() const override { return "query_refined"; }
 
  private:

@@ -14,6 +14,11 @@
 // accepted candidate ends the search; cells where no grasp passes IkSolver::mayHaveCandidates are
 // rejected before any collision work.
 //
+// Continuation: along a grid row the configuration accepted for an object at one cell seeds the
+// next cell (IkSolver::solveNear: the grasp moved 2 cm in the base frame, so a local descent of a
+// few steps finds the exact solution of the same branch); only when that fails are the solver's
+// candidates asked. Solvers without exact solutions (the plain database query) ignore it.
+//
 // Sampling area per tray: the cells within reach_radius + half the tray's diagonal of the tray
 // centre (reach_radius: the database's horizontal reach, ReachabilityDb::maxHorizontalReach()) from
 // which the tray centre lies ahead of the base (positive component along the base heading).
@@ -40,7 +45,10 @@ struct RegionOptions {
   double grid_step = 0.02;    ///< [m]
   double reach_radius = 0.0;  ///< horizontal reach of the arm from base_link's z axis [m]; > 0
   int threads = 0;            ///< 0: all hardware threads
-  std::vector<int> trays;     ///< indices of the trays to compute; empty: all trays
+  /// Keep, per object, the configuration that made each of its cells graspable
+  /// (ObjectRegion::witnesses): for independent checks and as seeds of off-grid tests.
+  bool keep_witnesses = false;
+  std::vector<int> trays;  ///< indices of the trays to compute; empty: all trays
   /// Called from the calling thread now and then with the fraction of grid rows done.
   std::function<void(double fraction)> progress;
 
@@ -66,12 +74,22 @@ std::vector<grasp::GraspSet> modelBasedGrasps(const scene::Scenario& scenario);
 /// The BaseGrid covering the sampling areas of options.trays (all trays when empty).
 BaseGrid makeBaseGrid(const scene::Scenario& scenario, const RegionOptions& options);
 
+/// The configuration that made an object graspable.
+struct GraspWitness {
+  int grasp = -1;  ///< index into the object's GraspSet
+  Eigen::VectorXd q;
+  std::uint32_t config_id = ik::kNoConfigId;
+  Eigen::Isometry3d X_BaseGrasp = Eigen::Isometry3d::Identity();  ///< the exact grasp in base_link
+};
+
 struct ObjectRegion {
   int tray = -1;           ///< index into Scenario::trays
   int object = -1;         ///< index into Tray::objects
   int global_object = -1;  ///< Scenario::globalObjectIndex
   std::string tray_id, object_id;
   RegionMask mask;  ///< cells from which the object is graspable
+  /// With RegionOptions::keep_witnesses: (cell, witness) for every cell of the mask, by cell.
+  std::vector<std::pair<int, GraspWitness>> witnesses;
 };
 
 struct TrayRegion {
@@ -119,18 +137,18 @@ struct RegionSet {
 /// invalid; "no region" is reported in the status, never thrown.
 RegionSet computeRegions(const RegionProblem& problem, const RegionOptions& options);
 
-/// The configuration that made an object graspable.
-struct GraspWitness {
-  int grasp = -1;  ///< index into the object's GraspSet
-  Eigen::VectorXd q;
-  std::uint32_t config_id = ik::kNoConfigId;
-  Eigen::Isometry3d X_BaseGrasp = Eigen::Isometry3d::Identity();  ///< the exact grasp in base_link
-};
-
 /// Off-grid test at an arbitrary base pose (e.g. a Monte Carlo arrival): whether object `object` of
 /// tray `tray` is graspable from X_MapBase (the same test as one cell of computeRegions, including
 /// the fixed links' collision). `scratch` from problem.checker->makeScratch(), one per thread.
+/// `seed` (optional, e.g. the witness of the nearest grid cell) is tried first by continuation
+/// (IkSolver::solveNear), as the grid does from the neighbouring cell.
 bool objectGraspableAt(const RegionProblem& problem, const Eigen::Isometry3d& X_MapBase, int tray,
-                       int object, CheckerScratch& scratch, GraspWitness* witness = nullptr);
+                       int object, CheckerScratch& scratch, GraspWitness* witness = nullptr,
+                       const GraspWitness* seed = nullptr);
+
+/// The witness of `region` (computed with keep_witnesses) at the cell nearest to the Map point p
+/// among its cells within max_distance [m]; nullptr when there is none.
+const GraspWitness* nearestWitness(const RegionSet& regions, const ObjectRegion& region,
+                                   const Eigen::Vector2d& p, double max_distance);
 
 }  // namespace baseplan::region
