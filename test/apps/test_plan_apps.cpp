@@ -181,5 +181,35 @@ TEST_F(PlanApps, TrayDesignFindsTheLargestRobustSpacing) {
   EXPECT_DOUBLE_EQ(j.at("largest_spacing").get<double>(), 0.5);
 }
 
+TEST_F(PlanApps, RandomSchemesPlanTheBinsOfEveryFillLevel) {
+  // The three trays as random bins at two fill levels. Rand/ALL plans on the full level's bin
+  // regions with plan::runRandomScheme; the plan_session pipeline planned the same masks (the AND
+  // of the bin's grasp groups) with the regular ALL scheme: the two must agree.
+  const std::string out = dir_ + "/random";
+  const AppRun run =
+      runApp(std::string(RANDOM_SCHEMES_APP) + " --scenario " + shellQuote(dir_ + "/small.yaml") +
+             " --db " + shellQuote(db_) + " --out " + shellQuote(out) +
+             " --levels 1,0.5 --parts 16 --captures 2 --grid-step 0.05"
+             " --ik query_neighbourhood");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const json j = json::parse(run.lastLine());
+  ASSERT_EQ(j["levels"].size(), 2u);
+  EXPECT_TRUE(std::filesystem::exists(out + "/level_100/session.yaml"));
+  EXPECT_TRUE(std::filesystem::exists(out + "/level_50/session.yaml"));
+  EXPECT_NEAR(j["Rand/ALL"]["average_robustness"].get<double>(),
+              j["levels"][0]["static_plan_robustness"].get<double>(), 1e-9);
+  // Two objects per tray: two rounds; the first on the full level, the second on the half one.
+  ASSERT_EQ(j["Rand/updateR"]["robustness_per_round"].size(), 2u);
+  EXPECT_NEAR(j["Rand/updateR"]["robustness_per_round"][0].get<double>(),
+              j["Rand/ALL"]["average_robustness"].get<double>(), 1e-9);
+  EXPECT_GT(j["Rand/ALL"]["average_robustness"].get<double>(), 0.0);
+  // Bad levels: usage of the input, exit 3 with the field named.
+  const AppRun bad =
+      runApp(std::string(RANDOM_SCHEMES_APP) + " --scenario " + shellQuote(dir_ + "/small.yaml") +
+             " --db " + shellQuote(db_) + " --out " + shellQuote(out + "_bad") + " --levels 0.5,1");
+  EXPECT_EQ(bad.exit_code, 3);
+  EXPECT_THAT(bad.err, ::testing::HasSubstr("--levels"));
+}
+
 }  // namespace
 }  // namespace baseplan::test

@@ -38,13 +38,10 @@ Eigen::VectorXd dampedStep(Jacobian J, const Residual& r, double lambda,
 }  // namespace
 
 std::string DlsOptions::validate() const {
-  if (!(orientation_weight > 0.0) || !std::isfinite(orientation_weight))
-    return "orientation_weight must be positive and finite, got " +
-           std::to_string(orientation_weight);
-  if (!(position_tolerance > 0.0))
-    return "position_tolerance must be positive, got " + std::to_string(position_tolerance);
-  if (!(orientation_tolerance > 0.0))
-    return "orientation_tolerance must be positive, got " + std::to_string(orientation_tolerance);
+  if (std::string e =
+          validateTipPoseWeights(orientation_weight, position_tolerance, orientation_tolerance);
+      !e.empty())
+    return e;
   if (max_iterations < 1)
     return "max_iterations must be >= 1, got " + std::to_string(max_iterations);
   if (!(initial_damping > 0.0))
@@ -58,18 +55,7 @@ RefineResult solveDls(const ArmChain& chain, const Eigen::Isometry3d& X_RootTarg
   if (const std::string e = options.validate(); !e.empty())
     throw InputError::field("solveDls", "options", "valid DlsOptions", e);
   RefineResult result;
-  result.q = q_seed;
-  result.position_error = std::numeric_limits<double>::infinity();
-  result.orientation_error = std::numeric_limits<double>::infinity();
-  if (q_seed.size() != chain.dof()) {
-    result.message = "seed has " + std::to_string(q_seed.size()) + " values, the arm has " +
-                     std::to_string(chain.dof()) + " joints";
-    return result;
-  }
-  if (!q_seed.allFinite() || !X_RootTarget.matrix().allFinite()) {
-    result.message = "seed or target has non-finite values";
-    return result;
-  }
+  if (!checkSeedAndTarget(chain, X_RootTarget, q_seed, result)) return result;
   const int n = chain.dof();
   const double w = options.orientation_weight;
   Eigen::VectorXd q = q_seed;

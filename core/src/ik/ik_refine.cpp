@@ -105,7 +105,8 @@ void wrapContinuous(const ArmChain& chain, Eigen::VectorXd& q) {
 
 }  // namespace
 
-std::string RefineOptions::validate() const {
+std::string validateTipPoseWeights(double orientation_weight, double position_tolerance,
+                                   double orientation_tolerance) {
   if (!(orientation_weight > 0.0) || !std::isfinite(orientation_weight))
     return "orientation_weight must be positive and finite, got " +
            std::to_string(orientation_weight);
@@ -113,6 +114,36 @@ std::string RefineOptions::validate() const {
     return "position_tolerance must be positive, got " + std::to_string(position_tolerance);
   if (!(orientation_tolerance > 0.0))
     return "orientation_tolerance must be positive, got " + std::to_string(orientation_tolerance);
+  return {};
+}
+
+bool checkSeedAndTarget(const ArmChain& chain, const Eigen::Isometry3d& X_RootTarget,
+                        const Eigen::VectorXd& q_seed, RefineResult& result) {
+  result = RefineResult{};
+  result.q = q_seed;
+  result.position_error = std::numeric_limits<double>::infinity();
+  result.orientation_error = std::numeric_limits<double>::infinity();
+  if (q_seed.size() != chain.dof()) {
+    result.message = "seed has " + std::to_string(q_seed.size()) + " values, the arm has " +
+                     std::to_string(chain.dof()) + " joints";
+    return false;
+  }
+  if (!q_seed.allFinite()) {
+    result.message = "seed has non-finite values";
+    return false;
+  }
+  if (!X_RootTarget.matrix().allFinite()) {
+    result.message = "target pose has non-finite values";
+    return false;
+  }
+  return true;
+}
+
+std::string RefineOptions::validate() const {
+  if (std::string e =
+          validateTipPoseWeights(orientation_weight, position_tolerance, orientation_tolerance);
+      !e.empty())
+    return e;
   if (!(limit_penalty_weight > 0.0) || !std::isfinite(limit_penalty_weight))
     return "limit_penalty_weight must be positive and finite, got " +
            std::to_string(limit_penalty_weight);
@@ -252,22 +283,7 @@ RefineResult refineIk(const ArmChain& chain, const Eigen::Isometry3d& X_RootTarg
     throw InputError::field("refineIk", "options", "valid RefineOptions", e);
 
   RefineResult result;
-  result.q = q_seed;
-  result.position_error = std::numeric_limits<double>::infinity();
-  result.orientation_error = std::numeric_limits<double>::infinity();
-  if (q_seed.size() != chain.dof()) {
-    result.message = "seed has " + std::to_string(q_seed.size()) + " values, the arm has " +
-                     std::to_string(chain.dof()) + " joints";
-    return result;
-  }
-  if (!q_seed.allFinite()) {
-    result.message = "seed has non-finite values";
-    return result;
-  }
-  if (!X_RootTarget.matrix().allFinite()) {
-    result.message = "target pose has non-finite values";
-    return result;
-  }
+  if (!checkSeedAndTarget(chain, X_RootTarget, q_seed, result)) return result;
 
   Eigen::VectorXd q = q_seed;
   wrapContinuous(chain, q);

@@ -84,13 +84,10 @@ std::string KdlIkOptions::validate() const {
   if (max_attempts < 1) return "max_attempts must be >= 1, got " + std::to_string(max_attempts);
   if (max_iterations < 1)
     return "max_iterations must be >= 1, got " + std::to_string(max_iterations);
-  if (!(orientation_weight > 0.0) || !std::isfinite(orientation_weight))
-    return "orientation_weight must be positive and finite, got " +
-           std::to_string(orientation_weight);
-  if (!(position_tolerance > 0.0))
-    return "position_tolerance must be positive, got " + std::to_string(position_tolerance);
-  if (!(orientation_tolerance > 0.0))
-    return "orientation_tolerance must be positive, got " + std::to_string(orientation_tolerance);
+  if (std::string e =
+          validateTipPoseWeights(orientation_weight, position_tolerance, orientation_tolerance);
+      !e.empty())
+    return e;
   if (!(distinct_tolerance > 0.0))
     return "distinct_tolerance must be positive, got " + std::to_string(distinct_tolerance);
   return {};

@@ -69,8 +69,9 @@ FloorMap FloorMap::fromFootprint(const FloorFootprint& footprint,
 }
 
 void FloorMap::blockWhere(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi,
-                          const std::function<double(const Eigen::Vector2d&)>& distance) {
-  const double r = options_.inflation_radius;
+                          const std::function<double(const Eigen::Vector2d&)>& distance,
+                          double inflation) {
+  const double r = inflation >= 0 ? inflation : options_.inflation_radius;
   const Eigen::Vector2i c0 = cellOf(lo - Eigen::Vector2d::Constant(r)),
                         c1 = cellOf(hi + Eigen::Vector2d::Constant(r));
   for (int iy = std::max(0, c0.y()); iy <= std::min(ny_ - 1, c1.y()); ++iy)
@@ -80,19 +81,21 @@ void FloorMap::blockWhere(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi,
 
 void FloorMap::addRect(const FloorRect& rect) {
   if (!rect.centre.allFinite() || !(rect.half_extents.array() >= 0).all() ||
-      !std::isfinite(rect.yaw))
+      !std::isfinite(rect.yaw) || !std::isfinite(rect.inflation))
     throw InputError::field("FloorMap::addRect", "rect", "finite centre, yaw and half extents >= 0",
                             vec(rect.centre) + ", " + vec(rect.half_extents));
   const double c = std::cos(rect.yaw), s = std::sin(rect.yaw);
   const double ex = std::abs(c) * rect.half_extents.x() + std::abs(s) * rect.half_extents.y();
   const double ey = std::abs(s) * rect.half_extents.x() + std::abs(c) * rect.half_extents.y();
-  blockWhere(rect.centre - Eigen::Vector2d(ex, ey), rect.centre + Eigen::Vector2d(ex, ey),
-             [&](const Eigen::Vector2d& p) {
-               const Eigen::Vector2d d = p - rect.centre;
-               const Eigen::Vector2d local(c * d.x() + s * d.y(), -s * d.x() + c * d.y());
-               const Eigen::Vector2d out = (local.cwiseAbs() - rect.half_extents).cwiseMax(0.0);
-               return out.norm();
-             });
+  blockWhere(
+      rect.centre - Eigen::Vector2d(ex, ey), rect.centre + Eigen::Vector2d(ex, ey),
+      [&](const Eigen::Vector2d& p) {
+        const Eigen::Vector2d d = p - rect.centre;
+        const Eigen::Vector2d local(c * d.x() + s * d.y(), -s * d.x() + c * d.y());
+        const Eigen::Vector2d out = (local.cwiseAbs() - rect.half_extents).cwiseMax(0.0);
+        return out.norm();
+      },
+      rect.inflation);
 }
 
 void FloorMap::addCircle(const FloorCircle& circle) {

@@ -249,8 +249,7 @@ FloorFootprint scenarioFootprint(const scene::Scenario& scenario,
       continue;
     }
     // Kick space: legs, and the top for the upper body only.
-    const double shrink = std::max(0.0, options.map.inflation_radius - options.upper_body_radius);
-    r.half_extents = (r.half_extents.array() - shrink).max(0.0).matrix();
+    r.inflation = options.upper_body_radius;
     fp.rects.push_back(r);
     for (const scene::BoxShape& part : t.parts()) {
       if (part.id != t.id + "/leg") continue;
@@ -281,7 +280,13 @@ FloorFootprint scenarioFootprint(const scene::Scenario& scenario,
       fp.rects.push_back(boxFootprint(c.X_MapCylinder, size));
   }
   if (options.include_trays)
-    for (const auto& t : scenario.trays) fp.rects.push_back(boxFootprint(t.X_MapTray, t.size));
+    for (const auto& t : scenario.trays) {
+      FloorRect r = boxFootprint(t.X_MapTray, t.size);
+      // A tray above the base (on a table with kick space) blocks the upper body only, as the top.
+      if (t.X_MapTray.translation().z() - t.floor_thickness > options.base_height)
+        r.inflation = options.upper_body_radius;
+      fp.rects.push_back(r);
+    }
   return fp;
 }
 

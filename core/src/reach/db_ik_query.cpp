@@ -38,6 +38,7 @@ bool DbIkQuery::forEachCandidate(
 
 bool DbIkQuery::mayHaveCandidates(const Eigen::Isometry3d& X_RootTip) const {
   if (voxels_ == Voxels::kVoxel) return !db_->query(X_RootTip).empty();
+  if (voxels_ == Voxels::kNearNeighbours) return db_->anyNearNeighbour(X_RootTip);
   return !candidates(X_RootTip).empty();
 }
 

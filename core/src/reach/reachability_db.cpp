@@ -252,29 +252,44 @@ std::vector<ConfigIndex> ReachabilityDb::queryFaceNeighbours(
   return out;
 }
 
-std::vector<ConfigIndex> ReachabilityDb::queryNearNeighbours(
-    const Eigen::Isometry3d& X_RootTip) const {
-  const VoxelCoords centre = voxels_.coordsOf(X_RootTip);
-  std::vector<ConfigIndex> out;
-  const auto add = [&](const VoxelCoords& v) {
-    const ConfigSpan span = voxel(VoxelGrid::pack(v));
-    out.insert(out.end(), span.begin(), span.end());
-  };
+namespace {
+
+// The 32 near neighbours of `centre` (see queryNearNeighbours), until visit returns true.
+template <class Visit>
+bool forEachNearNeighbour(const VoxelCoords& centre, Visit&& visit) {
   for (int dx = -1; dx <= 1; ++dx)
     for (int dy = -1; dy <= 1; ++dy)
       for (int dz = -1; dz <= 1; ++dz) {
         if (dx == 0 && dy == 0 && dz == 0) continue;
         VoxelCoords v = centre;
         v.c[0] += dx, v.c[1] += dy, v.c[2] += dz;
-        add(v);
+        if (visit(VoxelGrid::pack(v))) return true;
       }
   for (int d = 3; d < 6; ++d)
     for (int step : {-1, 1}) {
       VoxelCoords v = centre;
       v.c[d] += step;
-      add(v);
+      if (visit(VoxelGrid::pack(v))) return true;
     }
+  return false;
+}
+
+}  // namespace
+
+std::vector<ConfigIndex> ReachabilityDb::queryNearNeighbours(
+    const Eigen::Isometry3d& X_RootTip) const {
+  std::vector<ConfigIndex> out;
+  forEachNearNeighbour(voxels_.coordsOf(X_RootTip), [&](VoxelKey key) {
+    const ConfigSpan span = voxel(key);
+    out.insert(out.end(), span.begin(), span.end());
+    return false;
+  });
   return out;
+}
+
+bool ReachabilityDb::anyNearNeighbour(const Eigen::Isometry3d& X_RootTip) const {
+  return forEachNearNeighbour(voxels_.coordsOf(X_RootTip),
+                              [&](VoxelKey key) { return !voxel(key).empty(); });
 }
 
 std::vector<VoxelKey> ReachabilityDb::voxelKeys() const { return {keys_, keys_ + voxel_count_}; }

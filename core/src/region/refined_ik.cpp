@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "baseplan/common/error.h"
+#include "baseplan/common/pose.h"
 #include "baseplan/ik/ik_refine.h"
 
 namespace baseplan::region {
@@ -28,21 +29,39 @@ RefinedIk::RefinedIk(const ik::IkSolver& inner, std::shared_ptr<const robot::Rob
       options_(options) {
   if (const std::string why = options.validate(); !why.empty())
     throw InputError("RefinedIk: options." + why);
+  // Tool-roll symmetry: when the last joint is a continuous rotation whose axis passes through the
+  // tip origin, turning it by pi turns the tip by pi about that axis and moves nothing else.
+  const auto& last = chain_.joints().back();
+  const Eigen::Vector3d t = chain_.X_LastTip().translation();
+  if (last.continuous && !last.prismatic && t.cross(last.axis).norm() < 1e-9) {
+    roll_axis_tip_ = chain_.X_LastTip().linear().transpose() * last.axis;
+    has_roll_symmetry_ = true;
+  }
 }
 
-bool RefinedIk::refineAndVisit(
+RefinedIk::Outcome RefinedIk::refineAndVisit(
     const ik::IkSolver& solver, const Eigen::Isometry3d& X_RootTip,
     const std::function<bool(const Eigen::VectorXd&, std::uint32_t)>& visit) const {
   // Rank the seeds by the distance of their tip pose from the target.
   std::vector<std::pair<double, Eigen::VectorXd>> seeds;
   const Eigen::Matrix3d R_T = X_RootTip.linear().transpose();
-  solver.forEachCandidate(X_RootTip, [&](const Eigen::VectorXd& seed, std::uint32_t) {
-    const Eigen::Isometry3d X = chain_.tipPose(seed);
-    const double d = (X.translation() - X_RootTip.translation()).norm() +
-                     options_.refine.orientation_weight * ik::rotationLog(R_T * X.linear()).norm();
-    seeds.emplace_back(d, seed);
-    return static_cast<int>(seeds.size()) >= options_.max_seeds;  // true stops the inner search
-  });
+  const auto collect = [&](const Eigen::Isometry3d& X_query, double last_joint_shift) {
+    solver.forEachCandidate(X_query, [&](const Eigen::VectorXd& candidate, std::uint32_t) {
+      Eigen::VectorXd seed = candidate;
+      seed[seed.size() - 1] = wrapAngle(seed[seed.size() - 1] + last_joint_shift);
+      const Eigen::Isometry3d X = chain_.tipPose(seed);
+      const double d =
+          (X.translation() - X_RootTip.translation()).norm() +
+          options_.refine.orientation_weight * ik::rotationLog(R_T * X.linear()).norm();
+      seeds.emplace_back(d, std::move(seed));
+      return static_cast<int>(seeds.size()) >= options_.max_seeds;  // true stops the search
+    });
+  };
+  collect(X_RootTip, 0.0);
+  // The voxel of the tip turned by pi about the roll axis holds seeds for the target too, with
+  // the last joint turned back by pi.
+  if (has_roll_symmetry_ && static_cast<int>(seeds.size()) < options_.max_seeds)
+    collect(X_RootTip * Eigen::AngleAxisd(M_PI, roll_axis_tip_), -M_PI);
   const size_t n = std::min(seeds.size(), static_cast<size_t>(options_.max_candidates));
   std::partial_sort(seeds.begin(), seeds.begin() + n, seeds.end(),
                     [](const auto& a, const auto& b) { return a.first < b.first; });
@@ -60,27 +79,32 @@ bool RefinedIk::refineAndVisit(
     }
     return false;
   };
+  if (n == 0) return Outcome::kNoSeeds;
   int failures = 0;
   for (size_t k = 0; k < n; ++k) {
     const ik::RefineResult r = ik::solveDls(chain_, X_RootTip, seeds[k].second, options_.refine);
     if (!r.converged()) {
       // The nearest seeds failing means the pose is out of reach: nearly all seeds converge
       // where it is reachable at all, none where it is not.
-      if (++failures >= options_.max_failures) return false;
+      if (++failures >= options_.max_failures)
+        return offered.empty() ? Outcome::kOutOfReach : Outcome::kRejected;
       continue;
     }
     if (seen(r.q)) continue;
-    if (visit(r.q, ik::kNoConfigId)) return true;
+    if (visit(r.q, ik::kNoConfigId)) return Outcome::kAccepted;
     offered.push_back(r.q);
   }
-  return false;
+  return Outcome::kRejected;
 }
 
 bool RefinedIk::forEachCandidate(
     const Eigen::Isometry3d& X_RootTip,
     const std::function<bool(const Eigen::VectorXd& q, std::uint32_t id)>& visit) const {
-  if (refineAndVisit(inner_, X_RootTip, visit)) return true;
-  return fallback_ != nullptr && refineAndVisit(*fallback_, X_RootTip, visit);
+  const Outcome inner = refineAndVisit(inner_, X_RootTip, visit);
+  if (inner == Outcome::kAccepted) return true;
+  // Out of reach by the voxel's own seeds: the neighbours' seeds would not converge either.
+  if (inner == Outcome::kOutOfReach || fallback_ == nullptr) return false;
+  return refineAndVisit(*fallback_, X_RootTip, visit) == Outcome::kAccepted;
 }
 
 bool RefinedIk::solveNear(const Eigen::Isometry3d& X_RootTip, const Eigen::VectorXd& seed,

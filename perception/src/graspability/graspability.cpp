@@ -3,8 +3,10 @@
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <sstream>
+#include <thread>
 
 #include "baseplan/common/error.h"
 #include "baseplan/common/pose.h"
@@ -52,6 +54,8 @@ std::string GraspabilityOptions::validate() const {
   std::ostringstream s;
   if (const std::string e = hand.validate(); !e.empty())
     s << "hand: " << e;
+  else if (threads < 0)
+    s << "threads must be >= 0, got " << threads;
   else if (num_rotations < 1)
     s << "num_rotations must be >= 1, got " << num_rotations;
   else if (!std::isfinite(theta_offset))
@@ -203,8 +207,13 @@ GraspabilityResult evaluateGraspability(const cv::Mat& depth, const CameraIntrin
   std::vector<Candidate> candidates;
   if (keep_maps) result.graspable.resize(nr * nl);
 
-  cv::Mat g, s, best, best_level, grow, object_hit, obstacle_hit;
-  for (int k = 0; k < nr; ++k) {
+  // One rotation: its candidates (in scan order) and, with keep_maps, its graspable maps. The
+  // rotations are independent and run on up to options.threads threads; the candidates are joined
+  // in rotation order, so the result does not depend on the thread count.
+  std::vector<std::vector<Candidate>> per_rotation(nr);
+  auto rotation = [&](int k) {
+    std::vector<Candidate>& found = per_rotation[k];
+    cv::Mat g, s, best, best_level, grow, object_hit, obstacle_hit;
     const HandMasks& m = masks[k];
     cv::Mat min_contact, min_collision;
     cv::Mat contact_kernel, collision_kernel;
@@ -264,10 +273,25 @@ GraspabilityResult evaluateGraspability(const cv::Mat& depth, const CameraIntrin
       const uint8_t* l = best_level.ptr<uint8_t>(y);
       for (int x = 0; x < size.width; ++x) {
         if (b[x] >= min_value && b[x] == d[x] && r[x] && level_maps[l[x]].at<uint8_t>(y, x))
-          candidates.push_back({x, y, k, l[x], b[x]});
+          found.push_back({x, y, k, l[x], b[x]});
       }
     }
+  };
+  const int threads = std::max(
+      1, std::min(nr, options.threads > 0 ? options.threads
+                                          : static_cast<int>(std::thread::hardware_concurrency())));
+  if (threads == 1) {
+    for (int k = 0; k < nr; ++k) rotation(k);
+  } else {
+    std::atomic<int> next{0};
+    std::vector<std::thread> pool;
+    for (int t = 0; t < threads; ++t)
+      pool.emplace_back([&] {
+        for (int k = next++; k < nr; k = next++) rotation(k);
+      });
+    for (std::thread& t : pool) t.join();
   }
+  for (const auto& c : per_rotation) candidates.insert(candidates.end(), c.begin(), c.end());
 
   // Best first; suppress a candidate near an accepted one of the same rotation (plateaus).
   std::stable_sort(candidates.begin(), candidates.end(),

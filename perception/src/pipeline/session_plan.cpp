@@ -1,5 +1,7 @@
 #include "baseplan/perception/session_plan.h"
 
+#include <algorithm>
+
 #include <unistd.h>
 
 #include <opencv2/imgcodecs.hpp>
@@ -16,6 +18,63 @@
 
 namespace baseplan::perception {
 namespace {
+
+// A random bin's targets are grasp groups found in its captures, not parts that must all be picked:
+// a group that no base position reaches (e.g. a grasp steep against the far wall) is dropped from
+// the bin's targets, and the bin's region recomputed over the others, instead of emptying the
+// bin's region. Regular trays keep every object (an unreachable box is a real failure). Returns a
+// note naming the dropped groups (empty when none).
+std::string dropUnreachableGraspGroups(SessionPerception& perception, region::RegionSet& regions) {
+  std::string note;
+  for (region::TrayRegion& tr : regions.trays) {
+    const auto it = std::find_if(perception.trays.begin(), perception.trays.end(),
+                                 [&](const TrayPerception& t) { return t.tray_id == tr.tray_id; });
+    if (it == perception.trays.end() || it->placement != io::Placement::kRandom) continue;
+    std::vector<int> kept;
+    std::vector<std::string> names;
+    for (int j : tr.target_objects) {
+      const region::ObjectRegion* o = nullptr;
+      for (const region::ObjectRegion& cand : regions.objects)
+        if (cand.tray == tr.tray && cand.object == j) o = &cand;
+      if (o != nullptr && o->mask.empty())
+        names.push_back(o->object_id);
+      else
+        kept.push_back(j);
+    }
+    if (names.empty() || kept.empty()) continue;  // nothing to drop, or nothing would remain
+    tr.target_objects = kept;
+    tr.mask = tr.domain;
+    for (const region::ObjectRegion& o : regions.objects)
+      if (o.tray == tr.tray && std::find(kept.begin(), kept.end(), o.object) != kept.end())
+        tr.mask &= o.mask;
+    it->targets = static_cast<int>(kept.size());
+    std::string list;
+    for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+    note += (note.empty() ? "" : "; ") + std::string("bin ") + tr.tray_id + ": " +
+            std::to_string(names.size()) + " grasp group(s) reachable from no base position " +
+            "left out (" + list + ")";
+  }
+  if (!note.empty()) {
+    // Re-derive the status over what remains (as computeRegions does).
+    regions.status = region::RegionStatus::kOk;
+    regions.message.clear();
+    for (const region::TrayRegion& tr : regions.trays)
+      for (int j : tr.target_objects)
+        for (const region::ObjectRegion& o : regions.objects)
+          if (o.tray == tr.tray && o.object == j && o.mask.empty() &&
+              regions.status == region::RegionStatus::kOk) {
+            regions.status = region::RegionStatus::kUnreachableObject;
+            regions.message = "object \"" + o.object_id + "\" in tray \"" + tr.tray_id +
+                              "\" cannot be grasped from any base position";
+          }
+    for (const region::TrayRegion& tr : regions.trays)
+      if (regions.status == region::RegionStatus::kOk && tr.mask.empty()) {
+        regions.status = region::RegionStatus::kEmptyTrayRegion;
+        regions.message = "tray \"" + tr.tray_id + "\": no base position reaches all its targets";
+      }
+  }
+  return note;
+}
 
 namespace fs = std::filesystem;
 
@@ -112,6 +171,7 @@ SessionPlan planSession(const io::Session& session, const plan::PlanningResource
   region_options.progress = [&](double f) { tell("regions", f); };
   out.regions = context.compute(region_options);
   out.timings.regions_s = secondsSince(t0);
+  const std::string dropped = dropUnreachableGraspGroups(out.perception, out.regions);
 
   tell("plan", 0.0);
   t0 = std::chrono::steady_clock::now();
@@ -135,8 +195,23 @@ SessionPlan planSession(const io::Session& session, const plan::PlanningResource
   out.message = out.plan.scheme.message;
   if (out.regions.status != region::RegionStatus::kOk)
     out.message += (out.message.empty() ? "" : "; ") + out.regions.message;
+  if (!dropped.empty()) out.message += (out.message.empty() ? "" : "; ") + dropped;
   return out;
 }
+
+namespace {
+
+// The scheme as the paper names it: the static scheme over random bins' grasp groups is Rand/ALL.
+std::string schemeLabel(const SessionPlan& r) {
+  const bool all_random =
+      !r.perception.trays.empty() &&
+      std::all_of(r.perception.trays.begin(), r.perception.trays.end(),
+                  [](const TrayPerception& t) { return t.placement == io::Placement::kRandom; });
+  if (all_random && r.plan.scheme.scheme == plan::Scheme::kRegAll) return "Rand/ALL";
+  return plan::toString(r.plan.scheme.scheme);
+}
+
+}  // namespace
 
 std::string sessionSummary(const SessionPlan& r) {
   std::ostringstream s;
@@ -155,7 +230,7 @@ std::string sessionSummary(const SessionPlan& r) {
     s << line;
   }
   s << "  route length " << fixed(p.route_length) << " m" << (p.route_exact ? " (exact order)" : "")
-    << "; scheme " << plan::toString(r.plan.scheme.scheme) << ", " << r.plan.scheme.rounds.size()
+    << "; scheme " << schemeLabel(r) << ", " << r.plan.scheme.rounds.size()
     << " round(s), average robustness " << fixed(r.plan.scheme.average_robustness) << " m\n";
   s << "  timings: perception " << fixed(r.timings.perception_s, 2) << " s, regions "
     << fixed(r.timings.regions_s, 2) << " s, plan " << fixed(r.timings.plan_s, 3) << " s\n";

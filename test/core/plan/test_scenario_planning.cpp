@@ -278,6 +278,17 @@ TEST(ScenarioPlanning, TableWithKickSpaceBlocksItsLegsAndTheUpperBodyOnly) {
   EXPECT_TRUE(map.isFree({0.32, 0.0}));    // 0.13 m from the edge, under the top
   EXPECT_FALSE(map.isFree({0.38, 0.0}));   // 0.07 m from the edge: the torso would hit it
   EXPECT_FALSE(map.isFree({0.45, 0.99}));  // beside a leg (centre (0.475, 0.975))
+  // A tray standing on that top (bottom 0.55 m) blocks the upper body only, as the top does.
+  scene::Tray tray;
+  tray.id = "tray1";
+  tray.X_MapTray = Eigen::Translation3d(0.62, 0, 0.56) *
+                   Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitZ());  // front at x = 0.47
+  s.trays = {tray};
+  FloorMap with_tray = FloorMap::fromFootprint(scenarioFootprint(s, options), {}, 1.0, options.map);
+  with_tray.addFootprint(scenarioFootprint(s, options));
+  EXPECT_TRUE(with_tray.isFree({0.32, 0.0}));   // 0.15 m from the tray's front
+  EXPECT_FALSE(with_tray.isFree({0.40, 0.0}));  // 0.07 m
+  s.trays.clear();
   // The same bench as a solid block keeps the base radius from its face.
   s.tables[0].leg = 0;
   FloorMap solid = FloorMap::fromFootprint(scenarioFootprint(s, options), {}, 1.0, options.map);

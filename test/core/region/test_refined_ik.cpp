@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <functional>
 #include <random>
 
 #include "baseplan/common/pose.h"
@@ -56,6 +57,52 @@ TEST(RefinedIk, OffersOnlyExactConfigurationsAndFallsBackToFaceNeighbours) {
   EXPECT_GT(offered, 60);          // several exact solutions per target on average
   EXPECT_GT(approximate_far, 30);  // while raw candidates are centimetres off
   EXPECT_GT(from_fallback, 0) << "no target exercised the face-neighbour fallback";
+}
+
+// A solver that knows one configuration and offers it only for the pose it reaches.
+class OnePoseSolver final : public ik::IkSolver {
+ public:
+  OnePoseSolver(const robot::RobotModel& model, Eigen::VectorXd q)
+      : q_(std::move(q)), X_(robot::tipPose(model, q_)) {}
+  bool forEachCandidate(
+      const Eigen::Isometry3d& X,
+      const std::function<bool(const Eigen::VectorXd&, std::uint32_t)>& visit) const override {
+    if ((X.translation() - X_.translation()).norm() > 1e-6 ||
+        rotationDistance(X.linear(), X_.linear()) > 1e-6)
+      return false;
+    return visit(q_, 7);
+  }
+  const char* name() const override { return "one_pose"; }
+
+ private:
+  Eigen::VectorXd q_;
+  Eigen::Isometry3d X_;
+};
+
+TEST(RefinedIk, SeedsFromTheTargetTurnedAboutTheWristRoll) {
+  // Fetch's wrist roll is continuous about the gripper's x axis through the tip: the configuration
+  // of the tip turned by pi about x, with the roll turned back by pi, reaches the target itself.
+  const auto model =
+      robot::RobotModel::fromUrdfFile(test::sourcePath("data/robots/fetch/fetch.urdf"));
+  Eigen::VectorXd q(7);
+  q << 0.3, -0.4, 0.5, 1.2, -0.2, 0.9, 0.4;
+  const Eigen::Isometry3d turned = robot::tipPose(*model, q);
+  const Eigen::Isometry3d target = turned * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX());
+  const OnePoseSolver inner(*model, q);
+  const RefinedIk refined(inner, model);
+  int offered = 0;
+  refined.forEachCandidate(target, [&](const Eigen::VectorXd& c, std::uint32_t) {
+    const Eigen::Isometry3d X = robot::tipPose(*model, c);
+    EXPECT_LT((X.translation() - target.translation()).norm(), 5e-4);
+    EXPECT_LT(rotationDistance(X.linear(), target.linear()), 5e-3);
+    for (int j = 0; j < 6; ++j) EXPECT_NEAR(c[j], q[j], 1e-3) << j;  // the same posture
+    ++offered;
+    return true;
+  });
+  EXPECT_EQ(offered, 1);
+  // The inner solver alone has nothing for the target.
+  EXPECT_FALSE(
+      inner.forEachCandidate(target, [](const Eigen::VectorXd&, std::uint32_t) { return true; }));
 }
 
 }  // namespace

@@ -211,6 +211,34 @@ TEST(Graspability, MinFilterAndFilter2DGiveTheSameGraspableSet) {
   }
 }
 
+TEST(Graspability, ResultDoesNotDependOnTheThreads) {
+  TrayScene s;
+  PileOptions pile;
+  pile.part_count = 15;
+  pile.seed = 7;  // the pile of ThetaAndThetaPlus180GiveIdenticalMaps
+  addRandomPile(s.scene, Eigen::Isometry3d::Identity(), s.tray, pile);
+  const DepthRender r = s.render();
+  GraspabilityOptions one = optionsFor(s), three = one;
+  one.threads = 1;
+  three.threads = 3;
+  const GraspabilityResult a = evaluateGraspability(r.depth, s.K, one, true);
+  const GraspabilityResult b = evaluateGraspability(r.depth, s.K, three, true);
+  ASSERT_GT(a.grasps.size(), 0u);
+  ASSERT_EQ(a.grasps.size(), b.grasps.size());
+  for (size_t i = 0; i < a.grasps.size(); ++i) {
+    EXPECT_EQ(a.grasps[i].u, b.grasps[i].u);
+    EXPECT_EQ(a.grasps[i].v, b.grasps[i].v);
+    EXPECT_EQ(a.grasps[i].theta, b.grasps[i].theta);
+    EXPECT_EQ(a.grasps[i].score, b.grasps[i].score);
+  }
+  ASSERT_EQ(a.graspable.size(), b.graspable.size());
+  for (size_t i = 0; i < a.graspable.size(); ++i)
+    EXPECT_EQ(cv::countNonZero(a.graspable[i] != b.graspable[i]), 0) << "map " << i;
+  GraspabilityOptions bad = one;
+  bad.threads = -1;
+  EXPECT_THROW(evaluateGraspability(r.depth, s.K, bad), baseplan::InputError);
+}
+
 TEST(Graspability, BadInput) {
   const auto K = test::vgaIntrinsics();
   EXPECT_THROW(evaluateGraspability(cv::Mat(), K), baseplan::InputError);

@@ -81,6 +81,17 @@ void refineResidual(const ArmChain& chain, const Eigen::Isometry3d& X_RootTarget
                     Eigen::Matrix<double, 6, 1>& r,
                     Eigen::Matrix<double, 6, Eigen::Dynamic>* J = nullptr);
 
+/// The checks every tip-pose solver shares: orientation_weight positive and finite, both
+/// tolerances positive. Empty when valid, else what is wrong (field, expected, got).
+std::string validateTipPoseWeights(double orientation_weight, double position_tolerance,
+                                   double orientation_tolerance);
+
+/// The input checks every refinement from a seed shares. Returns false and fills `result` as
+/// kInvalidInput (q = seed, errors infinite, message says why) when the seed has the wrong size or
+/// the seed or target is not finite; true when the input is usable.
+bool checkSeedAndTarget(const ArmChain& chain, const Eigen::Isometry3d& X_RootTarget,
+                        const Eigen::VectorXd& q_seed, RefineResult& result);
+
 /// Rotation vector of R (axis * angle, angle in [0, pi]) [rad]; accurate near the identity.
 Eigen::Vector3d rotationLog(const Eigen::Matrix3d& R);
 

@@ -31,6 +31,9 @@ struct FloorRect {
   Eigen::Vector2d centre{0, 0};        ///< Map [m]
   Eigen::Vector2d half_extents{0, 0};  ///< along the rectangle's own x, y [m], >= 0
   double yaw = 0.0;                    ///< rectangle x axis w.r.t. Map x [rad]
+  /// This rectangle's inflation [m]; < 0: FloorMapOptions::inflation_radius (e.g. a table top
+  /// with kick space blocks only the upper body, which reaches less far than the base).
+  double inflation = -1.0;
 };
 
 struct FloorCircle {
@@ -72,7 +75,7 @@ class FloorMap {
                                 const std::vector<Eigen::Vector2d>& extra_points, double margin,
                                 const FloorMapOptions& options = {});
 
-  /// Blocks every cell whose centre is within inflation_radius of the shape.
+  /// Blocks every cell whose centre is within inflation_radius (or rect.inflation) of the shape.
   void addRect(const FloorRect& rect);
   void addCircle(const FloorCircle& circle);
   void addFootprint(const FloorFootprint& footprint);
@@ -105,7 +108,8 @@ class FloorMap {
 
  private:
   void blockWhere(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi,
-                  const std::function<double(const Eigen::Vector2d&)>& distance);
+                  const std::function<double(const Eigen::Vector2d&)>& distance,
+                  double inflation = -1.0);
   int snap(const Eigen::Vector2d& p) const;  // cell index or -1
 
   FloorMapOptions options_;

@@ -115,10 +115,10 @@ struct ScenarioFloorOptions {
   bool include_trays = true;    ///< tray footprints are obstacles (they stand on furniture anyway)
   /// Kick space: a table on legs whose underside is higher than base_height lets the base under its
   /// top (Fetch's base: 0.36 m tall). Its top then blocks only the upper body: the top's rectangle
-  /// is shrunk so that, inflated by map.inflation_radius, it keeps the base centre
-  /// upper_body_radius away from the top's edge; its legs block as usual. The region computation
+  /// is inflated by upper_body_radius instead of the base radius (FloorRect::inflation); its legs
+  /// block as usual. The region computation
   /// has checked every stop's whole robot against the table in 3D; this only lets routes reach the
-  /// stops it found under a top.
+  /// stops it found under a top. Trays whose bottom is above base_height are inflated the same way.
   double base_height = 0.38;       ///< [m]
   double upper_body_radius = 0.10;  ///< Fetch: the torso column ahead of the base centre [m]
 

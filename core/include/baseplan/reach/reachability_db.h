@@ -96,6 +96,8 @@ class ReachabilityDb {
   /// pose reaches first: the 26 of the 3 x 3 x 3 position block around it with the same orientation
   /// coordinates, and the 6 orientation face neighbours. Not the voxel itself.
   std::vector<ConfigIndex> queryNearNeighbours(const Eigen::Isometry3d& X_RootTip) const;
+  /// Whether any of those 32 voxels holds a configuration (stops at the first that does).
+  bool anyNearNeighbour(const Eigen::Isometry3d& X_RootTip) const;
 
   /// Joint values of a configuration (size armDof()).
   Eigen::VectorXd configuration(ConfigIndex index) const { return grid_.decode(index); }

@@ -12,7 +12,12 @@
 // Per target: up to `max_seeds` candidates of the inner solver are ranked by how far their tip
 // pose lies from the target (|dp| + orientation_weight * angle, by FK) and the nearest
 // `max_candidates` are refined with ik::solveDls (damped least squares); those that do not
-// converge, and duplicates of a solution already offered, are dropped. When none is accepted, the
+// converge, and duplicates of a solution already offered, are dropped; when the nearest
+// `max_failures` seeds fail before any converges, the target is taken as out of reach (the
+// fallback is not asked). When the last joint is a
+// continuous roll about an axis through the tip (Fetch's wrist roll), the voxel of the target
+// turned by pi about that axis supplies seeds as well (with the roll turned back by pi): the same
+// arm postures, binned elsewhere. When none is accepted, the
 // optional fallback solver (e.g. the voxel's 12 face neighbours or
 // reach::DbIkQuery::Voxels::kNearNeighbours — voxel edges fall anywhere) is asked the same way.
 // solveNear refines a given seed (continuation from the neighbouring base cell, see
@@ -66,7 +71,13 @@ class RefinedIk final : public ik::IkSolver {
   const char* name() const override { return "query_refined"; }
 
  private:
-  bool refineAndVisit(
+  enum class Outcome {
+    kAccepted,    // visit accepted a solution
+    kRejected,    // solutions were offered, none accepted (e.g. all in collision)
+    kOutOfReach,  // the nearest max_failures seeds did not converge, before any solution
+    kNoSeeds,     // the solver had no candidates
+  };
+  Outcome refineAndVisit(
       const ik::IkSolver& solver, const Eigen::Isometry3d& X_RootTip,
       const std::function<bool(const Eigen::VectorXd&, std::uint32_t)>& visit) const;
 
@@ -75,6 +86,8 @@ class RefinedIk final : public ik::IkSolver {
   std::shared_ptr<const robot::RobotModel> model_;
   ik::ArmChain chain_;
   RefinedIkOptions options_;
+  bool has_roll_symmetry_ = false;                          // see the file comment
+  Eigen::Vector3d roll_axis_tip_ = Eigen::Vector3d::UnitX();  // last joint's axis, tip frame
 };
 
 }  // namespace baseplan::region

@@ -64,6 +64,8 @@ struct GraspabilityOptions {
   cv::Mat roi_mask;
   cv::Rect roi_rect;  ///< used when roi_mask is empty and the rect is non-empty
   Method method = Method::MinFilter;
+  /// Threads over the hand rotations (0: all hardware threads); the result does not depend on it.
+  int threads = 0;
 
   std::string validate() const;
 };
