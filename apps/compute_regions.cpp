@@ -51,6 +51,10 @@ int main(int argc, char** argv) {
   app.add_option("--kdl-attempts", kdl_options.max_attempts, "KDL: LMA solves per grasp at most")
       ->capture_default_str();
   app.add_option("--threads", threads, "threads (0: all cores)")->capture_default_str();
+  bool no_grow = false;
+  app.add_flag("--no-grow", no_grow,
+               "skip region growing (re-trying cells next to a region by continuation from their "
+               "neighbours)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -84,6 +88,7 @@ int main(int argc, char** argv) {
     bp::region::RegionOptions options;
     options.grid_step = grid_step;
     options.threads = threads;
+    options.grow = !no_grow;
     int last = -1;
     options.progress = [&](double f) {
       const int pct = static_cast<int>(100 * f);

@@ -311,6 +311,8 @@ void bindRegion(py::module_& m) {
                      "horizontal arm reach [m], > 0 (db.max_horizontal_reach)")
       .def_readwrite("threads", &RegionOptions::threads, "0: all hardware threads")
       .def_readwrite("trays", &RegionOptions::trays, "tray indices; empty: all")
+      .def_readwrite("grow", &RegionOptions::grow,
+                     "region growing by continuation after the grid pass (solvers with solveNear)")
       .def("validate", &RegionOptions::validate, "Empty string when valid, else what is wrong.");
 
   py::class_<ObjectRegion>(m, "ObjectRegion", "Cells from which one object is graspable.")
@@ -341,7 +343,8 @@ void bindRegion(py::module_& m) {
       .def_readonly("voxel_skips", &RegionCounts::voxel_skips,
                     "grasp tests rejected by may_have_candidates")
       .def_readonly("candidates", &RegionCounts::candidates, "candidate configurations checked")
-      .def_readonly("graspable", &RegionCounts::graspable, "(cell, object) pairs graspable");
+      .def_readonly("graspable", &RegionCounts::graspable, "(cell, object) pairs graspable")
+      .def_readonly("grown", &RegionCounts::grown, "of which added by region growing");
   py::class_<RegionSet>(m, "RegionSet", "Every computed object's and tray's region on one grid.")
       .def_readonly("grid", &RegionSet::grid, "the BaseGrid")
       .def_readonly("trays", &RegionSet::trays, "tray ids / trays")

@@ -110,6 +110,94 @@ bool graspableByArm(const RegionProblem& p, const Eigen::Isometry3d& X_MapBase,
   return false;
 }
 
+// Grows one object's region by continuation from its witnesses (see computeRegions): rounds over
+// the cells of the domain next to the last round's new cells (first: the whole region), each tried
+// from those neighbours' witnesses in a fixed order (-x, +x, -y, +y); accepted cells join the
+// region with their witness after the round. Returns the
+// cells added. Uses the same prefilter and fixed-link check as the grid.
+std::uint64_t growRegion(const RegionProblem& p, const BaseGrid& grid, const RegionMask& domain,
+                         double yaw, const std::vector<Eigen::Isometry3d>& X_MapGrasps,
+                         ObjectRegion& orr, CheckerScratch& scratch, LocalCounts& counts) {
+  const grasp::GraspSet& set = p.grasps[orr.global_object];
+  std::vector<int> witness_of(grid.size(), -1);  // index into orr.witnesses
+  for (size_t i = 0; i < orr.witnesses.size(); ++i) witness_of[orr.witnesses[i].first] = i;
+  std::vector<char> tried(grid.size(), 0);  // tried and failed from the neighbours known then
+  const int dx[4] = {-1, 1, 0, 0}, dy[4] = {0, 0, -1, 1};
+  std::uint64_t added = 0;
+  std::vector<int> frontier;
+  for (const auto& entry : orr.witnesses) frontier.push_back(entry.first);
+  while (!frontier.empty()) {
+    // Candidates: outside cells of the domain next to the frontier, in cell order.
+    std::vector<int> candidates;
+    for (int c : frontier)
+      for (int d = 0; d < 4; ++d) {
+        const int jx = grid.ix(c) + dx[d], jy = grid.iy(c) + dy[d];
+        if (jx < 0 || jy < 0 || jx >= grid.nx || jy >= grid.ny) continue;
+        const int n = grid.index(jx, jy);
+        if (domain.test(n) && !orr.mask.test(n)) candidates.push_back(n);
+      }
+    std::sort(candidates.begin(), candidates.end());
+    candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+    // Only the frontier's witnesses are new to a candidate: the older ones were tried before.
+    std::vector<char> in_frontier(grid.size(), 0);
+    for (int c : frontier) in_frontier[c] = 1;
+    std::vector<int> accepted;
+    for (int c : candidates) {
+      const Eigen::Vector2d centre = grid.cellCentre(c);
+      const Eigen::Isometry3d X_MapBase = planarPose(centre.x(), centre.y(), yaw);
+      const Eigen::Isometry3d X_BaseMap = X_MapBase.inverse();
+      if (!tried[c]) {
+        bool may = false;
+        for (const Eigen::Isometry3d& X : X_MapGrasps)
+          may = may || p.ik->mayHaveCandidates(X_BaseMap * X);
+        if (!may || !p.checker->isBaseCollisionFree(X_MapBase, scratch)) {
+          tried[c] = 2;  // never graspable: prefilter or fixed links
+          continue;
+        }
+      } else if (tried[c] == 2) {
+        continue;
+      }
+      tried[c] = 1;
+      for (int d = 0; d < 4; ++d) {
+        const int jx = grid.ix(c) + dx[d], jy = grid.iy(c) + dy[d];
+        if (jx < 0 || jy < 0 || jx >= grid.nx || jy >= grid.ny) continue;
+        const int n = grid.index(jx, jy);
+        if (witness_of[n] < 0 || !in_frontier[n]) continue;
+        ContinuationHint hint;
+        hint.grasp = orr.witnesses[witness_of[n]].second.grasp;
+        hint.q = orr.witnesses[witness_of[n]].second.q;
+        const Eigen::Isometry3d X_BaseGrasp = X_BaseMap * X_MapGrasps[hint.grasp];
+        Eigen::VectorXd q;
+        if (!p.ik->solveNear(X_BaseGrasp, hint.q, q)) continue;
+        ++counts.c.candidates;
+        GraspContext context;
+        context.target_object = orr.global_object;
+        context.opening_width = set.grasps[hint.grasp].opening_width;
+        if (!p.checker->isArmCollisionFree(X_MapBase, q, ik::kNoConfigId, context, scratch))
+          continue;
+        GraspWitness w;
+        w.grasp = hint.grasp;
+        w.q = q;
+        w.X_BaseGrasp = X_BaseGrasp;
+        accepted.push_back(c);
+        orr.witnesses.push_back({c, std::move(w)});
+        break;
+      }
+    }
+    // Join after the round, so that a round's outcome does not depend on its order.
+    for (size_t i = 0; i < accepted.size(); ++i) {
+      const int c = accepted[i];
+      orr.mask.set(c);
+      witness_of[c] = static_cast<int>(orr.witnesses.size() - accepted.size() + i);
+    }
+    added += accepted.size();
+    frontier = std::move(accepted);
+  }
+  std::sort(orr.witnesses.begin(), orr.witnesses.end(),
+            [](const auto& a, const auto& b) { return a.first < b.first; });
+  return added;
+}
+
 }  // namespace
 
 std::string RegionOptions::validate() const {
@@ -341,11 +429,10 @@ RegionSet computeRegions(const RegionProblem& problem, const RegionOptions& opti
           GraspWitness witness;
           if (graspableByArm(problem, X_MapBase, w.X_MapGrasps[k],
                              problem.grasps[orr.global_object], orr.global_object, *scratch, counts,
-                             options.keep_witnesses ? &witness : nullptr, &hints[k])) {
+                             &witness, &hints[k])) {
             orr.mask.set(cell);  // distinct cells per item: no two threads write the same byte
             ++counts.c.graspable;
-            if (options.keep_witnesses)
-              witnesses.push_back({w.objects[k], {cell, std::move(witness)}});
+            witnesses.push_back({w.objects[k], {cell, std::move(witness)}});
           }
         }
       }
@@ -374,6 +461,50 @@ RegionSet computeRegions(const RegionProblem& problem, const RegionOptions& opti
   for (ObjectRegion& orr : out.objects)
     std::sort(orr.witnesses.begin(), orr.witnesses.end(),
               [](const auto& a, const auto& b) { return a.first < b.first; });
+
+  // Region growing: a cell next to an object's region is tried again by continuation from its
+  // region neighbours' witnesses, until nothing changes (one object per work item, so the result
+  // does not depend on the threads either). Solvers without solveNear add nothing.
+  if (options.grow) {
+    std::vector<int> slot_of_object(out.objects.size(), 0);
+    for (size_t slot = 0; slot < work.size(); ++slot)
+      for (int o : work[slot].objects) slot_of_object[o] = static_cast<int>(slot);
+    std::atomic<int> next_object{0};
+    std::vector<std::uint64_t> grown(out.objects.size(), 0);
+    LocalCounts grow_total;
+    auto grow = [&]() {
+      auto scratch = problem.checker->makeScratch();
+      LocalCounts counts;
+      struct Merge {  // the worker's counts join the total when it ends
+        LocalCounts& mine;
+        LocalCounts& total;
+        std::mutex& mutex;
+        ~Merge() {
+          std::lock_guard<std::mutex> lock(mutex);
+          total.add(mine);
+        }
+      } merge{counts, grow_total, counts_mutex};
+      for (int o = next_object++; o < static_cast<int>(out.objects.size()); o = next_object++) {
+        const int slot = slot_of_object[o];
+        const TrayWork& w = work[slot];
+        const int k =
+            static_cast<int>(std::find(w.objects.begin(), w.objects.end(), o) - w.objects.begin());
+        grown[o] = growRegion(problem, grid, out.trays[slot].domain, w.yaw, w.X_MapGrasps[k],
+                              out.objects[o], *scratch, counts);
+      }
+    };
+    std::vector<std::thread> growers;
+    for (int i = 1; i < threads; ++i) growers.emplace_back(grow);
+    grow();
+    for (std::thread& t : growers) t.join();
+    for (std::uint64_t g : grown) {
+      out.counts.grown += g;
+      out.counts.graspable += g;
+    }
+    out.counts.candidates += grow_total.c.candidates;
+  }
+  if (!options.keep_witnesses)
+    for (ObjectRegion& orr : out.objects) orr.witnesses.clear();
 
   // Tray regions and status.
   for (size_t slot = 0; slot < work.size(); ++slot) {

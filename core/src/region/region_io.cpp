@@ -88,7 +88,8 @@ std::string regionsJson(const RegionSet& r, const scene::Scenario& s) {
                  {"grasp_tests", r.counts.grasp_tests},
                  {"voxel_skips", r.counts.voxel_skips},
                  {"candidates", r.counts.candidates},
-                 {"graspable", r.counts.graspable}};
+                 {"graspable", r.counts.graspable},
+                 {"grown", r.counts.grown}};
   j["seconds"] = r.seconds;
   j["threads"] = r.threads;
   return j.dump();

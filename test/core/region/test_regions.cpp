@@ -158,6 +158,31 @@ TEST(Regions, RefinedResultsDoNotDependOnThreads) {
   EXPECT_EQ(one->regions.counts.candidates, three->regions.counts.candidates);
 }
 
+TEST(Regions, GrowingOnlyAddsCellsAndEachHasItsWitness) {
+  // Region growing re-tries cells next to a region from their neighbours' configurations: it may
+  // add cells, never remove one; the plain query (no continuation) is unchanged by it.
+  const Scenario s = benchScenario();
+  for (const ik::IkSolver* solver : {static_cast<const ik::IkSolver*>(shared().ik_refined.get()),
+                                     static_cast<const ik::IkSolver*>(shared().ik.get())}) {
+    auto checker = scene::makeCollisionScene(shared().model, s, shared().db->jointGrid().size());
+    RegionProblem problem;
+    problem.scenario = &s;
+    problem.grasps = modelBasedGrasps(s);
+    problem.ik = solver;
+    problem.checker = checker.get();
+    RegionOptions grown = coarseOptions(), plain = coarseOptions();
+    plain.grow = false;
+    grown.keep_witnesses = true;
+    const RegionSet a = computeRegions(problem, plain), b = computeRegions(problem, grown);
+    for (size_t i = 0; i < a.objects.size(); ++i) {
+      EXPECT_EQ((a.objects[i].mask & b.objects[i].mask), a.objects[i].mask) << solver->name();
+      EXPECT_EQ(static_cast<int>(b.objects[i].witnesses.size()), b.objects[i].mask.count());
+    }
+    EXPECT_EQ(b.counts.graspable - b.counts.grown, a.counts.graspable) << solver->name();
+    if (solver == shared().ik.get()) EXPECT_EQ(b.counts.grown, 0u);
+  }
+}
+
 TEST(Regions, ObjectBeyondReachHasAnEmptyRegionAndIsNamed) {
   Scenario s = benchScenario();
   // Tray lifted to 2.0 m: far above what Fetch reaches with the torso down.

@@ -18,6 +18,10 @@
 // next cell (IkSolver::solveNear: the grasp moved 2 cm in the base frame, so a local descent of a
 // few steps finds the exact solution of the same branch); only when that fails are the solver's
 // candidates asked. Solvers without exact solutions (the plain database query) ignore it.
+// Region growing then closes each object's region under continuation: a domain cell next to the
+// region is tried again from each region neighbour's configuration (4-neighbours, fixed order),
+// round by round until no cell joins. Border cells that the row order happened to miss (and holes)
+// are filled, so a region no longer depends on the direction its rows were swept.
 //
 // Sampling area per tray: the cells within reach_radius + half the tray's diagonal of the tray
 // centre (reach_radius: the database's horizontal reach, ReachabilityDb::maxHorizontalReach()) from
@@ -48,6 +52,8 @@ struct RegionOptions {
   /// Keep, per object, the configuration that made each of its cells graspable
   /// (ObjectRegion::witnesses): for independent checks and as seeds of off-grid tests.
   bool keep_witnesses = false;
+  /// Region growing after the grid pass (see above); off: the grid pass alone.
+  bool grow = true;
   std::vector<int> trays;  ///< indices of the trays to compute; empty: all trays
   /// Called from the calling thread now and then with the fraction of grid rows done.
   std::function<void(double fraction)> progress;
@@ -115,6 +121,7 @@ struct RegionCounts {
   std::uint64_t voxel_skips = 0;      ///< of which rejected by mayHaveCandidates
   std::uint64_t candidates = 0;       ///< candidate configurations collision-checked
   std::uint64_t graspable = 0;        ///< (cell, object) pairs found graspable
+  std::uint64_t grown = 0;            ///< of which added by region growing (see above)
 };
 
 struct RegionSet {
