@@ -76,12 +76,9 @@ int main(int argc, char** argv) {
                       : "loading " + db_path + "\n");
     const bp::plan::PlanningResources resources =
         bp::plan::loadPlanningResources(scenario, db_options);
-    const bp::plan::RegionIk region_ik =
-        ik_name == "kdl"              ? bp::plan::RegionIk::kKdl
-        : ik_name == "query_filtered" ? bp::plan::RegionIk::kQueryFiltered
-        : ik_name == "query_refined"  ? bp::plan::RegionIk::kQueryRefined
-        : neighbourhood               ? bp::plan::RegionIk::kQueryNeighbourhood
-                                      : bp::plan::RegionIk::kQuery;
+    const bp::plan::RegionIk region_ik = ik_name == "query" && neighbourhood
+                                             ? bp::plan::RegionIk::kQueryNeighbourhood
+                                             : bp::plan::regionIkFromString(ik_name);
     const bp::plan::ScenarioRegionContext context(scenario, resources, region_ik,
                                                   db_options.kdl_attempts);
     const bp::ik::IkSolver* ik = &context.ik();

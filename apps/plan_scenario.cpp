@@ -90,8 +90,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--ik", ik_name,
                  "query, query_neighbourhood, query_filtered, query_refined or kdl")
-      ->check(
-          CLI::IsMember({"query", "query_neighbourhood", "query_filtered", "query_refined", "kdl"}))
+      ->check(CLI::IsMember(bp::plan::regionIkNames()))
       ->capture_default_str();
   app.add_option("--grid-step", grid_step, "base grid step [m]")->capture_default_str();
   app.add_option("--threads", threads, "region threads (0: all cores)")->capture_default_str();

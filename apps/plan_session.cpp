@@ -12,6 +12,7 @@
 #include "baseplan/common/error.h"
 #include "baseplan/io/session.h"
 #include "baseplan/perception/session_plan.h"
+#include "baseplan/plan/scenario_planning.h"
 #include "baseplan/reach/database_cache.h"
 #include "baseplan/scene/collision_scene.h"
 
@@ -41,8 +42,7 @@ int main(int argc, char** argv) {
          "IK of the region test: query (the grasp's voxel), query_neighbourhood (and its "
          "neighbours), query_filtered, query_refined (candidates refined to the exact grasp) "
          "or kdl")
-      ->check(
-          CLI::IsMember({"query", "query_neighbourhood", "query_filtered", "query_refined", "kdl"}))
+      ->check(CLI::IsMember(bp::plan::regionIkNames()))
       ->capture_default_str();
   app.add_flag("--ground-truth", ground_truth,
                "skip perception: plan with the scenario's own tray poses and objects");

@@ -103,8 +103,7 @@ int main(int argc, char** argv) {
   app.add_option("--sigma", sigma, "base positioning uncertainty [m]; default: the scenario's");
   app.add_option("--grid-step", grid_step, "base grid step [m]")->capture_default_str();
   app.add_option("--ik", ik_name, "IK of the region test (see plan_session --ik)")
-      ->check(
-          CLI::IsMember({"query", "query_neighbourhood", "query_filtered", "query_refined", "kdl"}))
+      ->check(CLI::IsMember(bp::plan::regionIkNames()))
       ->capture_default_str();
   app.add_option("--threads", threads, "threads (0: all cores)")->capture_default_str();
   try {

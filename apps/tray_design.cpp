@@ -36,8 +36,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--ik", ik_name,
                  "query, query_neighbourhood, query_filtered, query_refined or kdl")
-      ->check(
-          CLI::IsMember({"query", "query_neighbourhood", "query_filtered", "query_refined", "kdl"}))
+      ->check(CLI::IsMember(bp::plan::regionIkNames()))
       ->capture_default_str();
   app.add_option("--sigma", sigma, "required inscribed radius [m]; default: the scenario's");
   app.add_option("--from", from, "first spacing [m]")->capture_default_str();

@@ -86,9 +86,20 @@ const char* toString(RegionIk ik) {
   return "?";
 }
 
+namespace {
+constexpr RegionIk kAllRegionIks[] = {RegionIk::kQuery, RegionIk::kQueryNeighbourhood,
+                                      RegionIk::kQueryFiltered, RegionIk::kQueryRefined,
+                                      RegionIk::kKdl};
+}  // namespace
+
+std::vector<std::string> regionIkNames() {
+  std::vector<std::string> names;
+  for (RegionIk ik : kAllRegionIks) names.push_back(toString(ik));
+  return names;
+}
+
 RegionIk regionIkFromString(const std::string& name) {
-  for (RegionIk ik : {RegionIk::kQuery, RegionIk::kQueryNeighbourhood, RegionIk::kQueryFiltered,
-                      RegionIk::kQueryRefined, RegionIk::kKdl})
+  for (RegionIk ik : kAllRegionIks)
     if (name == toString(ik)) return ik;
   throw InputError::field("regionIkFromString", "ik",
                           "query, query_neighbourhood, query_filtered, query_refined or kdl", name);

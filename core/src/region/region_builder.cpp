@@ -52,6 +52,35 @@ struct ContinuationHint {
   Eigen::VectorXd q;
 };
 
+// Any grasp of the object passes the solver's cheap necessary condition at this base pose.
+bool anyGraspMayHaveCandidates(const RegionProblem& p, const Eigen::Isometry3d& X_BaseMap,
+                               const std::vector<Eigen::Isometry3d>& X_MapGrasps) {
+  for (const Eigen::Isometry3d& X_MapGrasp : X_MapGrasps)
+    if (p.ik->mayHaveCandidates(X_BaseMap * X_MapGrasp)) return true;
+  return false;
+}
+
+// Continuation: grasp `grasp` (X_BaseGrasp in the base frame) solved near `seed`
+// (IkSolver::solveNear) and collision-checked; on success `witness` holds the solution.
+bool graspableByContinuation(const RegionProblem& p, const Eigen::Isometry3d& X_MapBase,
+                             const Eigen::Isometry3d& X_BaseGrasp, int grasp,
+                             const Eigen::VectorXd& seed, const grasp::GraspSet& set,
+                             int global_object, CheckerScratch& scratch, LocalCounts& counts,
+                             GraspWitness& witness) {
+  Eigen::VectorXd q;
+  if (!p.ik->solveNear(X_BaseGrasp, seed, q)) return false;
+  ++counts.c.candidates;
+  GraspContext context;
+  context.target_object = global_object;
+  context.opening_width = set.grasps[grasp].opening_width;
+  if (!p.checker->isArmCollisionFree(X_MapBase, q, ik::kNoConfigId, context, scratch)) return false;
+  witness.grasp = grasp;
+  witness.q = std::move(q);
+  witness.config_id = ik::kNoConfigId;
+  witness.X_BaseGrasp = X_BaseGrasp;
+  return true;
+}
+
 // The arm part of the test (the fixed links are checked by the caller). With a hint, the hint's
 // grasp is first solved near the hint's configuration; on success the hint is updated.
 bool graspableByArm(const RegionProblem& p, const Eigen::Isometry3d& X_MapBase,
@@ -60,23 +89,12 @@ bool graspableByArm(const RegionProblem& p, const Eigen::Isometry3d& X_MapBase,
                     GraspWitness* witness, ContinuationHint* hint = nullptr) {
   const Eigen::Isometry3d X_BaseMap = X_MapBase.inverse();
   if (hint != nullptr && hint->grasp >= 0) {
-    const Eigen::Isometry3d X_BaseGrasp = X_BaseMap * X_MapGrasps[hint->grasp];
-    Eigen::VectorXd q;
-    if (p.ik->solveNear(X_BaseGrasp, hint->q, q)) {
-      ++counts.c.candidates;
-      GraspContext context;
-      context.target_object = global_object;
-      context.opening_width = set.grasps[hint->grasp].opening_width;
-      if (p.checker->isArmCollisionFree(X_MapBase, q, ik::kNoConfigId, context, scratch)) {
-        if (witness) {
-          witness->grasp = hint->grasp;
-          witness->q = q;
-          witness->config_id = ik::kNoConfigId;
-          witness->X_BaseGrasp = X_BaseGrasp;
-        }
-        hint->q = q;
-        return true;
-      }
+    GraspWitness found;
+    if (graspableByContinuation(p, X_MapBase, X_BaseMap * X_MapGrasps[hint->grasp], hint->grasp,
+                                hint->q, set, global_object, scratch, counts, found)) {
+      hint->q = found.q;
+      if (witness) *witness = std::move(found);
+      return true;
     }
   }
   for (size_t g = 0; g < X_MapGrasps.size(); ++g) {
@@ -121,7 +139,10 @@ std::uint64_t growRegion(const RegionProblem& p, const BaseGrid& grid, const Reg
   const grasp::GraspSet& set = p.grasps[orr.global_object];
   std::vector<int> witness_of(grid.size(), -1);  // index into orr.witnesses
   for (size_t i = 0; i < orr.witnesses.size(); ++i) witness_of[orr.witnesses[i].first] = i;
-  std::vector<char> tried(grid.size(), 0);  // tried and failed from the neighbours known then
+  // Cells outside the region: not looked at yet, open (may join), or never graspable (prefilter
+  // or fixed links; decided once).
+  enum : char { kUnseen, kOpen, kNever };
+  std::vector<char> state(grid.size(), kUnseen);
   const int dx[4] = {-1, 1, 0, 0}, dy[4] = {0, 0, -1, 1};
   std::uint64_t added = 0;
   std::vector<int> frontier;
@@ -146,39 +167,22 @@ std::uint64_t growRegion(const RegionProblem& p, const BaseGrid& grid, const Reg
       const Eigen::Vector2d centre = grid.cellCentre(c);
       const Eigen::Isometry3d X_MapBase = planarPose(centre.x(), centre.y(), yaw);
       const Eigen::Isometry3d X_BaseMap = X_MapBase.inverse();
-      if (!tried[c]) {
-        bool may = false;
-        for (const Eigen::Isometry3d& X : X_MapGrasps)
-          may = may || p.ik->mayHaveCandidates(X_BaseMap * X);
-        if (!may || !p.checker->isBaseCollisionFree(X_MapBase, scratch)) {
-          tried[c] = 2;  // never graspable: prefilter or fixed links
-          continue;
-        }
-      } else if (tried[c] == 2) {
-        continue;
-      }
-      tried[c] = 1;
+      if (state[c] == kUnseen)
+        state[c] = anyGraspMayHaveCandidates(p, X_BaseMap, X_MapGrasps) &&
+                           p.checker->isBaseCollisionFree(X_MapBase, scratch)
+                       ? kOpen
+                       : kNever;
+      if (state[c] == kNever) continue;
       for (int d = 0; d < 4; ++d) {
         const int jx = grid.ix(c) + dx[d], jy = grid.iy(c) + dy[d];
         if (jx < 0 || jy < 0 || jx >= grid.nx || jy >= grid.ny) continue;
         const int n = grid.index(jx, jy);
         if (witness_of[n] < 0 || !in_frontier[n]) continue;
-        ContinuationHint hint;
-        hint.grasp = orr.witnesses[witness_of[n]].second.grasp;
-        hint.q = orr.witnesses[witness_of[n]].second.q;
-        const Eigen::Isometry3d X_BaseGrasp = X_BaseMap * X_MapGrasps[hint.grasp];
-        Eigen::VectorXd q;
-        if (!p.ik->solveNear(X_BaseGrasp, hint.q, q)) continue;
-        ++counts.c.candidates;
-        GraspContext context;
-        context.target_object = orr.global_object;
-        context.opening_width = set.grasps[hint.grasp].opening_width;
-        if (!p.checker->isArmCollisionFree(X_MapBase, q, ik::kNoConfigId, context, scratch))
-          continue;
+        const GraspWitness& from = orr.witnesses[witness_of[n]].second;
         GraspWitness w;
-        w.grasp = hint.grasp;
-        w.q = q;
-        w.X_BaseGrasp = X_BaseGrasp;
+        if (!graspableByContinuation(p, X_MapBase, X_BaseMap * X_MapGrasps[from.grasp], from.grasp,
+                                     from.q, set, orr.global_object, scratch, counts, w))
+          continue;
         accepted.push_back(c);
         orr.witnesses.push_back({c, std::move(w)});
         break;
@@ -377,6 +381,8 @@ RegionSet computeRegions(const RegionProblem& problem, const RegionOptions& opti
       options.threads > 0 ? options.threads : std::max(1u, std::thread::hardware_concurrency());
   threads = std::max(1, std::min(threads, items));
   out.threads = threads;
+  // Witnesses seed the growing and are kept on request.
+  const bool need_witnesses = options.grow || options.keep_witnesses;
   std::atomic<int> next{0}, done{0};
   std::mutex counts_mutex;
   LocalCounts total;
@@ -401,13 +407,10 @@ RegionSet computeRegions(const RegionProblem& problem, const RegionOptions& opti
         // Voxel prefilter for every object before the (per cell) fixed-link collision check.
         bool any = false;
         std::vector<char> maybe(w.objects.size(), 0);
-        for (size_t k = 0; k < w.objects.size(); ++k)
-          for (const Eigen::Isometry3d& X_MapGrasp : w.X_MapGrasps[k])
-            if (problem.ik->mayHaveCandidates(X_BaseMap * X_MapGrasp)) {
-              maybe[k] = 1;
-              any = true;
-              break;
-            }
+        for (size_t k = 0; k < w.objects.size(); ++k) {
+          maybe[k] = anyGraspMayHaveCandidates(problem, X_BaseMap, w.X_MapGrasps[k]);
+          any = any || maybe[k];
+        }
         if (!any) {
           for (size_t k = 0; k < w.objects.size(); ++k) {
             counts.c.grasp_tests += w.X_MapGrasps[k].size();
@@ -429,10 +432,10 @@ RegionSet computeRegions(const RegionProblem& problem, const RegionOptions& opti
           GraspWitness witness;
           if (graspableByArm(problem, X_MapBase, w.X_MapGrasps[k],
                              problem.grasps[orr.global_object], orr.global_object, *scratch, counts,
-                             &witness, &hints[k])) {
+                             need_witnesses ? &witness : nullptr, &hints[k])) {
             orr.mask.set(cell);  // distinct cells per item: no two threads write the same byte
             ++counts.c.graspable;
-            witnesses.push_back({w.objects[k], {cell, std::move(witness)}});
+            if (need_witnesses) witnesses.push_back({w.objects[k], {cell, std::move(witness)}});
           }
         }
       }
@@ -466,32 +469,24 @@ RegionSet computeRegions(const RegionProblem& problem, const RegionOptions& opti
   // region neighbours' witnesses, until nothing changes (one object per work item, so the result
   // does not depend on the threads either). Solvers without solveNear add nothing.
   if (options.grow) {
-    std::vector<int> slot_of_object(out.objects.size(), 0);
+    std::vector<std::pair<int, int>> slot_and_index(out.objects.size());  // (tray slot, k)
     for (size_t slot = 0; slot < work.size(); ++slot)
-      for (int o : work[slot].objects) slot_of_object[o] = static_cast<int>(slot);
+      for (size_t k = 0; k < work[slot].objects.size(); ++k)
+        slot_and_index[work[slot].objects[k]] = {static_cast<int>(slot), static_cast<int>(k)};
     std::atomic<int> next_object{0};
     std::vector<std::uint64_t> grown(out.objects.size(), 0);
     LocalCounts grow_total;
     auto grow = [&]() {
       auto scratch = problem.checker->makeScratch();
       LocalCounts counts;
-      struct Merge {  // the worker's counts join the total when it ends
-        LocalCounts& mine;
-        LocalCounts& total;
-        std::mutex& mutex;
-        ~Merge() {
-          std::lock_guard<std::mutex> lock(mutex);
-          total.add(mine);
-        }
-      } merge{counts, grow_total, counts_mutex};
       for (int o = next_object++; o < static_cast<int>(out.objects.size()); o = next_object++) {
-        const int slot = slot_of_object[o];
+        const auto [slot, k] = slot_and_index[o];
         const TrayWork& w = work[slot];
-        const int k =
-            static_cast<int>(std::find(w.objects.begin(), w.objects.end(), o) - w.objects.begin());
         grown[o] = growRegion(problem, grid, out.trays[slot].domain, w.yaw, w.X_MapGrasps[k],
                               out.objects[o], *scratch, counts);
       }
+      std::lock_guard<std::mutex> lock(counts_mutex);
+      grow_total.add(counts);
     };
     std::vector<std::thread> growers;
     for (int i = 1; i < threads; ++i) growers.emplace_back(grow);
@@ -506,35 +501,47 @@ RegionSet computeRegions(const RegionProblem& problem, const RegionOptions& opti
   if (!options.keep_witnesses)
     for (ObjectRegion& orr : out.objects) orr.witnesses.clear();
 
-  // Tray regions and status.
-  for (size_t slot = 0; slot < work.size(); ++slot) {
-    TrayRegion& tr = out.trays[slot];
-    tr.mask = tr.domain;
-    for (int o : tr.target_objects) tr.mask &= out.objects[work[slot].objects[o]].mask;
-  }
-  for (size_t slot = 0; slot < work.size() && out.status == RegionStatus::kOk; ++slot)
-    for (int o : out.trays[slot].target_objects) {
-      const ObjectRegion& orr = out.objects[work[slot].objects[o]];
-      if (orr.mask.empty()) {
-        out.status = RegionStatus::kUnreachableObject;
-        out.message = "object \"" + orr.object_id + "\" in tray \"" + orr.tray_id +
-                      "\" cannot be grasped from any base position (" +
-                      std::to_string(problem.grasps[orr.global_object].grasps.size()) +
-                      " grasps tested)";
-        break;
-      }
-    }
-  if (out.status == RegionStatus::kOk)
-    for (const TrayRegion& tr : out.trays)
-      if (tr.mask.empty()) {
-        out.status = RegionStatus::kEmptyTrayRegion;
-        out.message = "tray \"" + tr.tray_id +
-                      "\": no base position reaches all its target objects (each one alone is "
-                      "reachable)";
-        break;
-      }
+  updateTrayRegions(out, problem.grasps);
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;
+}
+
+void updateTrayRegions(RegionSet& regions, const std::vector<grasp::GraspSet>& grasps) {
+  const auto objectRegion = [&](int tray, int object) -> const ObjectRegion& {
+    for (const ObjectRegion& o : regions.objects)
+      if (o.tray == tray && o.object == object) return o;
+    throw InputError::field(
+        "updateTrayRegions", "regions.objects", "a region for every target",
+        "none for tray " + std::to_string(tray) + " object " + std::to_string(object));
+  };
+  for (TrayRegion& tr : regions.trays) {
+    tr.mask = tr.domain;
+    for (int o : tr.target_objects) tr.mask &= objectRegion(tr.tray, o).mask;
+  }
+  regions.status = RegionStatus::kOk;
+  regions.message.clear();
+  for (const TrayRegion& tr : regions.trays)
+    for (int o : tr.target_objects) {
+      const ObjectRegion& orr = objectRegion(tr.tray, o);
+      if (!orr.mask.empty()) continue;
+      regions.status = RegionStatus::kUnreachableObject;
+      const std::size_t tested =
+          orr.global_object >= 0 && orr.global_object < static_cast<int>(grasps.size())
+              ? grasps[orr.global_object].grasps.size()
+              : 0;
+      regions.message = "object \"" + orr.object_id + "\" in tray \"" + orr.tray_id +
+                        "\" cannot be grasped from any base position (" + std::to_string(tested) +
+                        " grasps tested)";
+      return;
+    }
+  for (const TrayRegion& tr : regions.trays)
+    if (tr.mask.empty()) {
+      regions.status = RegionStatus::kEmptyTrayRegion;
+      regions.message = "tray \"" + tr.tray_id +
+                        "\": no base position reaches all its target objects (each one alone is "
+                        "reachable)";
+      return;
+    }
 }
 
 }  // namespace baseplan::region

@@ -43,10 +43,6 @@ std::string dropUnreachableGraspGroups(SessionPerception& perception, region::Re
     }
     if (names.empty() || kept.empty()) continue;  // nothing to drop, or nothing would remain
     tr.target_objects = kept;
-    tr.mask = tr.domain;
-    for (const region::ObjectRegion& o : regions.objects)
-      if (o.tray == tr.tray && std::find(kept.begin(), kept.end(), o.object) != kept.end())
-        tr.mask &= o.mask;
     it->targets = static_cast<int>(kept.size());
     std::string list;
     for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
@@ -54,25 +50,8 @@ std::string dropUnreachableGraspGroups(SessionPerception& perception, region::Re
             std::to_string(names.size()) + " grasp group(s) reachable from no base position " +
             "left out (" + list + ")";
   }
-  if (!note.empty()) {
-    // Re-derive the status over what remains (as computeRegions does).
-    regions.status = region::RegionStatus::kOk;
-    regions.message.clear();
-    for (const region::TrayRegion& tr : regions.trays)
-      for (int j : tr.target_objects)
-        for (const region::ObjectRegion& o : regions.objects)
-          if (o.tray == tr.tray && o.object == j && o.mask.empty() &&
-              regions.status == region::RegionStatus::kOk) {
-            regions.status = region::RegionStatus::kUnreachableObject;
-            regions.message = "object \"" + o.object_id + "\" in tray \"" + tr.tray_id +
-                              "\" cannot be grasped from any base position";
-          }
-    for (const region::TrayRegion& tr : regions.trays)
-      if (regions.status == region::RegionStatus::kOk && tr.mask.empty()) {
-        regions.status = region::RegionStatus::kEmptyTrayRegion;
-        regions.message = "tray \"" + tr.tray_id + "\": no base position reaches all its targets";
-      }
-  }
+  // The bins' regions and the status over what remains.
+  if (!note.empty()) region::updateTrayRegions(regions, perception.grasps);
   return note;
 }
 

@@ -179,7 +179,9 @@ TEST(Regions, GrowingOnlyAddsCellsAndEachHasItsWitness) {
       EXPECT_EQ(static_cast<int>(b.objects[i].witnesses.size()), b.objects[i].mask.count());
     }
     EXPECT_EQ(b.counts.graspable - b.counts.grown, a.counts.graspable) << solver->name();
-    if (solver == shared().ik.get()) EXPECT_EQ(b.counts.grown, 0u);
+    if (solver == shared().ik.get()) {
+      EXPECT_EQ(b.counts.grown, 0u);
+    }
   }
 }
 

@@ -44,6 +44,8 @@ enum class RegionIk {
 const char* toString(RegionIk ik);
 /// Parses "query", "query_neighbourhood", "query_filtered", "kdl"; throws InputError otherwise.
 RegionIk regionIkFromString(const std::string& name);
+/// Every RegionIk's name, in enum order (for command-line choices).
+std::vector<std::string> regionIkNames();
 
 struct DatabaseOptions {
   std::string path;             ///< reachability database file; empty: build a coarse one in memory
@@ -119,16 +121,17 @@ struct ScenarioFloorOptions {
   /// block as usual. The region computation
   /// has checked every stop's whole robot against the table in 3D; this only lets routes reach the
   /// stops it found under a top. Trays whose bottom is above base_height are inflated the same way.
-  double base_height = 0.38;       ///< [m]
+  double base_height = 0.38;        ///< [m]
   double upper_body_radius = 0.10;  ///< Fetch: the torso column ahead of the base centre [m]
 
   std::string validate() const;
 };
 
 /// The scenario's obstacles projected to the floor: tables and shelves (their full top/footprint
-/// rectangle; a table with kick space: its legs and its top shrunk as above), boxes (the footprint of their rotated box, when the box spans any height in
-/// [octomap_min_z, robot_height]), cylinders (a circle when the axis is vertical, else the
-/// footprint of their bounding box) and, optionally, trays.
+/// rectangle; a table with kick space: its legs and its top shrunk as above), boxes (the footprint
+/// of their rotated box, when the box spans any height in [octomap_min_z, robot_height]), cylinders
+/// (a circle when the axis is vertical, else the footprint of their bounding box) and, optionally,
+/// trays.
 FloorFootprint scenarioFootprint(const scene::Scenario& scenario,
                                  const ScenarioFloorOptions& options = {});
 /// Occupied leaves of an OctoMap .bt file whose centre z is in [min_z, max_z], projected to xy

@@ -144,6 +144,13 @@ struct RegionSet {
 /// invalid; "no region" is reported in the status, never thrown.
 RegionSet computeRegions(const RegionProblem& problem, const RegionOptions& options);
 
+/// Recomputes every tray's mask (its domain AND its target objects' masks) and the set's status and
+/// message from the trays' target_objects, as computeRegions does last. Call after changing the
+/// targets of a TrayRegion (e.g. leaving out grasp groups of a random bin that nothing reaches).
+/// `grasps` (one GraspSet per global object index) only names the grasp count in the message.
+/// Throws InputError when a target object has no ObjectRegion.
+void updateTrayRegions(RegionSet& regions, const std::vector<grasp::GraspSet>& grasps);
+
 /// Off-grid test at an arbitrary base pose (e.g. a Monte Carlo arrival): whether object `object` of
 /// tray `tray` is graspable from X_MapBase (the same test as one cell of computeRegions, including
 /// the fixed links' collision). `scratch` from problem.checker->makeScratch(), one per thread.
