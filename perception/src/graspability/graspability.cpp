@@ -213,7 +213,7 @@ GraspabilityResult evaluateGraspability(const cv::Mat& depth, const CameraIntrin
   std::vector<std::vector<Candidate>> per_rotation(nr);
   auto rotation = [&](int k) {
     std::vector<Candidate>& found = per_rotation[k];
-    cv::Mat g, s, best, best_level, grow, object_hit, obstacle_hit;
+    cv::Mat g, s, best, best_level;
     const HandMasks& m = masks[k];
     cv::Mat min_contact, min_collision;
     cv::Mat contact_kernel, collision_kernel;
@@ -233,9 +233,16 @@ GraspabilityResult evaluateGraspability(const cv::Mat& depth, const CameraIntrin
     best_level = cv::Mat::zeros(size, CV_8UC1);
     std::vector<cv::Mat> level_maps(nl);
     for (int i = 0; i < nl; ++i) {
+      g = level_maps[i] = cv::Mat(size, CV_8UC1);
       if (options.method == GraspabilityOptions::Method::MinFilter) {
-        cv::compare(min_contact, q_cut[i], object_hit, cv::CMP_LT);      // contact (*) O_i > 0
-        cv::compare(min_collision, q_tip[i], obstacle_hit, cv::CMP_LT);  // collision (*) C_i > 0
+        // Graspable = contact (*) O_i > 0 and not collision (*) C_i > 0, in one pass.
+        const uint16_t cut = q_cut[i], tip = q_tip[i];
+        for (int y = 0; y < size.height; ++y) {
+          const uint16_t* c = min_contact.ptr<uint16_t>(y);
+          const uint16_t* f = min_collision.ptr<uint16_t>(y);
+          uint8_t* o = g.ptr<uint8_t>(y);
+          for (int x = 0; x < size.width; ++x) o[x] = (c[x] < cut && f[x] >= tip) ? 255 : 0;
+        }
       } else {
         cv::Mat object_map = (q < q_cut[i]) / 255, obstacle_map = (q_obs < q_tip[i]) / 255;
         cv::Mat a, b, of, cf;
@@ -243,25 +250,39 @@ GraspabilityResult evaluateGraspability(const cv::Mat& depth, const CameraIntrin
         obstacle_map.convertTo(cf, CV_32F);
         cv::filter2D(of, a, CV_32F, contact_kernel, contact_anchor, 0, cv::BORDER_CONSTANT);
         cv::filter2D(cf, b, CV_32F, collision_kernel, collision_anchor, 0, cv::BORDER_CONSTANT);
-        object_hit = a > 0.5;
-        obstacle_hit = b > 0.5;
+        cv::bitwise_and(a > 0.5, ~(b > 0.5), g);
       }
-      cv::bitwise_and(object_hit, ~obstacle_hit, g);  // 255 where graspable
-      level_maps[i] = g.clone();
       if (keep_maps) result.graspable[k * nl + i] = g / 255;
+      // Smoothing and the best-level update only where the smoothed map can be non-zero: the
+      // graspable pixels' bounding box grown by the smoothing's reach. Outside it the map is 0
+      // and cannot beat `best`, so the result is the same as over the whole image.
+      const cv::Rect bbox = cv::boundingRect(g);
+      if (bbox.area() == 0) continue;
+      const int reach = box_width > 1 ? 3 * (box_width / 2) : 0;
+      const cv::Rect r = cv::Rect(bbox.x - reach, bbox.y - reach, bbox.width + 2 * reach,
+                                  bbox.height + 2 * reach) &
+                         cv::Rect({0, 0}, size);
       // Gaussian smoothing approximated by three box filters of width w (variance 3 (w^2 - 1) / 12
       // = sigma^2): O(1) per pixel whatever sigma, several times faster than cv::GaussianBlur here.
       if (box_width > 1) {
-        cv::blur(g, s, {box_width, box_width}, {-1, -1}, cv::BORDER_CONSTANT);
-        cv::blur(s, s, {box_width, box_width}, {-1, -1}, cv::BORDER_CONSTANT);
-        cv::blur(s, s, {box_width, box_width}, {-1, -1}, cv::BORDER_CONSTANT);
+        const int border = cv::BORDER_CONSTANT | cv::BORDER_ISOLATED;
+        cv::blur(g(r), s, {box_width, box_width}, {-1, -1}, border);
+        cv::blur(s, s, {box_width, box_width}, {-1, -1}, border);
+        cv::blur(s, s, {box_width, box_width}, {-1, -1}, border);
       } else {
-        s = g;
+        s = g(r);
       }
       // Per pixel, the level of highest smoothed graspability (ties: the higher level).
-      cv::compare(s, best, grow, cv::CMP_GT);
-      s.copyTo(best, grow);
-      best_level.setTo(i, grow);
+      for (int y = 0; y < r.height; ++y) {
+        const uint8_t* v = s.ptr<uint8_t>(y);
+        uint8_t* b = best.ptr<uint8_t>(r.y + y) + r.x;
+        uint8_t* l = best_level.ptr<uint8_t>(r.y + y) + r.x;
+        for (int x = 0; x < r.width; ++x) {
+          const bool grows = v[x] > b[x];
+          b[x] = grows ? v[x] : b[x];
+          l[x] = grows ? static_cast<uint8_t>(i) : l[x];
+        }
+      }
     }
     // Local maxima of the best map inside the ROI, graspable at their level.
     cv::Mat dil;
