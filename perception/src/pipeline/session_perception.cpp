@@ -144,8 +144,10 @@ bool localiseTray(const scene::Tray& tray, const io::TrayRecording& rec,
     const CameraIntrinsics& K = intrinsics.get(frame.intrinsics);
     const cv::Mat grey = loadGrey(frame.image, K);
     const std::vector<TagDetection> detections = detector.detect(grey);
-    const TrayLocalization loc = localizer.localize(detections, K, frame.X_MapCamera);
+    const TrayLocalization loc =
+        localizer.localize(detections, K, frame.X_MapCamera, Eigen::Isometry3d::Identity(), grey);
     tp.tags_detected += static_cast<int>(loc.tag_poses.size());
+    for (const TagPose& pose : loc.tag_poses) tp.tags_refined_on_image += pose.image.ok() ? 1 : 0;
     if (loc.ok()) {
       estimates.push_back(loc.X_MapTray);
     } else {

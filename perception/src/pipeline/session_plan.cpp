@@ -197,7 +197,8 @@ std::string sessionSummary(const SessionPlan& r) {
   for (const TrayPerception& t : r.perception.trays)
     s << "  perceived " << t.message << " (tray moved " << fixed(1000 * t.correction_m, 1)
       << " mm, " << fixed(t.correction_rad * 180 / M_PI, 2) << " deg from nominal; "
-      << t.tags_detected << " tag detections)\n";
+      << t.tags_detected << " tag detections, " << t.tags_refined_on_image
+      << " refined on the image)\n";
   const plan::Plan p = firstPlan(r);
   s << "  stop  trays            inscribed radius [m]  position (x, y) [m]\n";
   for (size_t i = 0; i < p.stops.size(); ++i) {
@@ -244,6 +245,7 @@ void writeSessionOutput(const std::string& out_dir, const io::Session& session,
                            {"ok", t.ok},
                            {"message", t.message},
                            {"tags_detected", t.tags_detected},
+                           {"tags_refined_on_image", t.tags_refined_on_image},
                            {"correction_m", t.correction_m},
                            {"correction_rad", t.correction_rad},
                            {"targets", t.targets}};

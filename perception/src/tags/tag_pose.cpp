@@ -49,6 +49,8 @@ std::string TagPoseOptions::validate() const {
     s << "tag_size must be > 0 [m], got " << tag_size;
   else if (max_iterations < 1)
     s << "max_iterations must be >= 1, got " << max_iterations;
+  else if (const std::string e = image_refine.validate(); !e.empty())
+    s << "image_refine: " << e;
   return s.str();
 }
 
@@ -145,6 +147,17 @@ TagPose estimateTagPose(const TagDetection& detection, const CameraIntrinsics& i
                             "four corners of a square seen in front",
                             "corners without a pose in front of the camera");
   return best;
+}
+
+TagPose estimateTagPose(const TagDetection& detection, const CameraIntrinsics& intrinsics,
+                        const TagPoseOptions& options, const cv::Mat& image) {
+  TagPose pose = estimateTagPose(detection, intrinsics, options);
+  if (!options.refine_on_image) return pose;
+  pose.image_used = true;
+  pose.image = refineTagPoseOnImage(image, detection.id, options.tag_size, pose.X_CameraTag,
+                                    intrinsics, options.image_refine);
+  pose.X_CameraTag = pose.image.X_CameraTag;
+  return pose;
 }
 
 }  // namespace baseplan::perception

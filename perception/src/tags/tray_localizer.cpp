@@ -11,6 +11,7 @@ namespace baseplan::perception {
 std::string TrayLocalizerOptions::validate() const {
   if (max_iterations < 1)
     return "max_iterations must be >= 1, got " + std::to_string(max_iterations);
+  if (const std::string e = image_refine.validate(); !e.empty()) return "image_refine: " + e;
   return "";
 }
 
@@ -40,7 +41,8 @@ TrayLocalizer::TrayLocalizer(std::map<int, TrayTag> tags, const TrayLocalizerOpt
 TrayLocalization TrayLocalizer::localize(const std::vector<TagDetection>& detections,
                                          const CameraIntrinsics& intrinsics,
                                          const Eigen::Isometry3d& X_BaseCamera,
-                                         const Eigen::Isometry3d& X_MapBase) const {
+                                         const Eigen::Isometry3d& X_MapBase,
+                                         const cv::Mat& image) const {
   TrayLocalization out;
   if (detections.empty()) {
     out.status = TrayLocalization::Status::NoTagFound;
@@ -58,7 +60,10 @@ TrayLocalization TrayLocalizer::localize(const std::vector<TagDetection>& detect
     po.tag_size = it->second.size;
     po.refine = options_.refine;
     po.max_iterations = options_.max_iterations;
-    out.tag_poses.push_back(estimateTagPose(d, intrinsics, po));
+    po.refine_on_image = options_.refine_on_image;
+    po.image_refine = options_.image_refine;
+    out.tag_poses.push_back(image.empty() ? estimateTagPose(d, intrinsics, po)
+                                          : estimateTagPose(d, intrinsics, po, image));
     estimates.push_back(out.tag_poses.back().X_CameraTag * it->second.X_TagTray);
   }
   std::ostringstream unknown;

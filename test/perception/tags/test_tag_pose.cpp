@@ -1,12 +1,15 @@
 // Tag rendering, detection and pose on synthetic images with ground truth (tag_renderer.h).
 #include <gtest/gtest.h>
 
+#include <opencv2/imgproc.hpp>
+
 #include <cmath>
 #include <cstdio>
 
 #include "baseplan/common/error.h"
 #include "baseplan/common/pose.h"
 #include "baseplan/perception/tag_detector.h"
+#include "baseplan/perception/tag_image_refine.h"
 #include "baseplan/perception/tag_pose.h"
 #include "baseplan/perception/tag_renderer.h"
 
@@ -34,6 +37,9 @@ Eigen::Isometry3d facing(double d, double angle, double x = 0, double y = 0) {
 struct PoseError {
   bool detected = false;
   double position = 0, angle = 0, corner = 0;
+  // After the refinement on the image (tag_image_refine.h).
+  bool image_refined = false;
+  double image_position = 0, image_angle = 0;
 };
 
 PoseError measure(double d, double angle_deg, std::uint64_t seed, double size = 0.08) {
@@ -57,6 +63,11 @@ PoseError measure(double d, double angle_deg, std::uint64_t seed, double size = 
   const TagPose pose = estimateTagPose(found[0], K, po);
   e.position = (pose.X_CameraTag.translation() - t.X_CameraTag.translation()).norm();
   e.angle = baseplan::rotationDistance(pose.X_CameraTag.linear(), t.X_CameraTag.linear());
+  const TagPose refined = estimateTagPose(found[0], K, po, render.image);
+  e.image_refined = refined.image_used && refined.image.ok();
+  e.image_position = (refined.X_CameraTag.translation() - t.X_CameraTag.translation()).norm();
+  e.image_angle =
+      baseplan::rotationDistance(refined.X_CameraTag.linear(), t.X_CameraTag.linear());
   return e;
 }
 
@@ -88,49 +99,171 @@ TEST(TagRenderer, DetectedCornersMatchTheGroundTruthInOrder) {
 }
 
 TEST(TagPose, EightCentimetreTagAtOneMetreWithin5mmAndHalfADegree) {
-  // Position within 5 mm at every viewing angle 0..60 deg. Rotation within 0.5 deg where the view
-  // is oblique (45, 60 deg): near a frontal view the tilt of a 48 px wide tag moves its corners
-  // only to second order (about 0.02 px per degree at 0 deg), so corner noise of 0.1-0.2 px gives
-  // degrees of tilt error there (see the printed table); that is a limit of 4-corner PnP, not
-  // asserted.
+  // The pipeline's pose (corners, then refined on the image's pixels) at every viewing angle 0..60
+  // deg. From the four corners alone the rotation misses 0.5 deg near a frontal view (about 2.5 deg
+  // at 0 deg, see the printed table): there the tilt of a 48 px wide tag moves its corners by only
+  // about 0.02 px per degree, far below the detector's corner noise.
+  double corners_only_worst = 0;
   for (double angle : {0.0, 15.0, 30.0, 45.0, 60.0}) {
     for (std::uint64_t seed : {1u, 2u, 3u}) {
       const PoseError e = measure(1.0, angle, seed);
       ASSERT_TRUE(e.detected) << angle;
-      EXPECT_LE(e.position, 0.005) << "angle " << angle << " seed " << seed;
       EXPECT_LE(e.corner, 0.5) << "angle " << angle << " seed " << seed;
-      if (angle >= 45.0) {
-        EXPECT_LE(e.angle * 180 / M_PI, 0.5) << "angle " << angle << " seed " << seed;
-      }
+      EXPECT_TRUE(e.image_refined) << "angle " << angle << " seed " << seed;
+      EXPECT_LE(e.image_position, 0.005) << "angle " << angle << " seed " << seed;
+      EXPECT_LE(e.image_angle * 180 / M_PI, 0.5) << "angle " << angle << " seed " << seed;
+      corners_only_worst = std::max(corners_only_worst, e.angle);
     }
   }
+  // The refinement is what makes the difference (so this test fails if it is switched off).
+  EXPECT_GT(corners_only_worst * 180 / M_PI, 0.5);
 }
 
 TEST(TagPose, ErrorTableAgainstDistanceAndViewingAngle) {
-  // Printed for the report; asserts only that the tag is found and the error grows with distance.
+  // Printed for the report; asserts that the tag is found up to 2 m at 45 deg, that the pipeline's
+  // error is within 5 mm / 0.5 deg up to 1.5 m and grows with distance.
   std::printf("8 cm tag, 640x480, fx 600, blur 0.6 px, noise 2 grey levels; mean of 3 seeds\n");
-  std::printf("dist[m] angle[deg]  pos_err[mm]  rot_err[deg]  corner_err[px]\n");
+  std::printf("                       corners only            refined on the image\n");
+  std::printf("dist[m] angle[deg]  pos[mm] rot[deg] corner[px]  pos[mm] rot[deg]\n");
   double near_err = 0, far_err = 0;
   for (double d : {0.5, 1.0, 1.5, 2.0}) {
     for (double angle : {0.0, 15.0, 30.0, 45.0, 60.0}) {
-      double p = 0, a = 0, c = 0;
+      double p = 0, a = 0, c = 0, ip = 0, ia = 0;
       int n = 0;
       for (std::uint64_t seed : {1u, 2u, 3u}) {
         const PoseError e = measure(d, angle, seed);
         if (!e.detected) continue;
         p += e.position, a += e.angle, c += e.corner, ++n;
+        ip += e.image_position, ia += e.image_angle;
+        if (d <= 1.5) {
+          EXPECT_LE(e.image_position, 0.005) << d << " m, " << angle << " deg, seed " << seed;
+          EXPECT_LE(e.image_angle * 180 / M_PI, 0.5) << d << " m, " << angle << " deg";
+        }
       }
       if (n == 0) {
         std::printf("%5.1f %8.0f      not detected\n", d, angle);
+        EXPECT_TRUE(d > 1.5 && angle > 45) << "not detected at " << d << " m, " << angle << " deg";
         continue;
       }
-      std::printf("%5.1f %8.0f %12.2f %13.3f %14.3f\n", d, angle, 1000 * p / n, a / n * 180 / M_PI,
-                  c / n);
-      if (d == 0.5) near_err += p / n;
-      if (d == 2.0) far_err += p / n;
+      std::printf("%5.1f %8.0f %10.2f %8.3f %9.3f %10.2f %8.3f\n", d, angle, 1000 * p / n,
+                  a / n * 180 / M_PI, c / n, 1000 * ip / n, ia / n * 180 / M_PI);
+      if (d == 0.5) near_err += ip / n;
+      if (d == 2.0) far_err += ip / n;
     }
   }
   EXPECT_LT(near_err, far_err);
+}
+
+namespace {
+
+// A render of tag 17 at 1 m, 20 deg, and its ground truth.
+struct OneTag {
+  CameraIntrinsics K = camera();
+  TagPlacement tag;
+  TagRender render;
+  explicit OneTag(double angle_deg = 20, double blur = 0.6) {
+    tag.id = 17;
+    tag.X_CameraTag = facing(1.0, angle_deg * M_PI / 180, -0.05, 0.04);
+    TagRenderOptions ro;
+    ro.seed = 4;
+    ro.blur_sigma = blur;
+    render = renderTags({tag}, K, ro);
+  }
+  double positionError(const Eigen::Isometry3d& X) const {
+    return (X.translation() - tag.X_CameraTag.translation()).norm();
+  }
+  double angleErrorDeg(const Eigen::Isometry3d& X) const {
+    return baseplan::rotationDistance(X.linear(), tag.X_CameraTag.linear()) * 180 / M_PI;
+  }
+};
+
+}  // namespace
+
+TEST(TagImageRefine, ConvergesToTheSamePoseFromPerturbedStarts) {
+  const OneTag s;
+  const TagImageRefinement from_truth =
+      refineTagPoseOnImage(s.render.image, 17, 0.08, s.tag.X_CameraTag, s.K);
+  ASSERT_TRUE(from_truth.ok()) << from_truth.message;
+  EXPECT_LT(s.positionError(from_truth.X_CameraTag), 0.001);
+  EXPECT_LT(s.angleErrorDeg(from_truth.X_CameraTag), 0.2);
+  EXPECT_LT(from_truth.rms_residual, from_truth.initial_rms_residual);
+  // Starts about half a pixel off at the corners: turned in the image plane, tilted, shifted.
+  const Eigen::Isometry3d starts[] = {
+      s.tag.X_CameraTag * Eigen::AngleAxisd(0.014, Eigen::Vector3d::UnitZ()),
+      s.tag.X_CameraTag * Eigen::AngleAxisd(0.05, Eigen::Vector3d(1, 1, 0).normalized()),
+      Eigen::Translation3d(0.0008, -0.0006, 0.01) * s.tag.X_CameraTag};
+  for (const Eigen::Isometry3d& start : starts) {
+    const TagImageRefinement r = refineTagPoseOnImage(s.render.image, 17, 0.08, start, s.K);
+    ASSERT_TRUE(r.ok()) << r.message;
+    EXPECT_LT((r.X_CameraTag.translation() - from_truth.X_CameraTag.translation()).norm(), 1e-4);
+    EXPECT_LT(baseplan::rotationDistance(r.X_CameraTag.linear(), from_truth.X_CameraTag.linear()) *
+                  180 / M_PI,
+              0.02);
+  }
+}
+
+TEST(TagImageRefine, FitsTheBlurOfTheImage) {
+  // Without a blur the render still averages each pixel's area (a 1 px box: variance 1/12 px^2,
+  // standard deviation 0.29 px); more blur, a larger fitted blur.
+  double previous = 0;
+  for (double blur : {0.0, 0.6, 1.2}) {
+    const OneTag s(20, blur);
+    const TagImageRefinement r =
+        refineTagPoseOnImage(s.render.image, 17, 0.08, s.tag.X_CameraTag, s.K);
+    ASSERT_TRUE(r.ok()) << r.message;
+    if (blur == 0) {
+      EXPECT_NEAR(r.blur_px, std::sqrt(1.0 / 12), 0.05);
+    }
+    EXPECT_GT(r.blur_px, previous + 0.2) << blur;
+    previous = r.blur_px;
+    EXPECT_LT(s.angleErrorDeg(r.X_CameraTag), 0.2) << blur;
+  }
+}
+
+TEST(TagImageRefine, RobustToASmallOccluder) {
+  OneTag s(0);
+  // A grey disc (the background's level) over about a tenth of the tag's area.
+  const Eigen::Vector2d c = s.K.project(s.tag.X_CameraTag * Eigen::Vector3d(0.015, 0.01, 0));
+  cv::circle(s.render.image, cv::Point(int(c.x()), int(c.y())), 8, cv::Scalar(110), cv::FILLED);
+  const TagDetection exact{17, 0, 0, s.render.tags[0].corners};
+  const TagPose pose = estimateTagPose(exact, s.K, {}, s.render.image);
+  ASSERT_TRUE(pose.image_used);
+  EXPECT_TRUE(pose.image.ok()) << pose.image.message;
+  EXPECT_LT(s.positionError(pose.X_CameraTag), 0.002);
+  EXPECT_LT(s.angleErrorDeg(pose.X_CameraTag), 0.5);
+}
+
+TEST(TagImageRefine, StatusesAndBadInput) {
+  const OneTag s;
+  // Nothing to see: a blank image at the tag's pose, a pose outside the image.
+  const cv::Mat blank(s.render.image.size(), CV_8UC1, cv::Scalar(128));
+  const TagImageRefinement none = refineTagPoseOnImage(blank, 17, 0.08, s.tag.X_CameraTag, s.K);
+  EXPECT_EQ(none.status, TagImageRefinement::Status::LowContrast) << none.message;
+  EXPECT_TRUE(none.X_CameraTag.isApprox(s.tag.X_CameraTag));
+  const Eigen::Isometry3d outside = Eigen::Translation3d(3, 0, 0) * s.tag.X_CameraTag;
+  const TagImageRefinement out = refineTagPoseOnImage(s.render.image, 17, 0.08, outside, s.K);
+  EXPECT_EQ(out.status, TagImageRefinement::Status::TooFewPixels) << out.message;
+  EXPECT_TRUE(out.X_CameraTag.isApprox(outside));
+  // A start far off (5 cm): rejected, not silently moved.
+  const Eigen::Isometry3d far = Eigen::Translation3d(0.05, 0, 0) * s.tag.X_CameraTag;
+  const TagImageRefinement moved = refineTagPoseOnImage(s.render.image, 17, 0.08, far, s.K);
+  EXPECT_FALSE(moved.ok());
+  EXPECT_TRUE(moved.X_CameraTag.isApprox(far));
+  // Bad input.
+  using baseplan::InputError;
+  const auto& X = s.tag.X_CameraTag;
+  EXPECT_THROW(refineTagPoseOnImage(cv::Mat(), 17, 0.08, X, s.K), InputError);
+  EXPECT_THROW(refineTagPoseOnImage(cv::Mat(480, 640, CV_16UC1), 17, 0.08, X, s.K), InputError);
+  EXPECT_THROW(refineTagPoseOnImage(cv::Mat(240, 320, CV_8UC1), 17, 0.08, X, s.K), InputError);
+  EXPECT_THROW(refineTagPoseOnImage(s.render.image, 587, 0.08, X, s.K), InputError);
+  EXPECT_THROW(refineTagPoseOnImage(s.render.image, 17, 0.0, X, s.K), InputError);
+  EXPECT_THROW(refineTagPoseOnImage(s.render.image, 17, 0.08, facing(-1.0, 0), s.K), InputError);
+  TagImageRefineOptions bad;
+  bad.max_corner_shift = 0;
+  EXPECT_THROW(refineTagPoseOnImage(s.render.image, 17, 0.08, X, s.K, bad), InputError);
+  TagPoseOptions bad_pose;
+  bad_pose.image_refine.inner_margin = -1;
+  EXPECT_THROW(estimateTagPose(TagDetection{}, s.K, bad_pose, s.render.image), InputError);
 }
 
 TEST(TagPose, RefinementDoesNotIncreaseTheReprojectionError) {
@@ -180,3 +313,4 @@ TEST(TagBadInput, ClearErrorsNoCrash) {
   TagDetector b = std::move(a);
   EXPECT_TRUE(b.detect(cv::Mat(100, 100, CV_8UC1, cv::Scalar(0))).empty());
 }
+

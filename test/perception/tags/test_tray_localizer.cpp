@@ -1,6 +1,8 @@
 // Tray localisation from rendered tags with known tag-to-tray offsets and camera poses.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include <cmath>
 
 #include "baseplan/common/error.h"
@@ -89,6 +91,22 @@ TEST(TrayLocalizer, TwoTagsGiveTheTrayInCameraBaseAndMap) {
   EXPECT_LT(rotationDistance(loc.X_MapTray.linear(), X_MapTray.linear()), 0.5 * M_PI / 180);
   EXPECT_TRUE(loc.X_BaseTray.isApprox(X_BaseCamera * loc.X_CameraTray, 1e-12));
   EXPECT_LT(loc.max_position_spread, 0.01);
+  // Given the image, each tag pose is also refined on its pixels (tag_image_refine.h).
+  const TrayLocalization fine =
+      localizer.localize(detections, K, X_BaseCamera, X_MapBase, render.image);
+  ASSERT_TRUE(fine.ok()) << fine.message;
+  for (const TagPose& p : fine.tag_poses) {
+    EXPECT_TRUE(p.image_used);
+    EXPECT_TRUE(p.image.ok()) << p.image.message;
+  }
+  const double corner_dp = (loc.X_CameraTray.translation() - X_CameraTray.translation()).norm();
+  const double corner_da = rotationDistance(loc.X_CameraTray.linear(), X_CameraTray.linear());
+  const double fine_dp = (fine.X_CameraTray.translation() - X_CameraTray.translation()).norm();
+  const double fine_da = rotationDistance(fine.X_CameraTray.linear(), X_CameraTray.linear());
+  std::printf("tray from 2 tags: corners %.2f mm %.3f deg, refined on the image %.2f mm %.3f deg\n",
+              1000 * corner_dp, corner_da * 180 / M_PI, 1000 * fine_dp, fine_da * 180 / M_PI);
+  EXPECT_LT(fine_dp, 0.002);
+  EXPECT_LT(fine_da, 0.2 * M_PI / 180);
   // One tag alone also localises the tray.
   const TrayLocalization one = localizer.localize({detections[0]}, K, X_BaseCamera, X_MapBase);
   ASSERT_TRUE(one.ok());

@@ -25,6 +25,8 @@ struct TrayTag {
 struct TrayLocalizerOptions {
   bool refine = true;  ///< Ceres refinement of each tag pose
   int max_iterations = 50;
+  bool refine_on_image = true;  ///< refine each tag pose on the image when localize() has it
+  TagImageRefineOptions image_refine;
   std::string validate() const;
 };
 
@@ -54,11 +56,14 @@ class TrayLocalizer {
   /// Localises the tray from detections in an image taken with `intrinsics` by a camera at
   /// X_BaseCamera on a base at X_MapBase. Status NoTagFound when `detections` is empty,
   /// UnknownTagId when none of them is one of this tray's tags (their ids in unknown_ids); other
-  /// trays' tags beside this tray's are listed in unknown_ids with status Ok.
-  TrayLocalization localize(
-      const std::vector<TagDetection>& detections, const CameraIntrinsics& intrinsics,
-      const Eigen::Isometry3d& X_BaseCamera,
-      const Eigen::Isometry3d& X_MapBase = Eigen::Isometry3d::Identity()) const;
+  /// trays' tags beside this tray's are listed in unknown_ids with status Ok. Given `image` (the
+  /// CV_8UC1 grey image of the detections), each tag pose is also refined on its pixels
+  /// (options.refine_on_image, tag_image_refine.h).
+  TrayLocalization localize(const std::vector<TagDetection>& detections,
+                            const CameraIntrinsics& intrinsics,
+                            const Eigen::Isometry3d& X_BaseCamera,
+                            const Eigen::Isometry3d& X_MapBase = Eigen::Isometry3d::Identity(),
+                            const cv::Mat& image = cv::Mat()) const;
 
   const std::map<int, TrayTag>& tags() const { return tags_; }
 
