@@ -3,11 +3,13 @@
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <regex>
 
 #include "baseplan/perception/tag_detector.h"
+#include "baseplan/perception/tag_pose.h"
 #include "test_utils/test_paths.h"
 
 using namespace baseplan::perception;
@@ -80,6 +82,58 @@ TEST_P(ReferencePhoto, DetectionsMatchUpstreamCorners) {
   }
   std::printf("%s: %zu detections, largest corner deviation %.4f px\n", GetParam().first,
               found.size(), worst);
+}
+
+TEST_P(ReferencePhoto, PosesRefineOnTheRealPixels) {
+  // The photos come without intrinsics; a pinhole of focal length 800 px (the image width, a
+  // normal lens) at the image centre stands in. The refinement's model (the tag's code on a plane,
+  // blurred, two grey levels) has to fit real printed tags under real light: most tags refine,
+  // and the refined poses still project onto upstream's corners.
+  const std::string stem = std::string("apriltag/") + GetParam().first;
+  BASEPLAN_REQUIRE_SHARED_DATA(jpg, stem + ".jpg");
+  BASEPLAN_REQUIRE_SHARED_DATA(txt, stem + ".txt");
+  const std::vector<Reference> ref = readReference(txt);
+  const cv::Mat grey = cv::imread(jpg, cv::IMREAD_GRAYSCALE);
+  ASSERT_FALSE(grey.empty());
+  CameraIntrinsics K;
+  K.width = grey.cols;
+  K.height = grey.rows;
+  K.fx = K.fy = 800;
+  K.cx = (grey.cols - 1) / 2.0;
+  K.cy = (grey.rows - 1) / 2.0;
+  const std::vector<TagDetection> found = TagDetector(TagDetectorOptions::reference()).detect(grey);
+  int refined = 0;
+  double worst_to_reference = 0;
+  std::vector<double> rms, to_reference;
+  for (const TagDetection& d : found) {
+    const TagPose p = estimateTagPose(d, K, {}, grey);
+    ASSERT_TRUE(p.image_used);
+    if (!p.image.ok()) {
+      std::printf("  tag %d at (%.0f, %.0f): %s\n", d.id, d.centre.x(), d.centre.y(),
+                  p.image.message.c_str());
+      continue;
+    }
+    ++refined;
+    rms.push_back(p.image.rms_residual);
+    // The nearest reference detection's corners.
+    const Reference* r = &ref[0];
+    for (const Reference& q : ref)
+      if ((mean(q.corners) - d.centre).norm() < (mean(r->corners) - d.centre).norm()) r = &q;
+    for (int k = 0; k < 4; ++k) {
+      to_reference.push_back((K.project(p.X_CameraTag * tagCorner(k, 0.08)) - r->corners[k]).norm());
+      worst_to_reference = std::max(worst_to_reference, to_reference.back());
+    }
+  }
+  ASSERT_FALSE(rms.empty());
+  std::sort(rms.begin(), rms.end());
+  std::sort(to_reference.begin(), to_reference.end());
+  const double median_to_reference = to_reference[to_reference.size() / 2];
+  std::printf("%s: %d of %zu tags refined on the image, median rms %.1f grey levels; refined "
+              "corners from upstream's: median %.2f px, largest %.2f px\n",
+              GetParam().first, refined, found.size(), rms[rms.size() / 2], median_to_reference,
+              worst_to_reference);
+  EXPECT_GE(refined, 0.8 * found.size());
+  EXPECT_LE(median_to_reference, 0.7);
 }
 
 INSTANTIATE_TEST_SUITE_P(Upstream, ReferencePhoto,
