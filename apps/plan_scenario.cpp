@@ -69,6 +69,7 @@ const char* statusName(bp::plan::SchemeResult::Status s) {
 int main(int argc, char** argv) {
   CLI::App app{"Plan the base stops of a scenario (regions -> intersections -> stops -> route)"};
   std::string scenario_path, out_dir, scheme_name = "all", ik_name = "query_refined";
+  std::string update_stops_name = "fewest";
   double sigma = -1.0, grid_step = 0.02;
   int monte_carlo = 0, threads = 0, repeat = 1;
   std::uint64_t seed = 1;
@@ -79,6 +80,11 @@ int main(int argc, char** argv) {
   app.add_option("--sigma", sigma, "base positioning uncertainty [m]; default: the scenario's");
   app.add_option("--scheme", scheme_name, "all, updateR or updateT")
       ->check(CLI::IsMember({"all", "updateR", "updateT"}, CLI::ignore_case))
+      ->capture_default_str();
+  app.add_option("--update-stops", update_stops_name,
+                 "updateR/updateT: fewest (re-plan each round for the fewest stops) or static (keep "
+                 "at most Reg/ALL's stop count, most robust cover)")
+      ->check(CLI::IsMember({"fewest", "static"}, CLI::ignore_case))
       ->capture_default_str();
   app.add_option("--db", db.path,
                  "reachability database file; without it a coarse one is built in memory "
@@ -142,6 +148,7 @@ int main(int argc, char** argv) {
 
     bp::plan::ScenarioPlanOptions po;
     po.scheme = bp::plan::regularSchemeFromString(scheme_name);
+    po.update_stops = bp::plan::parseUpdateStops(update_stops_name);
     po.sigma = sigma;
     po.straight_line = straight;
     const bp::plan::ScenarioPlan sp = bp::plan::planScenario(scenario, regions, po);
@@ -158,6 +165,11 @@ int main(int argc, char** argv) {
     out["message"] = res.message;
     out["static"] = res.static_plan;
     out["average_robustness"] = res.average_robustness;
+    if (!res.static_plan) {
+      out["update_stops"] = bp::plan::toString(res.update_stops);
+      if (res.update_stops == bp::plan::UpdateStops::kStaticCount)
+        out["stop_budget"] = res.stop_budget;
+    }
     out["distance"] = straight ? "straight_line" : "floor_map";
     out["grid"] = {{"origin", {regions.grid.origin_x, regions.grid.origin_y}},
                    {"step", regions.grid.step},
@@ -246,12 +258,18 @@ int main(int argc, char** argv) {
       // The stops of this run's round 0 as a fixed partition: every scheme's rounds measured on it.
       std::vector<std::vector<int>> partition;
       for (const auto& stop : res.rounds[0].plan.stops) partition.push_back(stop.trays);
+      auto stopsPerRound = [](const bp::plan::SchemeResult& r) {
+        json a = json::array();
+        for (const auto& round : r.rounds) a.push_back(round.plan.stops.size());
+        return a;
+      };
       for (const char* name : {"all", "updateR", "updateT"}) {
         bp::plan::ScenarioPlanOptions co = po;
         co.scheme = bp::plan::regularSchemeFromString(name);
+        co.update_stops = bp::plan::UpdateStops::kFewest;
         const bp::plan::ScenarioPlan c = bp::plan::planScenario(scenario, regions, co);
-        json stops_per_round = json::array();
-        for (const auto& r : c.scheme.rounds) stops_per_round.push_back(r.plan.stops.size());
+        co.update_stops = bp::plan::UpdateStops::kStaticCount;
+        const bp::plan::ScenarioPlan k = bp::plan::planScenario(scenario, regions, co);
         double fixed = 0;
         for (const auto& r : c.scheme.rounds)
           fixed += bp::plan::partitionRobustness(regions.grid, bp::plan::roundTrayMasks(c, r.round),
@@ -259,9 +277,14 @@ int main(int argc, char** argv) {
         if (!c.scheme.rounds.empty()) fixed /= c.scheme.rounds.size();
         comparison[bp::plan::toString(co.scheme)] = {
             {"average_robustness", c.scheme.average_robustness},
-            {"fixed_partition_robustness", fixed},
+            {"stops_per_round", stopsPerRound(c.scheme)},
             {"status", statusName(c.scheme.status)},
-            {"stops_per_round", stops_per_round}};
+            {"fixed_partition_robustness", fixed},
+            {"static_count",
+             {{"average_robustness", k.scheme.average_robustness},
+              {"stop_budget", k.scheme.stop_budget},
+              {"stops_per_round", stopsPerRound(k.scheme)},
+              {"status", statusName(k.scheme.status)}}}};
       }
       std::cerr << "scheme comparison: " << comparison.dump() << "\n";
       out["scheme_comparison"] = comparison;

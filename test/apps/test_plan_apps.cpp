@@ -149,6 +149,24 @@ TEST_F(PlanApps, UpdateTPlansOneRoundPerObject) {
   }
 }
 
+TEST_F(PlanApps, UpdateStopsStaticKeepsReg_ALLsStopCount) {
+  const AppRun all = runApp(plan("small.yaml", "--scheme all --out " + dir_ + "/sa"));
+  ASSERT_EQ(all.exit_code, 0) << all.err;
+  const AppRun run =
+      runApp(plan("small.yaml", "--scheme updateT --update-stops static --out " + dir_ + "/st"));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  std::ifstream in_all(dir_ + "/sa/plan.json"), in(dir_ + "/st/plan.json");
+  const json a = json::parse(in_all), p = json::parse(in);
+  EXPECT_EQ(p.at("update_stops"), "static");
+  const size_t budget = a.at("rounds")[0].at("plan").at("stops").size();
+  EXPECT_EQ(p.at("stop_budget"), budget);
+  for (const auto& r : p.at("rounds")) {
+    EXPECT_LE(r.at("plan").at("stops").size(), budget);
+    EXPECT_GE(r.at("robustness").get<double>(), a.at("rounds")[0].at("robustness").get<double>());
+  }
+  EXPECT_EQ(runApp(plan("small.yaml", "--update-stops most --out " + dir_ + "/x")).exit_code, 2);
+}
+
 TEST_F(PlanApps, ExitCodes) {
   EXPECT_EQ(runApp(std::string(PLAN_APP) + " --help").exit_code, 0);
   EXPECT_EQ(runApp(std::string(PLAN_APP)).exit_code, 2);  // --scenario and --out missing

@@ -12,6 +12,7 @@
 #include <benchmark/benchmark.h>
 
 #include <random>
+#include <string>
 
 #include "baseplan/plan/execution_check.h"
 #include "baseplan/plan/plan.h"
@@ -204,24 +205,29 @@ std::vector<RegularTray> regularTrays(const test::Row9& row) {
   return trays;
 }
 
-// Synthetic Table II: average robustness per regular scheme (straight-line distances).
+// Synthetic Table II: average robustness per regular scheme (straight-line distances); second
+// argument: the update schemes' UpdateStops (0 fewest, 1 static count).
 void BM_SchemeRobustness(benchmark::State& state) {
   const test::Row9 row;
   const auto trays = regularTrays(row);
   const Scheme scheme = static_cast<Scheme>(state.range(0));
+  const UpdateStops update = static_cast<UpdateStops>(state.range(1));
   SchemeResult r;
   for (auto _ : state)
-    r = runRegularScheme(scheme, row.grid, trays, row.start(), row.goal(), StraightLineDistance());
-  state.SetLabel(toString(scheme));
+    r = runRegularScheme(scheme, row.grid, trays, row.start(), row.goal(), StraightLineDistance(),
+                         {}, update);
+  state.SetLabel(std::string(toString(scheme)) + " " + toString(update));
   state.counters["avg_robustness_m"] = r.average_robustness;
   double stops = 0;
   for (const auto& round : r.rounds) stops += round.plan.stops.size();
   state.counters["mean_stops"] = stops / r.rounds.size();
 }
 BENCHMARK(BM_SchemeRobustness)
-    ->Arg(static_cast<int>(Scheme::kRegAll))
-    ->Arg(static_cast<int>(Scheme::kRegUpdateR))
-    ->Arg(static_cast<int>(Scheme::kRegUpdateT))
+    ->Args({static_cast<int>(Scheme::kRegAll), 0})
+    ->Args({static_cast<int>(Scheme::kRegUpdateR), 0})
+    ->Args({static_cast<int>(Scheme::kRegUpdateT), 0})
+    ->Args({static_cast<int>(Scheme::kRegUpdateR), 1})
+    ->Args({static_cast<int>(Scheme::kRegUpdateT), 1})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
 

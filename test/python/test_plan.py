@@ -125,6 +125,32 @@ def test_minimum_exact_covers_by_brute_force():
     assert sorted(res.covers) == sorted(covers)
 
 
+def test_most_robust_selection_by_brute_force():
+    cands = [[1], [2], [3], [1, 2], [2, 3], [1, 2, 3]]
+    radii = [0.3, 0.25, 0.3, 0.15, 0.2, 0.11]
+    pos = np.array([[0.0, 0.0], [1.0, 0.0], [2.0, 0.0], [0.5, 0.0], [1.5, 0.0], [1.0, 0.1]])
+    start, goal = np.array([-1.0, 0.0]), np.array([3.0, 0.0])
+    for budget in (1, 2, 3):
+        o = plan.StopSelectionOptions()
+        o.objective = plan.StopObjective.MOST_ROBUST
+        o.cover.max_stops = budget
+        s = plan.select_stops(cands, pos, [1, 2, 3], start, goal, plan.StraightLineDistance(), o,
+                              radii)
+        best = None
+        for k in range(1, budget + 1):
+            for combo in itertools.combinations(range(len(cands)), k):
+                if sorted(t for i in combo for t in cands[i]) != [1, 2, 3]:
+                    continue
+                key = (-sum(radii[i] for i in combo) / k, k)
+                if best is None or key < best[0]:
+                    best = (key, sorted(combo))
+        assert sorted(s.stops) == best[1], budget
+        assert s.mean_radius == pytest.approx(-best[0][0])
+    # The default objective: the fewest stops (the triple), whatever the radii.
+    s = plan.select_stops(cands, pos, [1, 2, 3], start, goal, plan.StraightLineDistance())
+    assert s.stops == [5]
+
+
 def test_regular_scheme_all_equals_plan_on_the_and():
     objects = [disk(0.55, 0.6, 0.3), disk(0.65, 0.6, 0.3)]
     t1 = plan.RegularTray()

@@ -237,7 +237,9 @@ void bindSelection(py::module_& m) {
   py::class_<CoverOptions>(m, "CoverOptions", "Options of minimum_exact_covers.")
       .def(py::init<>())
       .def_readwrite("max_covers", &CoverOptions::max_covers,
-                     "phase 2 stops after this many covers");
+                     "phase 2 stops after this many covers")
+      .def_readwrite("max_stops", &CoverOptions::max_stops,
+                     "stop budget: also covers with up to this many stops (0: minimum only)");
   py::class_<CoverResult> cr(m, "CoverResult", "Every minimum exact cover of the target trays.");
   py::enum_<CoverResult::Status>(cr, "Status", "Status of the result.")
       .value("OK", CoverResult::Status::kOk)
@@ -253,11 +255,17 @@ void bindSelection(py::module_& m) {
   m.def("minimum_exact_covers", &minimumExactCovers, py::arg("candidate_trays"),
         py::arg("target_trays"), py::arg("options") = CoverOptions{},
         "Every exact cover of the targets with the fewest candidates (branch and bound).");
+  py::enum_<StopObjective>(m, "StopObjective", "What select_stops ranks the covers by.")
+      .value("SHORTEST_ROUTE", StopObjective::kShortestRoute,
+             "fewest stops, then shortest route (the paper's)")
+      .value("MOST_ROBUST", StopObjective::kMostRobust,
+             "highest mean inscribed radius, then fewest stops, then shortest route");
   py::class_<StopSelectionOptions>(m, "StopSelectionOptions",
-                                   "Options of select_stops: exact cover and route.")
+                                   "Options of select_stops: exact cover, route and objective.")
       .def(py::init<>())
       .def_readwrite("cover", &StopSelectionOptions::cover, "exact cover options")
-      .def_readwrite("route", &StopSelectionOptions::route, "visiting order and length");
+      .def_readwrite("route", &StopSelectionOptions::route, "visiting order and length")
+      .def_readwrite("objective", &StopSelectionOptions::objective, "StopObjective");
   py::class_<StopSelection> ss(m, "StopSelection",
                                "Selected and ordered stops (candidate indices) with the route.");
   py::enum_<StopSelection::Status>(ss, "Status", "Status of the result.")
@@ -269,20 +277,23 @@ void bindSelection(py::module_& m) {
       .def_readonly("stops", &StopSelection::stops, "candidate indices in visiting order")
       .def_readonly("route", &StopSelection::route, "visiting order and length")
       .def_readonly("min_stops", &StopSelection::min_stops, "fewest stops covering the trays")
-      .def_readonly("covers_evaluated", &StopSelection::covers_evaluated, "minimum covers routed")
+      .def_readonly("covers_evaluated", &StopSelection::covers_evaluated, "covers routed")
+      .def_readonly("mean_radius", &StopSelection::mean_radius,
+                    "MOST_ROBUST: mean radius of the chosen stops [m]")
       .def_readonly("uncoverable_trays", &StopSelection::uncoverable_trays,
                     "tray ids in no candidate");
   m.def(
       "select_stops",
       [](const std::vector<std::vector<int>>& ct, const py::object& pos,
          const std::vector<int>& targets, const Eigen::Vector2d& start, const Eigen::Vector2d& goal,
-         const DistanceModel& d, const StopSelectionOptions& o) {
-        return selectStops(ct, arrayPoints<2>(pos), targets, start, goal, d, o);
+         const DistanceModel& d, const StopSelectionOptions& o, const std::vector<double>& radii) {
+        return selectStops(ct, arrayPoints<2>(pos), targets, start, goal, d, o, radii);
       },
       py::arg("candidate_trays"), py::arg("candidate_positions"), py::arg("target_trays"),
       py::arg("start_Map"), py::arg("goal_Map"), py::arg("distance"),
-      py::arg("options") = StopSelectionOptions{},
-      "Fewest stops covering every target tray once, shortest route among them (paper V-E).");
+      py::arg("options") = StopSelectionOptions{}, py::arg("candidate_radii") = std::vector<double>{},
+      "Fewest stops covering every target tray once, shortest route among them (paper V-E); "
+      "with options.objective MOST_ROBUST, the highest mean candidate_radii first.");
 }
 
 void bindPlanStage(py::module_& m) {
@@ -387,6 +398,10 @@ void bindSchemes(py::module_& m) {
       .value("REG_UPDATE_T", Scheme::kRegUpdateT)
       .value("RAND_ALL", Scheme::kRandAll)
       .value("RAND_UPDATE_R", Scheme::kRandUpdateR);
+  py::enum_<UpdateStops>(m, "UpdateStops", "What the update schemes spend larger regions on.")
+      .value("FEWEST", UpdateStops::kFewest, "re-plan each round for the fewest stops")
+      .value("STATIC_COUNT", UpdateStops::kStaticCount,
+             "keep at most the static plan's stop count, most robust cover");
   py::class_<SchemeRound>(m, "SchemeRound",
                           "One pick round of a scheme: its plan and robustness [m].")
       .def_readonly("round", &SchemeRound::round, "round index (0-based)")
@@ -404,16 +419,20 @@ void bindSchemes(py::module_& m) {
       .def_readonly("static_plan", &SchemeResult::static_plan, "one plan serves every round")
       .def_readonly("rounds", &SchemeResult::rounds, "one per pick round")
       .def_readonly("average_robustness", &SchemeResult::average_robustness, "[m]")
+      .def_readonly("update_stops", &SchemeResult::update_stops, "UpdateStops")
+      .def_readonly("stop_budget", &SchemeResult::stop_budget,
+                    "STATIC_COUNT: the static plan's stop count")
       .def("to_json", &schemeToJson, py::arg("indent") = 2,
            "Scheme JSON text (see plan_writer.h).");
   m.def("run_regular_scheme", &runRegularScheme, py::arg("scheme"), py::arg("grid"),
         py::arg("trays"), py::arg("start_Map"), py::arg("goal_Map"), py::arg("distance"),
-        py::arg("options") = PlanOptions{}, py::call_guard<py::gil_scoped_release>(),
+        py::arg("options") = PlanOptions{}, py::arg("update_stops") = UpdateStops::kFewest,
+        py::call_guard<py::gil_scoped_release>(),
         "Plans every round of REG_ALL / REG_UPDATE_R / REG_UPDATE_T.");
   m.def("run_random_scheme", &runRandomScheme, py::arg("scheme"), py::arg("grid"), py::arg("trays"),
         py::arg("start_Map"), py::arg("goal_Map"), py::arg("distance"),
-        py::arg("options") = PlanOptions{}, py::call_guard<py::gil_scoped_release>(),
-        "Plans RAND_ALL / RAND_UPDATE_R.");
+        py::arg("options") = PlanOptions{}, py::arg("update_stops") = UpdateStops::kFewest,
+        py::call_guard<py::gil_scoped_release>(), "Plans RAND_ALL / RAND_UPDATE_R.");
   m.def(
       "pairing_pick_order",
       [](const std::vector<py::object>& trays) {
@@ -558,6 +577,7 @@ void bindScenarioPlanning(py::module_& m) {
   py::class_<ScenarioPlanOptions>(m, "ScenarioPlanOptions", "Options of plan_scenario.")
       .def(py::init<>())
       .def_readwrite("scheme", &ScenarioPlanOptions::scheme, "regular schemes only")
+      .def_readwrite("update_stops", &ScenarioPlanOptions::update_stops, "UpdateStops")
       .def_readwrite("sigma", &ScenarioPlanOptions::sigma, "[m]; < 0: the scenario's")
       .def_readwrite("plan", &ScenarioPlanOptions::plan, "PlanOptions")
       .def_readwrite("floor", &ScenarioPlanOptions::floor, "ScenarioFloorOptions")

@@ -57,13 +57,17 @@ Session read(const YAML::Node& root, const YamlReader& r, const std::string& fol
 
   double sigma_override = -1.0;
   if (const YAML::Node t = root["task"]) {
-    r.checkKeys(t, "task", {"scheme", "objects_per_round", "sigma"});
+    r.checkKeys(t, "task", {"scheme", "update_stops", "objects_per_round", "sigma"});
     if (t["scheme"])
       s.task.scheme = r.choice(t["scheme"], "task.scheme", {"all", "updateR", "updateT"});
+    if (t["update_stops"])
+      s.task.update_stops = r.choice(t["update_stops"], "task.update_stops", {"fewest", "static"});
     if (t["objects_per_round"]) {
       s.task.objects_per_round = r.integer(t["objects_per_round"], "task.objects_per_round");
-      if (s.task.objects_per_round < 1)
-        r.fail("task.objects_per_round", "a positive integer", showYaml(t["objects_per_round"]));
+      if (s.task.objects_per_round != 1)
+        r.fail("task.objects_per_round",
+               "1 (the update schemes pick one object per tray per round)",
+               showYaml(t["objects_per_round"]));
     }
     if (t["sigma"]) sigma_override = r.nonNegative(t["sigma"], "task.sigma");
   }

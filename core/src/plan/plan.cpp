@@ -93,6 +93,7 @@ Plan planSequence(const region::BaseGrid& grid, const std::vector<TrayTarget>& t
   }
   std::vector<std::vector<int>> cand_trays;
   std::vector<Eigen::Vector2d> cand_pos;
+  std::vector<double> cand_radius;
   std::vector<int> cand_index;
   for (int k = 0; k < static_cast<int>(plan.intersections.intersections.size()); ++k) {
     const Intersection& x = plan.intersections.intersections[k];
@@ -111,6 +112,7 @@ Plan planSequence(const region::BaseGrid& grid, const std::vector<TrayTarget>& t
     if (!x.robust) continue;
     cand_trays.push_back(x.trays);
     cand_pos.push_back(x.centre);
+    cand_radius.push_back(x.inscribed_radius);
     cand_index.push_back(k);
   }
 
@@ -122,7 +124,8 @@ Plan planSequence(const region::BaseGrid& grid, const std::vector<TrayTarget>& t
   StopSelection sel;
   if (covers.status == CoverResult::Status::kOk)
     sel = selectStopsFromCovers(covers, cand_pos, start_Map, goal_Map, distance,
-                                options.selection.route);
+                                options.selection.route, options.selection.objective,
+                                cand_radius);
   else
     sel.status = StopSelection::Status::kNothingToCover;
   plan.min_stops = covers.min_stops;

@@ -82,6 +82,10 @@ std::string schemeToJson(const SchemeResult& scheme, int indent) {
   j["message"] = scheme.message;
   j["static"] = scheme.static_plan;
   j["average_robustness"] = scheme.average_robustness;
+  if (!scheme.static_plan) {
+    j["update_stops"] = toString(scheme.update_stops);
+    if (scheme.update_stops == UpdateStops::kStaticCount) j["stop_budget"] = scheme.stop_budget;
+  }
   j["rounds"] = json::array();
   for (const auto& r : scheme.rounds)
     j["rounds"].push_back(

@@ -18,7 +18,7 @@ struct CoverSearch {
   std::vector<std::vector<int>> by_tray;  // usable candidates containing tray bit t (ascending)
   std::uint64_t all = 0;
   int max_size = 1;
-  int bound = 0;           // phase 1: best found so far; phase 2: the minimum
+  int bound = 0;           // phase 1: best found so far; phase 2: the stop budget (>= minimum)
   bool enumerate = false;  // phase 2
   int max_covers = 0;
   long nodes = 0;
@@ -32,7 +32,7 @@ struct CoverSearch {
       const int count = static_cast<int>(current.size());
       if (!enumerate) {
         bound = std::min(bound, count);
-      } else if (count == bound) {
+      } else if (count <= bound) {
         if (static_cast<int>(covers.size()) >= max_covers) {
           truncated = true;
           return;
@@ -75,7 +75,12 @@ struct CoverSearch {
 
 std::string CoverOptions::validate() const {
   if (max_covers < 1) return "max_covers: expected >= 1";
+  if (max_stops < 0) return "max_stops: expected >= 0, got " + std::to_string(max_stops);
   return {};
+}
+
+const char* toString(StopObjective o) {
+  return o == StopObjective::kMostRobust ? "most_robust" : "shortest_route";
 }
 
 std::string StopSelectionOptions::validate() const {
@@ -142,6 +147,7 @@ CoverResult minimumExactCovers(const std::vector<std::vector<int>>& candidate_tr
     return result;
   }
   result.min_stops = s.bound;
+  s.bound = std::max(s.bound, options.max_stops);
   s.enumerate = true;
   s.max_covers = options.max_covers;
   s.dfs(0);
@@ -156,7 +162,8 @@ StopSelection selectStops(const std::vector<std::vector<int>>& candidate_trays,
                           const std::vector<Eigen::Vector2d>& candidate_positions,
                           const std::vector<int>& target_trays, const Eigen::Vector2d& start_Map,
                           const Eigen::Vector2d& goal_Map, const DistanceModel& distance,
-                          const StopSelectionOptions& options) {
+                          const StopSelectionOptions& options,
+                          const std::vector<double>& candidate_radii) {
   const std::string err = options.validate();
   if (!err.empty()) throw InputError("selectStops: options." + err);
   if (candidate_positions.size() != candidate_trays.size())
@@ -164,16 +171,24 @@ StopSelection selectStops(const std::vector<std::vector<int>>& candidate_trays,
                             std::to_string(candidate_trays.size()) + " positions",
                             std::to_string(candidate_positions.size()));
   return selectStopsFromCovers(minimumExactCovers(candidate_trays, target_trays, options.cover),
-                               candidate_positions, start_Map, goal_Map, distance, options.route);
+                               candidate_positions, start_Map, goal_Map, distance, options.route,
+                               options.objective, candidate_radii);
 }
 
 StopSelection selectStopsFromCovers(const CoverResult& covers,
                                     const std::vector<Eigen::Vector2d>& candidate_positions,
                                     const Eigen::Vector2d& start_Map,
                                     const Eigen::Vector2d& goal_Map, const DistanceModel& distance,
-                                    const RouteOptions& route_options) {
+                                    const RouteOptions& route_options, StopObjective objective,
+                                    const std::vector<double>& candidate_radii) {
   const std::string err = route_options.validate();
   if (!err.empty()) throw InputError("selectStopsFromCovers: options." + err);
+  const bool robust = objective == StopObjective::kMostRobust;
+  if (robust && candidate_radii.size() != candidate_positions.size())
+    throw InputError::field("selectStopsFromCovers", "candidate_radii",
+                            std::to_string(candidate_positions.size()) +
+                                " radii (one per candidate, for the most_robust objective)",
+                            std::to_string(candidate_radii.size()));
   StopSelection out;
   out.uncoverable_trays = covers.uncoverable_trays;
   out.min_stops = covers.min_stops;
@@ -203,9 +218,24 @@ StopSelection selectStopsFromCovers(const CoverResult& covers,
   const Eigen::MatrixXd D = distance.matrix(pts);
   const int goal_row = static_cast<int>(pts.size()) - 1;
 
-  double best = std::numeric_limits<double>::infinity();
+  // Ranking: (kMostRobust: the highest mean radius first), then the fewest stops, then the
+  // shortest route; ties to the earlier cover.
+  double best_radius = -std::numeric_limits<double>::infinity();
+  int best_stops = std::numeric_limits<int>::max();
+  double best_length = std::numeric_limits<double>::infinity();
+  // -1: ranks below the best whatever its route; 0: decided by the route; 1: ranks above.
+  auto rank = [&](double radius, int m) {
+    if (robust && radius > best_radius + 1e-9) return 1;
+    if (robust && radius < best_radius - 1e-9) return -1;
+    return m < best_stops ? 1 : (m > best_stops ? -1 : 0);
+  };
   for (const auto& c : covers.covers) {
     const int m = static_cast<int>(c.size());
+    double radius = 0;
+    if (robust)
+      for (int u : c) radius += candidate_radii[u] / m;
+    const int r0 = rank(radius, m);
+    if (r0 < 0) continue;
     std::vector<int> rows{0};
     for (int u : c) rows.push_back(row_of[u]);
     rows.push_back(goal_row);
@@ -214,8 +244,12 @@ StopSelection selectStopsFromCovers(const CoverResult& covers,
       for (int j = 0; j < m + 2; ++j) d(i, j) = D(rows[i], rows[j]);
     Route r = orderStops(d, route_options);
     ++out.covers_evaluated;
-    if (r.status == Route::Status::kOk && r.length < best - 1e-9) {
-      best = r.length;
+    if (r.status != Route::Status::kOk) continue;
+    if (r0 > 0 || r.length < best_length - 1e-9) {
+      best_radius = radius;
+      best_stops = m;
+      best_length = r.length;
+      out.mean_radius = robust ? radius : 0;
       out.route = r;
       out.stops.clear();
       for (int o : r.order) out.stops.push_back(c[o]);
@@ -224,7 +258,8 @@ StopSelection selectStopsFromCovers(const CoverResult& covers,
   if (out.stops.empty() && out.min_stops > 0) {
     out.status = StopSelection::Status::kUnreachable;
     out.message =
-        "every minimum-stop choice has a stop, the start or the goal unreachable on the floor";
+        "every minimum-stop choice (or, with a stop budget, every choice) has a stop, the start or "
+        "the goal unreachable on the floor";
   }
   return out;
 }

@@ -1,6 +1,7 @@
 #include "baseplan/plan/update_schemes.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <numeric>
 #include <tuple>
@@ -45,6 +46,29 @@ void finish(SchemeResult& r) {
   }
 }
 
+// Reg/ALL's targets: per tray the AND of every object's mask.
+std::vector<TrayTarget> allObjectTargets(const std::vector<RegularTray>& trays) {
+  std::vector<TrayTarget> targets;
+  for (const RegularTray& t : trays) {
+    TrayTarget tt{t.tray_id, t.object_masks[0], t.yaw, {}};
+    for (const auto& m : t.object_masks) tt.mask &= m;
+    tt.objects.resize(t.object_masks.size());
+    std::iota(tt.objects.begin(), tt.objects.end(), 0);
+    targets.push_back(std::move(tt));
+  }
+  return targets;
+}
+
+// The options an update round plans with: kStaticCount keeps within `budget` stops, most robust.
+PlanOptions roundOptions(const PlanOptions& options, UpdateStops update_stops, int budget) {
+  PlanOptions po = options;
+  if (update_stops == UpdateStops::kStaticCount && budget > 0) {
+    po.selection.objective = StopObjective::kMostRobust;
+    po.selection.cover.max_stops = budget;
+  }
+  return po;
+}
+
 SchemeRound makeRound(int round, Plan plan) {
   SchemeRound r;
   r.round = round;
@@ -54,6 +78,18 @@ SchemeRound makeRound(int round, Plan plan) {
 }
 
 }  // namespace
+
+const char* toString(UpdateStops u) {
+  return u == UpdateStops::kStaticCount ? "static" : "fewest";
+}
+
+UpdateStops parseUpdateStops(const std::string& text) {
+  std::string t = text;
+  for (char& c : t) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (t == "fewest") return UpdateStops::kFewest;
+  if (t == "static") return UpdateStops::kStaticCount;
+  throw InputError::field("parseUpdateStops", "update_stops", "fewest or static", text);
+}
 
 int fillLevelFor(const std::vector<double>& levels, double remaining) {
   int best = -1;
@@ -98,7 +134,7 @@ std::vector<std::vector<int>> pairingPickOrder(const std::vector<std::vector<Eig
 SchemeResult runRegularScheme(Scheme scheme, const region::BaseGrid& grid,
                               const std::vector<RegularTray>& trays, const Eigen::Vector2d& start,
                               const Eigen::Vector2d& goal, const DistanceModel& distance,
-                              const PlanOptions& options) {
+                              const PlanOptions& options, UpdateStops update_stops) {
   if (scheme != Scheme::kRegAll && scheme != Scheme::kRegUpdateR && scheme != Scheme::kRegUpdateT)
     throw InputError::field("runRegularScheme", "scheme", "Reg/ALL, Reg/updateR or Reg/updateT",
                             toString(scheme));
@@ -135,19 +171,17 @@ SchemeResult runRegularScheme(Scheme scheme, const region::BaseGrid& grid,
   result.scheme = scheme;
   if (scheme == Scheme::kRegAll) {
     result.static_plan = true;
-    std::vector<TrayTarget> targets;
-    for (size_t t = 0; t < trays.size(); ++t) {
-      TrayTarget tt{trays[t].tray_id, trays[t].object_masks[0], trays[t].yaw, {}};
-      for (const auto& m : trays[t].object_masks) tt.mask &= m;
-      tt.objects.resize(trays[t].object_masks.size());
-      std::iota(tt.objects.begin(), tt.objects.end(), 0);
-      targets.push_back(std::move(tt));
-    }
-    const Plan plan = planSequence(grid, targets, start, goal, distance, options);
+    const Plan plan =
+        planSequence(grid, allObjectTargets(trays), start, goal, distance, options);
     for (int r = 0; r < std::max(rounds, 1); ++r) result.rounds.push_back(makeRound(r, plan));
     finish(result);
     return result;
   }
+  result.update_stops = update_stops;
+  if (update_stops == UpdateStops::kStaticCount)
+    result.stop_budget = static_cast<int>(
+        planSequence(grid, allObjectTargets(trays), start, goal, distance, options).stops.size());
+  const PlanOptions round_options = roundOptions(options, update_stops, result.stop_budget);
   for (int r = 0; r < rounds; ++r) {
     std::vector<TrayTarget> targets;
     for (size_t t = 0; t < trays.size(); ++t) {
@@ -160,7 +194,7 @@ SchemeResult runRegularScheme(Scheme scheme, const region::BaseGrid& grid,
       targets.push_back(std::move(tt));
     }
     result.rounds.push_back(
-        makeRound(r, planSequence(grid, targets, start, goal, distance, options)));
+        makeRound(r, planSequence(grid, targets, start, goal, distance, round_options)));
   }
   finish(result);
   return result;
@@ -169,7 +203,7 @@ SchemeResult runRegularScheme(Scheme scheme, const region::BaseGrid& grid,
 SchemeResult runRandomScheme(Scheme scheme, const region::BaseGrid& grid,
                              const std::vector<RandomTray>& trays, const Eigen::Vector2d& start,
                              const Eigen::Vector2d& goal, const DistanceModel& distance,
-                             const PlanOptions& options) {
+                             const PlanOptions& options, UpdateStops update_stops) {
   if (scheme != Scheme::kRandAll && scheme != Scheme::kRandUpdateR)
     throw InputError::field("runRandomScheme", "scheme", "Rand/ALL or Rand/updateR",
                             toString(scheme));
@@ -180,7 +214,8 @@ SchemeResult runRandomScheme(Scheme scheme, const region::BaseGrid& grid,
     if (tr.objects < 1)
       throw InputError::field("runRandomScheme", field + ".objects", ">= 1",
                               std::to_string(tr.objects));
-    if (scheme == Scheme::kRandAll && tr.all_mask.size() != grid.size())
+    const bool needs_all = scheme == Scheme::kRandAll || update_stops == UpdateStops::kStaticCount;
+    if (needs_all && tr.all_mask.size() != grid.size())
       throw InputError::field("runRandomScheme", field + ".all_mask",
                               std::to_string(grid.size()) + " cells",
                               std::to_string(tr.all_mask.size()));
@@ -205,15 +240,21 @@ SchemeResult runRandomScheme(Scheme scheme, const region::BaseGrid& grid,
   }
   SchemeResult result;
   result.scheme = scheme;
+  std::vector<TrayTarget> all_targets;
+  if (scheme == Scheme::kRandAll || update_stops == UpdateStops::kStaticCount)
+    for (const auto& tr : trays) all_targets.push_back({tr.tray_id, tr.all_mask, tr.yaw, {}});
   if (scheme == Scheme::kRandAll) {
     result.static_plan = true;
-    std::vector<TrayTarget> targets;
-    for (const auto& tr : trays) targets.push_back({tr.tray_id, tr.all_mask, tr.yaw, {}});
-    const Plan plan = planSequence(grid, targets, start, goal, distance, options);
+    const Plan plan = planSequence(grid, all_targets, start, goal, distance, options);
     for (int r = 0; r < std::max(rounds, 1); ++r) result.rounds.push_back(makeRound(r, plan));
     finish(result);
     return result;
   }
+  result.update_stops = update_stops;
+  if (update_stops == UpdateStops::kStaticCount)
+    result.stop_budget = static_cast<int>(
+        planSequence(grid, all_targets, start, goal, distance, options).stops.size());
+  const PlanOptions round_options = roundOptions(options, update_stops, result.stop_budget);
   for (int r = 0; r < rounds; ++r) {
     std::vector<TrayTarget> targets;
     for (const auto& tr : trays) {
@@ -223,7 +264,7 @@ SchemeResult runRandomScheme(Scheme scheme, const region::BaseGrid& grid,
           {tr.tray_id, tr.level_masks[fillLevelFor(tr.fill_levels, remaining)], tr.yaw, {}});
     }
     result.rounds.push_back(
-        makeRound(r, planSequence(grid, targets, start, goal, distance, options)));
+        makeRound(r, planSequence(grid, targets, start, goal, distance, round_options)));
   }
   finish(result);
   return result;

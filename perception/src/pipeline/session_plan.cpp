@@ -156,6 +156,7 @@ SessionPlan planSession(const io::Session& session, const plan::PlanningResource
   t0 = std::chrono::steady_clock::now();
   plan::ScenarioPlanOptions plan_options;
   plan_options.scheme = plan::regularSchemeFromString(session.task.scheme);
+  plan_options.update_stops = plan::parseUpdateStops(session.task.update_stops);
   plan_options.sigma = options.sigma >= 0 ? options.sigma : scenario.sigma;
   out.plan = plan::planScenario(scenario, out.regions, plan_options);
   out.timings.plan_s = secondsSince(t0);

@@ -71,7 +71,7 @@ std::string errorOf(const std::string& session) {
 TEST(SessionLoader, ValidSessionHasTheWrittenValues) {
   const std::string text = std::string("name: demo\nscenario: scenario.yaml\n") +
                            "database: {path: db/fetch.bpdb, joint_step: 0.5}\n" +
-                           "task: {scheme: updateR, objects_per_round: 2, sigma: 0.05}\n" +
+                           "task: {scheme: updateR, update_stops: static, objects_per_round: 1, sigma: 0.05}\n" +
                            kRecordings;
   const fs::path dir = makeSession(text);
   const Session s = loadSession(dir.string());
@@ -86,7 +86,8 @@ TEST(SessionLoader, ValidSessionHasTheWrittenValues) {
   EXPECT_DOUBLE_EQ(s.database.joint_step, 0.5);
   EXPECT_DOUBLE_EQ(s.database.xyz_resolution, 0.1);  // default
   EXPECT_EQ(s.task.scheme, "updateR");
-  EXPECT_EQ(s.task.objects_per_round, 2);
+  EXPECT_EQ(s.task.update_stops, "static");
+  EXPECT_EQ(s.task.objects_per_round, 1);
 
   ASSERT_EQ(s.recordings.size(), 2u);
   const TrayRecording* r1 = s.recording("tray1");
@@ -123,6 +124,7 @@ TEST(SessionLoader, DefaultsAndDefaultDatabasePath) {
   const Session s = loadSession(dir.string());
   EXPECT_EQ(s.name, "my_session");  // the folder name
   EXPECT_EQ(s.task.scheme, "all");
+  EXPECT_EQ(s.task.update_stops, "fewest");
   EXPECT_EQ(s.task.objects_per_round, 1);
   EXPECT_DOUBLE_EQ(s.scenario.sigma, 0.1);
   // The default database: in the cache dir, named by the parameters and the robot (torso 0.1).
@@ -197,8 +199,12 @@ TEST(SessionLoader, BadNumbers) {
                       replaced(kRecordings, "scale: 0.0005", "scale: -1")),
               {"recordings[0].depth_frames[0].scale", "a positive number", "got -1"});
   expectError(
-      errorOf(std::string("scenario: scenario.yaml\ntask: {objects_per_round: 0}\n") + kRecordings),
-      {"task.objects_per_round", "a positive integer", "got 0"});
+      errorOf(std::string("scenario: scenario.yaml\ntask: {objects_per_round: 2}\n") + kRecordings),
+      {"task.objects_per_round", "1 (the update schemes pick one object per tray per round)",
+       "got 2"});
+  expectError(
+      errorOf(std::string("scenario: scenario.yaml\ntask: {update_stops: most}\n") + kRecordings),
+      {"task.update_stops", "fewest | static", "got most"});
   expectError(
       errorOf(std::string("scenario: scenario.yaml\ntask: {scheme: greedy}\n") + kRecordings),
       {"task.scheme", "all | updateR | updateT", "got greedy"});

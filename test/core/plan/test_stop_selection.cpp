@@ -49,22 +49,27 @@ double bruteRoute(const std::vector<Eigen::Vector2d>& stops, const Eigen::Vector
   return best;
 }
 
-TEST(StopSelection, MatchesBruteForceOverAllPartitions) {
-  std::mt19937 rng(17);
-  std::uniform_real_distribution<double> u(0, 4);
-  const StraightLineDistance dist;
-  for (int trial = 0; trial < 25; ++trial) {
-    const int n = 3 + trial % 5;  // 3..7 trays (Bell(7) = 877 partitions)
-    std::vector<int> ids(n);
-    for (int i = 0; i < n; ++i) ids[i] = 100 + 3 * i;
-    // Candidates: every single tray (except sometimes one: uncoverable) and random groups.
-    std::vector<std::vector<int>> cand;
-    std::vector<Eigen::Vector2d> pos;
-    const int missing = trial % 3 == 0 ? static_cast<int>(rng() % n) : -1;
+// A random instance: n target trays (sometimes one uncoverable), every other tray a candidate
+// alone, random groups, one candidate holding a non-target tray; random positions and radii.
+struct RandomInstance {
+  int n = 0;
+  std::vector<int> ids, coverable;
+  int missing = -1;
+  std::vector<std::vector<int>> cand;
+  std::vector<Eigen::Vector2d> pos;
+  std::vector<double> radius;
+  Eigen::Vector2d start, goal;
+
+  RandomInstance(int trial, std::mt19937& rng) {
+    std::uniform_real_distribution<double> u(0, 4), r(0.1, 0.3);
+    n = 3 + trial % 5;  // 3..7 trays (Bell(7) = 877 partitions)
+    for (int i = 0; i < n; ++i) ids.push_back(100 + 3 * i);
+    missing = trial % 3 == 0 ? static_cast<int>(rng() % n) : -1;
     for (int i = 0; i < n; ++i)
       if (i != missing) {
         cand.push_back({ids[i]});
         pos.emplace_back(u(rng), u(rng));
+        coverable.push_back(ids[i]);
       }
     std::set<std::vector<int>> groups;
     for (int k = 0; k < 2 * n; ++k) {
@@ -78,50 +83,120 @@ TEST(StopSelection, MatchesBruteForceOverAllPartitions) {
     }
     cand.push_back({ids[0], 999});  // holds a non-target tray: must never be used
     pos.emplace_back(0, 0);
-    const Eigen::Vector2d start(u(rng), u(rng)), goal(u(rng), u(rng));
+    for (size_t c = 0; c < cand.size(); ++c) radius.push_back(r(rng));
+    start = {u(rng), u(rng)};
+    goal = {u(rng), u(rng)};
+  }
 
-    // Brute force: partitions of the coverable trays whose every block is a candidate.
-    std::vector<int> coverable;
-    for (int i = 0; i < n; ++i)
-      if (i != missing) coverable.push_back(ids[i]);
+  // Calls f(candidate indices, route length) for every partition of the coverable trays whose
+  // every block is a candidate.
+  void forEachCover(const std::function<void(const std::vector<int>&, double)>& f) const {
     std::map<std::vector<int>, int> cand_of;
     for (size_t c = 0; c < cand.size(); ++c) cand_of[cand[c]] = static_cast<int>(c);
-    int best_m = 1 << 30;
-    double best_len = 1e18;
     partitions(static_cast<int>(coverable.size()),
                [&](const std::vector<std::vector<int>>& blocks) {
+                 std::vector<int> used;
                  std::vector<Eigen::Vector2d> stops;
                  for (const auto& b : blocks) {
                    std::vector<int> t;
                    for (int k : b) t.push_back(coverable[k]);
                    auto it = cand_of.find(t);
                    if (it == cand_of.end()) return;
+                   used.push_back(it->second);
                    stops.push_back(pos[it->second]);
                  }
-                 const int m = static_cast<int>(blocks.size());
-                 const double len = bruteRoute(stops, start, goal);
-                 if (m < best_m || (m == best_m && len < best_len)) {
-                   best_m = m;
-                   best_len = len;
-                 }
+                 f(used, bruteRoute(stops, start, goal));
                });
+  }
 
-    const StopSelection s = selectStops(cand, pos, ids, start, goal, dist);
+  // The stops form an exact cover of the coverable trays.
+  std::vector<int> covered(const std::vector<int>& stops) const {
+    std::vector<int> c;
+    for (int k : stops) c.insert(c.end(), cand[k].begin(), cand[k].end());
+    std::sort(c.begin(), c.end());
+    return c;
+  }
+};
+
+TEST(StopSelection, MatchesBruteForceOverAllPartitions) {
+  std::mt19937 rng(17);
+  const StraightLineDistance dist;
+  for (int trial = 0; trial < 25; ++trial) {
+    const RandomInstance x(trial, rng);
+    int best_m = 1 << 30;
+    double best_len = 1e18;
+    x.forEachCover([&](const std::vector<int>& used, double len) {
+      const int m = static_cast<int>(used.size());
+      if (m < best_m || (m == best_m && len < best_len)) {
+        best_m = m;
+        best_len = len;
+      }
+    });
+    const StopSelection s = selectStops(x.cand, x.pos, x.ids, x.start, x.goal, dist);
     ASSERT_EQ(s.status, StopSelection::Status::kOk);
     EXPECT_EQ(s.min_stops, best_m) << "trial " << trial;
     EXPECT_EQ(static_cast<int>(s.stops.size()), best_m);
     EXPECT_NEAR(s.route.length, best_len, 1e-9) << "trial " << trial;
-    // The stops form an exact cover of the coverable trays.
-    std::vector<int> covered;
-    for (int c : s.stops) covered.insert(covered.end(), cand[c].begin(), cand[c].end());
-    std::sort(covered.begin(), covered.end());
-    EXPECT_EQ(covered, coverable);
-    if (missing >= 0) {
-      EXPECT_EQ(s.uncoverable_trays, std::vector<int>{ids[missing]});
+    EXPECT_EQ(x.covered(s.stops), x.coverable);
+    if (x.missing >= 0) {
+      EXPECT_EQ(s.uncoverable_trays, std::vector<int>{x.ids[x.missing]});
     } else {
       EXPECT_TRUE(s.uncoverable_trays.empty());
     }
+    // A stop budget does not change the shortest-route objective: still the fewest stops.
+    StopSelectionOptions budget;
+    budget.cover.max_stops = best_m + 2;
+    const StopSelection b = selectStops(x.cand, x.pos, x.ids, x.start, x.goal, dist, budget);
+    EXPECT_EQ(b.stops.size(), s.stops.size()) << "trial " << trial;
+    EXPECT_NEAR(b.route.length, s.route.length, 1e-9) << "trial " << trial;
   }
+}
+
+TEST(StopSelection, MostRobustWithinABudgetMatchesBruteForce) {
+  // Highest mean radius among the covers with at most `budget` stops, then the fewest stops, then
+  // the shortest route: against every partition.
+  std::mt19937 rng(29);
+  const StraightLineDistance dist;
+  int more_stops = 0;  // trials where the most robust cover has more than the fewest stops
+  for (int trial = 0; trial < 25; ++trial) {
+    const RandomInstance x(trial, rng);
+    int min_m = 1 << 30;
+    x.forEachCover([&](const std::vector<int>& used, double) {
+      min_m = std::min(min_m, static_cast<int>(used.size()));
+    });
+    const int budget = min_m + trial % 3;  // the minimum, or one or two more
+    double best_r = -1, best_len = 1e18;
+    int best_m = 1 << 30;
+    x.forEachCover([&](const std::vector<int>& used, double len) {
+      const int m = static_cast<int>(used.size());
+      if (m > budget) return;
+      double r = 0;
+      for (int c : used) r += x.radius[c] / m;
+      const bool better =
+          r > best_r + 1e-9 ||
+          (r >= best_r - 1e-9 && (m < best_m || (m == best_m && len < best_len - 1e-9)));
+      if (better) best_r = r, best_m = m, best_len = len;
+    });
+    StopSelectionOptions o;
+    o.objective = StopObjective::kMostRobust;
+    o.cover.max_stops = budget;
+    const StopSelection s = selectStops(x.cand, x.pos, x.ids, x.start, x.goal, dist, o, x.radius);
+    ASSERT_EQ(s.status, StopSelection::Status::kOk) << s.message;
+    EXPECT_EQ(s.min_stops, min_m) << "trial " << trial;
+    EXPECT_EQ(static_cast<int>(s.stops.size()), best_m) << "trial " << trial;
+    EXPECT_NEAR(s.mean_radius, best_r, 1e-9) << "trial " << trial;
+    EXPECT_NEAR(s.route.length, best_len, 1e-9) << "trial " << trial;
+    EXPECT_LE(static_cast<int>(s.stops.size()), budget);
+    EXPECT_EQ(x.covered(s.stops), x.coverable);
+    more_stops += best_m > min_m ? 1 : 0;
+  }
+  EXPECT_GT(more_stops, 0);  // the budget was used, so the objectives really differ
+  // Without radii the most robust objective cannot rank: a clear error.
+  StopSelectionOptions o;
+  o.objective = StopObjective::kMostRobust;
+  EXPECT_THROW(selectStops({{1}}, {{0, 0}}, {1}, {0, 0}, {1, 1}, dist, o), InputError);
+  o.cover.max_stops = -1;
+  EXPECT_THROW(selectStops({{1}}, {{0, 0}}, {1}, {0, 0}, {1, 1}, dist, o, {0.2}), InputError);
 }
 
 TEST(StopSelection, PaperFigurePathPlanningExample) {

@@ -91,6 +91,42 @@ TEST(UpdateSchemes, Row9OrderingAllUpdateRUpdateT) {
   }
 }
 
+TEST(UpdateSchemes, StaticCountOrdersEveryRoundAllUpdateRUpdateT) {
+  // With at most Reg/ALL's stop count and the most robust cover, the ordering holds round by round
+  // (update_schemes.h), and the rounds keep within the budget; re-planning for the fewest stops
+  // instead never uses more stops than that.
+  const test::Row9 row;
+  const auto trays = regularRow(row, 9, 12);
+  const StraightLineDistance d;
+  const SchemeResult all =
+      runRegularScheme(Scheme::kRegAll, row.grid, trays, row.start(), row.goal(), d);
+  const int budget = static_cast<int>(all.rounds[0].plan.stops.size());
+  const auto run = [&](Scheme s, UpdateStops u) {
+    return runRegularScheme(s, row.grid, trays, row.start(), row.goal(), d, {}, u);
+  };
+  const SchemeResult upR = run(Scheme::kRegUpdateR, UpdateStops::kStaticCount);
+  const SchemeResult upT = run(Scheme::kRegUpdateT, UpdateStops::kStaticCount);
+  const SchemeResult upT_fewest = run(Scheme::kRegUpdateT, UpdateStops::kFewest);
+  ASSERT_EQ(upR.status, SchemeResult::Status::kOk) << upR.message;
+  ASSERT_EQ(upT.status, SchemeResult::Status::kOk) << upT.message;
+  EXPECT_EQ(upR.stop_budget, budget);
+  EXPECT_EQ(upT.update_stops, UpdateStops::kStaticCount);
+  ASSERT_EQ(upR.rounds.size(), all.rounds.size());
+  ASSERT_EQ(upT.rounds.size(), all.rounds.size());
+  for (size_t r = 0; r < all.rounds.size(); ++r) {
+    EXPECT_LE(all.rounds[r].robustness, upR.rounds[r].robustness + 1e-12) << "round " << r;
+    EXPECT_LE(upR.rounds[r].robustness, upT.rounds[r].robustness + 1e-12) << "round " << r;
+    EXPECT_LE(static_cast<int>(upR.rounds[r].plan.stops.size()), budget);
+    EXPECT_LE(static_cast<int>(upT.rounds[r].plan.stops.size()), budget);
+    EXPECT_LE(upT_fewest.rounds[r].plan.stops.size(), upT.rounds[r].plan.stops.size());
+    EXPECT_LE(upT_fewest.rounds[r].robustness, upT.rounds[r].robustness + 1e-12);
+  }
+  EXPECT_LT(all.average_robustness, upT.average_robustness);
+  EXPECT_EQ(parseUpdateStops("Static"), UpdateStops::kStaticCount);
+  EXPECT_EQ(parseUpdateStops("fewest"), UpdateStops::kFewest);
+  EXPECT_THROW(parseUpdateStops("most"), InputError);
+}
+
 TEST(UpdateSchemes, PairingPickOrder) {
   const test::Row9 row;
   std::vector<Eigen::Vector2d> layout;

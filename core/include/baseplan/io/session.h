@@ -18,7 +18,8 @@
 //     rpy_resolution: 0.26
 //   task:                              # optional
 //     scheme: all                      # all | updateR | updateT
-//     objects_per_round: 1             # objects picked per tray per round (update schemes)
+//     update_stops: fewest             # updateR/updateT: fewest | static (plan/update_schemes.h)
+//     objects_per_round: 1             # objects picked per tray per round; only 1 is supported
 //     sigma: 0.1                       # overrides the scenario's sigma (Session::scenario.sigma)
 //   recordings:                        # required: one entry per tray to perceive
 //     - tray: tray1                    # a tray id of the scenario
@@ -73,7 +74,8 @@ struct DatabaseSettings {
 
 struct SessionTask {
   std::string scheme = "all";  ///< all | updateR | updateT
-  int objects_per_round = 1;
+  std::string update_stops = "fewest";  ///< fewest | static (plan::UpdateStops)
+  int objects_per_round = 1;            ///< 1 (the update schemes pick one object per tray per round)
 };
 
 struct Session {

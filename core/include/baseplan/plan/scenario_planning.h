@@ -168,6 +168,7 @@ Scheme regularSchemeFromString(const std::string& name);
 
 struct ScenarioPlanOptions {
   Scheme scheme = Scheme::kRegAll;  ///< regular schemes only
+  UpdateStops update_stops = UpdateStops::kFewest;  ///< updateR/updateT (update_schemes.h)
   double sigma = -1.0;              ///< [m]; < 0: the scenario's sigma
   PlanOptions plan;                 ///< plan.intersections.sigma is overwritten by sigma
   ScenarioFloorOptions floor;

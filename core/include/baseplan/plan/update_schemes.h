@@ -16,6 +16,21 @@
 //    whose fraction is nearest to the remaining fraction (R - r) / R (ties: the fuller level,
 //    whose region is the conservative one).
 // Average robustness = mean over rounds of (mean inscribed radius of that round's stops).
+//
+// What an update scheme spends its larger regions on (UpdateStops):
+//  - kFewest (default): every round re-planned for the fewest stops, then the shortest route.
+//    Larger regions make larger intersections usable, so rounds may need fewer stops than the
+//    static plan, each with an inscribed radius just above sigma: more efficient, not necessarily
+//    more robust (measured on paper_row9: updateT 3 stops per round against ALL's 5).
+//  - kStaticCount: every round keeps at most the static plan's stop count (Reg/ALL's, or
+//    Rand/ALL's) and takes the most robust cover (StopObjective::kMostRobust: highest mean
+//    inscribed radius, then fewest stops, then shortest route). A round's masks contain the static
+//    ones (updateR's AND runs over a subset of the objects; updateT's mask is one of them), and the
+//    inscribed radius grows with the mask, so ALL's cover is still a candidate with radii at least
+//    as large: every round is at least as robust as ALL, and updateT's rounds at least as robust as
+//    updateR's: for regular placement the paper's Table II ordering ALL <= updateR <= updateT holds
+//    by construction. (Rand/updateR's fill-level masks need not contain Rand/ALL's, so there the
+//    budget applies without that guarantee.)
 
 #include <Eigen/Core>
 #include <string>
@@ -46,6 +61,11 @@ struct RandomTray {
 enum class Scheme { kRegAll, kRegUpdateR, kRegUpdateT, kRandAll, kRandUpdateR };
 const char* toString(Scheme s);
 
+enum class UpdateStops { kFewest, kStaticCount };  ///< see the top of this header
+const char* toString(UpdateStops u);
+/// Parses "fewest" or "static" (case-insensitive). Throws InputError otherwise.
+UpdateStops parseUpdateStops(const std::string& text);
+
 struct SchemeRound {
   int round = 0;
   Plan plan;
@@ -64,22 +84,28 @@ struct SchemeResult {
   bool static_plan = false;  ///< ALL schemes: rounds[0].plan serves every round
   std::vector<SchemeRound> rounds;
   double average_robustness = 0.0;  ///< mean over rounds of SchemeRound::robustness [m]
+  UpdateStops update_stops = UpdateStops::kFewest;
+  int stop_budget = 0;  ///< kStaticCount: the static plan's stop count every round kept within
 };
 
 /// Plans every round of a regular-placement scheme (kRegAll, kRegUpdateR, kRegUpdateT). A static
 /// scheme is planned once and reported with one round per pick round (same plan, same robustness).
+/// update_stops applies to the update schemes (kStaticCount plans Reg/ALL first for its count).
 /// Throws InputError on a bad pick order (index out of range or repeated) or a random scheme.
 SchemeResult runRegularScheme(Scheme scheme, const region::BaseGrid& grid,
                               const std::vector<RegularTray>& trays,
                               const Eigen::Vector2d& start_Map, const Eigen::Vector2d& goal_Map,
-                              const DistanceModel& distance, const PlanOptions& options = {});
+                              const DistanceModel& distance, const PlanOptions& options = {},
+                              UpdateStops update_stops = UpdateStops::kFewest);
 
-/// Plans a random-placement scheme (kRandAll, kRandUpdateR). Throws InputError on mismatched fill
-/// levels/masks or a regular scheme.
+/// Plans a random-placement scheme (kRandAll, kRandUpdateR); update_stops as above (kStaticCount
+/// plans Rand/ALL first for its count). Throws InputError on mismatched fill levels/masks or a
+/// regular scheme.
 SchemeResult runRandomScheme(Scheme scheme, const region::BaseGrid& grid,
                              const std::vector<RandomTray>& trays, const Eigen::Vector2d& start_Map,
                              const Eigen::Vector2d& goal_Map, const DistanceModel& distance,
-                             const PlanOptions& options = {});
+                             const PlanOptions& options = {},
+                             UpdateStops update_stops = UpdateStops::kFewest);
 
 /// The paper's pairing heuristic (Fig. "pick order"): objects of neighbouring trays are paired so
 /// that the distance between paired objects stays nearly constant, and pair i is picked in round
