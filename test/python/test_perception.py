@@ -133,6 +133,20 @@ def test_tags_detection_pose_and_tray_localisation():
     np.testing.assert_allclose(loc.X_CameraTray[:3, 3], (X1 @ X_TagTray)[:3, 3], atol=0.01)
     none = pc.TrayLocalizer({5: pc.TrayTag(0.08, np.eye(4))}).localize(dets, K, np.eye(4))
     assert none.status == pc.TrayLocalization.Status.UNKNOWN_TAG_ID
+    # Refined on the image's pixels: at least as close to the truth, in both entry points.
+    fine = pc.estimate_tag_pose(dets[0], K, opts, img)
+    assert fine.image_used and fine.image.ok, fine.image.message
+    assert (np.linalg.norm(fine.X_CameraTag[:3, 3] - X1[:3, 3])
+            <= np.linalg.norm(pose.X_CameraTag[:3, 3] - X1[:3, 3]) + 2e-4)
+    direct = pc.refine_tag_pose_on_image(img, 3, 0.08, pose.X_CameraTag, K)
+    np.testing.assert_allclose(direct.X_CameraTag, fine.X_CameraTag, atol=1e-9)
+    loc_img = pc.TrayLocalizer({3: pc.TrayTag(0.08, X_TagTray)}).localize(
+        dets, K, np.eye(4), image=img)
+    assert loc_img.ok and loc_img.tag_poses[0].image.ok
+    np.testing.assert_allclose(loc_img.X_CameraTray[:3, 3], (X1 @ X_TagTray)[:3, 3], atol=0.003)
+    blank = np.full_like(img, 128)
+    assert (pc.refine_tag_pose_on_image(blank, 3, 0.08, X1, K).status
+            == pc.TagImageRefinement.Status.LOW_CONTRAST)
 
 
 def test_octomap_from_a_plane(tmp_path):

@@ -29,6 +29,7 @@
 #include "baseplan/perception/tag_detector.h"
 #include "baseplan/perception/tag_pose.h"
 #include "baseplan/perception/tag_renderer.h"
+#include "baseplan/perception/tag_image_refine.h"
 #include "baseplan/perception/tray_localizer.h"
 
 namespace pybind11::detail {
@@ -534,23 +535,74 @@ void bindTags(py::module_& m) {
       .def(py::init<const TagDetectorOptions&>(), py::arg("options") = TagDetectorOptions{})
       .def("detect", &TagDetector::detect, py::arg("image"),
            "Detections in a uint8 HxW grey image, sorted by id.");
+  py::class_<TagImageRefineOptions>(m, "TagImageRefineOptions",
+                                    "Refinement of a tag pose on the image's pixels.")
+      .def(py::init<>())
+      .def_readwrite("inner_margin", &TagImageRefineOptions::inner_margin,
+                     "pixels used lie this far inside the white outer cell's edge [cells]")
+      .def_readwrite("initial_blur", &TagImageRefineOptions::initial_blur, "[px]; fitted")
+      .def_readwrite("huber_scale", &TagImageRefineOptions::huber_scale, "[grey levels]")
+      .def_readwrite("max_iterations", &TagImageRefineOptions::max_iterations, "Ceres iterations")
+      .def_readwrite("min_pixels", &TagImageRefineOptions::min_pixels, "fewer: not refined")
+      .def_readwrite("max_corner_shift", &TagImageRefineOptions::max_corner_shift,
+                     "larger corner moves are rejected [px]")
+      .def_readwrite("min_contrast", &TagImageRefineOptions::min_contrast,
+                     "lower fitted contrast is rejected [grey levels]");
+  py::class_<TagImageRefinement> tir(m, "TagImageRefinement",
+                                     "A tag pose refined on the image, with its fit.");
+  py::enum_<TagImageRefinement::Status>(tir, "Status", "Status of the refinement.")
+      .value("REFINED", TagImageRefinement::Status::Refined)
+      .value("TOO_FEW_PIXELS", TagImageRefinement::Status::TooFewPixels)
+      .value("NOT_CONVERGED", TagImageRefinement::Status::NotConverged)
+      .value("MOVED_TOO_FAR", TagImageRefinement::Status::MovedTooFar)
+      .value("LOW_CONTRAST", TagImageRefinement::Status::LowContrast);
+  tir.def_readonly("status", &TagImageRefinement::status, "status enum")
+      .def_readonly("message", &TagImageRefinement::message, "what was fitted, or why not")
+      .def_readonly("X_CameraTag", &TagImageRefinement::X_CameraTag,
+                    "4x4 refined pose (the initial one when not refined)")
+      .def_readonly("pixels", &TagImageRefinement::pixels, "pixels compared")
+      .def_readonly("rms_residual", &TagImageRefinement::rms_residual, "[grey levels]")
+      .def_readonly("initial_rms_residual", &TagImageRefinement::initial_rms_residual,
+                    "[grey levels]")
+      .def_readonly("black", &TagImageRefinement::black, "fitted grey level")
+      .def_readonly("white", &TagImageRefinement::white, "fitted grey level")
+      .def_readonly("blur_px", &TagImageRefinement::blur_px, "fitted blur [px]")
+      .def_readonly("max_corner_shift", &TagImageRefinement::max_corner_shift, "[px]")
+      .def_property_readonly("ok", &TagImageRefinement::ok, "status is REFINED");
+  m.def("refine_tag_pose_on_image", &refineTagPoseOnImage, py::arg("image"), py::arg("tag_id"),
+        py::arg("tag_size"), py::arg("X_CameraTag_initial"), py::arg("intrinsics"),
+        py::arg("options") = TagImageRefineOptions{},
+        "Refines a tag pose on every pixel of the tag in a uint8 grey image.");
   py::class_<TagPoseOptions>(m, "TagPoseOptions",
-                             "Tag edge [m] and Ceres refinement of the IPPE pose.")
+                             "Tag edge [m], Ceres refinement of the IPPE pose, image refinement.")
       .def(py::init<>())
       .def_readwrite("tag_size", &TagPoseOptions::tag_size, "[m]")
       .def_readwrite("refine", &TagPoseOptions::refine, "refine with Ceres")
-      .def_readwrite("max_iterations", &TagPoseOptions::max_iterations, "iteration cap");
+      .def_readwrite("max_iterations", &TagPoseOptions::max_iterations, "iteration cap")
+      .def_readwrite("refine_on_image", &TagPoseOptions::refine_on_image,
+                     "with an image: refine on its pixels")
+      .def_readwrite("image_refine", &TagPoseOptions::image_refine, "TagImageRefineOptions");
   py::class_<TagPose>(
       m, "TagPose", "Pose of a detected tag in the camera optical frame, reprojection errors [px].")
       .def_readonly("id", &TagPose::id, "identifier")
       .def_readonly("X_CameraTag", &TagPose::X_CameraTag, "4x4, optical frame")
       .def_readonly("rms_reprojection_error", &TagPose::rms_reprojection_error, "[px]")
       .def_readonly("ippe_rms_reprojection_error", &TagPose::ippe_rms_reprojection_error, "[px]")
-      .def_readonly("refined", &TagPose::refined, "refined with Ceres");
+      .def_readonly("refined", &TagPose::refined, "refined with Ceres")
+      .def_readonly("image_used", &TagPose::image_used, "refined on an image was tried")
+      .def_readonly("image", &TagPose::image, "TagImageRefinement");
   m.def("tag_corner", &tagCorner, py::arg("k"), py::arg("size"),
         "Corner k of a tag of edge `size` in the tag frame [m].");
-  m.def("estimate_tag_pose", &estimateTagPose, py::arg("detection"), py::arg("intrinsics"),
-        py::arg("options") = TagPoseOptions{}, "IPPE + Ceres pose of a detected tag.");
+  m.def(
+      "estimate_tag_pose",
+      [](const TagDetection& d, const CameraIntrinsics& K, const TagPoseOptions& o,
+         const py::object& image) {
+        if (image.is_none()) return estimateTagPose(d, K, o);
+        return estimateTagPose(d, K, o, image.cast<cv::Mat>());
+      },
+      py::arg("detection"), py::arg("intrinsics"), py::arg("options") = TagPoseOptions{},
+      py::arg("image") = py::none(),
+      "IPPE + Ceres pose of a detected tag; given its uint8 grey image, refined on its pixels.");
 
   py::class_<TagPlacement>(m, "TagPlacement",
                            "A tag to render: id, edge [m], X_CameraTag (4x4, optical frame).")
@@ -604,7 +656,11 @@ void bindTags(py::module_& m) {
   py::class_<TrayLocalizerOptions>(m, "TrayLocalizerOptions", "Ceres refinement of the tag poses.")
       .def(py::init<>())
       .def_readwrite("refine", &TrayLocalizerOptions::refine, "refine with Ceres")
-      .def_readwrite("max_iterations", &TrayLocalizerOptions::max_iterations, "iteration cap");
+      .def_readwrite("max_iterations", &TrayLocalizerOptions::max_iterations, "iteration cap")
+      .def_readwrite("refine_on_image", &TrayLocalizerOptions::refine_on_image,
+                     "refine each tag pose on the image when localize() has it")
+      .def_readwrite("image_refine", &TrayLocalizerOptions::image_refine,
+                     "TagImageRefineOptions");
   py::class_<TrayLocalization> tl(m, "TrayLocalization",
                                   "The tray pose in camera, base and map frames from its tags.");
   py::enum_<TrayLocalization::Status>(tl, "Status", "Status of the result.")
@@ -625,9 +681,18 @@ void bindTags(py::module_& m) {
   py::class_<TrayLocalizer>(m, "TrayLocalizer", "Tray pose from its AprilTags.")
       .def(py::init<std::map<int, TrayTag>, const TrayLocalizerOptions&>(), py::arg("tags"),
            py::arg("options") = TrayLocalizerOptions{})
-      .def("localize", &TrayLocalizer::localize, py::arg("detections"), py::arg("intrinsics"),
-           py::arg("X_BaseCamera"), py::arg("X_MapBase") = Eigen::Isometry3d::Identity(),
-           "X_CameraTray, X_BaseTray, X_MapTray from the tray's detected tags.");
+      .def(
+          "localize",
+          [](const TrayLocalizer& l, const std::vector<TagDetection>& d, const CameraIntrinsics& K,
+             const Eigen::Isometry3d& X_BaseCamera, const Eigen::Isometry3d& X_MapBase,
+             const py::object& image) {
+            return l.localize(d, K, X_BaseCamera, X_MapBase,
+                              image.is_none() ? cv::Mat() : image.cast<cv::Mat>());
+          },
+          py::arg("detections"), py::arg("intrinsics"), py::arg("X_BaseCamera"),
+          py::arg("X_MapBase") = Eigen::Isometry3d::Identity(), py::arg("image") = py::none(),
+          "X_CameraTray, X_BaseTray, X_MapTray from the tray's detected tags (each tag pose also "
+          "refined on `image`, the uint8 grey image, when given).");
   m.def("average_rotations", &averageRotations, py::arg("rotations"),
         "Chordal L2 mean of 3x3 rotations.");
 }
