@@ -132,27 +132,33 @@ constexpr double kWeight[kNodes] = {0.011257411327720691, 0.22207592200561266,
 // (Gauss-Hermite quadrature, symmetric, so it does not shift edges).
 struct PixelResidual {
   const TagCode* code;
-  double u, v;           // pixel [px]
-  Eigen::Vector3d ray;   // its ray, z = 1
+  Eigen::Vector3d ray;  // the pixel's ray, z = 1
   double grey;
+  // Shape of J J^T [cells^2 / px^2] at the initial pose (a refinement moves the tag by a fraction
+  // of a pixel, which leaves it unchanged): eigenvalues and the major axis.
+  double minor = 0, major = 0;
+  Eigen::Vector2d axis = Eigen::Vector2d::UnitX();
+
+  PixelResidual(const TagCode* c, const Eigen::Vector3d& r, double g, const double* aa,
+                const double* t, double fx, double fy)
+      : code(c), ray(r), grey(g) {
+    double c0[2], cx[2], cy[2];
+    constexpr double h = 1e-3;  // [px]
+    code->cellOf(aa, t, ray, &c0[0], &c0[1]);
+    code->cellOf(aa, t, Eigen::Vector3d(ray + Eigen::Vector3d(h / fx, 0, 0)), &cx[0], &cx[1]);
+    code->cellOf(aa, t, Eigen::Vector3d(ray + Eigen::Vector3d(0, h / fy, 0)), &cy[0], &cy[1]);
+    Eigen::Matrix2d J;
+    J << (cx[0] - c0[0]) / h, (cy[0] - c0[0]) / h, (cx[1] - c0[1]) / h, (cy[1] - c0[1]) / h;
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(J * J.transpose());
+    minor = std::max(eig.eigenvalues()(0), 0.0);
+    major = std::max(eig.eigenvalues()(1), minor);
+    axis = eig.eigenvectors().col(1);
+  }
+
   template <typename T>
   bool operator()(const T* aa, const T* t, const T* levels, const T* log_blur, T* r) const {
     T cu, cv;
     code->cellOf(aa, t, ray, &cu, &cv);
-    // J J^T from the scalar pose (the blur's shape hardly depends on the pose's derivative).
-    const double a_s[3] = {scalar(aa[0]), scalar(aa[1]), scalar(aa[2])};
-    const double t_s[3] = {scalar(t[0]), scalar(t[1]), scalar(t[2])};
-    double c0[2], cx[2], cy[2];
-    code->cellOf(a_s, t_s, ray, &c0[0], &c0[1]);
-    code->cellOf(a_s, t_s, ray + Eigen::Vector3d(1e-3 / fx, 0, 0), &cx[0], &cx[1]);
-    code->cellOf(a_s, t_s, ray + Eigen::Vector3d(0, 1e-3 / fy, 0), &cy[0], &cy[1]);
-    Eigen::Matrix2d J;
-    J << (cx[0] - c0[0]) / 1e-3, (cy[0] - c0[0]) / 1e-3, (cx[1] - c0[1]) / 1e-3,
-        (cy[1] - c0[1]) / 1e-3;
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(J * J.transpose());
-    const double minor = std::max(eig.eigenvalues()(0), 0.0);
-    const double major = std::max(eig.eigenvalues()(1), minor);
-    const Eigen::Vector2d axis = eig.eigenvectors().col(1);
     const T blur = exp(log_blur[0]);
     const T s_iso = blur * std::sqrt(minor);
     T value;
@@ -169,7 +175,6 @@ struct PixelResidual {
     r[0] = T(grey) - (levels[0] + (levels[1] - levels[0]) * value);
     return true;
   }
-  double fx, fy;
 };
 
 Eigen::Isometry3d poseOf(const double* aa, const double* t) {
@@ -264,7 +269,7 @@ TagImageRefinement refineTagPoseOnImage(const cv::Mat& grey, int tag_id, double 
       code.cellOf(aa, t, ray, &cu, &cv);
       if (!(cu >= lo && cu <= hi && cv >= lo && cv <= hi)) continue;
       const double g = grey.at<uint8_t>(y, x);
-      pixels.push_back({&code, double(x), double(y), ray, g, K.fx, K.fy});
+      pixels.emplace_back(&code, ray, g, aa, t, K.fx, K.fy);
       const double v = code.blurred(cu, cv, options.initial_blur / px_per_cell);
       if (v < 0.05) black_sum += g, ++black_n;
       if (v > 0.95) white_sum += g, ++white_n;
