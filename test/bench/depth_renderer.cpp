@@ -7,7 +7,7 @@
 #include <limits>
 
 #include "baseplan/perception/depth_renderer.h"
-#include "test_utils/vga_camera.h"
+#include "test_utils/test_camera.h"
 
 using namespace baseplan::perception;
 

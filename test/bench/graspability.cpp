@@ -7,20 +7,16 @@
 #include "baseplan/perception/depth_renderer.h"
 #include "baseplan/perception/graspability.h"
 #include "baseplan/perception/render_scene.h"
+#include "test_utils/test_camera.h"
 
 using namespace baseplan::perception;
 
 namespace {
 
 struct Scene {
-  CameraIntrinsics K;
+  CameraIntrinsics K = baseplan::test::vgaCamera();
   cv::Mat depth;
   Scene() {
-    K.width = 640;
-    K.height = 480;
-    K.fx = K.fy = 525;
-    K.cx = 319.5;
-    K.cy = 239.5;
     RenderScene scene;
     TrayGeometry tray;
     addTray(scene, Eigen::Isometry3d::Identity(), tray);

@@ -6,21 +6,17 @@
 #include "baseplan/perception/tag_detector.h"
 #include "baseplan/perception/tag_pose.h"
 #include "baseplan/perception/tag_renderer.h"
+#include "test_utils/test_camera.h"
 
 using namespace baseplan::perception;
 
 namespace {
 
 struct Scene {
-  CameraIntrinsics K;
+  CameraIntrinsics K = baseplan::test::centredCamera(640, 480, 600);
   TagRender render;
   TagDetection detection;
   Scene() {
-    K.width = 640;
-    K.height = 480;
-    K.fx = K.fy = 600;
-    K.cx = 319.5;
-    K.cy = 239.5;
     TagPlacement t;
     t.id = 17;
     t.X_CameraTag = Eigen::Translation3d(0.03, -0.02, 1.0) *

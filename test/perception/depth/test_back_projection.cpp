@@ -10,6 +10,7 @@
 #include "baseplan/perception/depth_renderer.h"
 #include "baseplan/perception/point_cloud.h"
 #include "baseplan/perception/point_cloud_pcl.h"
+#include "test_utils/test_camera.h"
 #include "test_utils/test_paths.h"
 
 using namespace baseplan::perception;
@@ -56,12 +57,7 @@ TEST(BackProjection, RealTiffReproducesPclCloudPointByPoint) {
 }
 
 TEST(BackProjection, TransformByCameraPose) {
-  CameraIntrinsics K;
-  K.width = 64;
-  K.height = 48;
-  K.fx = K.fy = 50;
-  K.cx = 31.5;
-  K.cy = 23.5;
+  const CameraIntrinsics K = baseplan::test::centredCamera(64, 48, 50);
   RenderScene scene;
   addTable(scene, Eigen::Isometry3d::Identity(), {8, 8});
   const Eigen::Isometry3d X_WC = lookAt({0.3, -0.4, 0.8}, {0, 0, 0});

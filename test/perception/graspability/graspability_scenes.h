@@ -11,22 +11,13 @@
 #include "baseplan/perception/depth_renderer.h"
 #include "baseplan/perception/graspability.h"
 #include "baseplan/perception/render_scene.h"
+#include "test_utils/test_camera.h"
 
 namespace baseplan::perception::test {
 
-inline CameraIntrinsics vgaIntrinsics() {
-  CameraIntrinsics K;
-  K.width = 640;
-  K.height = 480;
-  K.fx = K.fy = 525;
-  K.cx = 319.5;
-  K.cy = 239.5;
-  return K;
-}
-
 /// Tray frame = World. Camera 0.7 m above the floor centre looking down (image up = tray +x).
 struct TrayScene {
-  CameraIntrinsics K = vgaIntrinsics();
+  CameraIntrinsics K = baseplan::test::vgaCamera();
   TrayGeometry tray;
   RenderScene scene;
   Eigen::Isometry3d X_WorldCamera = lookAt({0, 0, 0.7}, {0, 0, 0}, Eigen::Vector3d::UnitX());

@@ -240,7 +240,7 @@ TEST(Graspability, ResultDoesNotDependOnTheThreads) {
 }
 
 TEST(Graspability, BadInput) {
-  const auto K = test::vgaIntrinsics();
+  const auto K = baseplan::test::vgaCamera();
   EXPECT_THROW(evaluateGraspability(cv::Mat(), K), baseplan::InputError);
   EXPECT_THROW(evaluateGraspability(cv::Mat(480, 640, CV_16UC1, cv::Scalar(700)), K),
                baseplan::InputError);

@@ -11,6 +11,7 @@
 #include "baseplan/common/error.h"
 #include "baseplan/perception/depth_renderer.h"
 #include "baseplan/perception/octomap_builder.h"
+#include "test_utils/test_camera.h"
 #include "test_utils/test_paths.h"
 
 using namespace baseplan::perception;
@@ -20,15 +21,7 @@ namespace {
 constexpr double kRes = 0.01;
 const Eigen::Vector3d kBoxSize(0.2, 0.14, 0.1);
 
-CameraIntrinsics smallCamera() {
-  CameraIntrinsics K;
-  K.width = 200;
-  K.height = 150;
-  K.fx = K.fy = 190;
-  K.cx = 99.5;
-  K.cy = 74.5;
-  return K;
-}
+CameraIntrinsics smallCamera() { return baseplan::test::centredCamera(200, 150, 190); }
 
 RenderScene boxScene() {
   RenderScene scene;

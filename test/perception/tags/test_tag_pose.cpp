@@ -12,20 +12,14 @@
 #include "baseplan/perception/tag_image_refine.h"
 #include "baseplan/perception/tag_pose.h"
 #include "baseplan/perception/tag_renderer.h"
+#include "test_utils/test_camera.h"
 
 using namespace baseplan::perception;
 
 namespace {
 
-CameraIntrinsics camera() {
-  CameraIntrinsics K;
-  K.width = 640;
-  K.height = 480;
-  K.fx = K.fy = 600;
-  K.cx = 319.5;
-  K.cy = 239.5;
-  return K;
-}
+// VGA with a slightly longer lens than the depth camera's.
+CameraIntrinsics camera() { return baseplan::test::centredCamera(640, 480, 600); }
 
 // A tag facing the camera (tag z towards the camera, tag y up in the image) at distance d, turned
 // by `angle` about its vertical axis, its centre offset by (x, y) in the camera frame.

@@ -10,21 +10,15 @@
 #include "baseplan/perception/tag_detector.h"
 #include "baseplan/perception/tag_renderer.h"
 #include "baseplan/perception/tray_localizer.h"
+#include "test_utils/test_camera.h"
 
 using namespace baseplan::perception;
 using baseplan::rotationDistance;
 
 namespace {
 
-CameraIntrinsics camera() {
-  CameraIntrinsics K;
-  K.width = 640;
-  K.height = 480;
-  K.fx = K.fy = 600;
-  K.cx = 319.5;
-  K.cy = 239.5;
-  return K;
-}
+// VGA with a slightly longer lens than the depth camera's.
+CameraIntrinsics camera() { return baseplan::test::centredCamera(640, 480, 600); }
 
 // Two tags on the front face of a tray (tray frame: x forward into the tray, z up). Each tag frame:
 // x right, y up, z out of the face (towards -x of the tray).
