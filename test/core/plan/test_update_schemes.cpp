@@ -21,6 +21,16 @@ std::vector<RegularTray> regularRow(const test::Row9& row, int trays, int object
   return out;
 }
 
+// The full synthetic row (9 trays of 12 objects), straight-line distances.
+struct FullRow {
+  test::Row9 row;
+  std::vector<RegularTray> trays = regularRow(row, 9, 12);
+  StraightLineDistance d;
+  SchemeResult run(Scheme s, UpdateStops u = UpdateStops::kFewest) const {
+    return runRegularScheme(s, row.grid, trays, row.start(), row.goal(), d, {}, u);
+  }
+};
+
 TEST(UpdateSchemes, RoundsCombineTheRightMasks) {
   const test::Row9 row;
   auto trays = regularRow(row, 3, 4);
@@ -59,15 +69,10 @@ TEST(UpdateSchemes, RoundsCombineTheRightMasks) {
 
 TEST(UpdateSchemes, Row9OrderingAllUpdateRUpdateT) {
   // Reg/ALL <= Reg/updateR <= Reg/updateT (paper Table II ordering), on the synthetic row of 9.
-  const test::Row9 row;
-  const auto trays = regularRow(row, 9, 12);
-  const StraightLineDistance d;
-  const SchemeResult all =
-      runRegularScheme(Scheme::kRegAll, row.grid, trays, row.start(), row.goal(), d);
-  const SchemeResult upR =
-      runRegularScheme(Scheme::kRegUpdateR, row.grid, trays, row.start(), row.goal(), d);
-  const SchemeResult upT =
-      runRegularScheme(Scheme::kRegUpdateT, row.grid, trays, row.start(), row.goal(), d);
+  const FullRow f;
+  const SchemeResult all = f.run(Scheme::kRegAll);
+  const SchemeResult upR = f.run(Scheme::kRegUpdateR);
+  const SchemeResult upT = f.run(Scheme::kRegUpdateT);
   EXPECT_TRUE(all.static_plan);
   EXPECT_EQ(all.rounds.size(), 12u);
   EXPECT_EQ(upR.rounds.size(), 12u);
@@ -95,18 +100,12 @@ TEST(UpdateSchemes, StaticCountOrdersEveryRoundAllUpdateRUpdateT) {
   // With at most Reg/ALL's stop count and the most robust cover, the ordering holds round by round
   // (update_schemes.h), and the rounds keep within the budget; re-planning for the fewest stops
   // instead never uses more stops than that.
-  const test::Row9 row;
-  const auto trays = regularRow(row, 9, 12);
-  const StraightLineDistance d;
-  const SchemeResult all =
-      runRegularScheme(Scheme::kRegAll, row.grid, trays, row.start(), row.goal(), d);
+  const FullRow f;
+  const SchemeResult all = f.run(Scheme::kRegAll);
   const int budget = static_cast<int>(all.rounds[0].plan.stops.size());
-  const auto run = [&](Scheme s, UpdateStops u) {
-    return runRegularScheme(s, row.grid, trays, row.start(), row.goal(), d, {}, u);
-  };
-  const SchemeResult upR = run(Scheme::kRegUpdateR, UpdateStops::kStaticCount);
-  const SchemeResult upT = run(Scheme::kRegUpdateT, UpdateStops::kStaticCount);
-  const SchemeResult upT_fewest = run(Scheme::kRegUpdateT, UpdateStops::kFewest);
+  const SchemeResult upR = f.run(Scheme::kRegUpdateR, UpdateStops::kStaticCount);
+  const SchemeResult upT = f.run(Scheme::kRegUpdateT, UpdateStops::kStaticCount);
+  const SchemeResult upT_fewest = f.run(Scheme::kRegUpdateT, UpdateStops::kFewest);
   ASSERT_EQ(upR.status, SchemeResult::Status::kOk) << upR.message;
   ASSERT_EQ(upT.status, SchemeResult::Status::kOk) << upT.message;
   EXPECT_EQ(upR.stop_budget, budget);
