@@ -231,17 +231,37 @@ GraspabilityResult evaluateGraspability(const cv::Mat& depth, const CameraIntrin
     }
     best = cv::Mat::zeros(size, CV_8UC1);
     best_level = cv::Mat::zeros(size, CV_8UC1);
+    // MinFilter: a pixel graspable at some level has contact at the deepest cut and no collision
+    // at the shallowest tip (both grow with the level), so every level's graspable pixels lie in
+    // the bounding box `cand` of those: the maps are computed there only (zero outside).
+    const bool min_filter = options.method == GraspabilityOptions::Method::MinFilter;
+    cv::Rect cand({0, 0}, size);
+    if (min_filter) {
+      const uint16_t cut = q_cut[nl - 1], tip = q_tip[0];
+      int x0 = size.width, x1 = -1, y0 = size.height, y1 = -1;
+      for (int y = 0; y < size.height; ++y) {
+        const uint16_t* c = min_contact.ptr<uint16_t>(y);
+        const uint16_t* f = min_collision.ptr<uint16_t>(y);
+        for (int x = 0; x < size.width; ++x)
+          if (c[x] < cut && f[x] >= tip) {
+            x0 = std::min(x0, x), x1 = std::max(x1, x);
+            y0 = std::min(y0, y), y1 = y;
+          }
+      }
+      cand = x1 < 0 ? cv::Rect() : cv::Rect(x0, y0, x1 - x0 + 1, y1 - y0 + 1);
+    }
     std::vector<cv::Mat> level_maps(nl);
     for (int i = 0; i < nl; ++i) {
-      g = level_maps[i] = cv::Mat(size, CV_8UC1);
-      if (options.method == GraspabilityOptions::Method::MinFilter) {
+      g = level_maps[i] = cv::Mat::zeros(size, CV_8UC1);
+      if (min_filter) {
         // Graspable = contact (*) O_i > 0 and not collision (*) C_i > 0, in one pass.
         const uint16_t cut = q_cut[i], tip = q_tip[i];
-        for (int y = 0; y < size.height; ++y) {
+        for (int y = cand.y; y < cand.y + cand.height; ++y) {
           const uint16_t* c = min_contact.ptr<uint16_t>(y);
           const uint16_t* f = min_collision.ptr<uint16_t>(y);
           uint8_t* o = g.ptr<uint8_t>(y);
-          for (int x = 0; x < size.width; ++x) o[x] = (c[x] < cut && f[x] >= tip) ? 255 : 0;
+          for (int x = cand.x; x < cand.x + cand.width; ++x)
+            o[x] = (c[x] < cut && f[x] >= tip) ? 255 : 0;
         }
       } else {
         cv::Mat object_map = (q < q_cut[i]) / 255, obstacle_map = (q_obs < q_tip[i]) / 255;
@@ -256,7 +276,8 @@ GraspabilityResult evaluateGraspability(const cv::Mat& depth, const CameraIntrin
       // Smoothing and the best-level update only where the smoothed map can be non-zero: the
       // graspable pixels' bounding box grown by the smoothing's reach. Outside it the map is 0
       // and cannot beat `best`, so the result is the same as over the whole image.
-      const cv::Rect bbox = cv::boundingRect(g);
+      if (cand.area() == 0) continue;
+      const cv::Rect bbox = cv::boundingRect(g(cand)) + cand.tl();
       if (bbox.area() == 0) continue;
       const int reach = box_width > 1 ? 3 * (box_width / 2) : 0;
       const cv::Rect r = cv::Rect(bbox.x - reach, bbox.y - reach, bbox.width + 2 * reach,
