@@ -81,9 +81,10 @@ int main(int argc, char** argv) {
   app.add_option("--scheme", scheme_name, "all, updateR or updateT")
       ->check(CLI::IsMember({"all", "updateR", "updateT"}, CLI::ignore_case))
       ->capture_default_str();
-  app.add_option("--update-stops", update_stops_name,
-                 "updateR/updateT: fewest (re-plan each round for the fewest stops) or static (keep "
-                 "at most Reg/ALL's stop count, most robust cover)")
+  app.add_option(
+         "--update-stops", update_stops_name,
+         "updateR/updateT: fewest (re-plan each round for the fewest stops) or static (keep "
+         "at most Reg/ALL's stop count, most robust cover)")
       ->check(CLI::IsMember({"fewest", "static"}, CLI::ignore_case))
       ->capture_default_str();
   app.add_option("--db", db.path,

@@ -27,9 +27,9 @@
 #include "baseplan/perception/point_cloud.h"
 #include "baseplan/perception/render_scene.h"
 #include "baseplan/perception/tag_detector.h"
+#include "baseplan/perception/tag_image_refine.h"
 #include "baseplan/perception/tag_pose.h"
 #include "baseplan/perception/tag_renderer.h"
-#include "baseplan/perception/tag_image_refine.h"
 #include "baseplan/perception/tray_localizer.h"
 
 namespace pybind11::detail {
@@ -544,6 +544,8 @@ void bindTags(py::module_& m) {
       .def_readwrite("huber_scale", &TagImageRefineOptions::huber_scale, "[grey levels]")
       .def_readwrite("max_iterations", &TagImageRefineOptions::max_iterations, "Ceres iterations")
       .def_readwrite("min_pixels", &TagImageRefineOptions::min_pixels, "fewer: not refined")
+      .def_readwrite("max_pixels", &TagImageRefineOptions::max_pixels,
+                     "a larger tag is sampled on a regular pixel grid to about this")
       .def_readwrite("max_corner_shift", &TagImageRefineOptions::max_corner_shift,
                      "larger corner moves are rejected [px]")
       .def_readwrite("min_contrast", &TagImageRefineOptions::min_contrast,
@@ -659,8 +661,7 @@ void bindTags(py::module_& m) {
       .def_readwrite("max_iterations", &TrayLocalizerOptions::max_iterations, "iteration cap")
       .def_readwrite("refine_on_image", &TrayLocalizerOptions::refine_on_image,
                      "refine each tag pose on the image when localize() has it")
-      .def_readwrite("image_refine", &TrayLocalizerOptions::image_refine,
-                     "TagImageRefineOptions");
+      .def_readwrite("image_refine", &TrayLocalizerOptions::image_refine, "TagImageRefineOptions");
   py::class_<TrayLocalization> tl(m, "TrayLocalization",
                                   "The tray pose in camera, base and map frames from its tags.");
   py::enum_<TrayLocalization::Status>(tl, "Status", "Status of the result.")

@@ -291,7 +291,8 @@ void bindSelection(py::module_& m) {
       },
       py::arg("candidate_trays"), py::arg("candidate_positions"), py::arg("target_trays"),
       py::arg("start_Map"), py::arg("goal_Map"), py::arg("distance"),
-      py::arg("options") = StopSelectionOptions{}, py::arg("candidate_radii") = std::vector<double>{},
+      py::arg("options") = StopSelectionOptions{},
+      py::arg("candidate_radii") = std::vector<double>{},
       "Fewest stops covering every target tray once, shortest route among them (paper V-E); "
       "with options.objective MOST_ROBUST, the highest mean candidate_radii first.");
 }

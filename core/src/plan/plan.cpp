@@ -124,8 +124,7 @@ Plan planSequence(const region::BaseGrid& grid, const std::vector<TrayTarget>& t
   StopSelection sel;
   if (covers.status == CoverResult::Status::kOk)
     sel = selectStopsFromCovers(covers, cand_pos, start_Map, goal_Map, distance,
-                                options.selection.route, options.selection.objective,
-                                cand_radius);
+                                options.selection.route, options.selection.objective, cand_radius);
   else
     sel.status = StopSelection::Status::kNothingToCover;
   plan.min_stops = covers.min_stops;

@@ -475,9 +475,8 @@ ScenarioPlan planScenario(const scene::Scenario& scenario, const region::RegionS
   }
   PlanOptions po = options.plan;
   po.intersections.sigma = sp.sigma;
-  sp.scheme =
-      runRegularScheme(options.scheme, regions.grid, sp.trays, sp.start, sp.goal, *distance, po,
-                       options.update_stops);
+  sp.scheme = runRegularScheme(options.scheme, regions.grid, sp.trays, sp.start, sp.goal, *distance,
+                               po, options.update_stops);
   return sp;
 }
 

@@ -79,9 +79,7 @@ SchemeRound makeRound(int round, Plan plan) {
 
 }  // namespace
 
-const char* toString(UpdateStops u) {
-  return u == UpdateStops::kStaticCount ? "static" : "fewest";
-}
+const char* toString(UpdateStops u) { return u == UpdateStops::kStaticCount ? "static" : "fewest"; }
 
 UpdateStops parseUpdateStops(const std::string& text) {
   std::string t = text;
@@ -171,8 +169,7 @@ SchemeResult runRegularScheme(Scheme scheme, const region::BaseGrid& grid,
   result.scheme = scheme;
   if (scheme == Scheme::kRegAll) {
     result.static_plan = true;
-    const Plan plan =
-        planSequence(grid, allObjectTargets(trays), start, goal, distance, options);
+    const Plan plan = planSequence(grid, allObjectTargets(trays), start, goal, distance, options);
     for (int r = 0; r < std::max(rounds, 1); ++r) result.rounds.push_back(makeRound(r, plan));
     finish(result);
     return result;

@@ -1,11 +1,12 @@
 #include "baseplan/perception/tag_image_refine.h"
 
 #include <ceres/ceres.h>
-#include <Eigen/Eigenvalues>
 #include <ceres/rotation.h>
+#include <Eigen/Eigenvalues>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <sstream>
 #include <vector>
@@ -116,11 +117,10 @@ TagCode loadCode(int id, double tag_size) {
 
 // Gauss-Hermite nodes and weights (weights / sqrt(pi)) for the integral of f against a Gaussian.
 constexpr int kNodes = 5;
-constexpr double kNode[kNodes] = {-2.0201828704560856, -0.9585724646138185, 0.0,
-                                  0.9585724646138185, 2.0201828704560856};
-constexpr double kWeight[kNodes] = {0.011257411327720691, 0.22207592200561266,
-                                    0.5333333333333333, 0.22207592200561266,
-                                    0.011257411327720691};
+constexpr double kNode[kNodes] = {-2.0201828704560856, -0.9585724646138185, 0.0, 0.9585724646138185,
+                                  2.0201828704560856};
+constexpr double kWeight[kNodes] = {0.011257411327720691, 0.22207592200561266, 0.5333333333333333,
+                                    0.22207592200561266, 0.011257411327720691};
 
 // Residual of one pixel: parameters angle-axis (3), translation (3) of X_CameraTag, grey levels
 // (black, white) and the log of the image blur [px].
@@ -199,6 +199,8 @@ std::string TagImageRefineOptions::validate() const {
     s << "max_iterations must be >= 1, got " << max_iterations;
   else if (min_pixels < 9)
     s << "min_pixels must be >= 9, got " << min_pixels;
+  else if (max_pixels < min_pixels)
+    s << "max_pixels must be >= min_pixels (" << min_pixels << "), got " << max_pixels;
   else if (!(max_corner_shift > 0))
     s << "max_corner_shift must be > 0 [px], got " << max_corner_shift;
   else if (!(min_contrast >= 0) || !std::isfinite(min_contrast))
@@ -213,14 +215,15 @@ TagImageRefinement refineTagPoseOnImage(const cv::Mat& grey, int tag_id, double 
   const std::string src = "refineTagPoseOnImage";
   if (grey.empty()) throw InputError::field(src, "image", "a non-empty image", "an empty image");
   if (grey.type() != CV_8UC1)
-    throw InputError::field(src, "image", "CV_8UC1 grey", "OpenCV type " + std::to_string(grey.type()));
+    throw InputError::field(src, "image", "CV_8UC1 grey",
+                            "OpenCV type " + std::to_string(grey.type()));
   if (const std::string e = K.validate(); !e.empty())
     throw InputError::field(src, "intrinsics", "valid intrinsics", e);
   if (grey.cols != K.width || grey.rows != K.height)
-    throw InputError::field(src, "image",
-                            "the intrinsics' size " + std::to_string(K.width) + "x" +
-                                std::to_string(K.height),
-                            std::to_string(grey.cols) + "x" + std::to_string(grey.rows));
+    throw InputError::field(
+        src, "image",
+        "the intrinsics' size " + std::to_string(K.width) + "x" + std::to_string(K.height),
+        std::to_string(grey.cols) + "x" + std::to_string(grey.rows));
   if (!(tag_size > 0) || !std::isfinite(tag_size))
     throw InputError::field(src, "tag_size", "> 0 [m]", std::to_string(tag_size));
   if (const std::string e = options.validate(); !e.empty())
@@ -258,12 +261,15 @@ TagImageRefinement refineTagPoseOnImage(const cv::Mat& grey, int tag_id, double 
   const int x1 = std::min(K.width - 1, static_cast<int>(std::ceil(u_max)));
   const int y0 = std::max(0, static_cast<int>(std::floor(v_min)));
   const int y1 = std::min(K.height - 1, static_cast<int>(std::ceil(v_max)));
+  // Every k-th pixel of a large tag (the box holds the tag's pixels and about as many more).
+  const double box = std::max(0, x1 - x0 + 1) * std::max(0, y1 - y0 + 1) / 2.0;
+  const int step = std::max(1, static_cast<int>(std::ceil(std::sqrt(box / options.max_pixels))));
   std::vector<PixelResidual> pixels;
   double black_sum = 0, white_sum = 0;
   int black_n = 0, white_n = 0;
   const double lo = options.inner_margin, hi = code.width - options.inner_margin;
-  for (int y = y0; y <= y1; ++y)
-    for (int x = x0; x <= x1; ++x) {
+  for (int y = y0; y <= y1; y += step)
+    for (int x = x0; x <= x1; x += step) {
       const Eigen::Vector3d ray((x - K.cx) / K.fx, (y - K.cy) / K.fy, 1.0);
       double cu, cv;
       code.cellOf(aa, t, ray, &cu, &cv);

@@ -69,10 +69,11 @@ std::string errorOf(const std::string& session) {
 }
 
 TEST(SessionLoader, ValidSessionHasTheWrittenValues) {
-  const std::string text = std::string("name: demo\nscenario: scenario.yaml\n") +
-                           "database: {path: db/fetch.bpdb, joint_step: 0.5}\n" +
-                           "task: {scheme: updateR, update_stops: static, objects_per_round: 1, sigma: 0.05}\n" +
-                           kRecordings;
+  const std::string text =
+      std::string("name: demo\nscenario: scenario.yaml\n") +
+      "database: {path: db/fetch.bpdb, joint_step: 0.5}\n" +
+      "task: {scheme: updateR, update_stops: static, objects_per_round: 1, sigma: 0.05}\n" +
+      kRecordings;
   const fs::path dir = makeSession(text);
   const Session s = loadSession(dir.string());
   EXPECT_EQ(s.name, "demo");

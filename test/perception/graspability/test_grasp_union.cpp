@@ -16,7 +16,8 @@ ImageGrasp at(const Eigen::Vector3d& p, double theta, double score) {
   g.score = score;
   g.opening_width = 0.05;
   g.X_CameraGrasp = Eigen::Translation3d(p) * Eigen::Isometry3d::Identity();
-  g.X_CameraGrasp.linear() = graspPoseInCamera(baseplan::test::vgaCamera(), 0, 0, theta, 1).linear();
+  g.X_CameraGrasp.linear() =
+      graspPoseInCamera(baseplan::test::vgaCamera(), 0, 0, theta, 1).linear();
   return g;
 }
 }  // namespace

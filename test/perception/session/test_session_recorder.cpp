@@ -109,9 +109,9 @@ TEST(SessionRecorder, TagsGiveTheTrueTrayPoses) {
     ASSERT_EQ(detections.size(), 1u) << t.id;
     EXPECT_EQ(detections[0].id, t.tag_id);
     const TrayLocalizer localizer({{t.tag_id, TrayTag{t.tag_size, t.X_TagTray}}});
-    const TrayLocalization loc = localizer.localize(
-        detections, loadCameraIntrinsics(f.intrinsics), f.X_MapCamera, Eigen::Isometry3d::Identity(),
-        image);
+    const TrayLocalization loc =
+        localizer.localize(detections, loadCameraIntrinsics(f.intrinsics), f.X_MapCamera,
+                           Eigen::Isometry3d::Identity(), image);
     ASSERT_TRUE(loc.ok()) << loc.message;
     const Eigen::Isometry3d& X_true = truth.trays[i].X_MapTray;
     const double dp = (loc.X_BaseTray.translation() - X_true.translation()).norm();

@@ -120,7 +120,8 @@ TEST_P(ReferencePhoto, PosesRefineOnTheRealPixels) {
     for (const Reference& q : ref)
       if ((mean(q.corners) - d.centre).norm() < (mean(r->corners) - d.centre).norm()) r = &q;
     for (int k = 0; k < 4; ++k) {
-      to_reference.push_back((K.project(p.X_CameraTag * tagCorner(k, 0.08)) - r->corners[k]).norm());
+      to_reference.push_back(
+          (K.project(p.X_CameraTag * tagCorner(k, 0.08)) - r->corners[k]).norm());
       worst_to_reference = std::max(worst_to_reference, to_reference.back());
     }
   }
@@ -128,10 +129,11 @@ TEST_P(ReferencePhoto, PosesRefineOnTheRealPixels) {
   std::sort(rms.begin(), rms.end());
   std::sort(to_reference.begin(), to_reference.end());
   const double median_to_reference = to_reference[to_reference.size() / 2];
-  std::printf("%s: %d of %zu tags refined on the image, median rms %.1f grey levels; refined "
-              "corners from upstream's: median %.2f px, largest %.2f px\n",
-              GetParam().first, refined, found.size(), rms[rms.size() / 2], median_to_reference,
-              worst_to_reference);
+  std::printf(
+      "%s: %d of %zu tags refined on the image, median rms %.1f grey levels; refined "
+      "corners from upstream's: median %.2f px, largest %.2f px\n",
+      GetParam().first, refined, found.size(), rms[rms.size() / 2], median_to_reference,
+      worst_to_reference);
   EXPECT_GE(refined, 0.8 * found.size());
   EXPECT_LE(median_to_reference, 0.7);
 }

@@ -60,8 +60,7 @@ PoseError measure(double d, double angle_deg, std::uint64_t seed, double size = 
   const TagPose refined = estimateTagPose(found[0], K, po, render.image);
   e.image_refined = refined.image_used && refined.image.ok();
   e.image_position = (refined.X_CameraTag.translation() - t.X_CameraTag.translation()).norm();
-  e.image_angle =
-      baseplan::rotationDistance(refined.X_CameraTag.linear(), t.X_CameraTag.linear());
+  e.image_angle = baseplan::rotationDistance(refined.X_CameraTag.linear(), t.X_CameraTag.linear());
   return e;
 }
 
@@ -155,9 +154,9 @@ struct OneTag {
   CameraIntrinsics K = camera();
   TagPlacement tag;
   TagRender render;
-  explicit OneTag(double angle_deg = 20, double blur = 0.6) {
+  explicit OneTag(double angle_deg = 20, double blur = 0.6, double distance = 1.0) {
     tag.id = 17;
-    tag.X_CameraTag = facing(1.0, angle_deg * M_PI / 180, -0.05, 0.04);
+    tag.X_CameraTag = facing(distance, angle_deg * M_PI / 180, -0.05 * distance, 0.04 * distance);
     TagRenderOptions ro;
     ro.seed = 4;
     ro.blur_sigma = blur;
@@ -212,6 +211,26 @@ TEST(TagImageRefine, FitsTheBlurOfTheImage) {
     previous = r.blur_px;
     EXPECT_LT(s.angleErrorDeg(r.X_CameraTag), 0.2) << blur;
   }
+}
+
+TEST(TagImageRefine, ALargeTagIsSampled) {
+  // At 0.3 m the tag and its white cell cover about 200 x 200 px: sampled every k-th pixel to
+  // about max_pixels, as precise as from every pixel.
+  const OneTag s(20, 0.6, 0.3);
+  const TagImageRefinement sampled =
+      refineTagPoseOnImage(s.render.image, 17, 0.08, s.tag.X_CameraTag, s.K);
+  TagImageRefineOptions all;
+  all.max_pixels = 1000000;
+  const TagImageRefinement every =
+      refineTagPoseOnImage(s.render.image, 17, 0.08, s.tag.X_CameraTag, s.K, all);
+  ASSERT_TRUE(sampled.ok()) << sampled.message;
+  ASSERT_TRUE(every.ok()) << every.message;
+  EXPECT_LE(sampled.pixels, 2 * TagImageRefineOptions{}.max_pixels);
+  EXPECT_GT(every.pixels, 3 * sampled.pixels);
+  EXPECT_LT(s.positionError(sampled.X_CameraTag), 0.0005);
+  EXPECT_LT(s.angleErrorDeg(sampled.X_CameraTag), 0.1);
+  EXPECT_LT(s.positionError(every.X_CameraTag), 0.0005);
+  EXPECT_LT(s.angleErrorDeg(every.X_CameraTag), 0.1);
 }
 
 TEST(TagImageRefine, RobustToASmallOccluder) {
@@ -307,4 +326,3 @@ TEST(TagBadInput, ClearErrorsNoCrash) {
   TagDetector b = std::move(a);
   EXPECT_TRUE(b.detect(cv::Mat(100, 100, CV_8UC1, cv::Scalar(0))).empty());
 }
-

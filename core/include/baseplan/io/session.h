@@ -73,9 +73,9 @@ struct DatabaseSettings {
 };
 
 struct SessionTask {
-  std::string scheme = "all";  ///< all | updateR | updateT
+  std::string scheme = "all";           ///< all | updateR | updateT
   std::string update_stops = "fewest";  ///< fewest | static (plan::UpdateStops)
-  int objects_per_round = 1;            ///< 1 (the update schemes pick one object per tray per round)
+  int objects_per_round = 1;  ///< 1 (the update schemes pick one object per tray per round)
 };
 
 struct Session {

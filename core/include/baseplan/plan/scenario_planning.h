@@ -167,10 +167,10 @@ std::vector<std::vector<int>> scenarioPairingOrder(
 Scheme regularSchemeFromString(const std::string& name);
 
 struct ScenarioPlanOptions {
-  Scheme scheme = Scheme::kRegAll;  ///< regular schemes only
+  Scheme scheme = Scheme::kRegAll;                  ///< regular schemes only
   UpdateStops update_stops = UpdateStops::kFewest;  ///< updateR/updateT (update_schemes.h)
-  double sigma = -1.0;              ///< [m]; < 0: the scenario's sigma
-  PlanOptions plan;                 ///< plan.intersections.sigma is overwritten by sigma
+  double sigma = -1.0;                              ///< [m]; < 0: the scenario's sigma
+  PlanOptions plan;  ///< plan.intersections.sigma is overwritten by sigma
   ScenarioFloorOptions floor;
   bool straight_line = false;  ///< straight-line distances instead of the floor map
 

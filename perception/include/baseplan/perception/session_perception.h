@@ -54,8 +54,8 @@ struct TrayPerception {
   double correction_m = 0.0;    ///< distance between the perceived and the nominal tray origin [m]
   double correction_rad = 0.0;  ///< rotation between the perceived and the nominal tray [rad]
   int tags_detected = 0;
-  int tags_refined_on_image = 0;  ///< of those, poses refined on the image (tag_image_refine.h)
-  std::vector<FittedCuboid> cuboids;    ///< regular: boxes in the perceived tray frame
+  int tags_refined_on_image = 0;      ///< of those, poses refined on the image (tag_image_refine.h)
+  std::vector<FittedCuboid> cuboids;  ///< regular: boxes in the perceived tray frame
   std::vector<int> grasps_per_capture;  ///< random: grasps found in each depth frame
   int united_grasps = 0;                ///< random: |G_1 ∪ … ∪ G_n|
   int targets = 0;                      ///< objects (regular) or grasp groups (random)

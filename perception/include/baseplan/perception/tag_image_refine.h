@@ -17,7 +17,8 @@
 // (0 black, 1 white; white beyond the code image) convolved with an isotropic Gaussian of `blur`
 // cells. The pixels used are those whose centres fall, at the initial pose, at least
 // `inner_margin` cells inside the code image's outer edge (the printed white margin may be no
-// wider than one cell). Lens distortion is not modelled (CameraIntrinsics is a pinhole).
+// wider than one cell); a tag larger than max_pixels is sampled every k-th pixel in both
+// directions. Lens distortion is not modelled (CameraIntrinsics is a pinhole).
 
 #include <opencv2/core.hpp>
 
@@ -29,11 +30,13 @@
 namespace baseplan::perception {
 
 struct TagImageRefineOptions {
-  double inner_margin = 0.5;      ///< pixels used lie this far inside the white outer cell's edge [cells]
+  double inner_margin =
+      0.5;  ///< pixels used lie this far inside the white outer cell's edge [cells]
   double initial_blur = 0.8;      ///< starting blur of the image [px]; fitted
   double huber_scale = 20;        ///< robust loss scale [grey levels]
   int max_iterations = 30;        ///< Ceres iterations
   int min_pixels = 64;            ///< fewer usable pixels: not refined (status TooFewPixels)
+  int max_pixels = 8000;          ///< a larger tag is sampled on a regular pixel grid to about this
   double max_corner_shift = 1.5;  ///< a refined pose moving a corner's projection farther than this
                                   ///< from the initial pose's is rejected [px]
   double min_contrast = 16;       ///< fitted white - black below this: rejected [grey levels]
@@ -44,13 +47,15 @@ struct TagImageRefinement {
   enum class Status { Refined, TooFewPixels, NotConverged, MovedTooFar, LowContrast };
   Status status = Status::TooFewPixels;
   std::string message;
-  Eigen::Isometry3d X_CameraTag = Eigen::Isometry3d::Identity();  ///< refined; else the initial pose
-  int pixels = 0;                  ///< pixels compared
-  double rms_residual = 0;         ///< after the fit [grey levels]
-  double initial_rms_residual = 0; ///< at the initial pose and fitted grey levels [grey levels]
-  double black = 0, white = 0;     ///< fitted grey levels of the code's black and white
-  double blur_px = 0;              ///< fitted blur at the tag's centre [px]
-  double max_corner_shift = 0;     ///< largest corner move of the refined pose against the initial [px]
+  Eigen::Isometry3d X_CameraTag =
+      Eigen::Isometry3d::Identity();  ///< refined; else the initial pose
+  int pixels = 0;                     ///< pixels compared
+  double rms_residual = 0;            ///< after the fit [grey levels]
+  double initial_rms_residual = 0;    ///< at the initial pose and fitted grey levels [grey levels]
+  double black = 0, white = 0;        ///< fitted grey levels of the code's black and white
+  double blur_px = 0;                 ///< fitted blur of the image [px]
+  double max_corner_shift =
+      0;  ///< largest corner move of the refined pose against the initial [px]
   bool ok() const { return status == Status::Refined; }
 };
 

@@ -15,17 +15,17 @@
 #include <string>
 
 #include "baseplan/perception/camera_intrinsics.h"
-#include "baseplan/perception/tag_image_refine.h"
 #include "baseplan/perception/tag_detector.h"
+#include "baseplan/perception/tag_image_refine.h"
 
 namespace baseplan::perception {
 
 struct TagPoseOptions {
-  double tag_size = 0.08;   ///< edge of the tag's black square (apriltag's tag_size) [m]
-  bool refine = true;       ///< refine the IPPE pose with Ceres
-  int max_iterations = 50;  ///< Ceres iterations
-  bool refine_on_image = true;          ///< with an image: refine on its pixels
-  TagImageRefineOptions image_refine;   ///< options of that refinement
+  double tag_size = 0.08;              ///< edge of the tag's black square (apriltag's tag_size) [m]
+  bool refine = true;                  ///< refine the IPPE pose with Ceres
+  int max_iterations = 50;             ///< Ceres iterations
+  bool refine_on_image = true;         ///< with an image: refine on its pixels
+  TagImageRefineOptions image_refine;  ///< options of that refinement
   std::string validate() const;
 };
 
