@@ -71,15 +71,20 @@ bp::region::RegionMask onGrid(const bp::region::RegionMask& mask, const bp::regi
 }
 
 json schemeJson(const bp::plan::SchemeResult& r) {
-  json stops = json::array(), robustness = json::array();
+  json stops = json::array(), robustness = json::array(), uncovered = json::array();
   for (const auto& round : r.rounds) {
     stops.push_back(round.plan.stops.size());
     robustness.push_back(round.robustness);
+    json why = json::array();  // trays this round's plan leaves out, and why
+    for (const auto& t : round.plan.trays)
+      if (t.status != bp::plan::TrayStatus::Status::kCovered) why.push_back(t.message);
+    uncovered.push_back(why);
   }
   return {{"average_robustness", r.average_robustness},
           {"message", r.message},
           {"stops_per_round", stops},
-          {"robustness_per_round", robustness}};
+          {"robustness_per_round", robustness},
+          {"uncovered_per_round", uncovered}};
 }
 
 }  // namespace

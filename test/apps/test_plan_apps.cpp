@@ -221,6 +221,13 @@ TEST_F(PlanApps, RandomSchemesPlanTheBinsOfEveryFillLevel) {
   EXPECT_NEAR(j["Rand/updateR"]["robustness_per_round"][0].get<double>(),
               j["Rand/ALL"]["average_robustness"].get<double>(), 1e-9);
   EXPECT_GT(j["Rand/ALL"]["average_robustness"].get<double>(), 0.0);
+  // Per round, the trays left out and why: none in a complete plan, a reason each otherwise.
+  ASSERT_EQ(j["Rand/updateR"]["uncovered_per_round"].size(), 2u);
+  for (const auto& why : j["Rand/updateR"]["uncovered_per_round"])
+    for (const auto& m : why) EXPECT_FALSE(m.get<std::string>().empty());
+  if (j["Rand/ALL"]["message"].get<std::string>().empty()) {
+    EXPECT_TRUE(j["Rand/ALL"]["uncovered_per_round"][0].empty());
+  }
   // Bad levels: usage of the input, exit 3 with the field named.
   const AppRun bad =
       runApp(std::string(RANDOM_SCHEMES_APP) + " --scenario " + shellQuote(dir_ + "/small.yaml") +
