@@ -1,4 +1,5 @@
 target_sources(baseplan_perception PRIVATE
+  tag36h11_code.cpp
   tag_detector.cpp
   tag_image_refine.cpp
   tag_pose.cpp

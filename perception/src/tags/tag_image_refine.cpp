@@ -7,18 +7,12 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <memory>
 #include <sstream>
 #include <vector>
 
-extern "C" {
-#include <apriltag/apriltag.h>
-#include <apriltag/common/image_u8.h>
-#include <apriltag/tag36h11.h>
-}
-
 #include "baseplan/common/error.h"
 #include "baseplan/perception/tag_pose.h"
+#include "tag36h11_code.h"
 
 namespace baseplan::perception {
 namespace {
@@ -90,28 +84,16 @@ struct TagCode {
   }
 };
 
-struct FamilyDeleter {
-  void operator()(apriltag_family_t* f) const { tag36h11_destroy(f); }
-};
-struct ImageDeleter {
-  void operator()(image_u8_t* im) const { image_u8_destroy(im); }
-};
-
 TagCode loadCode(int id, double tag_size) {
-  std::unique_ptr<apriltag_family_t, FamilyDeleter> family(tag36h11_create());
-  if (id < 0 || id >= static_cast<int>(family->ncodes))
-    throw InputError::field("refineTagPoseOnImage", "tag_id",
-                            "a tag36h11 id in 0.." + std::to_string(family->ncodes - 1),
-                            std::to_string(id));
-  std::unique_ptr<image_u8_t, ImageDeleter> image(apriltag_to_image(family.get(), id));
+  const Tag36h11Code printed = tag36h11Code(id, "refineTagPoseOnImage", "tag_id");
   TagCode code;
-  code.width = image->width;
-  code.cell_size = tag_size / family->width_at_border;
+  code.width = printed.cells.cols;
+  code.cell_size = tag_size / printed.width_at_border;
   code.cells.resize(static_cast<size_t>(code.width) * code.width);
   for (int r = 0; r < code.width; ++r)
     for (int c = 0; c < code.width; ++c)
       code.cells[static_cast<size_t>(r) * code.width + c] =
-          image->buf[r * image->stride + c] > 127 ? 1.0 : 0.0;
+          printed.cells.at<uint8_t>(r, c) > 127 ? 1.0 : 0.0;
   return code;
 }
 

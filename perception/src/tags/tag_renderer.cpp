@@ -3,29 +3,16 @@
 #include <opencv2/imgproc.hpp>
 
 #include <cmath>
-#include <memory>
 #include <sstream>
-
-extern "C" {
-#include <apriltag/apriltag.h>
-#include <apriltag/common/image_u8.h>
-#include <apriltag/tag36h11.h>
-}
 
 #include "baseplan/common/error.h"
 #include "baseplan/perception/tag_pose.h"
+#include "tag36h11_code.h"
 
 namespace baseplan::perception {
 namespace {
 
 constexpr int kCellPx = 16;  // source texture pixels per tag cell
-
-struct FamilyDeleter {
-  void operator()(apriltag_family_t* f) const { tag36h11_destroy(f); }
-};
-struct ImageDeleter {
-  void operator()(image_u8_t* im) const { image_u8_destroy(im); }
-};
 
 }  // namespace
 
@@ -51,7 +38,6 @@ TagRender renderTags(const std::vector<TagPlacement>& tags, const CameraIntrinsi
     throw InputError::field(src, "intrinsics", "valid intrinsics", e);
   if (const std::string e = options.validate(); !e.empty())
     throw InputError::field(src, "options", "valid options", e);
-  std::unique_ptr<apriltag_family_t, FamilyDeleter> family(tag36h11_create());
   const int ss = options.supersampling;
   cv::Mat canvas(intrinsics.height * ss, intrinsics.width * ss, CV_8UC1,
                  cv::Scalar(options.background));
@@ -59,24 +45,19 @@ TagRender renderTags(const std::vector<TagPlacement>& tags, const CameraIntrinsi
   for (size_t i = 0; i < tags.size(); ++i) {
     const TagPlacement& tag = tags[i];
     const std::string field = "tags[" + std::to_string(i) + "]";
-    if (tag.id < 0 || tag.id >= static_cast<int>(family->ncodes))
-      throw InputError::field(src, field + ".id",
-                              "a tag36h11 id in 0.." + std::to_string(family->ncodes - 1),
-                              std::to_string(tag.id));
+    const Tag36h11Code code = tag36h11Code(tag.id, src, field + ".id");
     if (!(tag.size > 0) || !std::isfinite(tag.size))
       throw InputError::field(src, field + ".size", "> 0 [m]", std::to_string(tag.size));
-    std::unique_ptr<image_u8_t, ImageDeleter> code(
-        apriltag_to_image(family.get(), static_cast<int>(tag.id)));
-    const int n_code = code->width;  // total_width cells, one white cell around the black border
+    const int n_code = code.cells.cols;  // one white cell around the black border included
     const int n = n_code + 2 * options.extra_white_cells;
     cv::Mat texture(n * kCellPx, n * kCellPx, CV_8UC1, cv::Scalar(255));
     for (int r = 0; r < n_code; ++r)
       for (int c = 0; c < n_code; ++c)
         texture(cv::Rect((c + options.extra_white_cells) * kCellPx,
                          (r + options.extra_white_cells) * kCellPx, kCellPx, kCellPx))
-            .setTo(code->buf[r * code->stride + c]);
+            .setTo(code.cells.at<uint8_t>(r, c));
     // The black square spans width_at_border cells and is `size` wide.
-    const double half = 0.5 * tag.size * n / family->width_at_border;
+    const double half = 0.5 * tag.size * n / code.width_at_border;
     const double e = n * kCellPx - 0.5;  // far texture edge (pixel centres at integers)
     const cv::Point2f tex[4] = {
         {-0.5f, -0.5f}, {float(e), -0.5f}, {float(e), float(e)}, {-0.5f, float(e)}};
