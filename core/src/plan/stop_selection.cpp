@@ -79,10 +79,6 @@ std::string CoverOptions::validate() const {
   return {};
 }
 
-const char* toString(StopObjective o) {
-  return o == StopObjective::kMostRobust ? "most_robust" : "shortest_route";
-}
-
 std::string StopSelectionOptions::validate() const {
   std::string e = cover.validate();
   if (!e.empty()) return "cover." + e;

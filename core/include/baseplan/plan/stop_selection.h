@@ -57,7 +57,6 @@ CoverResult minimumExactCovers(const std::vector<std::vector<int>>& candidate_tr
                                const CoverOptions& options = {});
 
 enum class StopObjective { kShortestRoute, kMostRobust };
-const char* toString(StopObjective o);
 
 struct StopSelectionOptions {
   CoverOptions cover;
