@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "baseplan/common/error.h"
+#include "baseplan/perception/depth_image.h"
 
 namespace baseplan::perception {
 namespace {
@@ -47,15 +48,7 @@ BinInterior findBinInterior(const cv::Mat& depth, const CameraIntrinsics& intrin
                             const Eigen::Isometry3d& X_WorldCamera,
                             const BinInteriorOptions& options) {
   const std::string src = "findBinInterior";
-  if (depth.empty()) throw InputError::field(src, "depth", "a non-empty image", "an empty image");
-  if (depth.type() != CV_32FC1)
-    throw InputError::field(src, "depth", "CV_32FC1 [m]",
-                            "OpenCV type " + std::to_string(depth.type()));
-  if (const std::string e = intrinsics.validate(); !e.empty())
-    throw InputError::field(src, "intrinsics", "valid intrinsics", e);
-  if (depth.cols != intrinsics.width || depth.rows != intrinsics.height)
-    throw InputError::field(src, "depth", "the intrinsics' size",
-                            std::to_string(depth.cols) + "x" + std::to_string(depth.rows));
+  checkDepthImage(depth, intrinsics, src);
   if (const std::string e = options.validate(); !e.empty())
     throw InputError::field(src, "options", "valid options", e);
 

@@ -10,6 +10,7 @@
 
 #include "baseplan/common/error.h"
 #include "baseplan/common/pose.h"
+#include "baseplan/perception/depth_image.h"
 
 namespace baseplan::perception {
 namespace {
@@ -107,17 +108,7 @@ Eigen::Isometry3d graspPoseInCamera(const CameraIntrinsics& intrinsics, double u
 GraspabilityResult evaluateGraspability(const cv::Mat& depth, const CameraIntrinsics& intrinsics,
                                         const GraspabilityOptions& options, bool keep_maps) {
   const std::string src = "evaluateGraspability";
-  if (depth.empty()) throw InputError::field(src, "depth", "a non-empty image", "an empty image");
-  if (depth.type() != CV_32FC1)
-    throw InputError::field(src, "depth", "CV_32FC1 depth in metres",
-                            "OpenCV type " + std::to_string(depth.type()));
-  if (const std::string e = intrinsics.validate(); !e.empty())
-    throw InputError::field(src, "intrinsics", "valid intrinsics", e);
-  if (depth.cols != intrinsics.width || depth.rows != intrinsics.height)
-    throw InputError::field(src, "depth",
-                            "the intrinsics' size " + std::to_string(intrinsics.width) + "x" +
-                                std::to_string(intrinsics.height),
-                            std::to_string(depth.cols) + "x" + std::to_string(depth.rows));
+  checkDepthImage(depth, intrinsics, src);
   if (const std::string e = options.validate(); !e.empty())
     throw InputError::field(src, "options", "valid options", e);
   if (!options.roi_mask.empty() && options.roi_mask.size() != depth.size())
