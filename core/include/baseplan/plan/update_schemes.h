@@ -24,7 +24,8 @@
 //    more robust (measured on paper_row9: updateT 3 stops per round against ALL's 5).
 //  - kStaticCount: every round keeps at most the static plan's stop count (Reg/ALL's, or
 //    Rand/ALL's) and takes the most robust cover (StopObjective::kMostRobust: highest mean
-//    inscribed radius, then fewest stops, then shortest route). A round's masks contain the static
+//    inscribed radius, then fewest stops, then shortest route; a static plan without any stop
+//    leaves the rounds planned as with kFewest). A round's masks contain the static
 //    ones (updateR's AND runs over a subset of the objects; updateT's mask is one of them), and the
 //    inscribed radius grows with the mask, so ALL's cover is still a candidate with radii at least
 //    as large: every round is at least as robust as ALL, and updateT's rounds at least as robust as
