@@ -34,6 +34,7 @@ endif()
 
 add_subdirectory(core)
 add_subdirectory(perception)
+include(BaseplanInstall)
 if(BASEPLAN_BUILD_APPS)
   add_subdirectory(apps)
 endif()

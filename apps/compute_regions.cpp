@@ -11,7 +11,9 @@
 
 #include "baseplan/common/error.h"
 #include "baseplan/ik/kdl_ik_solver.h"
-#include "baseplan/plan/scenario_planning.h"
+#include "baseplan/pipeline/scenario_plan.h"
+#include "baseplan/pipeline/scenario_regions.h"
+#include "baseplan/pipeline/region_spacing_sweep.h"
 #include "baseplan/region/region_builder.h"
 #include "baseplan/region/region_io.h"
 #include "baseplan/scene/scenario_loader.h"
@@ -65,22 +67,21 @@ int main(int argc, char** argv) {
     const auto t0 = std::chrono::steady_clock::now();
     const bp::scene::Scenario scenario = bp::scene::loadScenario(scenario_path);
     // Robot, database, collision scene and IK: shared with plan_scenario (scenario_planning.h).
-    bp::plan::DatabaseOptions db_options;
+    bp::pipeline::DatabaseOptions db_options;
     db_options.path = db_path;
     db_options.joint_step = db_step;
     db_options.xyz_resolution = db_xyz;
     db_options.rpy_resolution = db_rpy;
-    db_options.kdl_attempts = kdl_options.max_attempts;
     std::cerr << (db_path.empty()
                       ? "building an in-memory database (step " + std::to_string(db_step) + ")\n"
                       : "loading " + db_path + "\n");
-    const bp::plan::PlanningResources resources =
-        bp::plan::loadPlanningResources(scenario, db_options);
-    const bp::plan::RegionIk region_ik = ik_name == "query" && neighbourhood
-                                             ? bp::plan::RegionIk::kQueryNeighbourhood
-                                             : bp::plan::regionIkFromString(ik_name);
-    const bp::plan::ScenarioRegionContext context(scenario, resources, region_ik,
-                                                  db_options.kdl_attempts);
+    const bp::pipeline::PlanningResources resources =
+        bp::pipeline::loadPlanningResources(scenario, db_options);
+    const bp::pipeline::RegionIk region_ik = ik_name == "query" && neighbourhood
+                                             ? bp::pipeline::RegionIk::kQueryNeighbourhood
+                                             : bp::pipeline::parseRegionIk(ik_name);
+    const bp::pipeline::ScenarioRegionContext context(
+        scenario, resources, bp::pipeline::RegionIkOptions{region_ik, kdl_options.max_attempts});
     const bp::ik::IkSolver* ik = &context.ik();
     bp::region::RegionOptions options;
     options.grid_step = grid_step;
@@ -95,13 +96,13 @@ int main(int argc, char** argv) {
     const bp::region::RegionSet regions = context.compute(options);
 
     std::filesystem::create_directories(out_dir);
-    bp::region::writeRegionsJson(out_dir + "/regions.json", regions, scenario);
-    bp::region::writeRegionsPng(out_dir + "/regions.png", regions, scenario);
+    bp::region::writeRegionsJson(out_dir + "/regions.json", regions, scenario.name);
+    bp::region::writeRegionsPng(out_dir + "/regions.png", regions, context.problem().trays);
     for (const auto& t : regions.trays) {
       bp::region::RegionImageOptions io;
       io.object_tray = t.tray;
-      bp::region::writeRegionsPng(out_dir + "/objects_" + t.tray_id + ".png", regions, scenario,
-                                  io);
+      bp::region::writeRegionsPng(out_dir + "/objects_" + t.tray_id + ".png", regions,
+                                  context.problem().trays, io);
     }
     if (regions.status != bp::region::RegionStatus::kOk)
       std::cerr << "warning: " << regions.message << "\n";

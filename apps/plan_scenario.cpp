@@ -14,10 +14,13 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "baseplan/common/atomic_file.h"
 #include "baseplan/common/error.h"
 #include "baseplan/plan/execution_check.h"
 #include "baseplan/plan/plan_writer.h"
-#include "baseplan/plan/scenario_planning.h"
+#include "baseplan/pipeline/scenario_plan.h"
+#include "baseplan/pipeline/scenario_regions.h"
+#include "baseplan/pipeline/region_spacing_sweep.h"
 #include "baseplan/scene/scenario_loader.h"
 
 namespace bp = baseplan;
@@ -25,7 +28,7 @@ using nlohmann::json;
 
 namespace {
 
-json cellList(const bp::region::RegionMask& m) {
+json cellList(const bp::grid::RegionMask& m) {
   json a = json::array();
   for (int i = 0; i < m.size(); ++i)
     if (m.test(i)) a.push_back(i);
@@ -74,7 +77,7 @@ int main(int argc, char** argv) {
   int monte_carlo = 0, threads = 0, repeat = 1;
   std::uint64_t seed = 1;
   bool straight = false, compare = false;
-  bp::plan::DatabaseOptions db;
+  bp::pipeline::DatabaseOptions db;
   app.add_option("--scenario", scenario_path, "scenario YAML")->required();
   app.add_option("--out", out_dir, "output folder (created)")->required();
   app.add_option("--sigma", sigma, "base positioning uncertainty [m]; default: the scenario's");
@@ -97,7 +100,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--ik", ik_name,
                  "query, query_neighbourhood, query_filtered, query_refined or kdl")
-      ->check(CLI::IsMember(bp::plan::regionIkNames()))
+      ->check(CLI::IsMember(bp::pipeline::regionIkNames()))
       ->capture_default_str();
   app.add_option("--grid-step", grid_step, "base grid step [m]")->capture_default_str();
   app.add_option("--threads", threads, "region threads (0: all cores)")->capture_default_str();
@@ -127,9 +130,9 @@ int main(int argc, char** argv) {
     const bp::scene::Scenario scenario = bp::scene::loadScenario(scenario_path);
     std::cerr << (db.path.empty() ? "building an in-memory database\n"
                                   : "loading " + db.path + "\n");
-    const bp::plan::PlanningResources resources = bp::plan::loadPlanningResources(scenario, db);
-    const bp::plan::ScenarioRegionContext ctx(
-        scenario, resources, bp::plan::regionIkFromString(ik_name), db.kdl_attempts);
+    const bp::pipeline::PlanningResources resources = bp::pipeline::loadPlanningResources(scenario, db);
+    const bp::pipeline::ScenarioRegionContext ctx(
+        scenario, resources, bp::pipeline::RegionIkOptions{bp::pipeline::parseRegionIk(ik_name)});
     bp::region::RegionOptions ro;
     ro.grid_step = grid_step;
     ro.threads = threads;
@@ -147,13 +150,13 @@ int main(int argc, char** argv) {
     if (regions.status != bp::region::RegionStatus::kOk)
       std::cerr << "warning: " << regions.message << "\n";
 
-    bp::plan::ScenarioPlanOptions po;
-    po.scheme = bp::plan::regularSchemeFromString(scheme_name);
+    bp::pipeline::ScenarioPlanOptions po;
+    po.scheme = bp::plan::parseRegularScheme(scheme_name);
     po.update_stops = bp::plan::parseUpdateStops(update_stops_name);
     po.sigma = sigma;
     po.straight_line = straight;
-    const bp::plan::ScenarioPlan sp = bp::plan::planScenario(scenario, regions, po);
-    const bp::plan::SchemeResult& res = sp.scheme;
+    const bp::pipeline::ScenarioPlan sp = bp::pipeline::planScenario(scenario, regions, po);
+    const bp::plan::SchemeResult& res = sp;
     std::cerr << "plan: " << statusName(res.status) << ", " << res.rounds.size()
               << " rounds, average robustness " << res.average_robustness << " m\n";
 
@@ -177,7 +180,7 @@ int main(int argc, char** argv) {
                    {"nx", regions.grid.nx},
                    {"ny", regions.grid.ny}};
     json tray_masks = json::array();
-    for (const auto& t : bp::plan::roundTrayMasks(sp, 0))
+    for (const auto& t : bp::pipeline::roundTrayMasks(sp, 0))
       tray_masks.push_back({{"tray", t.tray_id},
                             {"name", scenario.trays.at(t.tray_id).id},
                             {"cells", cellList(t.mask)}});
@@ -185,7 +188,7 @@ int main(int argc, char** argv) {
     std::vector<bp::plan::Plan> plans;  // with Tray::objects indices
     json rounds = json::array();
     for (const auto& r : res.rounds) {
-      plans.push_back(bp::plan::withScenarioObjectIndices(r.plan, sp.trays, sp.object_index));
+      plans.push_back(bp::pipeline::withScenarioObjectIndices(r.plan, sp.trays, sp.object_index));
       if (res.static_plan && r.round > 0) continue;
       rounds.push_back({{"round", r.round},
                         {"robustness", r.robustness},
@@ -201,9 +204,9 @@ int main(int argc, char** argv) {
     // median over the repetitions of each.
     std::vector<std::array<double, 8>> reps;
     for (int k = 0; k < repeat; ++k) {
-      const bp::plan::ScenarioPlan again =
-          k == 0 ? bp::plan::ScenarioPlan{} : bp::plan::planScenario(scenario, regions, po);
-      const auto& rr = k == 0 ? res : again.scheme;
+      const bp::pipeline::ScenarioPlan again =
+          k == 0 ? bp::pipeline::ScenarioPlan{} : bp::pipeline::planScenario(scenario, regions, po);
+      const bp::plan::SchemeResult& rr = k == 0 ? res : again;
       std::array<double, 8> a{};
       for (const auto& r : rr.rounds) {
         if (rr.static_plan && r.round > 0) continue;
@@ -265,35 +268,35 @@ int main(int argc, char** argv) {
         return a;
       };
       for (const char* name : {"all", "updateR", "updateT"}) {
-        bp::plan::ScenarioPlanOptions co = po;
-        co.scheme = bp::plan::regularSchemeFromString(name);
+        bp::pipeline::ScenarioPlanOptions co = po;
+        co.scheme = bp::plan::parseRegularScheme(name);
         co.update_stops = bp::plan::UpdateStops::kFewest;
-        const bp::plan::ScenarioPlan c = bp::plan::planScenario(scenario, regions, co);
+        const bp::pipeline::ScenarioPlan c = bp::pipeline::planScenario(scenario, regions, co);
         co.update_stops = bp::plan::UpdateStops::kStaticCount;
-        const bp::plan::ScenarioPlan k = bp::plan::planScenario(scenario, regions, co);
+        const bp::pipeline::ScenarioPlan k = bp::pipeline::planScenario(scenario, regions, co);
         double fixed = 0;
-        for (const auto& r : c.scheme.rounds)
-          fixed += bp::plan::partitionRobustness(regions.grid, bp::plan::roundTrayMasks(c, r.round),
+        for (const auto& r : c.rounds)
+          fixed += bp::pipeline::partitionRobustness(regions.grid, bp::pipeline::roundTrayMasks(c, r.round),
                                                  partition);
-        if (!c.scheme.rounds.empty()) fixed /= c.scheme.rounds.size();
+        if (!c.rounds.empty()) fixed /= c.rounds.size();
         comparison[bp::plan::toString(co.scheme)] = {
-            {"average_robustness", c.scheme.average_robustness},
-            {"stops_per_round", stopsPerRound(c.scheme)},
-            {"status", statusName(c.scheme.status)},
+            {"average_robustness", c.average_robustness},
+            {"stops_per_round", stopsPerRound(c)},
+            {"status", statusName(c.status)},
             {"fixed_partition_robustness", fixed},
             {"static_count",
-             {{"average_robustness", k.scheme.average_robustness},
-              {"stop_budget", k.scheme.stop_budget},
-              {"stops_per_round", stopsPerRound(k.scheme)},
-              {"status", statusName(k.scheme.status)}}}};
+             {{"average_robustness", k.average_robustness},
+              {"stop_budget", k.stop_budget},
+              {"stops_per_round", stopsPerRound(k)},
+              {"status", statusName(k.status)}}}};
       }
       std::cerr << "scheme comparison: " << comparison.dump() << "\n";
       out["scheme_comparison"] = comparison;
     }
 
     std::filesystem::create_directories(out_dir);
-    bp::plan::writeFileAtomic(out_dir + "/plan.json", out.dump(2) + "\n");
-    bp::plan::writeTopViewPng(out_dir + "/plan.png", regions.grid, bp::plan::roundTrayMasks(sp, 0),
+    bp::writeFileAtomic(out_dir + "/plan.json", out.dump(2) + "\n");
+    bp::plan::writeTopViewPng(out_dir + "/plan.png", regions.grid, bp::pipeline::roundTrayMasks(sp, 0),
                               res.rounds[0].plan);
     std::cerr << "wrote " << out_dir << "/plan.json and plan.png\n";
 

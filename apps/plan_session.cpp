@@ -11,9 +11,11 @@
 
 #include "baseplan/common/error.h"
 #include "baseplan/io/session.h"
-#include "baseplan/perception/session_plan.h"
-#include "baseplan/plan/scenario_planning.h"
-#include "baseplan/reach/database_cache.h"
+#include "baseplan/session/session_plan.h"
+#include "baseplan/pipeline/scenario_plan.h"
+#include "baseplan/pipeline/scenario_regions.h"
+#include "baseplan/pipeline/region_spacing_sweep.h"
+#include "baseplan/pipeline/planning_resources.h"
 #include "baseplan/scene/collision_scene.h"
 
 namespace bp = baseplan;
@@ -42,7 +44,7 @@ int main(int argc, char** argv) {
          "IK of the region test: query (the grasp's voxel), query_neighbourhood (and its "
          "neighbours), query_filtered, query_refined (candidates refined to the exact grasp) "
          "or kdl")
-      ->check(CLI::IsMember(bp::plan::regionIkNames()))
+      ->check(CLI::IsMember(bp::pipeline::regionIkNames()))
       ->capture_default_str();
   app.add_flag("--ground-truth", ground_truth,
                "skip perception: plan with the scenario's own tray poses and objects");
@@ -62,32 +64,34 @@ int main(int argc, char** argv) {
     log("session " + session.name + ": " + std::to_string(session.recordings.size()) +
         " recorded trays, scheme " + session.task.scheme);
 
-    const auto model = bp::scene::loadScenarioRobot(session.scenario);
-    bp::reach::DbBuildOptions build;
-    build.joint_step = session.database.joint_step;
-    build.voxels.xyz_resolution = session.database.xyz_resolution;
-    build.voxels.rpy_resolution = session.database.rpy_resolution;
-    build.threads = threads;
+    bp::pipeline::DatabaseOptions db;
+    db.path = db_path.empty() ? session.database.path : db_path;
+    db.build_if_missing = true;
+    db.joint_step = session.database.joint_step;
+    db.xyz_resolution = session.database.xyz_resolution;
+    db.rpy_resolution = session.database.rpy_resolution;
+    db.threads = threads;
+    db.notice = log;
     int last_percent = -1;
     if (!quiet)
-      build.progress = [&](double f, const char* stage) {
+      db.progress = [&](double f, const char* stage) {
         const int percent = static_cast<int>(100 * f);
         if (percent / 10 != last_percent / 10)
           std::cerr << "  database: " << percent << "% " << stage << "\n";
         last_percent = percent;
       };
-    const bp::reach::CachedDb cached = bp::reach::loadOrBuildDb(
-        db_path.empty() ? session.database.path : db_path, model, build, log);
-    log("  database: " + std::to_string(cached.db->poseCount()) + " configurations in " +
-        std::to_string(cached.db->voxelCount()) + " voxels (" +
-        std::to_string(cached.seconds).substr(0, 5) + " s)");
+    const bp::pipeline::PlanningResources resources =
+        bp::pipeline::loadPlanningResources(session.scenario, db);
+    log("  database: " + std::to_string(resources.db->poseCount()) + " configurations in " +
+        std::to_string(resources.db->voxelCount()) + " voxels (" +
+        std::to_string(resources.db_seconds).substr(0, 5) + " s)");
 
-    bp::perception::SessionPlanOptions options;
+    bp::session::SessionPlanOptions options;
     options.grid_step = grid_step;
     options.threads = threads;
     options.sigma = sigma;
     options.perception.ground_truth = ground_truth;
-    options.ik = bp::plan::regionIkFromString(ik_name);
+    options.ik.method = bp::pipeline::parseRegionIk(ik_name);
     std::string last_stage;
     int last_tenth = -1;
     options.progress = [&](const std::string& stage, double f) {
@@ -101,31 +105,31 @@ int main(int argc, char** argv) {
         std::cerr << "  regions: " << 10 * tenth << "%\n";
       last_tenth = tenth;
     };
-    const bp::perception::SessionPlan result =
-        bp::perception::planSession(session, {model, cached.db}, options);
-    bp::perception::writeSessionOutput(out_dir, session, result);
+    const bp::session::SessionPlan result =
+        bp::session::planSession(session, resources, options);
+    bp::session::writeSessionOutput(out_dir, session, result);
 
-    std::cout << "plan for " << session.name << ": " << bp::perception::toString(result.status)
+    std::cout << "plan for " << session.name << ": " << bp::session::toString(result.status)
               << (result.message.empty() ? "" : " (" + result.message + ")") << "\n"
-              << bp::perception::sessionSummary(result) << "  wrote " << out_dir
+              << bp::session::sessionSummary(result) << "  wrote " << out_dir
               << "/{plan.json,plan.png,report.html,overlays/}\n";
     nlohmann::json line = {
-        {"status", bp::perception::toString(result.status)},
+        {"status", bp::session::toString(result.status)},
         {"stops",
-         result.plan.scheme.rounds.empty() ? 0 : result.plan.scheme.rounds[0].plan.stops.size()},
+         result.plan.rounds.empty() ? 0 : result.plan.rounds[0].plan.stops.size()},
         {"route_length_m",
-         result.plan.scheme.rounds.empty() ? 0.0 : result.plan.scheme.rounds[0].plan.route_length},
-        {"average_robustness_m", result.plan.scheme.average_robustness},
-        {"database_built", cached.built},
+         result.plan.rounds.empty() ? 0.0 : result.plan.rounds[0].plan.route_length},
+        {"average_robustness_m", result.plan.average_robustness},
+        {"database_built", resources.db_built},
         {"seconds",
-         {{"database", cached.seconds},
+         {{"database", resources.db_seconds},
           {"perception", result.timings.perception_s},
           {"regions", result.timings.regions_s},
           {"plan", result.timings.plan_s},
           {"total",
            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()}}}};
     std::cout << line.dump() << std::endl;
-    return result.status == bp::perception::SessionPlan::Status::kPlanned ? 0 : 4;
+    return result.status == bp::session::SessionPlan::Status::kPlanned ? 0 : 4;
   } catch (const bp::InputError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 3;

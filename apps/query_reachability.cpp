@@ -8,8 +8,8 @@
 
 #include "baseplan/common/error.h"
 #include "baseplan/common/pose.h"
-#include "baseplan/ik/arm_chain.h"
-#include "baseplan/ik/ik_refine.h"
+#include "baseplan/robot/arm_chain.h"
+#include "baseplan/ik/ceres_refine.h"
 #include "baseplan/reach/reachability_db.h"
 #include "baseplan/robot/kinematics.h"
 #include "baseplan/robot/robot_model.h"
@@ -62,7 +62,7 @@ int main(int argc, char** argv) {
     out["joint_names"] = model->armJointNames();
     out["count"] = configs.size();
     nlohmann::json list = nlohmann::json::array();
-    const baseplan::ik::ArmChain chain(*model);
+    const baseplan::robot::ArmChain chain(*model);
     int converged = 0;
     for (const auto index : configs) {
       const Eigen::VectorXd q = db->configuration(index);

@@ -22,10 +22,12 @@
 
 #include "baseplan/common/error.h"
 #include "baseplan/io/session.h"
-#include "baseplan/perception/session_plan.h"
+#include "baseplan/session/session_plan.h"
 #include "baseplan/perception/session_recorder.h"
 #include "baseplan/plan/distance.h"
-#include "baseplan/plan/scenario_planning.h"
+#include "baseplan/pipeline/scenario_plan.h"
+#include "baseplan/pipeline/scenario_regions.h"
+#include "baseplan/pipeline/region_spacing_sweep.h"
 #include "baseplan/plan/update_schemes.h"
 #include "baseplan/scene/scenario_loader.h"
 
@@ -56,9 +58,9 @@ std::vector<double> parseLevels(const std::string& text) {
 
 // The mask of `from` on grid `to` (cells matched by their centres; perceived tray poses differ by
 // a fraction of a millimetre between levels, so the grids may be shifted by whole cells).
-bp::region::RegionMask onGrid(const bp::region::RegionMask& mask, const bp::region::BaseGrid& from,
-                              const bp::region::BaseGrid& to) {
-  bp::region::RegionMask out(to.size());
+bp::grid::RegionMask onGrid(const bp::grid::RegionMask& mask, const bp::grid::BaseGrid& from,
+                              const bp::grid::BaseGrid& to) {
+  bp::grid::RegionMask out(to.size());
   for (int c = 0; c < from.size(); ++c) {
     if (!mask.test(c)) continue;
     const Eigen::Vector2d p = from.cellCentre(c);
@@ -108,7 +110,7 @@ int main(int argc, char** argv) {
   app.add_option("--sigma", sigma, "base positioning uncertainty [m]; default: the scenario's");
   app.add_option("--grid-step", grid_step, "base grid step [m]")->capture_default_str();
   app.add_option("--ik", ik_name, "IK of the region test (see plan_session --ik)")
-      ->check(CLI::IsMember(bp::plan::regionIkNames()))
+      ->check(CLI::IsMember(bp::pipeline::regionIkNames()))
       ->capture_default_str();
   app.add_option("--threads", threads, "threads (0: all cores)")->capture_default_str();
   try {
@@ -122,9 +124,9 @@ int main(int argc, char** argv) {
     if (parts < 1 || captures < 1)
       throw bp::InputError("random_schemes: --parts and --captures must be >= 1");
     const bp::scene::Scenario scenario = bp::scene::loadScenario(scenario_path);
-    bp::plan::DatabaseOptions db;
+    bp::pipeline::DatabaseOptions db;
     db.path = db_path;
-    const bp::plan::PlanningResources resources = bp::plan::loadPlanningResources(scenario, db);
+    const bp::pipeline::PlanningResources resources = bp::pipeline::loadPlanningResources(scenario, db);
     const std::vector<int> targets = scenario.targetTrayIndices();
     int rounds = 0;
     bp::perception::SessionRecorderOptions record;
@@ -149,15 +151,15 @@ int main(int argc, char** argv) {
       std::filesystem::create_directories(out_dir);
       const auto rec = bp::perception::recordSession(scenario, folder, record);
       const bp::io::Session session = bp::io::loadSession(folder + "/session.yaml");
-      bp::perception::SessionPlanOptions po;
+      bp::session::SessionPlanOptions po;
       po.grid_step = grid_step;
       po.threads = threads;
       po.sigma = sigma;
-      po.ik = bp::plan::regionIkFromString(ik_name);
+      po.ik.method = bp::pipeline::parseRegionIk(ik_name);
       std::cerr << "level " << f << ": " << rec.pile_parts << " pile parts in " << rec.depth_frames
                 << " captures; perception and regions…\n";
-      bp::perception::SessionPlan sp = bp::perception::planSession(session, resources, po);
-      if (sp.status == bp::perception::SessionPlan::Status::kPerceptionFailed)
+      bp::session::SessionPlan sp = bp::session::planSession(session, resources, po);
+      if (sp.status == bp::session::SessionPlan::Status::kPerceptionFailed)
         throw bp::InputError("random_schemes: level " + std::to_string(f) + ": " + sp.message);
       json groups = json::array();
       for (const auto& t : sp.perception.trays) groups.push_back(t.targets);
@@ -166,7 +168,7 @@ int main(int argc, char** argv) {
       level_json.push_back({{"fill", f},
                             {"parts", rec.pile_parts},
                             {"grasp_groups", groups},
-                            {"static_plan_robustness", sp.plan.scheme.average_robustness},
+                            {"static_plan_robustness", sp.plan.average_robustness},
                             {"note", sp.message},
                             {"seconds", secs}});
       std::cerr << "level " << f << ": " << secs << " s; " << sp.message << "\n";
@@ -175,9 +177,9 @@ int main(int argc, char** argv) {
 
     // Random trays on the full level's grid.
     const bp::region::RegionSet& full = level_regions.front();
-    std::vector<bp::plan::RandomTray> trays;
+    std::vector<bp::plan::TrayLevelMasks> trays;
     for (const bp::region::TrayRegion& tr : full.trays) {
-      bp::plan::RandomTray rt;
+      bp::plan::TrayLevelMasks rt;
       rt.tray_id = tr.tray;
       rt.yaw = tr.yaw;
       rt.all_mask = tr.mask;
@@ -193,10 +195,10 @@ int main(int argc, char** argv) {
       }
       trays.push_back(std::move(rt));
     }
-    const Eigen::Vector2d start = bp::plan::scenarioStart(scenario, full.grid);
-    const Eigen::Vector2d goal = bp::plan::scenarioGoal(scenario, full.grid);
+    const Eigen::Vector2d start = bp::pipeline::scenarioStart(scenario, full.grid);
+    const Eigen::Vector2d goal = bp::pipeline::scenarioGoal(scenario, full.grid);
     const bp::plan::FloorMapDistance distance(
-        bp::plan::scenarioFloorMap(scenario, full.grid, bp::plan::ScenarioFloorOptions{}));
+        bp::pipeline::scenarioFloorMap(scenario, full.grid, bp::pipeline::ScenarioFloorOptions{}));
     bp::plan::PlanOptions plan_options;
     plan_options.intersections.sigma = sigma >= 0 ? sigma : scenario.sigma;
     const bp::plan::SchemeResult all = bp::plan::runRandomScheme(

@@ -13,7 +13,9 @@
 #include <nlohmann/json.hpp>
 
 #include "baseplan/common/error.h"
-#include "baseplan/plan/scenario_planning.h"
+#include "baseplan/pipeline/scenario_plan.h"
+#include "baseplan/pipeline/scenario_regions.h"
+#include "baseplan/pipeline/region_spacing_sweep.h"
 #include "baseplan/scene/scenario_loader.h"
 
 namespace bp = baseplan;
@@ -24,7 +26,7 @@ int main(int argc, char** argv) {
   std::string scenario_path, tray_id, ik_name = "query_refined";
   double sigma = -1.0, from = 0.40, to = 1.20, step = 0.05, grid_step = 0.02;
   int threads = 0;
-  bp::plan::DatabaseOptions db;
+  bp::pipeline::DatabaseOptions db;
   app.add_option("--scenario", scenario_path, "scenario YAML (its tray, objects, furniture)")
       ->required();
   app.add_option("--tray", tray_id, "tray to copy (default: the middle target tray)");
@@ -36,7 +38,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--ik", ik_name,
                  "query, query_neighbourhood, query_filtered, query_refined or kdl")
-      ->check(CLI::IsMember(bp::plan::regionIkNames()))
+      ->check(CLI::IsMember(bp::pipeline::regionIkNames()))
       ->capture_default_str();
   app.add_option("--sigma", sigma, "required inscribed radius [m]; default: the scenario's");
   app.add_option("--from", from, "first spacing [m]")->capture_default_str();
@@ -66,19 +68,20 @@ int main(int argc, char** argv) {
       if (tray < 0)
         throw bp::InputError::field("tray_design", "--tray", "a tray id of the scenario", tray_id);
     }
-    bp::plan::TraySpacingOptions o;
+    bp::pipeline::RegionSpacingSweepOptions o;
     o.sigma = sigma >= 0 ? sigma : scenario.sigma;
     for (int i = 0; from + i * step <= to + 1e-9; ++i) o.spacings.push_back(from + i * step);
     o.regions.grid_step = grid_step;
     o.regions.threads = threads;
     std::cerr << "tray " << scenario.trays[tray].id << ", sigma " << o.sigma << " m, "
               << o.spacings.size() << " spacings\n";
-    const auto resources = bp::plan::loadPlanningResources(scenario, db);
+    const auto resources = bp::pipeline::loadPlanningResources(scenario, db);
     std::fprintf(stderr, "%8s %10s %8s %8s %8s %9s\n", "spacing", "radius", "cells_a", "cells_b",
                  "both", "region_s");
-    const auto result = bp::plan::sweepTraySpacingWithRegions(
-        scenario, tray, resources, o, bp::plan::regionIkFromString(ik_name),
-        [](const bp::plan::TraySpacingRow& r) {
+    o.ik.method = bp::pipeline::parseRegionIk(ik_name);
+    const auto result = bp::pipeline::sweepRegionSpacing(
+        scenario, tray, resources, o,
+        [](const bp::pipeline::RegionSpacingRow& r) {
           std::fprintf(stderr, "%8.3f %10.4f %8d %8d %8d %9.2f\n", r.spacing, r.radius, r.cells_a,
                        r.cells_b, r.cells_both, r.region_s);
         });

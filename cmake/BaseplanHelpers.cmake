@@ -5,6 +5,53 @@ function(baseplan_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wno-unused-parameter)
 endfunction()
 
+# baseplan_add_module(<module> [HEADER_ONLY] [INCLUDE_DIR <dir>] SOURCES <files…>
+#                     [PUBLIC <targets…>] [PRIVATE <targets…>])
+# One module = one library target baseplan_<module> (alias baseplan::<module>, exported as
+# baseplan::<module>): its public headers are include/baseplan/<module>/ under INCLUDE_DIR (default
+# core/include), its sources the given files. PUBLIC lists what its public headers include (other
+# modules, Eigen, OpenCV…), PRIVATE what only its sources use. The allowed arrows between modules
+# are checked by test/architecture (see docs/ARCHITECTURE.md).
+function(baseplan_add_module module)
+  cmake_parse_arguments(ARG "HEADER_ONLY" "INCLUDE_DIR" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
+  if(NOT ARG_INCLUDE_DIR)
+    set(ARG_INCLUDE_DIR "${PROJECT_SOURCE_DIR}/core/include")
+  endif()
+  if(NOT EXISTS "${ARG_INCLUDE_DIR}/baseplan/${module}")
+    message(FATAL_ERROR "baseplan_add_module(${module}): no headers at ${ARG_INCLUDE_DIR}/baseplan/${module}")
+  endif()
+  set(target baseplan_${module})
+  if(ARG_HEADER_ONLY)
+    add_library(${target} INTERFACE)
+    target_include_directories(${target} INTERFACE
+      $<BUILD_INTERFACE:${ARG_INCLUDE_DIR}> $<INSTALL_INTERFACE:include>)
+    target_link_libraries(${target} INTERFACE ${ARG_PUBLIC})
+  else()
+    if(NOT ARG_SOURCES)
+      message(FATAL_ERROR "baseplan_add_module(${module}): no SOURCES")
+    endif()
+    add_library(${target} STATIC ${ARG_SOURCES})
+    target_include_directories(${target} PUBLIC
+      $<BUILD_INTERFACE:${ARG_INCLUDE_DIR}> $<INSTALL_INTERFACE:include>)
+    target_link_libraries(${target} PUBLIC ${ARG_PUBLIC} PRIVATE ${ARG_PRIVATE})
+    baseplan_warnings(${target})
+  endif()
+  set_target_properties(${target} PROPERTIES EXPORT_NAME ${module})
+  add_library(baseplan::${module} ALIAS ${target})
+  set_property(GLOBAL APPEND PROPERTY BASEPLAN_MODULE_TARGETS ${target})
+endfunction()
+
+# baseplan_add_subdirectories(<dir> <names…>): add_subdirectory for each name; a name without a
+# CMakeLists.txt is an error (a mistyped module is never skipped silently).
+function(baseplan_add_subdirectories dir)
+  foreach(name ${ARGN})
+    if(NOT EXISTS "${dir}/${name}/CMakeLists.txt")
+      message(FATAL_ERROR "${dir}/${name}/CMakeLists.txt does not exist")
+    endif()
+    add_subdirectory("${dir}/${name}")
+  endforeach()
+endfunction()
+
 # baseplan_add_test(<name> SOURCES <files…> [LIBS <targets…>] [LABELS <labels…>] [TIMEOUT <s>])
 # One gtest executable registered with ctest. Tests get two compile definitions:
 #   BASEPLAN_SOURCE_DIR       the repository root (for data/…)

@@ -1,5 +1,8 @@
-# baseplan::core — robot, reach, scene, grasp, region, plan, io. No PCL, no AprilTag.
+# The core modules: one library target each (baseplan::<module>), no PCL, no AprilTag, no camera.
+# The allowed dependencies between them are in docs/ARCHITECTURE.md and checked by
+# test/architecture; each module's CMakeLists names its own.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Threads REQUIRED)
 find_package(urdfdom REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json REQUIRED)
@@ -8,22 +11,16 @@ find_package(orocos_kdl REQUIRED)
 find_package(fcl REQUIRED)
 find_package(octomap REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
-find_package(Threads REQUIRED)
 
-add_library(baseplan_core STATIC)
+# In dependency order.
+baseplan_add_subdirectories("${CMAKE_CURRENT_SOURCE_DIR}/src"
+  common robot grasp grid validity reach ik region scene io plan pipeline)
+
+# baseplan::core: every core module (for users who want all of it).
+add_library(baseplan_core INTERFACE)
+target_link_libraries(baseplan_core INTERFACE baseplan::common baseplan::robot baseplan::grasp
+  baseplan::grid baseplan::validity baseplan::reach baseplan::ik baseplan::region baseplan::scene
+  baseplan::io baseplan::plan baseplan::pipeline)
+set_target_properties(baseplan_core PROPERTIES EXPORT_NAME core)
 add_library(baseplan::core ALIAS baseplan_core)
-target_include_directories(baseplan_core PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-target_include_directories(baseplan_core SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS} ${OCTOMAP_INCLUDE_DIRS})
-target_link_libraries(baseplan_core
-  PUBLIC Eigen3::Eigen Threads::Threads
-  PRIVATE urdfdom::urdfdom_model yaml-cpp nlohmann_json::nlohmann_json Ceres::ceres
-          ${orocos_kdl_LIBRARIES} fcl ${OCTOMAP_LIBRARIES} ${OpenCV_LIBS})
-baseplan_warnings(baseplan_core)
-
-# Each module lists its own sources (target_sources) in core/src/<module>/CMakeLists.txt.
-foreach(module common robot reach ik scene grasp region plan io)
-  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/${module}/CMakeLists.txt")
-    add_subdirectory(src/${module})
-  endif()
-endforeach()
+set_property(GLOBAL APPEND PROPERTY BASEPLAN_MODULE_TARGETS baseplan_core)

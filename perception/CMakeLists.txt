@@ -1,5 +1,9 @@
-# baseplan::perception — depth data, synthetic rendering, cuboid fitting, graspability, AprilTag, OctoMap.
-# Depends on baseplan::core, never the other way round. PCL/AprilTag types stay in this module's sources.
+# Two modules on top of core:
+#  - baseplan::perception — depth data, synthetic rendering, cuboid fitting, graspability, AprilTag,
+#    OctoMap, session recording. Depends on core's common, grasp, scene and io only; PCL and
+#    AprilTag stay in its sources (OpenCV and OctoMap types are part of its API).
+#  - baseplan::session — the recorded-session pipeline (perception → regions → plan → report), on
+#    top of perception and core's pipeline.
 find_package(PCL REQUIRED COMPONENTS common io filters segmentation search kdtree sample_consensus features)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
 find_package(apriltag REQUIRED)
@@ -8,20 +12,32 @@ find_package(octomap REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json REQUIRED)
 
-add_library(baseplan_perception STATIC)
-add_library(baseplan::perception ALIAS baseplan_perception)
-target_include_directories(baseplan_perception PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-target_include_directories(baseplan_perception SYSTEM PRIVATE ${PCL_INCLUDE_DIRS} ${OCTOMAP_INCLUDE_DIRS})
-target_compile_definitions(baseplan_perception PRIVATE ${PCL_DEFINITIONS})
-target_link_libraries(baseplan_perception
-  PUBLIC baseplan::core ${OpenCV_LIBS}
-  PRIVATE ${PCL_LIBRARIES} apriltag::apriltag apriltag::apriltag-utils Ceres::ceres ${OCTOMAP_LIBRARIES} yaml-cpp
+set(src "${CMAKE_CURRENT_SOURCE_DIR}/src")
+baseplan_add_module(perception
+  INCLUDE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/include"
+  SOURCES
+    ${src}/cuboid/plane_fit.cpp ${src}/cuboid/cuboid_fit.cpp
+    ${src}/depth/camera_intrinsics.cpp ${src}/depth/depth_image.cpp ${src}/depth/depth_io.cpp
+    ${src}/depth/point_cloud.cpp ${src}/depth/point_cloud_pcl.cpp
+    ${src}/graspability/autolab_calib.cpp ${src}/graspability/bin_interior.cpp
+    ${src}/graspability/graspability.cpp ${src}/graspability/graspability_overlay.cpp
+    ${src}/graspability/hand_model.cpp
+    ${src}/octomap/octomap_builder.cpp
+    ${src}/recorder/session_recorder.cpp
+    ${src}/render/render_scene.cpp ${src}/render/depth_renderer.cpp
+    ${src}/tags/tag36h11_code.cpp ${src}/tags/tag_detector.cpp ${src}/tags/tag_image_refine.cpp
+    ${src}/tags/tag_pose.cpp ${src}/tags/tag_renderer.cpp ${src}/tags/tray_localizer.cpp
+  PUBLIC baseplan::common baseplan::grasp baseplan::scene baseplan::io ${OpenCV_LIBS}
+         ${OCTOMAP_LIBRARIES}
+  PRIVATE ${PCL_LIBRARIES} apriltag::apriltag apriltag::apriltag-utils Ceres::ceres yaml-cpp
           nlohmann_json::nlohmann_json)
-baseplan_warnings(baseplan_perception)
+target_include_directories(baseplan_perception SYSTEM PUBLIC
+  $<BUILD_INTERFACE:${OCTOMAP_INCLUDE_DIRS}>)
+target_include_directories(baseplan_perception SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+target_compile_definitions(baseplan_perception PRIVATE ${PCL_DEFINITIONS})
 
-foreach(module depth render cuboid graspability tags octomap session pipeline)
-  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/${module}/CMakeLists.txt")
-    add_subdirectory(src/${module})
-  endif()
-endforeach()
+baseplan_add_module(session
+  INCLUDE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/include"
+  SOURCES ${src}/session/session_perception.cpp ${src}/session/session_plan.cpp
+  PUBLIC baseplan::perception baseplan::pipeline
+  PRIVATE nlohmann_json::nlohmann_json)

@@ -1,13 +1,10 @@
 find_package(GTest REQUIRED)
 add_subdirectory(test_utils)
 # Each test folder registers its own gtest executables with baseplan_add_test().
-foreach(dir core/common core/robot core/reach core/ik core/scene core/grasp core/region core/plan core/io
-            perception/depth perception/render perception/cuboid perception/graspability
-            perception/tags perception/octomap perception/session apps)
-  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt")
-    add_subdirectory(${dir})
-  endif()
-endforeach()
+baseplan_add_subdirectories("${CMAKE_CURRENT_SOURCE_DIR}"
+  core/common core/robot core/grasp core/reach core/ik core/scene core/region core/plan core/io
+  core/pipeline perception/depth perception/render perception/cuboid perception/graspability
+  perception/tags perception/octomap perception/recorder apps)
 if(BASEPLAN_BUILD_BENCH)
   add_subdirectory(bench)
 endif()

@@ -14,9 +14,10 @@ pybind11_add_module(_baseplan
   src/bind_robot.cpp
   src/bind_scene.cpp
   src/bind_plan.cpp
+  src/bind_pipeline.cpp
   src/bind_perception.cpp)
 target_include_directories(_baseplan SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
-target_link_libraries(_baseplan PRIVATE baseplan::perception baseplan::core)
+target_link_libraries(_baseplan PRIVATE baseplan::session baseplan::core)
 target_compile_definitions(_baseplan PRIVATE BASEPLAN_VERSION="${PROJECT_VERSION}")
 baseplan_warnings(_baseplan)
 

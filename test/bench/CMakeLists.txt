@@ -5,7 +5,7 @@ file(GLOB bench_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
 foreach(src ${bench_sources})
   get_filename_component(name ${src} NAME_WE)
   add_executable(bench_${name} ${src})
-  target_link_libraries(bench_${name} PRIVATE baseplan::perception baseplan::core baseplan_test_utils
+  target_link_libraries(bench_${name} PRIVATE baseplan::session baseplan::core baseplan_test_utils
                         benchmark::benchmark)
   target_compile_definitions(bench_${name} PRIVATE BASEPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                              BASEPLAN_SHARED_DATA_DIR="${BASEPLAN_SHARED_DATA_DIR}")

@@ -28,10 +28,10 @@
 #include <limits>
 #include <random>
 
-#include "baseplan/ik/arm_chain.h"
-#include "baseplan/ik/ik_refine.h"
+#include "baseplan/robot/arm_chain.h"
+#include "baseplan/ik/ceres_refine.h"
 #include "baseplan/ik/kdl_ik_solver.h"
-#include "baseplan/reach/db_ik_query.h"
+#include "baseplan/ik/db_ik_query.h"
 #include "baseplan/reach/reachability_db.h"
 #include "baseplan/robot/kinematics.h"
 
@@ -44,8 +44,8 @@ constexpr int kTargets = 100;
 struct Setup {
   std::shared_ptr<const robot::RobotModel> model;
   std::shared_ptr<const reach::ReachabilityDb> db;
-  std::unique_ptr<reach::DbIkQuery> query;
-  std::unique_ptr<ik::ArmChain> chain;
+  std::unique_ptr<ik::DbIkQuery> query;
+  std::unique_ptr<robot::ArmChain> chain;
   std::unique_ptr<ik::KdlIkSolver> kdl;
   std::vector<Eigen::Isometry3d> targets;
   ik::RefineOptions refine;
@@ -70,8 +70,8 @@ const Setup& setup() {
     std::fprintf(stderr, "bench_ik: %llu poses, %llu voxels, %d targets\n",
                  static_cast<unsigned long long>(s.db->poseCount()),
                  static_cast<unsigned long long>(s.db->voxelCount()), kTargets);
-    s.query = std::make_unique<reach::DbIkQuery>(s.db);
-    s.chain = std::make_unique<ik::ArmChain>(*s.model);
+    s.query = std::make_unique<ik::DbIkQuery>(s.db);
+    s.chain = std::make_unique<robot::ArmChain>(*s.model);
     ik::KdlIkOptions kdl;  // 1 solution, 30 attempts, same tolerances as the refinement
     s.kdl = std::make_unique<ik::KdlIkSolver>(s.model, kdl);
     std::mt19937_64 rng(4242);

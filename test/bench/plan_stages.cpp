@@ -26,8 +26,8 @@ using namespace baseplan::plan;
 
 struct Row9Fixture {
   test::Row9 row;
-  std::vector<TrayRegion> regions;
-  std::vector<TrayTarget> targets;
+  std::vector<TrayMask> regions;
+  std::vector<TrayMask> targets;
   IntersectionResult inter;
   std::vector<std::vector<int>> cand_trays;
   std::vector<Eigen::Vector2d> cand_pos;
@@ -193,10 +193,10 @@ void BM_HeuristicGap(benchmark::State& state) {
 }
 BENCHMARK(BM_HeuristicGap)->Arg(12)->Arg(16)->Arg(20)->Unit(benchmark::kSecond)->Iterations(1);
 
-std::vector<RegularTray> regularTrays(const test::Row9& row) {
-  std::vector<RegularTray> trays;
+std::vector<TrayObjectMasks> trayObjectMasks(const test::Row9& row) {
+  std::vector<TrayObjectMasks> trays;
   for (int i = 0; i < row.kTrays; ++i) {
-    RegularTray t;
+    TrayObjectMasks t;
     t.tray_id = i + 1;
     t.yaw = row.kYaw;
     for (int j = 0; j < 12; ++j) t.object_masks.push_back(row.objectMask(i, j));
@@ -209,7 +209,7 @@ std::vector<RegularTray> regularTrays(const test::Row9& row) {
 // argument: the update schemes' UpdateStops (0 fewest, 1 static count).
 void BM_SchemeRobustness(benchmark::State& state) {
   const test::Row9 row;
-  const auto trays = regularTrays(row);
+  const auto trays = trayObjectMasks(row);
   const Scheme scheme = static_cast<Scheme>(state.range(0));
   const UpdateStops update = static_cast<UpdateStops>(state.range(1));
   SchemeResult r;
@@ -235,7 +235,7 @@ BENCHMARK(BM_SchemeRobustness)
 // object is graspable when the base lies inside that object's (continuous) ellipse.
 void BM_ExecutionCheck(benchmark::State& state) {
   const test::Row9 row;
-  const auto trays = regularTrays(row);
+  const auto trays = trayObjectMasks(row);
   const SchemeResult all = runRegularScheme(Scheme::kRegAll, row.grid, trays, row.start(),
                                             row.goal(), StraightLineDistance());
   const Plan& plan = all.rounds[0].plan;
@@ -278,9 +278,9 @@ void BM_ExecutionCheckLobed(benchmark::State& state) {
     return d1.x() * d1.x() / (0.38 * 0.38) + d1.y() * d1.y() / (0.30 * 0.30) <= 1.0 ||
            d2.x() * d2.x() / (0.22 * 0.22) + d2.y() * d2.y() / (0.16 * 0.16) <= 1.0;
   };
-  std::vector<TrayTarget> targets;
+  std::vector<TrayMask> targets;
   for (int i = 0; i < row.kTrays; ++i) {
-    region::RegionMask m = row.trayMask(i);
+    grid::RegionMask m = row.trayMask(i);
     m |=
         test::ellipseMask(row.grid, row.regionCentre(i) + Eigen::Vector2d(0.16, -0.34), 0.22, 0.16);
     targets.push_back({i + 1, m, row.kYaw, {}});

@@ -27,12 +27,14 @@
 #include <string>
 
 #include "baseplan/common/pose.h"
-#include "baseplan/ik/ik_refine.h"
+#include "baseplan/ik/ceres_refine.h"
 #include "baseplan/ik/kdl_ik_solver.h"
-#include "baseplan/reach/db_ik_query.h"
+#include "baseplan/ik/db_ik_query.h"
 #include "baseplan/reach/reachability_db.h"
-#include "baseplan/region/filtered_ik.h"
-#include "baseplan/region/refined_ik.h"
+#include "baseplan/ik/filtered_ik.h"
+#include "baseplan/ik/prefiltered_ik.h"
+#include "baseplan/ik/refined_ik.h"
+#include "baseplan/pipeline/scenario_regions.h"
 #include "baseplan/region/region_builder.h"
 #include "baseplan/robot/kinematics.h"
 #include "baseplan/scene/collision_scene.h"
@@ -51,11 +53,11 @@ struct Setup {
   bp::scene::Scenario scenario;
   std::shared_ptr<const bp::robot::RobotModel> model;
   std::shared_ptr<const bp::reach::ReachabilityDb> db;
-  std::unique_ptr<bp::reach::DbIkQuery> query, neighbourhood, near;
-  std::unique_ptr<bp::region::RefinedIk> refined;
-  std::unique_ptr<bp::ik::KdlIkSolver> kdl;
-  std::unique_ptr<bp::region::PrefilteredIk> kdl_prefiltered;
-  std::vector<bp::grasp::GraspSet> grasps;
+  std::shared_ptr<const bp::ik::DbIkQuery> query, neighbourhood, near;
+  std::shared_ptr<const bp::ik::RefinedIk> refined;
+  std::shared_ptr<const bp::ik::KdlIkSolver> kdl;
+  std::shared_ptr<const bp::ik::PrefilteredIk> kdl_prefiltered;
+  std::vector<bp::region::TrayTask> tasks;
   std::vector<int> trays, all_trays;
 };
 
@@ -67,18 +69,18 @@ Setup& setup() {
     out.model = bp::scene::loadScenarioRobot(out.scenario);
     out.db = bp::reach::ReachabilityDb::load(
         env("BASEPLAN_PAPER_DB", "/work/main/build-db/fetch_paper_t038.bpdb"), out.model);
-    out.query = std::make_unique<bp::reach::DbIkQuery>(out.db, false);
-    out.neighbourhood = std::make_unique<bp::reach::DbIkQuery>(out.db, true);
-    out.near = std::make_unique<bp::reach::DbIkQuery>(
-        out.db, bp::reach::DbIkQuery::Voxels::kNearNeighbours);
-    out.refined = std::make_unique<bp::region::RefinedIk>(
-        *out.query, out.model, bp::region::RefinedIkOptions{}, out.near.get());
+    out.query = std::make_shared<bp::ik::DbIkQuery>(out.db, false);
+    out.neighbourhood = std::make_shared<bp::ik::DbIkQuery>(out.db, true);
+    out.near = std::make_shared<bp::ik::DbIkQuery>(
+        out.db, bp::ik::DbIkQuery::Voxels::kNearNeighbours);
+    out.refined = std::make_shared<bp::ik::RefinedIk>(out.query, out.model,
+                                                      bp::ik::RefinedIkOptions{}, out.near);
     bp::ik::KdlIkOptions ko;
     ko.max_attempts = std::stoi(env("BASEPLAN_KDL_ATTEMPTS", "5"));
-    out.kdl = std::make_unique<bp::ik::KdlIkSolver>(out.model, ko);
+    out.kdl = std::make_shared<bp::ik::KdlIkSolver>(out.model, ko);
     // KDL solves only where the database's voxel neighbourhood is non-empty.
-    out.kdl_prefiltered = std::make_unique<bp::region::PrefilteredIk>(*out.kdl, *out.neighbourhood);
-    out.grasps = bp::region::modelBasedGrasps(out.scenario);
+    out.kdl_prefiltered = std::make_shared<bp::ik::PrefilteredIk>(out.kdl, out.neighbourhood);
+    out.tasks = bp::pipeline::trayTasks(out.scenario, bp::scene::modelBasedGrasps(out.scenario));
     const int n = std::stoi(env("BASEPLAN_BENCH_TRAYS", "9"));
     for (int t = 0; t < static_cast<int>(out.scenario.trays.size()); ++t) {
       out.all_trays.push_back(t);
@@ -110,7 +112,7 @@ void independentCheck(const bp::region::RegionProblem& problem, const bp::region
   const int limit = std::stoi(env("BASEPLAN_CHECK_CELLS", "200"));
   const auto fresh = bp::scene::makeCollisionScene(setup().model, setup().scenario, 0);
   auto fresh_scratch = fresh->makeScratch();
-  const bp::ik::ArmChain chain(*setup().model);
+  const bp::robot::ArmChain chain(*setup().model);
   std::vector<std::pair<int, int>> members;  // (object slot, cell)
   for (size_t o = 0; o < r.objects.size(); ++o)
     for (int c = 0; c < r.grid.size(); ++c)
@@ -136,8 +138,9 @@ void independentCheck(const bp::region::RegionProblem& problem, const bp::region
     if (it == orr.witnesses.end() || it->first != c) continue;  // cannot happen: kept per cell
     const bp::region::GraspWitness& w = it->second;
     const bp::ik::RefineResult refined = bp::ik::refineIk(chain, w.X_BaseGrasp, w.q);
-    bp::region::GraspContext context{
-        orr.global_object, problem.grasps[orr.global_object].grasps[w.grasp].opening_width};
+    bp::validity::GraspContext context{
+        orr.global_object,
+        problem.trays[orr.tray].objects[orr.object].grasps.grasps[w.grasp].opening_width};
     const bool ok =
         refined.converged() &&
         fresh->isCollisionFree(X_MapBase, refined.q, bp::ik::kNoConfigId, context, *fresh_scratch);
@@ -150,21 +153,20 @@ void independentCheck(const bp::region::RegionProblem& problem, const bp::region
 
 void runRegions(benchmark::State& state, const std::string& method) {
   Setup& s = setup();
-  const bp::ik::IkSolver* ik =
-      method == "query"           ? s.query.get()
-      : method == "query_nbhd"    ? static_cast<const bp::ik::IkSolver*>(s.neighbourhood.get())
-      : method == "query_refined" ? static_cast<const bp::ik::IkSolver*>(s.refined.get())
-                                  : s.kdl_prefiltered.get();
+  const std::shared_ptr<const bp::ik::IkSolver> ik =
+      method == "query"           ? std::shared_ptr<const bp::ik::IkSolver>(s.query)
+      : method == "query_nbhd"    ? std::shared_ptr<const bp::ik::IkSolver>(s.neighbourhood)
+      : method == "query_refined" ? std::shared_ptr<const bp::ik::IkSolver>(s.refined)
+                                  : std::shared_ptr<const bp::ik::IkSolver>(s.kdl_prefiltered);
   bp::region::RegionSet last;
   bp::region::RegionProblem problem;
   std::shared_ptr<const bp::scene::CollisionScene> checker;
   for (auto _ : state) {
     // A fresh checker per run: the self-collision cache starts empty every time.
     checker = bp::scene::makeCollisionScene(s.model, s.scenario, s.db->jointGrid().size());
-    problem.scenario = &s.scenario;
-    problem.grasps = s.grasps;
+    problem.trays = s.tasks;
     problem.ik = ik;
-    problem.checker = checker.get();
+    problem.checker = checker;
     bp::region::RegionOptions options;
     options.grid_step = 0.02;
     options.reach_radius = s.db->maxHorizontalReach();

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 import baseplan
-from baseplan import ik, plan, reach, region, robot, scene
+from baseplan import ik, pipeline, plan, reach, region, robot, scene
 from conftest import COARSE, ROOT, app_path, run_app
 
 POSES = [
@@ -53,7 +53,7 @@ def test_query_and_fk_equal_query_reachability(app_db, model, pose):
     assert out["voxel"]["coords"] == db.voxel_grid.coords_of(X)
     assert out["joint_names"] == model.arm_joint_names
     assert [c["index"] for c in out["configurations"]] == found
-    chain = ik.ArmChain(model)
+    chain = robot.ArmChain(model)
     for c in out["configurations"]:
         q = db.configuration(c["index"])
         np.testing.assert_allclose(c["q"], q, rtol=0, atol=1e-12)
@@ -101,7 +101,7 @@ def test_regions_equal_compute_regions(app_db, tmp_path, exp1_scenario):
     opts.grid_step = 0.05
     opts.reach_radius = db.max_horizontal_reach
     regions = region.compute_regions(
-        sc, region.model_based_grasps(sc), ik.DbIkQuery(db), checker, opts
+        sc, scene.model_based_grasps(sc), ik.DbIkQuery(db), checker, opts
     )
     g = regions.grid
     assert doc["grid"] == pytest.approx(
@@ -138,19 +138,19 @@ def test_plan_equals_plan_scenario(app_db, tmp_path, scheme, exp1_scenario):
     doc = json.loads((out_dir / "plan.json").read_text())
 
     sc = scene.load_scenario(str(scenario_path))
-    db_options = plan.DatabaseOptions()
+    db_options = pipeline.DatabaseOptions()
     db_options.path = str(path)
-    ctx = plan.ScenarioRegionContext(sc, plan.load_planning_resources(sc, db_options),
-                                     plan.RegionIk.QUERY_NEIGHBOURHOOD)
+    ctx = pipeline.ScenarioRegionContext(sc, pipeline.load_planning_resources(sc, db_options),
+                                     pipeline.RegionIk.QUERY_NEIGHBOURHOOD)
     ro = region.RegionOptions()
     ro.grid_step = 0.05
     ro.trays = sc.target_tray_indices()
     regions = ctx.compute(ro)
-    po = plan.ScenarioPlanOptions()
-    po.scheme = plan.regular_scheme_from_string(scheme)
+    po = pipeline.ScenarioPlanOptions()
+    po.scheme = plan.parse_regular_scheme(scheme)
     po.sigma = sigma
-    sp = plan.plan_scenario(sc, regions, po)
-    res = sp.scheme
+    sp = pipeline.plan_scenario(sc, regions, po)
+    res = sp  # a ScenarioPlan is its SchemeResult
 
     g = regions.grid
     assert doc["grid"]["nx"] == g.nx and doc["grid"]["ny"] == g.ny
@@ -161,7 +161,7 @@ def test_plan_equals_plan_scenario(app_db, tmp_path, scheme, exp1_scenario):
     assert len(doc["rounds"]) == len(kept)
     for r_doc, r in zip(doc["rounds"], kept):
         mine = json.loads(plan.plan_to_json(
-            plan.with_scenario_object_indices(r.plan, sp.trays, sp.object_index), -1))
+            pipeline.with_scenario_object_indices(r.plan, sp.trays, sp.object_index), -1))
         theirs = r_doc["plan"]
         for key in ("status", "route_exact", "min_stops"):
             assert theirs[key] == mine[key]

@@ -61,13 +61,13 @@ def test_inscribed_circle_square_and_brute_force():
 
 def three_trays():
     a, b, c = disk(0.6, 0.6, 0.3), disk(0.9, 0.6, 0.3), disk(1.7, 0.6, 0.2)
-    return [plan.TrayTarget(1, a, 0.0, [0]), plan.TrayTarget(2, b, 0.0, [0]),
-            plan.TrayTarget(4, c, 0.0, [0])]
+    return [plan.TrayMask(1, a, 0.0, [0]), plan.TrayMask(2, b, 0.0, [0]),
+            plan.TrayMask(4, c, 0.0, [0])]
 
 
 def test_intersections_are_ands_with_their_circles():
     trays = three_trays()
-    res = plan.enumerate_intersections(GRID, [plan.TrayRegion(t.tray_id, t.mask) for t in trays])
+    res = plan.enumerate_intersections(GRID, [plan.TrayMask(t.tray_id, t.mask) for t in trays])
     by_trays = {tuple(i.trays): i for i in res.intersections}
     assert (1, 2) in by_trays and (2, 4) not in by_trays and (1, 4) not in by_trays
     ab = by_trays[(1, 2)]
@@ -153,9 +153,9 @@ def test_most_robust_selection_by_brute_force():
 
 def test_regular_scheme_all_equals_plan_on_the_and():
     objects = [disk(0.55, 0.6, 0.3), disk(0.65, 0.6, 0.3)]
-    t1 = plan.RegularTray()
+    t1 = plan.TrayObjectMasks()
     t1.tray_id, t1.object_masks = 1, objects
-    t2 = plan.RegularTray()
+    t2 = plan.TrayObjectMasks()
     t2.tray_id, t2.object_masks = 2, [disk(0.9, 0.6, 0.3), disk(0.95, 0.6, 0.3)]
     start, goal = np.array([0.0, 0.0]), np.array([1.9, 0.0])
     res = plan.run_regular_scheme(plan.Scheme.REG_ALL, GRID, [t1, t2], start, goal,
@@ -163,8 +163,8 @@ def test_regular_scheme_all_equals_plan_on_the_and():
     assert res.static_plan and len(res.rounds) == 2
     direct = plan.plan_sequence(
         GRID,
-        [plan.TrayTarget(1, objects[0] & objects[1], 0.0, [0, 1]),
-         plan.TrayTarget(2, t2.object_masks[0] & t2.object_masks[1], 0.0, [0, 1])],
+        [plan.TrayMask(1, objects[0] & objects[1], 0.0, [0, 1]),
+         plan.TrayMask(2, t2.object_masks[0] & t2.object_masks[1], 0.0, [0, 1])],
         start, goal, plan.StraightLineDistance(), plan.PlanOptions(sigma=0.05))
     got = res.rounds[0].plan
     assert [s.trays for s in got.stops] == [s.trays for s in direct.stops]
@@ -177,7 +177,7 @@ def test_regular_scheme_all_equals_plan_on_the_and():
 
 def test_monte_carlo_matches_rayleigh():
     """Predicate: graspable within R of the planned stop. P(|e| <= R) = 1 - exp(-R^2 / 2 s^2)."""
-    p = plan.plan_sequence(GRID, [plan.TrayTarget(1, disk(1.0, 0.6, 0.4), 0.0, [0])],
+    p = plan.plan_sequence(GRID, [plan.TrayMask(1, disk(1.0, 0.6, 0.4), 0.0, [0])],
                            np.array([0.0, 0.0]), np.array([1.9, 0.0]),
                            plan.StraightLineDistance(), plan.PlanOptions(sigma=0.1))
     centre = p.stops[0].position.copy()
@@ -220,7 +220,7 @@ def test_top_view_png(tmp_path):
     trays = three_trays()
     p = plan.plan_sequence(GRID, trays, np.array([0.0, 0.6]), np.array([1.98, 0.6]),
                            plan.StraightLineDistance())
-    png = plan.render_top_view_png(GRID, [plan.TrayRegion(t.tray_id, t.mask) for t in trays], p)
+    png = plan.render_top_view_png(GRID, [plan.TrayMask(t.tray_id, t.mask) for t in trays], p)
     assert png[:8] == b"\x89PNG\r\n\x1a\n"
     out = tmp_path / "plan.json"
     plan.write_plan_json(str(out), p)

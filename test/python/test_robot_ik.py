@@ -124,7 +124,7 @@ def test_jacobian_matches_finite_differences(model, rng):
 
 
 def test_arm_chain_and_kdl_fk_agree(model, rng):
-    chain = ik.ArmChain(model)
+    chain = robot.ArmChain(model)
     kdl = ik.KdlIkSolver(model)
     for q in random_configurations(model, rng, 3):
         X = robot.tip_pose(model, q)

@@ -84,7 +84,7 @@ def exp1_tray1(coarse_db_file, exp1_scenario):
     db = baseplan.reach.ReachabilityDb.load(str(coarse_db_file), model)
     checker = scene.make_collision_scene(model, sc, db.joint_grid.size())
     solver = ik.DbIkQuery(db, True)
-    grasps = region.model_based_grasps(sc)
+    grasps = scene.model_based_grasps(sc)
     opts = region.RegionOptions()
     opts.grid_step = 0.05
     opts.reach_radius = db.max_horizontal_reach

@@ -8,7 +8,8 @@ NaN for invalid pixels; region masks are uint8 arrays over a region.BaseGrid (fl
 iy * nx + ix; BaseGrid.reshape gives the (ny, nx) image). Bad input raises baseplan.InputError
 (a ValueError).
 
-Submodules mirror the C++ modules: robot, reach, ik, scene, grasp, region, plan, perception.
+Submodules mirror the C++ modules: robot, reach, ik, scene, grasp, region, plan, pipeline,
+perception.
 """
 
 from ._baseplan import (  # noqa: F401
@@ -22,7 +23,7 @@ from ._baseplan import (  # noqa: F401
     to_isometry,
     wrap_angle,
 )
-from . import grasp, ik, perception, plan, reach, region, robot, scene  # noqa: F401
+from . import grasp, ik, perception, pipeline, plan, reach, region, robot, scene  # noqa: F401
 
 __all__ = [
     "InputError",
@@ -37,6 +38,7 @@ __all__ = [
     "grasp",
     "ik",
     "perception",
+    "pipeline",
     "plan",
     "reach",
     "region",

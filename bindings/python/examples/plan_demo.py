@@ -69,19 +69,19 @@ def compute(args):
     elif args.ik == "neighbourhood":
         solver = ik.DbIkQuery(db, True)
     else:
-        solver = region.FilteredIk(ik.DbIkQuery(db, True), model, db.voxel_grid.xyz_resolution,
+        solver = ik.FilteredIk(ik.DbIkQuery(db, True), model, db.voxel_grid.xyz_resolution,
                                    db.voxel_grid.rpy_resolution)
     options = region.RegionOptions()
     options.grid_step = args.grid_step
     options.reach_radius = db.max_horizontal_reach
-    regions = region.compute_regions(sc, region.model_based_grasps(sc), solver, checker, options)
+    regions = region.compute_regions(sc, scene.model_based_grasps(sc), solver, checker, options)
     print(f"regions: {regions.status.name} in {regions.seconds:.2f} s "
           f"{regions.message}")
 
     targets = []
     for t in regions.trays:
         if t.tray in sc.target_tray_indices():
-            targets.append(plan.TrayTarget(t.tray, t.mask, t.yaw, list(t.target_objects)))
+            targets.append(plan.TrayMask(t.tray, t.mask, t.yaw, list(t.target_objects)))
     grid = regions.grid
     start, goal = np.array(sc.start[:2]), np.array(sc.goal[:2])
     # Floor map around everything, with the tables as obstacles (inflated by the base radius).

@@ -13,7 +13,6 @@
 #include "baseplan/plan/plan.h"
 #include "baseplan/plan/plan_writer.h"
 #include "baseplan/plan/route.h"
-#include "baseplan/plan/scenario_planning.h"
 #include "baseplan/plan/stop_selection.h"
 #include "baseplan/plan/update_schemes.h"
 
@@ -22,7 +21,7 @@ namespace baseplan::python {
 namespace {
 
 using namespace plan;
-using region::BaseGrid;
+using grid::BaseGrid;
 
 void bindCircles(py::module_& m) {
   py::class_<InscribedCircleOptions>(m, "InscribedCircleOptions", "Options of inscribed_circle.")
@@ -45,14 +44,19 @@ void bindCircles(py::module_& m) {
 }
 
 void bindIntersections(py::module_& m) {
-  py::class_<TrayRegion>(m, "TrayRegion", "One tray's base region for sequencing.")
+  py::class_<TrayMask>(m, "TrayMask",
+                       "One tray's base region as planning input: id, mask, and for the plan the "
+                       "base yaw facing the tray [rad] and the objects picked at its stop.")
       .def(py::init<>())
-      .def(py::init([](int id, region::RegionMask mask) {
-             return TrayRegion{id, std::move(mask)};
+      .def(py::init([](int id, grid::RegionMask mask, double yaw, std::vector<int> objects) {
+             return TrayMask{id, std::move(mask), yaw, std::move(objects)};
            }),
-           py::arg("tray_id"), py::arg("mask"))
-      .def_readwrite("tray_id", &TrayRegion::tray_id, "tray id")
-      .def_readwrite("mask", &TrayRegion::mask, "uint8 mask on the grid");
+           py::arg("tray_id"), py::arg("mask"), py::arg("yaw") = 0.0,
+           py::arg("objects") = std::vector<int>{})
+      .def_readwrite("tray_id", &TrayMask::tray_id, "tray id")
+      .def_readwrite("mask", &TrayMask::mask, "uint8 mask on the grid")
+      .def_readwrite("yaw", &TrayMask::yaw, "base yaw facing the tray, Map [rad]")
+      .def_readwrite("objects", &TrayMask::objects, "object indices picked at its stop");
   py::class_<Intersection>(m, "Intersection", "The AND of a subset of trays' regions.")
       .def_readonly("trays", &Intersection::trays, "tray ids, ascending")
       .def_readonly("tray_bits", &Intersection::tray_bits, "bit i: i-th input tray")
@@ -298,17 +302,7 @@ void bindSelection(py::module_& m) {
 }
 
 void bindPlanStage(py::module_& m) {
-  py::class_<TrayTarget>(m, "TrayTarget", "One target tray for plan_sequence.")
-      .def(py::init<>())
-      .def(py::init([](int id, region::RegionMask mask, double yaw, std::vector<int> objects) {
-             return TrayTarget{id, std::move(mask), yaw, std::move(objects)};
-           }),
-           py::arg("tray_id"), py::arg("mask"), py::arg("yaw") = 0.0,
-           py::arg("objects") = std::vector<int>{})
-      .def_readwrite("tray_id", &TrayTarget::tray_id, "tray id")
-      .def_readwrite("mask", &TrayTarget::mask, "uint8 mask on the grid")
-      .def_readwrite("yaw", &TrayTarget::yaw, "base yaw facing the tray, Map [rad]")
-      .def_readwrite("objects", &TrayTarget::objects, "object indices picked at this tray");
+
   py::class_<PlanOptions>(m, "PlanOptions",
                           "Options of plan_sequence: intersections (sigma [m]) and stop selection.")
       .def(py::init<>())
@@ -379,20 +373,20 @@ void bindPlanStage(py::module_& m) {
 }
 
 void bindSchemes(py::module_& m) {
-  py::class_<RegularTray>(m, "RegularTray", "A regularly filled tray: one mask per object.")
+  py::class_<TrayObjectMasks>(m, "TrayObjectMasks", "A regularly filled tray: one mask per object.")
       .def(py::init<>())
-      .def_readwrite("tray_id", &RegularTray::tray_id, "tray id")
-      .def_readwrite("yaw", &RegularTray::yaw, "[rad]")
-      .def_readwrite("object_masks", &RegularTray::object_masks, "list of uint8 masks")
-      .def_readwrite("pick_order", &RegularTray::pick_order, "object indices; empty: 0, 1, ...");
-  py::class_<RandomTray>(m, "RandomTray", "A randomly filled tray: masks per fill level.")
+      .def_readwrite("tray_id", &TrayObjectMasks::tray_id, "tray id")
+      .def_readwrite("yaw", &TrayObjectMasks::yaw, "[rad]")
+      .def_readwrite("object_masks", &TrayObjectMasks::object_masks, "list of uint8 masks")
+      .def_readwrite("pick_order", &TrayObjectMasks::pick_order, "object indices; empty: 0, 1, ...");
+  py::class_<TrayLevelMasks>(m, "TrayLevelMasks", "A randomly filled tray: masks per fill level.")
       .def(py::init<>())
-      .def_readwrite("tray_id", &RandomTray::tray_id, "tray id")
-      .def_readwrite("yaw", &RandomTray::yaw, "[rad]")
-      .def_readwrite("all_mask", &RandomTray::all_mask, "Rand/ALL mask")
-      .def_readwrite("fill_levels", &RandomTray::fill_levels, "fractions in (0, 1]")
-      .def_readwrite("level_masks", &RandomTray::level_masks, "one mask per fill level")
-      .def_readwrite("objects", &RandomTray::objects, "object indices per tray");
+      .def_readwrite("tray_id", &TrayLevelMasks::tray_id, "tray id")
+      .def_readwrite("yaw", &TrayLevelMasks::yaw, "[rad]")
+      .def_readwrite("all_mask", &TrayLevelMasks::all_mask, "Rand/ALL mask")
+      .def_readwrite("fill_levels", &TrayLevelMasks::fill_levels, "fractions in (0, 1]")
+      .def_readwrite("level_masks", &TrayLevelMasks::level_masks, "one mask per fill level")
+      .def_readwrite("objects", &TrayLevelMasks::objects, "object indices per tray");
   py::enum_<Scheme>(m, "Scheme", "Update schemes of paper section VI.")
       .value("REG_ALL", Scheme::kRegAll)
       .value("REG_UPDATE_R", Scheme::kRegUpdateR)
@@ -425,6 +419,10 @@ void bindSchemes(py::module_& m) {
                     "STATIC_COUNT: the static plan's stop count")
       .def("to_json", &schemeToJson, py::arg("indent") = 2,
            "Scheme JSON text (see plan_writer.h).");
+  m.def("parse_regular_scheme", &parseRegularScheme, py::arg("name"),
+        "'all', 'updateR' or 'updateT' (any case) as a Scheme.");
+  m.def("parse_update_stops", &parseUpdateStops, py::arg("name"),
+        "'fewest' or 'static' (any case) as UpdateStops.");
   m.def("run_regular_scheme", &runRegularScheme, py::arg("scheme"), py::arg("grid"),
         py::arg("trays"), py::arg("start_Map"), py::arg("goal_Map"), py::arg("distance"),
         py::arg("options") = PlanOptions{}, py::arg("update_stops") = UpdateStops::kFewest,
@@ -495,113 +493,13 @@ void bindWriters(py::module_& m) {
                      "image pixels per grid cell");
   m.def(
       "render_top_view_png",
-      [](const BaseGrid& g, const std::vector<TrayRegion>& t, const Plan& p,
+      [](const BaseGrid& g, const std::vector<TrayMask>& t, const Plan& p,
          const TopViewOptions& o) { return py::bytes(renderTopViewPng(g, t, p, o)); },
       py::arg("grid"), py::arg("trays"), py::arg("plan"), py::arg("options") = TopViewOptions{},
       "PNG bytes of the top view (regions, intersections, circles, route).");
   m.def("write_top_view_png", &writeTopViewPng, py::arg("path"), py::arg("grid"), py::arg("trays"),
         py::arg("plan"), py::arg("options") = TopViewOptions{},
         "Writes the top view PNG atomically.");
-}
-
-void bindScenarioPlanning(py::module_& m) {
-  py::enum_<RegionIk>(m, "RegionIk", "IK used by the region computation (compute_regions --ik).")
-      .value("QUERY", RegionIk::kQuery)
-      .value("QUERY_NEIGHBOURHOOD", RegionIk::kQueryNeighbourhood)
-      .value("QUERY_FILTERED", RegionIk::kQueryFiltered)
-      .value("QUERY_REFINED", RegionIk::kQueryRefined)
-      .value("KDL", RegionIk::kKdl);
-  py::class_<DatabaseOptions>(m, "DatabaseOptions",
-                              "Database file to load, or the coarse in-memory one to build.")
-      .def(py::init<>())
-      .def_readwrite("path", &DatabaseOptions::path, "file; empty: build in memory")
-      .def_readwrite("joint_step", &DatabaseOptions::joint_step, "[rad]")
-      .def_readwrite("xyz_resolution", &DatabaseOptions::xyz_resolution, "[m]")
-      .def_readwrite("rpy_resolution", &DatabaseOptions::rpy_resolution, "[rad]")
-      .def_readwrite("kdl_attempts", &DatabaseOptions::kdl_attempts, "KDL solves per grasp");
-  py::class_<PlanningResources>(m, "PlanningResources", "The scenario's robot model and database.")
-      .def_property_readonly(
-          "model",
-          [](const PlanningResources& r) {
-            return std::const_pointer_cast<robot::RobotModel>(r.model);
-          },
-          "the robot model")
-      .def_property_readonly(
-          "db",
-          [](const PlanningResources& r) {
-            return std::const_pointer_cast<reach::ReachabilityDb>(r.db);
-          },
-          "the reachability database");
-  m.def("load_planning_resources", &loadPlanningResources, py::arg("scenario"),
-        py::arg("options") = DatabaseOptions{},
-        "The scenario's robot (torso at its height) and database, loaded or built.");
-  py::class_<ScenarioRegionContext>(
-      m, "ScenarioRegionContext",
-      "Robot, database, collision scene and IK of a scenario: a complete region problem, as the "
-      "C++ apps build it.")
-      .def(py::init<const scene::Scenario&, const PlanningResources&, RegionIk, int>(),
-           py::arg("scenario"), py::arg("resources"), py::arg("ik") = RegionIk::kQuery,
-           py::arg("kdl_attempts") = 10)
-      .def("compute", &ScenarioRegionContext::compute, py::arg("options"),
-           py::call_guard<py::gil_scoped_release>(),
-           "compute_regions with reach_radius defaulted to the database's reach.")
-      .def("set_grasps", &ScenarioRegionContext::setGrasps, py::arg("grasps"),
-           "Replaces the model-based grasps (one GraspSet per global object index).");
-  py::class_<ScenarioFloorOptions>(m, "ScenarioFloorOptions", "Floor map of a scenario.")
-      .def(py::init<>())
-      .def_readwrite("map", &ScenarioFloorOptions::map, "FloorMapOptions")
-      .def_readwrite("octomap_min_z", &ScenarioFloorOptions::octomap_min_z, "[m]")
-      .def_readwrite("robot_height", &ScenarioFloorOptions::robot_height, "[m]")
-      .def_readwrite("margin", &ScenarioFloorOptions::margin, "[m]")
-      .def_readwrite("include_trays", &ScenarioFloorOptions::include_trays,
-                     "tray footprints are obstacles");
-  m.def("scenario_footprint", &scenarioFootprint, py::arg("scenario"),
-        py::arg("options") = ScenarioFloorOptions{}, "The scenario's obstacles on the floor.");
-  m.def("scenario_floor_map", &scenarioFloorMap, py::arg("scenario"), py::arg("grid"),
-        py::arg("options") = ScenarioFloorOptions{},
-        "FloorMap covering grid, start, goal and obstacles (inflated by the base radius).");
-  m.def("scenario_start", &scenarioStart, py::arg("scenario"), py::arg("grid"),
-        "Start (x, y) in Map [m] (default: the grid's (x_min, y_min) corner).");
-  m.def("scenario_goal", &scenarioGoal, py::arg("scenario"), py::arg("grid"),
-        "Goal (x, y) in Map [m] (default: the grid's (x_min, y_max) corner).");
-  m.def(
-      "regular_trays",
-      [](const scene::Scenario& s, const region::RegionSet& r) {
-        std::vector<std::vector<int>> idx;
-        auto t = regularTrays(s, r, &idx);
-        return std::make_pair(t, idx);
-      },
-      py::arg("scenario"), py::arg("regions"),
-      "(RegularTray list with tray_id = Scenario.trays index, object_index per tray).");
-  m.def("regular_scheme_from_string", &regularSchemeFromString, py::arg("name"),
-        "'all', 'updateR' or 'updateT' as a Scheme.");
-  py::class_<ScenarioPlanOptions>(m, "ScenarioPlanOptions", "Options of plan_scenario.")
-      .def(py::init<>())
-      .def_readwrite("scheme", &ScenarioPlanOptions::scheme, "regular schemes only")
-      .def_readwrite("update_stops", &ScenarioPlanOptions::update_stops, "UpdateStops")
-      .def_readwrite("sigma", &ScenarioPlanOptions::sigma, "[m]; < 0: the scenario's")
-      .def_readwrite("plan", &ScenarioPlanOptions::plan, "PlanOptions")
-      .def_readwrite("floor", &ScenarioPlanOptions::floor, "ScenarioFloorOptions")
-      .def_readwrite("straight_line", &ScenarioPlanOptions::straight_line,
-                     "straight-line distances instead of the floor map");
-  py::class_<ScenarioPlan>(m, "ScenarioPlan", "A scheme planned on a scenario's regions.")
-      .def_readonly("scheme", &ScenarioPlan::scheme, "SchemeResult")
-      .def_readonly("trays", &ScenarioPlan::trays, "RegularTray list as planned")
-      .def_readonly("object_index", &ScenarioPlan::object_index,
-                    "mask j of trays[t] is Tray.objects[object_index[t][j]]")
-      .def_readonly("floor", &ScenarioPlan::floor, "FloorMap or None")
-      .def_readonly("start", &ScenarioPlan::start, "Map [m]")
-      .def_readonly("goal", &ScenarioPlan::goal, "Map [m]")
-      .def_readonly("sigma", &ScenarioPlan::sigma, "[m]")
-      .def_readonly("floor_s", &ScenarioPlan::floor_s, "floor map time [s]");
-  m.def("plan_scenario", &planScenario, py::arg("scenario"), py::arg("regions"),
-        py::arg("options") = ScenarioPlanOptions{}, py::call_guard<py::gil_scoped_release>(),
-        "Plans the scheme on computed regions (the app plan_scenario's planning step).");
-  m.def("with_scenario_object_indices", &withScenarioObjectIndices, py::arg("plan"),
-        py::arg("trays"), py::arg("object_index"),
-        "The plan with stop objects as Tray.objects indices.");
-  m.def("plan_tray_regions", &planTrayRegions, py::arg("regions"),
-        "TrayRegion list (id = Scenario.trays index) of the computed trays.");
 }
 
 }  // namespace
@@ -615,7 +513,6 @@ void bindPlan(py::module_& m) {
   bindSchemes(m);
   bindExecution(m);
   bindWriters(m);
-  bindScenarioPlanning(m);
 }
 
 }  // namespace baseplan::python

@@ -4,11 +4,13 @@
 
 #include <memory>
 
-#include "baseplan/ik/arm_chain.h"
-#include "baseplan/ik/ik_refine.h"
+#include "baseplan/robot/arm_chain.h"
+#include "baseplan/ik/ceres_refine.h"
 #include "baseplan/ik/ik_solver.h"
+#include "baseplan/ik/filtered_ik.h"
 #include "baseplan/ik/kdl_ik_solver.h"
-#include "baseplan/reach/db_ik_query.h"
+#include "baseplan/ik/prefiltered_ik.h"
+#include "baseplan/ik/db_ik_query.h"
 #include "baseplan/reach/joint_grid.h"
 #include "baseplan/reach/reachability_db.h"
 #include "baseplan/reach/voxel_grid.h"
@@ -345,7 +347,7 @@ void bindReach(py::module_& m) {
       .def("voxel_keys", &ReachabilityDb::voxelKeys, "Sorted keys of the non-empty voxels.");
 }
 
-void bindIk(py::module_& m) {
+void bindIk(py::module_& m, py::module_& robot_module) {
   py::class_<ik::IkSolver, std::shared_ptr<ik::IkSolver>>(
       m, "IkSolver", "Candidate arm configurations for a tip pose (base_link).")
       .def(
@@ -362,10 +364,26 @@ void bindIk(py::module_& m) {
       .def_property_readonly("name", &ik::IkSolver::name, "name");
   m.attr("NO_CONFIG_ID") = ik::kNoConfigId;
 
-  py::class_<reach::DbIkQuery, ik::IkSolver, std::shared_ptr<reach::DbIkQuery>>(
+  py::class_<ik::DbIkQuery, ik::IkSolver, std::shared_ptr<ik::DbIkQuery>>(
       m, "DbIkQuery", "The paper's IK query: the configurations in the pose's database voxel.")
-      .def(py::init([](DbPtr db, bool nb) { return std::make_shared<reach::DbIkQuery>(db, nb); }),
+      .def(py::init([](DbPtr db, bool nb) { return std::make_shared<ik::DbIkQuery>(db, nb); }),
            py::arg("db"), py::arg("neighbourhood") = false);
+
+  py::class_<ik::FilteredIk, ik::IkSolver, std::shared_ptr<ik::FilteredIk>>(
+      m, "FilteredIk",
+      "Candidates of `inner` whose tip pose lies within position_tolerance [m] and "
+      "rotation_tolerance [rad] of the target (with DbIkQuery(db, True): a voxel-free query).")
+      .def(py::init([](std::shared_ptr<ik::IkSolver> inner, ModelPtr model, double p, double r) {
+             return std::make_shared<ik::FilteredIk>(inner, model, p, r);
+           }),
+           py::arg("inner"), py::arg("model"), py::arg("position_tolerance"),
+           py::arg("rotation_tolerance"));
+  py::class_<ik::PrefilteredIk, ik::IkSolver, std::shared_ptr<ik::PrefilteredIk>>(
+      m, "PrefilteredIk", "Candidates of `solver` where `prefilter` may have candidates.")
+      .def(py::init([](std::shared_ptr<ik::IkSolver> s, std::shared_ptr<ik::IkSolver> f) {
+             return std::make_shared<ik::PrefilteredIk>(s, f);
+           }),
+           py::arg("solver"), py::arg("prefilter"));
 
   py::class_<ik::KdlIkOptions>(m, "KdlIkOptions", "Options of the KDL LMA baseline solver.")
       .def(py::init<>())
@@ -394,15 +412,15 @@ void bindIk(py::module_& m) {
            "Tip pose (4x4, base_link) computed by KDL's FK on this solver's chain.")
       .def_property_readonly("options", &ik::KdlIkSolver::options, "the options used");
 
-  py::class_<ik::ArmChain>(m, "ArmChain", "The arm as a serial chain with fixed offsets.")
+  py::class_<robot::ArmChain>(robot_module, "ArmChain", "The arm as a serial chain with fixed offsets.")
       .def(py::init<const RobotModel&>(), py::arg("model"))
-      .def_property_readonly("dof", &ik::ArmChain::dof, "number of arm joints")
+      .def_property_readonly("dof", &robot::ArmChain::dof, "number of arm joints")
       .def(
-          "tip_pose", [](const ik::ArmChain& c, const Eigen::VectorXd& q) { return c.tipPose(q); },
+          "tip_pose", [](const robot::ArmChain& c, const Eigen::VectorXd& q) { return c.tipPose(q); },
           py::arg("q"), "4x4 tip pose in base_link for arm values q [rad].")
       .def(
           "tip_pose_and_jacobian",
-          [](const ik::ArmChain& c, const Eigen::VectorXd& q) {
+          [](const robot::ArmChain& c, const Eigen::VectorXd& q) {
             Eigen::Isometry3d X;
             Eigen::Matrix<double, 6, Eigen::Dynamic> J;
             c.tipPoseAndJacobian(q, X, J);
@@ -457,7 +475,7 @@ void bindIk(py::module_& m) {
 void bindRobot(py::module_& robot, py::module_& reach, py::module_& ik) {
   bindRobotModule(robot);
   bindReach(reach);
-  bindIk(ik);
+  bindIk(ik, robot);
 }
 
 }  // namespace baseplan::python

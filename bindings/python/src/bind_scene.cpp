@@ -7,9 +7,9 @@
 #include "baseplan/grasp/cuboid_grasps.h"
 #include "baseplan/grasp/grasp_set.h"
 #include "baseplan/ik/ik_solver.h"
-#include "baseplan/region/base_grid.h"
-#include "baseplan/region/configuration_checker.h"
-#include "baseplan/region/filtered_ik.h"
+#include "baseplan/grid/base_grid.h"
+#include "baseplan/validity/configuration_checker.h"
+#include "baseplan/pipeline/scenario_regions.h"
 #include "baseplan/region/region_builder.h"
 #include "baseplan/region/region_io.h"
 #include "baseplan/scene/allowed_collisions.h"
@@ -116,6 +116,8 @@ void bindSceneModule(py::module_& m) {
            "Indices of target_trays (all when empty).")
       .def("validate", &Scenario::validate, "Empty string when consistent.");
 
+  m.def("model_based_grasps", &modelBasedGrasps, py::arg("scenario"),
+        "cuboid_grasps(scenario.grasps) for every object, indexed by global object index.");
   m.def("load_scenario", &loadScenario, py::arg("path"),
         "Reads and validates a scenario YAML file. Raises InputError naming file and field.");
   m.def("load_scenario_from_string", &loadScenarioFromString, py::arg("yaml"), py::arg("base_dir"),
@@ -166,9 +168,9 @@ void bindSceneModule(py::module_& m) {
                      "also check self collision")
       .def("validate", &CollisionOptions::validate, "Empty string when valid, else what is wrong.");
 
-  py::class_<region::ConfigurationChecker, std::shared_ptr<region::ConfigurationChecker>>(
+  py::class_<validity::ConfigurationChecker, std::shared_ptr<validity::ConfigurationChecker>>(
       m, "ConfigurationChecker", "Collision validity of robot configurations (abstract).");
-  py::class_<CollisionScene, region::ConfigurationChecker, std::shared_ptr<CollisionScene>>(
+  py::class_<CollisionScene, validity::ConfigurationChecker, std::shared_ptr<CollisionScene>>(
       m, "CollisionScene",
       "FCL collision checking of the robot against a Scenario (trays, tables, obstacles, objects, "
       "OctoMap) and itself. X_MapBase: base_link in Map (4x4); q: arm values [rad].")
@@ -190,7 +192,7 @@ void bindSceneModule(py::module_& m) {
           [](const CollisionScene& c, const Eigen::Isometry3d& X, const Eigen::VectorXd& q,
              int target_object, double opening_width) {
             auto s = c.makeScratch();
-            region::GraspContext g{target_object, opening_width};
+            validity::GraspContext g{target_object, opening_width};
             return c.isArmCollisionFree(X, q, ik::kNoConfigId, g, *s);
           },
           py::arg("X_MapBase"), py::arg("q"), py::arg("target_object") = -1,
@@ -374,53 +376,68 @@ void bindRegion(py::module_& m) {
           py::arg("tray_id"), py::arg("object_id"), "An object's region as a (ny, nx) image.")
       .def("area", &RegionSet::area, py::arg("mask"), "Area of a mask [m^2].");
 
-  py::class_<FilteredIk, ik::IkSolver, std::shared_ptr<FilteredIk>>(
-      m, "FilteredIk",
-      "Candidates of `inner` whose tip pose lies within position_tolerance [m] and "
-      "rotation_tolerance [rad] of the target (with DbIkQuery(db, True): a voxel-free query).")
-      .def(py::init([](const ik::IkSolver& inner, ModelPtr model, double p, double r) {
-             return std::make_shared<FilteredIk>(inner, model, p, r);
-           }),
-           py::arg("inner"), py::arg("model"), py::arg("position_tolerance"),
-           py::arg("rotation_tolerance"), py::keep_alive<1, 2>());
-  py::class_<PrefilteredIk, ik::IkSolver, std::shared_ptr<PrefilteredIk>>(
-      m, "PrefilteredIk", "Candidates of `solver` where `prefilter` may have candidates.")
-      .def(py::init([](const ik::IkSolver& s, const ik::IkSolver& f) {
-             return std::make_shared<PrefilteredIk>(s, f);
-           }),
-           py::arg("solver"), py::arg("prefilter"), py::keep_alive<1, 2>(), py::keep_alive<1, 3>());
-
   m.def("encode_rle", &encodeRle, py::arg("mask"),
         "Run lengths of a mask (alternating 0s and 1s, starting with 0s), as regions.json.");
   m.def("decode_rle", &decodeRle, py::arg("runs"), py::arg("size"),
         "Flat uint8 mask of `size` cells from run lengths.");
-  m.def("regions_json", &regionsJson, py::arg("regions"), py::arg("scenario"),
-        "regions.json text (see region_io.h).");
-  m.def("write_regions_json", &writeRegionsJson, py::arg("path"), py::arg("regions"),
-        py::arg("scenario"), "Writes regions.json.");
+  m.def(
+      "regions_json",
+      [](const RegionSet& r, const scene::Scenario& s) { return regionsJson(r, s.name); },
+      py::arg("regions"), py::arg("scenario"), "regions.json text (see region_io.h).");
+  m.def(
+      "write_regions_json",
+      [](const std::string& path, const RegionSet& r, const scene::Scenario& s) {
+        writeRegionsJson(path, r, s.name);
+      },
+      py::arg("path"), py::arg("regions"), py::arg("scenario"), "Writes regions.json.");
   py::class_<RegionImageOptions>(m, "RegionImageOptions", "Options of write_regions_png.")
       .def(py::init<>())
       .def_readwrite("pixels_per_cell", &RegionImageOptions::pixels_per_cell,
                      "image pixels per grid cell")
       .def_readwrite("object_tray", &RegionImageOptions::object_tray, "-1: all trays' regions");
-  m.def("write_regions_png", &writeRegionsPng, py::arg("path"), py::arg("regions"),
-        py::arg("scenario"), py::arg("options") = RegionImageOptions{},
-        "PNG top view of the regions (Map x right, y up).");
+  m.def(
+      "write_regions_png",
+      [](const std::string& path, const RegionSet& r, const scene::Scenario& s,
+         const RegionImageOptions& o) {
+        writeRegionsPng(path, r, pipeline::trayTasks(s, scene::modelBasedGrasps(s)), o);
+      },
+      py::arg("path"), py::arg("regions"), py::arg("scenario"),
+      py::arg("options") = RegionImageOptions{},
+      "PNG top view of the regions (Map x right, y up), tray outlines from the scenario.");
 
-  m.def("model_based_grasps", &modelBasedGrasps, py::arg("scenario"),
-        "cuboid_grasps(scenario.grasps) for every object, indexed by global object index.");
-  m.def("make_base_grid", &makeBaseGrid, py::arg("scenario"), py::arg("options"),
-        "The BaseGrid covering the sampling areas of options.trays.");
+  py::class_<ObjectTask>(m, "ObjectTask", "One object of a tray: pose, grasps, checker index.")
+      .def(py::init<>())
+      .def_readwrite("id", &ObjectTask::id, "object id")
+      .def_readwrite("X_TrayObject", &ObjectTask::X_TrayObject, "4x4 pose in the tray frame")
+      .def_readwrite("global_index", &ObjectTask::global_index,
+                     "the checker's object number (left out while grasped); -1: none")
+      .def_readwrite("grasps", &ObjectTask::grasps, "GraspSet (X_ObjectGrasp)");
+  py::class_<TrayTask>(m, "TrayTask",
+                       "One tray as the region computation sees it (plain data, Map frame).")
+      .def(py::init<>())
+      .def_readwrite("id", &TrayTask::id, "tray id")
+      .def_readwrite("X_MapTray", &TrayTask::X_MapTray, "4x4 pose in Map")
+      .def_readwrite("footprint", &TrayTask::footprint, "outer length, width [m]")
+      .def_readwrite("base_yaw", &TrayTask::base_yaw, "base yaw at this tray, Map [rad]")
+      .def_readwrite("objects", &TrayTask::objects, "ObjectTask list")
+      .def_readwrite("target_objects", &TrayTask::target_objects, "indices into objects")
+      .def("validate", &TrayTask::validate, "Empty string when valid, else what is wrong.");
+  m.def(
+      "make_base_grid",
+      [](const scene::Scenario& s, const RegionOptions& o) {
+        return makeBaseGrid(pipeline::trayTasks(s, scene::modelBasedGrasps(s)), o);
+      },
+      py::arg("scenario"), py::arg("options"),
+      "The BaseGrid covering the sampling areas of options.trays.");
   m.def(
       "compute_regions",
-      [](const scene::Scenario& s, std::vector<grasp::GraspSet> grasps,
-         const ik::IkSolver& ik_solver, const ConfigurationChecker& checker,
-         const RegionOptions& o) {
+      [](const scene::Scenario& s, const std::vector<grasp::GraspSet>& grasps,
+         std::shared_ptr<ik::IkSolver> ik_solver,
+         std::shared_ptr<validity::ConfigurationChecker> checker, const RegionOptions& o) {
         RegionProblem p;
-        p.scenario = &s;
-        p.grasps = std::move(grasps);
-        p.ik = &ik_solver;
-        p.checker = &checker;
+        p.trays = pipeline::trayTasks(s, grasps);
+        p.ik = std::move(ik_solver);
+        p.checker = std::move(checker);
         return computeRegions(p, o);
       },
       py::arg("scenario"), py::arg("grasps"), py::arg("ik"), py::arg("checker"), py::arg("options"),
@@ -436,19 +453,19 @@ void bindRegion(py::module_& m) {
       .def_readonly("X_BaseGrasp", &GraspWitness::X_BaseGrasp, "4x4 grasp in base_link");
   m.def(
       "object_graspable_at",
-      [](const scene::Scenario& s, std::vector<grasp::GraspSet> grasps,
-         const ik::IkSolver& ik_solver, const ConfigurationChecker& checker,
-         const Eigen::Isometry3d& X, int tray, int object) -> py::object {
+      [](const scene::Scenario& s, const std::vector<grasp::GraspSet>& grasps,
+         std::shared_ptr<ik::IkSolver> ik_solver,
+         std::shared_ptr<validity::ConfigurationChecker> checker, const Eigen::Isometry3d& X,
+         int tray, int object) -> py::object {
         RegionProblem p;
-        p.scenario = &s;
-        p.grasps = std::move(grasps);
-        p.ik = &ik_solver;
-        p.checker = &checker;
+        p.trays = pipeline::trayTasks(s, grasps);
+        p.ik = std::move(ik_solver);
+        p.checker = checker;
         GraspWitness w;
         bool ok;
         {
           py::gil_scoped_release release;
-          auto scratch = checker.makeScratch();
+          auto scratch = checker->makeScratch();
           ok = objectGraspableAt(p, X, tray, object, *scratch, &w);
         }
         if (!ok) return py::none();

@@ -5,7 +5,7 @@
 // Conversions (every binding source includes this header first, so all see the same casters):
 //  - Eigen::Isometry3d <-> float64 (4, 4) array (a copy). Input must have last row (0, 0, 0, 1) and
 //    an orthonormal rotation block (1e-6); otherwise baseplan.InputError.
-//  - region::RegionMask <-> uint8 array: input of any shape, C order (a (ny, nx) image of a
+//  - grid::RegionMask <-> uint8 array: input of any shape, C order (a (ny, nx) image of a
 //    BaseGrid maps to cell iy * nx + ix), nonzero = member; output a flat (nx * ny,) uint8 array
 //    (reshape with BaseGrid.reshape or mask.reshape(grid.ny, grid.nx)).
 //  - other Eigen types via pybind11/eigen.h, containers via pybind11/stl.h.
@@ -23,7 +23,7 @@
 #include <vector>
 
 #include "baseplan/common/error.h"
-#include "baseplan/region/base_grid.h"
+#include "baseplan/grid/base_grid.h"
 
 namespace pybind11::detail {
 
@@ -62,9 +62,9 @@ struct type_caster<Eigen::Isometry3d> {
 };
 
 template <>
-struct type_caster<baseplan::region::RegionMask> {
+struct type_caster<baseplan::grid::RegionMask> {
  public:
-  PYBIND11_TYPE_CASTER(baseplan::region::RegionMask, const_name("numpy.ndarray[numpy.uint8]"));
+  PYBIND11_TYPE_CASTER(baseplan::grid::RegionMask, const_name("numpy.ndarray[numpy.uint8]"));
 
   bool load(handle src, bool convert) {
     if (!isinstance<array>(src) && !convert) return false;
@@ -78,7 +78,7 @@ struct type_caster<baseplan::region::RegionMask> {
     return true;
   }
 
-  static handle cast(const baseplan::region::RegionMask& m, return_value_policy, handle) {
+  static handle cast(const baseplan::grid::RegionMask& m, return_value_policy, handle) {
     array_t<std::uint8_t> a(static_cast<ssize_t>(m.cells.size()));
     if (!m.cells.empty()) std::copy(m.cells.begin(), m.cells.end(), a.mutable_data());
     return a.release();
@@ -92,7 +92,7 @@ namespace baseplan::python {
 namespace py = pybind11;
 
 /// A flat mask as a (ny, nx) uint8 array of `grid` (a copy). Throws InputError on a size mismatch.
-py::array_t<std::uint8_t> maskImage(const region::BaseGrid& grid, const region::RegionMask& mask);
+py::array_t<std::uint8_t> maskImage(const grid::BaseGrid& grid, const grid::RegionMask& mask);
 
 /// Points as an (N, D) float64 array.
 template <int D>
@@ -121,6 +121,7 @@ std::vector<Eigen::Matrix<double, D, 1>> arrayPoints(const py::handle& src) {
 void bindRobot(py::module_& robot, py::module_& reach, py::module_& ik);
 void bindScene(py::module_& scene, py::module_& grasp, py::module_& region);
 void bindPlan(py::module_& plan);
+void bindPipeline(py::module_& pipeline);
 void bindPerception(py::module_& perception);
 
 }  // namespace baseplan::python

@@ -9,7 +9,7 @@
 
 namespace baseplan::python {
 
-py::array_t<std::uint8_t> maskImage(const region::BaseGrid& grid, const region::RegionMask& mask) {
+py::array_t<std::uint8_t> maskImage(const grid::BaseGrid& grid, const grid::RegionMask& mask) {
   if (mask.size() != grid.size())
     throw InputError::field("<python>", "mask",
                             std::to_string(grid.size()) + " cells (grid " +
@@ -63,15 +63,21 @@ PYBIND11_MODULE(_baseplan, m) {
   m.def("rotation_distance", &bp::rotationDistance, py::arg("A"), py::arg("B"),
         "Angle of the relative rotation A^T B of two 3x3 rotations [rad], in [0, pi].");
 
-  auto robot = m.def_submodule("robot", "Robot model (URDF), forward kinematics, tip Jacobian.");
+  auto robot = m.def_submodule(
+      "robot", "Robot model (URDF), the flattened arm chain, forward kinematics, tip Jacobian.");
   auto reach = m.def_submodule(
       "reach", "Reachability database: joint grid, 6D voxels, build/save/load/query.");
-  auto ik = m.def_submodule("ik", "IK: arm chain, Ceres refinement, KDL baseline solver.");
+  auto ik = m.def_submodule(
+      "ik", "IK: the database query, decorators, DLS and Ceres refinement, KDL baseline solver.");
   auto scene = m.def_submodule("scene", "Scenarios (YAML), collision scene (FCL).");
   auto grasp = m.def_submodule("grasp", "Grasps (gripper poses in object frames), cuboid grasps.");
   auto region = m.def_submodule("region", "Base grid, region masks, base-region computation.");
   auto plan = m.def_submodule(
       "plan", "Intersections, inscribed circles, stop selection, routes, schemes, writers.");
+  auto pipeline = m.def_submodule(
+      "pipeline",
+      "From a scenario to a plan: planning resources (robot + database), the region IK, scenario "
+      "regions, the floor map, scheme planning.");
   auto perception = m.def_submodule(
       "perception",
       "Depth images (float32 HxW arrays [m], NaN invalid), rendering, cuboid fitting, "
@@ -79,5 +85,6 @@ PYBIND11_MODULE(_baseplan, m) {
   bindRobot(robot, reach, ik);
   bindScene(scene, grasp, region);
   bindPlan(plan);
+  bindPipeline(pipeline);
   bindPerception(perception);
 }

@@ -1,3 +1,3 @@
-target_sources(baseplan_core PRIVATE
-  cuboid_grasps.cpp
-)
+baseplan_add_module(grasp
+  SOURCES cuboid_grasps.cpp
+  PUBLIC baseplan::common)

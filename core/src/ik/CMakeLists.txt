@@ -1,6 +1,5 @@
-target_sources(baseplan_core PRIVATE
-  arm_chain.cpp
-  dls_ik.cpp
-  ik_refine.cpp
-  kdl_ik_solver.cpp
-)
+baseplan_add_module(ik
+  SOURCES ceres_refine.cpp db_ik_query.cpp dls_ik.cpp filtered_ik.cpp kdl_ik_solver.cpp refined_ik.cpp
+  PUBLIC baseplan::reach baseplan::robot
+  PRIVATE Ceres::ceres ${orocos_kdl_LIBRARIES})
+target_include_directories(baseplan_ik SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})

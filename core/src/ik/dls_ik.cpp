@@ -13,7 +13,7 @@ namespace {
 using Residual = Eigen::Matrix<double, 6, 1>;
 using Jacobian = Eigen::Matrix<double, 6, Eigen::Dynamic>;
 
-void project(const ArmChain& chain, Eigen::VectorXd& q) {
+void project(const robot::ArmChain& chain, Eigen::VectorXd& q) {
   for (int i = 0; i < chain.dof(); ++i) {
     const auto& j = chain.joints()[i];
     q[i] = j.continuous ? wrapAngle(q[i]) : std::clamp(q[i], j.lower, j.upper);
@@ -50,7 +50,7 @@ std::string DlsOptions::validate() const {
   return {};
 }
 
-RefineResult solveDls(const ArmChain& chain, const Eigen::Isometry3d& X_RootTarget,
+RefineResult solveDls(const robot::ArmChain& chain, const Eigen::Isometry3d& X_RootTarget,
                       const Eigen::VectorXd& q_seed, const DlsOptions& options) {
   if (const std::string e = options.validate(); !e.empty())
     throw InputError::field("solveDls", "options", "valid DlsOptions", e);

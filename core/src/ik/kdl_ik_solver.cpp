@@ -11,8 +11,8 @@
 
 #include "baseplan/common/error.h"
 #include "baseplan/common/pose.h"
-#include "baseplan/ik/arm_chain.h"
-#include "baseplan/ik/ik_refine.h"
+#include "baseplan/robot/arm_chain.h"
+#include "baseplan/ik/ceres_refine.h"
 
 namespace baseplan::ik {
 namespace {
@@ -35,7 +35,7 @@ Eigen::Isometry3d fromKdl(const KDL::Frame& F) {
 
 // Root offset as a fixed segment, then per arm joint a segment whose joint sits at the segment
 // start and whose tip frame is the fixed offset to the next joint (or to the tip link).
-KDL::Chain buildChain(const ArmChain& arm) {
+KDL::Chain buildChain(const robot::ArmChain& arm) {
   KDL::Chain chain;
   const int n = arm.dof();
   chain.addSegment(KDL::Segment("root_offset", KDL::Joint(KDL::Joint::None),
@@ -75,7 +75,7 @@ std::uint64_t poseHash(const Eigen::Isometry3d& X, std::uint64_t seed) {
 
 struct KdlIkSolver::Impl {
   explicit Impl(const robot::RobotModel& model) : arm(model), chain(buildChain(arm)) {}
-  ArmChain arm;
+  robot::ArmChain arm;
   KDL::Chain chain;
 };
 
@@ -124,7 +124,7 @@ Eigen::Isometry3d KdlIkSolver::kdlTipPose(const Eigen::VectorXd& q) const {
 bool KdlIkSolver::forEachCandidate(
     const Eigen::Isometry3d& X_RootTip,
     const std::function<bool(const Eigen::VectorXd& q, std::uint32_t id)>& visit) const {
-  const ArmChain& arm = impl_->arm;
+  const robot::ArmChain& arm = impl_->arm;
   const int n = arm.dof();
   if (!X_RootTip.matrix().allFinite()) return false;
   const double w = options_.orientation_weight;

@@ -1,3 +1,4 @@
-target_sources(baseplan_core PRIVATE
-  session_loader.cpp
-)
+baseplan_add_module(io
+  SOURCES session_loader.cpp
+  PUBLIC baseplan::scene
+  PRIVATE yaml-cpp)

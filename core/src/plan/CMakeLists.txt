@@ -1,14 +1,6 @@
-target_sources(baseplan_core PRIVATE
-  distance.cpp
-  execution_check.cpp
-  floor_map.cpp
-  inscribed_circle.cpp
-  intersections.cpp
-  plan.cpp
-  plan_writer.cpp
-  route.cpp
-  scenario_planning.cpp
-  spacing_sweep.cpp
-  stop_selection.cpp
-  update_schemes.cpp
-)
+baseplan_add_module(plan
+  SOURCES distance.cpp execution_check.cpp floor_map.cpp inscribed_circle.cpp intersections.cpp
+          mask_spacing_sweep.cpp plan.cpp plan_writer.cpp route.cpp stop_selection.cpp
+          update_schemes.cpp
+  PUBLIC baseplan::grid
+  PRIVATE nlohmann_json::nlohmann_json ${OpenCV_LIBS})

@@ -10,7 +10,7 @@ namespace baseplan::plan {
 
 namespace {
 
-void checkMask(const region::BaseGrid& grid, const region::RegionMask& mask, const char* what) {
+void checkMask(const grid::BaseGrid& grid, const grid::RegionMask& mask, const char* what) {
   const std::string err = grid.validate();
   if (!err.empty()) throw InputError::field(what, "grid", "a valid BaseGrid", err);
   if (mask.size() != grid.size())
@@ -21,7 +21,7 @@ void checkMask(const region::BaseGrid& grid, const region::RegionMask& mask, con
 
 }  // namespace
 
-int nearestMemberCell(const region::BaseGrid& grid, const region::RegionMask& mask,
+int nearestMemberCell(const grid::BaseGrid& grid, const grid::RegionMask& mask,
                       const Eigen::Vector2d& p_Map) {
   checkMask(grid, mask, "nearestMemberCell");
   int best = -1;
@@ -37,7 +37,7 @@ int nearestMemberCell(const region::BaseGrid& grid, const region::RegionMask& ma
   return best;
 }
 
-CellBox boundingBox(const region::BaseGrid& grid, const region::RegionMask& mask) {
+CellBox boundingBox(const grid::BaseGrid& grid, const grid::RegionMask& mask) {
   checkMask(grid, mask, "boundingBox");
   CellBox b{grid.nx, -1, grid.ny, -1};
   for (int iy = 0; iy < grid.ny; ++iy) {
@@ -53,13 +53,13 @@ CellBox boundingBox(const region::BaseGrid& grid, const region::RegionMask& mask
   return b;
 }
 
-InscribedCircle inscribedCircle(const region::BaseGrid& grid, const region::RegionMask& mask,
+InscribedCircle inscribedCircle(const grid::BaseGrid& grid, const grid::RegionMask& mask,
                                 const InscribedCircleOptions& options) {
   checkMask(grid, mask, "inscribedCircle");
   return inscribedCircleInBox(grid, mask, CellBox{0, grid.nx - 1, 0, grid.ny - 1}, options);
 }
 
-InscribedCircle inscribedCircleInBox(const region::BaseGrid& grid, const region::RegionMask& mask,
+InscribedCircle inscribedCircleInBox(const grid::BaseGrid& grid, const grid::RegionMask& mask,
                                      const CellBox& box, const InscribedCircleOptions& options) {
   checkMask(grid, mask, "inscribedCircleInBox");
   InscribedCircle out;

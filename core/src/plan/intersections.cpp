@@ -24,8 +24,8 @@ std::vector<int> IntersectionResult::robustIndices() const {
   return out;
 }
 
-IntersectionResult enumerateIntersections(const region::BaseGrid& grid,
-                                          const std::vector<TrayRegion>& trays,
+IntersectionResult enumerateIntersections(const grid::BaseGrid& grid,
+                                          const std::vector<TrayMask>& trays,
                                           const IntersectionOptions& options) {
   const std::string err = options.validate();
   if (!err.empty()) throw InputError("enumerateIntersections: options." + err);
@@ -50,7 +50,7 @@ IntersectionResult enumerateIntersections(const region::BaseGrid& grid,
 
   const auto t_begin = std::chrono::steady_clock::now();
   IntersectionResult result;
-  auto make = [&](std::vector<int> members, std::uint64_t bits, region::RegionMask mask,
+  auto make = [&](std::vector<int> members, std::uint64_t bits, grid::RegionMask mask,
                   const CellBox& box) {
     Intersection x;
     for (int m : members) x.trays.push_back(trays[m].tray_id);
@@ -125,8 +125,8 @@ IntersectionResult enumerateIntersections(const region::BaseGrid& grid,
           ++result.empty;
           continue;
         }
-        region::RegionMask mask(grid.size());
-        const region::RegionMask& mt = trays[mb.back()].mask;
+        grid::RegionMask mask(grid.size());
+        const grid::RegionMask& mt = trays[mb.back()].mask;
         for (int iy = box.y0; iy <= box.y1; ++iy)
           for (int ix = box.x0; ix <= box.x1; ++ix) {
             const int c = iy * grid.nx + ix;

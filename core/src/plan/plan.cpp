@@ -55,7 +55,7 @@ const char* toString(TrayStatus::Status s) {
   return "?";
 }
 
-Plan planSequence(const region::BaseGrid& grid, const std::vector<TrayTarget>& trays,
+Plan planSequence(const grid::BaseGrid& grid, const std::vector<TrayMask>& trays,
                   const Eigen::Vector2d& start_Map, const Eigen::Vector2d& goal_Map,
                   const DistanceModel& distance, const PlanOptions& options) {
   const std::string err = options.validate();
@@ -71,13 +71,9 @@ Plan planSequence(const region::BaseGrid& grid, const std::vector<TrayTarget>& t
   plan.start = start_Map;
   plan.goal = goal_Map;
 
-  std::vector<TrayRegion> regions;
   std::map<int, int> index_of;  // tray id -> input index
-  for (size_t i = 0; i < trays.size(); ++i) {
-    regions.push_back({trays[i].tray_id, trays[i].mask});
-    index_of[trays[i].tray_id] = static_cast<int>(i);
-  }
-  plan.intersections = enumerateIntersections(grid, regions, options.intersections);
+  for (size_t i = 0; i < trays.size(); ++i) index_of[trays[i].tray_id] = static_cast<int>(i);
+  plan.intersections = enumerateIntersections(grid, trays, options.intersections);
   plan.timings.explore_s = plan.intersections.explore_s;
   plan.timings.robust_s = plan.intersections.circles_s;
 

@@ -10,6 +10,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "baseplan/common/atomic_file.h"
 #include "baseplan/common/error.h"
 
 namespace baseplan::plan {
@@ -93,26 +94,6 @@ std::string schemeToJson(const SchemeResult& scheme, int indent) {
   return j.dump(indent);
 }
 
-void writeFileAtomic(const std::string& path, const std::string& bytes) {
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    if (!f) throw InputError::field(path, "file", "a writable path", "cannot open " + tmp);
-    f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    f.flush();
-    if (!f) {
-      std::remove(tmp.c_str());
-      throw InputError::field(path, "file", "a writable path", "write to " + tmp + " failed");
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::remove(tmp.c_str());
-    throw InputError::field(path, "file", "a writable path", "rename failed: " + ec.message());
-  }
-}
-
 void writePlanJson(const std::string& path, const Plan& plan) {
   writeFileAtomic(path, planToJson(plan) + "\n");
 }
@@ -125,7 +106,7 @@ std::string TopViewOptions::validate() const {
   return {};
 }
 
-std::string renderTopViewPng(const region::BaseGrid& grid, const std::vector<TrayRegion>& trays,
+std::string renderTopViewPng(const grid::BaseGrid& grid, const std::vector<TrayMask>& trays,
                              const Plan& plan, const TopViewOptions& options) {
   const std::string err = options.validate();
   if (!err.empty()) throw InputError("renderTopViewPng: options." + err);
@@ -169,7 +150,7 @@ std::string renderTopViewPng(const region::BaseGrid& grid, const std::vector<Tra
   for (const auto& st : plan.stops) {
     if (st.intersection >= 0 &&
         st.intersection < static_cast<int>(plan.intersections.intersections.size())) {
-      const region::RegionMask& m = plan.intersections.intersections[st.intersection].mask;
+      const grid::RegionMask& m = plan.intersections.intersections[st.intersection].mask;
       if (m.size() == grid.size()) {
         cv::Mat bin(grid.ny * k, grid.nx * k, CV_8UC1, cv::Scalar(0));
         for (int i = 0; i < grid.size(); ++i)
@@ -198,8 +179,8 @@ std::string renderTopViewPng(const region::BaseGrid& grid, const std::vector<Tra
   return std::string(buf.begin(), buf.end());
 }
 
-void writeTopViewPng(const std::string& path, const region::BaseGrid& grid,
-                     const std::vector<TrayRegion>& trays, const Plan& plan,
+void writeTopViewPng(const std::string& path, const grid::BaseGrid& grid,
+                     const std::vector<TrayMask>& trays, const Plan& plan,
                      const TopViewOptions& options) {
   writeFileAtomic(path, renderTopViewPng(grid, trays, plan, options));
 }

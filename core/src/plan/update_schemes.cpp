@@ -47,10 +47,10 @@ void finish(SchemeResult& r) {
 }
 
 // Reg/ALL's targets: per tray the AND of every object's mask.
-std::vector<TrayTarget> allObjectTargets(const std::vector<RegularTray>& trays) {
-  std::vector<TrayTarget> targets;
-  for (const RegularTray& t : trays) {
-    TrayTarget tt{t.tray_id, t.object_masks[0], t.yaw, {}};
+std::vector<TrayMask> allObjectTargets(const std::vector<TrayObjectMasks>& trays) {
+  std::vector<TrayMask> targets;
+  for (const TrayObjectMasks& t : trays) {
+    TrayMask tt{t.tray_id, t.object_masks[0], t.yaw, {}};
     for (const auto& m : t.object_masks) tt.mask &= m;
     tt.objects.resize(t.object_masks.size());
     std::iota(tt.objects.begin(), tt.objects.end(), 0);
@@ -129,8 +129,8 @@ std::vector<std::vector<int>> pairingPickOrder(const std::vector<std::vector<Eig
   return orders;
 }
 
-SchemeResult runRegularScheme(Scheme scheme, const region::BaseGrid& grid,
-                              const std::vector<RegularTray>& trays, const Eigen::Vector2d& start,
+SchemeResult runRegularScheme(Scheme scheme, const grid::BaseGrid& grid,
+                              const std::vector<TrayObjectMasks>& trays, const Eigen::Vector2d& start,
                               const Eigen::Vector2d& goal, const DistanceModel& distance,
                               const PlanOptions& options, UpdateStops update_stops) {
   if (scheme != Scheme::kRegAll && scheme != Scheme::kRegUpdateR && scheme != Scheme::kRegUpdateT)
@@ -180,10 +180,10 @@ SchemeResult runRegularScheme(Scheme scheme, const region::BaseGrid& grid,
         planSequence(grid, allObjectTargets(trays), start, goal, distance, options).stops.size());
   const PlanOptions round_options = roundOptions(options, update_stops, result.stop_budget);
   for (int r = 0; r < rounds; ++r) {
-    std::vector<TrayTarget> targets;
+    std::vector<TrayMask> targets;
     for (size_t t = 0; t < trays.size(); ++t) {
       if (r >= static_cast<int>(order[t].size())) continue;
-      TrayTarget tt{
+      TrayMask tt{
           trays[t].tray_id, trays[t].object_masks[order[t][r]], trays[t].yaw, {order[t][r]}};
       if (scheme == Scheme::kRegUpdateR)
         for (size_t k = r + 1; k < order[t].size(); ++k)
@@ -197,8 +197,8 @@ SchemeResult runRegularScheme(Scheme scheme, const region::BaseGrid& grid,
   return result;
 }
 
-SchemeResult runRandomScheme(Scheme scheme, const region::BaseGrid& grid,
-                             const std::vector<RandomTray>& trays, const Eigen::Vector2d& start,
+SchemeResult runRandomScheme(Scheme scheme, const grid::BaseGrid& grid,
+                             const std::vector<TrayLevelMasks>& trays, const Eigen::Vector2d& start,
                              const Eigen::Vector2d& goal, const DistanceModel& distance,
                              const PlanOptions& options, UpdateStops update_stops) {
   if (scheme != Scheme::kRandAll && scheme != Scheme::kRandUpdateR)
@@ -206,7 +206,7 @@ SchemeResult runRandomScheme(Scheme scheme, const region::BaseGrid& grid,
                             toString(scheme));
   int rounds = 0;
   for (size_t t = 0; t < trays.size(); ++t) {
-    const RandomTray& tr = trays[t];
+    const TrayLevelMasks& tr = trays[t];
     const std::string field = "trays[" + std::to_string(t) + "]";
     if (tr.objects < 1)
       throw InputError::field("runRandomScheme", field + ".objects", ">= 1",
@@ -237,7 +237,7 @@ SchemeResult runRandomScheme(Scheme scheme, const region::BaseGrid& grid,
   }
   SchemeResult result;
   result.scheme = scheme;
-  std::vector<TrayTarget> all_targets;
+  std::vector<TrayMask> all_targets;
   if (scheme == Scheme::kRandAll || update_stops == UpdateStops::kStaticCount)
     for (const auto& tr : trays) all_targets.push_back({tr.tray_id, tr.all_mask, tr.yaw, {}});
   if (scheme == Scheme::kRandAll) {
@@ -253,7 +253,7 @@ SchemeResult runRandomScheme(Scheme scheme, const region::BaseGrid& grid,
         planSequence(grid, all_targets, start, goal, distance, options).stops.size());
   const PlanOptions round_options = roundOptions(options, update_stops, result.stop_budget);
   for (int r = 0; r < rounds; ++r) {
-    std::vector<TrayTarget> targets;
+    std::vector<TrayMask> targets;
     for (const auto& tr : trays) {
       if (r >= tr.objects) continue;
       const double remaining = static_cast<double>(tr.objects - r) / tr.objects;
@@ -265,6 +265,15 @@ SchemeResult runRandomScheme(Scheme scheme, const region::BaseGrid& grid,
   }
   finish(result);
   return result;
+}
+
+Scheme parseRegularScheme(const std::string& name) {
+  std::string n = name;
+  std::transform(n.begin(), n.end(), n.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (n == "all") return Scheme::kRegAll;
+  if (n == "updater") return Scheme::kRegUpdateR;
+  if (n == "updatet") return Scheme::kRegUpdateT;
+  throw InputError::field("parseRegularScheme", "scheme", "all, updateR or updateT", name);
 }
 
 }  // namespace baseplan::plan

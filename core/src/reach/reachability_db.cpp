@@ -14,6 +14,7 @@
 #include <cstring>
 #include <fstream>
 
+#include "baseplan/common/atomic_file.h"
 #include "baseplan/common/error.h"
 
 namespace baseplan::reach {
@@ -112,26 +113,13 @@ void ReachabilityDb::save(const std::string& path) const {
   sum.add(configs_, config_count_ * 4);
   header.checksum = sum.h;
 
-  const std::string tmp = path + ".tmp." + std::to_string(getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(path + ": cannot write the database (cannot create " + tmp + ")");
+  writeFileAtomic(path, [&](std::ostream& out) {
     out.write(reinterpret_cast<const char*>(&header), sizeof header);
     out.write(reinterpret_cast<const char*>(records.data()), records.size() * sizeof(JointRecord));
     out.write(reinterpret_cast<const char*>(keys_), voxel_count_ * 8);
     out.write(reinterpret_cast<const char*>(offsets_), (voxel_count_ + 1) * 8);
     out.write(reinterpret_cast<const char*>(configs_), config_count_ * 4);
-    out.flush();
-    if (!out) {
-      out.close();
-      std::remove(tmp.c_str());
-      throw InputError(path + ": writing the database failed (disk full or I/O error)");
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw InputError(path + ": cannot rename " + tmp + " to the database path");
-  }
+  });
 }
 
 std::shared_ptr<const ReachabilityDb> ReachabilityDb::load(

@@ -16,7 +16,7 @@
 #include "baseplan/common/error.h"
 #include "baseplan/common/pose.h"
 #include "baseplan/reach/reachability_db.h"
-#include "baseplan/robot/kinematics.h"
+#include "baseplan/robot/arm_chain.h"
 
 namespace baseplan::reach {
 namespace {
@@ -79,39 +79,14 @@ std::shared_ptr<const ReachabilityDb> ReachabilityDb::build(
   const int dof = grid.dof();
   const std::uint64_t total = grid.size();
 
-  // Fixed transforms between arm joints: A[i] takes the frame after arm joint i-1's motion to the
-  // frame of arm joint i before its motion (A[0] from the root); A_tip from the last arm joint to
-  // the tip.
-  const auto& joints = model->joints();
-  const auto& arm = model->armJoints();
-  std::vector<int> path;
-  for (int link = model->tipLink(); link != model->rootLink();) {
-    const int j = model->links()[link].parent_joint;
-    path.insert(path.begin(), j);
-    link = joints[j].parent_link;
-  }
+  // Fixed transforms between arm joints, from the model's flattened chain (robot/arm_chain.h):
+  // A[i] takes the frame after arm joint i-1's motion to the frame of arm joint i before its motion
+  // (A[0] from the root); A_tip from the last arm joint to the tip.
+  const robot::ArmChain& chain = model->armChain();
   std::vector<Rt> A(dof);
-  Rt A_tip;
+  for (int i = 0; i < dof; ++i) A[i] = toRt(chain.joints()[i].X_PrevJoint);
+  Rt A_tip = toRt(chain.X_LastTip());
   {
-    Eigen::Isometry3d acc = Eigen::Isometry3d::Identity();
-    int next_arm = 0;
-    for (int j : path) {
-      const robot::Joint& joint = joints[j];
-      if (next_arm < dof && arm[next_arm] == j) {
-        A[next_arm] = toRt(acc * joint.X_ParentJoint);
-        acc = Eigen::Isometry3d::Identity();
-        ++next_arm;
-      } else {
-        Eigen::Isometry3d motion = Eigen::Isometry3d::Identity();
-        const double v = model->heldJointValues()[j];
-        if (joint.type == robot::JointType::kPrismatic) motion.translation() = v * joint.axis;
-        if (joint.type == robot::JointType::kRevolute ||
-            joint.type == robot::JointType::kContinuous)
-          motion.linear() = Eigen::AngleAxisd(v, joint.axis).toRotationMatrix();
-        acc = acc * joint.X_ParentJoint * motion;
-      }
-    }
-    A_tip = toRt(acc);
     // Bin the binning frame (see voxel_grid.h): a rotation on the right leaves the position alone.
     const Eigen::Vector3d& b = options.voxels.binning_rpy;
     A_tip.R = A_tip.R * rotationFromRpy(b[0], b[1], b[2]);
@@ -120,12 +95,12 @@ std::shared_ptr<const ReachabilityDb> ReachabilityDb::build(
   std::vector<std::vector<Rt>> B(dof);
   double reach_bound = A_tip.p.norm();
   for (int i = 0; i < dof; ++i) {
-    const robot::Joint& joint = joints[arm[i]];
+    const robot::ArmChain::ArmJoint& joint = chain.joints()[i];
     if (i > 0) reach_bound += A[i].p.norm();
     for (int s = 0; s < grid.count[i]; ++s) {
       Rt M;
       const double v = grid.value(i, s);
-      if (joint.type == robot::JointType::kPrismatic) {
+      if (joint.prismatic) {
         M.p = v * joint.axis;
       } else {
         M.R = Eigen::AngleAxisd(v, joint.axis).toRotationMatrix();
@@ -135,8 +110,8 @@ std::shared_ptr<const ReachabilityDb> ReachabilityDb::build(
   }
   // Prismatic arm joints extend the reach by their travel.
   for (int i = 0; i < dof; ++i)
-    if (joints[arm[i]].type == robot::JointType::kPrismatic)
-      reach_bound += std::max(std::abs(joints[arm[i]].lower), std::abs(joints[arm[i]].upper));
+    if (chain.joints()[i].prismatic)
+      reach_bound += std::max(std::abs(chain.joints()[i].lower), std::abs(chain.joints()[i].upper));
 
   const double dx = options.voxels.xyz_resolution, da = options.voxels.rpy_resolution;
   DenseVoxels dense;

@@ -1,8 +1,4 @@
-target_sources(baseplan_core PRIVATE
-  base_grid.cpp
-  region_builder.cpp
-  region_io.cpp
-  filtered_ik.cpp
-  random_bin_targets.cpp
-  refined_ik.cpp
-)
+baseplan_add_module(region
+  SOURCES region_builder.cpp region_io.cpp
+  PUBLIC baseplan::grid baseplan::grasp baseplan::ik baseplan::validity
+  PRIVATE Threads::Threads nlohmann_json::nlohmann_json ${OpenCV_LIBS})

@@ -14,22 +14,22 @@
 namespace baseplan::region {
 namespace {
 
-double trayHalfDiagonal(const scene::Tray& t) { return 0.5 * std::hypot(t.size.x(), t.size.y()); }
+double trayHalfDiagonal(const TrayTask& t) { return 0.5 * t.footprint.norm(); }
 
-std::vector<int> trayList(const scene::Scenario& s, const RegionOptions& o) {
+std::vector<int> trayList(const std::vector<TrayTask>& trays, const RegionOptions& o) {
   if (!o.trays.empty()) return o.trays;
-  std::vector<int> all(s.trays.size());
+  std::vector<int> all(trays.size());
   for (size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
   return all;
 }
 
 // Grasps of one object in the Map frame.
 std::vector<Eigen::Isometry3d> mapGrasps(const RegionProblem& p, int tray, int object) {
-  const scene::Tray& t = p.scenario->trays[tray];
-  const Eigen::Isometry3d X_MapObject = t.X_MapTray * t.objects[object].X_TrayObject;
+  const TrayTask& t = p.trays[tray];
+  const ObjectTask& o = t.objects[object];
+  const Eigen::Isometry3d X_MapObject = t.X_MapTray * o.X_TrayObject;
   std::vector<Eigen::Isometry3d> out;
-  for (const grasp::Grasp& g : p.grasps[p.scenario->globalObjectIndex(tray, object)].grasps)
-    out.push_back(X_MapObject * g.X_ObjectGrasp);
+  for (const grasp::Grasp& g : o.grasps.grasps) out.push_back(X_MapObject * g.X_ObjectGrasp);
   return out;
 }
 
@@ -136,7 +136,7 @@ bool graspableByArm(const RegionProblem& p, const Eigen::Isometry3d& X_MapBase,
 std::uint64_t growRegion(const RegionProblem& p, const BaseGrid& grid, const RegionMask& domain,
                          double yaw, const std::vector<Eigen::Isometry3d>& X_MapGrasps,
                          ObjectRegion& orr, CheckerScratch& scratch, LocalCounts& counts) {
-  const grasp::GraspSet& set = p.grasps[orr.global_object];
+  const grasp::GraspSet& set = p.trays[orr.tray].objects[orr.object].grasps;
   std::vector<int> witness_of(grid.size(), -1);  // index into orr.witnesses
   for (size_t i = 0; i < orr.witnesses.size(); ++i) witness_of[orr.witnesses[i].first] = i;
   // Cells outside the region: not looked at yet, open (may join), or never graspable (prefilter
@@ -212,13 +212,31 @@ std::string RegionOptions::validate() const {
   return {};
 }
 
+std::string TrayTask::validate() const {
+  if (!X_MapTray.matrix().allFinite()) return "X_MapTray: expected a finite pose";
+  if (!std::isfinite(base_yaw)) return "base_yaw: expected a finite angle";
+  if (!(footprint.x() > 0) || !(footprint.y() > 0) || !footprint.allFinite())
+    return "footprint: expected positive length and width";
+  std::vector<char> seen(objects.size(), 0);
+  for (int o : target_objects) {
+    if (o < 0 || o >= static_cast<int>(objects.size()))
+      return "target_objects: expected indices into objects (" + std::to_string(objects.size()) +
+             "), got " + std::to_string(o);
+    if (seen[o]) return "target_objects: expected unique indices, got " + std::to_string(o) + " twice";
+    seen[o] = 1;
+  }
+  for (const ObjectTask& o : objects)
+    if (!o.X_TrayObject.matrix().allFinite())
+      return "objects[" + o.id + "].X_TrayObject: expected a finite pose";
+  return {};
+}
+
 std::string RegionProblem::validate() const {
-  if (!scenario) return "scenario: expected a scenario";
   if (!ik) return "ik: expected an IK solver";
   if (!checker) return "checker: expected a configuration checker";
-  if (static_cast<int>(grasps.size()) != scenario->objectCount())
-    return "grasps: expected one GraspSet per object (" + std::to_string(scenario->objectCount()) +
-           "), got " + std::to_string(grasps.size());
+  for (const TrayTask& t : trays)
+    if (const std::string why = t.validate(); !why.empty())
+      return "trays[" + t.id + "]." + why;
   return {};
 }
 
@@ -234,23 +252,15 @@ const char* toString(RegionStatus status) {
   return "?";
 }
 
-std::vector<grasp::GraspSet> modelBasedGrasps(const scene::Scenario& scenario) {
-  std::vector<grasp::GraspSet> out;
-  for (const scene::Tray& t : scenario.trays)
-    for (const scene::TrayObject& o : t.objects)
-      out.push_back(grasp::cuboidGrasps(o.id, o.size, scenario.grasps));
-  return out;
-}
-
-BaseGrid makeBaseGrid(const scene::Scenario& scenario, const RegionOptions& options) {
+BaseGrid makeBaseGrid(const std::vector<TrayTask>& trays, const RegionOptions& options) {
   if (const std::string e = options.validate(); !e.empty())
     throw InputError("makeBaseGrid: options." + e);
   double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
-  for (int t : trayList(scenario, options)) {
-    if (t < 0 || t >= static_cast<int>(scenario.trays.size()))
-      throw InputError::field("makeBaseGrid", "options.trays", "tray indices of the scenario",
+  for (int t : trayList(trays, options)) {
+    if (t < 0 || t >= static_cast<int>(trays.size()))
+      throw InputError::field("makeBaseGrid", "options.trays", "indices of the problem's trays",
                               std::to_string(t));
-    const scene::Tray& tray = scenario.trays[t];
+    const TrayTask& tray = trays[t];
     const Eigen::Vector3d c = tray.X_MapTray.translation();
     const double r = options.reach_radius + trayHalfDiagonal(tray);
     x0 = std::min(x0, c.x() - r), x1 = std::max(x1, c.x() + r);
@@ -283,18 +293,24 @@ const ObjectRegion* RegionSet::object(const std::string& tray_id,
   return nullptr;
 }
 
+const ObjectRegion* RegionSet::object(int tray, int object) const {
+  for (const ObjectRegion& o : objects)
+    if (o.tray == tray && o.object == object) return &o;
+  return nullptr;
+}
+
 bool objectGraspableAt(const RegionProblem& problem, const Eigen::Isometry3d& X_MapBase, int tray,
                        int object, CheckerScratch& scratch, GraspWitness* witness,
                        const GraspWitness* seed) {
   if (const std::string e = problem.validate(); !e.empty())
     throw InputError("objectGraspableAt: problem." + e);
-  const scene::Scenario& s = *problem.scenario;
-  if (tray < 0 || tray >= static_cast<int>(s.trays.size()) || object < 0 ||
-      object >= static_cast<int>(s.trays[tray].objects.size()))
-    throw InputError::field("objectGraspableAt", "tray, object", "indices of the scenario",
+  if (tray < 0 || tray >= static_cast<int>(problem.trays.size()) || object < 0 ||
+      object >= static_cast<int>(problem.trays[tray].objects.size()))
+    throw InputError::field("objectGraspableAt", "tray, object", "indices of the problem's trays",
                             std::to_string(tray) + ", " + std::to_string(object));
   if (!problem.checker->isBaseCollisionFree(X_MapBase, scratch)) return false;
-  const int global = s.globalObjectIndex(tray, object);
+  const ObjectTask& target = problem.trays[tray].objects[object];
+  const int global = target.global_index;
   LocalCounts counts;
   const std::vector<Eigen::Isometry3d> grasps = mapGrasps(problem, tray, object);
   ContinuationHint hint;
@@ -303,7 +319,7 @@ bool objectGraspableAt(const RegionProblem& problem, const Eigen::Isometry3d& X_
     hint.grasp = seed->grasp;
     hint.q = seed->q;
   }
-  return graspableByArm(problem, X_MapBase, grasps, problem.grasps[global], global, scratch, counts,
+  return graspableByArm(problem, X_MapBase, grasps, target.grasps, global, scratch, counts,
                         witness, &hint);
 }
 
@@ -327,11 +343,10 @@ RegionSet computeRegions(const RegionProblem& problem, const RegionOptions& opti
     throw InputError("computeRegions: problem." + e);
   if (const std::string e = options.validate(); !e.empty())
     throw InputError("computeRegions: options." + e);
-  const scene::Scenario& s = *problem.scenario;
   RegionSet out;
-  out.grid = makeBaseGrid(s, options);
+  out.grid = makeBaseGrid(problem.trays, options);
   const BaseGrid& grid = out.grid;
-  const std::vector<int> trays = trayList(s, options);
+  const std::vector<int> trays = trayList(problem.trays, options);
 
   // Per tray: domain and object slots.
   struct TrayWork {
@@ -342,12 +357,12 @@ RegionSet computeRegions(const RegionProblem& problem, const RegionOptions& opti
   };
   std::vector<TrayWork> work;
   for (int t : trays) {
-    const scene::Tray& tray = s.trays[t];
+    const TrayTask& tray = problem.trays[t];
     TrayRegion tr;
     tr.tray = t;
     tr.tray_id = tray.id;
-    tr.yaw = tray.baseYaw();
-    tr.target_objects = tray.targetIndices();
+    tr.yaw = tray.base_yaw;
+    tr.target_objects = tray.target_objects;
     tr.domain = RegionMask(grid.size());
     const Eigen::Vector2d c = tray.X_MapTray.translation().head<2>();
     const double r = options.reach_radius + trayHalfDiagonal(tray);
@@ -363,7 +378,8 @@ RegionSet computeRegions(const RegionProblem& problem, const RegionOptions& opti
       ObjectRegion orr;
       orr.tray = t;
       orr.object = o;
-      orr.global_object = s.globalObjectIndex(t, o);
+      orr.global_object = tray.objects[o].global_index;
+      orr.grasp_count = static_cast<int>(tray.objects[o].grasps.grasps.size());
       orr.tray_id = tray.id;
       orr.object_id = tray.objects[o].id;
       orr.mask = RegionMask(grid.size());
@@ -431,7 +447,8 @@ RegionSet computeRegions(const RegionProblem& problem, const RegionOptions& opti
           ObjectRegion& orr = out.objects[w.objects[k]];
           GraspWitness witness;
           if (graspableByArm(problem, X_MapBase, w.X_MapGrasps[k],
-                             problem.grasps[orr.global_object], orr.global_object, *scratch, counts,
+                             problem.trays[w.tray].objects[orr.object].grasps, orr.global_object,
+                             *scratch, counts,
                              need_witnesses ? &witness : nullptr, &hints[k])) {
             orr.mask.set(cell);  // distinct cells per item: no two threads write the same byte
             ++counts.c.graspable;
@@ -501,12 +518,12 @@ RegionSet computeRegions(const RegionProblem& problem, const RegionOptions& opti
   if (!options.keep_witnesses)
     for (ObjectRegion& orr : out.objects) orr.witnesses.clear();
 
-  updateTrayRegions(out, problem.grasps);
+  updateTrayRegions(out);
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;
 }
 
-void updateTrayRegions(RegionSet& regions, const std::vector<grasp::GraspSet>& grasps) {
+void updateTrayRegions(RegionSet& regions) {
   const auto objectRegion = [&](int tray, int object) -> const ObjectRegion& {
     for (const ObjectRegion& o : regions.objects)
       if (o.tray == tray && o.object == object) return o;
@@ -525,12 +542,9 @@ void updateTrayRegions(RegionSet& regions, const std::vector<grasp::GraspSet>& g
       const ObjectRegion& orr = objectRegion(tr.tray, o);
       if (!orr.mask.empty()) continue;
       regions.status = RegionStatus::kUnreachableObject;
-      const std::size_t tested =
-          orr.global_object >= 0 && orr.global_object < static_cast<int>(grasps.size())
-              ? grasps[orr.global_object].grasps.size()
-              : 0;
       regions.message = "object \"" + orr.object_id + "\" in tray \"" + orr.tray_id +
-                        "\" cannot be grasped from any base position (" + std::to_string(tested) +
+                        "\" cannot be grasped from any base position (" +
+                        std::to_string(orr.grasp_count) +
                         " grasps tested)";
       return;
     }

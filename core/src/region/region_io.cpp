@@ -54,9 +54,9 @@ RegionMask decodeRle(const std::vector<int>& runs, int size) {
   return mask;
 }
 
-std::string regionsJson(const RegionSet& r, const scene::Scenario& s) {
+std::string regionsJson(const RegionSet& r, const std::string& scenario_name) {
   nlohmann::json j;
-  j["scenario"] = s.name;
+  j["scenario"] = scenario_name;
   j["status"] = toString(r.status);
   j["message"] = r.message;
   j["grid"] = {{"origin_x", r.grid.origin_x},
@@ -68,7 +68,10 @@ std::string regionsJson(const RegionSet& r, const scene::Scenario& s) {
   j["trays"] = nlohmann::json::array();
   for (const TrayRegion& t : r.trays) {
     nlohmann::json targets = nlohmann::json::array();
-    for (int o : t.target_objects) targets.push_back(s.trays[t.tray].objects[o].id);
+    for (int o : t.target_objects) {
+      const ObjectRegion* object = r.object(t.tray, o);
+      targets.push_back(object != nullptr ? object->object_id : std::to_string(o));
+    }
     j["trays"].push_back({{"id", t.tray_id},
                           {"yaw", t.yaw},
                           {"targets", targets},
@@ -96,10 +99,10 @@ std::string regionsJson(const RegionSet& r, const scene::Scenario& s) {
 }
 
 void writeRegionsJson(const std::string& path, const RegionSet& regions,
-                      const scene::Scenario& scenario) {
+                      const std::string& scenario_name) {
   std::ofstream out(path);
   if (!out) throw InputError(path + ": cannot write the regions file");
-  out << regionsJson(regions, scenario) << "\n";
+  out << regionsJson(regions, scenario_name) << "\n";
   if (!out) throw InputError(path + ": write failed");
 }
 
@@ -108,7 +111,7 @@ std::string RegionImageOptions::validate() const {
   return {};
 }
 
-void writeRegionsPng(const std::string& path, const RegionSet& r, const scene::Scenario& s,
+void writeRegionsPng(const std::string& path, const RegionSet& r, const std::vector<TrayTask>& trays,
                      const RegionImageOptions& options) {
   if (const std::string e = options.validate(); !e.empty())
     throw InputError("writeRegionsPng: options." + e);
@@ -144,12 +147,12 @@ void writeRegionsPng(const std::string& path, const RegionSet& r, const scene::S
       }
   }
   for (size_t t = 0; t < r.trays.size(); ++t) {
-    const scene::Tray& tray = s.trays[r.trays[t].tray];
+    const TrayTask& tray = trays.at(r.trays[t].tray);
     if (options.object_tray >= 0 && r.trays[t].tray != options.object_tray) continue;
     std::vector<cv::Point> corners;
     for (auto [sx, sy] : {std::pair{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}) {
       const Eigen::Vector3d p =
-          tray.X_MapTray * Eigen::Vector3d(0.5 * sx * tray.size.x(), 0.5 * sy * tray.size.y(), 0);
+          tray.X_MapTray * Eigen::Vector3d(0.5 * sx * tray.footprint.x(), 0.5 * sy * tray.footprint.y(), 0);
       corners.push_back(toPixel(p.x(), p.y()));
     }
     const cv::Scalar colour = options.object_tray >= 0 ? cv::Scalar(0, 0, 255) : trayColour(t);

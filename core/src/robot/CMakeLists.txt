@@ -1,4 +1,4 @@
-target_sources(baseplan_core PRIVATE
-  robot_model.cpp
-  kinematics.cpp
-)
+baseplan_add_module(robot
+  SOURCES robot_model.cpp arm_chain.cpp kinematics.cpp
+  PUBLIC baseplan::common
+  PRIVATE urdfdom::urdfdom_model)

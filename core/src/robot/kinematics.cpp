@@ -1,5 +1,7 @@
 #include "baseplan/robot/kinematics.h"
 
+#include "baseplan/robot/arm_chain.h"
+
 #include <cassert>
 
 namespace baseplan::robot {
@@ -55,34 +57,15 @@ void forwardKinematics(const RobotModel& model, RobotData& data, const Eigen::Ve
 
 Eigen::Isometry3d tipPose(const RobotModel& model, const Eigen::VectorXd& q) {
   assert(q.size() == model.armDof());
-  // Walk the path tip→root, composing from the right.
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  for (int link = model.tipLink(); link != model.rootLink();) {
-    const int j = model.links()[link].parent_joint;
-    const Joint& joint = model.joints()[j];
-    X = joint.X_ParentJoint * jointMotion(joint, jointValue(model, j, q)) * X;
-    link = joint.parent_link;
-  }
-  return X;
+  return model.armChain().tipPose(q);
 }
 
 Eigen::Matrix<double, 6, Eigen::Dynamic> tipJacobian(const RobotModel& model,
                                                      const Eigen::VectorXd& q) {
-  RobotData data(model);
-  forwardKinematics(model, data, q);
-  const Eigen::Vector3d p_tip = data.X_RootLink[model.tipLink()].translation();
+  assert(q.size() == model.armDof());
+  Eigen::Isometry3d X_RootTip;
   Eigen::Matrix<double, 6, Eigen::Dynamic> J(6, model.armDof());
-  for (int i = 0; i < model.armDof(); ++i) {
-    const int j = model.armJoints()[i];
-    const Joint& joint = model.joints()[j];
-    const Eigen::Isometry3d& X = data.X_RootJoint[j];
-    const Eigen::Vector3d axis = X.linear() * joint.axis;
-    if (joint.type == JointType::kPrismatic) {
-      J.col(i) << axis, Eigen::Vector3d::Zero();
-    } else {
-      J.col(i) << axis.cross(p_tip - X.translation()), axis;
-    }
-  }
+  model.armChain().tipPoseAndJacobian(q, X_RootTip, J);
   return J;
 }
 

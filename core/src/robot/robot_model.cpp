@@ -1,5 +1,7 @@
 #include "baseplan/robot/robot_model.h"
 
+#include "baseplan/robot/arm_chain.h"
+
 #include <urdf_model/model.h>
 #include <urdf_parser/urdf_parser.h>
 
@@ -239,6 +241,7 @@ std::shared_ptr<const RobotModel> RobotModel::fromUrdfString(const std::string& 
       h = fnv1a(std::to_string(bits), h);
     }
   model->hash_ = h;
+  model->chain_ = std::make_shared<const ArmChain>(*model);
   return model;
 }
 

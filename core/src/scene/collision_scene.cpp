@@ -44,7 +44,7 @@ struct FingerLink {
   double lower = 0, upper = 0, held = 0;
 };
 
-class Scratch final : public region::CheckerScratch {
+class Scratch final : public validity::CheckerScratch {
  public:
   Scratch(const robot::RobotModel& model, const detail::RobotGeometry& geometry) : data(model) {
     for (const detail::RobotShape& s : geometry.shapes)
@@ -256,12 +256,12 @@ CollisionScene::CollisionScene(std::shared_ptr<const robot::RobotModel> model,
 
 CollisionScene::~CollisionScene() = default;
 
-std::unique_ptr<region::CheckerScratch> CollisionScene::makeScratch() const {
+std::unique_ptr<validity::CheckerScratch> CollisionScene::makeScratch() const {
   return std::make_unique<Scratch>(*impl_->model, impl_->geometry);
 }
 
 bool CollisionScene::isBaseCollisionFree(const Eigen::Isometry3d& X_MapBase,
-                                         region::CheckerScratch& scratch) const {
+                                         validity::CheckerScratch& scratch) const {
   const Impl& I = *impl_;
   auto& s = static_cast<Scratch&>(scratch);
   for (int shape : I.base_shapes)
@@ -270,7 +270,7 @@ bool CollisionScene::isBaseCollisionFree(const Eigen::Isometry3d& X_MapBase,
 }
 
 bool CollisionScene::isSelfCollisionFree(const Eigen::VectorXd& q, std::uint32_t config_id,
-                                         region::CheckerScratch& scratch) const {
+                                         validity::CheckerScratch& scratch) const {
   auto& s = static_cast<Scratch&>(scratch);
   robot::forwardKinematics(*impl_->model, s.data, q);
   return impl_->selfFreeCached(s.data, config_id);
@@ -278,8 +278,8 @@ bool CollisionScene::isSelfCollisionFree(const Eigen::VectorXd& q, std::uint32_t
 
 bool CollisionScene::isArmCollisionFree(const Eigen::Isometry3d& X_MapBase,
                                         const Eigen::VectorXd& q, std::uint32_t config_id,
-                                        const region::GraspContext& grasp,
-                                        region::CheckerScratch& scratch) const {
+                                        const validity::GraspContext& grasp,
+                                        validity::CheckerScratch& scratch) const {
   const Impl& I = *impl_;
   auto& s = static_cast<Scratch&>(scratch);
   robot::forwardKinematics(*I.model, s.data, q);

@@ -196,4 +196,12 @@ std::string Scenario::validate() const {
   return {};
 }
 
+std::vector<grasp::GraspSet> modelBasedGrasps(const Scenario& scenario) {
+  std::vector<grasp::GraspSet> out;
+  for (const Tray& t : scenario.trays)
+    for (const TrayObject& o : t.objects)
+      out.push_back(grasp::cuboidGrasps(o.id, o.size, scenario.grasps));
+  return out;
+}
+
 }  // namespace baseplan::scene

@@ -1,4 +1,4 @@
-#include "baseplan/perception/point_cloud_pcl.h"
+#include "point_cloud_pcl.h"
 
 #include <cmath>
 #include <limits>

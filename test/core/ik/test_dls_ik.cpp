@@ -6,9 +6,9 @@
 #include <random>
 
 #include "baseplan/common/error.h"
-#include "baseplan/ik/arm_chain.h"
+#include "baseplan/robot/arm_chain.h"
 #include "baseplan/ik/dls_ik.h"
-#include "baseplan/ik/ik_refine.h"
+#include "baseplan/ik/ceres_refine.h"
 #include "baseplan/robot/kinematics.h"
 #include "ik_test_helpers.h"
 
@@ -59,7 +59,7 @@ std::vector<Case> perturbedCases(int count, double spread, unsigned seed) {
 
 TEST(DlsIk, ConvergedSolutionsReachTheTargetByIndependentFk) {
   const auto model = fetchModel();
-  const ArmChain chain(*model);
+  const robot::ArmChain chain(*model);
   const DlsOptions options;
   int converged = 0;
   const auto cases = perturbedCases(300, 0.05, 11);
@@ -82,7 +82,7 @@ TEST(DlsIk, ConvergesAsOftenAsCeresFromVoxelSizedSeeds) {
   // Seeds 0.25 rad per joint away (about a database voxel): the same problem solved by two methods;
   // the fast one may not lose more than a few percent against Ceres (with its limit retry).
   const auto model = fetchModel();
-  const ArmChain chain(*model);
+  const robot::ArmChain chain(*model);
   DlsOptions dls;
   RefineOptions ceres;
   ceres.position_tolerance = dls.position_tolerance;
@@ -103,7 +103,7 @@ TEST(DlsIk, StaysNearTheSeedOnTheRedundantArm) {
   // an exact solution the answer lies within a small joint distance of that solution, although the
   // 7-DoF arm has a continuum of solutions.
   const auto model = fetchModel();
-  const ArmChain chain(*model);
+  const robot::ArmChain chain(*model);
   std::mt19937_64 rng(13);
   std::normal_distribution<double> noise(0.0, 0.02);
   int checked = 0;
@@ -124,7 +124,7 @@ TEST(DlsIk, StaysNearTheSeedOnTheRedundantArm) {
 
 TEST(DlsIk, ClampsSeedsIntoTheLimits) {
   const auto model = fetchModel();
-  const ArmChain chain(*model);
+  const robot::ArmChain chain(*model);
   Eigen::VectorXd seed = model->armUpper() + Eigen::VectorXd::Constant(model->armDof(), 1.0);
   for (int i = 0; i < model->armDof(); ++i)
     if (model->armJointIsContinuous(i)) seed[i] = 0.3;
@@ -134,7 +134,7 @@ TEST(DlsIk, ClampsSeedsIntoTheLimits) {
 
 TEST(DlsIk, BadInput) {
   const auto model = fetchModel();
-  const ArmChain chain(*model);
+  const robot::ArmChain chain(*model);
   const Eigen::Isometry3d T = robot::tipPose(*model, Eigen::VectorXd::Zero(7));
   EXPECT_EQ(solveDls(chain, T, Eigen::VectorXd::Zero(3)).status, RefineStatus::kInvalidInput);
   Eigen::VectorXd nan = Eigen::VectorXd::Zero(7);

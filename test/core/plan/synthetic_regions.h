@@ -7,15 +7,15 @@
 #include <random>
 #include <vector>
 
-#include "baseplan/region/base_grid.h"
+#include "baseplan/grid/base_grid.h"
 
 namespace baseplan::test {
 
 /// Cells whose centre lies in the ellipse (centre c, semi-axes a along its x, b along its y, axis
 /// rotated by yaw).
-inline region::RegionMask ellipseMask(const region::BaseGrid& g, const Eigen::Vector2d& c, double a,
+inline grid::RegionMask ellipseMask(const grid::BaseGrid& g, const Eigen::Vector2d& c, double a,
                                       double b, double yaw = 0.0) {
-  region::RegionMask m(g.size());
+  grid::RegionMask m(g.size());
   const double cy = std::cos(yaw), sy = std::sin(yaw);
   for (int i = 0; i < g.size(); ++i) {
     const Eigen::Vector2d d = g.cellCentre(i) - c;
@@ -25,14 +25,14 @@ inline region::RegionMask ellipseMask(const region::BaseGrid& g, const Eigen::Ve
   return m;
 }
 
-inline region::RegionMask discMask(const region::BaseGrid& g, const Eigen::Vector2d& c, double r) {
+inline grid::RegionMask discMask(const grid::BaseGrid& g, const Eigen::Vector2d& c, double r) {
   return ellipseMask(g, c, r, r);
 }
 
 /// The paper_row9-like scenario: 9 trays along Map x, 0.5 m apart (tray i at x = 0.5 i, y = 0),
 /// approached from -y (base yaw +pi/2). Grid 350 x 150 cells of 0.02 m from (-1.5, -2.0).
 struct Row9 {
-  region::BaseGrid grid{-1.5, -2.0, 0.02, 350, 150};
+  grid::BaseGrid grid{-1.5, -2.0, 0.02, 350, 150};
   static constexpr int kTrays = 9;
   static constexpr double kSpacing = 0.5;
   static constexpr double kYaw = M_PI / 2;
@@ -40,7 +40,7 @@ struct Row9 {
   /// Centre of tray i's region: 0.6 m in front of the tray.
   Eigen::Vector2d regionCentre(int i) const { return trayCentre(i) + Eigen::Vector2d(0.0, -0.6); }
   /// Tray i's region: an ellipse of semi-axes 0.38 m (along the row) and 0.30 m.
-  region::RegionMask trayMask(int i) const {
+  grid::RegionMask trayMask(int i) const {
     return ellipseMask(grid, regionCentre(i), 0.38, 0.30);
   }
   /// Object j (0..11, 3 rows x 4 columns, 0.09 m x 0.08 m pitch) of tray i: its own region is the
@@ -49,7 +49,7 @@ struct Row9 {
   Eigen::Vector2d objectOffset(int j) const {
     return {-0.135 + 0.09 * (j % 4), -0.08 + 0.08 * (j / 4)};
   }
-  region::RegionMask objectMask(int i, int j) const {
+  grid::RegionMask objectMask(int i, int j) const {
     const Eigen::Vector2d o = objectOffset(j);
     return ellipseMask(grid, regionCentre(i) + Eigen::Vector2d(o.x(), 0.0),
                        0.50 + 0.2 * (0.08 - o.y()), 0.30 + 0.25 * (0.08 - o.y()));

@@ -10,8 +10,8 @@
 namespace baseplan::plan {
 namespace {
 
-using region::BaseGrid;
-using region::RegionMask;
+using grid::BaseGrid;
+using grid::RegionMask;
 
 // Brute force per the definition: for each member cell, the distance to the nearest non-member
 // cell centre, where the ring of cells just outside the grid counts as non-members.

@@ -10,14 +10,14 @@
 namespace baseplan::plan {
 namespace {
 
-using region::BaseGrid;
-using region::RegionMask;
+using grid::BaseGrid;
+using grid::RegionMask;
 
-std::vector<TrayRegion> randomTrays(const BaseGrid& g, int n, std::mt19937& rng) {
+std::vector<TrayMask> randomTrays(const BaseGrid& g, int n, std::mt19937& rng) {
   std::uniform_real_distribution<double> ux(g.origin_x, g.origin_x + g.step * (g.nx - 1));
   std::uniform_real_distribution<double> uy(g.origin_y, g.origin_y + g.step * (g.ny - 1));
   std::uniform_real_distribution<double> ur(0.05, 0.5);
-  std::vector<TrayRegion> trays;
+  std::vector<TrayMask> trays;
   for (int i = 0; i < n; ++i)
     trays.push_back({10 + i, test::discMask(g, {ux(rng), uy(rng)}, ur(rng))});
   return trays;
@@ -101,7 +101,7 @@ TEST(Intersections, ThinPruningKeepsEveryRobustIntersection) {
 
 TEST(Intersections, Row9HasOnlyNeighbouringPairs) {
   const test::Row9 row;
-  std::vector<TrayRegion> trays;
+  std::vector<TrayMask> trays;
   for (int i = 0; i < row.kTrays; ++i) trays.push_back({i + 1, row.trayMask(i)});
   const auto r = enumerateIntersections(row.grid, trays, {});
   EXPECT_EQ(r.status, IntersectionResult::Status::kOk);

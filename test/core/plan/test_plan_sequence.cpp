@@ -11,7 +11,7 @@ TEST(PlanSequence, PaperExp1StopsAtTrays1And2ThenTray4) {
   // Trays 1..4 in a row 0.5 m apart; the targets are trays 1, 2 and 4 (as in the paper's first
   // experiment): 1 and 2 share a robust intersection, 4 is alone.
   const test::Row9 row;
-  std::vector<TrayTarget> trays;
+  std::vector<TrayMask> trays;
   for (int id : {1, 2, 4}) trays.push_back({id, row.trayMask(id - 1), row.kYaw, {0, 1, 2}});
   const Plan plan =
       planSequence(row.grid, trays, {-0.5, -1.5}, {2.5, -1.5}, StraightLineDistance());
@@ -34,7 +34,7 @@ TEST(PlanSequence, PaperExp1StopsAtTrays1And2ThenTray4) {
 
 TEST(PlanSequence, Row9NeedsFiveStopsAndCoversEveryTrayOnce) {
   const test::Row9 row;
-  std::vector<TrayTarget> trays;
+  std::vector<TrayMask> trays;
   for (int i = 0; i < row.kTrays; ++i) trays.push_back({i + 1, row.trayMask(i), row.kYaw, {}});
   const Plan plan = planSequence(row.grid, trays, row.start(), row.goal(), StraightLineDistance());
   ASSERT_EQ(plan.status, Plan::Status::kOk);
@@ -49,10 +49,10 @@ TEST(PlanSequence, Row9NeedsFiveStopsAndCoversEveryTrayOnce) {
 
 TEST(PlanSequence, ThinAndEmptyTraysAreReported) {
   const test::Row9 row;
-  std::vector<TrayTarget> trays;
+  std::vector<TrayMask> trays;
   trays.push_back({1, row.trayMask(0), row.kYaw, {}});
   trays.push_back({2, test::discMask(row.grid, row.regionCentre(3), 0.05), row.kYaw, {}});  // thin
-  trays.push_back({3, region::RegionMask(row.grid.size()), row.kYaw, {}});                  // empty
+  trays.push_back({3, grid::RegionMask(row.grid.size()), row.kYaw, {}});                  // empty
   const Plan plan = planSequence(row.grid, trays, row.start(), row.goal(), StraightLineDistance());
   EXPECT_EQ(plan.status, Plan::Status::kPartial);
   ASSERT_EQ(plan.trays.size(), 3u);
@@ -63,7 +63,7 @@ TEST(PlanSequence, ThinAndEmptyTraysAreReported) {
   ASSERT_EQ(plan.stops.size(), 1u);
   EXPECT_EQ(plan.stops[0].trays, std::vector<int>{1});
 
-  std::vector<TrayTarget> none{{5, region::RegionMask(row.grid.size()), 0.0, {}}};
+  std::vector<TrayMask> none{{5, grid::RegionMask(row.grid.size()), 0.0, {}}};
   const Plan empty = planSequence(row.grid, none, row.start(), row.goal(), StraightLineDistance());
   EXPECT_EQ(empty.status, Plan::Status::kNoPlan);
   EXPECT_TRUE(empty.stops.empty());
@@ -74,7 +74,7 @@ TEST(PlanSequence, ThinAndEmptyTraysAreReported) {
 TEST(PlanSequence, RouteGoesAroundATable) {
   // Two trays far apart so they need two stops; a table between the two regions.
   const test::Row9 row;
-  std::vector<TrayTarget> trays{{1, row.trayMask(0), row.kYaw, {}},
+  std::vector<TrayMask> trays{{1, row.trayMask(0), row.kYaw, {}},
                                 {2, row.trayMask(6), row.kYaw, {}}};
   FloorFootprint fp;
   fp.rects.push_back({{1.5, -0.9}, {0.1, 0.9}, 0.0});  // a table reaching down to y = -1.8
@@ -102,8 +102,8 @@ TEST(PlanSequence, NaiveStopIsSnappedIntoTheRegion) {
   // the member cell nearest to it, just beyond the inner radius.
   const test::Row9 row;
   const Eigen::Vector2d c = row.regionCentre(4);
-  region::RegionMask ring = test::discMask(row.grid, c, 0.55);
-  const region::RegionMask hole = test::discMask(row.grid, c, 0.20);
+  grid::RegionMask ring = test::discMask(row.grid, c, 0.55);
+  const grid::RegionMask hole = test::discMask(row.grid, c, 0.20);
   for (int i = 0; i < ring.size(); ++i)
     if (hole.test(i)) ring.set(i, false);
   const Plan plan = planSequence(row.grid, {{7, ring, row.kYaw, {}}}, row.start(), row.goal(),

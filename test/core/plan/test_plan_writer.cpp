@@ -23,8 +23,8 @@ std::string readFile(const std::string& path) {
 
 TEST(PlanWriter, JsonRoundTripAndPng) {
   const test::Row9 row;
-  std::vector<TrayTarget> trays;
-  std::vector<TrayRegion> regions;
+  std::vector<TrayMask> trays;
+  std::vector<TrayMask> regions;
   for (int id : {1, 2, 4}) {
     trays.push_back({id, row.trayMask(id - 1), row.kYaw, {id, id + 1}});
     regions.push_back({id, row.trayMask(id - 1)});
@@ -75,7 +75,7 @@ TEST(PlanWriter, JsonRoundTripAndPng) {
 
 TEST(PlanWriter, SchemeJsonAndUnwritablePath) {
   const test::Row9 row;
-  std::vector<RegularTray> trays(2);
+  std::vector<TrayObjectMasks> trays(2);
   for (int i = 0; i < 2; ++i) {
     trays[i].tray_id = i + 1;
     for (int j = 0; j < 3; ++j) trays[i].object_masks.push_back(row.objectMask(i, j));

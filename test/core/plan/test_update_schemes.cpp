@@ -9,10 +9,10 @@
 namespace baseplan::plan {
 namespace {
 
-std::vector<RegularTray> regularRow(const test::Row9& row, int trays, int objects) {
-  std::vector<RegularTray> out;
+std::vector<TrayObjectMasks> regularRow(const test::Row9& row, int trays, int objects) {
+  std::vector<TrayObjectMasks> out;
   for (int i = 0; i < trays; ++i) {
-    RegularTray t;
+    TrayObjectMasks t;
     t.tray_id = i + 1;
     t.yaw = row.kYaw;
     for (int j = 0; j < objects; ++j) t.object_masks.push_back(row.objectMask(i, j));
@@ -24,7 +24,7 @@ std::vector<RegularTray> regularRow(const test::Row9& row, int trays, int object
 // The full synthetic row (9 trays of 12 objects), straight-line distances.
 struct FullRow {
   test::Row9 row;
-  std::vector<RegularTray> trays = regularRow(row, 9, 12);
+  std::vector<TrayObjectMasks> trays = regularRow(row, 9, 12);
   StraightLineDistance d;
   SchemeResult run(Scheme s, UpdateStops u = UpdateStops::kFewest) const {
     return runRegularScheme(s, row.grid, trays, row.start(), row.goal(), d, {}, u);
@@ -40,7 +40,7 @@ TEST(UpdateSchemes, RoundsCombineTheRightMasks) {
       runRegularScheme(Scheme::kRegUpdateR, row.grid, trays, row.start(), row.goal(), d);
   ASSERT_EQ(r.rounds.size(), 4u);
   // Round 1 of tray 2 (pick order 2, 0, 3, 1): remaining objects 0, 3, 1.
-  region::RegionMask expected =
+  grid::RegionMask expected =
       trays[1].object_masks[0] & trays[1].object_masks[3] & trays[1].object_masks[1];
   const Plan& p1 = r.rounds[1].plan;
   bool found = false;
@@ -149,9 +149,9 @@ TEST(UpdateSchemes, RandomPlacement) {
   EXPECT_EQ(fillLevelFor({1.0, 0.75, 0.5, 0.25}, 0.625), 1);  // tie: the fuller level
   EXPECT_EQ(fillLevelFor({1.0, 0.75, 0.5, 0.25}, 1.0 / 12), 3);
   const test::Row9 row;
-  std::vector<RandomTray> trays;
+  std::vector<TrayLevelMasks> trays;
   for (int i = 0; i < 3; ++i) {
-    RandomTray t;
+    TrayLevelMasks t;
     t.tray_id = i + 1;
     t.yaw = row.kYaw;
     t.all_mask = row.trayMask(i);

@@ -10,8 +10,7 @@
 #include <random>
 
 #include "baseplan/common/error.h"
-#include "baseplan/reach/database_cache.h"
-#include "baseplan/reach/db_ik_query.h"
+#include "baseplan/ik/db_ik_query.h"
 #include "baseplan/reach/reachability_db.h"
 #include "baseplan/robot/kinematics.h"
 #include "test_utils/test_paths.h"
@@ -116,7 +115,7 @@ TEST_F(CoarseDb, NeighbourhoodContainsTheVoxelAndItsNeighbours) {
 }
 
 TEST_F(CoarseDb, IkQueryVisitsTheVoxelInOrderAndStopsEarly) {
-  const DbIkQuery query(db_);
+  const ik::DbIkQuery query(db_);
   const Eigen::Isometry3d X = robot::tipPose(*model_, db_->configuration(777));
   const ConfigSpan span = db_->query(X);
   std::vector<std::uint32_t> seen;
@@ -216,33 +215,6 @@ TEST_F(DbFiles, CorruptTruncatedAndForeignFilesAreRefused) {
 
   EXPECT_THAT(expectLoadError(path_, fetch(0.2)), HasSubstr("built for another robot"));
   EXPECT_THAT(expectLoadError(dir_ + "/missing.bpdb", model_), HasSubstr("cannot open"));
-}
-
-}  // namespace
-}  // namespace baseplan::reach
-
-namespace baseplan::reach {
-namespace {
-
-TEST(DatabaseCache, BuildsWhenMissingThenLoads) {
-  const std::string dir = test::makeTempDir("baseplan_cache");
-  const std::string path = dir + "/sub/fetch.bpdb";
-  const auto model = fetch();
-  std::vector<std::string> notices;
-  const CachedDb first =
-      loadOrBuildDb(path, model, coarse(), [&](const std::string& s) { notices.push_back(s); });
-  EXPECT_TRUE(first.built);
-  EXPECT_TRUE(std::filesystem::exists(path));
-  const CachedDb second =
-      loadOrBuildDb(path, model, coarse(), [&](const std::string& s) { notices.push_back(s); });
-  EXPECT_FALSE(second.built);
-  EXPECT_EQ(second.db->voxelKeys(), first.db->voxelKeys());
-  ASSERT_EQ(notices.size(), 2u);
-  EXPECT_THAT(notices[0], HasSubstr("not found"));
-  EXPECT_THAT(notices[1], HasSubstr("loading"));
-  // A database for another robot is refused, not rebuilt over.
-  EXPECT_THROW(loadOrBuildDb(path, fetch(0.2), coarse()), InputError);
-  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

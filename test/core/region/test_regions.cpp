@@ -11,10 +11,11 @@
 #include <cmath>
 
 #include "baseplan/common/pose.h"
-#include "baseplan/ik/ik_refine.h"
-#include "baseplan/reach/db_ik_query.h"
+#include "baseplan/ik/ceres_refine.h"
+#include "baseplan/ik/db_ik_query.h"
 #include "baseplan/reach/reachability_db.h"
-#include "baseplan/region/refined_ik.h"
+#include "baseplan/ik/refined_ik.h"
+#include "baseplan/pipeline/scenario_regions.h"
 #include "baseplan/region/region_builder.h"
 #include "baseplan/robot/kinematics.h"
 #include "baseplan/scene/collision_scene.h"
@@ -28,10 +29,10 @@ using scene::Scenario;
 struct Shared {
   std::shared_ptr<const robot::RobotModel> model;
   std::shared_ptr<const reach::ReachabilityDb> db;
-  std::unique_ptr<reach::DbIkQuery> ik;        // voxel neighbourhood
-  std::unique_ptr<reach::DbIkQuery> ik_voxel;  // single voxel (the paper's query)
-  std::unique_ptr<reach::DbIkQuery> ik_near;   // the 32 near neighbours (refinement fallback)
-  std::unique_ptr<RefinedIk> ik_refined;       // voxel + near neighbours, refined to the grasp
+  std::shared_ptr<const ik::DbIkQuery> ik;        // voxel neighbourhood
+  std::shared_ptr<const ik::DbIkQuery> ik_voxel;  // single voxel (the paper's query)
+  std::shared_ptr<const ik::DbIkQuery> ik_near;   // the 32 near neighbours (refinement fallback)
+  std::shared_ptr<const ik::RefinedIk> ik_refined;  // voxel + near neighbours, refined to grasps
 };
 
 const Shared& shared() {
@@ -43,12 +44,12 @@ const Shared& shared() {
     o.voxels.xyz_resolution = 0.2;
     o.voxels.rpy_resolution = 0.5;
     out.db = reach::ReachabilityDb::build(out.model, o);
-    out.ik = std::make_unique<reach::DbIkQuery>(out.db, true);
-    out.ik_voxel = std::make_unique<reach::DbIkQuery>(out.db, false);
+    out.ik = std::make_shared<ik::DbIkQuery>(out.db, true);
+    out.ik_voxel = std::make_shared<ik::DbIkQuery>(out.db, false);
     out.ik_near =
-        std::make_unique<reach::DbIkQuery>(out.db, reach::DbIkQuery::Voxels::kNearNeighbours);
-    out.ik_refined = std::make_unique<RefinedIk>(*out.ik_voxel, out.model, RefinedIkOptions{},
-                                                 out.ik_near.get());
+        std::make_shared<ik::DbIkQuery>(out.db, ik::DbIkQuery::Voxels::kNearNeighbours);
+    out.ik_refined = std::make_shared<ik::RefinedIk>(out.ik_voxel, out.model,
+                                                     ik::RefinedIkOptions{}, out.ik_near);
     return out;
   }();
   return s;
@@ -93,14 +94,22 @@ RegionOptions coarseOptions(int threads = 0) {
   return o;
 }
 
-std::unique_ptr<Run> compute(const Scenario& s, int threads = 0, const ik::IkSolver* ik = nullptr,
+// The region problem of a scenario: its trays as tasks, with model-based grasps.
+RegionProblem problemOf(const Scenario& s, std::shared_ptr<const ik::IkSolver> ik,
+                        std::shared_ptr<const ConfigurationChecker> checker) {
+  RegionProblem problem;
+  problem.trays = pipeline::trayTasks(s, scene::modelBasedGrasps(s));
+  problem.ik = std::move(ik);
+  problem.checker = std::move(checker);
+  return problem;
+}
+
+std::unique_ptr<Run> compute(const Scenario& s, int threads = 0,
+                             std::shared_ptr<const ik::IkSolver> ik = nullptr,
                              bool keep_witnesses = false) {
   auto run = std::make_unique<Run>();
   run->checker = scene::makeCollisionScene(shared().model, s, shared().db->jointGrid().size());
-  run->problem.scenario = &s;
-  run->problem.grasps = modelBasedGrasps(s);
-  run->problem.ik = ik ? ik : shared().ik.get();
-  run->problem.checker = run->checker.get();
+  run->problem = problemOf(s, ik ? ik : shared().ik, run->checker);
   RegionOptions options = coarseOptions(threads);
   options.keep_witnesses = keep_witnesses;
   run->regions = computeRegions(run->problem, options);
@@ -150,8 +159,8 @@ TEST(Regions, ResultsDoNotDependOnThreads) {
 TEST(Regions, RefinedResultsDoNotDependOnThreads) {
   // The continuation along grid rows carries state from cell to cell: it must stay per row.
   const Scenario s = benchScenario();
-  const auto one = compute(s, 1, shared().ik_refined.get());
-  const auto three = compute(s, 3, shared().ik_refined.get());
+  const auto one = compute(s, 1, shared().ik_refined);
+  const auto three = compute(s, 3, shared().ik_refined);
   ASSERT_GT(one->regions.objects[0].mask.count(), 0);
   for (size_t i = 0; i < one->regions.objects.size(); ++i)
     EXPECT_EQ(one->regions.objects[i].mask, three->regions.objects[i].mask);
@@ -162,14 +171,11 @@ TEST(Regions, GrowingOnlyAddsCellsAndEachHasItsWitness) {
   // Region growing re-tries cells next to a region from their neighbours' configurations: it may
   // add cells, never remove one; the plain query (no continuation) is unchanged by it.
   const Scenario s = benchScenario();
-  for (const ik::IkSolver* solver : {static_cast<const ik::IkSolver*>(shared().ik_refined.get()),
-                                     static_cast<const ik::IkSolver*>(shared().ik.get())}) {
+  for (const std::shared_ptr<const ik::IkSolver>& solver :
+       {std::shared_ptr<const ik::IkSolver>(shared().ik_refined),
+        std::shared_ptr<const ik::IkSolver>(shared().ik)}) {
     auto checker = scene::makeCollisionScene(shared().model, s, shared().db->jointGrid().size());
-    RegionProblem problem;
-    problem.scenario = &s;
-    problem.grasps = modelBasedGrasps(s);
-    problem.ik = solver;
-    problem.checker = checker.get();
+    const RegionProblem problem = problemOf(s, solver, checker);
     RegionOptions grown = coarseOptions(), plain = coarseOptions();
     plain.grow = false;
     grown.keep_witnesses = true;
@@ -179,7 +185,7 @@ TEST(Regions, GrowingOnlyAddsCellsAndEachHasItsWitness) {
       EXPECT_EQ(static_cast<int>(b.objects[i].witnesses.size()), b.objects[i].mask.count());
     }
     EXPECT_EQ(b.counts.graspable - b.counts.grown, a.counts.graspable) << solver->name();
-    if (solver == shared().ik.get()) {
+    if (solver.get() == shared().ik.get()) {
       EXPECT_EQ(b.counts.grown, 0u);
     }
   }
@@ -285,7 +291,7 @@ TEST(Regions, GraspFeasibleOnlyWithTheElbowUpIsFound) {
   const robot::RobotModel& model = *shared().model;
   auto scratch = run->checker->makeScratch();
   // Find a cell where both elbow-up and elbow-down candidates are collision-free for o1.
-  const grasp::Grasp& g = run->problem.grasps[0].grasps[0];
+  const grasp::Grasp& g = run->problem.trays[0].objects[0].grasps.grasps[0];
   const scene::Tray& tray = s.trays[0];
   const Eigen::Isometry3d X_MapGrasp =
       tray.X_MapTray * tray.objects[0].X_TrayObject * g.X_ObjectGrasp;
@@ -329,8 +335,7 @@ TEST(Regions, GraspFeasibleOnlyWithTheElbowUpIsFound) {
     if (down_free != 0 || up_free == 0) continue;  // this block also hits elbow-up arms: next cell
     // Now only elbow-up configurations work here, and the builder's test finds one.
     RegionProblem problem = run->problem;
-    problem.scenario = &blocked;
-    problem.checker = checker.get();
+    problem.checker = checker;
     GraspWitness witness;
     ASSERT_TRUE(objectGraspableAt(problem, X_MapBase, 0, 0, *scratch2, &witness));
     EXPECT_GT(elbowHeight(model, witness.q), 0.0);
@@ -343,14 +348,14 @@ TEST(Regions, GraspFeasibleOnlyWithTheElbowUpIsFound) {
 
 // Independent check: refine the chosen configuration to the exact grasp (Ceres), then check the
 // refined arm with a fresh, uncached FCL scene. Returns {interior ok, interior, border ok, border}.
-std::array<int, 4> independentCheck(const ik::IkSolver& ik) {
+std::array<int, 4> independentCheck(const std::shared_ptr<const ik::IkSolver>& ik) {
   const Scenario s = benchScenario();
-  const auto run = compute(s, 0, &ik);
+  const auto run = compute(s, 0, ik);
   const RegionSet& r = run->regions;
   const auto fresh = scene::makeCollisionScene(shared().model, s, 0);
   auto scratch = run->checker->makeScratch();
   auto fresh_scratch = fresh->makeScratch();
-  const ik::ArmChain chain(*shared().model);
+  const robot::ArmChain chain(*shared().model);
   std::array<int, 4> n{0, 0, 0, 0};
   for (size_t o = 0; o < r.objects.size(); ++o) {
     const RegionMask& m = r.objects[o].mask;
@@ -370,7 +375,7 @@ std::array<int, 4> independentCheck(const ik::IkSolver& ik) {
       const ik::RefineResult refined = ik::refineIk(chain, w.X_BaseGrasp, w.q);
       GraspContext context{
           r.objects[o].global_object,
-          run->problem.grasps[r.objects[o].global_object].grasps[w.grasp].opening_width};
+          run->problem.trays[0].objects[o].grasps.grasps[w.grasp].opening_width};
       const bool ok =
           refined.converged() &&
           (robot::tipPose(*shared().model, refined.q).translation() - w.X_BaseGrasp.translation())
@@ -380,7 +385,7 @@ std::array<int, 4> independentCheck(const ik::IkSolver& ik) {
       n[is_border ? 3 : 1] += 1;
     }
   }
-  std::printf("independent check (%s): interior %d/%d, border %d/%d, all %.3f\n", ik.name(), n[0],
+  std::printf("independent check (%s): interior %d/%d, border %d/%d, all %.3f\n", ik->name(), n[0],
               n[1], n[2], n[3], double(n[0] + n[2]) / std::max(1, n[1] + n[3]));
   return n;
 }
@@ -389,13 +394,13 @@ std::array<int, 4> independentCheck(const ik::IkSolver& ik) {
 // especially for the boundary positions"). The rates on the paper's database are measured in
 // test/bench/regions.cpp; here, on the coarse database:
 TEST(Regions, SingleVoxelWitnessesAgreeWithAnIndependentCheck) {
-  const auto n = independentCheck(*shared().ik_voxel);
+  const auto n = independentCheck(shared().ik_voxel);
   ASSERT_GT(n[1] + n[3], 0);
   EXPECT_GE(double(n[0] + n[2]) / (n[1] + n[3]), 0.8);  // 0.2 m voxels: mostly confirmed
 }
 
 TEST(Regions, NeighbourhoodWitnessesAgreeLessAndLeastAtTheBorder) {
-  const auto n = independentCheck(*shared().ik);
+  const auto n = independentCheck(shared().ik);
   ASSERT_GT(n[1], 0);
   ASSERT_GT(n[3], 0);
   // +-1 voxel (up to 0.4 m off): a minority is confirmed, the interior more often than the border.
@@ -409,12 +414,12 @@ TEST(Regions, NeighbourhoodWitnessesAgreeLessAndLeastAtTheBorder) {
 // its own witness, the off-grid test at the cell centre says yes.
 TEST(Regions, RefinedWitnessesAreExactAndAllAgreeWithTheIndependentCheck) {
   const Scenario s = benchScenario();
-  const auto run = compute(s, 0, shared().ik_refined.get(), /*keep_witnesses=*/true);
+  const auto run = compute(s, 0, shared().ik_refined, /*keep_witnesses=*/true);
   const RegionSet& r = run->regions;
   const auto fresh = scene::makeCollisionScene(shared().model, s, 0);
   auto scratch = run->checker->makeScratch();
   auto fresh_scratch = fresh->makeScratch();
-  const ik::ArmChain chain(*shared().model);
+  const robot::ArmChain chain(*shared().model);
   int checked = 0, agreed = 0;
   for (const ObjectRegion& o : r.objects) {
     ASSERT_EQ(static_cast<int>(o.witnesses.size()), o.mask.count());
@@ -427,7 +432,8 @@ TEST(Regions, RefinedWitnessesAreExactAndAllAgreeWithTheIndependentCheck) {
       const Eigen::Vector2d p = r.grid.cellCentre(cell);
       const Eigen::Isometry3d X_MapBase = planarPose(p.x(), p.y(), r.trays[0].yaw);
       const GraspContext context{
-          o.global_object, run->problem.grasps[o.global_object].grasps[w.grasp].opening_width};
+          o.global_object,
+          run->problem.trays[o.tray].objects[o.object].grasps.grasps[w.grasp].opening_width};
       ++checked;
       agreed += refined.converged() && fresh->isCollisionFree(X_MapBase, refined.q, ik::kNoConfigId,
                                                               context, *fresh_scratch);

@@ -118,12 +118,12 @@ TEST(CollisionScene, TargetIsExcludedAndFingersOpen) {
   auto scratch = scene.makeScratch();
   const Eigen::Isometry3d X_MapBase = Eigen::Isometry3d::Identity();
   ASSERT_TRUE(scene.isBaseCollisionFree(X_MapBase, *scratch));
-  region::GraspContext closed_other;  // fingers closed (pads 0.0154 from the centre), no target
+  validity::GraspContext closed_other;  // fingers closed (pads 0.0154 from the centre), no target
   EXPECT_FALSE(scene.isArmCollisionFree(X_MapBase, q, ik::kNoConfigId, closed_other, *scratch));
-  region::GraspContext closed_target;
+  validity::GraspContext closed_target;
   closed_target.target_object = 0;
   EXPECT_TRUE(scene.isArmCollisionFree(X_MapBase, q, ik::kNoConfigId, closed_target, *scratch));
-  region::GraspContext open_other;  // pads at +-0.03: clear of the 0.04 box
+  validity::GraspContext open_other;  // pads at +-0.03: clear of the 0.04 box
   open_other.opening_width = 0.06;
   EXPECT_TRUE(scene.isArmCollisionFree(X_MapBase, q, ik::kNoConfigId, open_other, *scratch));
 
@@ -133,7 +133,7 @@ TEST(CollisionScene, TargetIsExcludedAndFingersOpen) {
       {"neighbour", Eigen::Isometry3d(Eigen::Translation3d(0, 0.05, 0.1)), {0.04, 0.04, 0.04}});
   CollisionScene with_neighbour(fetch(), s, committedList());
   auto scratch2 = with_neighbour.makeScratch();
-  region::GraspContext open_target = open_other;
+  validity::GraspContext open_target = open_other;
   open_target.target_object = 0;
   EXPECT_FALSE(
       with_neighbour.isArmCollisionFree(X_MapBase, q, ik::kNoConfigId, open_target, *scratch2));

@@ -9,7 +9,7 @@
 #include "baseplan/perception/depth_io.h"
 #include "baseplan/perception/depth_renderer.h"
 #include "baseplan/perception/point_cloud.h"
-#include "baseplan/perception/point_cloud_pcl.h"
+#include "depth/point_cloud_pcl.h"
 #include "test_utils/test_camera.h"
 #include "test_utils/test_paths.h"
 

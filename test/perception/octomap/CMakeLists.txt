@@ -1,4 +1,4 @@
 find_package(octomap REQUIRED)
 baseplan_add_test(test_octomap_builder SOURCES test_octomap_builder.cpp
-                  LIBS baseplan::perception baseplan::core ${OCTOMAP_LIBRARIES})
+                  LIBS baseplan::perception ${OCTOMAP_LIBRARIES})
 target_include_directories(test_octomap_builder SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})

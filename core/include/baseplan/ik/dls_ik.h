@@ -21,8 +21,8 @@
 #include <Eigen/Geometry>
 #include <string>
 
-#include "baseplan/ik/arm_chain.h"
-#include "baseplan/ik/ik_refine.h"
+#include "baseplan/robot/arm_chain.h"
+#include "baseplan/ik/ceres_refine.h"
 
 namespace baseplan::ik {
 
@@ -42,7 +42,7 @@ struct DlsOptions {
 /// first). Result as refineIk's: status kConverged when both tolerances hold at the returned q
 /// (within limits, continuous joints in [-pi, pi)); solves = 1. Invalid options throw InputError;
 /// a seed of the wrong size or non-finite input gives kInvalidInput.
-RefineResult solveDls(const ArmChain& chain, const Eigen::Isometry3d& X_RootTarget,
+RefineResult solveDls(const robot::ArmChain& chain, const Eigen::Isometry3d& X_RootTarget,
                       const Eigen::VectorXd& q_seed, const DlsOptions& options = {});
 
 }  // namespace baseplan::ik

@@ -1,10 +1,20 @@
 #pragma once
 // The small IK interface that region computation uses: candidate arm configurations for a tip pose.
 //
-// Two implementations: DbIkQuery (the paper's IK query: every configuration in the pose's database
-// voxel, approximate) and KdlIkSolver (a standard numerical solver with random restarts: few, exact
-// solutions; the "IK solver" baseline of the paper's figures). Implementations are immutable and
-// thread-safe (const methods keep their scratch on the stack).
+// The IK family (all in this module; pipeline/region_ik.h composes them for the region test):
+//  - sources of candidates:
+//      DbIkQuery     (db_ik_query.h)   the paper's IK query: the configurations stored in the pose's
+//                                      reachability-database voxel (approximate, many, diverse);
+//      KdlIkSolver   (kdl_ik_solver.h) KDL's numerical solver with random restarts (few, exact): the
+//                                      "IK solver" baseline of the paper's figures;
+//  - decorators (share ownership of the solvers they wrap):
+//      FilteredIk    (filtered_ik.h)    keeps the candidates within a tolerance of the target;
+//      PrefilteredIk (prefiltered_ik.h) adds a second solver's cheap pre-test;
+//      RefinedIk     (refined_ik.h)     refines candidates onto the exact target (dls_ik.h);
+//  - local solvers from a seed (functions, not IkSolvers): solveDls (dls_ik.h, damped least
+//    squares, fast) and refineIk (ceres_refine.h, Ceres, the independent reference).
+// All of them evaluate the tip pose on the one flattened chain, robot::ArmChain (robot/arm_chain.h).
+// Implementations are immutable and thread-safe (const methods keep their scratch on the stack).
 
 #include <Eigen/Geometry>
 #include <cstdint>

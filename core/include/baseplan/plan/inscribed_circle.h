@@ -24,7 +24,7 @@
 #include <limits>
 #include <string>
 
-#include "baseplan/region/base_grid.h"
+#include "baseplan/grid/base_grid.h"
 
 namespace baseplan::plan {
 
@@ -62,21 +62,21 @@ struct InscribedCircle {
 
 /// Largest inscribed circle of `mask` on `grid`. Throws InputError when mask.size() != grid.size()
 /// or the grid is invalid.
-InscribedCircle inscribedCircle(const region::BaseGrid& grid, const region::RegionMask& mask,
+InscribedCircle inscribedCircle(const grid::BaseGrid& grid, const grid::RegionMask& mask,
                                 const InscribedCircleOptions& options = {});
 
 /// The tight bounding box of the mask's members (empty box for an empty mask).
-CellBox boundingBox(const region::BaseGrid& grid, const region::RegionMask& mask);
+CellBox boundingBox(const grid::BaseGrid& grid, const grid::RegionMask& mask);
 
 /// inscribedCircle() looking only at the cells in `box`, which must contain every member (cells
 /// outside it are not read). Same result as inscribedCircle() when that holds.
-InscribedCircle inscribedCircleInBox(const region::BaseGrid& grid, const region::RegionMask& mask,
+InscribedCircle inscribedCircleInBox(const grid::BaseGrid& grid, const grid::RegionMask& mask,
                                      const CellBox& box,
                                      const InscribedCircleOptions& options = {});
 
 /// Member cell nearest to a Map point (Euclidean between cell centres; lowest index on ties), or -1
 /// for an empty mask.
-int nearestMemberCell(const region::BaseGrid& grid, const region::RegionMask& mask,
+int nearestMemberCell(const grid::BaseGrid& grid, const grid::RegionMask& mask,
                       const Eigen::Vector2d& p_Map);
 
 }  // namespace baseplan::plan

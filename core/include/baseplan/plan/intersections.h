@@ -15,20 +15,23 @@
 #include <vector>
 
 #include "baseplan/plan/inscribed_circle.h"
-#include "baseplan/region/base_grid.h"
+#include "baseplan/grid/base_grid.h"
 
 namespace baseplan::plan {
 
-/// One tray's base region.
-struct TrayRegion {
-  int tray_id = 0;          ///< caller's tray id (unique)
-  region::RegionMask mask;  ///< on the scenario's BaseGrid
+/// One tray's base region as planning input. Intersections read the id and the mask; the plan
+/// (plan.h) also the base yaw that faces the tray and the objects picked at its stop.
+struct TrayMask {
+  int tray_id = 0;           ///< caller's tray id (unique)
+  grid::RegionMask mask;     ///< on the scenario's BaseGrid
+  double yaw = 0.0;          ///< base yaw that faces this tray, Map [rad]
+  std::vector<int> objects;  ///< object indices (in the tray) to pick at this tray's stop
 };
 
 struct Intersection {
   std::vector<int> trays;          ///< tray ids, ascending
-  std::uint64_t tray_bits = 0;     ///< bit i set for the i-th TrayRegion of the input
-  region::RegionMask mask;         ///< AND of the trays' masks
+  std::uint64_t tray_bits = 0;     ///< bit i set for the i-th TrayMask of the input
+  grid::RegionMask mask;         ///< AND of the trays' masks
   double inscribed_radius = 0;     ///< [m]
   Eigen::Vector2d centre{0, 0};    ///< inscribed circle centre, Map [m]
   Eigen::Vector2d centroid{0, 0};  ///< mean of member cell centres, Map [m]
@@ -65,8 +68,8 @@ struct IntersectionResult {
 
 /// Enumerates the intersections. Throws InputError on invalid options, more than 64 trays,
 /// duplicate tray ids or masks whose size differs from grid.size().
-IntersectionResult enumerateIntersections(const region::BaseGrid& grid,
-                                          const std::vector<TrayRegion>& trays,
+IntersectionResult enumerateIntersections(const grid::BaseGrid& grid,
+                                          const std::vector<TrayMask>& trays,
                                           const IntersectionOptions& options = {});
 
 }  // namespace baseplan::plan

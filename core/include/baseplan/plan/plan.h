@@ -9,17 +9,9 @@
 #include "baseplan/plan/distance.h"
 #include "baseplan/plan/intersections.h"
 #include "baseplan/plan/stop_selection.h"
-#include "baseplan/region/base_grid.h"
+#include "baseplan/grid/base_grid.h"
 
 namespace baseplan::plan {
-
-/// One target tray: its base region for the current target objects.
-struct TrayTarget {
-  int tray_id = 0;
-  region::RegionMask mask;   ///< on the scenario's BaseGrid
-  double yaw = 0.0;          ///< base yaw that faces this tray, Map [rad]
-  std::vector<int> objects;  ///< object indices (in the tray) to pick at this tray's stop
-};
 
 struct PlanOptions {
   IntersectionOptions intersections;  ///< sigma lives here (intersections.sigma) [m]
@@ -74,7 +66,7 @@ struct Plan {
 };
 
 /// Plans the stops. Throws InputError on invalid options or inputs (see the stage functions).
-Plan planSequence(const region::BaseGrid& grid, const std::vector<TrayTarget>& trays,
+Plan planSequence(const grid::BaseGrid& grid, const std::vector<TrayMask>& trays,
                   const Eigen::Vector2d& start_Map, const Eigen::Vector2d& goal_Map,
                   const DistanceModel& distance, const PlanOptions& options = {});
 

@@ -21,7 +21,7 @@
 #include "baseplan/plan/intersections.h"
 #include "baseplan/plan/plan.h"
 #include "baseplan/plan/update_schemes.h"
-#include "baseplan/region/base_grid.h"
+#include "baseplan/grid/base_grid.h"
 
 namespace baseplan::plan {
 
@@ -29,8 +29,6 @@ namespace baseplan::plan {
 std::string planToJson(const Plan& plan, int indent = 2);
 std::string schemeToJson(const SchemeResult& scheme, int indent = 2);
 
-/// Writes `bytes` to `path` atomically. Throws InputError when the file cannot be written.
-void writeFileAtomic(const std::string& path, const std::string& bytes);
 void writePlanJson(const std::string& path, const Plan& plan);
 void writeSchemeJson(const std::string& path, const SchemeResult& scheme);
 
@@ -43,10 +41,10 @@ struct TopViewOptions {
 /// (blended where they overlap), the stops' intersections outlined, their inscribed circles, the
 /// route polyline, start (green) and goal (red). Encodes a PNG; throws InputError on mask/grid
 /// mismatch or when writing fails.
-std::string renderTopViewPng(const region::BaseGrid& grid, const std::vector<TrayRegion>& trays,
+std::string renderTopViewPng(const grid::BaseGrid& grid, const std::vector<TrayMask>& trays,
                              const Plan& plan, const TopViewOptions& options = {});
-void writeTopViewPng(const std::string& path, const region::BaseGrid& grid,
-                     const std::vector<TrayRegion>& trays, const Plan& plan,
+void writeTopViewPng(const std::string& path, const grid::BaseGrid& grid,
+                     const std::vector<TrayMask>& trays, const Plan& plan,
                      const TopViewOptions& options = {});
 
 }  // namespace baseplan::plan

@@ -42,20 +42,20 @@
 namespace baseplan::plan {
 
 /// A regularly filled tray: one base-region mask per object (regular placement).
-struct RegularTray {
+struct TrayObjectMasks {
   int tray_id = 0;
   double yaw = 0.0;                              ///< base yaw facing the tray, Map [rad]
-  std::vector<region::RegionMask> object_masks;  ///< object j's base region, on the scenario grid
+  std::vector<grid::RegionMask> object_masks;  ///< object j's base region, on the scenario grid
   std::vector<int> pick_order;  ///< object indices, first picked first; empty = 0, 1, 2, ...
 };
 
 /// A randomly filled tray: masks per fill level.
-struct RandomTray {
+struct TrayLevelMasks {
   int tray_id = 0;
   double yaw = 0.0;
-  region::RegionMask all_mask;      ///< Rand/ALL region (union of grasps over captures)
+  grid::RegionMask all_mask;      ///< Rand/ALL region (union of grasps over captures)
   std::vector<double> fill_levels;  ///< fractions in (0, 1], e.g. {1.0, 0.75, 0.5, 0.25}
-  std::vector<region::RegionMask> level_masks;  ///< one per fill level
+  std::vector<grid::RegionMask> level_masks;  ///< one per fill level
   int objects = 12;                             ///< objects in a full tray = rounds of Rand/updateR
 };
 
@@ -66,6 +66,9 @@ enum class UpdateStops { kFewest, kStaticCount };  ///< see the top of this head
 const char* toString(UpdateStops u);
 /// Parses "fewest" or "static" (case-insensitive). Throws InputError otherwise.
 UpdateStops parseUpdateStops(const std::string& text);
+/// Parses a regular-placement scheme: "all", "updateR", "updateT" (case-insensitive). Throws
+/// InputError otherwise.
+Scheme parseRegularScheme(const std::string& name);
 
 struct SchemeRound {
   int round = 0;
@@ -93,8 +96,8 @@ struct SchemeResult {
 /// scheme is planned once and reported with one round per pick round (same plan, same robustness).
 /// update_stops applies to the update schemes (kStaticCount plans Reg/ALL first for its count).
 /// Throws InputError on a bad pick order (index out of range or repeated) or a random scheme.
-SchemeResult runRegularScheme(Scheme scheme, const region::BaseGrid& grid,
-                              const std::vector<RegularTray>& trays,
+SchemeResult runRegularScheme(Scheme scheme, const grid::BaseGrid& grid,
+                              const std::vector<TrayObjectMasks>& trays,
                               const Eigen::Vector2d& start_Map, const Eigen::Vector2d& goal_Map,
                               const DistanceModel& distance, const PlanOptions& options = {},
                               UpdateStops update_stops = UpdateStops::kFewest);
@@ -102,8 +105,8 @@ SchemeResult runRegularScheme(Scheme scheme, const region::BaseGrid& grid,
 /// Plans a random-placement scheme (kRandAll, kRandUpdateR); update_stops as above (kStaticCount
 /// plans Rand/ALL first for its count). Throws InputError on mismatched fill levels/masks or a
 /// regular scheme.
-SchemeResult runRandomScheme(Scheme scheme, const region::BaseGrid& grid,
-                             const std::vector<RandomTray>& trays, const Eigen::Vector2d& start_Map,
+SchemeResult runRandomScheme(Scheme scheme, const grid::BaseGrid& grid,
+                             const std::vector<TrayLevelMasks>& trays, const Eigen::Vector2d& start_Map,
                              const Eigen::Vector2d& goal_Map, const DistanceModel& distance,
                              const PlanOptions& options = {},
                              UpdateStops update_stops = UpdateStops::kFewest);

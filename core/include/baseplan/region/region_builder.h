@@ -1,9 +1,11 @@
 #pragma once
-// Base regions (the paper, section V-B): for every object, the cells of the scenario's BaseGrid
-// from which the robot can grasp it without collision; for every tray, the AND over its target
-// objects.
+// Base regions (the paper, section V-B): for every object, the cells of the BaseGrid from which the
+// robot can grasp it without collision; for every tray, the AND over its target objects. The
+// problem is plain per-tray data (region/tray_task.h); collision checking is asked of an injected
+// validity::ConfigurationChecker and candidate configurations of an ik::IkSolver, so this module
+// never sees the scene's geometry or the collision library.
 //
-// A cell (x, y) of the grid with the tray's base yaw (scene::Tray::baseYaw) gives the base pose
+// A cell (x, y) of the grid with the tray's base yaw (TrayTask::base_yaw) gives the base pose
 // X_MapBase = planarPose(x, y, yaw). Object j is graspable from it when the fixed part of the robot
 // (base, torso, head) is collision-free there and one of the object's grasps, expressed in the base
 // frame,
@@ -37,13 +39,20 @@
 #include <string>
 #include <vector>
 
-#include "baseplan/grasp/grasp_set.h"
+#include <memory>
+
+#include "baseplan/grid/base_grid.h"
 #include "baseplan/ik/ik_solver.h"
-#include "baseplan/region/base_grid.h"
-#include "baseplan/region/configuration_checker.h"
-#include "baseplan/scene/scene.h"
+#include "baseplan/region/tray_task.h"
+#include "baseplan/validity/configuration_checker.h"
 
 namespace baseplan::region {
+
+using grid::BaseGrid;
+using grid::RegionMask;
+using validity::CheckerScratch;
+using validity::ConfigurationChecker;
+using validity::GraspContext;
 
 struct RegionOptions {
   double grid_step = 0.02;    ///< [m]
@@ -61,24 +70,20 @@ struct RegionOptions {
   std::string validate() const;
 };
 
-/// Everything the region computation reads. Pointers are not owned and must outlive the calls.
+/// Everything the region computation reads. The solver and the checker are shared (immutable,
+/// thread-safe); the problem keeps them alive.
 struct RegionProblem {
-  const scene::Scenario* scenario = nullptr;
-  /// One GraspSet per object, indexed by scene::Scenario::globalObjectIndex (X_ObjectGrasp poses).
-  std::vector<grasp::GraspSet> grasps;
-  const ik::IkSolver* ik = nullptr;
-  const ConfigurationChecker* checker = nullptr;
+  /// Every tray of the workspace; RegionOptions::trays and the results index into this list.
+  std::vector<TrayTask> trays;
+  std::shared_ptr<const ik::IkSolver> ik;
+  std::shared_ptr<const ConfigurationChecker> checker;
 
-  /// Empty when complete and consistent (sizes match the scenario).
+  /// Empty when complete and consistent (solver and checker set, every tray valid).
   std::string validate() const;
 };
 
-/// Model-based grasps (grasp::cuboidGrasps with scenario.grasps) for every object of the scenario,
-/// indexed by the global object index.
-std::vector<grasp::GraspSet> modelBasedGrasps(const scene::Scenario& scenario);
-
 /// The BaseGrid covering the sampling areas of options.trays (all trays when empty).
-BaseGrid makeBaseGrid(const scene::Scenario& scenario, const RegionOptions& options);
+BaseGrid makeBaseGrid(const std::vector<TrayTask>& trays, const RegionOptions& options);
 
 /// The configuration that made an object graspable.
 struct GraspWitness {
@@ -89,9 +94,10 @@ struct GraspWitness {
 };
 
 struct ObjectRegion {
-  int tray = -1;           ///< index into Scenario::trays
-  int object = -1;         ///< index into Tray::objects
-  int global_object = -1;  ///< Scenario::globalObjectIndex
+  int tray = -1;           ///< index into RegionProblem::trays
+  int object = -1;         ///< index into TrayTask::objects
+  int global_object = -1;  ///< ObjectTask::global_index
+  int grasp_count = 0;     ///< grasps tested (the size of the object's GraspSet)
   std::string tray_id, object_id;
   RegionMask mask;  ///< cells from which the object is graspable
   /// With RegionOptions::keep_witnesses: (cell, witness) for every cell of the mask, by cell.
@@ -102,7 +108,7 @@ struct TrayRegion {
   int tray = -1;
   std::string tray_id;
   double yaw = 0.0;                 ///< base yaw at this tray (Map) [rad]
-  std::vector<int> target_objects;  ///< indices into Tray::objects
+  std::vector<int> target_objects;  ///< indices into TrayTask::objects
   RegionMask domain;                ///< cells sampled for this tray
   RegionMask mask;                  ///< AND of the target objects' masks
 };
@@ -136,6 +142,8 @@ struct RegionSet {
 
   const TrayRegion* tray(const std::string& tray_id) const;  ///< nullptr when absent
   const ObjectRegion* object(const std::string& tray_id, const std::string& object_id) const;
+  /// By indices (ObjectRegion::tray, ObjectRegion::object); nullptr when absent.
+  const ObjectRegion* object(int tray, int object) const;
   /// Area of a mask on this grid [m^2].
   double area(const RegionMask& mask) const { return mask.count() * grid.step * grid.step; }
 };
@@ -147,9 +155,8 @@ RegionSet computeRegions(const RegionProblem& problem, const RegionOptions& opti
 /// Recomputes every tray's mask (its domain AND its target objects' masks) and the set's status and
 /// message from the trays' target_objects, as computeRegions does last. Call after changing the
 /// targets of a TrayRegion (e.g. leaving out grasp groups of a random bin that nothing reaches).
-/// `grasps` (one GraspSet per global object index) only names the grasp count in the message.
 /// Throws InputError when a target object has no ObjectRegion.
-void updateTrayRegions(RegionSet& regions, const std::vector<grasp::GraspSet>& grasps);
+void updateTrayRegions(RegionSet& regions);
 
 /// Off-grid test at an arbitrary base pose (e.g. a Monte Carlo arrival): whether object `object` of
 /// tray `tray` is graspable from X_MapBase (the same test as one cell of computeRegions, including

@@ -19,7 +19,6 @@
 #include <vector>
 
 #include "baseplan/region/region_builder.h"
-#include "baseplan/scene/scene.h"
 
 namespace baseplan::region {
 
@@ -29,10 +28,10 @@ std::vector<int> encodeRle(const RegionMask& mask);
 RegionMask decodeRle(const std::vector<int>& runs, int size);
 
 /// The JSON document above, as text.
-std::string regionsJson(const RegionSet& regions, const scene::Scenario& scenario);
+std::string regionsJson(const RegionSet& regions, const std::string& scenario_name);
 /// Writes regionsJson to `path`. Throws InputError when the file cannot be written.
 void writeRegionsJson(const std::string& path, const RegionSet& regions,
-                      const scene::Scenario& scenario);
+                      const std::string& scenario_name);
 
 struct RegionImageOptions {
   int pixels_per_cell = 3;
@@ -43,7 +42,8 @@ struct RegionImageOptions {
 };
 
 /// Writes the PNG top view. Throws InputError when the file cannot be written.
+/// `trays`: the problem's trays (RegionProblem::trays), for their outlines and ids.
 void writeRegionsPng(const std::string& path, const RegionSet& regions,
-                     const scene::Scenario& scenario, const RegionImageOptions& options = {});
+                     const std::vector<TrayTask>& trays, const RegionImageOptions& options = {});
 
 }  // namespace baseplan::region

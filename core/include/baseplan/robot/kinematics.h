@@ -25,7 +25,8 @@ struct RobotData {
 void forwardKinematics(const RobotModel& model, RobotData& data, const Eigen::VectorXd& q);
 
 /// Pose of the tip link (default gripper_link) in the root frame for arm values q. Cheaper than
-/// full FK: only the root→tip path is evaluated.
+/// full FK: only the root→tip path is evaluated, on model.armChain() (the same chain the IK and
+/// the reachability database use).
 Eigen::Isometry3d tipPose(const RobotModel& model, const Eigen::VectorXd& q);
 
 /// Geometric Jacobian of the tip, 6 x armDof, in the root frame: rows 0-2 the linear velocity of

@@ -20,6 +20,8 @@
 
 namespace baseplan::robot {
 
+class ArmChain;
+
 enum class JointType { kFixed, kRevolute, kContinuous, kPrismatic };
 
 struct Joint {
@@ -107,6 +109,10 @@ class RobotModel {
   std::uint64_t hash() const { return hash_; }
   const RobotModelOptions& options() const { return options_; }
 
+  /// The arm chain flattened into joints with fixed offsets (robot/arm_chain.h): the one form of the
+  /// root→tip kinematics that FK (kinematics.h), the database build and every IK evaluate.
+  const ArmChain& armChain() const { return *chain_; }
+
  private:
   RobotModel() = default;
 
@@ -121,6 +127,7 @@ class RobotModel {
   std::vector<int> arm_joint_above_;
   std::uint64_t hash_ = 0;
   RobotModelOptions options_;
+  std::shared_ptr<const ArmChain> chain_;
 };
 
 }  // namespace baseplan::robot

@@ -17,7 +17,7 @@
 #include <memory>
 #include <string>
 
-#include "baseplan/region/configuration_checker.h"
+#include "baseplan/validity/configuration_checker.h"
 #include "baseplan/robot/robot_model.h"
 #include "baseplan/scene/allowed_collisions.h"
 #include "baseplan/scene/scene.h"
@@ -36,7 +36,7 @@ struct CollisionOptions {
   std::string validate() const;
 };
 
-class CollisionScene final : public region::ConfigurationChecker {
+class CollisionScene final : public validity::ConfigurationChecker {
  public:
   /// Builds the FCL geometry of `scenario` (reads its OctoMap, if any). Throws InputError when the
   /// OctoMap cannot be read or the options are invalid.
@@ -44,16 +44,16 @@ class CollisionScene final : public region::ConfigurationChecker {
                  AllowedCollisions allowed, const CollisionOptions& options = {});
   ~CollisionScene() override;
 
-  std::unique_ptr<region::CheckerScratch> makeScratch() const override;
+  std::unique_ptr<validity::CheckerScratch> makeScratch() const override;
   bool isBaseCollisionFree(const Eigen::Isometry3d& X_MapBase,
-                           region::CheckerScratch& scratch) const override;
+                           validity::CheckerScratch& scratch) const override;
   bool isArmCollisionFree(const Eigen::Isometry3d& X_MapBase, const Eigen::VectorXd& q,
-                          std::uint32_t config_id, const region::GraspContext& grasp,
-                          region::CheckerScratch& scratch) const override;
+                          std::uint32_t config_id, const validity::GraspContext& grasp,
+                          validity::CheckerScratch& scratch) const override;
 
   /// Self collision only (cached when config_id is below config_id_count).
   bool isSelfCollisionFree(const Eigen::VectorXd& q, std::uint32_t config_id,
-                           region::CheckerScratch& scratch) const;
+                           validity::CheckerScratch& scratch) const;
   /// Number of scene primitives (boxes, cylinders, the octree counts as one).
   int primitiveCount() const;
   /// Self-collision cache statistics: lookups that hit the cache, and entries filled.

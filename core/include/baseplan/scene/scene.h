@@ -135,4 +135,8 @@ struct Scenario {
   std::string validate() const;
 };
 
+/// Model-based grasps (grasp::cuboidGrasps with scenario.grasps) of every object of the scenario,
+/// indexed by Scenario::globalObjectIndex.
+std::vector<grasp::GraspSet> modelBasedGrasps(const Scenario& scenario);
+
 }  // namespace baseplan::scene

@@ -1,0 +1,55 @@
+#pragma once
+// The robot model and reachability database that planning needs, loaded (or built) once and shared
+// by every stage: a database file is loaded and checked against the robot; a missing cache file is
+// built and saved there (atomically) when asked to; without a path a database is built in memory.
+//
+// Units: m, rad. The database is in the arm's root frame (base_link).
+
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "baseplan/reach/reachability_db.h"
+#include "baseplan/robot/robot_model.h"
+#include "baseplan/scene/scene.h"
+
+namespace baseplan::pipeline {
+
+struct DatabaseOptions {
+  /// Reachability database file. Empty: a database is built in memory with the parameters below.
+  std::string path;
+  /// When `path` does not exist: build it with the parameters below and save it there for the next
+  /// runs (a cache); false: a missing file is an InputError.
+  bool build_if_missing = false;
+  double joint_step = 0.6;      ///< built database: joint step [rad]
+  double xyz_resolution = 0.2;  ///< built database: voxel size [m]
+  double rpy_resolution = 0.5;  ///< built database: voxel angle [rad]
+  int threads = 0;              ///< build threads (0: all cores)
+  /// Build progress (fraction done, stage name); may be empty.
+  std::function<void(double fraction, const char* stage)> progress;
+  /// Told what happens before it starts ("loading …", "building …"); may be empty.
+  std::function<void(const std::string&)> notice;
+
+  /// Empty when valid (positive finite parameters, threads >= 0).
+  std::string validate() const;
+};
+
+struct PlanningResources {
+  std::shared_ptr<const robot::RobotModel> model;
+  std::shared_ptr<const reach::ReachabilityDb> db;
+  bool db_built = false;         ///< the database was built now (in memory or into the cache)
+  reach::DbBuildSummary build;   ///< of that build
+  double db_seconds = 0.0;       ///< load or build (+ save) [s]
+};
+
+/// The database for `model` per `options`. Throws InputError (bad options, a file that is corrupt,
+/// truncated or built for another robot — never silently rebuilt —, a cache folder that cannot be
+/// created).
+PlanningResources loadPlanningResources(std::shared_ptr<const robot::RobotModel> model,
+                                        const DatabaseOptions& options);
+
+/// The scenario's robot (scene::loadScenarioRobot: its URDF and held joints) and its database.
+PlanningResources loadPlanningResources(const scene::Scenario& scenario,
+                                        const DatabaseOptions& options);
+
+}  // namespace baseplan::pipeline

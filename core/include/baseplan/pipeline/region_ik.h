@@ -1,0 +1,41 @@
+#pragma once
+// The IK of the region test, composed from the ik module's solvers and decorators for one robot and
+// database. The returned solver owns everything it composes.
+//
+//   query                DbIkQuery: the configurations of the grasp's voxel (the paper's IK query)
+//   query_neighbourhood  DbIkQuery over the voxel and its 3^6 - 1 neighbours
+//   query_filtered       the neighbourhood, keeping configurations within one voxel size (FilteredIk)
+//   query_refined        the voxel's configurations refined onto the exact grasp (RefinedIk), with
+//                        the 26 + 6 near neighbours as fallback seeds — every tool's default
+//   kdl                  KDL LMA with restarts, only where the neighbourhood is non-empty
+//                        (PrefilteredIk)
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "baseplan/ik/ik_solver.h"
+#include "baseplan/pipeline/planning_resources.h"
+
+namespace baseplan::pipeline {
+
+enum class RegionIk { kQuery, kQueryNeighbourhood, kQueryFiltered, kQueryRefined, kKdl };
+const char* toString(RegionIk ik);
+/// Parses one of regionIkNames(). Throws InputError otherwise (naming the choices).
+RegionIk parseRegionIk(const std::string& name);
+/// Every RegionIk's name, in enum order (for command-line choices).
+std::vector<std::string> regionIkNames();
+
+struct RegionIkOptions {
+  RegionIk method = RegionIk::kQuery;  ///< the tools pass query_refined (their default)
+  int kdl_attempts = 10;  ///< kdl: LMA solves per grasp at most (>= 1)
+
+  std::string validate() const;
+};
+
+/// The region test's IK for the resources' robot and database. Throws InputError when the
+/// resources lack a model or database or the options are invalid.
+std::shared_ptr<const ik::IkSolver> makeRegionIk(const PlanningResources& resources,
+                                                 const RegionIkOptions& options = {});
+
+}  // namespace baseplan::pipeline

@@ -1,0 +1,63 @@
+#pragma once
+// The floor a scenario's base drives on, for routing between stops: the scenario's obstacles
+// projected to the floor (tables, shelves, box and cylinder obstacles, tray footprints and the
+// OctoMap's occupied voxels between octomap_min_z and robot_height), inflated by the base radius,
+// and the start and goal of the route.
+//
+// Frames: Map (x forward, y left, z up; the floor at z = 0). Units m, rad.
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "baseplan/grid/base_grid.h"
+#include "baseplan/plan/floor_map.h"
+#include "baseplan/scene/scene.h"
+
+namespace baseplan::pipeline {
+
+struct ScenarioFloorOptions {
+  plan::FloorMapOptions map;    ///< step, inflation (base radius 0.30 m), snap radius
+  double octomap_min_z = 0.02;  ///< OctoMap voxels whose centre is above this height... [m]
+  double robot_height = 1.10;   ///< ...and below this one block the floor (Fetch, torso down) [m]
+  double margin = 1.0;          ///< the map covers the base grid, start, goal, obstacles + this
+  bool include_trays = true;    ///< tray footprints are obstacles (they stand on furniture anyway)
+  /// Kick space: a table on legs whose underside is higher than base_height lets the base under its
+  /// top (Fetch's base: 0.36 m tall). Its top then blocks only the upper body: the top's rectangle
+  /// is inflated by upper_body_radius instead of the base radius (FloorRect::inflation); its legs
+  /// block as usual. The region computation has checked every stop's whole robot against the table
+  /// in 3D; this only lets routes reach the stops it found under a top. Trays whose bottom is above
+  /// base_height are inflated the same way.
+  double base_height = 0.38;        ///< [m]
+  double upper_body_radius = 0.10;  ///< Fetch: the torso column ahead of the base centre [m]
+
+  std::string validate() const;
+};
+
+/// The scenario's obstacles projected to the floor: tables and shelves (their full top/footprint
+/// rectangle; a table with kick space: its legs and its top shrunk as above), boxes (the footprint
+/// of their rotated box, when the box spans any height in [octomap_min_z, robot_height]), cylinders
+/// (a circle when the axis is vertical, else the footprint of their bounding box) and, optionally,
+/// trays.
+plan::FloorFootprint scenarioFootprint(const scene::Scenario& scenario,
+                                       const ScenarioFloorOptions& options = {});
+
+/// Occupied leaves of an OctoMap .bt file whose centre z is in [min_z, max_z], projected to xy
+/// (one point per occupied xy column at the tree's resolution; pruned leaves cover several). Throws
+/// InputError when the file cannot be read.
+std::vector<Eigen::Vector2d> octomapFloorPoints(const std::string& path, double min_z,
+                                                double max_z);
+
+/// The floor map covering the grid, start/goal and the footprint, grown by options.margin.
+std::shared_ptr<plan::FloorMap> scenarioFloorMap(const scene::Scenario& scenario,
+                                                 const grid::BaseGrid& grid,
+                                                 const ScenarioFloorOptions& options = {});
+
+/// Start and goal of the scenario in the Map frame. When the scenario gives none: start = the
+/// grid's (x_min, y_min) corner, goal = its (x_min, y_max) corner (the aisle side of a row of
+/// trays faced along +x).
+Eigen::Vector2d scenarioStart(const scene::Scenario& scenario, const grid::BaseGrid& grid);
+Eigen::Vector2d scenarioGoal(const scene::Scenario& scenario, const grid::BaseGrid& grid);
+
+}  // namespace baseplan::pipeline

@@ -1,0 +1,85 @@
+#include "baseplan/pipeline/region_ik.h"
+
+#include "baseplan/common/error.h"
+#include "baseplan/ik/db_ik_query.h"
+#include "baseplan/ik/filtered_ik.h"
+#include "baseplan/ik/kdl_ik_solver.h"
+#include "baseplan/ik/prefiltered_ik.h"
+#include "baseplan/ik/refined_ik.h"
+
+namespace baseplan::pipeline {
+namespace {
+constexpr RegionIk kAllRegionIks[] = {RegionIk::kQuery, RegionIk::kQueryNeighbourhood,
+                                      RegionIk::kQueryFiltered, RegionIk::kQueryRefined,
+                                      RegionIk::kKdl};
+}  // namespace
+
+const char* toString(RegionIk ik) {
+  switch (ik) {
+    case RegionIk::kQuery:
+      return "query";
+    case RegionIk::kQueryNeighbourhood:
+      return "query_neighbourhood";
+    case RegionIk::kQueryFiltered:
+      return "query_filtered";
+    case RegionIk::kQueryRefined:
+      return "query_refined";
+    case RegionIk::kKdl:
+      return "kdl";
+  }
+  return "?";
+}
+
+std::vector<std::string> regionIkNames() {
+  std::vector<std::string> names;
+  for (RegionIk ik : kAllRegionIks) names.push_back(toString(ik));
+  return names;
+}
+
+RegionIk parseRegionIk(const std::string& name) {
+  for (RegionIk ik : kAllRegionIks)
+    if (name == toString(ik)) return ik;
+  throw InputError::field("parseRegionIk", "ik",
+                          "query, query_neighbourhood, query_filtered, query_refined or kdl", name);
+}
+
+std::string RegionIkOptions::validate() const {
+  if (kdl_attempts < 1) return "kdl_attempts: expected >= 1, got " + std::to_string(kdl_attempts);
+  return {};
+}
+
+std::shared_ptr<const ik::IkSolver> makeRegionIk(const PlanningResources& resources,
+                                                 const RegionIkOptions& options) {
+  if (const std::string why = options.validate(); !why.empty())
+    throw InputError("RegionIkOptions: " + why);
+  if (!resources.model || !resources.db)
+    throw InputError("makeRegionIk: resources without a model or database");
+  const auto& db = resources.db;
+  switch (options.method) {
+    case RegionIk::kQuery:
+      return std::make_shared<ik::DbIkQuery>(db, false);
+    case RegionIk::kQueryNeighbourhood:
+      return std::make_shared<ik::DbIkQuery>(db, true);
+    case RegionIk::kQueryRefined:
+      return std::make_shared<ik::RefinedIk>(
+          std::make_shared<ik::DbIkQuery>(db, false), resources.model, ik::RefinedIkOptions{},
+          std::make_shared<ik::DbIkQuery>(db, ik::DbIkQuery::Voxels::kNearNeighbours));
+    case RegionIk::kQueryFiltered: {
+      const auto& vg = db->voxelGrid();
+      return std::make_shared<ik::FilteredIk>(std::make_shared<ik::DbIkQuery>(db, true),
+                                              resources.model, vg.xyz_resolution,
+                                              vg.rpy_resolution);
+    }
+    case RegionIk::kKdl: {
+      // KDL solves only where the database's voxel neighbourhood is non-empty.
+      ik::KdlIkOptions ko;
+      ko.max_attempts = options.kdl_attempts;
+      return std::make_shared<ik::PrefilteredIk>(
+          std::make_shared<ik::KdlIkSolver>(resources.model, ko),
+          std::make_shared<ik::DbIkQuery>(db, true));
+    }
+  }
+  throw InputError("makeRegionIk: unknown RegionIk");
+}
+
+}  // namespace baseplan::pipeline

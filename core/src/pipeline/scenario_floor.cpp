@@ -1,0 +1,211 @@
+#include "baseplan/pipeline/scenario_floor.h"
+
+#include <octomap/OcTree.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <set>
+
+#include "baseplan/common/error.h"
+
+namespace baseplan::pipeline {
+
+using plan::FloorFootprint;
+using plan::FloorMap;
+using plan::FloorRect;
+
+namespace {
+
+double yawOf(const Eigen::Isometry3d& X) {
+  const Eigen::Matrix3d R = X.rotation();
+  return std::atan2(R(1, 0), R(0, 0));
+}
+
+// Footprint (Map xy) of a box posed by X with full size: the bounding rectangle of its eight
+// corners' projections when the box is tilted, its own rectangle when upright.
+FloorRect boxFootprint(const Eigen::Isometry3d& X, const Eigen::Vector3d& size) {
+  const Eigen::Matrix3d R = X.rotation();
+  FloorRect r;
+  r.centre = X.translation().head<2>();
+  if (std::abs(R(2, 2)) > 1.0 - 1e-9) {
+    r.yaw = yawOf(X);
+    r.half_extents = 0.5 * size.head<2>();
+    return r;
+  }
+  Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
+  Eigen::Vector2d hi = -lo;
+  for (int c = 0; c < 8; ++c) {
+    const Eigen::Vector3d p(((c & 1) ? 0.5 : -0.5) * size.x(), ((c & 2) ? 0.5 : -0.5) * size.y(),
+                            ((c & 4) ? 0.5 : -0.5) * size.z());
+    const Eigen::Vector2d q = (X * p).head<2>();
+    lo = lo.cwiseMin(q);
+    hi = hi.cwiseMax(q);
+  }
+  r.centre = 0.5 * (lo + hi);
+  r.half_extents = 0.5 * (hi - lo);
+  r.yaw = 0.0;
+  return r;
+}
+
+// z range [lo, hi] of a posed box.
+Eigen::Vector2d boxHeightRange(const Eigen::Isometry3d& X, const Eigen::Vector3d& size) {
+  const Eigen::Matrix3d R = X.rotation();
+  const double half = 0.5 * (std::abs(R(2, 0)) * size.x() + std::abs(R(2, 1)) * size.y() +
+                             std::abs(R(2, 2)) * size.z());
+  return {X.translation().z() - half, X.translation().z() + half};
+}
+
+}  // namespace
+
+std::string ScenarioFloorOptions::validate() const {
+  const std::string m = map.validate();
+  if (!m.empty()) return m;
+  if (!(robot_height > octomap_min_z)) return "robot_height must exceed octomap_min_z";
+  if (!(margin >= 0)) return "margin must be >= 0";
+  if (!(base_height >= 0)) return "base_height must be >= 0";
+  if (!(upper_body_radius >= 0)) return "upper_body_radius must be >= 0";
+  return "";
+}
+
+FloorFootprint scenarioFootprint(const scene::Scenario& scenario,
+                                 const ScenarioFloorOptions& options) {
+  FloorFootprint fp;
+  const auto spansBody = [&](const Eigen::Vector2d& z) {
+    return z.y() >= options.octomap_min_z && z.x() <= options.robot_height;
+  };
+  for (const auto& t : scenario.tables) {
+    FloorRect r;
+    r.centre = t.X_MapTable.translation().head<2>();
+    r.half_extents = 0.5 * t.size;
+    r.yaw = yawOf(t.X_MapTable);
+    const double underside = t.X_MapTable.translation().z() - t.thickness;
+    if (t.leg <= 0 || underside <= options.base_height) {
+      fp.rects.push_back(r);
+      continue;
+    }
+    // Kick space: legs, and the top for the upper body only.
+    r.inflation = options.upper_body_radius;
+    fp.rects.push_back(r);
+    for (const scene::BoxShape& part : t.parts()) {
+      if (part.id != t.id + "/leg") continue;
+      FloorRect leg;
+      leg.centre = part.X_MapBox.translation().head<2>();
+      leg.half_extents = 0.5 * part.size.head<2>();
+      leg.yaw = yawOf(part.X_MapBox);
+      fp.rects.push_back(leg);
+    }
+  }
+  for (const auto& s : scenario.shelves) {
+    FloorRect r;
+    r.centre = s.X_MapShelf.translation().head<2>();
+    r.half_extents = 0.5 * s.size.head<2>();
+    r.yaw = yawOf(s.X_MapShelf);
+    fp.rects.push_back(r);
+  }
+  for (const auto& b : scenario.boxes)
+    if (spansBody(boxHeightRange(b.X_MapBox, b.size)))
+      fp.rects.push_back(boxFootprint(b.X_MapBox, b.size));
+  for (const auto& c : scenario.cylinders) {
+    const Eigen::Matrix3d R = c.X_MapCylinder.rotation();
+    const Eigen::Vector3d size(2 * c.radius, 2 * c.radius, c.length);
+    if (!spansBody(boxHeightRange(c.X_MapCylinder, size))) continue;
+    if (std::abs(R(2, 2)) > 1.0 - 1e-9)
+      fp.circles.push_back({c.X_MapCylinder.translation().head<2>(), c.radius});
+    else
+      fp.rects.push_back(boxFootprint(c.X_MapCylinder, size));
+  }
+  if (options.include_trays)
+    for (const auto& t : scenario.trays) {
+      FloorRect r = boxFootprint(t.X_MapTray, t.size);
+      // A tray above the base (on a table with kick space) blocks the upper body only, as the top.
+      if (t.X_MapTray.translation().z() - t.floor_thickness > options.base_height)
+        r.inflation = options.upper_body_radius;
+      fp.rects.push_back(r);
+    }
+  return fp;
+}
+
+std::vector<Eigen::Vector2d> octomapFloorPoints(const std::string& path, double min_z,
+                                                double max_z) {
+  octomap::OcTree tree(0.1);
+  if (!tree.readBinary(path))
+    throw InputError::field("octomapFloorPoints", "path", "a readable OctoMap .bt file", path);
+  const double res = tree.getResolution();
+  std::set<std::pair<long, long>> columns;
+  for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {
+    if (!tree.isNodeOccupied(*it)) continue;
+    const double size = it.getSize();
+    const octomap::point3d c = it.getCoordinate();
+    // A pruned leaf covers n = size/res voxels per axis: it counts when one of its voxel layers
+    // has its centre in [min_z, max_z], and it projects to every column it covers.
+    const int n = std::max(1, static_cast<int>(std::lround(size / res)));
+    bool in_range = false;
+    for (int k = 0; k < n && !in_range; ++k) {
+      const double z = c.z() - 0.5 * size + (k + 0.5) * res;
+      in_range = z >= min_z && z <= max_z;
+    }
+    if (!in_range) continue;
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) {
+        const double x = c.x() - 0.5 * size + (i + 0.5) * res;
+        const double y = c.y() - 0.5 * size + (j + 0.5) * res;
+        columns.insert({std::lround(std::floor(x / res)), std::lround(std::floor(y / res))});
+      }
+  }
+  std::vector<Eigen::Vector2d> points;
+  points.reserve(columns.size());
+  for (const auto& [ix, iy] : columns) points.emplace_back((ix + 0.5) * res, (iy + 0.5) * res);
+  return points;
+}
+
+Eigen::Vector2d scenarioStart(const scene::Scenario& scenario, const grid::BaseGrid& grid) {
+  if (scenario.has_start) return scenario.start.head<2>();
+  return grid.cellCentre(0, 0);
+}
+
+Eigen::Vector2d scenarioGoal(const scene::Scenario& scenario, const grid::BaseGrid& grid) {
+  if (scenario.has_goal) return scenario.goal.head<2>();
+  return grid.cellCentre(0, std::max(0, grid.ny - 1));
+}
+
+std::shared_ptr<FloorMap> scenarioFloorMap(const scene::Scenario& scenario,
+                                           const grid::BaseGrid& grid,
+                                           const ScenarioFloorOptions& options) {
+  const std::string err = options.validate();
+  if (!err.empty()) throw InputError("ScenarioFloorOptions: " + err);
+  const FloorFootprint fp = scenarioFootprint(scenario, options);
+  std::vector<Eigen::Vector2d> points;
+  if (!scenario.octomap.empty())
+    points = octomapFloorPoints(scenario.octomap, options.octomap_min_z, options.robot_height);
+  Eigen::Vector2d lo(grid.origin_x - 0.5 * grid.step, grid.origin_y - 0.5 * grid.step);
+  Eigen::Vector2d hi = lo + grid.step * Eigen::Vector2d(grid.nx, grid.ny);
+  const auto grow = [&](const Eigen::Vector2d& p) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  };
+  grow(scenarioStart(scenario, grid));
+  grow(scenarioGoal(scenario, grid));
+  for (const auto& r : fp.rects) {
+    const double e = r.half_extents.norm();
+    grow(r.centre - Eigen::Vector2d::Constant(e));
+    grow(r.centre + Eigen::Vector2d::Constant(e));
+  }
+  for (const auto& c : fp.circles) {
+    grow(c.centre - Eigen::Vector2d::Constant(c.radius));
+    grow(c.centre + Eigen::Vector2d::Constant(c.radius));
+  }
+  // OctoMap points only widen the map when they are near the planning area (a large OctoMap of a
+  // whole hall must not blow up the routing grid): keep those within the current bounds + margin.
+  std::vector<Eigen::Vector2d> near;
+  const Eigen::Vector2d m = Eigen::Vector2d::Constant(options.margin);
+  for (const auto& p : points)
+    if ((p.array() >= (lo - m).array()).all() && (p.array() <= (hi + m).array()).all())
+      near.push_back(p);
+  auto map = std::make_shared<FloorMap>(lo - m, hi + m, options.map);
+  map->addFootprint(fp);
+  map->addOccupiedPoints(near);
+  return map;
+}
+
+}  // namespace baseplan::pipeline

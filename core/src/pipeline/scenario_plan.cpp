@@ -1,0 +1,176 @@
+#include "baseplan/pipeline/scenario_plan.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "baseplan/common/error.h"
+#include "baseplan/plan/distance.h"
+#include "baseplan/plan/inscribed_circle.h"
+
+namespace baseplan::pipeline {
+
+using namespace plan;
+
+namespace {
+double seconds(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+}  // namespace
+
+std::vector<TrayObjectMasks> trayObjectMasks(const scene::Scenario& scenario,
+                                      const region::RegionSet& regions,
+                                      std::vector<std::vector<int>>* object_index) {
+  const std::vector<int> targets = scenario.targetTrayIndices();
+  std::vector<TrayObjectMasks> out;
+  if (object_index) object_index->clear();
+  for (const auto& tr : regions.trays) {
+    if (std::find(targets.begin(), targets.end(), tr.tray) == targets.end()) continue;
+    if (tr.target_objects.empty()) continue;
+    TrayObjectMasks rt;
+    rt.tray_id = tr.tray;
+    rt.yaw = tr.yaw;
+    std::vector<int> idx;
+    for (int j : tr.target_objects) {
+      const region::ObjectRegion* o = nullptr;
+      for (const auto& cand : regions.objects)
+        if (cand.tray == tr.tray && cand.object == j) o = &cand;
+      if (!o)
+        throw InputError::field("trayObjectMasks", "regions.objects",
+                                "a region for every target object", "none for " + tr.tray_id);
+      rt.object_masks.push_back(o->mask);
+      idx.push_back(j);
+    }
+    out.push_back(std::move(rt));
+    if (object_index) object_index->push_back(std::move(idx));
+  }
+  return out;
+}
+
+std::vector<std::vector<int>> scenarioPairingOrder(
+    const scene::Scenario& scenario, const std::vector<TrayObjectMasks>& trays,
+    const std::vector<std::vector<int>>& object_index) {
+  if (object_index.size() != trays.size())
+    throw InputError::field("scenarioPairingOrder", "object_index", "one list per tray",
+                            std::to_string(object_index.size()));
+  std::vector<std::vector<Eigen::Vector2d>> p;
+  for (std::size_t t = 0; t < trays.size(); ++t) {
+    const auto& tray = scenario.trays.at(trays[t].tray_id);
+    std::vector<Eigen::Vector2d> pts;
+    for (int j : object_index[t])
+      pts.push_back(tray.objects.at(j).X_TrayObject.translation().head<2>());
+    p.push_back(std::move(pts));
+  }
+  return pairingPickOrder(p);
+}
+
+std::string ScenarioPlanOptions::validate() const {
+  if (scheme != Scheme::kRegAll && scheme != Scheme::kRegUpdateR && scheme != Scheme::kRegUpdateT)
+    return "scheme must be a regular scheme (all, updateR, updateT)";
+  if (std::isnan(sigma)) return "sigma must be a number";
+  if (!straight_line) {
+    const std::string f = floor.validate();
+    if (!f.empty()) return f;
+  }
+  return "";
+}
+
+ScenarioPlan planScenario(const scene::Scenario& scenario, const region::RegionSet& regions,
+                          const ScenarioPlanOptions& options) {
+  const std::string err = options.validate();
+  if (!err.empty()) throw InputError("ScenarioPlanOptions: " + err);
+  ScenarioPlan sp;
+  sp.sigma = options.sigma >= 0 ? options.sigma : scenario.sigma;
+  sp.trays = trayObjectMasks(scenario, regions, &sp.object_index);
+  if (sp.trays.empty())
+    throw InputError::field("planScenario", "regions", "at least one target tray", "none");
+  if (options.scheme == Scheme::kRegUpdateT) {
+    const auto order = scenarioPairingOrder(scenario, sp.trays, sp.object_index);
+    for (std::size_t t = 0; t < sp.trays.size(); ++t) sp.trays[t].pick_order = order[t];
+  }
+  sp.start = scenarioStart(scenario, regions.grid);
+  sp.goal = scenarioGoal(scenario, regions.grid);
+  std::unique_ptr<DistanceModel> distance;
+  if (options.straight_line) {
+    distance = std::make_unique<StraightLineDistance>();
+  } else {
+    const auto t0 = std::chrono::steady_clock::now();
+    sp.floor = scenarioFloorMap(scenario, regions.grid, options.floor);
+    sp.floor_s = seconds(t0);
+    distance = std::make_unique<FloorMapDistance>(sp.floor);
+  }
+  PlanOptions po = options.plan;
+  po.intersections.sigma = sp.sigma;
+  static_cast<SchemeResult&>(sp) = runRegularScheme(options.scheme, regions.grid, sp.trays,
+                                                    sp.start, sp.goal, *distance, po,
+                                                    options.update_stops);
+  return sp;
+}
+
+Plan withScenarioObjectIndices(const Plan& plan, const std::vector<TrayObjectMasks>& trays,
+                               const std::vector<std::vector<int>>& object_index) {
+  Plan out = plan;
+  for (auto& stop : out.stops)
+    for (std::size_t k = 0; k < stop.trays.size(); ++k) {
+      std::size_t t = 0;
+      while (t < trays.size() && trays[t].tray_id != stop.trays[k]) ++t;
+      if (t == trays.size() || k >= stop.objects.size()) continue;
+      for (int& j : stop.objects[k]) j = object_index.at(t).at(j);
+    }
+  return out;
+}
+
+std::vector<TrayMask> roundTrayMasks(const ScenarioPlan& plan, int round) {
+  if (round < 0) throw InputError::field("roundTrayMasks", "round", ">= 0", std::to_string(round));
+  std::vector<TrayMask> out;
+  for (const auto& t : plan.trays) {
+    std::vector<int> order = t.pick_order;
+    if (order.empty())
+      for (int j = 0; j < static_cast<int>(t.object_masks.size()); ++j) order.push_back(j);
+    std::vector<int> objs;
+    switch (plan.scheme) {
+      case Scheme::kRegUpdateR:
+        objs.assign(order.begin() + std::min<std::size_t>(round, order.size()), order.end());
+        break;
+      case Scheme::kRegUpdateT:
+        if (round < static_cast<int>(order.size())) objs = {order[round]};
+        break;
+      default:
+        objs = order;
+    }
+    if (objs.empty()) continue;
+    grid::RegionMask m = t.object_masks.at(objs[0]);
+    for (int j : objs) m &= t.object_masks.at(j);
+    out.push_back({t.tray_id, m});
+  }
+  return out;
+}
+
+double partitionRobustness(const grid::BaseGrid& grid, const std::vector<TrayMask>& masks,
+                           const std::vector<std::vector<int>>& partition) {
+  double sum = 0;
+  int groups = 0;
+  for (const auto& group : partition) {
+    grid::RegionMask m(grid.size(), true);
+    bool any = false;
+    for (int id : group)
+      for (const auto& t : masks)
+        if (t.tray_id == id) {
+          m &= t.mask;
+          any = true;
+        }
+    if (!any) continue;
+    const InscribedCircle c = inscribedCircle(grid, m);
+    sum += c.found ? c.radius : 0.0;
+    ++groups;
+  }
+  return groups ? sum / groups : 0.0;
+}
+
+std::vector<TrayMask> trayMasks(const region::RegionSet& regions) {
+  std::vector<TrayMask> out;
+  for (const auto& t : regions.trays) out.push_back({t.tray, t.mask});
+  return out;
+}
+
+}  // namespace baseplan::pipeline

@@ -1,0 +1,3 @@
+# The configuration-checker interface the region builder asks and the scene implements.
+baseplan_add_module(validity HEADER_ONLY
+  PUBLIC Eigen3::Eigen)

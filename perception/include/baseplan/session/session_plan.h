@@ -1,0 +1,68 @@
+#pragma once
+// The whole plan_session pipeline as a library call: perception per tray (session_perception.h) →
+// base regions of the perceived scene → the plan with the session's scheme; and the output folder
+// (plan.json, plan.png, perception overlays, report.html), written atomically.
+
+#include <functional>
+#include <string>
+
+#include "baseplan/io/session.h"
+#include "baseplan/session/session_perception.h"
+#include "baseplan/pipeline/planning_resources.h"
+#include "baseplan/pipeline/region_ik.h"
+#include "baseplan/pipeline/scenario_plan.h"
+#include "baseplan/region/region_builder.h"
+
+namespace baseplan::session {
+
+struct SessionPlanOptions {
+  SessionPerceptionOptions perception;
+  double grid_step = 0.02;  ///< base grid step [m]
+  int threads = 0;          ///< 0: all cores
+  pipeline::RegionIkOptions ik;  ///< the region test's IK (pipeline/region_ik.h)
+  double sigma = -1.0;  ///< [m]; < 0: the session's (scenario's) sigma
+  /// Told the stage name when each stage starts ("perception", "regions", "plan") and, for regions,
+  /// the fraction done; may be empty.
+  std::function<void(const std::string& stage, double fraction)> progress;
+  std::string validate() const;
+};
+
+struct SessionTimings {
+  double perception_s = 0, regions_s = 0, plan_s = 0;
+};
+
+struct SessionPlan {
+  enum class Status {
+    kPlanned,           ///< every target tray is covered
+    kPartial,           ///< a plan for some trays; others are uncoverable (message says which)
+    kNoPlan,            ///< no plan at all (message says why)
+    kPerceptionFailed,  ///< a tray could not be perceived (message names the tray and image)
+  };
+  Status status = Status::kNoPlan;
+  std::string message;
+  SessionPerception perception;
+  region::RegionSet regions;
+  pipeline::ScenarioPlan plan;
+  SessionTimings timings;
+};
+
+const char* toString(SessionPlan::Status status);
+
+/// Runs the pipeline. Throws InputError on unreadable or mismatched input (a missing image, a frame
+/// of the wrong size, an unknown scheme); the plan's own failures are in the status.
+SessionPlan planSession(const io::Session& session, const pipeline::PlanningResources& resources,
+                        const SessionPlanOptions& options = {});
+
+/// Writes the results into `out_dir`: plan.json (the scheme result, see plan/plan_writer.h, plus
+/// the perception summary), plan.png (top view), overlays/*.png and report.html (one page showing
+/// them). Everything is written into a temporary folder beside out_dir and renamed into place at
+/// the end, so a failure never leaves a half-written output folder (an existing out_dir is replaced
+/// only then). Throws InputError when the folder cannot be written.
+void writeSessionOutput(const std::string& out_dir, const io::Session& session,
+                        const SessionPlan& result);
+
+/// The summary table printed by plan_session: one line per stop (trays, inscribed radius,
+/// position), the route length and the stage timings.
+std::string sessionSummary(const SessionPlan& result);
+
+}  // namespace baseplan::session

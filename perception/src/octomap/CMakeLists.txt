@@ -1,3 +1,0 @@
-target_sources(baseplan_perception PRIVATE
-  octomap_builder.cpp
-)

@@ -1,4 +1,0 @@
-target_sources(baseplan_perception PRIVATE
-  render_scene.cpp
-  depth_renderer.cpp
-)

@@ -1,3 +1,0 @@
-target_sources(baseplan_perception PRIVATE
-  session_recorder.cpp
-)

@@ -1,0 +1,337 @@
+#include "baseplan/session/session_perception.h"
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <chrono>
+#include <filesystem>
+#include <map>
+
+#include "baseplan/common/error.h"
+#include "baseplan/common/pose.h"
+#include "baseplan/perception/camera_intrinsics.h"
+#include "baseplan/perception/depth_io.h"
+#include "baseplan/perception/graspability_overlay.h"
+#include "baseplan/region/region_builder.h"
+
+namespace baseplan::session {
+
+using namespace perception;
+namespace {
+
+std::string fileName(const std::string& path) {
+  return std::filesystem::path(path).filename().string();
+}
+
+class IntrinsicsCache {
+ public:
+  const CameraIntrinsics& get(const std::string& path) {
+    auto it = cache_.find(path);
+    if (it == cache_.end()) it = cache_.emplace(path, loadCameraIntrinsics(path)).first;
+    return it->second;
+  }
+
+ private:
+  std::map<std::string, CameraIntrinsics> cache_;
+};
+
+cv::Mat loadGrey(const std::string& path, const CameraIntrinsics& K) {
+  cv::Mat image = cv::imread(path, cv::IMREAD_GRAYSCALE);
+  if (image.empty())
+    throw InputError(path + ": cannot read the tag image (missing or not an image)");
+  if (image.cols != K.width || image.rows != K.height)
+    throw InputError::field(
+        path, "image size",
+        std::to_string(K.width) + " x " + std::to_string(K.height) + " (the intrinsics)",
+        std::to_string(image.cols) + " x " + std::to_string(image.rows));
+  return image;
+}
+
+// Projects tray-frame points into an image; false when a point is behind the camera.
+bool projectPoints(const std::vector<Eigen::Vector3d>& p_Tray,
+                   const Eigen::Isometry3d& X_TrayCamera, const CameraIntrinsics& K,
+                   std::vector<cv::Point>& pixels) {
+  pixels.clear();
+  const Eigen::Isometry3d X_CameraTray = X_TrayCamera.inverse();
+  for (const Eigen::Vector3d& p : p_Tray) {
+    const Eigen::Vector3d c = X_CameraTray * p;
+    if (c.z() <= 1e-6) return false;
+    const Eigen::Vector2d uv = K.project(c);
+    pixels.emplace_back(static_cast<int>(std::lround(uv.x())),
+                        static_cast<int>(std::lround(uv.y())));
+  }
+  return true;
+}
+
+cv::Mat depthToBgr(const cv::Mat& depth) {
+  cv::Mat valid = depth == depth;  // not NaN
+  double lo = 0, hi = 1;
+  cv::minMaxLoc(depth, &lo, &hi, nullptr, nullptr, valid);
+  cv::Mat scaled;
+  depth.convertTo(scaled, CV_8U, hi > lo ? -255.0 / (hi - lo) : 0.0,
+                  hi > lo ? 255.0 * hi / (hi - lo) : 0);
+  scaled.setTo(0, ~valid);
+  cv::Mat bgr;
+  cv::applyColorMap(scaled, bgr, cv::COLORMAP_VIRIDIS);
+  bgr.setTo(cv::Scalar(0, 0, 0), ~valid);
+  return bgr;
+}
+
+void drawBox(cv::Mat& bgr, const FittedCuboid& box, const Eigen::Isometry3d& X_TrayCamera,
+             const CameraIntrinsics& K) {
+  std::vector<Eigen::Vector3d> corners;
+  for (int i = 0; i < 8; ++i) {
+    const Eigen::Vector3d s((i & 1) ? 0.5 : -0.5, (i & 2) ? 0.5 : -0.5, (i & 4) ? 0.5 : -0.5);
+    corners.push_back(box.X_TrayBox * Eigen::Vector3d(s.cwiseProduct(box.size)));
+  }
+  std::vector<cv::Point> px;
+  if (!projectPoints(corners, X_TrayCamera, K, px)) return;
+  const int edges[12][2] = {{0, 1}, {2, 3}, {4, 5}, {6, 7}, {0, 2}, {1, 3},
+                            {4, 6}, {5, 7}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
+  for (const auto& e : edges)
+    cv::line(bgr, px[e[0]], px[e[1]], cv::Scalar(0, 0, 255), 2, cv::LINE_AA);
+}
+
+// The tray's opening (the inner rectangle at the walls' top), shrunk by `margin`, as an image mask.
+cv::Mat binOpeningMask(const scene::Tray& tray, const Eigen::Isometry3d& X_TrayCamera,
+                       const CameraIntrinsics& K, double margin) {
+  const double hx = 0.5 * tray.size.x() - tray.wall_thickness - margin;
+  const double hy = 0.5 * tray.size.y() - tray.wall_thickness - margin;
+  const double z_floor = 0.0;
+  cv::Mat mask = cv::Mat::zeros(K.height, K.width, CV_8UC1);
+  if (hx <= 0 || hy <= 0) return mask;
+  // The opening seen from the camera: the intersection of the inner rectangle at the floor and at
+  // the rim, so that grasp centres near a wall, hidden by it or on it, are excluded.
+  cv::Mat both = cv::Mat::zeros(K.height, K.width, CV_8UC1) + 255;
+  for (double z : {z_floor, tray.size.z() - tray.floor_thickness}) {
+    std::vector<cv::Point> px;
+    if (!projectPoints({{-hx, -hy, z}, {hx, -hy, z}, {hx, hy, z}, {-hx, hy, z}}, X_TrayCamera, K,
+                       px))
+      return mask;
+    cv::Mat m = cv::Mat::zeros(K.height, K.width, CV_8UC1);
+    cv::fillConvexPoly(m, px, cv::Scalar(255));
+    both &= m;
+  }
+  return both;
+}
+
+Eigen::Isometry3d averagePoses(const std::vector<Eigen::Isometry3d>& poses) {
+  Eigen::Vector3d t = Eigen::Vector3d::Zero();
+  std::vector<Eigen::Matrix3d> rotations;
+  for (const auto& X : poses) {
+    t += X.translation();
+    rotations.push_back(X.linear());
+  }
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = averageRotations(rotations);
+  X.translation() = t / static_cast<double>(poses.size());
+  return X;
+}
+
+// Localises a tray from its tag images. Returns false (and the reason in tp.message) when no image
+// shows the tray's tag.
+bool localiseTray(const scene::Tray& tray, const io::TrayRecording& rec,
+                  const SessionPerceptionOptions& options, IntrinsicsCache& intrinsics,
+                  TrayPerception& tp) {
+  if (tray.tag_id < 0) {
+    tp.message = "tray " + tray.id + ": the scenario gives it no tag (tag: {id, pose})";
+    return false;
+  }
+  const TagDetector detector(options.tags);
+  const TrayLocalizer localizer({{tray.tag_id, TrayTag{tray.tag_size, tray.X_TagTray}}},
+                                options.localizer);
+  std::vector<Eigen::Isometry3d> estimates;
+  std::string failures;
+  for (const io::CameraFrame& frame : rec.tag_images) {
+    const CameraIntrinsics& K = intrinsics.get(frame.intrinsics);
+    const cv::Mat grey = loadGrey(frame.image, K);
+    const std::vector<TagDetection> detections = detector.detect(grey);
+    const TrayLocalization loc =
+        localizer.localize(detections, K, frame.X_MapCamera, Eigen::Isometry3d::Identity(), grey);
+    tp.tags_detected += static_cast<int>(loc.tag_poses.size());
+    for (const TagPose& pose : loc.tag_poses) tp.tags_refined_on_image += pose.image.ok() ? 1 : 0;
+    if (loc.ok()) {
+      estimates.push_back(loc.X_MapTray);
+    } else {
+      failures += (failures.empty() ? "" : "; ") + fileName(frame.image) + ": " + loc.message;
+    }
+    if (options.overlays) {
+      cv::Mat bgr;
+      cv::cvtColor(grey, bgr, cv::COLOR_GRAY2BGR);
+      for (const TagDetection& d : detections) {
+        const bool mine = d.id == tray.tag_id;
+        for (int k = 0; k < 4; ++k)
+          cv::line(bgr, cv::Point2d(d.corners[k].x(), d.corners[k].y()),
+                   cv::Point2d(d.corners[(k + 1) % 4].x(), d.corners[(k + 1) % 4].y()),
+                   mine ? cv::Scalar(0, 200, 0) : cv::Scalar(0, 0, 255), 2, cv::LINE_AA);
+        cv::putText(bgr, "id " + std::to_string(d.id), cv::Point2d(d.centre.x(), d.centre.y()),
+                    cv::FONT_HERSHEY_SIMPLEX, 0.6, cv::Scalar(255, 128, 0), 2);
+      }
+      tp.overlays.emplace_back(tray.id + "_tags_" + std::to_string(tp.overlays.size()) + ".png",
+                               bgr);
+    }
+  }
+  if (estimates.empty()) {
+    tp.message = "tray " + tray.id + ": tag " + std::to_string(tray.tag_id) + " not localised (" +
+                 failures + ")";
+    return false;
+  }
+  tp.X_MapTray = averagePoses(estimates);
+  tp.correction_m = (tp.X_MapTray.translation() - tray.X_MapTray.translation()).norm();
+  tp.correction_rad = rotationDistance(tp.X_MapTray.linear(), tray.X_MapTray.linear());
+  return true;
+}
+
+// Regular tray: boxes fitted in every depth frame, merged across frames.
+bool perceiveRegular(scene::Tray& tray, const io::TrayRecording& rec,
+                     const SessionPerceptionOptions& options, IntrinsicsCache& intrinsics,
+                     TrayPerception& tp) {
+  const Eigen::Vector2d inner(tray.size.x() - 2 * tray.wall_thickness,
+                              tray.size.y() - 2 * tray.wall_thickness);
+  for (const io::CameraFrame& frame : rec.depth_frames) {
+    const CameraIntrinsics& K = intrinsics.get(frame.intrinsics);
+    DepthLoadOptions load;
+    load.scale = frame.depth_scale;
+    const cv::Mat depth = loadDepth(frame.image, K, load);
+    const Eigen::Isometry3d X_TrayCamera = tp.X_MapTray.inverse() * frame.X_MapCamera;
+    const CuboidFitResult fit = fitCuboids(depth, K, X_TrayCamera, inner, options.cuboids);
+    for (const FittedCuboid& box : fit.cuboids) {
+      bool duplicate = false;
+      for (const FittedCuboid& kept : tp.cuboids)
+        duplicate =
+            duplicate || (kept.X_TrayBox.translation() - box.X_TrayBox.translation()).norm() <
+                             options.box_merge_distance;
+      if (!duplicate) tp.cuboids.push_back(box);
+    }
+    if (options.overlays) {
+      cv::Mat bgr = depthToBgr(depth);
+      for (const FittedCuboid& box : fit.cuboids) drawBox(bgr, box, X_TrayCamera, K);
+      tp.overlays.emplace_back(tray.id + "_boxes_" + std::to_string(tp.overlays.size()) + ".png",
+                               bgr);
+    }
+  }
+  if (tp.cuboids.empty()) {
+    tp.message = "tray " + tray.id + ": no box found in its depth frames";
+    return false;
+  }
+  tray.objects.clear();
+  tray.target_objects.clear();
+  for (size_t i = 0; i < tp.cuboids.size(); ++i) {
+    scene::TrayObject object;
+    object.id = tray.id + "/box" + std::to_string(i);
+    object.X_TrayObject = tp.cuboids[i].X_TrayBox;
+    object.size = tp.cuboids[i].size;
+    tray.objects.push_back(object);
+  }
+  tp.targets = static_cast<int>(tray.objects.size());
+  tp.message = "tray " + tray.id + ": " + std::to_string(tp.targets) + " boxes";
+  return true;
+}
+
+// Random bin: graspability in every frame, united in the tray frame, grouped into targets.
+bool perceiveRandom(scene::Tray& tray, const io::TrayRecording& rec,
+                    const SessionPerceptionOptions& options, IntrinsicsCache& intrinsics,
+                    TrayPerception& tp, std::vector<grasp::GraspSet>& group_grasps) {
+  std::vector<GraspCapture> captures;
+  for (const io::CameraFrame& frame : rec.depth_frames) {
+    const CameraIntrinsics& K = intrinsics.get(frame.intrinsics);
+    DepthLoadOptions load;
+    load.scale = frame.depth_scale;
+    const cv::Mat depth = loadDepth(frame.image, K, load);
+    const Eigen::Isometry3d X_TrayCamera = tp.X_MapTray.inverse() * frame.X_MapCamera;
+    GraspabilityOptions g = options.graspability;
+    g.roi_mask = binOpeningMask(tray, X_TrayCamera, K, 0.5 * g.hand.opening_width);
+    const GraspabilityResult result = evaluateGraspability(depth, K, g);
+    tp.grasps_per_capture.push_back(static_cast<int>(result.grasps.size()));
+    captures.push_back({result.grasps, X_TrayCamera});
+    if (options.overlays)
+      tp.overlays.emplace_back(tray.id + "_grasps_" + std::to_string(tp.overlays.size()) + ".png",
+                               drawGraspabilityOverlay(depth, result, g.hand, g.roi_mask));
+  }
+  const grasp::GraspSet united = uniteGraspSets(captures, tray.id, options.grasp_union);
+  tp.united_grasps = static_cast<int>(united.grasps.size());
+  if (united.grasps.empty()) {
+    tp.message = "tray " + tray.id + ": no grasp found in its depth frames";
+    return false;
+  }
+  const scene::RandomBinTargets targets =
+      scene::randomBinTargets(united, tray.id + "/", options.targets);
+  tray.objects = targets.objects;
+  tray.target_objects.clear();
+  group_grasps = targets.grasps;
+  tp.targets = static_cast<int>(targets.objects.size());
+  tp.message = "tray " + tray.id + ": " + std::to_string(tp.united_grasps) + " grasps in " +
+               std::to_string(tp.targets) + " groups";
+  return true;
+}
+
+}  // namespace
+
+std::string SessionPerceptionOptions::validate() const {
+  const std::pair<const char*, std::string> parts[] = {{"tags", tags.validate()},
+                                                       {"localizer", localizer.validate()},
+                                                       {"cuboids", cuboids.validate()},
+                                                       {"graspability", graspability.validate()},
+                                                       {"grasp_union", grasp_union.validate()},
+                                                       {"targets", targets.validate()}};
+  for (const auto& [name, why] : parts)
+    if (!why.empty()) return std::string(name) + "." + why;
+  if (!(box_merge_distance > 0)) return "box_merge_distance: expected a positive number of metres";
+  return {};
+}
+
+const char* toString(SessionPerception::Status status) {
+  return status == SessionPerception::Status::kOk ? "ok" : "failed";
+}
+
+SessionPerception perceiveSession(const io::Session& session,
+                                  const SessionPerceptionOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (const std::string why = options.validate(); !why.empty())
+    throw InputError("perceiveSession: options: " + why);
+  SessionPerception out;
+  out.scenario = session.scenario;
+  std::map<std::string, std::vector<grasp::GraspSet>> random_grasps;  // by tray id
+  IntrinsicsCache intrinsics;
+  std::string failures;
+  if (!options.ground_truth) {
+    for (const io::TrayRecording& rec : session.recordings) {
+      const int t = out.scenario.trayIndex(rec.tray_id);
+      if (t < 0)
+        throw InputError::field(session.source, "recordings.tray", "a tray id of the scenario",
+                                "\"" + rec.tray_id + "\"");
+      scene::Tray& tray = out.scenario.trays[t];
+      TrayPerception tp;
+      tp.tray_id = tray.id;
+      tp.placement = rec.placement;
+      tp.ok = localiseTray(tray, rec, options, intrinsics, tp);
+      if (tp.ok) {
+        tray.X_MapTray = tp.X_MapTray;
+        tp.ok = rec.placement == io::Placement::kRegular
+                    ? perceiveRegular(tray, rec, options, intrinsics, tp)
+                    : perceiveRandom(tray, rec, options, intrinsics, tp, random_grasps[tray.id]);
+      }
+      if (!tp.ok) failures += (failures.empty() ? "" : "; ") + tp.message;
+      out.trays.push_back(std::move(tp));
+    }
+  }
+  // Grasps per global object: model-based for boxes, the groups' own for random bins.
+  out.grasps = scene::modelBasedGrasps(out.scenario);
+  for (int t = 0; t < static_cast<int>(out.scenario.trays.size()); ++t) {
+    const auto it = random_grasps.find(out.scenario.trays[t].id);
+    if (it == random_grasps.end()) continue;
+    for (int o = 0; o < static_cast<int>(it->second.size()); ++o)
+      out.grasps[out.scenario.globalObjectIndex(t, o)] = it->second[o];
+  }
+  if (!failures.empty()) {
+    out.status = SessionPerception::Status::kFailed;
+    out.message = failures;
+  } else if (const std::string why = out.scenario.validate(); !why.empty()) {
+    out.status = SessionPerception::Status::kFailed;
+    out.message = "the perceived scene is inconsistent: " + why;
+  }
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+}  // namespace baseplan::session

@@ -1,0 +1,310 @@
+#include "baseplan/session/session_plan.h"
+
+#include <algorithm>
+
+#include <unistd.h>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "baseplan/common/atomic_file.h"
+#include "baseplan/pipeline/scenario_regions.h"
+#include "baseplan/common/error.h"
+#include "baseplan/plan/plan_writer.h"
+
+namespace baseplan::session {
+
+using namespace perception;
+namespace {
+
+// A random bin's targets are grasp groups found in its captures, not parts that must all be picked:
+// a group that no base position reaches (e.g. a grasp steep against the far wall) is dropped from
+// the bin's targets, and the bin's region recomputed over the others, instead of emptying the
+// bin's region. Regular trays keep every object (an unreachable box is a real failure). Returns a
+// note naming the dropped groups (empty when none).
+std::string dropUnreachableGraspGroups(SessionPerception& perception, region::RegionSet& regions) {
+  std::string note;
+  for (region::TrayRegion& tr : regions.trays) {
+    const auto it = std::find_if(perception.trays.begin(), perception.trays.end(),
+                                 [&](const TrayPerception& t) { return t.tray_id == tr.tray_id; });
+    if (it == perception.trays.end() || it->placement != io::Placement::kRandom) continue;
+    std::vector<int> kept;
+    std::vector<std::string> names;
+    for (int j : tr.target_objects) {
+      const region::ObjectRegion* o = nullptr;
+      for (const region::ObjectRegion& cand : regions.objects)
+        if (cand.tray == tr.tray && cand.object == j) o = &cand;
+      if (o != nullptr && o->mask.empty())
+        names.push_back(o->object_id);
+      else
+        kept.push_back(j);
+    }
+    if (names.empty() || kept.empty()) continue;  // nothing to drop, or nothing would remain
+    tr.target_objects = kept;
+    it->targets = static_cast<int>(kept.size());
+    std::string list;
+    for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+    note += (note.empty() ? "" : "; ") + std::string("bin ") + tr.tray_id + ": " +
+            std::to_string(names.size()) + " grasp group(s) reachable from no base position " +
+            "left out (" + list + ")";
+  }
+  // The bins' regions and the status over what remains.
+  if (!note.empty()) region::updateTrayRegions(regions);
+  return note;
+}
+
+namespace fs = std::filesystem;
+
+double secondsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+std::string fixed(double v, int digits = 3) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*f", digits, v);
+  return buffer;
+}
+
+std::string htmlEscape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    if (c == '<')
+      out += "&lt;";
+    else if (c == '>')
+      out += "&gt;";
+    else if (c == '&')
+      out += "&amp;";
+    else
+      out += c;
+  }
+  return out;
+}
+
+// The first round's plan (the static plan of ALL schemes) with Tray::objects indices.
+plan::Plan firstPlan(const SessionPlan& r) {
+  if (r.plan.rounds.empty()) return {};
+  return pipeline::withScenarioObjectIndices(r.plan.rounds[0].plan, r.plan.trays,
+                                         r.plan.object_index);
+}
+
+std::string trayName(const SessionPlan& r, int tray_index) {
+  const auto& trays = r.perception.scenario.trays;
+  return tray_index >= 0 && tray_index < static_cast<int>(trays.size())
+             ? trays[tray_index].id
+             : std::to_string(tray_index);
+}
+
+}  // namespace
+
+std::string SessionPlanOptions::validate() const {
+  if (const std::string why = perception.validate(); !why.empty()) return "perception: " + why;
+  if (!(grid_step > 0)) return "grid_step: expected a positive number of metres";
+  if (threads < 0) return "threads: expected 0 (all cores) or a positive count";
+  return {};
+}
+
+const char* toString(SessionPlan::Status status) {
+  switch (status) {
+    case SessionPlan::Status::kPlanned:
+      return "planned";
+    case SessionPlan::Status::kPartial:
+      return "partial";
+    case SessionPlan::Status::kNoPlan:
+      return "no_plan";
+    case SessionPlan::Status::kPerceptionFailed:
+      return "perception_failed";
+  }
+  return "?";
+}
+
+SessionPlan planSession(const io::Session& session, const pipeline::PlanningResources& resources,
+                        const SessionPlanOptions& options) {
+  if (const std::string why = options.validate(); !why.empty())
+    throw InputError("planSession: options: " + why);
+  SessionPlan out;
+  auto tell = [&](const char* stage, double fraction) {
+    if (options.progress) options.progress(stage, fraction);
+  };
+
+  tell("perception", 0.0);
+  auto t0 = std::chrono::steady_clock::now();
+  out.perception = perceiveSession(session, options.perception);
+  out.timings.perception_s = secondsSince(t0);
+  if (out.perception.status != SessionPerception::Status::kOk) {
+    out.status = SessionPlan::Status::kPerceptionFailed;
+    out.message = out.perception.message;
+    return out;
+  }
+  const scene::Scenario& scenario = out.perception.scenario;
+
+  tell("regions", 0.0);
+  t0 = std::chrono::steady_clock::now();
+  pipeline::ScenarioRegionContext context(scenario, resources, options.ik);
+  context.setGrasps(out.perception.grasps);
+  region::RegionOptions region_options;
+  region_options.grid_step = options.grid_step;
+  region_options.threads = options.threads;
+  region_options.trays = scenario.targetTrayIndices();
+  region_options.progress = [&](double f) { tell("regions", f); };
+  out.regions = context.compute(region_options);
+  out.timings.regions_s = secondsSince(t0);
+  const std::string dropped = dropUnreachableGraspGroups(out.perception, out.regions);
+
+  tell("plan", 0.0);
+  t0 = std::chrono::steady_clock::now();
+  pipeline::ScenarioPlanOptions plan_options;
+  plan_options.scheme = plan::parseRegularScheme(session.task.scheme);
+  plan_options.update_stops = plan::parseUpdateStops(session.task.update_stops);
+  plan_options.sigma = options.sigma >= 0 ? options.sigma : scenario.sigma;
+  out.plan = pipeline::planScenario(scenario, out.regions, plan_options);
+  out.timings.plan_s = secondsSince(t0);
+
+  switch (out.plan.status) {
+    case plan::SchemeResult::Status::kOk:
+      out.status = SessionPlan::Status::kPlanned;
+      break;
+    case plan::SchemeResult::Status::kPartial:
+      out.status = SessionPlan::Status::kPartial;
+      break;
+    case plan::SchemeResult::Status::kNoPlan:
+      out.status = SessionPlan::Status::kNoPlan;
+      break;
+  }
+  out.message = out.plan.message;
+  if (out.regions.status != region::RegionStatus::kOk)
+    out.message += (out.message.empty() ? "" : "; ") + out.regions.message;
+  if (!dropped.empty()) out.message += (out.message.empty() ? "" : "; ") + dropped;
+  return out;
+}
+
+namespace {
+
+// The scheme as the paper names it: the static scheme over random bins' grasp groups is Rand/ALL.
+std::string schemeLabel(const SessionPlan& r) {
+  const bool all_random =
+      !r.perception.trays.empty() &&
+      std::all_of(r.perception.trays.begin(), r.perception.trays.end(),
+                  [](const TrayPerception& t) { return t.placement == io::Placement::kRandom; });
+  if (all_random && r.plan.scheme == plan::Scheme::kRegAll) return "Rand/ALL";
+  return plan::toString(r.plan.scheme);
+}
+
+}  // namespace
+
+std::string sessionSummary(const SessionPlan& r) {
+  std::ostringstream s;
+  for (const TrayPerception& t : r.perception.trays)
+    s << "  perceived " << t.message << " (tray moved " << fixed(1000 * t.correction_m, 1)
+      << " mm, " << fixed(t.correction_rad * 180 / M_PI, 2) << " deg from nominal; "
+      << t.tags_detected << " tag detections, " << t.tags_refined_on_image
+      << " refined on the image)\n";
+  const plan::Plan p = firstPlan(r);
+  s << "  stop  trays            inscribed radius [m]  position (x, y) [m]\n";
+  for (size_t i = 0; i < p.stops.size(); ++i) {
+    std::string trays;
+    for (int t : p.stops[i].trays) trays += (trays.empty() ? "" : "+") + trayName(r, t);
+    char line[256];
+    std::snprintf(line, sizeof line, "  %-4zu  %-15s  %20.3f  (%.3f, %.3f)\n", i + 1, trays.c_str(),
+                  p.stops[i].inscribed_radius, p.stops[i].position.x(), p.stops[i].position.y());
+    s << line;
+  }
+  s << "  route length " << fixed(p.route_length) << " m" << (p.route_exact ? " (exact order)" : "")
+    << "; scheme " << schemeLabel(r) << ", " << r.plan.rounds.size()
+    << " round(s), average robustness " << fixed(r.plan.average_robustness) << " m\n";
+  s << "  timings: perception " << fixed(r.timings.perception_s, 2) << " s, regions "
+    << fixed(r.timings.regions_s, 2) << " s, plan " << fixed(r.timings.plan_s, 3) << " s\n";
+  return s.str();
+}
+
+void writeSessionOutput(const std::string& out_dir, const io::Session& session,
+                        const SessionPlan& r) {
+  StagedFolder staged(out_dir);
+  const fs::path& tmp = staged.path();
+  std::error_code ec;
+  fs::create_directories(tmp / "overlays", ec);
+  if (ec) throw InputError(out_dir + ": cannot create the output folder (" + ec.message() + ")");
+  try {
+    // plan.json: the scheme (rounds of plans, with Tray::objects indices) and the perception
+    // summary.
+    plan::SchemeResult scheme = r.plan;  // the scheme part of the scenario plan
+    for (auto& round : scheme.rounds)
+      round.plan = pipeline::withScenarioObjectIndices(round.plan, r.plan.trays, r.plan.object_index);
+    nlohmann::json j;
+    j["session"] = session.name;
+    j["status"] = toString(r.status);
+    j["message"] = r.message;
+    j["tray_ids"] = nlohmann::json::array();
+    for (const auto& t : r.perception.scenario.trays) j["tray_ids"].push_back(t.id);
+    j["scheme"] = nlohmann::json::parse(plan::schemeToJson(scheme));
+    nlohmann::json trays = nlohmann::json::array();
+    for (const TrayPerception& t : r.perception.trays) {
+      nlohmann::json tj = {{"tray", t.tray_id},
+                           {"placement", io::toString(t.placement)},
+                           {"ok", t.ok},
+                           {"message", t.message},
+                           {"tags_detected", t.tags_detected},
+                           {"tags_refined_on_image", t.tags_refined_on_image},
+                           {"correction_m", t.correction_m},
+                           {"correction_rad", t.correction_rad},
+                           {"targets", t.targets}};
+      if (t.placement == io::Placement::kRegular) {
+        nlohmann::json boxes = nlohmann::json::array();
+        for (const FittedCuboid& b : t.cuboids) {
+          const Eigen::Vector3d c = b.X_TrayBox.translation();
+          boxes.push_back({{"centre", {c.x(), c.y(), c.z()}},
+                           {"size", {b.size.x(), b.size.y(), b.size.z()}},
+                           {"rms_residual", b.rms_residual}});
+        }
+        tj["boxes"] = boxes;
+      } else {
+        tj["grasps_per_capture"] = t.grasps_per_capture;
+        tj["united_grasps"] = t.united_grasps;
+      }
+      trays.push_back(tj);
+    }
+    j["perception"] = trays;
+    j["timings_s"] = {{"perception", r.timings.perception_s},
+                      {"regions", r.timings.regions_s},
+                      {"plan", r.timings.plan_s}};
+    writeFileAtomic((tmp / "plan.json").string(), j.dump(2) + "\n");
+
+    std::vector<std::string> images;
+    if (!r.plan.rounds.empty()) {
+      plan::writeTopViewPng((tmp / "plan.png").string(), r.regions.grid,
+                            pipeline::trayMasks(r.regions), firstPlan(r));
+      images.push_back("plan.png");
+    }
+    for (const TrayPerception& t : r.perception.trays)
+      for (const auto& [name, image] : t.overlays) {
+        if (!cv::imwrite((tmp / "overlays" / name).string(), image))
+          throw InputError(out_dir + ": cannot write overlays/" + name);
+        images.push_back("overlays/" + name);
+      }
+
+    std::ofstream html(tmp / "report.html");
+    html << "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>baseplan: "
+         << htmlEscape(session.name) << "</title>\n<style>body{font-family:sans-serif;margin:2em}"
+         << "img{max-width:48%;margin:4px;border:1px solid #ccc}pre{background:#f4f4f4;padding:1em}"
+         << "</style></head><body>\n<h1>Plan for session " << htmlEscape(session.name) << "</h1>\n"
+         << "<p>Status: <b>" << toString(r.status) << "</b> " << htmlEscape(r.message) << "</p>\n"
+         << "<pre>" << htmlEscape(sessionSummary(r)) << "</pre>\n";
+    for (const std::string& image : images)
+      html << "<a href=\"" << image << "\"><img src=\"" << image << "\" alt=\"" << image
+           << "\"></a>\n";
+    html << "</body></html>\n";
+    html.close();
+    if (!html) throw InputError(out_dir + ": cannot write report.html");
+
+    staged.commit();
+  } catch (const fs::filesystem_error& e) {
+    throw InputError(out_dir + ": cannot write the output folder (" + e.what() + ")");
+  }
+}
+
+}  // namespace baseplan::session

@@ -1,2 +1,0 @@
-baseplan_add_test(test_session_recorder SOURCES test_session_recorder.cpp
-                  LIBS baseplan::perception baseplan::core)
