@@ -1,10 +1,17 @@
-# One small main() per executable: parsing and printing only. Every apps/<name>.cpp becomes <name>.
+# One small main() per executable: parsing, calling the libraries and printing only. Every
+# apps/<name>.cpp becomes the tool <name>; apps/cli is what they share (exit codes, options).
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
+
+add_library(baseplan_cli STATIC cli/cli.cpp)
+target_include_directories(baseplan_cli PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(baseplan_cli PUBLIC baseplan::pipeline CLI11::CLI11)
+baseplan_warnings(baseplan_cli)
+
 file(GLOB app_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
 foreach(src ${app_sources})
   get_filename_component(app ${src} NAME_WE)
   add_executable(${app} ${src})
-  target_link_libraries(${app} PRIVATE baseplan::session baseplan::core CLI11::CLI11 nlohmann_json::nlohmann_json)
+  target_link_libraries(${app} PRIVATE baseplan_cli baseplan::session nlohmann_json::nlohmann_json)
   baseplan_warnings(${app})
 endforeach()

@@ -2,7 +2,6 @@
 // Prints progress on stderr and, last on stdout, one JSON line with poses, voxels, bytes, seconds
 // and peak_rss_mb.
 
-#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -10,6 +9,7 @@
 #include <string>
 
 #include "baseplan/common/error.h"
+#include "cli/cli.h"
 #include "baseplan/reach/reachability_db.h"
 #include "baseplan/robot/robot_model.h"
 
@@ -27,8 +27,8 @@ double peakRssMb() {
 int main(int argc, char** argv) {
   CLI::App app{
       "Builds the reachability database: uniform samples of the arm joints, each configuration "
-      "binned "
-      "by the 6D voxel (x y z roll pitch yaw, base_link frame) of its gripper pose."};
+      "binned by the 6D voxel (x y z roll pitch yaw, base_link frame) of its gripper pose.",
+      "build_reachability_db"};
   std::string urdf, out;
   double step = 0.35, xyz = 0.1, rpy = 0.26, torso = 0.0;
   int threads = 0;
@@ -40,17 +40,9 @@ int main(int argc, char** argv) {
   app.add_option("--rpy-res", rpy, "voxel size in roll, pitch, yaw [rad]")->capture_default_str();
   app.add_option("--torso", torso, "fixed torso_lift_joint height [m]")->capture_default_str();
   app.add_option("--threads", threads, "worker threads (0: all cores)")->capture_default_str();
-  app.add_flag("--quiet", quiet, "no progress output");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
-  }
-
-  try {
-    baseplan::robot::RobotModelOptions robot_options;
-    robot_options.fixed_joint_values["torso_lift_joint"] = torso;
-    const auto model = baseplan::robot::RobotModel::fromUrdfFile(urdf, robot_options);
+  baseplan::cli::addQuietFlag(app, quiet);
+  return baseplan::cli::run(app, argc, argv, [&] {
+    const auto model = baseplan::cli::loadRobotWithTorso(urdf, torso);
 
     baseplan::reach::DbBuildOptions options;
     options.joint_step = step;
@@ -80,8 +72,5 @@ int main(int argc, char** argv) {
                            {"peak_rss_mb", peakRssMb()}, {"out", out}};
     std::cout << line.dump() << std::endl;
     return 0;
-  } catch (const baseplan::InputError& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 3;
-  }
+  });
 }

@@ -1,9 +1,8 @@
 // fit_cuboids: fits boxes standing on the dominant plane (floor or table) of one depth image and
 // prints them as JSON on stdout (box centre, yaw and size in a frame on that plane, z up out of it,
 // and the plane in the camera frame). Parsing and printing only; the work is
-// perception::fitCuboidsOnDominantPlane.
+// perception::fitCuboidsOnDominantPlane. Exit codes: cli/cli.h (4: no box found).
 
-#include <CLI/CLI.hpp>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -11,13 +10,15 @@
 #include "baseplan/common/error.h"
 #include "baseplan/perception/cuboid_fit.h"
 #include "baseplan/perception/depth_io.h"
+#include "cli/cli.h"
 
 using namespace baseplan::perception;
 
 int main(int argc, char** argv) {
   CLI::App app{
       "Fits boxes on the dominant plane of a depth image (16-bit PNG/TIFF mm, float TIFF m, .npy "
-      "m)."};
+      "m).",
+      "fit_cuboids"};
   std::string depth_path, intrinsics_path;
   CameraIntrinsics K;
   double scale = 0.001, plane_threshold = 0.02, region = 4.0;
@@ -44,8 +45,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--min-pixels", opt.min_segment_pixels, "smallest top face [px]")
       ->capture_default_str();
-  CLI11_PARSE(app, argc, argv);
-  try {
+  return baseplan::cli::run(app, argc, argv, [&] {
     if (!intrinsics_path.empty()) K = loadCameraIntrinsics(intrinsics_path);
     if (auto e = K.validate(); !e.empty()) throw baseplan::InputError("intrinsics: " + e);
     DepthLoadOptions lopt;
@@ -57,9 +57,7 @@ int main(int argc, char** argv) {
     const Eigen::Isometry3d X_CameraPlane = X_PlaneCamera.inverse();
     const Eigen::Vector3d n = X_CameraPlane.linear().col(2);
     nlohmann::json out;
-    out["status"] = r.status == CuboidFitStatus::kOk
-                        ? "ok"
-                        : (r.status == CuboidFitStatus::kNoObjects ? "no_objects" : "no_points");
+    out["status"] = toString(r.status);
     out["message"] = r.message;
     out["plane_camera"] = {n.x(), n.y(), n.z(), -n.dot(X_CameraPlane.translation())};
     out["boxes"] = nlohmann::json::array();
@@ -77,9 +75,6 @@ int main(int argc, char** argv) {
            {"rms_residual", c.rms_residual}});
     }
     std::cout << out.dump(2) << "\n";
-    return r.status == CuboidFitStatus::kOk ? 0 : 2;
-  } catch (const baseplan::InputError& e) {
-    std::cerr << "fit_cuboids: " << e.what() << "\n";
-    return 1;
-  }
+    return r.status == CuboidFitStatus::kOk ? baseplan::cli::kOk : baseplan::cli::kNoPlan;
+  });
 }

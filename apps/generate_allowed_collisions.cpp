@@ -1,27 +1,23 @@
 // generate_allowed_collisions --urdf FILE --out FILE [--samples N] [--seed S]
 // Writes the robot's allowed-collision list (adjacent links, links colliding in the default pose,
 // links colliding in every random sample) as YAML. Parsing and printing only.
-#include <CLI/CLI.hpp>
 #include <iostream>
 
 #include "baseplan/common/error.h"
 #include "baseplan/robot/robot_model.h"
 #include "baseplan/scene/allowed_collisions.h"
+#include "cli/cli.h"
 
 int main(int argc, char** argv) {
-  CLI::App app{"Generate the allowed-collision list of a robot (MoveIt setup assistant style)"};
+  CLI::App app{"Generate the allowed-collision list of a robot (MoveIt setup assistant style)",
+               "generate_allowed_collisions"};
   std::string urdf, out;
   baseplan::scene::AllowedCollisionOptions options;
   app.add_option("--urdf", urdf, "robot URDF")->required();
   app.add_option("--out", out, "output YAML")->required();
   app.add_option("--samples", options.samples, "random configurations for 'always'");
   app.add_option("--seed", options.seed, "random seed");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
-  }
-  try {
+  return baseplan::cli::run(app, argc, argv, [&] {
     auto model = baseplan::robot::RobotModel::fromUrdfFile(urdf);
     const auto list = baseplan::scene::generateAllowedCollisions(*model, options);
     list.save(out, model->name());
@@ -30,9 +26,6 @@ int main(int argc, char** argv) {
       (p.reason == "adjacent" ? adjacent : p.reason == "default" ? def : always)++;
     std::cout << "{\"pairs\": " << list.pairs.size() << ", \"adjacent\": " << adjacent
               << ", \"default\": " << def << ", \"always\": " << always << "}\n";
-  } catch (const baseplan::InputError& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 1;
-  }
-  return 0;
+    return 0;
+  });
 }

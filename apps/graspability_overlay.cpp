@@ -5,7 +5,7 @@
 //
 // With --tf (autolab_core RigidTransform text: from, to, translation, 3 rotation rows; camera to a
 // z-up world) the bin interior is found from heights and used as the ROI. Prints one JSON summary.
-#include <CLI/CLI.hpp>
+// Exit codes: cli/cli.h (4: no bin interior found).
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -18,12 +18,14 @@
 #include "baseplan/perception/depth_io.h"
 #include "baseplan/perception/graspability.h"
 #include "baseplan/perception/graspability_overlay.h"
+#include "cli/cli.h"
 
 using namespace baseplan;
 using namespace baseplan::perception;
 
 int main(int argc, char** argv) {
-  CLI::App app{"Fast graspability evaluation on one depth image, with a PNG overlay"};
+  CLI::App app{"Fast graspability evaluation on one depth image, with a PNG overlay",
+               "graspability_overlay"};
   std::string depth_path, intr_path, tf_path, out_path;
   GraspabilityOptions options;
   BinInteriorOptions bin;
@@ -44,8 +46,7 @@ int main(int argc, char** argv) {
   int scale = 1;
   app.add_option("--scale", scale, "enlarge the overlay by this factor (nearest)");
   app.add_option("--debug-dir", debug_dir, "also write height.png, rim.png, bin.png here");
-  CLI11_PARSE(app, argc, argv);
-  try {
+  return cli::run(app, argc, argv, [&] {
     const CameraIntrinsics K = loadAutolabIntrinsics(intr_path);
     const cv::Mat depth = loadDepth(depth_path, K);
     nlohmann::json j;
@@ -64,8 +65,8 @@ int main(int argc, char** argv) {
         cv::imwrite(debug_dir + "/bin.png", b.mask);
       }
       if (b.status != BinInterior::Status::Ok) {
-        std::cerr << "bin interior: " << b.message << "\n";
-        return 2;
+        std::cerr << "graspability_overlay: bin interior: " << b.message << "\n";
+        return cli::kNoPlan;
       }
       options.roi_mask = b.objects;
       bin_mask = b.mask;
@@ -80,9 +81,6 @@ int main(int argc, char** argv) {
     if (!cv::imwrite(out_path, overlay))
       throw InputError::field(out_path, "file", "a writable PNG path", "write failed");
     std::cout << j.dump() << "\n";
-  } catch (const InputError& e) {
-    std::cerr << e.what() << "\n";
-    return 1;
-  }
-  return 0;
+    return cli::kOk;
+  });
 }

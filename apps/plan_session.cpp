@@ -1,10 +1,9 @@
 // plan_session: plans the stops for a recorded session (tag images, depth frames, scene):
 // perception per tray, base regions, the plan with the session's scheme. Writes plan.json,
 // plan.png, perception overlays and report.html into --out; prints progress, a summary table and,
-// last, one JSON line. Exit codes: 0 planned, 2 usage, 3 bad input, 4 no feasible plan (with the
-// reason).
+// last, one JSON line. Exit codes: cli/cli.h (4: no feasible plan, with the reason).
+// Parsing and printing only; the work is in baseplan::session (session_plan.h).
 
-#include <CLI/CLI.hpp>
 #include <chrono>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -12,11 +11,7 @@
 #include "baseplan/common/error.h"
 #include "baseplan/io/session.h"
 #include "baseplan/session/session_plan.h"
-#include "baseplan/pipeline/scenario_plan.h"
-#include "baseplan/pipeline/scenario_regions.h"
-#include "baseplan/pipeline/region_spacing_sweep.h"
-#include "baseplan/pipeline/planning_resources.h"
-#include "baseplan/scene/collision_scene.h"
+#include "cli/cli.h"
 
 namespace bp = baseplan;
 
@@ -24,9 +19,10 @@ int main(int argc, char** argv) {
   CLI::App app{
       "Plans a sequence of base positions for a recorded session: localises every tray from its "
       "AprilTag images, fits boxes (regular trays) or finds grasps (random bins) in its depth "
-      "frames, "
-      "computes the base regions and plans the fewest, most robust stops and the shortest route."};
-  std::string session_path, out_dir, db_path, ik_name = "query_refined";
+      "frames, computes the base regions and plans the fewest, most robust stops and the shortest "
+      "route.",
+      "plan_session"};
+  std::string session_path, out_dir, db_path, ik_name;
   bool ground_truth = false, quiet = false;
   double grid_step = 0.02, sigma = -1.0;
   int threads = 0;
@@ -39,27 +35,15 @@ int main(int argc, char** argv) {
   app.add_option("--grid-step", grid_step, "base grid step [m]")->capture_default_str();
   app.add_option("--sigma", sigma, "base positioning uncertainty [m] (default: the session's)");
   app.add_option("--threads", threads, "worker threads (0: all cores)")->capture_default_str();
-  app.add_option(
-         "--ik", ik_name,
-         "IK of the region test: query (the grasp's voxel), query_neighbourhood (and its "
-         "neighbours), query_filtered, query_refined (candidates refined to the exact grasp) "
-         "or kdl")
-      ->check(CLI::IsMember(bp::pipeline::regionIkNames()))
-      ->capture_default_str();
+  bp::cli::addRegionIkOption(app, ik_name);
   app.add_flag("--ground-truth", ground_truth,
                "skip perception: plan with the scenario's own tray poses and objects");
-  app.add_flag("--quiet", quiet, "no progress output");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
-  }
-
-  const auto t0 = std::chrono::steady_clock::now();
-  auto log = [&](const std::string& s) {
-    if (!quiet) std::cerr << s << std::endl;
-  };
-  try {
+  bp::cli::addQuietFlag(app, quiet);
+  return bp::cli::run(app, argc, argv, [&] {
+    const auto t0 = std::chrono::steady_clock::now();
+    auto log = [&](const std::string& s) {
+      if (!quiet) std::cerr << s << std::endl;
+    };
     const bp::io::Session session = bp::io::loadSession(session_path);
     log("session " + session.name + ": " + std::to_string(session.recordings.size()) +
         " recorded trays, scheme " + session.task.scheme);
@@ -72,14 +56,10 @@ int main(int argc, char** argv) {
     db.rpy_resolution = session.database.rpy_resolution;
     db.threads = threads;
     db.notice = log;
-    int last_percent = -1;
-    if (!quiet)
-      db.progress = [&](double f, const char* stage) {
-        const int percent = static_cast<int>(100 * f);
-        if (percent / 10 != last_percent / 10)
-          std::cerr << "  database: " << percent << "% " << stage << "\n";
-        last_percent = percent;
-      };
+    if (!quiet) {
+      const auto percent = bp::cli::percentProgress("  database");
+      db.progress = [percent](double f, const char*) { percent(f); };
+    }
     const bp::pipeline::PlanningResources resources =
         bp::pipeline::loadPlanningResources(session.scenario, db);
     log("  database: " + std::to_string(resources.db->poseCount()) + " configurations in " +
@@ -93,32 +73,27 @@ int main(int argc, char** argv) {
     options.perception.ground_truth = ground_truth;
     options.ik.method = bp::pipeline::parseRegionIk(ik_name);
     std::string last_stage;
-    int last_tenth = -1;
+    std::function<void(double)> region_progress;
     options.progress = [&](const std::string& stage, double f) {
       if (stage != last_stage) {
         log(stage + "…");
         last_stage = stage;
-        last_tenth = -1;
+        region_progress = bp::cli::percentProgress("  " + stage, quiet || stage != "regions");
       }
-      const int tenth = static_cast<int>(10 * f);
-      if (stage == "regions" && tenth != last_tenth && tenth > 0 && !quiet)
-        std::cerr << "  regions: " << 10 * tenth << "%\n";
-      last_tenth = tenth;
+      if (region_progress && f > 0) region_progress(f);
     };
-    const bp::session::SessionPlan result =
-        bp::session::planSession(session, resources, options);
+    const bp::session::SessionPlan result = bp::session::planSession(session, resources, options);
     bp::session::writeSessionOutput(out_dir, session, result);
 
     std::cout << "plan for " << session.name << ": " << bp::session::toString(result.status)
               << (result.message.empty() ? "" : " (" + result.message + ")") << "\n"
               << bp::session::sessionSummary(result) << "  wrote " << out_dir
               << "/{plan.json,plan.png,report.html,overlays/}\n";
+    const bool any_round = !result.plan.rounds.empty();
     nlohmann::json line = {
         {"status", bp::session::toString(result.status)},
-        {"stops",
-         result.plan.rounds.empty() ? 0 : result.plan.rounds[0].plan.stops.size()},
-        {"route_length_m",
-         result.plan.rounds.empty() ? 0.0 : result.plan.rounds[0].plan.route_length},
+        {"stops", any_round ? result.plan.rounds[0].plan.stops.size() : 0},
+        {"route_length_m", any_round ? result.plan.rounds[0].plan.route_length : 0.0},
         {"average_robustness_m", result.plan.average_robustness},
         {"database_built", resources.db_built},
         {"seconds",
@@ -129,9 +104,7 @@ int main(int argc, char** argv) {
           {"total",
            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()}}}};
     std::cout << line.dump() << std::endl;
-    return result.status == bp::session::SessionPlan::Status::kPlanned ? 0 : 4;
-  } catch (const bp::InputError& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 3;
-  }
+    return result.status == bp::session::SessionPlan::Status::kPlanned ? bp::cli::kOk
+                                                                       : bp::cli::kNoPlan;
+  });
 }

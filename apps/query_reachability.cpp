@@ -2,7 +2,6 @@
 // configuration stored in it (joint values and FK pose), optionally over the ±1 neighbourhood and
 // refined to the exact pose.
 
-#include <CLI/CLI.hpp>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -13,11 +12,13 @@
 #include "baseplan/reach/reachability_db.h"
 #include "baseplan/robot/kinematics.h"
 #include "baseplan/robot/robot_model.h"
+#include "cli/cli.h"
 
 int main(int argc, char** argv) {
   CLI::App app{
       "Queries the reachability database with a gripper pose (x y z roll pitch yaw in the "
-      "database frame, base_link) and prints the configurations of its voxel as JSON."};
+      "database frame, base_link) and prints the configurations of its voxel as JSON.",
+      "query_reachability"};
   std::string db_path, urdf = "data/robots/fetch/fetch.urdf";
   std::vector<double> pose;
   double torso = 0.0;
@@ -30,15 +31,8 @@ int main(int argc, char** argv) {
   app.add_flag("--neighbours", neighbours, "also the 3^6 - 1 neighbouring voxels");
   app.add_flag("--refine", refine,
                "refine every configuration to the exact pose with Ceres (joint limits respected)");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
-  }
-  try {
-    baseplan::robot::RobotModelOptions robot_options;
-    robot_options.fixed_joint_values["torso_lift_joint"] = torso;
-    const auto model = baseplan::robot::RobotModel::fromUrdfFile(urdf, robot_options);
+  return baseplan::cli::run(app, argc, argv, [&] {
+    const auto model = baseplan::cli::loadRobotWithTorso(urdf, torso);
     const auto db = baseplan::reach::ReachabilityDb::load(db_path, model);
     const baseplan::Pose6 target{pose[0], pose[1], pose[2], pose[3], pose[4], pose[5]};
     const Eigen::Isometry3d X_BaseTarget = baseplan::toIsometry(target);
@@ -86,8 +80,5 @@ int main(int argc, char** argv) {
     out["configurations"] = list;
     std::cout << out.dump() << std::endl;
     return 0;
-  } catch (const baseplan::InputError& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 3;
-  }
+  });
 }

@@ -2,9 +2,8 @@
 // renderer: tag images, depth frames, intrinsics, camera poses and ground truth. Parsing and
 // printing only; the work is perception::recordSession.
 //
-// Exit codes: 0 written, 2 usage, 3 bad input.
+// Exit codes: cli/cli.h.
 
-#include <CLI/CLI.hpp>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -12,9 +11,11 @@
 #include "baseplan/common/error.h"
 #include "baseplan/perception/session_recorder.h"
 #include "baseplan/scene/scenario_loader.h"
+#include "cli/cli.h"
 
 int main(int argc, char** argv) {
-  CLI::App app{"Renders a synthetic session (tag images, depth frames) from a scenario."};
+  CLI::App app{"Renders a synthetic session (tag images, depth frames) from a scenario.",
+               "record_session"};
   std::string scenario_path, out, random_list;
   baseplan::perception::SessionRecorderOptions opt;
   app.add_option("--scenario", scenario_path, "scenario YAML")->required();
@@ -27,24 +28,15 @@ int main(int argc, char** argv) {
   app.add_option("--parts", opt.pile.part_count, "parts per random pile")->capture_default_str();
   app.add_option("--name", opt.name, "session name (default: the folder name)");
   app.add_flag("--force", opt.overwrite, "replace an existing output folder");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : 2;
-  }
-  std::stringstream ss(random_list);
-  for (std::string id; std::getline(ss, id, ',');)
-    if (!id.empty()) opt.random_trays.push_back(id);
-  try {
+  return baseplan::cli::run(app, argc, argv, [&] {
+    std::stringstream ss(random_list);
+    for (std::string id; std::getline(ss, id, ',');)
+      if (!id.empty()) opt.random_trays.push_back(id);
     const baseplan::scene::Scenario scenario = baseplan::scene::loadScenario(scenario_path);
     const auto r = baseplan::perception::recordSession(scenario, out, opt);
     std::cout << "record_session: " << r.folder << "\n  trays: " << r.trays
               << "\n  tag images: " << r.tag_images << "\n  depth frames: " << r.depth_frames
               << "\n  pile parts: " << r.pile_parts << "\n  size: " << r.bytes / 1024 << " KiB\n";
     return 0;
-  } catch (const baseplan::InputError& e) {
-    std::cerr << "record_session: " << e.what() << "\n";
-    return 3;
-  }
+  });
 }

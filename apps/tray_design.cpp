@@ -3,60 +3,45 @@
 // The tray-layout sweep of paper section V-F with real regions: two neighbouring copies of one
 // tray of the scenario (with its objects, on the scenario's furniture, every other tray removed)
 // at each centre-to-centre spacing; both trays' base regions are recomputed at every spacing (each
-// tray is an obstacle for the other), and the inscribed radius of their intersection is measured.
-// Prints a table on stderr and, last, one JSON line on stdout with the rows and the largest
-// spacing whose radius (and every smaller spacing's) is >= sigma.
-// Exit codes: 0 ok, 2 bad usage, 3 bad input.
-#include <CLI/CLI.hpp>
+// tray is an obstacle for the other), and the inscribed radius of their intersection is measured
+// (pipeline/region_spacing_sweep.h). Prints a table on stderr and, last, one JSON line on stdout
+// with the rows and the largest spacing whose radius (and every smaller spacing's) is >= sigma.
+// Exit codes: cli/cli.h.
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
 #include "baseplan/common/error.h"
-#include "baseplan/pipeline/scenario_plan.h"
-#include "baseplan/pipeline/scenario_regions.h"
 #include "baseplan/pipeline/region_spacing_sweep.h"
 #include "baseplan/scene/scenario_loader.h"
+#include "cli/cli.h"
 
 namespace bp = baseplan;
 using nlohmann::json;
 
 int main(int argc, char** argv) {
-  CLI::App app{"Tray spacing sweep with recomputed base regions (paper section V-F)"};
-  std::string scenario_path, tray_id, ik_name = "query_refined";
+  CLI::App app{"Tray spacing sweep with recomputed base regions (paper section V-F)",
+               "tray_design"};
+  std::string scenario_path, tray_id, ik_name;
   double sigma = -1.0, from = 0.40, to = 1.20, step = 0.05, grid_step = 0.02;
   int threads = 0;
+  bool quiet = false;
   bp::pipeline::DatabaseOptions db;
   app.add_option("--scenario", scenario_path, "scenario YAML (its tray, objects, furniture)")
       ->required();
   app.add_option("--tray", tray_id, "tray to copy (default: the middle target tray)");
-  app.add_option("--db", db.path, "reachability database; without it a coarse one is built");
-  app.add_option("--db-step", db.joint_step, "in-memory database joint step [rad]")
-      ->capture_default_str();
-  app.add_option("--db-xyz", db.xyz_resolution, "in-memory voxel size [m]")->capture_default_str();
-  app.add_option("--db-rpy", db.rpy_resolution, "in-memory voxel angle [rad]")
-      ->capture_default_str();
-  app.add_option("--ik", ik_name,
-                 "query, query_neighbourhood, query_filtered, query_refined or kdl")
-      ->check(CLI::IsMember(bp::pipeline::regionIkNames()))
-      ->capture_default_str();
+  bp::cli::addDatabaseOptions(app, db);
+  bp::cli::addRegionIkOption(app, ik_name);
   app.add_option("--sigma", sigma, "required inscribed radius [m]; default: the scenario's");
   app.add_option("--from", from, "first spacing [m]")->capture_default_str();
   app.add_option("--to", to, "last spacing [m]")->capture_default_str();
   app.add_option("--step", step, "spacing step [m]")->capture_default_str();
   app.add_option("--grid-step", grid_step, "base grid step [m]")->capture_default_str();
   app.add_option("--threads", threads, "threads (0: all cores)")->capture_default_str();
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : 2;
-  }
-  if (!(from > 0) || !(to >= from) || !(step > 0) || !(grid_step > 0)) {
-    std::cerr << "error: need 0 < --from <= --to, --step > 0, --grid-step > 0\n";
-    return 2;
-  }
-  try {
+  bp::cli::addQuietFlag(app, quiet);
+  return bp::cli::run(app, argc, argv, [&] {
+    if (!(from > 0) || !(to >= from) || !(step > 0) || !(grid_step > 0))
+      throw bp::cli::UsageError("need 0 < --from <= --to, --step > 0, --grid-step > 0");
     const bp::scene::Scenario scenario = bp::scene::loadScenario(scenario_path);
     int tray = -1;
     if (tray_id.empty()) {
@@ -73,17 +58,19 @@ int main(int argc, char** argv) {
     for (int i = 0; from + i * step <= to + 1e-9; ++i) o.spacings.push_back(from + i * step);
     o.regions.grid_step = grid_step;
     o.regions.threads = threads;
-    std::cerr << "tray " << scenario.trays[tray].id << ", sigma " << o.sigma << " m, "
-              << o.spacings.size() << " spacings\n";
-    const auto resources = bp::pipeline::loadPlanningResources(scenario, db);
-    std::fprintf(stderr, "%8s %10s %8s %8s %8s %9s\n", "spacing", "radius", "cells_a", "cells_b",
-                 "both", "region_s");
     o.ik.method = bp::pipeline::parseRegionIk(ik_name);
+    if (!quiet)
+      std::cerr << "tray " << scenario.trays[tray].id << ", sigma " << o.sigma << " m, "
+                << o.spacings.size() << " spacings\n";
+    const auto resources = bp::pipeline::loadPlanningResources(scenario, db);
+    if (!quiet)
+      std::fprintf(stderr, "%8s %10s %8s %8s %8s %9s\n", "spacing", "radius", "cells_a",
+                   "cells_b", "both", "region_s");
     const auto result = bp::pipeline::sweepRegionSpacing(
-        scenario, tray, resources, o,
-        [](const bp::pipeline::RegionSpacingRow& r) {
-          std::fprintf(stderr, "%8.3f %10.4f %8d %8d %8d %9.2f\n", r.spacing, r.radius, r.cells_a,
-                       r.cells_b, r.cells_both, r.region_s);
+        scenario, tray, resources, o, [quiet](const bp::pipeline::RegionSpacingRow& r) {
+          if (!quiet)
+            std::fprintf(stderr, "%8.3f %10.4f %8d %8d %8d %9.2f\n", r.spacing, r.radius,
+                         r.cells_a, r.cells_b, r.cells_both, r.region_s);
         });
     json rows = json::array();
     for (const auto& r : result.rows)
@@ -94,8 +81,9 @@ int main(int argc, char** argv) {
                       {"cells_both", r.cells_both},
                       {"region_s", r.region_s},
                       {"status", bp::region::toString(r.status)}});
-    std::cerr << "largest spacing with radius >= " << o.sigma << ": " << result.largest_spacing
-              << " m\n";
+    if (!quiet)
+      std::cerr << "largest spacing with radius >= " << o.sigma << ": " << result.largest_spacing
+                << " m\n";
     json out{{"scenario", scenario.name},
              {"tray", scenario.trays[tray].id},
              {"sigma", o.sigma},
@@ -103,9 +91,6 @@ int main(int argc, char** argv) {
              {"largest_spacing", result.largest_spacing},
              {"rows", rows}};
     std::cout << out.dump() << std::endl;
-    return 0;
-  } catch (const std::exception& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 3;
-  }
+    return bp::cli::kOk;
+  });
 }

@@ -33,4 +33,17 @@ RegionMask& RegionMask::operator|=(const RegionMask& other) {
 RegionMask operator&(RegionMask a, const RegionMask& b) { return a &= b; }
 RegionMask operator|(RegionMask a, const RegionMask& b) { return a |= b; }
 
+RegionMask resampleMask(const RegionMask& mask, const BaseGrid& from, const BaseGrid& to) {
+  RegionMask out(to.size());
+  for (int c = 0; c < from.size() && c < mask.size(); ++c) {
+    if (!mask.test(c)) continue;
+    const Eigen::Vector2d p = from.cellCentre(c);
+    const long ix = std::lround((p.x() - to.origin_x) / to.step);
+    const long iy = std::lround((p.y() - to.origin_y) / to.step);
+    if (ix >= 0 && iy >= 0 && ix < to.nx && iy < to.ny)
+      out.set(to.index(static_cast<int>(ix), static_cast<int>(iy)));
+  }
+  return out;
+}
+
 }  // namespace baseplan::grid

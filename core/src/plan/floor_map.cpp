@@ -303,4 +303,18 @@ std::vector<FloorPath> FloorMap::shortestPaths(const Eigen::Vector2d& source,
   return out;
 }
 
+const char* toString(FloorPath::Status status) {
+  switch (status) {
+    case FloorPath::Status::kOk:
+      return "ok";
+    case FloorPath::Status::kStartBlocked:
+      return "start_blocked";
+    case FloorPath::Status::kGoalBlocked:
+      return "goal_blocked";
+    case FloorPath::Status::kUnreachable:
+      return "unreachable";
+  }
+  return "?";
+}
+
 }  // namespace baseplan::plan

@@ -163,4 +163,14 @@ IntersectionResult enumerateIntersections(const grid::BaseGrid& grid,
   return result;
 }
 
+const char* toString(IntersectionResult::Status status) {
+  switch (status) {
+    case IntersectionResult::Status::kOk:
+      return "ok";
+    case IntersectionResult::Status::kNoRobust:
+      return "no_robust";
+  }
+  return "?";
+}
+
 }  // namespace baseplan::plan

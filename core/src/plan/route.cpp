@@ -216,4 +216,14 @@ Route orderStops(const Eigen::MatrixXd& d, const RouteOptions& options) {
   return exact ? heldKarp(d, n) : heuristic(d, n, options);
 }
 
+const char* toString(Route::Status status) {
+  switch (status) {
+    case Route::Status::kOk:
+      return "ok";
+    case Route::Status::kUnreachable:
+      return "unreachable";
+  }
+  return "?";
+}
+
 }  // namespace baseplan::plan

@@ -260,4 +260,26 @@ StopSelection selectStopsFromCovers(const CoverResult& covers,
   return out;
 }
 
+const char* toString(CoverResult::Status status) {
+  switch (status) {
+    case CoverResult::Status::kOk:
+      return "ok";
+    case CoverResult::Status::kNothingToCover:
+      return "nothing_to_cover";
+  }
+  return "?";
+}
+
+const char* toString(StopSelection::Status status) {
+  switch (status) {
+    case StopSelection::Status::kOk:
+      return "ok";
+    case StopSelection::Status::kNothingToCover:
+      return "nothing_to_cover";
+    case StopSelection::Status::kUnreachable:
+      return "unreachable";
+  }
+  return "?";
+}
+
 }  // namespace baseplan::plan

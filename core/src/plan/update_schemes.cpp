@@ -276,4 +276,16 @@ Scheme parseRegularScheme(const std::string& name) {
   throw InputError::field("parseRegularScheme", "scheme", "all, updateR or updateT", name);
 }
 
+const char* toString(SchemeResult::Status status) {
+  switch (status) {
+    case SchemeResult::Status::kOk:
+      return "ok";
+    case SchemeResult::Status::kPartial:
+      return "partial";
+    case SchemeResult::Status::kNoPlan:
+      return "no_plan";
+  }
+  return "?";
+}
+
 }  // namespace baseplan::plan

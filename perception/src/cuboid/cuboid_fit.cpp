@@ -407,4 +407,16 @@ CuboidFitResult fitCuboidsOnDominantPlane(const cv::Mat& depth, const CameraIntr
   return fitCuboids(depth, K, X_FloorCamera, region_size, options);
 }
 
+const char* toString(CuboidFitStatus status) {
+  switch (status) {
+    case CuboidFitStatus::kOk:
+      return "ok";
+    case CuboidFitStatus::kNoPoints:
+      return "no_points";
+    case CuboidFitStatus::kNoObjects:
+      return "no_objects";
+  }
+  return "?";
+}
+
 }  // namespace baseplan::perception

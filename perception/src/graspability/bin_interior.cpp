@@ -122,4 +122,16 @@ BinInterior findBinInterior(const cv::Mat& depth, const CameraIntrinsics& intrin
   return out;
 }
 
+const char* toString(BinInterior::Status status) {
+  switch (status) {
+    case BinInterior::Status::Ok:
+      return "ok";
+    case BinInterior::Status::NoValidDepth:
+      return "no_valid_depth";
+    case BinInterior::Status::NoFloor:
+      return "no_floor";
+  }
+  return "?";
+}
+
 }  // namespace baseplan::perception

@@ -406,4 +406,16 @@ grasp::GraspSet uniteGraspSets(const std::vector<GraspCapture>& captures,
   return set;
 }
 
+const char* toString(GraspabilityResult::Status status) {
+  switch (status) {
+    case GraspabilityResult::Status::Ok:
+      return "ok";
+    case GraspabilityResult::Status::NoValidDepth:
+      return "no_valid_depth";
+    case GraspabilityResult::Status::NoGrasp:
+      return "no_grasp";
+  }
+  return "?";
+}
+
 }  // namespace baseplan::perception

@@ -329,4 +329,20 @@ TagImageRefinement refineTagPoseOnImage(const cv::Mat& grey, int tag_id, double 
   return out;
 }
 
+const char* toString(TagImageRefinement::Status status) {
+  switch (status) {
+    case TagImageRefinement::Status::Refined:
+      return "refined";
+    case TagImageRefinement::Status::TooFewPixels:
+      return "too_few_pixels";
+    case TagImageRefinement::Status::NotConverged:
+      return "not_converged";
+    case TagImageRefinement::Status::MovedTooFar:
+      return "moved_too_far";
+    case TagImageRefinement::Status::LowContrast:
+      return "low_contrast";
+  }
+  return "?";
+}
+
 }  // namespace baseplan::perception

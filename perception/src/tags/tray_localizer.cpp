@@ -98,4 +98,16 @@ TrayLocalization TrayLocalizer::localize(const std::vector<TagDetection>& detect
   return out;
 }
 
+const char* toString(TrayLocalization::Status status) {
+  switch (status) {
+    case TrayLocalization::Status::Ok:
+      return "ok";
+    case TrayLocalization::Status::NoTagFound:
+      return "no_tag_found";
+    case TrayLocalization::Status::UnknownTagId:
+      return "unknown_tag_id";
+  }
+  return "?";
+}
+
 }  // namespace baseplan::perception

@@ -58,6 +58,11 @@ struct RegionMask {
 };
 
 RegionMask operator&(RegionMask a, const RegionMask& b);
+
+/// The mask `mask` of grid `from` on grid `to` (same step): every member cell of `from` sets the
+/// cell of `to` whose centre is nearest its centre (when inside `to`). For grids shifted by whole
+/// cells, as the grids of the same trays perceived twice.
+RegionMask resampleMask(const RegionMask& mask, const BaseGrid& from, const BaseGrid& to);
 RegionMask operator|(RegionMask a, const RegionMask& b);
 
 }  // namespace baseplan::grid

@@ -63,6 +63,8 @@ struct FloorPath {
   double length = 0.0;                    ///< [m]; +inf when not kOk
   std::vector<Eigen::Vector2d> polyline;  ///< Map [m], from the query start to the query goal
 };
+/// The status as a snake_case word (for JSON and logs).
+const char* toString(FloorPath::Status status);
 
 class FloorMap {
  public:

@@ -65,6 +65,8 @@ struct IntersectionResult {
   /// Indices (into intersections) of the robust ones.
   std::vector<int> robustIndices() const;
 };
+/// The status as a snake_case word (for JSON and logs).
+const char* toString(IntersectionResult::Status status);
 
 /// Enumerates the intersections. Throws InputError on invalid options, more than 64 trays,
 /// duplicate tray ids or masks whose size differs from grid.size().

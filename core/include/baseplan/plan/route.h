@@ -34,6 +34,8 @@ struct Route {
   double length = 0.0;     ///< [m], start -> stops -> goal
   bool exact = false;      ///< true when Held-Karp produced it (then it is optimal)
 };
+/// The status as a snake_case word (for JSON and logs).
+const char* toString(Route::Status status);
 
 /// `d` is (n+2) x (n+2): row/column 0 = start, 1..n = stops 0..n-1, n+1 = goal. Throws
 /// InputError on a non-square matrix, NaN or negative entries, or kExact beyond 20 stops.

@@ -49,6 +49,8 @@ struct CoverResult {
   bool truncated = false;  ///< more minimum covers exist than max_covers
   long nodes = 0;          ///< search nodes expanded (both phases)
 };
+/// The status as a snake_case word (for JSON and logs).
+const char* toString(CoverResult::Status status);
 
 /// candidate_trays[i]: the tray ids intersection i reaches. Candidates holding a tray that is not a
 /// target are not used. Throws InputError on duplicate target ids or more than 64 targets.
@@ -79,6 +81,8 @@ struct StopSelection {
   std::vector<int> uncoverable_trays;
   long nodes = 0;
 };
+/// The status as a snake_case word (for JSON and logs).
+const char* toString(StopSelection::Status status);
 
 /// Selects and orders the stops. candidate_positions[i] is intersection i's stop position (Map,
 /// m); candidate_radii[i] its inscribed radius [m] (needed by kMostRobust only). The distance

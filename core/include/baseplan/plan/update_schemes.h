@@ -91,6 +91,8 @@ struct SchemeResult {
   UpdateStops update_stops = UpdateStops::kFewest;
   int stop_budget = 0;  ///< kStaticCount: the static plan's stop count every round kept within
 };
+/// The status as a snake_case word (for JSON and logs).
+const char* toString(SchemeResult::Status status);
 
 /// Plans every round of a regular-placement scheme (kRegAll, kRegUpdateR, kRegUpdateT). A static
 /// scheme is planned once and reported with one round per pick round (same plan, same robustness).

@@ -44,6 +44,8 @@ struct BinInterior {
   double floor_height = 0;  ///< 5 % quantile of the heights inside the interior [m]
   int area = 0;             ///< pixels in mask
 };
+/// The status as a snake_case word (for JSON and logs).
+const char* toString(BinInterior::Status status);
 
 /// Finds the bin interior in `depth` seen with `intrinsics` from X_WorldCamera. Pixels per metre
 /// for the radii: fx / median depth. Throws InputError on an empty image, wrong type, size mismatch

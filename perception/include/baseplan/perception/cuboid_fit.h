@@ -61,6 +61,8 @@ enum class CuboidFitStatus {
   kNoPoints,   ///< no valid depth inside the tray
   kNoObjects,  ///< floor found, nothing above it
 };
+/// The status as a snake_case word (for JSON and logs).
+const char* toString(CuboidFitStatus status);
 
 struct CuboidFitResult {
   CuboidFitStatus status = CuboidFitStatus::kNoPoints;

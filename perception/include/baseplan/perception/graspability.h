@@ -95,6 +95,8 @@ struct GraspabilityResult {
   /// when requested (keep_maps).
   std::vector<cv::Mat> graspable;
 };
+/// The status as a snake_case word (for JSON and logs).
+const char* toString(GraspabilityResult::Status status);
 
 /// Evaluates graspability on `depth` (CV_32FC1 [m]) seen with `intrinsics`. keep_maps fills
 /// result.graspable. Throws InputError on an empty image, a wrong type, a size that differs from

@@ -58,6 +58,8 @@ struct TagImageRefinement {
       0;  ///< largest corner move of the refined pose against the initial [px]
   bool ok() const { return status == Status::Refined; }
 };
+/// The status as a snake_case word (for JSON and logs).
+const char* toString(TagImageRefinement::Status status);
 
 /// Refines X_CameraTag_initial (e.g. from estimateTagPose) of tag36h11 `tag_id`, whose black square
 /// is `tag_size` wide [m], on `grey` (CV_8UC1, the intrinsics' size). A failed refinement (too few

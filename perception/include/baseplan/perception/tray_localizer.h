@@ -43,6 +43,8 @@ struct TrayLocalization {
   double max_angle_spread = 0;     ///< largest rotation distance to the mean [rad]
   bool ok() const { return status == Status::Ok; }
 };
+/// The status as a snake_case word (for JSON and logs).
+const char* toString(TrayLocalization::Status status);
 
 /// Mean of rotations: the chordal L2 mean (sum of the matrices projected onto SO(3) by SVD).
 /// Throws InputError when `rotations` is empty.

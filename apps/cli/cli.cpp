@@ -1,0 +1,85 @@
+#include "cli.h"
+
+#include <iostream>
+
+#include "baseplan/common/error.h"
+#include "baseplan/pipeline/region_ik.h"
+
+namespace baseplan::cli {
+
+const char* const kExitCodesHelp =
+    "Exit codes: 0 success (a partial plan says what is missing), 1 internal error (please "
+    "report), 2 bad usage, 3 bad input (the message names the file or option, field, expected "
+    "and got), 4 no feasible plan.";
+
+int run(CLI::App& app, int argc, char** argv, const std::function<int()>& body) {
+  app.footer(kExitCodesHelp);
+  const std::string tool = app.get_name().empty() ? "baseplan" : app.get_name();
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? kOk : kUsage;
+  }
+  try {
+    return body();
+  } catch (const UsageError& e) {
+    std::cerr << tool << ": usage error: " << e.what() << "\n";
+    return kUsage;
+  } catch (const InputError& e) {
+    std::cerr << tool << ": error: " << e.what() << "\n";
+    return kBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << tool << ": internal error (please report): " << e.what() << "\n";
+    return kInternalError;
+  } catch (...) {
+    std::cerr << tool << ": internal error (please report): unknown exception\n";
+    return kInternalError;
+  }
+}
+
+void addDatabaseOptions(CLI::App& app, pipeline::DatabaseOptions& db) {
+  app.add_option("--db", db.path,
+                 "reachability database file; without it a coarse one is built in memory "
+                 "(--db-step, --db-xyz, --db-rpy)");
+  app.add_option("--db-step", db.joint_step, "in-memory database joint step [rad]")
+      ->capture_default_str();
+  app.add_option("--db-xyz", db.xyz_resolution, "in-memory database voxel size [m]")
+      ->capture_default_str();
+  app.add_option("--db-rpy", db.rpy_resolution, "in-memory database voxel angle [rad]")
+      ->capture_default_str();
+}
+
+void addRegionIkOption(CLI::App& app, std::string& name) {
+  if (name.empty()) name = "query_refined";
+  app.add_option("--ik", name,
+                 "IK of the region test: query_refined (the grasp voxel's database configurations "
+                 "refined onto the exact grasp, exact), query (the paper's voxel query), "
+                 "query_neighbourhood (and the neighbouring voxels), query_filtered (the "
+                 "neighbourhood within one voxel size of the grasp) or kdl (KDL LMA)")
+      ->check(CLI::IsMember(pipeline::regionIkNames()))
+      ->capture_default_str();
+}
+
+void addQuietFlag(CLI::App& app, bool& quiet) {
+  app.add_flag("--quiet", quiet, "no progress output");
+}
+
+std::shared_ptr<const robot::RobotModel> loadRobotWithTorso(const std::string& urdf,
+                                                            double torso) {
+  robot::RobotModelOptions options;
+  options.fixed_joint_values["torso_lift_joint"] = torso;
+  return robot::RobotModel::fromUrdfFile(urdf, options);
+}
+
+std::function<void(double fraction)> percentProgress(const std::string& label, bool quiet) {
+  if (quiet) return {};
+  auto last = std::make_shared<int>(-1);
+  return [label, last](double fraction) {
+    const int percent = static_cast<int>(100 * fraction);
+    if (percent / 10 != *last / 10) std::cerr << label << ": " << percent << "%\n";
+    *last = percent;
+  };
+}
+
+}  // namespace baseplan::cli

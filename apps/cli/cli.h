@@ -1,0 +1,58 @@
+#pragma once
+// What every command-line tool of baseplan shares: the exit codes, the one way a tool's main runs
+// (parsing, the mapping of errors to exit codes), the database and IK options, robot loading and
+// progress lines. A tool's main() parses, calls the libraries and prints; nothing else.
+//
+// Exit codes (every tool, stated in every --help):
+//   0 success (also a partial plan: its status says what is missing)
+//   1 internal error (a bug: the message says "please report")
+//   2 bad usage (unknown option, missing argument, bad combination of options)
+//   3 bad input (a file or value: the message names the file or option, the field, the value
+//     expected and the value found)
+//   4 no feasible plan (the reason is printed and written)
+// Human-readable text goes to stderr; machine-readable output (one JSON document) to stdout.
+
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "baseplan/pipeline/planning_resources.h"
+#include "baseplan/robot/robot_model.h"
+
+namespace baseplan::cli {
+
+enum ExitCode : int { kOk = 0, kInternalError = 1, kUsage = 2, kBadInput = 3, kNoPlan = 4 };
+
+/// The footer of every tool's --help.
+extern const char* const kExitCodesHelp;
+
+/// A bad combination of command-line options found after parsing (exit code 2).
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Parses argv into `app` and runs `body`, returning the process exit code: --help 0; a parse
+/// error or UsageError 2 ("<tool>: usage error: …"); baseplan::InputError 3 ("<tool>: error: …");
+/// any other exception 1 ("<tool>: internal error (please report): …"); else body's return value.
+int run(CLI::App& app, int argc, char** argv, const std::function<int()>& body);
+
+/// --db and the in-memory database parameters (--db-step, --db-xyz, --db-rpy) into `db`.
+void addDatabaseOptions(CLI::App& app, pipeline::DatabaseOptions& db);
+
+/// --ik with the choices of pipeline::regionIkNames() into `name` (default query_refined).
+void addRegionIkOption(CLI::App& app, std::string& name);
+
+/// --quiet into `quiet`: no progress lines.
+void addQuietFlag(CLI::App& app, bool& quiet);
+
+/// The robot of a URDF with the torso (torso_lift_joint) held at `torso` [m]. Throws InputError.
+std::shared_ptr<const robot::RobotModel> loadRobotWithTorso(const std::string& urdf, double torso);
+
+/// A progress callback that prints "<label>: <percent>%" on stderr every tenth (nothing when
+/// quiet).
+std::function<void(double fraction)> percentProgress(const std::string& label, bool quiet = false);
+
+}  // namespace baseplan::cli
