@@ -93,7 +93,7 @@ def test_regions_equal_compute_regions(app_db, tmp_path, exp1_scenario):
          "--ik", "query", "--out", str(out_dir)],
         capture_output=True, text=True, timeout=300, cwd=str(ROOT),
     )
-    assert proc.returncode in (0, 3), proc.stderr
+    assert proc.returncode in (0, 4), proc.stderr  # 4: some region is empty (no feasible plan)
     doc = json.loads((out_dir / "regions.json").read_text())
 
     sc, model, db, checker = region_inputs(scenario_path, path)

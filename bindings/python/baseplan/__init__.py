@@ -8,8 +8,9 @@ NaN for invalid pixels; region masks are uint8 arrays over a region.BaseGrid (fl
 iy * nx + ix; BaseGrid.reshape gives the (ny, nx) image). Bad input raises baseplan.InputError
 (a ValueError).
 
-Submodules mirror the C++ modules: robot, reach, ik, scene, grasp, region, plan, pipeline,
-perception.
+Submodules mirror the C++ modules: robot, reach, ik, scene, grasp, region, plan, pipeline, io,
+perception, session. Every class prints its fields (repr), and options refuse a bad value when it
+is set (baseplan.InputError, naming the field).
 """
 
 from ._baseplan import (  # noqa: F401
@@ -23,7 +24,16 @@ from ._baseplan import (  # noqa: F401
     to_isometry,
     wrap_angle,
 )
-from . import grasp, ik, perception, pipeline, plan, reach, region, robot, scene  # noqa: F401
+from . import _api
+from . import grasp, ik, io, perception, pipeline, plan, reach, region, robot, scene, session  # noqa: F401
+from ._baseplan import grasp as _grasp, ik as _ik, io as _io, perception as _perception  # noqa: E402
+from ._baseplan import pipeline as _pipeline, plan as _plan, reach as _reach  # noqa: E402
+from ._baseplan import region as _region, robot as _robot, scene as _scene  # noqa: E402
+from ._baseplan import session as _session  # noqa: E402
+
+for _module in (_grasp, _ik, _io, _perception, _pipeline, _plan, _reach, _region, _robot, _scene,
+                _session):
+    _api.install(_module)
 
 __all__ = [
     "InputError",
@@ -37,6 +47,7 @@ __all__ = [
     "wrap_angle",
     "grasp",
     "ik",
+    "io",
     "perception",
     "pipeline",
     "plan",
@@ -44,4 +55,5 @@ __all__ = [
     "region",
     "robot",
     "scene",
+    "session",
 ]

@@ -4,7 +4,7 @@ Re-exports the extension submodule baseplan._baseplan.grasp; see help() of each 
 and frames.
 """
 
+from ._baseplan.grasp import *  # noqa: F401,F403
 from ._baseplan import grasp as _ext
 
 __all__ = [n for n in dir(_ext) if not n.startswith("_")]
-globals().update({n: getattr(_ext, n) for n in __all__})

@@ -4,7 +4,7 @@ Re-exports the extension submodule baseplan._baseplan.perception; see help() of 
 and frames.
 """
 
+from ._baseplan.perception import *  # noqa: F401,F403
 from ._baseplan import perception as _ext
 
 __all__ = [n for n in dir(_ext) if not n.startswith("_")]
-globals().update({n: getattr(_ext, n) for n in __all__})

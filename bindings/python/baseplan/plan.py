@@ -4,7 +4,7 @@ Re-exports the extension submodule baseplan._baseplan.plan; see help() of each n
 and frames.
 """
 
+from ._baseplan.plan import *  # noqa: F401,F403
 from ._baseplan import plan as _ext
 
 __all__ = [n for n in dir(_ext) if not n.startswith("_")]
-globals().update({n: getattr(_ext, n) for n in __all__})

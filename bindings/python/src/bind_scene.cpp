@@ -480,9 +480,9 @@ void bindRegion(py::module_& m) {
 }  // namespace
 
 void bindScene(py::module_& scene, py::module_& grasp, py::module_& region) {
-  bindGrasp(grasp);  // before scene: Scenario.grasps is a CuboidGraspOptions
+  bindGrasp(grasp);        // before scene: Scenario.grasps is a CuboidGraspOptions
+  bindSceneModule(scene);  // before region: its functions take a Scenario and a checker
   bindRegion(region);
-  bindSceneModule(scene);
 }
 
 }  // namespace baseplan::python

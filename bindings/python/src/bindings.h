@@ -123,5 +123,8 @@ void bindScene(py::module_& scene, py::module_& grasp, py::module_& region);
 void bindPlan(py::module_& plan);
 void bindPipeline(py::module_& pipeline);
 void bindPerception(py::module_& perception);
+void bindIo(py::module_& io);
+void bindRecorder(py::module_& perception);
+void bindSession(py::module_& session);
 
 }  // namespace baseplan::python

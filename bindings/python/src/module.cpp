@@ -82,9 +82,16 @@ PYBIND11_MODULE(_baseplan, m) {
       "perception",
       "Depth images (float32 HxW arrays [m], NaN invalid), rendering, cuboid fitting, "
       "graspability, AprilTags, OctoMap.");
+  auto io = m.def_submodule("io", "Recorded sessions (session.yaml): load_session.");
+  auto session = m.def_submodule(
+      "session",
+      "The recorded-session pipeline: perceive_session, plan_session, write_session_output.");
   bindRobot(robot, reach, ik);
   bindScene(scene, grasp, region);
   bindPlan(plan);
   bindPipeline(pipeline);
   bindPerception(perception);
+  bindIo(io);
+  bindRecorder(perception);
+  bindSession(session);
 }

@@ -60,18 +60,6 @@ json planJson(const Plan& plan) {
   return j;
 }
 
-const char* schemeStatus(SchemeResult::Status s) {
-  switch (s) {
-    case SchemeResult::Status::kOk:
-      return "ok";
-    case SchemeResult::Status::kPartial:
-      return "partial";
-    case SchemeResult::Status::kNoPlan:
-      return "no_plan";
-  }
-  return "?";
-}
-
 }  // namespace
 
 std::string planToJson(const Plan& plan, int indent) { return planJson(plan).dump(indent); }
@@ -79,7 +67,7 @@ std::string planToJson(const Plan& plan, int indent) { return planJson(plan).dum
 std::string schemeToJson(const SchemeResult& scheme, int indent) {
   json j;
   j["scheme"] = toString(scheme.scheme);
-  j["status"] = schemeStatus(scheme.status);
+  j["status"] = toString(scheme.status);
   j["message"] = scheme.message;
   j["static"] = scheme.static_plan;
   j["average_robustness"] = scheme.average_robustness;

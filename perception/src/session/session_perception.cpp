@@ -183,6 +183,13 @@ bool localiseTray(const scene::Tray& tray, const io::TrayRecording& rec,
 }
 
 // Regular tray: boxes fitted in every depth frame, merged across frames.
+// The depth image of a recorded frame, in metres.
+cv::Mat loadFrameDepth(const io::CameraFrame& frame, const CameraIntrinsics& K) {
+  DepthLoadOptions load;
+  load.scale = frame.depth_scale;
+  return loadDepth(frame.image, K, load);
+}
+
 bool perceiveRegular(scene::Tray& tray, const io::TrayRecording& rec,
                      const SessionPerceptionOptions& options, IntrinsicsCache& intrinsics,
                      TrayPerception& tp) {
@@ -190,9 +197,7 @@ bool perceiveRegular(scene::Tray& tray, const io::TrayRecording& rec,
                               tray.size.y() - 2 * tray.wall_thickness);
   for (const io::CameraFrame& frame : rec.depth_frames) {
     const CameraIntrinsics& K = intrinsics.get(frame.intrinsics);
-    DepthLoadOptions load;
-    load.scale = frame.depth_scale;
-    const cv::Mat depth = loadDepth(frame.image, K, load);
+    const cv::Mat depth = loadFrameDepth(frame, K);
     const Eigen::Isometry3d X_TrayCamera = tp.X_MapTray.inverse() * frame.X_MapCamera;
     const CuboidFitResult fit = fitCuboids(depth, K, X_TrayCamera, inner, options.cuboids);
     for (const FittedCuboid& box : fit.cuboids) {
@@ -235,9 +240,7 @@ bool perceiveRandom(scene::Tray& tray, const io::TrayRecording& rec,
   std::vector<GraspCapture> captures;
   for (const io::CameraFrame& frame : rec.depth_frames) {
     const CameraIntrinsics& K = intrinsics.get(frame.intrinsics);
-    DepthLoadOptions load;
-    load.scale = frame.depth_scale;
-    const cv::Mat depth = loadDepth(frame.image, K, load);
+    const cv::Mat depth = loadFrameDepth(frame, K);
     const Eigen::Isometry3d X_TrayCamera = tp.X_MapTray.inverse() * frame.X_MapCamera;
     GraspabilityOptions g = options.graspability;
     g.roi_mask = binOpeningMask(tray, X_TrayCamera, K, 0.5 * g.hand.opening_width);

@@ -7,6 +7,7 @@
 
 #include "baseplan/common/error.h"
 #include "baseplan/pipeline/planning_resources.h"
+#include "test_utils/fetch_model.h"
 #include "test_utils/test_paths.h"
 
 namespace baseplan::pipeline {
@@ -15,9 +16,7 @@ namespace {
 using ::testing::HasSubstr;
 
 std::shared_ptr<const robot::RobotModel> fetch(double torso = 0.0) {
-  robot::RobotModelOptions o;
-  o.fixed_joint_values["torso_lift_joint"] = torso;
-  return robot::RobotModel::fromUrdfFile(test::sourcePath("data/robots/fetch/fetch.urdf"), o);
+  return test::fetchWithTorso(torso);
 }
 
 DatabaseOptions coarse(const std::string& path) {

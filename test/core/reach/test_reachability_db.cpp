@@ -13,6 +13,7 @@
 #include "baseplan/ik/db_ik_query.h"
 #include "baseplan/reach/reachability_db.h"
 #include "baseplan/robot/kinematics.h"
+#include "test_utils/fetch_model.h"
 #include "test_utils/test_paths.h"
 
 namespace baseplan::reach {
@@ -21,9 +22,7 @@ namespace {
 using ::testing::HasSubstr;
 
 std::shared_ptr<const robot::RobotModel> fetch(double torso = 0.0) {
-  robot::RobotModelOptions options;
-  options.fixed_joint_values["torso_lift_joint"] = torso;
-  return robot::RobotModel::fromUrdfFile(test::sourcePath("data/robots/fetch/fetch.urdf"), options);
+  return test::fetchWithTorso(torso);
 }
 
 DbBuildOptions coarse() {

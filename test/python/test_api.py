@@ -1,0 +1,170 @@
+"""The package as an API: the generated stubs list every name and each imports; repr() shows what an
+object holds (a plan its stops); options refuse a bad value when it is set; the session pipeline is
+bound (load_session, perceive_session, plan_session, write_session_output, record_session)."""
+
+import ast
+import importlib
+import json
+import pathlib
+
+import numpy as np
+import pytest
+
+import baseplan
+from baseplan import io, ik, pipeline, plan, region, session
+from conftest import COARSE, ROOT
+
+PACKAGE = pathlib.Path(baseplan.__file__).parent
+STUBS = PACKAGE / "_baseplan"
+SUBMODULES = ["grasp", "ik", "io", "perception", "pipeline", "plan", "reach", "region", "robot",
+              "scene", "session"]
+
+
+def stub_names(path):
+    """The names a stub file lists in __all__ (checked against its top-level definitions)."""
+    tree = ast.parse(path.read_text())
+    listed, defined = None, set()
+    for node in tree.body:
+        if isinstance(node, (ast.ClassDef, ast.FunctionDef)):
+            defined.add(node.name)
+        elif isinstance(node, ast.AnnAssign) and isinstance(node.target, ast.Name):
+            if node.target.id == "__all__":
+                listed = ast.literal_eval(node.value)
+            else:
+                defined.add(node.target.id)
+        elif isinstance(node, ast.Assign):
+            for t in node.targets:
+                if isinstance(t, ast.Name):
+                    defined.add(t.id)
+    assert listed is not None, f"{path}: no __all__"
+    missing = [n for n in listed if n not in defined]
+    assert not missing, f"{path}: __all__ names without a definition: {missing}"
+    return listed
+
+
+def test_stubs_and_py_typed_are_installed():
+    assert (PACKAGE / "py.typed").is_file()
+    for name in SUBMODULES:
+        assert (STUBS / f"{name}.pyi").is_file(), f"no stub for {name}"
+    assert (STUBS / "__init__.pyi").is_file()
+
+
+@pytest.mark.parametrize("name", SUBMODULES)
+def test_every_stub_name_imports_from_the_package(name):
+    names = stub_names(STUBS / f"{name}.pyi")
+    assert len(names) > 3
+    extension = importlib.import_module(f"baseplan._baseplan.{name}")
+    wrapper = importlib.import_module(f"baseplan.{name}")
+    for n in names:
+        assert hasattr(extension, n), f"baseplan._baseplan.{name}.{n} is in the stub but not there"
+        assert getattr(wrapper, n) is getattr(extension, n), f"baseplan.{name}.{n}"
+    # Nothing public is missing from the stub either.
+    public = sorted(n for n in dir(extension) if not n.startswith("_"))
+    assert sorted(names) == public
+    assert sorted(wrapper.__all__) == public
+
+
+def tiny_plan():
+    grid = region.BaseGrid(0.0, 0.0, 0.1, 21, 11)
+    left = np.zeros(grid.size(), np.uint8)
+    right = np.zeros(grid.size(), np.uint8)
+    cells = grid.cell_centres()
+    left[cells[:, 0] <= 1.0] = 1
+    right[cells[:, 0] >= 1.0] = 1
+    trays = [plan.TrayMask(1, left, 0.0, [0]), plan.TrayMask(2, right, 0.0, [0])]
+    return plan.plan_sequence(grid, trays, [0.0, 0.0], [2.0, 0.0], plan.StraightLineDistance(),
+                              plan.PlanOptions(0.1))
+
+
+def test_repr_of_a_plan_shows_its_stops():
+    p = tiny_plan()
+    text = repr(p)
+    assert text.startswith("Plan(")
+    assert "stops=[PlanStop(" in text
+    assert text.count("PlanStop(") == len(p.stops) >= 1
+    assert f"route_length={p.route_length:.6g}" in text
+    stop = p.stops[0]
+    assert "position=array(shape=(2,)" in repr(stop) and "trays=[" in repr(stop)
+
+
+def test_repr_of_options_and_scenario_types():
+    o = pipeline.DatabaseOptions()
+    o.path = "x.bpdb"
+    assert repr(o).startswith("DatabaseOptions(") and "path='x.bpdb'" in repr(o)
+    assert "sigma=0.1" in repr(plan.IntersectionOptions())
+    tray = region.TrayTask()
+    assert repr(tray).startswith("TrayTask(") and "X_MapTray=array(shape=(4, 4)" in repr(tray)
+
+
+@pytest.mark.parametrize(
+    "cls, field, bad",
+    [
+        (plan.IntersectionOptions, "sigma", -0.5),
+        (region.RegionOptions, "grid_step", 0.0),
+        (region.RegionOptions, "reach_radius", -1.0),
+        (pipeline.DatabaseOptions, "joint_step", 0.0),
+        (pipeline.DatabaseOptions, "xyz_resolution", float("nan")),
+        (pipeline.RegionIkOptions, "kdl_attempts", 0),
+        (ik.KdlIkOptions, "max_attempts", 0),
+        (session.SessionPlanOptions, "grid_step", -1.0),
+    ],
+)
+def test_options_refuse_a_bad_value_when_it_is_set(cls, field, bad):
+    options = cls()
+    before = getattr(options, field)
+    with pytest.raises(baseplan.InputError, match=field):
+        setattr(options, field, bad)
+    assert getattr(options, field) == before  # the value is put back
+
+
+def test_a_bad_value_the_setter_cannot_judge_is_refused_by_the_function():
+    # validate() reports the first problem: with reach_radius still 0 (the pipeline fills it in),
+    # a bad thread count is judged when the options reach a function.
+    from baseplan import scene
+    options = region.RegionOptions()
+    options.threads = -1
+    sc = scene.load_scenario(str(ROOT / "data" / "scenarios" / "paper_exp1.yaml"))
+    with pytest.raises(baseplan.InputError):
+        region.make_base_grid(sc, options)
+    # Once the other fields are valid, the setter itself refuses it.
+    options = region.RegionOptions()
+    options.reach_radius = 1.0
+    with pytest.raises(baseplan.InputError, match="threads"):
+        options.threads = -1
+
+
+def test_a_valid_value_is_kept():
+    options = region.RegionOptions()
+    options.grid_step = 0.05  # valid although reach_radius (set later by the pipeline) is still 0
+    assert options.grid_step == 0.05
+
+
+def test_session_pipeline_from_python(tmp_path):
+    folder = ROOT / "data" / "sessions" / "demo_regular"
+    if not folder.is_dir():
+        pytest.skip("data/sessions/demo_regular is absent")
+    s = io.load_session(str(folder))
+    assert s.name == "demo_regular" and len(s.recordings) == 4
+    with pytest.raises(baseplan.InputError, match="missing"):
+        io.load_session(str(tmp_path / "missing"))
+    options = session.SessionPerceptionOptions()
+    options.ground_truth = True
+    perceived = session.perceive_session(s, options)
+    assert perceived.status == session.SessionPerceptionStatus.OK
+    assert [t.id for t in perceived.scenario.trays] == [t.id for t in s.scenario.trays]
+    db = pipeline.DatabaseOptions()
+    db.joint_step, db.xyz_resolution, db.rpy_resolution = (
+        COARSE["joint_step"], COARSE["xyz_resolution"], COARSE["rpy_resolution"])
+    resources = pipeline.load_planning_resources(s.scenario, db)
+    po = session.SessionPlanOptions()
+    po.perception.ground_truth = True
+    po.grid_step = 0.05
+    po.ik = pipeline.RegionIkOptions(pipeline.RegionIk.QUERY_NEIGHBOURHOOD)
+    result = session.plan_session(s, resources, po)
+    assert result.status != session.SessionPlanStatus.PERCEPTION_FAILED, result.message
+    assert len(result.plan.rounds) >= 1
+    out = tmp_path / "out"
+    session.write_session_output(str(out), s, result)
+    doc = json.loads((out / "plan.json").read_text())
+    assert doc["session"] == "demo_regular"
+    assert "stop" in session.session_summary(result)
