@@ -21,4 +21,13 @@ inline perception::CameraIntrinsics centredCamera(int width, int height, double 
 /// 640 x 480, f = 525 px: a Primesense-like RGB-D camera (Fetch's head camera).
 inline perception::CameraIntrinsics vgaCamera() { return centredCamera(640, 480, 525); }
 
+/// The camera of PCL's real frame_20121214T142255.814212 (../shared/data: the 16-bit depth TIFF
+/// and its PCD cloud): 640 x 480, f = 525 px, principal point (320, 240) as PCL's default.
+inline perception::CameraIntrinsics pclFrameCamera() {
+  perception::CameraIntrinsics K = vgaCamera();
+  K.cx = 320;
+  K.cy = 240;
+  return K;
+}
+
 }  // namespace baseplan::test

@@ -12,6 +12,7 @@
 #include "baseplan/pipeline/scenario_plan.h"
 #include "baseplan/pipeline/scenario_regions.h"
 #include "baseplan/pipeline/region_spacing_sweep.h"
+#include "test_utils/bench_scene.h"
 #include "test_utils/test_paths.h"
 
 namespace baseplan::pipeline {
@@ -34,32 +35,8 @@ const PlanningResources& resources() {
   return r;
 }
 
-scene::Tray benchTray(const std::string& id, double y) {
-  scene::Tray tray;
-  tray.id = id;
-  tray.X_MapTray =
-      Eigen::Translation3d(0.62, y, 0.56) * Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitZ());
-  for (double x : {-0.08, 0.08})
-    tray.objects.push_back({x < 0 ? "o1" : "o2",
-                            Eigen::Isometry3d(Eigen::Translation3d(x, 0, 0.025)),
-                            {0.04, 0.06, 0.05}});
-  return tray;
-}
-
 scene::Scenario benchScenario(const std::vector<double>& tray_y) {
-  scene::Scenario s;
-  s.name = "bench";
-  s.robot.urdf = test::sourcePath("data/robots/fetch/fetch.urdf");
-  s.robot.allowed_collisions = test::sourcePath("data/robots/fetch/allowed_collisions.yaml");
-  scene::Table bench;
-  bench.id = "bench";
-  bench.X_MapTable.translation() = Eigen::Vector3d(0.75, 0, 0.55);
-  bench.size = {0.6, 4.0};
-  bench.leg = 0;
-  s.tables.push_back(bench);
-  for (std::size_t i = 0; i < tray_y.size(); ++i)
-    s.trays.push_back(benchTray("tray" + std::to_string(i + 1), tray_y[i]));
-  s.grasps.max_grasps = 1;
+  scene::Scenario s = test::benchScenario(tray_y, 4.0);
   s.sigma = 0.05;
   return s;
 }

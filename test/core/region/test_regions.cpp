@@ -19,6 +19,7 @@
 #include "baseplan/region/region_builder.h"
 #include "baseplan/robot/kinematics.h"
 #include "baseplan/scene/collision_scene.h"
+#include "test_utils/bench_scene.h"
 #include "test_utils/test_paths.h"
 
 namespace baseplan::region {
@@ -56,29 +57,7 @@ const Shared& shared() {
 }
 
 // One tray on a solid bench (top 0.55 m, front face at x = 0.45) with two boxes, robot facing +x.
-Scenario benchScenario() {
-  Scenario s;
-  s.name = "bench";
-  s.robot.urdf = test::sourcePath("data/robots/fetch/fetch.urdf");
-  s.robot.allowed_collisions = test::sourcePath("data/robots/fetch/allowed_collisions.yaml");
-  scene::Table bench;
-  bench.id = "bench";
-  bench.X_MapTable.translation() = Eigen::Vector3d(0.75, 0, 0.55);
-  bench.size = {0.6, 2.0};
-  bench.leg = 0;
-  s.tables.push_back(bench);
-  scene::Tray tray;
-  tray.id = "tray1";
-  tray.X_MapTray =
-      Eigen::Translation3d(0.62, 0, 0.56) * Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitZ());
-  for (double x : {-0.08, 0.08})
-    tray.objects.push_back({x < 0 ? "o1" : "o2",
-                            Eigen::Isometry3d(Eigen::Translation3d(x, 0, 0.025)),
-                            {0.04, 0.06, 0.05}});
-  s.trays.push_back(tray);
-  s.grasps.max_grasps = 1;
-  return s;
-}
+Scenario benchScenario() { return test::benchScenario({0.0}, 2.0); }
 
 struct Run {
   std::shared_ptr<const scene::CollisionScene> checker;

@@ -9,6 +9,7 @@
 #include "baseplan/perception/cuboid_fit.h"
 #include "baseplan/perception/depth_io.h"
 #include "baseplan/perception/plane_fit.h"
+#include "test_utils/test_camera.h"
 #include "test_utils/test_paths.h"
 
 using namespace baseplan::perception;
@@ -40,12 +41,7 @@ TEST(PlaneFitReal, TableSceneMatchesPclTutorialCoefficients) {
 
 TEST(CuboidFitReal, BoxBesideLaptop) {
   BASEPLAN_REQUIRE_SHARED_DATA(tiff, "depth/pcl_frame_20121214T142255.814212_depth.tiff");
-  CameraIntrinsics K;
-  K.width = 640;
-  K.height = 480;
-  K.fx = K.fy = 525;
-  K.cx = 320;
-  K.cy = 240;
+  const CameraIntrinsics K = baseplan::test::pclFrameCamera();
   const cv::Mat depth = loadDepth(tiff, K);
   CuboidFitOptions opt;
   opt.floor_threshold = 0.01;  // Kinect noise at 1-1.7 m

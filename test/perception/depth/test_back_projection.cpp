@@ -18,12 +18,7 @@ using namespace baseplan::perception;
 TEST(BackProjection, RealTiffReproducesPclCloudPointByPoint) {
   BASEPLAN_REQUIRE_SHARED_DATA(tiff, "depth/pcl_frame_20121214T142255.814212_depth.tiff");
   BASEPLAN_REQUIRE_SHARED_DATA(pcd, "pointclouds/frame_20121214T142255.814212.pcd");
-  CameraIntrinsics K;
-  K.width = 640;
-  K.height = 480;
-  K.fx = K.fy = 525;
-  K.cx = 320;
-  K.cy = 240;
+  const CameraIntrinsics K = baseplan::test::pclFrameCamera();
   const cv::Mat depth = loadDepth(tiff, K);  // 16-bit millimetres -> metres
   const pcl::PointCloud<pcl::PointXYZ> cloud = depthToCloud(depth, K);
   pcl::PointCloud<pcl::PointXYZRGBA> ref;
