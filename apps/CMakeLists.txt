@@ -12,6 +12,7 @@ file(GLOB app_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
 foreach(src ${app_sources})
   get_filename_component(app ${src} NAME_WE)
   add_executable(${app} ${src})
-  target_link_libraries(${app} PRIVATE baseplan_cli baseplan::session nlohmann_json::nlohmann_json)
+  target_link_libraries(${app} PRIVATE baseplan_cli baseplan::session baseplan::report
+                        nlohmann_json::nlohmann_json)
   baseplan_warnings(${app})
 endforeach()

@@ -17,6 +17,7 @@
 #include "baseplan/pipeline/scenario_plan.h"
 #include "baseplan/pipeline/scenario_regions.h"
 #include "baseplan/plan/plan_writer.h"
+#include "baseplan/report/top_view_of.h"
 #include "baseplan/scene/scenario_loader.h"
 #include "cli/cli.h"
 
@@ -204,9 +205,13 @@ int main(int argc, char** argv) {
 
     std::filesystem::create_directories(out_dir);
     bp::writeFileAtomic(out_dir + "/plan.json", out.dump(2) + "\n");
-    bp::plan::writeTopViewPng(out_dir + "/plan.png", regions.grid,
-                              bp::pipeline::roundTrayMasks(sp, 0), sp.rounds[0].plan);
-    log("wrote " + out_dir + "/plan.json and plan.png");
+    bp::report::writeTopView(out_dir + "/plan.png", bp::report::topViewOf(scenario, regions, sp, 0));
+    int views = 1;
+    if (!sp.static_plan)  // the update schemes: one view per round
+      for (int r = 0; r < static_cast<int>(sp.rounds.size()); ++r, ++views)
+        bp::report::writeTopView(out_dir + "/plan_round_" + std::to_string(r + 1) + ".png",
+                                 bp::report::topViewOf(scenario, regions, sp, r));
+    log("wrote " + out_dir + "/plan.json and " + std::to_string(views) + " top view(s)");
 
     json timings;
     timings["scenario"] = scenario.name;

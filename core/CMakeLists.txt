@@ -14,13 +14,13 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 
 # In dependency order.
 baseplan_add_subdirectories("${CMAKE_CURRENT_SOURCE_DIR}/src"
-  common robot grasp grid validity reach ik region scene io plan pipeline)
+  common robot grasp grid validity reach ik region scene io plan pipeline report)
 
 # baseplan::core: every core module (for users who want all of it).
 add_library(baseplan_core INTERFACE)
 target_link_libraries(baseplan_core INTERFACE baseplan::common baseplan::robot baseplan::grasp
   baseplan::grid baseplan::validity baseplan::reach baseplan::ik baseplan::region baseplan::scene
-  baseplan::io baseplan::plan baseplan::pipeline)
+  baseplan::io baseplan::plan baseplan::pipeline baseplan::report)
 set_target_properties(baseplan_core PROPERTIES EXPORT_NAME core)
 add_library(baseplan::core ALIAS baseplan_core)
 set_property(GLOBAL APPEND PROPERTY BASEPLAN_MODULE_TARGETS baseplan_core)

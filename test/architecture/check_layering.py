@@ -33,16 +33,18 @@ ALLOWED = {
     "plan": ["common", "grid"],
     "pipeline": ["common", "robot", "grasp", "grid", "validity", "reach", "ik", "region", "scene",
                  "io", "plan"],
+    "report": ["common", "robot", "grasp", "grid", "validity", "reach", "ik", "region", "scene",
+               "io", "plan", "pipeline"],
     "perception": ["common", "robot", "grasp", "scene", "io"],
     "session": ["common", "robot", "grasp", "grid", "validity", "reach", "ik", "region", "scene",
-                "io", "plan", "pipeline", "perception"],
+                "io", "plan", "pipeline", "report", "perception"],
     "apps": "*",
     "bindings": "*",
 }
 
 # Libraries a module must not include (by the first path component of an angle-bracket include).
 CORE = ["common", "robot", "grasp", "grid", "validity", "reach", "ik", "region", "scene", "io",
-        "plan", "pipeline"]
+        "plan", "pipeline", "report"]
 FORBIDDEN_LIBRARIES = {m: ["pcl", "apriltag"] for m in CORE}
 for m in ["common", "robot", "grasp", "grid", "validity", "reach", "ik", "region", "plan"]:
     FORBIDDEN_LIBRARIES[m] = FORBIDDEN_LIBRARIES[m] + ["fcl"]

@@ -1,0 +1,25 @@
+#pragma once
+// The top view of one round of a scenario plan: the scenario's furniture and obstacles, every tray
+// (targets with the round's base region), the round's stops with their intersections, start, goal
+// and route.
+
+#include <string>
+
+#include "baseplan/pipeline/scenario_plan.h"
+#include "baseplan/region/region_builder.h"
+#include "baseplan/report/top_view.h"
+#include "baseplan/scene/scene.h"
+
+namespace baseplan::report {
+
+/// The furniture and obstacles of a scenario as filled footprints: table tops, shelf footprints,
+/// boxes and cylinders (circles when upright, else their bounding rectangle).
+std::vector<TopViewShape> scenarioShapes(const scene::Scenario& scenario);
+
+/// The view of round `round` of `plan` (computed on `regions` of `scenario`). The title names the
+/// scenario; the subtitle the scheme, the round, sigma, the stops and the route length. Throws
+/// InputError for a round the plan does not have.
+TopView topViewOf(const scene::Scenario& scenario, const region::RegionSet& regions,
+                  const pipeline::ScenarioPlan& plan, int round);
+
+}  // namespace baseplan::report
