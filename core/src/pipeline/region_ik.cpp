@@ -1,6 +1,9 @@
 #include "baseplan/pipeline/region_ik.h"
 
 #include "baseplan/common/error.h"
+#include <cmath>
+
+#include "baseplan/ik/analytic_ik.h"
 #include "baseplan/ik/db_ik_query.h"
 #include "baseplan/ik/filtered_ik.h"
 #include "baseplan/ik/kdl_ik_solver.h"
@@ -11,7 +14,7 @@ namespace baseplan::pipeline {
 namespace {
 constexpr RegionIk kAllRegionIks[] = {RegionIk::kQuery, RegionIk::kQueryNeighbourhood,
                                       RegionIk::kQueryFiltered, RegionIk::kQueryRefined,
-                                      RegionIk::kKdl};
+                                      RegionIk::kKdl, RegionIk::kAnalytic};
 }  // namespace
 
 const char* toString(RegionIk ik) {
@@ -26,6 +29,8 @@ const char* toString(RegionIk ik) {
       return "query_refined";
     case RegionIk::kKdl:
       return "kdl";
+    case RegionIk::kAnalytic:
+      return "analytic";
   }
   return "?";
 }
@@ -40,11 +45,13 @@ RegionIk parseRegionIk(const std::string& name) {
   for (RegionIk ik : kAllRegionIks)
     if (name == toString(ik)) return ik;
   throw InputError::field("parseRegionIk", "ik",
-                          "query, query_neighbourhood, query_filtered, query_refined or kdl", name);
+                          "query, query_neighbourhood, query_filtered, query_refined, kdl or analytic", name);
 }
 
 std::string RegionIkOptions::validate() const {
   if (kdl_attempts < 1) return "kdl_attempts: expected >= 1, got " + std::to_string(kdl_attempts);
+  if (!(free_joint_step > 0) || !std::isfinite(free_joint_step))
+    return "free_joint_step: expected > 0, got " + std::to_string(free_joint_step);
   return {};
 }
 
@@ -77,6 +84,11 @@ std::shared_ptr<const ik::IkSolver> makeRegionIk(const PlanningResources& resour
       return std::make_shared<ik::PrefilteredIk>(
           std::make_shared<ik::KdlIkSolver>(resources.model, ko),
           std::make_shared<ik::DbIkQuery>(db, true));
+    }
+    case RegionIk::kAnalytic: {
+      ik::AnalyticIkOptions ao;
+      ao.free_joint_step = options.free_joint_step;
+      return std::make_shared<ik::AnalyticIk>(resources.model, ao);
     }
   }
   throw InputError("makeRegionIk: unknown RegionIk");

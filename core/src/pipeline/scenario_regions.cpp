@@ -6,6 +6,7 @@
 
 #include "baseplan/common/error.h"
 #include "baseplan/common/pose.h"
+#include "baseplan/ik/analytic_ik.h"
 
 namespace baseplan::pipeline {
 
@@ -48,6 +49,10 @@ ScenarioRegionContext::ScenarioRegionContext(const scene::Scenario& scenario,
       scene::makeCollisionScene(resources_.model, scenario_, resources_.db->jointGrid().size());
   problem_.ik = makeRegionIk(resources_, ik);
   problem_.checker = checker_;
+  problem_.base_height = scenario_.robot.base_height;
+  reach_radius_ = resources_.db->maxHorizontalReach();
+  if (const auto* analytic = dynamic_cast<const ik::AnalyticIk*>(problem_.ik.get()))
+    reach_radius_ = analytic->maxHorizontalReach();
   problem_.trays = trayTasks(scenario_, scene::modelBasedGrasps(scenario_));
 }
 
@@ -56,7 +61,7 @@ void ScenarioRegionContext::setGrasps(const std::vector<grasp::GraspSet>& grasps
 }
 
 region::RegionSet ScenarioRegionContext::compute(region::RegionOptions options) const {
-  if (options.reach_radius <= 0) options.reach_radius = resources_.db->maxHorizontalReach();
+  if (options.reach_radius <= 0) options.reach_radius = reach_radius_;
   return region::computeRegions(problem_, options);
 }
 
@@ -88,7 +93,7 @@ plan::GraspablePredicate ScenarioRegionContext::graspablePredicate(
     if (tray < 0 || tray >= static_cast<int>(sc.trays.size()))
       throw InputError::field("graspablePredicate", "tray", "an index into Scenario::trays",
                               std::to_string(tray));
-    const Eigen::Isometry3d X_MapBase = planarPose(p.x(), p.y(), yaw);
+    const Eigen::Isometry3d X_MapBase = region::basePose(self->problem_, p.x(), p.y(), yaw);
     if (object >= 0)
       return region::objectGraspableAt(self->problem_, X_MapBase, tray, object, *scratch, nullptr,
                                        seedFor(p, tray, object));

@@ -14,7 +14,15 @@
 namespace baseplan::region {
 namespace {
 
-double trayHalfDiagonal(const TrayTask& t) { return 0.5 * t.footprint.norm(); }
+// Horizontal positions (Map) of every grasp of the tray's objects.
+std::vector<Eigen::Vector2d> graspPoints(const TrayTask& t) {
+  std::vector<Eigen::Vector2d> points;
+  for (const ObjectTask& o : t.objects)
+    for (const grasp::Grasp& g : o.grasps.grasps)
+      points.push_back((t.X_MapTray * o.X_TrayObject * g.X_ObjectGrasp).translation().head<2>());
+  if (points.empty()) points.push_back(t.X_MapTray.translation().head<2>());
+  return points;
+}
 
 std::vector<int> trayList(const std::vector<TrayTask>& trays, const RegionOptions& o) {
   if (!o.trays.empty()) return o.trays;
@@ -42,6 +50,7 @@ struct LocalCounts {
     c.voxel_skips += o.c.voxel_skips;
     c.candidates += o.c.candidates;
     c.graspable += o.c.graspable;
+    c.tip_collisions += o.c.tip_collisions;
   }
 };
 
@@ -67,12 +76,17 @@ bool graspableByContinuation(const RegionProblem& p, const Eigen::Isometry3d& X_
                              const Eigen::VectorXd& seed, const grasp::GraspSet& set,
                              int global_object, CheckerScratch& scratch, LocalCounts& counts,
                              GraspWitness& witness) {
-  Eigen::VectorXd q;
-  if (!p.ik->solveNear(X_BaseGrasp, seed, q)) return false;
-  ++counts.c.candidates;
   GraspContext context;
   context.target_object = global_object;
   context.opening_width = set.grasps[grasp].opening_width;
+  if (!p.checker->isTipCollisionFree(X_MapBase, X_BaseGrasp, context, scratch)) {
+    ++counts.c.tip_collisions;
+    return false;
+  }
+  context.tip_checked = true;
+  Eigen::VectorXd q;
+  if (!p.ik->solveNear(X_BaseGrasp, seed, q)) return false;
+  ++counts.c.candidates;
   if (!p.checker->isArmCollisionFree(X_MapBase, q, ik::kNoConfigId, context, scratch)) return false;
   witness.grasp = grasp;
   witness.q = std::move(q);
@@ -107,6 +121,12 @@ bool graspableByArm(const RegionProblem& p, const Eigen::Isometry3d& X_MapBase,
     GraspContext context;
     context.target_object = global_object;
     context.opening_width = set.grasps[g].opening_width;
+    // The gripper sits at the grasp whatever the configuration: one test for all candidates.
+    if (!p.checker->isTipCollisionFree(X_MapBase, X_BaseGrasp, context, scratch)) {
+      ++counts.c.tip_collisions;
+      continue;
+    }
+    context.tip_checked = true;
     const bool found =
         p.ik->forEachCandidate(X_BaseGrasp, [&](const Eigen::VectorXd& q, std::uint32_t id) {
           ++counts.c.candidates;
@@ -165,7 +185,7 @@ std::uint64_t growRegion(const RegionProblem& p, const BaseGrid& grid, const Reg
     std::vector<int> accepted;
     for (int c : candidates) {
       const Eigen::Vector2d centre = grid.cellCentre(c);
-      const Eigen::Isometry3d X_MapBase = planarPose(centre.x(), centre.y(), yaw);
+      const Eigen::Isometry3d X_MapBase = basePose(p, centre.x(), centre.y(), yaw);
       const Eigen::Isometry3d X_BaseMap = X_MapBase.inverse();
       if (state[c] == kUnseen)
         state[c] = anyGraspMayHaveCandidates(p, X_BaseMap, X_MapGrasps) &&
@@ -234,6 +254,7 @@ std::string TrayTask::validate() const {
 std::string RegionProblem::validate() const {
   if (!ik) return "ik: expected an IK solver";
   if (!checker) return "checker: expected a configuration checker";
+  if (!std::isfinite(base_height)) return "base_height: expected a finite height [m]";
   for (const TrayTask& t : trays)
     if (const std::string why = t.validate(); !why.empty())
       return "trays[" + t.id + "]." + why;
@@ -252,6 +273,12 @@ const char* toString(RegionStatus status) {
   return "?";
 }
 
+Eigen::Isometry3d basePose(const RegionProblem& problem, double x, double y, double yaw) {
+  Eigen::Isometry3d X = planarPose(x, y, yaw);
+  X.translation().z() = problem.base_height;
+  return X;
+}
+
 BaseGrid makeBaseGrid(const std::vector<TrayTask>& trays, const RegionOptions& options) {
   if (const std::string e = options.validate(); !e.empty())
     throw InputError("makeBaseGrid: options." + e);
@@ -260,11 +287,11 @@ BaseGrid makeBaseGrid(const std::vector<TrayTask>& trays, const RegionOptions& o
     if (t < 0 || t >= static_cast<int>(trays.size()))
       throw InputError::field("makeBaseGrid", "options.trays", "indices of the problem's trays",
                               std::to_string(t));
-    const TrayTask& tray = trays[t];
-    const Eigen::Vector3d c = tray.X_MapTray.translation();
-    const double r = options.reach_radius + trayHalfDiagonal(tray);
-    x0 = std::min(x0, c.x() - r), x1 = std::max(x1, c.x() + r);
-    y0 = std::min(y0, c.y() - r), y1 = std::max(y1, c.y() + r);
+    const double r = options.reach_radius;
+    for (const Eigen::Vector2d& c : graspPoints(trays[t])) {
+      x0 = std::min(x0, c.x() - r), x1 = std::max(x1, c.x() + r);
+      y0 = std::min(y0, c.y() - r), y1 = std::max(y1, c.y() + r);
+    }
   }
   BaseGrid g;
   g.step = options.grid_step;
@@ -364,12 +391,15 @@ RegionSet computeRegions(const RegionProblem& problem, const RegionOptions& opti
     tr.yaw = tray.base_yaw;
     tr.target_objects = tray.target_objects;
     tr.domain = RegionMask(grid.size());
-    const Eigen::Vector2d c = tray.X_MapTray.translation().head<2>();
-    const double r = options.reach_radius + trayHalfDiagonal(tray);
-    const Eigen::Vector2d heading(std::cos(tr.yaw), std::sin(tr.yaw));
+    const std::vector<Eigen::Vector2d> points = graspPoints(tray);
+    const double r2 = options.reach_radius * options.reach_radius;
     for (int i = 0; i < grid.size(); ++i) {
-      const Eigen::Vector2d d = c - grid.cellCentre(i);
-      if (d.norm() <= r && heading.dot(d) > 0) tr.domain.set(i);
+      const Eigen::Vector2d cell = grid.cellCentre(i);
+      for (const Eigen::Vector2d& g : points)
+        if ((g - cell).squaredNorm() <= r2) {
+          tr.domain.set(i);
+          break;
+        }
     }
     TrayWork w;
     w.tray = t;
@@ -418,7 +448,7 @@ RegionSet computeRegions(const RegionProblem& problem, const RegionOptions& opti
         if (!domain.test(cell)) continue;
         ++counts.c.cells;
         const Eigen::Vector2d p = grid.cellCentre(cell);
-        const Eigen::Isometry3d X_MapBase = planarPose(p.x(), p.y(), w.yaw);
+        const Eigen::Isometry3d X_MapBase = basePose(problem, p.x(), p.y(), w.yaw);
         const Eigen::Isometry3d X_BaseMap = X_MapBase.inverse();
         // Voxel prefilter for every object before the (per cell) fixed-link collision check.
         bool any = false;
@@ -514,6 +544,7 @@ RegionSet computeRegions(const RegionProblem& problem, const RegionOptions& opti
       out.counts.graspable += g;
     }
     out.counts.candidates += grow_total.c.candidates;
+    out.counts.tip_collisions += grow_total.c.tip_collisions;
   }
   if (!options.keep_witnesses)
     for (ObjectRegion& orr : out.objects) orr.witnesses.clear();

@@ -7,7 +7,10 @@
 #include <fcl/narrowphase/collision.h>
 #include <octomap/OcTree.h>
 
+#include <fcl/geometry/shape/sphere.h>
+
 #include <atomic>
+#include <cmath>
 #include <cstdint>
 
 #include "baseplan/common/error.h"
@@ -46,9 +49,10 @@ struct FingerLink {
 
 class Scratch final : public validity::CheckerScratch {
  public:
-  Scratch(const robot::RobotModel& model, const detail::RobotGeometry& geometry) : data(model) {
-    for (const detail::RobotShape& s : geometry.shapes)
-      objects.push_back(std::make_unique<fcl::CollisionObjectd>(s.geometry));
+  Scratch(const robot::RobotModel& model,
+          const std::vector<std::shared_ptr<fcl::CollisionGeometryd>>& scene_shapes)
+      : data(model) {
+    for (const auto& g : scene_shapes) objects.push_back(std::make_unique<fcl::CollisionObjectd>(g));
   }
   robot::RobotData data;
   std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects;  // one per robot shape
@@ -59,6 +63,8 @@ class Scratch final : public validity::CheckerScratch {
 std::string CollisionOptions::validate() const {
   if (!(closed_finger_gap >= 0)) return "closed_finger_gap: expected >= 0";
   if (config_id_count > (std::uint64_t{1} << 32)) return "config_id_count: expected <= 2^32";
+  if (!(padding >= 0) || !std::isfinite(padding))
+    return "padding: expected a finite margin >= 0 [m], got " + std::to_string(padding);
   return {};
 }
 
@@ -72,7 +78,13 @@ struct CollisionScene::Impl {
   std::unique_ptr<fcl::CollisionObjectd> octree_object;
   fcl::AABBd octree_aabb;
 
+  // The robot's shapes grown by options.padding, for the scene test (self collision uses
+  // geometry's own shapes).
+  std::vector<std::shared_ptr<fcl::CollisionGeometryd>> scene_shapes;
   std::vector<int> base_shapes, arm_shapes;          // indices into geometry.shapes
+  std::vector<int> tip_shapes;                       // of arm_shapes: rigid with the tip
+  std::vector<char> is_tip_shape;                    // per shape
+  std::vector<Eigen::Isometry3d> X_TipLink;          // per link; valid for tip-rigid links
   std::vector<Eigen::Isometry3d> X_RootShape_fixed;  // per shape; valid for base shapes
   std::vector<std::pair<int, int>> self_pairs;       // link pairs that can change with the arm
   bool static_self_collision = false;                // fixed links collide with each other
@@ -121,6 +133,18 @@ struct CollisionScene::Impl {
       cache_fills.fetch_add(1, std::memory_order_relaxed);
     }
     return free;
+  }
+
+  // The pose of `link` given X_RootLink at the fingers' held value: finger links moved to the
+  // grasp's opening width.
+  Eigen::Isometry3d fingerPose(int link, const Eigen::Isometry3d& X_RootLink,
+                               const validity::GraspContext& grasp) const {
+    const int f = finger_of_link[link];
+    if (f < 0 || grasp.opening_width < 0) return X_RootLink;
+    const FingerLink& F = fingers[f];
+    const double v =
+        std::clamp(0.5 * (grasp.opening_width - options.closed_finger_gap), F.lower, F.upper);
+    return X_RootLink * Eigen::Translation3d((v - F.held) * F.axis);
   }
 
   // Poses one robot shape in the Map frame and queries the scene; true when it collides.
@@ -198,6 +222,28 @@ CollisionScene::CollisionScene(std::shared_ptr<const robot::RobotModel> model,
     I.octree_aabb = I.octree_object->getAABB();
   }
 
+  // The robot's shapes for the scene test, grown by the margin.
+  for (int s = 0; s < static_cast<int>(I.geometry.shapes.size()); ++s) {
+    const robot::CollisionShape& shape =
+        M.links()[I.geometry.shapes[s].link]
+            .collision[s - I.geometry.link_shapes[I.geometry.shapes[s].link].front()];
+    robot::CollisionShape grown = shape;
+    const double p = options.padding;
+    switch (shape.kind) {
+      case robot::CollisionShape::Kind::kBox:
+        grown.size += Eigen::Vector3d::Constant(2 * p);
+        break;
+      case robot::CollisionShape::Kind::kCylinder:
+        grown.size += Eigen::Vector3d(p, p, 2 * p);
+        break;
+      case robot::CollisionShape::Kind::kSphere:
+        grown.size += Eigen::Vector3d::Constant(p);
+        break;
+    }
+    I.scene_shapes.push_back(p > 0 ? detail::makeGeometry(grown) : I.geometry.shapes[s].geometry);
+    if (p > 0) I.scene_shapes.back()->computeLocalAABB();
+  }
+
   // Robot shapes: fixed (base, torso, head) or moving with the arm.
   robot::RobotData data(M);
   robot::forwardKinematics(M, data, defaultConfiguration(M));
@@ -217,6 +263,19 @@ CollisionScene::CollisionScene(std::shared_ptr<const robot::RobotModel> model,
     return M.firstArmJointAbove(I.geometry.shapes[a].link) >
            M.firstArmJointAbove(I.geometry.shapes[b].link);
   });
+  // Shapes rigid with the tip: on links below the last arm joint (no arm joint between them and
+  // the tip), posed from the tip by a fixed transform (fingers: plus their opening).
+  const int last_arm = M.armDof() - 1;
+  const Eigen::Isometry3d X_RootTip0 = data.X_RootLink[M.tipLink()];
+  I.X_TipLink.assign(M.links().size(), Eigen::Isometry3d::Identity());
+  I.is_tip_shape.assign(I.geometry.shapes.size(), 0);
+  for (int s : I.arm_shapes) {
+    const int link = I.geometry.shapes[s].link;
+    if (M.firstArmJointAbove(link) != last_arm) continue;
+    I.tip_shapes.push_back(s);
+    I.is_tip_shape[s] = 1;
+    I.X_TipLink[link] = X_RootTip0.inverse() * data.X_RootLink[link];
+  }
   // Fingers: links hanging from the tip by a movable joint that is not an arm joint.
   I.finger_of_link.assign(M.links().size(), -1);
   for (int l = 0; l < static_cast<int>(M.links().size()); ++l) {
@@ -257,8 +316,10 @@ CollisionScene::CollisionScene(std::shared_ptr<const robot::RobotModel> model,
 CollisionScene::~CollisionScene() = default;
 
 std::unique_ptr<validity::CheckerScratch> CollisionScene::makeScratch() const {
-  return std::make_unique<Scratch>(*impl_->model, impl_->geometry);
+  return std::make_unique<Scratch>(*impl_->model, impl_->scene_shapes);
 }
+
+const CollisionOptions& CollisionScene::options() const { return impl_->options; }
 
 bool CollisionScene::isBaseCollisionFree(const Eigen::Isometry3d& X_MapBase,
                                          validity::CheckerScratch& scratch) const {
@@ -286,16 +347,25 @@ bool CollisionScene::isArmCollisionFree(const Eigen::Isometry3d& X_MapBase,
   if (!I.selfFreeCached(s.data, config_id)) return false;
   const std::intptr_t exclude = grasp.target_object >= 0 ? objectTag(grasp.target_object) : -1;
   for (int shape : I.arm_shapes) {
+    if (grasp.tip_checked && I.is_tip_shape[shape]) continue;
     const detail::RobotShape& rs = I.geometry.shapes[shape];
-    Eigen::Isometry3d X_RootLink = s.data.X_RootLink[rs.link];
-    const int f = I.finger_of_link[rs.link];
-    if (f >= 0 && grasp.opening_width >= 0) {
-      const FingerLink& F = I.fingers[f];
-      const double v =
-          std::clamp(0.5 * (grasp.opening_width - I.options.closed_finger_gap), F.lower, F.upper);
-      X_RootLink = X_RootLink * Eigen::Translation3d((v - F.held) * F.axis);
-    }
+    const Eigen::Isometry3d X_RootLink = I.fingerPose(rs.link, s.data.X_RootLink[rs.link], grasp);
     if (I.shapeHitsScene(s, shape, X_MapBase * X_RootLink * rs.X_LinkShape, exclude)) return false;
+  }
+  return true;
+}
+
+bool CollisionScene::isTipCollisionFree(const Eigen::Isometry3d& X_MapBase,
+                                        const Eigen::Isometry3d& X_BaseTip,
+                                        const validity::GraspContext& grasp,
+                                        validity::CheckerScratch& scratch) const {
+  const Impl& I = *impl_;
+  auto& s = static_cast<Scratch&>(scratch);
+  const std::intptr_t exclude = grasp.target_object >= 0 ? objectTag(grasp.target_object) : -1;
+  for (int shape : I.tip_shapes) {
+    const detail::RobotShape& rs = I.geometry.shapes[shape];
+    const Eigen::Isometry3d X_BaseLink = I.fingerPose(rs.link, X_BaseTip * I.X_TipLink[rs.link], grasp);
+    if (I.shapeHitsScene(s, shape, X_MapBase * X_BaseLink * rs.X_LinkShape, exclude)) return false;
   }
   return true;
 }
@@ -314,12 +384,14 @@ std::shared_ptr<const robot::RobotModel> loadScenarioRobot(const Scenario& scena
 
 std::shared_ptr<const CollisionScene> makeCollisionScene(
     std::shared_ptr<const robot::RobotModel> model, const Scenario& scenario,
-    std::uint64_t config_id_count) {
+    std::uint64_t config_id_count, double padding) {
+  if (padding < 0) padding = scenario.robot.padding;
   AllowedCollisions allowed;
   if (!scenario.robot.allowed_collisions.empty())
     allowed = AllowedCollisions::load(scenario.robot.allowed_collisions, *model);
   CollisionOptions options;
   options.config_id_count = config_id_count;
+  options.padding = padding;
   return std::make_shared<CollisionScene>(std::move(model), scenario, std::move(allowed), options);
 }
 

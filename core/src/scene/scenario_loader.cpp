@@ -76,12 +76,16 @@ Scenario read(const YAML::Node& root, const Reader& r, const std::string& defaul
   s.name = root["name"] ? r.string(root["name"], "name") : default_name;
 
   const YAML::Node robot = r.required(root, "robot", "");
-  r.checkKeys(robot, "robot", {"urdf", "allowed_collisions", "torso_height"});
+  r.checkKeys(robot, "robot",
+              {"urdf", "allowed_collisions", "torso_height", "base_height", "padding"});
   s.robot.urdf = r.file(r.required(robot, "urdf", "robot"), "robot.urdf");
   if (robot["allowed_collisions"])
     s.robot.allowed_collisions = r.file(robot["allowed_collisions"], "robot.allowed_collisions");
   if (robot["torso_height"])
     s.robot.torso_height = r.nonNegative(robot["torso_height"], "robot.torso_height");
+  if (robot["base_height"])
+    s.robot.base_height = r.nonNegative(robot["base_height"], "robot.base_height");
+  if (robot["padding"]) s.robot.padding = r.nonNegative(robot["padding"], "robot.padding");
 
   if (const YAML::Node g = root["grasps"]) {
     r.checkKeys(

@@ -9,6 +9,10 @@
 //                        the 26 + 6 near neighbours as fallback seeds — every tool's default
 //   kdl                  KDL LMA with restarts, only where the neighbourhood is non-empty
 //                        (PrefilteredIk)
+//   analytic             the closed-form IK (ik/analytic_ik.h) over the free joint sampled every
+//                        RegionIkOptions::free_joint_step: every branch, exact, no database
+//                        (the database is not asked; the sampling radius is the chain's reach
+//                        bound, AnalyticIk::maxHorizontalReach)
 
 #include <memory>
 #include <string>
@@ -19,7 +23,7 @@
 
 namespace baseplan::pipeline {
 
-enum class RegionIk { kQuery, kQueryNeighbourhood, kQueryFiltered, kQueryRefined, kKdl };
+enum class RegionIk { kQuery, kQueryNeighbourhood, kQueryFiltered, kQueryRefined, kKdl, kAnalytic };
 const char* toString(RegionIk ik);
 /// Parses one of regionIkNames(). Throws InputError otherwise (naming the choices).
 RegionIk parseRegionIk(const std::string& name);
@@ -29,6 +33,7 @@ std::vector<std::string> regionIkNames();
 struct RegionIkOptions {
   RegionIk method = RegionIk::kQuery;  ///< the tools pass query_refined (their default)
   int kdl_attempts = 10;  ///< kdl: LMA solves per grasp at most (>= 1)
+  double free_joint_step = 0.05;  ///< analytic: spacing of the free joint's samples [rad] (> 0)
 
   std::string validate() const;
 };

@@ -42,14 +42,17 @@ class ScenarioRegionContext {
   const scene::CollisionScene& checker() const { return *checker_; }
   const ik::IkSolver& ik() const { return *problem_.ik; }
   const PlanningResources& resources() const { return resources_; }
+  /// The sampling radius: the analytic IK's reach bound (ik::AnalyticIk::maxHorizontalReach) with
+  /// the analytic method, otherwise the database's horizontal reach [m].
+  double reachRadius() const { return reach_radius_; }
 
   /// Replaces the model-based grasps with others, one GraspSet per global object index — e.g. the
   /// perceived grasp groups of random bins. Call before compute(). Throws InputError when the
   /// count does not match the scenario's objects.
   void setGrasps(const std::vector<grasp::GraspSet>& grasps);
 
-  /// region::computeRegions(problem(), options) with options.reach_radius set to the database's
-  /// horizontal reach when it is 0. Throws InputError on invalid options.
+  /// region::computeRegions(problem(), options) with options.reach_radius set to reachRadius()
+  /// when it is 0. Throws InputError on invalid options.
   region::RegionSet compute(region::RegionOptions options) const;
 
   /// A GraspablePredicate for plan::checkExecution: tray_id = index into Scenario::trays,
@@ -65,6 +68,7 @@ class ScenarioRegionContext {
   PlanningResources resources_;
   std::shared_ptr<const scene::CollisionScene> checker_;
   region::RegionProblem problem_;
+  double reach_radius_ = 0.0;
 };
 
 }  // namespace baseplan::pipeline

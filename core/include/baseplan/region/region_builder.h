@@ -25,10 +25,15 @@
 // round by round until no cell joins. Border cells that the row order happened to miss (and holes)
 // are filled, so a region no longer depends on the direction its rows were swept.
 //
-// Sampling area per tray: the cells within reach_radius + half the tray's diagonal of the tray
-// centre (reach_radius: the database's horizontal reach, ReachabilityDb::maxHorizontalReach()) from
-// which the tray centre lies ahead of the base (positive component along the base heading).
-// The grid covers every computed tray's area; its origin is snapped to multiples of the step.
+// Sampling area per tray: the cells whose centre lies within reach_radius (horizontally) of at
+// least one grasp of the tray's objects (reach_radius: an upper bound of the tip's horizontal
+// distance from base_link's z axis, e.g. ReachabilityDb::maxHorizontalReach() or
+// ik::AnalyticIk::maxHorizontalReach()). No grasp can be reached from a cell outside it, so the
+// sampling area never clips a region (before issue 14 it also required the tray centre to lie
+// ahead of the base, which cut object regions off at the side). The grid covers every computed
+// tray's area; its origin is snapped to multiples of the step.
+//
+// Base pose: base_link at RegionProblem::base_height above the Map floor (basePose).
 //
 // Parallel over (tray, grid row) with std::thread; each cell's answer is independent of the others,
 // so the result does not depend on the number of threads. This header never includes FCL.
@@ -77,10 +82,15 @@ struct RegionProblem {
   std::vector<TrayTask> trays;
   std::shared_ptr<const ik::IkSolver> ik;
   std::shared_ptr<const ConfigurationChecker> checker;
+  /// Height of base_link above the Map floor [m] (scene::RobotSettings::base_height).
+  double base_height = 0.0;
 
   /// Empty when complete and consistent (solver and checker set, every tray valid).
   std::string validate() const;
 };
+
+/// X_MapBase of a base at (x, y) [m] with yaw [rad]: planarPose lifted to problem.base_height.
+Eigen::Isometry3d basePose(const RegionProblem& problem, double x, double y, double yaw);
 
 /// The BaseGrid covering the sampling areas of options.trays (all trays when empty).
 BaseGrid makeBaseGrid(const std::vector<TrayTask>& trays, const RegionOptions& options);
@@ -125,6 +135,9 @@ struct RegionCounts {
   std::uint64_t base_collisions = 0;  ///< (tray, cell) pairs where the fixed links collide
   std::uint64_t grasp_tests = 0;      ///< (cell, object, grasp) triples tested
   std::uint64_t voxel_skips = 0;      ///< of which rejected by mayHaveCandidates
+  /// (cell, object, grasp) tests rejected because the links rigid with the tip collide at the
+  /// grasp (ConfigurationChecker::isTipCollisionFree), before any IK candidate is checked
+  std::uint64_t tip_collisions = 0;
   std::uint64_t candidates = 0;       ///< candidate configurations collision-checked
   std::uint64_t graspable = 0;        ///< (cell, object) pairs found graspable
   std::uint64_t grown = 0;            ///< of which added by region growing (see above)

@@ -33,6 +33,13 @@ struct CollisionOptions {
   /// upper).
   double closed_finger_gap = 0.03085;
   bool check_self_collision = true;
+  /// Collision margin [m] between the robot and the scene (not within the robot): every robot
+  /// primitive is grown by `padding` on each side for the scene test (a box's edges by 2 padding, a
+  /// cylinder's radius by padding and its length by 2 padding, a sphere's radius by padding), so a
+  /// configuration is rejected when the robot comes closer than padding to the scene (a box's
+  /// corners up to sqrt(3) padding). 0: the robot's own shapes (the behaviour before the margin).
+  /// Self collision always uses the robot's own shapes.
+  double padding = 0.0;
   std::string validate() const;
 };
 
@@ -50,6 +57,10 @@ class CollisionScene final : public validity::ConfigurationChecker {
   bool isArmCollisionFree(const Eigen::Isometry3d& X_MapBase, const Eigen::VectorXd& q,
                           std::uint32_t config_id, const validity::GraspContext& grasp,
                           validity::CheckerScratch& scratch) const override;
+  bool isTipCollisionFree(const Eigen::Isometry3d& X_MapBase, const Eigen::Isometry3d& X_BaseTip,
+                          const validity::GraspContext& grasp,
+                          validity::CheckerScratch& scratch) const override;
+  const CollisionOptions& options() const;
 
   /// Self collision only (cached when config_id is below config_id_count).
   bool isSelfCollisionFree(const Eigen::VectorXd& q, std::uint32_t config_id,
@@ -70,9 +81,10 @@ class CollisionScene final : public validity::ConfigurationChecker {
 std::shared_ptr<const robot::RobotModel> loadScenarioRobot(const Scenario& scenario);
 
 /// A CollisionScene for the scenario with its allowed-collision list (none when the scenario names
-/// none) and a self-collision cache for `config_id_count` configuration ids.
+/// none), a self-collision cache for `config_id_count` configuration ids and the collision margin
+/// `padding` [m] (< 0: the scenario's robot.padding).
 std::shared_ptr<const CollisionScene> makeCollisionScene(
     std::shared_ptr<const robot::RobotModel> model, const Scenario& scenario,
-    std::uint64_t config_id_count = 0);
+    std::uint64_t config_id_count = 0, double padding = -1.0);
 
 }  // namespace baseplan::scene

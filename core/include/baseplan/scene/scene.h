@@ -104,6 +104,16 @@ struct RobotSettings {
   std::string urdf;                ///< absolute path
   std::string allowed_collisions;  ///< absolute path of the allowed-collision list, may be empty
   double torso_height = 0.0;       ///< torso_lift_joint value [m]; must match the database's
+  /// Height of base_link above the floor [m] (YAML robot.base_height). Default: Fetch's, the wheel
+  /// axle 0.055325 m above base_link minus the wheel radius 0.0603 m
+  /// (../shared/reference/fetch_kinematics.md): base_link stands 4.975 mm above the floor.
+  double base_height = kFetchBaseHeight;
+  /// Collision margin between the robot and the scene [m] (YAML robot.padding; see
+  /// CollisionOptions::padding). Default 5 mm; 0 reproduces the checks without a margin.
+  double padding = kDefaultPadding;
+
+  static constexpr double kFetchBaseHeight = 0.0603 - 0.055325;
+  static constexpr double kDefaultPadding = 0.005;
 };
 
 struct Scenario {

@@ -23,6 +23,9 @@ class CheckerScratch {
 struct GraspContext {
   int target_object = -1;  ///< global object index (scene::Scenario::globalObjectIndex), -1: none
   double opening_width = -1;  ///< finger gap [m]; < 0: the fingers at the robot model's held value
+  /// The caller has already found the links rigid with the tip free of collision at q's tip pose
+  /// (isTipCollisionFree with the same base pose and context): isArmCollisionFree may skip them.
+  bool tip_checked = false;
 };
 
 class ConfigurationChecker {
@@ -44,6 +47,18 @@ class ConfigurationChecker {
   virtual bool isArmCollisionFree(const Eigen::Isometry3d& X_MapBase, const Eigen::VectorXd& q,
                                   std::uint32_t config_id, const GraspContext& grasp,
                                   CheckerScratch& scratch) const = 0;
+
+  /// Whether the links rigidly attached to the tip (those below the last arm joint: for Fetch the
+  /// wrist roll link, the gripper and its fingers opened per `grasp`) are free of collision with
+  /// the scene (minus the grasp's target object) when the tip is at X_BaseTip (base frame). Their
+  /// pose does not depend on which configuration reaches X_BaseTip, so one test serves every IK
+  /// solution of a grasp: a necessary condition of isArmCollisionFree for any q whose tip is at
+  /// X_BaseTip. Default: true (no such pre-test).
+  virtual bool isTipCollisionFree(const Eigen::Isometry3d& X_MapBase,
+                                  const Eigen::Isometry3d& X_BaseTip, const GraspContext& grasp,
+                                  CheckerScratch& scratch) const {
+    return true;
+  }
 
   /// Both checks.
   bool isCollisionFree(const Eigen::Isometry3d& X_MapBase, const Eigen::VectorXd& q,

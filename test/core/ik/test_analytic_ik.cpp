@@ -1,0 +1,259 @@
+// AnalyticIk: structure detection on Fetch and on altered URDFs, FK round trips (every returned
+// solution reproduces the target, the configuration the target came from is among them), against
+// the reachability database's stored configurations, the necessary condition and the reach bound.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <random>
+#include <regex>
+#include <sstream>
+
+#include "baseplan/common/error.h"
+#include "baseplan/ik/analytic_ik.h"
+#include "baseplan/reach/reachability_db.h"
+#include "baseplan/robot/kinematics.h"
+#include "ik_test_helpers.h"
+
+namespace baseplan::ik {
+namespace {
+
+std::string fetchUrdfText() {
+  std::ifstream in(::baseplan::test::sourcePath("data/robots/fetch/fetch.urdf"));
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Largest joint difference (continuous joints modulo 2 pi).
+double jointDistance(const robot::RobotModel& model, const Eigen::VectorXd& a,
+                     const Eigen::VectorXd& b) {
+  double d = 0;
+  for (int i = 0; i < a.size(); ++i) {
+    const double di =
+        model.armJointIsContinuous(i) ? std::remainder(a[i] - b[i], 2 * M_PI) : a[i] - b[i];
+    d = std::max(d, std::abs(di));
+  }
+  return d;
+}
+
+TEST(AnalyticIk, DetectsFetchsShoulderElbowAndWrist) {
+  const auto model = test::fetchModel();
+  const AnalyticStructure s = detectAnalyticStructure(model->armChain());
+  ASSERT_TRUE(s.ok) << s.why;
+  EXPECT_EQ(s.free_joint, 0);
+  EXPECT_EQ(s.core, 1);
+  // By hand from the URDF (torso at 0): base_link -> torso_lift (-0.086875, 0, 0.37743) ->
+  // shoulder_pan (+0.119525, 0, 0.34858) -> shoulder_lift (+0.117, 0, 0.06): S; then along x
+  // 0.219 + 0.133 + 0.197 + 0.1245 to wrist_flex: W.
+  const Eigen::Vector3d S(-0.086875 + 0.119525 + 0.117, 0, 0.37743 + 0.34858 + 0.06);
+  EXPECT_LT((s.S - S).norm(), 1e-9);
+  EXPECT_LT((s.W - (S + Eigen::Vector3d(0.219 + 0.133 + 0.197 + 0.1245, 0, 0))).norm(), 1e-9);
+  // The same points by FK of the model at a random configuration: S is the shoulder_lift joint's
+  // origin, W the wrist_flex joint's.
+  std::mt19937_64 rng(3);
+  robot::RobotData data(*model);
+  const AnalyticIk ik(model);
+  for (int trial = 0; trial < 20; ++trial) {
+    const Eigen::VectorXd q = test::randomConfiguration(*model, rng);
+    robot::forwardKinematics(*model, data, q);
+    const Eigen::Isometry3d tip = robot::tipPose(*model, q);
+    const Eigen::Vector3d W_fk = data.X_RootJoint[model->jointIndex("wrist_flex_joint")].translation();
+    // W moves rigidly with the tip.
+    const Eigen::Vector3d W_tip = robot::tipPose(*model, Eigen::VectorXd::Zero(7)).inverse() * s.W;
+    EXPECT_LT((tip * W_tip - W_fk).norm(), 1e-9);
+  }
+}
+
+TEST(AnalyticIk, SaysWhyAChainHasNoClosedForm) {
+  const std::string urdf = fetchUrdfText();
+  // Wrist roll moved off the forearm line by 1 cm: the wrist is no longer spherical.
+  {
+    const std::string moved = std::regex_replace(
+        urdf, std::regex(R"((<joint name="wrist_roll_joint"[\s\S]*?<origin xyz=")0\.1385 0 0)"),
+        "$010.1385 0.01 0");
+    ASSERT_NE(moved, urdf);
+    const auto model = robot::RobotModel::fromUrdfString(moved, {}, "moved_wrist.urdf");
+    const AnalyticStructure s = detectAnalyticStructure(model->armChain());
+    EXPECT_FALSE(s.ok);
+    EXPECT_NE(s.why.find("spherical wrist"), std::string::npos) << s.why;
+    EXPECT_THROW(AnalyticIk{model}, InputError);
+  }
+  // Upper-arm roll moved up by 2 cm: the shoulder axes no longer meet.
+  {
+    const std::string moved = std::regex_replace(
+        urdf, std::regex(R"((<joint name="upperarm_roll_joint"[\s\S]*?<origin xyz=")0\.219 0 0)"),
+        "$010.219 0 0.02");
+    ASSERT_NE(moved, urdf);
+    const auto model = robot::RobotModel::fromUrdfString(moved, {}, "moved_shoulder.urdf");
+    const AnalyticStructure s = detectAnalyticStructure(model->armChain());
+    EXPECT_FALSE(s.ok);
+    EXPECT_NE(s.why.find("do not meet"), std::string::npos) << s.why;
+  }
+  // Shorter chains: to the forearm roll link 5 joints; to the wrist flex link 6, whose first two
+  // axes (shoulder pan and lift) pass 0.117 m apart.
+  {
+    robot::RobotModelOptions o;
+    o.tip_link = "forearm_roll_link";
+    const auto model = robot::RobotModel::fromUrdfString(urdf, o, "short.urdf");
+    const AnalyticStructure s = detectAnalyticStructure(model->armChain());
+    EXPECT_FALSE(s.ok);
+    EXPECT_NE(s.why.find("expected 6 or 7 arm joints, got 5"), std::string::npos) << s.why;
+    o.tip_link = "wrist_flex_link";
+    const AnalyticStructure s6 =
+        detectAnalyticStructure(robot::RobotModel::fromUrdfString(urdf, o, "six.urdf")->armChain());
+    EXPECT_FALSE(s6.ok);
+    EXPECT_NE(s6.why.find("arm joint 0 and arm joint 1 do not meet (they pass 0.117000 m apart)"),
+              std::string::npos)
+        << s6.why;
+  }
+}
+
+TEST(AnalyticIk, EverySolutionReproducesTheTargetAndTheSourceConfigurationIsAmongThem) {
+  const auto model = test::fetchModel();
+  const AnalyticIk ik(model);
+  std::mt19937_64 rng(7);
+  AnalyticSolutions solutions;
+  int found_source = 0, total = 0, max_count = 0;
+  const int trials = 3000;
+  for (int trial = 0; trial < trials; ++trial) {
+    const Eigen::VectorXd q = test::randomConfiguration(*model, rng);
+    const Eigen::Isometry3d target = robot::tipPose(*model, q);
+    ASSERT_TRUE(ik.mayHaveCandidates(target));
+    ik.solveAt(target, q[0], solutions);
+    bool source = false;
+    for (int k = 0; k < solutions.count; ++k) {
+      const Eigen::VectorXd s = solutions.q[k];
+      const Eigen::Isometry3d X = robot::tipPose(*model, s);
+      ASSERT_LT((X.translation() - target.translation()).norm(), 1e-6);
+      ASSERT_LT(Eigen::AngleAxisd(X.linear().transpose() * target.linear()).angle(), 1e-6);
+      EXPECT_NEAR(s[0], q[0], 1e-12);  // the free joint as given
+      for (int i = 0; i < 7; ++i) {
+        EXPECT_GE(s[i], model->armLower()[i] - 1e-12);
+        EXPECT_LE(s[i], model->armUpper()[i] + 1e-12);
+      }
+      for (int j = 0; j < k; ++j)  // distinct branches
+        EXPECT_GT(jointDistance(*model, s, solutions.q[j]), 1e-6);
+      source = source || jointDistance(*model, s, q) < 1e-6;
+    }
+    found_source += source;
+    total += solutions.count;
+    max_count = std::max(max_count, solutions.count);
+  }
+  // Random configurations are almost never singular: the source must be found every time but for
+  // at most 0.1 %.
+  EXPECT_GE(found_source, trials - trials / 1000);
+  EXPECT_LE(max_count, 8);  // 2 elbow x 2 shoulder x 2 wrist; Fetch's limits are within 2 pi
+  EXPECT_GT(total, 2 * trials);  // several branches per pose on average
+}
+
+TEST(AnalyticIk, FindsTheDatabasesConfigurations) {
+  const auto model = test::fetchModel();
+  reach::DbBuildOptions options;
+  options.joint_step = 0.8;
+  options.voxels.xyz_resolution = 0.2;
+  options.voxels.rpy_resolution = 0.5;
+  const auto db = reach::ReachabilityDb::build(model, options);
+  const AnalyticIk ik(model);
+  std::mt19937_64 rng(5);
+  std::uniform_int_distribution<std::uint64_t> pick(0, db->jointGrid().size() - 1);
+  AnalyticSolutions solutions;
+  int tested = 0, found = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    const Eigen::VectorXd q = db->configuration(static_cast<reach::ConfigIndex>(pick(rng)));
+    const Eigen::Isometry3d target = robot::tipPose(*model, q);
+    // Only configurations the database stores (a tip pose inside its voxel grid).
+    bool stored = false;
+    for (reach::ConfigIndex c : db->query(target))
+      stored = stored || jointDistance(*model, db->configuration(c), q) < 1e-9;
+    if (!stored) continue;
+    ++tested;
+    ik.solveAt(target, q[0], solutions);
+    for (int k = 0; k < solutions.count; ++k)
+      if (jointDistance(*model, solutions.q[k], q) < 1e-6) {
+        ++found;
+        break;
+      }
+  }
+  ASSERT_GT(tested, 500);
+  // Grid configurations include exact singularities (elbow or wrist flex at 0, where the roll
+  // joints' split is arbitrary): a solution then reproduces the pose but not the same split.
+  // Every pose must still be solved.
+  EXPECT_GE(found, tested * 0.9);
+  int solved = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const Eigen::VectorXd q = db->configuration(static_cast<reach::ConfigIndex>(pick(rng)));
+    solved += ik.solveAt(robot::tipPose(*model, q), q[0], solutions) > 0;
+  }
+  EXPECT_EQ(solved, 300);
+}
+
+TEST(AnalyticIk, SweepVisitsAllFreeJointSamplesAndSolveNearStaysOnTheBranch) {
+  const auto model = test::fetchModel();
+  AnalyticIkOptions options;
+  options.free_joint_step = 0.1;
+  const AnalyticIk ik(model, options);
+  // A target straight ahead within easy reach: the elbow spans |W - S| for every pan value, so
+  // every regular sample of [-1.6056, 1.6056] in steps of 0.1 (33) and the midpoints of the two
+  // windows either side of the pan pointing at the target are visited, the sample nearest that
+  // pan value (0) first.
+  Eigen::Isometry3d ahead = Eigen::Isometry3d::Identity();
+  ahead.translation() = Eigen::Vector3d(0.9, 0.0, 0.8);
+  const std::vector<double> samples = ik.freeJointSamples(ahead);
+  EXPECT_EQ(samples.size(), 35u);
+  EXPECT_NEAR(samples.front(), 0.0, 0.05);
+  std::mt19937_64 rng(9);
+  int with_candidates = 0;
+  const int trials = 400;
+  for (int trial = 0; trial < trials; ++trial) {
+    const Eigen::VectorXd q = test::randomConfiguration(*model, rng);
+    const Eigen::Isometry3d target = robot::tipPose(*model, q);
+    int visited = 0;
+    bool near_source = false;
+    ik.forEachCandidate(target, [&](const Eigen::VectorXd& s, std::uint32_t id) {
+      EXPECT_EQ(id, kNoConfigId);
+      ++visited;
+      near_source = near_source || jointDistance(*model, s, q) < 0.2;
+      return false;
+    });
+    with_candidates += visited > 0;
+    // Moving the target 2 cm: solveNear from the source lands on its branch, exactly.
+    Eigen::Isometry3d moved = target;
+    moved.translation() += Eigen::Vector3d(0.02, -0.01, 0.0);
+    Eigen::VectorXd s;
+    if (ik.solveNear(moved, q, s)) {
+      const Eigen::Isometry3d X = robot::tipPose(*model, s);
+      EXPECT_LT((X.translation() - moved.translation()).norm(), 6e-4);
+      // The same branch, or damped least squares' nearest solution from the seed.
+      EXPECT_LT(jointDistance(*model, s, q), 1.5);
+    }
+  }
+  std::printf("sweep at 0.1 rad: candidates for %d of %d reachable targets\n", with_candidates,
+              trials);
+  EXPECT_GE(with_candidates, trials * 0.97);
+}
+
+TEST(AnalyticIk, NecessaryConditionAndReachBound) {
+  const auto model = test::fetchModel();
+  const AnalyticIk ik(model);
+  std::mt19937_64 rng(12);
+  double max_seen = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    const Eigen::VectorXd q = test::randomConfiguration(*model, rng);
+    const Eigen::Isometry3d target = robot::tipPose(*model, q);
+    max_seen = std::max(max_seen, target.translation().head<2>().norm());
+  }
+  EXPECT_GE(ik.maxHorizontalReach(), max_seen);
+  // By hand: pan axis 0.03265 m ahead of base_link, shoulder 0.117 m from it, S to W at most
+  // 0.352 + 0.3215 m, W to the tip 0.1385 + 0.16645 m.
+  EXPECT_NEAR(ik.maxHorizontalReach(), 0.03265 + 0.117 + 0.352 + 0.3215 + 0.1385 + 0.16645, 1e-6);
+  // Far away: no candidates.
+  Eigen::Isometry3d far = Eigen::Isometry3d::Identity();
+  far.translation() = Eigen::Vector3d(1.5, 0, 1.0);
+  EXPECT_FALSE(ik.mayHaveCandidates(far));
+  int visited = 0;
+  ik.forEachCandidate(far, [&](const Eigen::VectorXd&, std::uint32_t) { return ++visited, false; });
+  EXPECT_EQ(visited, 0);
+}
+
+}  // namespace
+}  // namespace baseplan::ik
