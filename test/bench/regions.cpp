@@ -16,6 +16,16 @@
 //                          the single-voxel and refined queries always compute all 9. Times are
 //                          compared per tray.
 //   BASEPLAN_CHECK_CELLS   cells per method for the independent check (default 200)
+//   BASEPLAN_PADDING       collision margin [m] of every method's scene (default 0: as before the
+//                          margin existed, so that masks compare with the older methods')
+//   BASEPLAN_BASE_HEIGHT   base_link above the floor [m] (default 0, as before issue 14)
+//   BASEPLAN_FREE_STEP     analytic: free-joint sample spacing [rad] (default 0.05)
+//
+// analytic: the closed-form IK (ik/analytic_ik.h) over the free joint every 0.05 rad, the tip-rigid
+// links checked once per grasp, continuation and growing as query_refined; its sampling radius is
+// the chain's reach bound. After the table, per tray: the cells only query_refined has and the
+// cells only analytic has, each of the latter confirmed (or not) by the independent check on its
+// witness (Ceres refinement to the exact grasp, FK, a fresh FCL scene).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -24,9 +34,11 @@
 #include <map>
 #include <memory>
 #include <random>
+#include <set>
 #include <string>
 
 #include "baseplan/common/pose.h"
+#include "baseplan/ik/analytic_ik.h"
 #include "baseplan/ik/ceres_refine.h"
 #include "baseplan/ik/kdl_ik_solver.h"
 #include "baseplan/ik/db_ik_query.h"
@@ -57,6 +69,8 @@ struct Setup {
   std::shared_ptr<const bp::ik::RefinedIk> refined;
   std::shared_ptr<const bp::ik::KdlIkSolver> kdl;
   std::shared_ptr<const bp::ik::PrefilteredIk> kdl_prefiltered;
+  std::shared_ptr<const bp::ik::AnalyticIk> analytic;
+  double padding = 0.0, base_height = 0.0;
   std::vector<bp::region::TrayTask> tasks;
   std::vector<int> trays, all_trays;
 };
@@ -80,6 +94,11 @@ Setup& setup() {
     out.kdl = std::make_shared<bp::ik::KdlIkSolver>(out.model, ko);
     // KDL solves only where the database's voxel neighbourhood is non-empty.
     out.kdl_prefiltered = std::make_shared<bp::ik::PrefilteredIk>(out.kdl, out.neighbourhood);
+    bp::ik::AnalyticIkOptions ao;
+    ao.free_joint_step = std::stod(env("BASEPLAN_FREE_STEP", "0.05"));
+    out.analytic = std::make_shared<bp::ik::AnalyticIk>(out.model, ao);
+    out.padding = std::stod(env("BASEPLAN_PADDING", "0"));
+    out.base_height = std::stod(env("BASEPLAN_BASE_HEIGHT", "0"));
     out.tasks = bp::pipeline::trayTasks(out.scenario, bp::scene::modelBasedGrasps(out.scenario));
     const int n = std::stoi(env("BASEPLAN_BENCH_TRAYS", "9"));
     for (int t = 0; t < static_cast<int>(out.scenario.trays.size()); ++t) {
@@ -96,6 +115,7 @@ Setup& setup() {
 }
 
 struct Outcome {
+  bp::region::RegionSet regions;
   double seconds = 0, seconds_per_tray = 0;
   std::vector<double> areas;
   int checked = 0, confirmed = 0, border = 0, border_confirmed = 0;
@@ -110,7 +130,8 @@ std::map<std::string, Outcome>& outcomes() {
 void independentCheck(const bp::region::RegionProblem& problem, const bp::region::RegionSet& r,
                       Outcome& out) {
   const int limit = std::stoi(env("BASEPLAN_CHECK_CELLS", "200"));
-  const auto fresh = bp::scene::makeCollisionScene(setup().model, setup().scenario, 0);
+  const auto fresh =
+      bp::scene::makeCollisionScene(setup().model, setup().scenario, 0, setup().padding);
   auto fresh_scratch = fresh->makeScratch();
   const bp::robot::ArmChain chain(*setup().model);
   std::vector<std::pair<int, int>> members;  // (object slot, cell)
@@ -131,7 +152,7 @@ void independentCheck(const bp::region::RegionProblem& problem, const bp::region
         is_border = true;
     }
     const Eigen::Vector2d p = r.grid.cellCentre(c);
-    const Eigen::Isometry3d X_MapBase = bp::planarPose(p.x(), p.y(), r.trays[0].yaw);
+    const Eigen::Isometry3d X_MapBase = bp::region::basePose(problem, p.x(), p.y(), r.trays[0].yaw);
     // The configuration the builder chose for this cell.
     const auto it = std::lower_bound(orr.witnesses.begin(), orr.witnesses.end(), c,
                                      [](const auto& e, int cell) { return e.first < cell; });
@@ -157,26 +178,33 @@ void runRegions(benchmark::State& state, const std::string& method) {
       method == "query"           ? std::shared_ptr<const bp::ik::IkSolver>(s.query)
       : method == "query_nbhd"    ? std::shared_ptr<const bp::ik::IkSolver>(s.neighbourhood)
       : method == "query_refined" ? std::shared_ptr<const bp::ik::IkSolver>(s.refined)
+      : method == "analytic"      ? std::shared_ptr<const bp::ik::IkSolver>(s.analytic)
                                   : std::shared_ptr<const bp::ik::IkSolver>(s.kdl_prefiltered);
   bp::region::RegionSet last;
   bp::region::RegionProblem problem;
   std::shared_ptr<const bp::scene::CollisionScene> checker;
   for (auto _ : state) {
     // A fresh checker per run: the self-collision cache starts empty every time.
-    checker = bp::scene::makeCollisionScene(s.model, s.scenario, s.db->jointGrid().size());
+    checker = bp::scene::makeCollisionScene(s.model, s.scenario, s.db->jointGrid().size(),
+                                            s.padding);
     problem.trays = s.tasks;
     problem.ik = ik;
     problem.checker = checker;
+    problem.base_height = s.base_height;
     bp::region::RegionOptions options;
     options.grid_step = 0.02;
-    options.reach_radius = s.db->maxHorizontalReach();
-    options.trays = method == "query" || method == "query_refined" ? s.all_trays : s.trays;
+    options.reach_radius =
+        method == "analytic" ? s.analytic->maxHorizontalReach() : s.db->maxHorizontalReach();
+    options.trays = method == "query" || method == "query_refined" || method == "analytic"
+                        ? s.all_trays
+                        : s.trays;
     options.keep_witnesses = true;
     last = bp::region::computeRegions(problem, options);
     benchmark::DoNotOptimize(last.counts.graspable);
   }
   Outcome& out = outcomes()[method];
   out.seconds = last.seconds;
+  out.regions = last;
   out.seconds_per_tray = last.seconds / std::max<size_t>(1, last.trays.size());
   out.candidates = last.counts.candidates;
   out.areas.clear();
@@ -198,6 +226,10 @@ BENCHMARK_CAPTURE(runRegions, query, std::string("query"))
     ->Iterations(1)
     ->UseRealTime();
 BENCHMARK_CAPTURE(runRegions, query_refined, std::string("query_refined"))
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(runRegions, analytic, std::string("analytic"))
     ->Unit(benchmark::kSecond)
     ->Iterations(1)
     ->UseRealTime();
@@ -241,6 +273,65 @@ int main(int argc, char** argv) {
         ref > 0 ? o.seconds_per_tray / ref : 0.0, static_cast<unsigned long long>(o.candidates),
         o.confirmed, o.checked, o.checked ? double(o.confirmed) / o.checked : 0.0,
         o.border_confirmed, o.border);
+  }
+  // query_refined vs analytic, cell by cell (grids may differ: compared by cell centre).
+  if (m.count("query_refined") && m.count("analytic")) {
+    const auto& A = m.at("query_refined").regions;
+    const auto& B = m.at("analytic").regions;
+    Setup& s = setup();
+    bp::region::RegionProblem problem;
+    problem.trays = s.tasks;
+    problem.ik = s.analytic;
+    problem.checker = bp::scene::makeCollisionScene(s.model, s.scenario, 0, s.padding);
+    problem.base_height = s.base_height;
+    const auto fresh = bp::scene::makeCollisionScene(s.model, s.scenario, 0, s.padding);
+    auto scratch = fresh->makeScratch();
+    const bp::robot::ArmChain chain(*s.model);
+    const auto key = [](const bp::region::RegionSet& r, int c) {
+      const Eigen::Vector2d p = r.grid.cellCentre(c);
+      return std::pair<long, long>(std::lround(p.x() / r.grid.step), std::lround(p.y() / r.grid.step));
+    };
+    std::printf("\nquery_refined vs analytic (tray masks; extra object cells checked independently):\n");
+    std::printf("%-6s %10s %10s %8s %8s | %10s %10s %10s\n", "tray", "refined", "analytic",
+                "only_ref", "only_an", "obj_only_r", "obj_only_a", "confirmed");
+    for (size_t t = 0; t < A.trays.size() && t < B.trays.size(); ++t) {
+      const auto cells = [&](const bp::region::RegionSet& r, const bp::region::RegionMask& mask) {
+        std::set<std::pair<long, long>> out;
+        for (int c = 0; c < r.grid.size(); ++c)
+          if (mask.test(c)) out.insert(key(r, c));
+        return out;
+      };
+      const auto ca = cells(A, A.trays[t].mask), cb = cells(B, B.trays[t].mask);
+      int only_a = 0, only_b = 0;
+      for (const auto& c : ca) only_a += !cb.count(c);
+      for (const auto& c : cb) only_b += !ca.count(c);
+      // Object masks: extra cells of analytic, each confirmed on its witness.
+      int obj_only_a = 0, obj_only_b = 0, confirmed = 0;
+      for (const auto& ob : B.objects) {
+        if (ob.tray != A.trays[t].tray) continue;
+        const bp::region::ObjectRegion* oa = A.object(ob.tray, ob.object);
+        const auto sa = cells(A, oa->mask);
+        const auto sb = cells(B, ob.mask);
+        for (const auto& c : sa) obj_only_a += !sb.count(c);
+        for (const auto& [cell, w] : ob.witnesses) {
+          if (sa.count(key(B, cell))) continue;
+          ++obj_only_b;
+          const Eigen::Vector2d p = B.grid.cellCentre(cell);
+          const Eigen::Isometry3d X_MapBase =
+              bp::region::basePose(problem, p.x(), p.y(), B.trays[t].yaw);
+          const bp::ik::RefineResult refined = bp::ik::refineIk(chain, w.X_BaseGrasp, w.q);
+          bp::validity::GraspContext context{
+              ob.global_object,
+              s.tasks[ob.tray].objects[ob.object].grasps.grasps[w.grasp].opening_width};
+          confirmed += refined.converged() &&
+                       fresh->isCollisionFree(X_MapBase, refined.q, bp::ik::kNoConfigId, context,
+                                              *scratch);
+        }
+      }
+      std::printf("%-6s %10.4f %10.4f %8d %8d | %10d %10d %10d\n", A.trays[t].tray_id.c_str(),
+                  A.area(A.trays[t].mask), B.area(B.trays[t].mask), only_a, only_b, obj_only_a,
+                  obj_only_b, confirmed);
+    }
   }
   return 0;
 }

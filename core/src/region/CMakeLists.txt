@@ -1,4 +1,4 @@
 baseplan_add_module(region
-  SOURCES region_builder.cpp region_io.cpp
+  SOURCES candidate_cache.cpp region_builder.cpp region_io.cpp
   PUBLIC baseplan::grid baseplan::grasp baseplan::ik baseplan::validity
   PRIVATE Threads::Threads nlohmann_json::nlohmann_json ${OpenCV_LIBS})

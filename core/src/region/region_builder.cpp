@@ -10,6 +10,7 @@
 #include "baseplan/common/error.h"
 #include "baseplan/common/pose.h"
 #include "baseplan/grasp/cuboid_grasps.h"
+#include "candidate_cache.h"
 
 namespace baseplan::region {
 namespace {
@@ -100,7 +101,8 @@ bool graspableByContinuation(const RegionProblem& p, const Eigen::Isometry3d& X_
 bool graspableByArm(const RegionProblem& p, const Eigen::Isometry3d& X_MapBase,
                     const std::vector<Eigen::Isometry3d>& X_MapGrasps, const grasp::GraspSet& set,
                     int global_object, CheckerScratch& scratch, LocalCounts& counts,
-                    GraspWitness* witness, ContinuationHint* hint = nullptr) {
+                    GraspWitness* witness, ContinuationHint* hint = nullptr,
+                    detail::CandidateCache* cache = nullptr) {
   const Eigen::Isometry3d X_BaseMap = X_MapBase.inverse();
   if (hint != nullptr && hint->grasp >= 0) {
     GraspWitness found;
@@ -127,22 +129,35 @@ bool graspableByArm(const RegionProblem& p, const Eigen::Isometry3d& X_MapBase,
       continue;
     }
     context.tip_checked = true;
-    const bool found =
-        p.ik->forEachCandidate(X_BaseGrasp, [&](const Eigen::VectorXd& q, std::uint32_t id) {
-          ++counts.c.candidates;
-          if (!p.checker->isArmCollisionFree(X_MapBase, q, id, context, scratch)) return false;
-          if (witness) {
-            witness->grasp = static_cast<int>(g);
-            witness->q = q;
-            witness->config_id = id;
-            witness->X_BaseGrasp = X_BaseGrasp;
-          }
-          if (hint != nullptr) {
-            hint->grasp = static_cast<int>(g);
-            hint->q = q;
-          }
-          return true;
-        });
+    const auto accept = [&](const Eigen::VectorXd& q, std::uint32_t id,
+                            const Eigen::Isometry3d& X_target) {
+      ++counts.c.candidates;
+      if (!p.checker->isArmCollisionFree(X_MapBase, q, id, context, scratch)) return false;
+      if (witness) {
+        witness->grasp = static_cast<int>(g);
+        witness->q = q;
+        witness->config_id = id;
+        witness->X_BaseGrasp = X_target;
+      }
+      if (hint != nullptr) {
+        hint->grasp = static_cast<int>(g);
+        hint->q = q;
+      }
+      return true;
+    };
+    bool found = false;
+    if (cache != nullptr) {
+      // Self collision shared by every caller of this base-frame pose (candidate_cache.h).
+      context.self_checked = true;
+      const Eigen::Isometry3d X_target = detail::CandidateCache::canonical(X_BaseGrasp);
+      found = cache->forEachSelfFree(X_BaseGrasp, scratch, [&](const Eigen::VectorXd& q) {
+        return accept(q, ik::kNoConfigId, X_target);
+      });
+    } else {
+      found = p.ik->forEachCandidate(X_BaseGrasp, [&](const Eigen::VectorXd& q, std::uint32_t id) {
+        return accept(q, id, X_BaseGrasp);
+      });
+    }
     if (found) return true;
   }
   return false;
@@ -421,6 +436,11 @@ RegionSet computeRegions(const RegionProblem& problem, const RegionOptions& opti
     work.push_back(std::move(w));
   }
 
+  // Shared IK work (candidate_cache.h) for solvers whose candidates depend on the target alone.
+  std::unique_ptr<detail::CandidateCache> cache;
+  if (options.share_candidates && problem.ik->candidatesDependOnTargetOnly())
+    cache = std::make_unique<detail::CandidateCache>(problem.ik, problem.checker);
+
   // Work items: (tray slot, grid row). Each item writes only its own cells.
   const int items = static_cast<int>(work.size()) * grid.ny;
   int threads =
@@ -479,7 +499,7 @@ RegionSet computeRegions(const RegionProblem& problem, const RegionOptions& opti
           if (graspableByArm(problem, X_MapBase, w.X_MapGrasps[k],
                              problem.trays[w.tray].objects[orr.object].grasps, orr.global_object,
                              *scratch, counts,
-                             need_witnesses ? &witness : nullptr, &hints[k])) {
+                             need_witnesses ? &witness : nullptr, &hints[k], cache.get())) {
             orr.mask.set(cell);  // distinct cells per item: no two threads write the same byte
             ++counts.c.graspable;
             if (need_witnesses) witnesses.push_back({w.objects[k], {cell, std::move(witness)}});
@@ -548,6 +568,7 @@ RegionSet computeRegions(const RegionProblem& problem, const RegionOptions& opti
   }
   if (!options.keep_witnesses)
     for (ObjectRegion& orr : out.objects) orr.witnesses.clear();
+  if (cache) out.counts.shared_targets = cache->entries();
 
   updateTrayRegions(out);
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -54,6 +54,8 @@ class Scratch final : public validity::CheckerScratch {
       : data(model) {
     for (const auto& g : scene_shapes) objects.push_back(std::make_unique<fcl::CollisionObjectd>(g));
   }
+  // The robot's own shapes (no margin), for self collision; made on first use.
+  std::vector<std::unique_ptr<fcl::CollisionObjectd>> self_objects;
   robot::RobotData data;
   std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects;  // one per robot shape
 };
@@ -106,16 +108,38 @@ struct CollisionScene::Impl {
     scene_objects.push_back(std::move(obj));
   }
 
-  bool selfFree(const robot::RobotData& data) const {
+  // Self collision of the posed robot in `data`. Cheapest first: a shape pair whose bounding
+  // spheres (FCL's local AABB centre and radius) are apart cannot collide; only the others go to
+  // FCL's exact test, on the scratch's persistent objects.
+  bool selfFree(const robot::RobotData& data, Scratch& s) const {
     if (static_self_collision) return false;
+    if (s.self_objects.empty())
+      for (const detail::RobotShape& rs : geometry.shapes)
+        s.self_objects.push_back(std::make_unique<fcl::CollisionObjectd>(rs.geometry));
+    fcl::CollisionRequestd request;
     for (const auto& [a, b] : self_pairs)
-      if (detail::linksCollide(geometry, a, data.X_RootLink[a], b, data.X_RootLink[b]))
-        return false;
+      for (int sa : geometry.link_shapes[a]) {
+        const detail::RobotShape& A = geometry.shapes[sa];
+        const Eigen::Isometry3d X_A = data.X_RootLink[a] * A.X_LinkShape;
+        const Eigen::Vector3d cA = X_A * A.geometry->aabb_center;
+        for (int sb : geometry.link_shapes[b]) {
+          const detail::RobotShape& B = geometry.shapes[sb];
+          const Eigen::Isometry3d X_B = data.X_RootLink[b] * B.X_LinkShape;
+          const double r = A.geometry->aabb_radius + B.geometry->aabb_radius;
+          if ((X_B * B.geometry->aabb_center - cA).squaredNorm() > r * r) continue;
+          fcl::CollisionObjectd& oa = *s.self_objects[sa];
+          fcl::CollisionObjectd& ob = *s.self_objects[sb];
+          oa.setTransform(X_A);
+          ob.setTransform(X_B);
+          fcl::CollisionResultd result;
+          if (fcl::collide(&oa, &ob, request, result) > 0) return false;
+        }
+      }
     return true;
   }
 
   // Self collision of the posed robot in `data`, through the per-configuration cache.
-  bool selfFreeCached(const robot::RobotData& data, std::uint32_t config_id) const {
+  bool selfFreeCached(const robot::RobotData& data, std::uint32_t config_id, Scratch& s) const {
     if (!options.check_self_collision) return true;
     const bool cached = self_cache && config_id < options.config_id_count;
     if (cached) {
@@ -126,7 +150,7 @@ struct CollisionScene::Impl {
         return bits == 1;
       }
     }
-    const bool free = selfFree(data);
+    const bool free = selfFree(data, s);
     if (cached) {
       self_cache[config_id / 16].fetch_or((free ? 1u : 2u) << (2 * (config_id % 16)),
                                           std::memory_order_relaxed);
@@ -334,7 +358,7 @@ bool CollisionScene::isSelfCollisionFree(const Eigen::VectorXd& q, std::uint32_t
                                          validity::CheckerScratch& scratch) const {
   auto& s = static_cast<Scratch&>(scratch);
   robot::forwardKinematics(*impl_->model, s.data, q);
-  return impl_->selfFreeCached(s.data, config_id);
+  return impl_->selfFreeCached(s.data, config_id, s);
 }
 
 bool CollisionScene::isArmCollisionFree(const Eigen::Isometry3d& X_MapBase,
@@ -344,7 +368,7 @@ bool CollisionScene::isArmCollisionFree(const Eigen::Isometry3d& X_MapBase,
   const Impl& I = *impl_;
   auto& s = static_cast<Scratch&>(scratch);
   robot::forwardKinematics(*I.model, s.data, q);
-  if (!I.selfFreeCached(s.data, config_id)) return false;
+  if (!grasp.self_checked && !I.selfFreeCached(s.data, config_id, s)) return false;
   const std::intptr_t exclude = grasp.target_object >= 0 ? objectTag(grasp.target_object) : -1;
   for (int shape : I.arm_shapes) {
     if (grasp.tip_checked && I.is_tip_shape[shape]) continue;

@@ -114,6 +114,7 @@ class AnalyticIk final : public IkSolver {
   bool mayHaveCandidates(const Eigen::Isometry3d& X_RootTip) const override;
   bool solveNear(const Eigen::Isometry3d& X_RootTip, const Eigen::VectorXd& seed,
                  Eigen::VectorXd& q) const override;
+  bool candidatesDependOnTargetOnly() const override { return true; }
   const char* name() const override { return "analytic"; }
 
   /// Largest horizontal distance of the tip origin from the root's z axis over all configurations

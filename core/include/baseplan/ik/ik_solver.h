@@ -50,6 +50,11 @@ class IkSolver {
     return false;
   }
 
+  /// True when every candidate is an exact solution of the target and the candidates are a
+  /// function of the target pose alone (no database ids): callers may then compute them once per
+  /// target and share them (region/candidate_cache.h). Default: false.
+  virtual bool candidatesDependOnTargetOnly() const { return false; }
+
   virtual const char* name() const = 0;
 };
 

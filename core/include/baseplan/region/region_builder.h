@@ -68,6 +68,10 @@ struct RegionOptions {
   bool keep_witnesses = false;
   /// Region growing after the grid pass (see above); off: the grid pass alone.
   bool grow = true;
+  /// Compute each base-frame grasp pose's self-collision-free IK candidates once and share them
+  /// between cells, objects and trays (only for solvers whose candidates depend on the target
+  /// alone, ik::IkSolver::candidatesDependOnTargetOnly; same result, less work).
+  bool share_candidates = true;
   std::vector<int> trays;  ///< indices of the trays to compute; empty: all trays
   /// Called from the calling thread now and then with the fraction of grid rows done.
   std::function<void(double fraction)> progress;
@@ -138,6 +142,9 @@ struct RegionCounts {
   /// (cell, object, grasp) tests rejected because the links rigid with the tip collide at the
   /// grasp (ConfigurationChecker::isTipCollisionFree), before any IK candidate is checked
   std::uint64_t tip_collisions = 0;
+  /// With RegionOptions::share_candidates: distinct base-frame grasp poses whose self-collision-free
+  /// IK candidates were computed (each shared by every cell, object and tray asking for it)
+  std::uint64_t shared_targets = 0;
   std::uint64_t candidates = 0;       ///< candidate configurations collision-checked
   std::uint64_t graspable = 0;        ///< (cell, object) pairs found graspable
   std::uint64_t grown = 0;            ///< of which added by region growing (see above)

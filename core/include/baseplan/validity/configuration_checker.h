@@ -26,6 +26,8 @@ struct GraspContext {
   /// The caller has already found the links rigid with the tip free of collision at q's tip pose
   /// (isTipCollisionFree with the same base pose and context): isArmCollisionFree may skip them.
   bool tip_checked = false;
+  /// The caller has already found q free of self collision (isSelfCollisionFree): skip it.
+  bool self_checked = false;
 };
 
 class ConfigurationChecker {
@@ -47,6 +49,12 @@ class ConfigurationChecker {
   virtual bool isArmCollisionFree(const Eigen::Isometry3d& X_MapBase, const Eigen::VectorXd& q,
                                   std::uint32_t config_id, const GraspContext& grasp,
                                   CheckerScratch& scratch) const = 0;
+
+  /// Whether the robot at arm values q is free of self collision (does not depend on the base pose
+  /// or the scene; config_id as in isArmCollisionFree). Part of isArmCollisionFree; callers that
+  /// share it between base poses test it alone and set GraspContext::self_checked.
+  virtual bool isSelfCollisionFree(const Eigen::VectorXd& q, std::uint32_t config_id,
+                                   CheckerScratch& scratch) const = 0;
 
   /// Whether the links rigidly attached to the tip (those below the last arm joint: for Fetch the
   /// wrist roll link, the gripper and its fingers opened per `grasp`) are free of collision with
