@@ -42,7 +42,7 @@ std::vector<region::TrayTask> trayTasks(const scene::Scenario& scenario,
 ScenarioRegionContext::ScenarioRegionContext(const scene::Scenario& scenario,
                                              const PlanningResources& resources,
                                              const RegionIkOptions& ik)
-    : scenario_(scenario), resources_(resources) {
+    : scenario_(scenario), resources_(resources), ik_options_(ik) {
   if (!resources_.model || !resources_.db)
     throw InputError("ScenarioRegionContext: resources without a model or database");
   checker_ =

@@ -56,6 +56,8 @@ class Scratch final : public validity::CheckerScratch {
   }
   // The robot's own shapes (no margin), for self collision; made on first use.
   std::vector<std::unique_ptr<fcl::CollisionObjectd>> self_objects;
+  std::vector<Eigen::Isometry3d> X_shape;  // per shape, root frame (self collision)
+  std::vector<Eigen::Vector3d> centre;     // per shape: bounding-sphere centre, root frame
   robot::RobotData data;
   std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects;  // one per robot shape
 };
@@ -116,25 +118,31 @@ struct CollisionScene::Impl {
     if (s.self_objects.empty())
       for (const detail::RobotShape& rs : geometry.shapes)
         s.self_objects.push_back(std::make_unique<fcl::CollisionObjectd>(rs.geometry));
+    // Each shape's pose and bounding-sphere centre once.
+    const int n = static_cast<int>(geometry.shapes.size());
+    if (s.X_shape.size() != static_cast<size_t>(n)) {
+      s.X_shape.resize(n);
+      s.centre.resize(n);
+    }
+    for (int k = 0; k < n; ++k) {
+      const detail::RobotShape& rs = geometry.shapes[k];
+      s.X_shape[k] = data.X_RootLink[rs.link] * rs.X_LinkShape;
+      s.centre[k] = s.X_shape[k] * rs.geometry->aabb_center;
+    }
     fcl::CollisionRequestd request;
     for (const auto& [a, b] : self_pairs)
-      for (int sa : geometry.link_shapes[a]) {
-        const detail::RobotShape& A = geometry.shapes[sa];
-        const Eigen::Isometry3d X_A = data.X_RootLink[a] * A.X_LinkShape;
-        const Eigen::Vector3d cA = X_A * A.geometry->aabb_center;
+      for (int sa : geometry.link_shapes[a])
         for (int sb : geometry.link_shapes[b]) {
-          const detail::RobotShape& B = geometry.shapes[sb];
-          const Eigen::Isometry3d X_B = data.X_RootLink[b] * B.X_LinkShape;
-          const double r = A.geometry->aabb_radius + B.geometry->aabb_radius;
-          if ((X_B * B.geometry->aabb_center - cA).squaredNorm() > r * r) continue;
+          const double r = geometry.shapes[sa].geometry->aabb_radius +
+                           geometry.shapes[sb].geometry->aabb_radius;
+          if ((s.centre[sb] - s.centre[sa]).squaredNorm() > r * r) continue;
           fcl::CollisionObjectd& oa = *s.self_objects[sa];
           fcl::CollisionObjectd& ob = *s.self_objects[sb];
-          oa.setTransform(X_A);
-          ob.setTransform(X_B);
+          oa.setTransform(s.X_shape[sa]);
+          ob.setTransform(s.X_shape[sb]);
           fcl::CollisionResultd result;
           if (fcl::collide(&oa, &ob, request, result) > 0) return false;
         }
-      }
     return true;
   }
 

@@ -45,6 +45,7 @@ class ScenarioRegionContext {
   /// The sampling radius: the analytic IK's reach bound (ik::AnalyticIk::maxHorizontalReach) with
   /// the analytic method, otherwise the database's horizontal reach [m].
   double reachRadius() const { return reach_radius_; }
+  const RegionIkOptions& ikOptions() const { return ik_options_; }
 
   /// Replaces the model-based grasps with others, one GraspSet per global object index — e.g. the
   /// perceived grasp groups of random bins. Call before compute(). Throws InputError when the
@@ -69,6 +70,7 @@ class ScenarioRegionContext {
   std::shared_ptr<const scene::CollisionScene> checker_;
   region::RegionProblem problem_;
   double reach_radius_ = 0.0;
+  RegionIkOptions ik_options_;
 };
 
 }  // namespace baseplan::pipeline
