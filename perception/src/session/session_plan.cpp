@@ -152,7 +152,7 @@ SessionPlan planSession(const io::Session& session, const pipeline::PlanningReso
   region_options.threads = options.threads;
   region_options.trays = scenario.targetTrayIndices();
   region_options.progress = [&](double f) { tell("regions", f); };
-  out.regions = context.compute(region_options);
+  out.regions = pipeline::computeRegionsCached(context, region_options, options.cache, &out.cache);
   out.timings.regions_s = secondsSince(t0);
   const std::string dropped = dropUnreachableGraspGroups(out.perception, out.regions);
 

@@ -9,6 +9,7 @@
 #include "baseplan/io/session.h"
 #include "baseplan/session/session_perception.h"
 #include "baseplan/pipeline/planning_resources.h"
+#include "baseplan/pipeline/region_cache.h"
 #include "baseplan/pipeline/region_ik.h"
 #include "baseplan/pipeline/scenario_plan.h"
 #include "baseplan/region/region_builder.h"
@@ -20,6 +21,9 @@ struct SessionPlanOptions {
   double grid_step = 0.02;  ///< base grid step [m]
   int threads = 0;          ///< 0: all cores
   pipeline::RegionIkOptions ik;  ///< the region test's IK (pipeline/region_ik.h)
+  /// Regions kept on disk per tray (pipeline/region_cache.h); on by default, in
+  /// pipeline::defaultCacheDir() unless cache.dir is set.
+  pipeline::RegionCacheOptions cache;
   double sigma = -1.0;  ///< [m]; < 0: the session's (scenario's) sigma
   /// Told the stage name when each stage starts ("perception", "regions", "plan") and, for regions,
   /// the fraction done; may be empty.
@@ -42,6 +46,7 @@ struct SessionPlan {
   std::string message;
   SessionPerception perception;
   region::RegionSet regions;
+  pipeline::RegionCacheReport cache;  ///< trays read from the region cache / computed now
   pipeline::ScenarioPlan plan;
   SessionTimings timings;
 };
