@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "baseplan/common/error.h"
+#include "baseplan/pipeline/region_cache.h"
 #include "baseplan/pipeline/scenario_regions.h"
 #include "baseplan/region/region_io.h"
 #include "baseplan/scene/scenario_loader.h"
@@ -22,7 +23,7 @@ int main(int argc, char** argv) {
   std::string scenario_path, out_dir, ik_name;
   double grid_step = 0.02;
   int threads = 0, kdl_attempts = 10;
-  bool neighbourhood = false, no_grow = false, quiet = false;
+  bool neighbourhood = false, no_grow = false, quiet = false, no_cache = false;
   bp::pipeline::DatabaseOptions db;
   app.add_option("--scenario", scenario_path, "scenario YAML")->required();
   app.add_option("--out", out_dir, "output folder (created)")->required();
@@ -35,6 +36,9 @@ int main(int argc, char** argv) {
   app.add_option("--kdl-attempts", kdl_attempts, "KDL: LMA solves per grasp at most")
       ->capture_default_str();
   app.add_option("--threads", threads, "threads (0: all cores)")->capture_default_str();
+  app.add_flag("--no-cache", no_cache,
+               "compute every tray (do not read or write the region cache in "
+               "$BASEPLAN_CACHE_DIR, $XDG_CACHE_HOME/baseplan or ~/.cache/baseplan)");
   app.add_flag("--no-grow", no_grow,
                "skip region growing (re-trying cells next to a region by continuation from their "
                "neighbours)");
@@ -56,7 +60,15 @@ int main(int argc, char** argv) {
     options.threads = threads;
     options.grow = !no_grow;
     options.progress = bp::cli::percentProgress("regions", quiet);
-    const bp::region::RegionSet regions = context.compute(options);
+    bp::pipeline::RegionCacheOptions cache;
+    cache.enabled = !no_cache;
+    bp::pipeline::RegionCacheReport cached;
+    const bp::region::RegionSet regions =
+        bp::pipeline::computeRegionsCached(context, options, cache, &cached);
+    if (!quiet)
+      std::cerr << "regions: " << cached.trays_from_cache << " trays from the region cache"
+                << (cached.dir.empty() ? "" : " (" + cached.dir + ")") << ", "
+                << cached.trays_computed << " computed, " << regions.seconds << " s\n";
 
     std::filesystem::create_directories(out_dir);
     const auto& trays = context.problem().trays;

@@ -15,6 +15,7 @@
 #include "baseplan/common/error.h"
 #include "baseplan/pipeline/experiments.h"
 #include "baseplan/pipeline/scenario_plan.h"
+#include "baseplan/pipeline/region_cache.h"
 #include "baseplan/pipeline/scenario_regions.h"
 #include "baseplan/plan/plan_writer.h"
 #include "baseplan/scene/scenario_loader.h"
@@ -73,6 +74,10 @@ int main(int argc, char** argv) {
                  "plan this many times on the same regions and report each stage's median time")
       ->capture_default_str();
   app.add_option("--seed", seed, "Monte Carlo seed")->capture_default_str();
+  bool no_cache = false;
+  app.add_flag("--no-cache", no_cache,
+               "compute every tray (do not read or write the region cache in "
+               "$BASEPLAN_CACHE_DIR, $XDG_CACHE_HOME/baseplan or ~/.cache/baseplan)");
   app.add_flag("--straight-line", straight, "straight-line distances instead of the floor map");
   app.add_flag("--compare-schemes", compare,
                "also plan Reg/ALL, Reg/updateR and Reg/updateT on the same regions and report "
@@ -98,9 +103,15 @@ int main(int argc, char** argv) {
     ro.trays = scenario.targetTrayIndices();
     ro.keep_witnesses = monte_carlo > 0;  // seeds of the off-grid tests
     ro.progress = bp::cli::percentProgress("regions", quiet);
-    const bp::region::RegionSet regions = ctx.compute(ro);
+    bp::pipeline::RegionCacheOptions cache;
+    cache.enabled = !no_cache;
+    bp::pipeline::RegionCacheReport cached;
+    const bp::region::RegionSet regions =
+        bp::pipeline::computeRegionsCached(ctx, ro, cache, &cached);
     log("regions: " + std::to_string(regions.seconds) + " s, " + std::to_string(regions.grid.nx) +
-        " x " + std::to_string(regions.grid.ny) + " cells");
+        " x " + std::to_string(regions.grid.ny) + " cells, " +
+        std::to_string(cached.trays_from_cache) + " trays from the region cache, " +
+        std::to_string(cached.trays_computed) + " computed");
     if (regions.status != bp::region::RegionStatus::kOk)
       std::cerr << "plan_scenario: warning: " << regions.message << "\n";
 

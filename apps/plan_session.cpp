@@ -96,6 +96,8 @@ int main(int argc, char** argv) {
         {"route_length_m", any_round ? result.plan.rounds[0].plan.route_length : 0.0},
         {"average_robustness_m", result.plan.average_robustness},
         {"database_built", resources.db_built},
+        {"trays_from_region_cache", result.cache.trays_from_cache},
+        {"trays_computed", result.cache.trays_computed},
         {"seconds",
          {{"database", resources.db_seconds},
           {"perception", result.timings.perception_s},

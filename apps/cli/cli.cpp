@@ -51,9 +51,11 @@ void addDatabaseOptions(CLI::App& app, pipeline::DatabaseOptions& db) {
 }
 
 void addRegionIkOption(CLI::App& app, std::string& name) {
-  if (name.empty()) name = "query_refined";
+  if (name.empty()) name = "analytic";
   app.add_option("--ik", name,
-                 "IK of the region test: query_refined (the grasp voxel's database configurations "
+                 "IK of the region test: analytic (closed form, every branch over the sampled free "
+                 "joint, exact; no database query), query_refined (the grasp voxel's database "
+                 "configurations "
                  "refined onto the exact grasp, exact), query (the paper's voxel query), "
                  "query_neighbourhood (and the neighbouring voxels), query_filtered (the "
                  "neighbourhood within one voxel size of the grasp) or kdl (KDL LMA)")

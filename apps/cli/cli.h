@@ -42,7 +42,7 @@ int run(CLI::App& app, int argc, char** argv, const std::function<int()>& body);
 /// --db and the in-memory database parameters (--db-step, --db-xyz, --db-rpy) into `db`.
 void addDatabaseOptions(CLI::App& app, pipeline::DatabaseOptions& db);
 
-/// --ik with the choices of pipeline::regionIkNames() into `name` (default query_refined).
+/// --ik with the choices of pipeline::regionIkNames() into `name` (default analytic).
 void addRegionIkOption(CLI::App& app, std::string& name);
 
 /// --quiet into `quiet`: no progress lines.
