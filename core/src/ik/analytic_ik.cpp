@@ -405,10 +405,111 @@ bool AnalyticIk::mayHaveCandidates(const Eigen::Isometry3d& T) const {
   return dmax >= elbow_min_ - kSlack && dmin <= elbow_max_ + kSlack;
 }
 
+double AnalyticIk::nearestAdmissible(int i, double raw, double near, bool& ok) const {
+  if (continuous_[i]) {
+    ok = true;
+    return wrapAngle(raw);
+  }
+  // The value raw + 2 k pi within [lower, upper] nearest `near` (ranges may exceed 2 pi).
+  double best = 0.0, best_d = INFINITY;
+  const double k0 = std::ceil((lower_[i] - 1e-12 - raw) / (2 * M_PI));
+  for (double k = k0;; ++k) {
+    const double v = raw + 2 * M_PI * k;
+    if (v > upper_[i] + 1e-12) break;
+    if (const double d = std::abs(v - near); d < best_d) {
+      best_d = d;
+      best = std::clamp(v, lower_[i], upper_[i]);
+    }
+  }
+  ok = best_d < INFINITY;
+  return best;
+}
+
+bool AnalyticIk::solveBranchNear(const Eigen::Isometry3d& T, const Eigen::VectorXd& seed,
+                                 Eigen::VectorXd& q) const {
+  const int n = chain_.dof(), c = structure_.core, f = structure_.free_joint;
+  if (seed.size() != n) return false;
+  Eigen::Isometry3d g = T * M_inv_;
+  if (f >= 0) {
+    if (!continuous_[f] && (seed[f] < lower_[f] - 1e-12 || seed[f] > upper_[f] + 1e-12))
+      return false;
+    g = twistMotion(twists_[f].w, twists_[f].r, -seed[f]) * g;
+  }
+  const auto diff = [&](int i, double v) {
+    return continuous_[i] ? std::abs(std::remainder(v - seed[i], 2 * M_PI)) : std::abs(v - seed[i]);
+  };
+  const Vec3& S = structure_.S;
+  const Vec3& W = structure_.W;
+  const Vec3 gW = g * W;
+  const Twist &t1 = twists_[c], &t2 = twists_[c + 1], &t3 = twists_[c + 2], &t4 = twists_[c + 3],
+              &t5 = twists_[c + 4], &t6 = twists_[c + 5];
+  Eigen::Matrix<double, Eigen::Dynamic, 1, 0, AnalyticSolutions::kMaxDof, 1> out(n);
+  if (f >= 0) out[f] = continuous_[f] ? wrapAngle(seed[f]) : seed[f];
+  bool ok = false;
+  // Elbow: the root nearest the seed's elbow.
+  double elbow[2];
+  const int ne = subproblem3(t3.w, t3.r, W, S, (gW - S).norm(), elbow);
+  double best_d = INFINITY;
+  for (int a = 0; a < ne; ++a) {
+    const double v = nearestAdmissible(c + 2, elbow[a], seed[c + 2], ok);
+    if (ok && diff(c + 2, v) < best_d) best_d = diff(c + 2, v), out[c + 2] = v;
+  }
+  if (best_d == INFINITY) return false;
+  // Shoulder: the pair nearest the seed's.
+  const Eigen::Isometry3d E3 = twistMotion(t3.w, t3.r, out[c + 2]);
+  double s1[2], s2[2];
+  const int ns = subproblem2(t1.w, t2.w, S, E3 * W, gW, s1, s2);
+  best_d = INFINITY;
+  for (int b = 0; b < ns; ++b) {
+    bool ok1 = false, ok2 = false;
+    const double v1 = nearestAdmissible(c, s1[b], seed[c], ok1);
+    const double v2 = nearestAdmissible(c + 1, s2[b], seed[c + 1], ok2);
+    if (!ok1 || !ok2) continue;
+    if (const double d = std::max(diff(c, v1), diff(c + 1, v2)); d < best_d)
+      best_d = d, out[c] = v1, out[c + 1] = v2;
+  }
+  if (best_d == INFINITY) return false;
+  // Wrist: the triple nearest the seed's.
+  const Eigen::Isometry3d E123 =
+      twistMotion(t1.w, t1.r, out[c]) * twistMotion(t2.w, t2.r, out[c + 1]) * E3;
+  const Eigen::Isometry3d h = E123.inverse() * g;
+  const Vec3 p6 = W + t6.w;
+  Vec3 side = t6.w.cross(Vec3::UnitX());
+  if (side.norm() < 0.5) side = t6.w.cross(Vec3::UnitY());
+  const Vec3 p_off = W + side.normalized();
+  double w4[2], w5[2];
+  const int nw = subproblem2(t4.w, t5.w, W, p6, h * p6, w4, w5);
+  best_d = INFINITY;
+  for (int k = 0; k < nw; ++k) {
+    const Eigen::Isometry3d E45 = twistMotion(t4.w, t4.r, w4[k]) * twistMotion(t5.w, t5.r, w5[k]);
+    const double w6 = subproblem1(t6.w, t6.r, p_off, E45.inverse() * (h * p_off));
+    bool ok4 = false, ok5 = false, ok6 = false;
+    const double v4 = nearestAdmissible(c + 3, w4[k], seed[c + 3], ok4);
+    const double v5 = nearestAdmissible(c + 4, w5[k], seed[c + 4], ok5);
+    const double v6 = nearestAdmissible(c + 5, w6, seed[c + 5], ok6);
+    if (!ok4 || !ok5 || !ok6) continue;
+    if (const double d = std::max({diff(c + 3, v4), diff(c + 4, v5), diff(c + 5, v6)}); d < best_d)
+      best_d = d, out[c + 3] = v4, out[c + 4] = v5, out[c + 5] = v6;
+  }
+  if (best_d == INFINITY) return false;
+  for (int i = 0; i < n; ++i)
+    if (diff(i, out[i]) > options_.near_distance) return false;
+  const Eigen::Isometry3d X = chain_.tipPose(out);
+  if ((X.translation() - T.translation()).norm() > options_.position_tolerance ||
+      Eigen::AngleAxisd(T.linear().transpose() * X.linear()).angle() >
+          options_.orientation_tolerance)
+    return false;
+  q = out;
+  return true;
+}
+
 bool AnalyticIk::solveNear(const Eigen::Isometry3d& T, const Eigen::VectorXd& seed,
                            Eigen::VectorXd& q) const {
   const int n = chain_.dof(), f = structure_.free_joint;
   if (seed.size() != n || !seed.allFinite()) return false;
+  // The seed's own branch first (one FK check); the full enumeration when that branch has left
+  // the limits or the tolerance.
+  if (solveBranchNear(T, seed, q)) return true;
   const auto distance = [&](const AnalyticSolutions::Vector& a, const Eigen::VectorXd& b) {
     double d = 0.0;
     for (int i = 0; i < n; ++i) {

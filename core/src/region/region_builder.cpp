@@ -32,13 +32,33 @@ std::vector<int> trayList(const std::vector<TrayTask>& trays, const RegionOption
   return all;
 }
 
-// Grasps of one object in the Map frame.
-std::vector<Eigen::Isometry3d> mapGrasps(const RegionProblem& p, int tray, int object) {
+// Grasps of one object in the Map frame, and whether the links rigid with the tip are free of
+// collision at each (ConfigurationChecker::isTipCollisionFree). The tip sits at the grasp whatever
+// the base pose (X_MapBase * X_BaseGrasp = X_MapGrasp), so that test is made once per grasp, at a
+// reference base pose, instead of once per cell.
+struct ObjectGrasps {
+  std::vector<Eigen::Isometry3d> X_Map;
+  std::vector<char> tip_free;
+};
+
+ObjectGrasps mapGrasps(const RegionProblem& p, int tray, int object, CheckerScratch& scratch) {
   const TrayTask& t = p.trays[tray];
   const ObjectTask& o = t.objects[object];
   const Eigen::Isometry3d X_MapObject = t.X_MapTray * o.X_TrayObject;
-  std::vector<Eigen::Isometry3d> out;
-  for (const grasp::Grasp& g : o.grasps.grasps) out.push_back(X_MapObject * g.X_ObjectGrasp);
+  ObjectGrasps out;
+  const Eigen::Vector3d c = X_MapObject.translation();
+  const Eigen::Isometry3d X_MapBase = basePose(p, c.x(), c.y(), t.base_yaw);
+  for (const grasp::Grasp& g : o.grasps.grasps) {
+    out.X_Map.push_back(X_MapObject * g.X_ObjectGrasp);
+    GraspContext context;
+    context.target_object = o.global_index;
+    context.opening_width = g.opening_width;
+    out.tip_free.push_back(
+        p.checker->isTipCollisionFree(X_MapBase, X_MapBase.inverse() * out.X_Map.back(), context,
+                                      scratch)
+            ? 1
+            : 0);
+  }
   return out;
 }
 
@@ -64,9 +84,9 @@ struct ContinuationHint {
 
 // Any grasp of the object passes the solver's cheap necessary condition at this base pose.
 bool anyGraspMayHaveCandidates(const RegionProblem& p, const Eigen::Isometry3d& X_BaseMap,
-                               const std::vector<Eigen::Isometry3d>& X_MapGrasps) {
-  for (const Eigen::Isometry3d& X_MapGrasp : X_MapGrasps)
-    if (p.ik->mayHaveCandidates(X_BaseMap * X_MapGrasp)) return true;
+                               const ObjectGrasps& grasps) {
+  for (size_t g = 0; g < grasps.X_Map.size(); ++g)
+    if (p.ik->mayHaveCandidates(X_BaseMap * grasps.X_Map[g])) return true;
   return false;
 }
 
@@ -75,12 +95,13 @@ bool anyGraspMayHaveCandidates(const RegionProblem& p, const Eigen::Isometry3d& 
 bool graspableByContinuation(const RegionProblem& p, const Eigen::Isometry3d& X_MapBase,
                              const Eigen::Isometry3d& X_BaseGrasp, int grasp,
                              const Eigen::VectorXd& seed, const grasp::GraspSet& set,
-                             int global_object, CheckerScratch& scratch, LocalCounts& counts,
+                             const ObjectGrasps& grasps, int global_object,
+                             CheckerScratch& scratch, LocalCounts& counts,
                              GraspWitness& witness) {
   GraspContext context;
   context.target_object = global_object;
   context.opening_width = set.grasps[grasp].opening_width;
-  if (!p.checker->isTipCollisionFree(X_MapBase, X_BaseGrasp, context, scratch)) {
+  if (!grasps.tip_free[grasp]) {
     ++counts.c.tip_collisions;
     return false;
   }
@@ -99,15 +120,16 @@ bool graspableByContinuation(const RegionProblem& p, const Eigen::Isometry3d& X_
 // The arm part of the test (the fixed links are checked by the caller). With a hint, the hint's
 // grasp is first solved near the hint's configuration; on success the hint is updated.
 bool graspableByArm(const RegionProblem& p, const Eigen::Isometry3d& X_MapBase,
-                    const std::vector<Eigen::Isometry3d>& X_MapGrasps, const grasp::GraspSet& set,
+                    const ObjectGrasps& grasps, const grasp::GraspSet& set,
                     int global_object, CheckerScratch& scratch, LocalCounts& counts,
                     GraspWitness* witness, ContinuationHint* hint = nullptr,
                     detail::CandidateCache* cache = nullptr) {
   const Eigen::Isometry3d X_BaseMap = X_MapBase.inverse();
+  const std::vector<Eigen::Isometry3d>& X_MapGrasps = grasps.X_Map;
   if (hint != nullptr && hint->grasp >= 0) {
     GraspWitness found;
     if (graspableByContinuation(p, X_MapBase, X_BaseMap * X_MapGrasps[hint->grasp], hint->grasp,
-                                hint->q, set, global_object, scratch, counts, found)) {
+                                hint->q, set, grasps, global_object, scratch, counts, found)) {
       hint->q = found.q;
       if (witness) *witness = std::move(found);
       return true;
@@ -123,8 +145,8 @@ bool graspableByArm(const RegionProblem& p, const Eigen::Isometry3d& X_MapBase,
     GraspContext context;
     context.target_object = global_object;
     context.opening_width = set.grasps[g].opening_width;
-    // The gripper sits at the grasp whatever the configuration: one test for all candidates.
-    if (!p.checker->isTipCollisionFree(X_MapBase, X_BaseGrasp, context, scratch)) {
+    // The gripper sits at the grasp whatever the configuration and the cell: one test per grasp.
+    if (!grasps.tip_free[g]) {
       ++counts.c.tip_collisions;
       continue;
     }
@@ -169,7 +191,7 @@ bool graspableByArm(const RegionProblem& p, const Eigen::Isometry3d& X_MapBase,
 // region with their witness after the round. Returns the
 // cells added. Uses the same prefilter and fixed-link check as the grid.
 std::uint64_t growRegion(const RegionProblem& p, const BaseGrid& grid, const RegionMask& domain,
-                         double yaw, const std::vector<Eigen::Isometry3d>& X_MapGrasps,
+                         double yaw, const ObjectGrasps& grasps,
                          ObjectRegion& orr, CheckerScratch& scratch, LocalCounts& counts) {
   const grasp::GraspSet& set = p.trays[orr.tray].objects[orr.object].grasps;
   std::vector<int> witness_of(grid.size(), -1);  // index into orr.witnesses
@@ -203,7 +225,7 @@ std::uint64_t growRegion(const RegionProblem& p, const BaseGrid& grid, const Reg
       const Eigen::Isometry3d X_MapBase = basePose(p, centre.x(), centre.y(), yaw);
       const Eigen::Isometry3d X_BaseMap = X_MapBase.inverse();
       if (state[c] == kUnseen)
-        state[c] = anyGraspMayHaveCandidates(p, X_BaseMap, X_MapGrasps) &&
+        state[c] = anyGraspMayHaveCandidates(p, X_BaseMap, grasps) &&
                            p.checker->isBaseCollisionFree(X_MapBase, scratch)
                        ? kOpen
                        : kNever;
@@ -215,8 +237,9 @@ std::uint64_t growRegion(const RegionProblem& p, const BaseGrid& grid, const Reg
         if (witness_of[n] < 0 || !in_frontier[n]) continue;
         const GraspWitness& from = orr.witnesses[witness_of[n]].second;
         GraspWitness w;
-        if (!graspableByContinuation(p, X_MapBase, X_BaseMap * X_MapGrasps[from.grasp], from.grasp,
-                                     from.q, set, orr.global_object, scratch, counts, w))
+        if (!graspableByContinuation(p, X_MapBase, X_BaseMap * grasps.X_Map[from.grasp],
+                                     from.grasp, from.q, set, grasps, orr.global_object, scratch,
+                                     counts, w))
           continue;
         accepted.push_back(c);
         orr.witnesses.push_back({c, std::move(w)});
@@ -354,9 +377,9 @@ bool objectGraspableAt(const RegionProblem& problem, const Eigen::Isometry3d& X_
   const ObjectTask& target = problem.trays[tray].objects[object];
   const int global = target.global_index;
   LocalCounts counts;
-  const std::vector<Eigen::Isometry3d> grasps = mapGrasps(problem, tray, object);
+  const ObjectGrasps grasps = mapGrasps(problem, tray, object, scratch);
   ContinuationHint hint;
-  if (seed != nullptr && seed->grasp >= 0 && seed->grasp < static_cast<int>(grasps.size()) &&
+  if (seed != nullptr && seed->grasp >= 0 && seed->grasp < static_cast<int>(grasps.X_Map.size()) &&
       seed->q.size() > 0) {
     hint.grasp = seed->grasp;
     hint.q = seed->q;
@@ -395,9 +418,10 @@ RegionSet computeRegions(const RegionProblem& problem, const RegionOptions& opti
     int tray;
     double yaw;
     std::vector<int> objects;  // indices into out.objects
-    std::vector<std::vector<Eigen::Isometry3d>> X_MapGrasps;
+    std::vector<ObjectGrasps> X_MapGrasps;
   };
   std::vector<TrayWork> work;
+  const auto main_scratch = problem.checker->makeScratch();
   for (int t : trays) {
     const TrayTask& tray = problem.trays[t];
     TrayRegion tr;
@@ -429,7 +453,7 @@ RegionSet computeRegions(const RegionProblem& problem, const RegionOptions& opti
       orr.object_id = tray.objects[o].id;
       orr.mask = RegionMask(grid.size());
       w.objects.push_back(static_cast<int>(out.objects.size()));
-      w.X_MapGrasps.push_back(mapGrasps(problem, t, o));
+      w.X_MapGrasps.push_back(mapGrasps(problem, t, o, *main_scratch));
       out.objects.push_back(std::move(orr));
     }
     out.trays.push_back(std::move(tr));
@@ -479,8 +503,8 @@ RegionSet computeRegions(const RegionProblem& problem, const RegionOptions& opti
         }
         if (!any) {
           for (size_t k = 0; k < w.objects.size(); ++k) {
-            counts.c.grasp_tests += w.X_MapGrasps[k].size();
-            counts.c.voxel_skips += w.X_MapGrasps[k].size();
+            counts.c.grasp_tests += w.X_MapGrasps[k].X_Map.size();
+            counts.c.voxel_skips += w.X_MapGrasps[k].X_Map.size();
           }
           continue;
         }
@@ -490,8 +514,8 @@ RegionSet computeRegions(const RegionProblem& problem, const RegionOptions& opti
         }
         for (size_t k = 0; k < w.objects.size(); ++k) {
           if (!maybe[k]) {
-            counts.c.grasp_tests += w.X_MapGrasps[k].size();
-            counts.c.voxel_skips += w.X_MapGrasps[k].size();
+            counts.c.grasp_tests += w.X_MapGrasps[k].X_Map.size();
+            counts.c.voxel_skips += w.X_MapGrasps[k].X_Map.size();
             continue;
           }
           ObjectRegion& orr = out.objects[w.objects[k]];

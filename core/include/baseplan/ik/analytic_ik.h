@@ -115,6 +115,11 @@ class AnalyticIk final : public IkSolver {
   bool solveNear(const Eigen::Isometry3d& X_RootTip, const Eigen::VectorXd& seed,
                  Eigen::VectorXd& q) const override;
   bool candidatesDependOnTargetOnly() const override { return true; }
+  /// The solution of the seed's branch at the seed's free-joint value: each subproblem's root
+  /// nearest the seed (elbow, then shoulder, then wrist), every joint within near_distance of the
+  /// seed, verified by FK. False when that branch has no admissible solution there.
+  bool solveBranchNear(const Eigen::Isometry3d& X_RootTip, const Eigen::VectorXd& seed,
+                       Eigen::VectorXd& q) const;
   const char* name() const override { return "analytic"; }
 
   /// Largest horizontal distance of the tip origin from the root's z axis over all configurations
@@ -122,6 +127,10 @@ class AnalyticIk final : public IkSolver {
   double maxHorizontalReach() const { return max_horizontal_reach_; }
 
  private:
+  // Joint i's admissible value raw + 2 k pi nearest `near` (continuous: wrapped); ok false when
+  // none lies within the limits.
+  double nearestAdmissible(int i, double raw, double near, bool& ok) const;
+
   struct Twist {
     Eigen::Vector3d w, r;  // unit axis and a point on it (root frame, q = 0)
   };
