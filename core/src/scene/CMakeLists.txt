@@ -1,5 +1,5 @@
 baseplan_add_module(scene
-  SOURCES scene.cpp scenario_loader.cpp allowed_collisions.cpp robot_geometry.cpp collision_scene.cpp
+  SOURCES scene.cpp scenario_loader.cpp allowed_collisions.cpp robot_geometry.cpp collision_scene.cpp obb_prefilter.cpp
           random_bin_targets.cpp
   PUBLIC baseplan::robot baseplan::grasp baseplan::validity
   PRIVATE yaml-cpp fcl ${OCTOMAP_LIBRARIES})

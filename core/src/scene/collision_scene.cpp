@@ -1,6 +1,5 @@
 #include "baseplan/scene/collision_scene.h"
 
-#include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
 #include <fcl/geometry/octree/octree.h>
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/cylinder.h>
@@ -15,6 +14,7 @@
 
 #include "baseplan/common/error.h"
 #include "baseplan/robot/kinematics.h"
+#include "obb_prefilter.h"
 #include "robot_geometry.h"
 
 namespace baseplan::scene {
@@ -23,22 +23,22 @@ namespace {
 constexpr std::intptr_t kStaticTag = 1;  // user data of scene primitives that are not tray objects
 std::intptr_t objectTag(int global_object) { return global_object + 2; }
 
-struct QueryData {
-  std::intptr_t exclude_tag = -1;
-  bool hit = false;
-};
+// Gap below which the OBB pre-test leaves a pair to FCL (obb_prefilter.h): well above FCL's own
+// tolerances (GJK/MPR on cylinders work to about 1e-6), so the pre-test never separates a pair
+// that FCL would report in contact.
+constexpr double kPrefilterMargin = 1e-5;  // [m]
 
-bool narrowphaseCallback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* cdata) {
-  auto* d = static_cast<QueryData*>(cdata);
-  fcl::CollisionObjectd* scene = o1->getUserData() ? o1 : o2;
-  if (reinterpret_cast<std::intptr_t>(scene->getUserData()) == d->exclude_tag) return false;
-  fcl::CollisionRequestd request;
-  fcl::CollisionResultd result;
-  if (fcl::collide(o1, o2, request, result) > 0) {
-    d->hit = true;
-    return true;  // stop
+// Half extents of a robot shape's OBB about its frame's origin (FCL's shapes are centred there).
+Eigen::Vector3d halfExtents(const robot::CollisionShape& shape) {
+  switch (shape.kind) {
+    case robot::CollisionShape::Kind::kBox:
+      return 0.5 * shape.size;
+    case robot::CollisionShape::Kind::kCylinder:
+      return {shape.size.x(), shape.size.x(), 0.5 * shape.size.z()};
+    case robot::CollisionShape::Kind::kSphere:
+      return Eigen::Vector3d::Constant(shape.size.x());
   }
-  return false;
+  return Eigen::Vector3d::Zero();
 }
 
 struct FingerLink {
@@ -60,6 +60,7 @@ class Scratch final : public validity::CheckerScratch {
   std::vector<Eigen::Vector3d> centre;     // per shape: bounding-sphere centre, root frame
   robot::RobotData data;
   std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects;  // one per robot shape
+  detail::ObbQueryScratch obb;
 };
 
 }  // namespace
@@ -77,7 +78,8 @@ struct CollisionScene::Impl {
   detail::RobotGeometry geometry;
   CollisionOptions options;
   std::vector<std::unique_ptr<fcl::CollisionObjectd>> scene_objects;
-  fcl::DynamicAABBTreeCollisionManagerd manager;
+  // The scene primitives' OBBs, in scene_objects order (obb_prefilter.h).
+  detail::ObbScene obb_scene;
   std::shared_ptr<const octomap::OcTree> octomap;
   std::unique_ptr<fcl::CollisionObjectd> octree_object;
   fcl::AABBd octree_aabb;
@@ -85,6 +87,8 @@ struct CollisionScene::Impl {
   // The robot's shapes grown by options.padding, for the scene test (self collision uses
   // geometry's own shapes).
   std::vector<std::shared_ptr<fcl::CollisionGeometryd>> scene_shapes;
+  std::vector<Eigen::Vector3d> scene_half, self_half;  // per shape: OBB half extents, with/without
+                                                       // the margin
   std::vector<int> base_shapes, arm_shapes;          // indices into geometry.shapes
   std::vector<int> tip_shapes;                       // of arm_shapes: rigid with the tip
   std::vector<char> is_tip_shape;                    // per shape
@@ -108,6 +112,7 @@ struct CollisionScene::Impl {
     obj->setUserData(reinterpret_cast<void*>(tag));
     obj->computeAABB();
     scene_objects.push_back(std::move(obj));
+    obb_scene.add(detail::Obb::at(b.X_MapBox, 0.5 * b.size), tag);
   }
 
   // Self collision of the posed robot in `data`. Cheapest first: a shape pair whose bounding
@@ -136,6 +141,10 @@ struct CollisionScene::Impl {
           const double r = geometry.shapes[sa].geometry->aabb_radius +
                            geometry.shapes[sb].geometry->aabb_radius;
           if ((s.centre[sb] - s.centre[sa]).squaredNorm() > r * r) continue;
+          if (detail::obbSeparated(detail::Obb::at(s.X_shape[sa], self_half[sa]),
+                                   detail::Obb::at(s.X_shape[sb], self_half[sb]),
+                                   kPrefilterMargin))
+            continue;
           fcl::CollisionObjectd& oa = *s.self_objects[sa];
           fcl::CollisionObjectd& ob = *s.self_objects[sb];
           oa.setTransform(s.X_shape[sa]);
@@ -184,12 +193,24 @@ struct CollisionScene::Impl {
                       std::intptr_t exclude_tag) const {
     fcl::CollisionObjectd& obj = *s.objects[shape];
     obj.setTransform(X_MapShape);
-    obj.computeAABB();
-    QueryData d;
-    d.exclude_tag = exclude_tag;
-    manager.collide(&obj, &d, narrowphaseCallback);
-    if (d.hit) return true;
-    if (octree_object && obj.getAABB().overlap(octree_aabb)) {
+    bool aabb = false;
+    // FCL's exact test only for the primitives the OBB pre-test cannot separate (and whose AABBs
+    // overlap, as FCL's broadphase would require).
+    if (obb_scene.mayTouch(detail::Obb::at(X_MapShape, scene_half[shape]), exclude_tag,
+                           kPrefilterMargin, s.obb)) {
+      obj.computeAABB();
+      aabb = true;
+      fcl::CollisionRequestd request;
+      for (int k : s.obb.maybe) {
+        fcl::CollisionObjectd* other = scene_objects[k].get();
+        if (!obj.getAABB().overlap(other->getAABB())) continue;
+        fcl::CollisionResultd result;
+        if (fcl::collide(&obj, other, request, result) > 0) return true;
+      }
+    }
+    if (!octree_object) return false;
+    if (!aabb) obj.computeAABB();
+    if (obj.getAABB().overlap(octree_aabb)) {
       fcl::CollisionRequestd request;
       fcl::CollisionResultd result;
       if (fcl::collide(&obj, octree_object.get(), request, result) > 0) return true;
@@ -234,11 +255,10 @@ CollisionScene::CollisionScene(std::shared_ptr<const robot::RobotModel> model,
     obj->setUserData(reinterpret_cast<void*>(kStaticTag));
     obj->computeAABB();
     I.scene_objects.push_back(std::move(obj));
+    I.obb_scene.add(detail::Obb::at(c.X_MapCylinder, {c.radius, c.radius, 0.5 * c.length}),
+                    kStaticTag);
   }
-  std::vector<fcl::CollisionObjectd*> raw;
-  for (auto& o : I.scene_objects) raw.push_back(o.get());
-  I.manager.registerObjects(raw);
-  I.manager.setup();
+  I.obb_scene.finish();
 
   if (!scenario.octomap.empty()) {
     auto tree = std::make_shared<octomap::OcTree>(0.1);
@@ -272,6 +292,8 @@ CollisionScene::CollisionScene(std::shared_ptr<const robot::RobotModel> model,
         grown.size += Eigen::Vector3d::Constant(p);
         break;
     }
+    I.scene_half.push_back(halfExtents(grown));
+    I.self_half.push_back(halfExtents(shape));
     I.scene_shapes.push_back(p > 0 ? detail::makeGeometry(grown) : I.geometry.shapes[s].geometry);
     if (p > 0) I.scene_shapes.back()->computeLocalAABB();
   }

@@ -2,6 +2,11 @@
 // the base against the scene, the grasp's target exclusion and the finger opening.
 #include <gtest/gtest.h>
 
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/cylinder.h>
+#include <fcl/geometry/shape/sphere.h>
+#include <fcl/narrowphase/collision.h>
+
 #include <random>
 
 #include "baseplan/common/pose.h"
@@ -82,6 +87,91 @@ TEST(CollisionScene, SelfCollisionAgreesWithPairwiseCheckAndCache) {
               expected[i]);
   EXPECT_EQ(scene.selfCacheFills(), 300u);
   EXPECT_EQ(scene.selfCacheHits(), 300u);
+}
+
+// The scene test (OBB pre-test, then FCL on the primitives it cannot separate) against plain FCL
+// on every (robot shape, scene primitive) pair, in a cluttered scene of 25 random boxes and
+// 3 cylinders, with and without a collision margin (the reference grows the robot's shapes the
+// same documented way).
+TEST(CollisionScene, SceneQueriesAgreeWithEveryPairInFcl) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  Scenario s = emptyScenario();
+  for (int k = 0; k < 25; ++k) {
+    BoxShape b;
+    b.id = "b" + std::to_string(k);
+    b.X_MapBox = Eigen::Translation3d(-1.2 + 2.4 * u(rng), -1.2 + 2.4 * u(rng), 1.6 * u(rng)) *
+                 Eigen::AngleAxisd(M_PI * u(rng), Eigen::Vector3d(u(rng), u(rng), 1).normalized());
+    b.size = Eigen::Vector3d(0.02 + 0.2 * u(rng), 0.02 + 0.2 * u(rng), 0.02 + 0.2 * u(rng));
+    s.boxes.push_back(b);
+  }
+  for (int k = 0; k < 3; ++k) {
+    CylinderShape c;
+    c.id = "c" + std::to_string(k);
+    c.X_MapCylinder = Eigen::Translation3d(-1.0 + 2.0 * u(rng), -1.0 + 2.0 * u(rng), 0.8) *
+                      Eigen::AngleAxisd(0.3 * u(rng), Eigen::Vector3d::UnitX());
+    c.radius = 0.03 + 0.05 * u(rng);
+    c.length = 0.5 + u(rng);
+    s.cylinders.push_back(c);
+  }
+  const AllowedCollisions list = committedList();
+  const robot::RobotModel& M = *fetch();
+  for (const double padding : {0.0, 0.01}) {
+    CollisionOptions options;
+    options.padding = padding;
+    CollisionScene scene(fetch(), s, list, options);
+    auto scratch = scene.makeScratch();
+    // Reference geometry: every scene primitive and every robot shape, grown by the padding.
+    std::vector<std::pair<std::shared_ptr<fcl::CollisionGeometryd>, Eigen::Isometry3d>> prims;
+    for (const BoxShape& b : s.boxes)
+      prims.push_back({std::make_shared<fcl::Boxd>(b.size.x(), b.size.y(), b.size.z()), b.X_MapBox});
+    for (const CylinderShape& c : s.cylinders)
+      prims.push_back({std::make_shared<fcl::Cylinderd>(c.radius, c.length), c.X_MapCylinder});
+    struct Shape {
+      int link;
+      std::shared_ptr<fcl::CollisionGeometryd> g;
+      Eigen::Isometry3d X_LinkShape;
+    };
+    std::vector<Shape> shapes;
+    for (int l = 0; l < static_cast<int>(M.links().size()); ++l)
+      for (const robot::CollisionShape& c : M.links()[l].collision) {
+        std::shared_ptr<fcl::CollisionGeometryd> g;
+        if (c.kind == robot::CollisionShape::Kind::kBox)
+          g = std::make_shared<fcl::Boxd>(c.size.x() + 2 * padding, c.size.y() + 2 * padding,
+                                          c.size.z() + 2 * padding);
+        else if (c.kind == robot::CollisionShape::Kind::kCylinder)
+          g = std::make_shared<fcl::Cylinderd>(c.size.x() + padding, c.size.z() + 2 * padding);
+        else
+          g = std::make_shared<fcl::Sphered>(c.size.x() + padding);
+        shapes.push_back({l, g, c.X_LinkShape});
+      }
+    robot::RobotData data(M);
+    const Eigen::VectorXd lo = M.armLower(), hi = M.armUpper();
+    int free = 0, hit = 0;
+    for (int trial = 0; trial < 1500; ++trial) {
+      Eigen::VectorXd q(M.armDof());
+      for (int j = 0; j < q.size(); ++j) q[j] = lo[j] + (hi[j] - lo[j]) * u(rng);
+      if (!selfCollidingPairs(M, q, &list).empty()) continue;  // the scene part only
+      const Eigen::Isometry3d X_MapBase = planarPose(-1.0 + 2.0 * u(rng), -1.0 + 2.0 * u(rng),
+                                                     2 * M_PI * u(rng));
+      robot::forwardKinematics(M, data, q);
+      bool expected = true;
+      for (const Shape& sh : shapes) {
+        const Eigen::Isometry3d X = X_MapBase * data.X_RootLink[sh.link] * sh.X_LinkShape;
+        for (const auto& [g, Xp] : prims) {
+          fcl::CollisionRequestd request;
+          fcl::CollisionResultd result;
+          if (fcl::collide(sh.g.get(), X, g.get(), Xp, request, result) > 0) expected = false;
+        }
+      }
+      const bool got =
+          scene.isCollisionFree(X_MapBase, q, ik::kNoConfigId, validity::GraspContext{}, *scratch);
+      ASSERT_EQ(got, expected) << "padding " << padding << " trial " << trial;
+      (got ? free : hit)++;
+    }
+    EXPECT_GT(free, 20) << padding;  // both outcomes occur
+    EXPECT_GT(hit, 20) << padding;
+  }
 }
 
 TEST(CollisionScene, BaseAgainstATable) {
