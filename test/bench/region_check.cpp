@@ -390,6 +390,166 @@ int compare(const std::string& scenario_path, const std::string& today_json) {
   return 0;
 }
 
+// A fine search for (object, cell): every grasp with a collision-free tip, the analytic IK at
+// free-joint values every `step` over the free joint's range (plus both ends), every branch, the
+// full collision check at X_MapBase. Returns whether a feasible configuration exists (written to
+// q, grasp).
+bool fineSearch(const bp::pipeline::ScenarioRegionContext& ctx, const bp::ik::AnalyticIk& ik,
+                const bp::region::TrayTask& task, int object, const Eigen::Isometry3d& X_MapBase,
+                double step, bp::validity::CheckerScratch& scratch, Eigen::VectorXd& q,
+                int& grasp, Eigen::Isometry3d& X_BaseGrasp) {
+  const bp::robot::ArmChain& chain = ctx.resources().model->armChain();
+  const int f = ik.structure().free_joint;
+  const double lo = f >= 0 ? chain.joints()[f].lower : 0.0, hi = f >= 0 ? chain.joints()[f].upper : 0.0;
+  const auto& o = task.objects[object];
+  bp::ik::AnalyticSolutions sols;
+  for (size_t g = 0; g < o.grasps.grasps.size(); ++g) {
+    const Eigen::Isometry3d X_MapGrasp =
+        task.X_MapTray * o.X_TrayObject * o.grasps.grasps[g].X_ObjectGrasp;
+    const Eigen::Isometry3d X = X_MapBase.inverse() * X_MapGrasp;
+    if (!ik.mayHaveCandidates(X)) continue;
+    bp::validity::GraspContext context{o.global_index, o.grasps.grasps[g].opening_width};
+    const int n = f >= 0 ? static_cast<int>(std::floor((hi - lo) / step)) + 2 : 1;
+    for (int k = 0; k < n; ++k) {
+      const double v = f >= 0 ? std::min(hi, lo + k * step) : 0.0;
+      ik.solveAt(X, v, sols);
+      for (int s = 0; s < sols.count; ++s)
+        if (ctx.checker().isArmCollisionFree(X_MapBase, sols.q[s], bp::ik::kNoConfigId, context,
+                                             scratch)) {
+          q = sols.q[s];
+          grasp = static_cast<int>(g);
+          X_BaseGrasp = X;
+          return true;
+        }
+    }
+  }
+  return false;
+}
+
+// Completeness (see the top of the file).
+int complete(const std::string& scenario_path) {
+  const World world = makeWorld(scenario_path);
+  const int ring = std::stoi(env("BASEPLAN_RING", "2"));
+  const int samples = std::stoi(env("BASEPLAN_SAMPLES", "500"));
+  const double step = std::stod(env("BASEPLAN_FINE_STEP", "0.002"));
+  const bp::pipeline::ScenarioRegionContext an(world.scenario, world.paper,
+                                               ikOptions(bp::pipeline::RegionIk::kAnalytic));
+  const auto& ik = static_cast<const bp::ik::AnalyticIk&>(an.ik());
+  bp::region::RegionOptions options;
+  options.grid_step = 0.02;
+  options.threads = world.threads;
+  const auto t0 = std::chrono::steady_clock::now();
+  const bp::region::RegionSet r = an.compute(options);
+  std::printf("scenario %s: analytic regions %.2f s (free step %.3f rad), fine search every %.4f "
+              "rad, ring %d cells, up to %d cells per tray, padding %.4f, base height %.4f\n",
+              world.scenario.name.c_str(), seconds(t0), ik.options().free_joint_step, step, ring,
+              samples, world.padding, world.base_height);
+  // Work list: (tray slot, cell).
+  std::vector<std::pair<int, int>> cells;
+  std::vector<int> per_tray(r.trays.size(), 0);
+  for (size_t t = 0; t < r.trays.size(); ++t) {
+    const auto& tr = r.trays[t];
+    std::vector<int> ring_cells;
+    for (int c = 0; c < r.grid.size(); ++c) {
+      if (!tr.domain.test(c) || tr.mask.test(c)) continue;
+      bool near = false;
+      for (int dy = -ring; dy <= ring && !near; ++dy)
+        for (int dx = -ring; dx <= ring && !near; ++dx) {
+          const int jx = r.grid.ix(c) + dx, jy = r.grid.iy(c) + dy;
+          if (jx >= 0 && jy >= 0 && jx < r.grid.nx && jy < r.grid.ny &&
+              tr.mask.test(r.grid.index(jx, jy)))
+            near = true;
+        }
+      if (near) ring_cells.push_back(c);
+    }
+    std::mt19937 rng(static_cast<unsigned>(17 + t));
+    std::shuffle(ring_cells.begin(), ring_cells.end(), rng);
+    if (static_cast<int>(ring_cells.size()) > samples) ring_cells.resize(samples);
+    per_tray[t] = static_cast<int>(ring_cells.size());
+    for (int c : ring_cells) cells.emplace_back(static_cast<int>(t), c);
+  }
+  struct Result {
+    int base_collides = 0, tray_miss = 0, object_tested = 0, object_miss = 0, confirmed = 0;
+  };
+  std::vector<Result> results(r.trays.size());
+  std::vector<std::string> examples;
+  std::mutex mutex;
+  std::atomic<size_t> next{0};
+  const auto t1 = std::chrono::steady_clock::now();
+  auto worker = [&]() {
+    auto scratch = an.checker().makeScratch();
+    Independent independent(world);
+    Result local;
+    for (size_t i = next++; i < cells.size(); i = next++) {
+      const auto [t, c] = cells[i];
+      const auto& tr = r.trays[t];
+      const auto& task = an.problem().trays[tr.tray];
+      const Eigen::Vector2d p = r.grid.cellCentre(c);
+      const Eigen::Isometry3d X_MapBase = bp::region::basePose(an.problem(), p.x(), p.y(), tr.yaw);
+      Result res;
+      if (!an.checker().isBaseCollisionFree(X_MapBase, *scratch)) {
+        res.base_collides = 1;
+      } else {
+        bool all = true;
+        for (int o : tr.target_objects) {
+          const bp::region::ObjectRegion& orr = *r.object(tr.tray, o);
+          if (orr.mask.test(c)) continue;
+          ++res.object_tested;
+          Eigen::VectorXd q;
+          int grasp = -1;
+          Eigen::Isometry3d X_BaseGrasp;
+          if (!fineSearch(an, ik, task, o, X_MapBase, step, *scratch, q, grasp, X_BaseGrasp)) {
+            all = false;
+            continue;
+          }
+          ++res.object_miss;
+          const bool ok =
+              independent.check(an.problem(), orr, p, tr.yaw, X_BaseGrasp, q, grasp);
+          res.confirmed += ok;
+          std::lock_guard<std::mutex> lock(mutex);
+          if (examples.size() < 40) {
+            char line[400];
+            std::snprintf(line, sizeof line, "  %s/%s (%.2f, %.2f): feasible at free joint %.4f "
+                          "(grasp %d), independent check %s", tr.tray_id.c_str(),
+                          orr.object_id.c_str(), p.x(), p.y(), q[0], grasp, ok ? "yes" : "NO");
+            examples.push_back(line);
+          }
+        }
+        res.tray_miss = all ? 1 : 0;
+      }
+      std::lock_guard<std::mutex> lock(mutex);
+      Result& R = results[t];
+      R.base_collides += res.base_collides;
+      R.tray_miss += res.tray_miss;
+      R.object_tested += res.object_tested;
+      R.object_miss += res.object_miss;
+      R.confirmed += res.confirmed;
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int k = 1; k < world.threads; ++k) pool.emplace_back(worker);
+  worker();
+  for (auto& th : pool) th.join();
+  std::printf("fine search: %.1f s, load %.2f\n", seconds(t1), load1());
+  std::printf("%-8s %6s %6s %10s | %9s %9s %9s\n", "tray", "cells", "base", "tray_miss",
+              "obj_tests", "obj_miss", "confirmed");
+  Result total;
+  for (size_t t = 0; t < r.trays.size(); ++t) {
+    const Result& R = results[t];
+    std::printf("%-8s %6d %6d %10d | %9d %9d %9d\n", r.trays[t].tray_id.c_str(), per_tray[t],
+                R.base_collides, R.tray_miss, R.object_tested, R.object_miss, R.confirmed);
+    total.base_collides += R.base_collides;
+    total.tray_miss += R.tray_miss;
+    total.object_tested += R.object_tested;
+    total.object_miss += R.object_miss;
+    total.confirmed += R.confirmed;
+  }
+  std::printf("%-8s %6zu %6d %10d | %9d %9d %9d\n", "all", cells.size(), total.base_collides,
+              total.tray_miss, total.object_tested, total.object_miss, total.confirmed);
+  for (const auto& e : examples) std::printf("%s\n", e.c_str());
+  return 0;
+}
+
 // Analytic regions `runs` times (no database needed by the solver; the paper-resolution database's
 // resources are loaded once for the context), median wall time, CPU time and the counts.
 int timing(const std::string& scenario_path, int runs) {
@@ -475,6 +635,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   const std::string mode = argv[1];
+  if (mode == "complete") return complete(argv[2]);
   if (mode == "time") return timing(argv[2], argc > 3 ? std::stoi(argv[3]) : 3);
   if (mode == "compare") return compare(argv[2], argc > 3 ? argv[3] : "");
   std::fprintf(stderr, "unknown mode %s\n", mode.c_str());
