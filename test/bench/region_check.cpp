@@ -53,6 +53,7 @@
 #include "baseplan/region/region_builder.h"
 #include "baseplan/region/region_io.h"
 #include "baseplan/robot/arm_chain.h"
+#include "baseplan/scene/allowed_collisions.h"
 #include "baseplan/scene/collision_scene.h"
 #include "baseplan/scene/scenario_loader.h"
 
@@ -476,6 +477,10 @@ int complete(const std::string& scenario_path) {
   std::mutex mutex;
   std::atomic<size_t> next{0};
   const auto t1 = std::chrono::steady_clock::now();
+  const bp::robot::ArmChain& ctx_chain = world.paper.model->armChain();
+  const bp::scene::AllowedCollisions allowed =
+      bp::scene::AllowedCollisions::load(world.scenario.robot.allowed_collisions, *world.paper.model);
+  const auto o_index = [](const bp::region::ObjectRegion& orr) { return orr.object; };
   auto worker = [&]() {
     auto scratch = an.checker().makeScratch();
     Independent independent(world);
@@ -508,10 +513,45 @@ int complete(const std::string& scenario_path) {
           res.confirmed += ok;
           std::lock_guard<std::mutex> lock(mutex);
           if (examples.size() < 40) {
-            char line[400];
+            const auto& o = task.objects[o_index(orr)];
+            bp::validity::GraspContext context{o.global_index, o.grasps.grasps[grasp].opening_width};
+            const Window win = scanWindow(ik, ctx_chain, an.checker(), *scratch, X_MapBase,
+                                          X_BaseGrasp, context, q, 1e-4, 0.3);
+            Eigen::IOFormat fmt(3, 0, " ", " ", "", "", "[", "]");
+            std::ostringstream qs;
+            qs << q.transpose().format(fmt);
+            // The colliding pairs of the same branch at the coarse samples around the window.
+            std::string pairs;
+            if (std::getenv("BASEPLAN_PAIRS")) {
+              const double st = ik.options().free_joint_step, lo0 = ctx_chain.joints()[0].lower;
+              const double below = lo0 + st * std::floor((q[0] - lo0) / st), above = below + st;
+              for (double v : {below, above}) {
+                // Follow the branch from q to v in small steps.
+                Eigen::VectorXd b = q;
+                bp::ik::AnalyticSolutions ss;
+                bool lost = false;
+                const int n_steps = static_cast<int>(std::ceil(std::abs(v - q[0]) / 1e-4));
+                for (int k = 1; k <= n_steps && !lost; ++k) {
+                  const double vv = q[0] + (v - q[0]) * k / n_steps;
+                  ik.solveAt(X_BaseGrasp, vv, ss);
+                  int best = -1;
+                  double bd = 0.05;
+                  for (int m = 0; m < ss.count; ++m)
+                    if (const double d = jointDistance(ctx_chain, ss.q[m], b); d < bd) bd = d, best = m;
+                  if (best < 0) lost = true; else b = ss.q[best];
+                }
+                pairs += " @" + std::to_string(v).substr(0, 6) + ":";
+                if (lost) { pairs += "branch-lost"; continue; }
+                for (const auto& [a, c] : bp::scene::selfCollidingPairs(*world.paper.model, b, &allowed))
+                  pairs += " " + a + "/" + c;
+              }
+            }
+            char line[900];
             std::snprintf(line, sizeof line, "  %s/%s (%.2f, %.2f): feasible at free joint %.4f "
-                          "(grasp %d), independent check %s", tr.tray_id.c_str(),
-                          orr.object_id.c_str(), p.x(), p.y(), q[0], grasp, ok ? "yes" : "NO");
+                          "(grasp %d), independent check %s; window [%.4f, %.4f] (%s/%s), q %s%s",
+                          tr.tray_id.c_str(), orr.object_id.c_str(), p.x(), p.y(), q[0], grasp,
+                          ok ? "yes" : "NO", win.lo, win.hi, win.lo_reason.c_str(),
+                          win.hi_reason.c_str(), qs.str().c_str(), pairs.c_str());
             examples.push_back(line);
           }
         }
@@ -559,6 +599,8 @@ int timing(const std::string& scenario_path, int runs) {
   bp::region::RegionOptions options;
   options.grid_step = 0.02;
   options.threads = world.threads;
+  if (const char* t = std::getenv("BASEPLAN_TRAYS_LIMIT"))  // only the first N trays
+    for (int k = 0; k < std::stoi(t); ++k) options.trays.push_back(k);
   std::vector<double> wall, cpu;
   bp::region::RegionSet r;
   for (int k = 0; k < runs; ++k) {

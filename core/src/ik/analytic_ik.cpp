@@ -391,6 +391,24 @@ bool AnalyticIk::forEachCandidate(
   return false;
 }
 
+std::vector<double> AnalyticIk::candidateBatches(const Eigen::Isometry3d& X_RootTip) const {
+  if (!mayHaveCandidates(X_RootTip)) return {};
+  return freeJointSamples(X_RootTip);
+}
+
+bool AnalyticIk::forEachCandidateInBatch(
+    const Eigen::Isometry3d& X_RootTip, double q_free,
+    const std::function<bool(const Eigen::VectorXd& q, std::uint32_t id)>& visit) const {
+  AnalyticSolutions solutions;
+  solveAt(X_RootTip, q_free, solutions);
+  Eigen::VectorXd q(chain_.dof());
+  for (int k = 0; k < solutions.count; ++k) {
+    q = solutions.q[k];
+    if (visit(q, kNoConfigId)) return true;
+  }
+  return false;
+}
+
 bool AnalyticIk::mayHaveCandidates(const Eigen::Isometry3d& T) const {
   const Vec3 W_target = T * (M_inv_ * structure_.W);
   double dmin, dmax;

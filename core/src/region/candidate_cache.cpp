@@ -47,30 +47,39 @@ bool CandidateCache::forEachSelfFree(const Eigen::Isometry3d& X_BaseTip,
                                      std::uint64_t* computed_candidates) {
   const Key key = keyOf(X_BaseTip);
   Shard& shard = shards_[KeyHash()(key) % kShards];
-  std::shared_ptr<const Entry> entry;
+  std::shared_ptr<Entry> entry;
   {
     std::lock_guard<std::mutex> lock(shard.mutex);
-    const auto it = shard.map.find(key);
-    if (it != shard.map.end()) entry = it->second;
+    auto& slot = shard.map[key];
+    if (!slot) {
+      slot = std::make_shared<Entry>();
+      slot->X = canonical(X_BaseTip);
+      slot->batches = ik_->candidateBatches(slot->X);
+    }
+    entry = slot;
   }
-  if (!entry) {
-    auto e = std::make_shared<Entry>();
-    ik_->forEachCandidate(canonical(X_BaseTip), [&](const Eigen::VectorXd& q, std::uint32_t id) {
-      if (computed_candidates) ++*computed_candidates;
-      e->dof = static_cast<int>(q.size());
-      if (checker_->isSelfCollisionFree(q, id, scratch)) e->q.insert(e->q.end(), q.data(), q.data() + q.size());
-      return false;
-    });
-    std::lock_guard<std::mutex> lock(shard.mutex);
-    entry = shard.map.emplace(key, std::move(e)).first->second;  // a concurrent twin is identical
-  }
-  if (entry->dof == 0) return false;
-  Eigen::VectorXd q(entry->dof);
-  for (std::size_t k = 0; k + entry->dof <= entry->q.size(); k += entry->dof) {
-    q = Eigen::Map<const Eigen::VectorXd>(entry->q.data() + k, entry->dof);
+  Entry& e = *entry;
+  Eigen::VectorXd q;
+  for (std::size_t k = 0;; ++k) {
+    {
+      std::lock_guard<std::mutex> lock(e.mutex);
+      // Grow the entry until it holds candidate k or every batch is in.
+      while ((e.dof == 0 || (k + 1) * e.dof > e.q.size()) && e.next_batch < e.batches.size()) {
+        ik_->forEachCandidateInBatch(
+            e.X, e.batches[e.next_batch], [&](const Eigen::VectorXd& c, std::uint32_t id) {
+              if (computed_candidates) ++*computed_candidates;
+              e.dof = static_cast<int>(c.size());
+              if (checker_->isSelfCollisionFree(c, id, scratch))
+                e.q.insert(e.q.end(), c.data(), c.data() + c.size());
+              return false;
+            });
+        ++e.next_batch;
+      }
+      if (e.dof == 0 || (k + 1) * e.dof > e.q.size()) return false;
+      q = Eigen::Map<const Eigen::VectorXd>(e.q.data() + k * e.dof, e.dof);
+    }
     if (visit(q)) return true;
   }
-  return false;
 }
 
 std::uint64_t CandidateCache::entries() const {

@@ -12,7 +12,10 @@
 //
 // Key: the rotation's exact bits and the position rounded to kPositionQuantum; the candidates are
 // computed for the pose with the rounded position (so the entry does not depend on which caller
-// came first, nor the result on the threads). Thread-safe (sharded locks).
+// came first, nor the result on the threads). An entry is filled lazily, batch by batch
+// (ik::IkSolver::candidateBatches: one free-joint value at a time), as far as its callers visit:
+// a caller that accepts an early candidate never pays for the later batches. Thread-safe (sharded
+// map locks, one lock per entry while it grows).
 
 #include <Eigen/Geometry>
 #include <array>
@@ -57,12 +60,16 @@ class CandidateCache {
     std::size_t operator()(const Key& k) const;
   };
   struct Entry {
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();  // the canonical pose
+    std::mutex mutex;           // guards the members below while the entry grows
+    std::vector<double> batches;  // ik_->candidateBatches(X)
+    std::size_t next_batch = 0;   // batches[0, next_batch) are in q
     int dof = 0;
-    std::vector<double> q;  // dof values per candidate
+    std::vector<double> q;  // dof values per self-collision-free candidate, in visiting order
   };
   struct Shard {
     std::mutex mutex;
-    std::unordered_map<Key, std::shared_ptr<const Entry>, KeyHash> map;
+    std::unordered_map<Key, std::shared_ptr<Entry>, KeyHash> map;
   };
   static Key keyOf(const Eigen::Isometry3d& X);
 

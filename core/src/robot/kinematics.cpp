@@ -55,6 +55,20 @@ void forwardKinematics(const RobotModel& model, RobotData& data, const Eigen::Ve
   }
 }
 
+void forwardKinematicsArm(const RobotModel& model, RobotData& data, const Eigen::VectorXd& q) {
+  assert(q.size() == model.armDof());
+  const auto& links = model.links();
+  const auto& joints = model.joints();
+  for (int link : model.linkOrder()) {
+    if (model.firstArmJointAbove(link) < 0) continue;  // does not move with the arm
+    const int j = links[link].parent_joint;
+    const Joint& joint = joints[j];
+    data.X_RootJoint[j] = data.X_RootLink[joint.parent_link] * joint.X_ParentJoint *
+                          jointMotion(joint, jointValue(model, j, q));
+    data.X_RootLink[link] = data.X_RootJoint[j];
+  }
+}
+
 Eigen::Isometry3d tipPose(const RobotModel& model, const Eigen::VectorXd& q) {
   assert(q.size() == model.armDof());
   return model.armChain().tipPose(q);

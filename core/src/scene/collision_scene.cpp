@@ -8,6 +8,7 @@
 
 #include <fcl/geometry/shape/sphere.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdint>
@@ -58,6 +59,18 @@ class Scratch final : public validity::CheckerScratch {
   std::vector<std::unique_ptr<fcl::CollisionObjectd>> self_objects;
   std::vector<Eigen::Isometry3d> X_shape;  // per shape, root frame (self collision)
   std::vector<Eigen::Vector3d> centre;     // per shape: bounding-sphere centre, root frame
+  std::vector<std::uint32_t> posed;        // per shape: pose_stamp when X_shape was computed
+  std::uint32_t pose_stamp = 0;
+  std::vector<int> pair_order;             // self pairs, most recently colliding first
+  bool fk_done = false;                    // data holds a full FK: later calls update the arm only
+  void pose(const robot::RobotModel& model, const Eigen::VectorXd& q) {
+    if (fk_done) {
+      robot::forwardKinematicsArm(model, data, q);
+    } else {
+      robot::forwardKinematics(model, data, q);
+      fk_done = true;
+    }
+  }
   robot::RobotData data;
   std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects;  // one per robot shape
   detail::ObbQueryScratch obb;
@@ -116,28 +129,41 @@ struct CollisionScene::Impl {
   }
 
   // Self collision of the posed robot in `data`. Cheapest first: a shape pair whose bounding
-  // spheres (FCL's local AABB centre and radius) are apart cannot collide; only the others go to
-  // FCL's exact test, on the scratch's persistent objects.
+  // spheres (FCL's local AABB centre and radius) are apart cannot collide, nor one that the OBB
+  // pre-test separates; only the others go to FCL's exact test, on the scratch's persistent
+  // objects. Shapes are posed when a pair first needs them, and the pairs are tried most recently
+  // colliding first (move to front, per scratch): a colliding configuration usually stops at the
+  // first pair. The answer does not depend on the order.
   bool selfFree(const robot::RobotData& data, Scratch& s) const {
     if (static_self_collision) return false;
-    if (s.self_objects.empty())
+    const int n = static_cast<int>(geometry.shapes.size());
+    if (s.self_objects.empty()) {
       for (const detail::RobotShape& rs : geometry.shapes)
         s.self_objects.push_back(std::make_unique<fcl::CollisionObjectd>(rs.geometry));
-    // Each shape's pose and bounding-sphere centre once.
-    const int n = static_cast<int>(geometry.shapes.size());
-    if (s.X_shape.size() != static_cast<size_t>(n)) {
       s.X_shape.resize(n);
       s.centre.resize(n);
+      s.posed.assign(n, 0);
+      s.pair_order.resize(self_pairs.size());
+      for (size_t k = 0; k < self_pairs.size(); ++k) s.pair_order[k] = static_cast<int>(k);
     }
-    for (int k = 0; k < n; ++k) {
+    if (++s.pose_stamp == 0) {
+      std::fill(s.posed.begin(), s.posed.end(), 0);
+      s.pose_stamp = 1;
+    }
+    const auto pose = [&](int k) {
+      if (s.posed[k] == s.pose_stamp) return;
       const detail::RobotShape& rs = geometry.shapes[k];
       s.X_shape[k] = data.X_RootLink[rs.link] * rs.X_LinkShape;
       s.centre[k] = s.X_shape[k] * rs.geometry->aabb_center;
-    }
+      s.posed[k] = s.pose_stamp;
+    };
     fcl::CollisionRequestd request;
-    for (const auto& [a, b] : self_pairs)
+    for (size_t i = 0; i < s.pair_order.size(); ++i) {
+      const auto [a, b] = self_pairs[s.pair_order[i]];
       for (int sa : geometry.link_shapes[a])
         for (int sb : geometry.link_shapes[b]) {
+          pose(sa);
+          pose(sb);
           const double r = geometry.shapes[sa].geometry->aabb_radius +
                            geometry.shapes[sb].geometry->aabb_radius;
           if ((s.centre[sb] - s.centre[sa]).squaredNorm() > r * r) continue;
@@ -150,8 +176,13 @@ struct CollisionScene::Impl {
           oa.setTransform(s.X_shape[sa]);
           ob.setTransform(s.X_shape[sb]);
           fcl::CollisionResultd result;
-          if (fcl::collide(&oa, &ob, request, result) > 0) return false;
+          if (fcl::collide(&oa, &ob, request, result) > 0) {
+            std::rotate(s.pair_order.begin(), s.pair_order.begin() + i,
+                        s.pair_order.begin() + i + 1);
+            return false;
+          }
         }
+    }
     return true;
   }
 
@@ -387,7 +418,7 @@ bool CollisionScene::isBaseCollisionFree(const Eigen::Isometry3d& X_MapBase,
 bool CollisionScene::isSelfCollisionFree(const Eigen::VectorXd& q, std::uint32_t config_id,
                                          validity::CheckerScratch& scratch) const {
   auto& s = static_cast<Scratch&>(scratch);
-  robot::forwardKinematics(*impl_->model, s.data, q);
+  s.pose(*impl_->model, q);
   return impl_->selfFreeCached(s.data, config_id, s);
 }
 
@@ -397,7 +428,7 @@ bool CollisionScene::isArmCollisionFree(const Eigen::Isometry3d& X_MapBase,
                                         validity::CheckerScratch& scratch) const {
   const Impl& I = *impl_;
   auto& s = static_cast<Scratch&>(scratch);
-  robot::forwardKinematics(*I.model, s.data, q);
+  s.pose(*I.model, q);
   if (!grasp.self_checked && !I.selfFreeCached(s.data, config_id, s)) return false;
   const std::intptr_t exclude = grasp.target_object >= 0 ? objectTag(grasp.target_object) : -1;
   for (int shape : I.arm_shapes) {

@@ -75,6 +75,27 @@ TEST(Kinematics, TipPoseEqualsFullForwardKinematics) {
   }
 }
 
+// The arm-only update after a full FK at another configuration gives every link's pose of a full
+// FK at the new one (the links off the arm keep theirs, which do not depend on q).
+TEST(Kinematics, ArmOnlyUpdateEqualsFullForwardKinematics) {
+  const auto model = loadFetch(0.2);
+  RobotData full(*model), updated(*model);
+  std::mt19937 rng(5);
+  forwardKinematics(*model, updated, randomConfiguration(*model, rng));
+  int moving = 0;
+  for (int l = 0; l < static_cast<int>(model->links().size()); ++l)
+    moving += model->firstArmJointAbove(l) >= 0;
+  ASSERT_GT(moving, 5);  // the arm's links
+  ASSERT_LT(moving, static_cast<int>(model->links().size()));  // and fixed ones (base, torso, head)
+  for (int i = 0; i < 100; ++i) {
+    const Eigen::VectorXd q = randomConfiguration(*model, rng);
+    forwardKinematics(*model, full, q);
+    forwardKinematicsArm(*model, updated, q);
+    for (size_t l = 0; l < model->links().size(); ++l)
+      ASSERT_TRUE(updated.X_RootLink[l].isApprox(full.X_RootLink[l], 1e-12)) << "link " << l;
+  }
+}
+
 TEST(Kinematics, JacobianMatchesFiniteDifferences) {
   const auto model = loadFetch();
   std::mt19937 rng(11);

@@ -109,6 +109,12 @@ class AnalyticIk final : public IkSolver {
   bool forEachCandidate(
       const Eigen::Isometry3d& X_RootTip,
       const std::function<bool(const Eigen::VectorXd& q, std::uint32_t id)>& visit) const override;
+  /// The batches are the free-joint samples (none when mayHaveCandidates is false); a batch is
+  /// solveAt at that value.
+  std::vector<double> candidateBatches(const Eigen::Isometry3d& X_RootTip) const override;
+  bool forEachCandidateInBatch(
+      const Eigen::Isometry3d& X_RootTip, double q_free,
+      const std::function<bool(const Eigen::VectorXd& q, std::uint32_t id)>& visit) const override;
   /// Necessary condition: some shoulder position of the free joint's range lies within the elbow's
   /// reach of the wrist point (exact bounds of |W - S|; never false for a reachable pose).
   bool mayHaveCandidates(const Eigen::Isometry3d& X_RootTip) const override;

@@ -20,6 +20,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <vector>
 
 namespace baseplan::ik {
 
@@ -54,6 +55,21 @@ class IkSolver {
   /// function of the target pose alone (no database ids): callers may then compute them once per
   /// target and share them (region/candidate_cache.h). Default: false.
   virtual bool candidatesDependOnTargetOnly() const { return false; }
+
+  /// Candidates in batches, for callers that compute them lazily and may stop early (e.g. the
+  /// region builder's shared candidates, region/candidate_cache.h): candidateBatches lists the
+  /// batches in visiting order (for a redundant arm: the free-joint values) and
+  /// forEachCandidateInBatch visits one batch's candidates, as forEachCandidate does (until visit
+  /// returns true). Visiting every batch in order visits exactly forEachCandidate's candidates, in
+  /// its order. Default: one batch (parameter 0) with every candidate.
+  virtual std::vector<double> candidateBatches(const Eigen::Isometry3d& X_RootTip) const {
+    return {0.0};
+  }
+  virtual bool forEachCandidateInBatch(
+      const Eigen::Isometry3d& X_RootTip, double batch,
+      const std::function<bool(const Eigen::VectorXd& q, std::uint32_t id)>& visit) const {
+    return forEachCandidate(X_RootTip, visit);
+  }
 
   virtual const char* name() const = 0;
 };

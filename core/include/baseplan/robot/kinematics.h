@@ -24,6 +24,11 @@ struct RobotData {
 /// Computes the pose of every link for arm values q (links off the root→tip path use held values).
 void forwardKinematics(const RobotModel& model, RobotData& data, const Eigen::VectorXd& q);
 
+/// forwardKinematics for the links that move with the arm only (RobotModel::firstArmJointAbove >=
+/// 0). The other links do not depend on q, so their poses in `data` are kept: `data` must hold a
+/// forwardKinematics result of the same model (at any q). For repeated checks of one robot.
+void forwardKinematicsArm(const RobotModel& model, RobotData& data, const Eigen::VectorXd& q);
+
 /// Pose of the tip link (default gripper_link) in the root frame for arm values q. Cheaper than
 /// full FK: only the root→tip path is evaluated, on model.armChain() (the same chain the IK and
 /// the reachability database use).
