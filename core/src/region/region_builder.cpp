@@ -169,8 +169,9 @@ bool graspableByArm(const RegionProblem& p, const Eigen::Isometry3d& X_MapBase,
     };
     bool found = false;
     if (cache != nullptr) {
-      // Self collision shared by every caller of this base-frame pose (candidate_cache.h).
-      context.self_checked = true;
+      // Self collision shared by every caller of this base-frame pose (candidate_cache.h), when
+      // the checker tests it apart from the scene.
+      context.self_checked = p.checker->separatesSelfCollision();
       const Eigen::Isometry3d X_target = detail::CandidateCache::canonical(X_BaseGrasp);
       found = cache->forEachSelfFree(X_BaseGrasp, scratch, [&](const Eigen::VectorXd& q) {
         return accept(q, ik::kNoConfigId, X_target);

@@ -11,6 +11,7 @@
 #include <cmath>
 
 #include "baseplan/common/pose.h"
+#include "baseplan/ik/analytic_ik.h"
 #include "baseplan/ik/ceres_refine.h"
 #include "baseplan/ik/db_ik_query.h"
 #include "baseplan/reach/reachability_db.h"
@@ -189,6 +190,52 @@ TEST(Regions, GrowingOnlyAddsCellsAndEachHasItsWitness) {
       EXPECT_EQ(b.counts.grown, 0u);
     }
   }
+}
+
+// A checker that implements only the required part of the interface (base and whole-arm tests):
+// the defaults of isSelfCollisionFree, separatesSelfCollision and isTipCollisionFree apply, and
+// its isArmCollisionFree ignores the context's tip_checked / self_checked flags (it checks
+// everything, passing a context without them to the scene).
+class WholeArmChecker final : public ConfigurationChecker {
+ public:
+  explicit WholeArmChecker(std::shared_ptr<const scene::CollisionScene> inner)
+      : inner_(std::move(inner)) {}
+  std::unique_ptr<CheckerScratch> makeScratch() const override { return inner_->makeScratch(); }
+  bool isBaseCollisionFree(const Eigen::Isometry3d& X_MapBase,
+                           CheckerScratch& scratch) const override {
+    return inner_->isBaseCollisionFree(X_MapBase, scratch);
+  }
+  bool isArmCollisionFree(const Eigen::Isometry3d& X_MapBase, const Eigen::VectorXd& q,
+                          std::uint32_t config_id, const GraspContext& grasp,
+                          CheckerScratch& scratch) const override {
+    GraspContext whole;
+    whole.target_object = grasp.target_object;
+    whole.opening_width = grasp.opening_width;
+    return inner_->isArmCollisionFree(X_MapBase, q, config_id, whole, scratch);
+  }
+
+ private:
+  std::shared_ptr<const scene::CollisionScene> inner_;
+};
+
+// With the analytic IK (shared candidates, tip tested once per grasp), a checker with only the
+// required methods gives the same regions as the collision scene that splits its test.
+TEST(Regions, CheckerWithoutSplitTestsGivesTheSameRegions) {
+  const Scenario s = benchScenario();
+  const auto analytic = std::make_shared<ik::AnalyticIk>(shared().model);
+  const auto scene = scene::makeCollisionScene(shared().model, s, 0, 0.0);
+  RegionOptions options = coarseOptions(2);
+  options.reach_radius = analytic->maxHorizontalReach();
+  const RegionSet split = computeRegions(problemOf(s, analytic, scene), options);
+  const auto whole = std::make_shared<WholeArmChecker>(scene);
+  EXPECT_FALSE(whole->separatesSelfCollision());
+  const RegionSet plain = computeRegions(problemOf(s, analytic, whole), options);
+  ASSERT_EQ(split.status, RegionStatus::kOk) << split.message;
+  EXPECT_GT(split.trays[0].mask.count(), 0);
+  ASSERT_EQ(split.objects.size(), plain.objects.size());
+  for (size_t o = 0; o < split.objects.size(); ++o)
+    EXPECT_EQ(split.objects[o].mask, plain.objects[o].mask) << split.objects[o].object_id;
+  EXPECT_EQ(split.trays[0].mask, plain.trays[0].mask);
 }
 
 TEST(Regions, ObjectBeyondReachHasAnEmptyRegionAndIsNamed) {

@@ -65,6 +65,7 @@ class CollisionScene final : public validity::ConfigurationChecker {
   /// Self collision only (cached when config_id is below config_id_count).
   bool isSelfCollisionFree(const Eigen::VectorXd& q, std::uint32_t config_id,
                            validity::CheckerScratch& scratch) const override;
+  bool separatesSelfCollision() const override { return true; }
   /// Number of scene primitives (boxes, cylinders, the octree counts as one).
   int primitiveCount() const;
   /// Self-collision cache statistics: lookups that hit the cache, and entries filled.

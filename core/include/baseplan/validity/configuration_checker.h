@@ -26,7 +26,8 @@ struct GraspContext {
   /// The caller has already found the links rigid with the tip free of collision at q's tip pose
   /// (isTipCollisionFree with the same base pose and context): isArmCollisionFree may skip them.
   bool tip_checked = false;
-  /// The caller has already found q free of self collision (isSelfCollisionFree): skip it.
+  /// The caller has already found q free of self collision (isSelfCollisionFree), and the checker
+  /// separatesSelfCollision(): skip it.
   bool self_checked = false;
 };
 
@@ -52,16 +53,26 @@ class ConfigurationChecker {
 
   /// Whether the robot at arm values q is free of self collision (does not depend on the base pose
   /// or the scene; config_id as in isArmCollisionFree). Part of isArmCollisionFree; callers that
-  /// share it between base poses test it alone and set GraspContext::self_checked.
+  /// share it between base poses test it alone and, when separatesSelfCollision() is true, set
+  /// GraspContext::self_checked. Default: true (no separate test; a necessary condition of
+  /// isArmCollisionFree, which then keeps the whole check).
   virtual bool isSelfCollisionFree(const Eigen::VectorXd& q, std::uint32_t config_id,
-                                   CheckerScratch& scratch) const = 0;
+                                   CheckerScratch& scratch) const {
+    return true;
+  }
+
+  /// True when isSelfCollisionFree is the self-collision part of isArmCollisionFree, so that
+  /// isArmCollisionFree may skip it for a context with self_checked set. Default: false — callers
+  /// then never set self_checked, and a checker that does not override both need not look at it.
+  virtual bool separatesSelfCollision() const { return false; }
 
   /// Whether the links rigidly attached to the tip (those below the last arm joint: for Fetch the
   /// wrist roll link, the gripper and its fingers opened per `grasp`) are free of collision with
   /// the scene (minus the grasp's target object) when the tip is at X_BaseTip (base frame). Their
   /// pose does not depend on which configuration reaches X_BaseTip, so one test serves every IK
   /// solution of a grasp: a necessary condition of isArmCollisionFree for any q whose tip is at
-  /// X_BaseTip. Default: true (no such pre-test).
+  /// X_BaseTip. Default: true (no such pre-test); a checker that keeps the default must check those
+  /// links in isArmCollisionFree whatever GraspContext::tip_checked says.
   virtual bool isTipCollisionFree(const Eigen::Isometry3d& X_MapBase,
                                   const Eigen::Isometry3d& X_BaseTip, const GraspContext& grasp,
                                   CheckerScratch& scratch) const {
