@@ -17,11 +17,11 @@
 //
 //   bench_region_check complete SCENARIO
 //     Completeness: cells just outside each tray's region (in its sampling domain, within
-//     BASEPLAN_RING cells of the region, default 2), up to BASEPLAN_SAMPLES per tray (default 500,
+//     BASEPLAN_RING cells of the region, default 4), up to BASEPLAN_SAMPLES per tray (default 500,
 //     every ring cell when fewer), each searched for the objects whose mask lacks the cell: every
-//     grasp, the analytic IK at free-joint values every BASEPLAN_FINE_STEP rad (default 0.002) over
-//     the free joint's range plus every limit-window edge found by bisection, every branch, the
-//     full collision check. A cell where every target object is then graspable is a tray-level
+//     grasp, the analytic IK at free-joint values lo + (k + 1/2) BASEPLAN_FINE_STEP (default
+//     0.0013 rad, a grid offset from the solver's) and both ends of the free joint's range, every
+//     branch, the full collision check. A cell where every target object is then graspable is a tray-level
 //     miss; an (object, cell) found feasible is an object-level miss. Each miss is confirmed by the
 //     independent check (Ceres + FK + a fresh FCL scene).
 //
@@ -37,7 +37,9 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
+#include <unistd.h>
 #include <map>
 #include <mutex>
 #include <random>
@@ -49,6 +51,7 @@
 #include "baseplan/ik/analytic_ik.h"
 #include "baseplan/ik/ceres_refine.h"
 #include "baseplan/pipeline/planning_resources.h"
+#include "baseplan/pipeline/region_cache.h"
 #include "baseplan/pipeline/scenario_regions.h"
 #include "baseplan/region/region_builder.h"
 #include "baseplan/region/region_io.h"
@@ -410,9 +413,10 @@ bool fineSearch(const bp::pipeline::ScenarioRegionContext& ctx, const bp::ik::An
     const Eigen::Isometry3d X = X_MapBase.inverse() * X_MapGrasp;
     if (!ik.mayHaveCandidates(X)) continue;
     bp::validity::GraspContext context{o.global_index, o.grasps.grasps[g].opening_width};
+    // Values lo + (k + 1/2) step and both ends: a grid offset from the solver's own samples.
     const int n = f >= 0 ? static_cast<int>(std::floor((hi - lo) / step)) + 2 : 1;
-    for (int k = 0; k < n; ++k) {
-      const double v = f >= 0 ? std::min(hi, lo + k * step) : 0.0;
+    for (int k = 0; k <= n; ++k) {
+      const double v = f < 0 ? 0.0 : k == n ? lo : std::min(hi, lo + (k + 0.5) * step);
       ik.solveAt(X, v, sols);
       for (int s = 0; s < sols.count; ++s)
         if (ctx.checker().isArmCollisionFree(X_MapBase, sols.q[s], bp::ik::kNoConfigId, context,
@@ -430,9 +434,9 @@ bool fineSearch(const bp::pipeline::ScenarioRegionContext& ctx, const bp::ik::An
 // Completeness (see the top of the file).
 int complete(const std::string& scenario_path) {
   const World world = makeWorld(scenario_path);
-  const int ring = std::stoi(env("BASEPLAN_RING", "2"));
+  const int ring = std::stoi(env("BASEPLAN_RING", "4"));
   const int samples = std::stoi(env("BASEPLAN_SAMPLES", "500"));
-  const double step = std::stod(env("BASEPLAN_FINE_STEP", "0.002"));
+  const double step = std::stod(env("BASEPLAN_FINE_STEP", "0.0013"));
   const bp::pipeline::ScenarioRegionContext an(world.scenario, world.paper,
                                                ikOptions(bp::pipeline::RegionIk::kAnalytic));
   const auto& ik = static_cast<const bp::ik::AnalyticIk&>(an.ik());
@@ -590,6 +594,68 @@ int complete(const std::string& scenario_path) {
   return 0;
 }
 
+// Region cache on the scenario: a cold run filling a fresh cache, a warm run, then each tray in turn
+// moved by 5 cm along Map y (BASEPLAN_MOVE_DY) from the warm cache: how many trays are recomputed
+// and why, with the time, and whether the masks equal a cold run of the moved scenario.
+int cacheCheck(const std::string& scenario_path) {
+  const World world = makeWorld(scenario_path);
+  const double dy = std::stod(env("BASEPLAN_MOVE_DY", "0.05"));
+  bp::region::RegionOptions options;
+  options.grid_step = 0.02;
+  options.threads = world.threads;
+  const auto ik = ikOptions(bp::pipeline::RegionIk::kAnalytic);
+  const std::string dir = "/tmp/baseplan_region_check_cache_" + std::to_string(getpid());
+  std::filesystem::remove_all(dir);
+  bp::pipeline::RegionCacheOptions cache;
+  cache.dir = dir;
+  const bp::pipeline::ScenarioRegionContext ctx(world.scenario, world.paper, ik);
+  const auto digest = [](const bp::region::RegionSet& r) {
+    std::uint64_t h = 1469598103934665603ull;
+    for (const auto& o : r.objects)
+      for (int c = 0; c < r.grid.size(); ++c)
+        if (o.mask.cells[c]) {
+          const Eigen::Vector2d p = r.grid.cellCentre(c);
+          for (long v : {static_cast<long>(o.tray), static_cast<long>(o.object),
+                         std::lround(p.x() / r.grid.step), std::lround(p.y() / r.grid.step)})
+            h = (h ^ static_cast<std::uint64_t>(v)) * 1099511628211ull;
+        }
+    return h;
+  };
+  bp::pipeline::RegionCacheReport rep;
+  auto t0 = std::chrono::steady_clock::now();
+  const bp::region::RegionSet cold = bp::pipeline::computeRegionsCached(ctx, options, cache, &rep);
+  std::printf("cold (filling %s): %.2f s, %d computed; load %.2f\n", dir.c_str(), seconds(t0),
+              rep.trays_computed, load1());
+  t0 = std::chrono::steady_clock::now();
+  const bp::region::RegionSet warm = bp::pipeline::computeRegionsCached(ctx, options, cache, &rep);
+  std::printf("warm: %.3f s, %d from the cache, %d computed, masks %s the cold run's\n",
+              seconds(t0), rep.trays_from_cache, rep.trays_computed,
+              digest(warm) == digest(cold) ? "equal" : "DIFFER from");
+  for (size_t t = 0; t < world.scenario.trays.size(); ++t) {
+    bp::scene::Scenario moved = world.scenario;
+    moved.trays[t].X_MapTray.translation().y() += dy;
+    const bp::pipeline::ScenarioRegionContext mctx(moved, world.paper, ik);
+    // Each move starts from the unmoved scenario's entries: a copy of the warm cache.
+    const std::string copy = dir + "_move";
+    std::filesystem::remove_all(copy);
+    std::filesystem::copy(dir, copy, std::filesystem::copy_options::recursive);
+    bp::pipeline::RegionCacheOptions c2;
+    c2.dir = copy;
+    t0 = std::chrono::steady_clock::now();
+    const bp::region::RegionSet r = bp::pipeline::computeRegionsCached(mctx, options, c2, &rep);
+    const double sec = seconds(t0);
+    const bp::region::RegionSet reference = mctx.compute(options);
+    std::printf("move %s by %.3f m: %.2f s, %d recomputed, %d from the cache, masks %s a cold "
+                "run's\n",
+                world.scenario.trays[t].id.c_str(), dy, sec, rep.trays_computed,
+                rep.trays_from_cache, digest(r) == digest(reference) ? "equal" : "DIFFER from");
+    for (const std::string& why : rep.recomputed) std::printf("    %s\n", why.c_str());
+    std::filesystem::remove_all(copy);
+  }
+  std::filesystem::remove_all(dir);
+  return 0;
+}
+
 // Analytic regions `runs` times (no database needed by the solver; the paper-resolution database's
 // resources are loaded once for the context), median wall time, CPU time and the counts.
 int timing(const std::string& scenario_path, int runs) {
@@ -678,6 +744,7 @@ int main(int argc, char** argv) {
   }
   const std::string mode = argv[1];
   if (mode == "complete") return complete(argv[2]);
+  if (mode == "cache") return cacheCheck(argv[2]);
   if (mode == "time") return timing(argv[2], argc > 3 ? std::stoi(argv[3]) : 3);
   if (mode == "compare") return compare(argv[2], argc > 3 ? argv[3] : "");
   std::fprintf(stderr, "unknown mode %s\n", mode.c_str());

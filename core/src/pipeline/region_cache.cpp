@@ -7,11 +7,13 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <sstream>
 
 #include "baseplan/common/atomic_file.h"
 #include "baseplan/common/error.h"
+#include "baseplan/scene/collision_primitives.h"
 
 namespace baseplan::pipeline {
 namespace fs = std::filesystem;
@@ -65,47 +67,129 @@ std::string fileText(const std::string& path) {
   return s.str();
 }
 
-// A scene primitive for the key: kind, pose, size; `own` the index of the tray's own object
-// (-1: other geometry), so that renumbering other trays' objects changes nothing.
-struct Primitive {
-  int kind;  // 0 box, 1 cylinder
-  Eigen::Isometry3d X;
-  Eigen::Vector3d size;
-  int own_tray = -1, own_object = -1;
-};
-
-std::vector<Primitive> scenePrimitives(const scene::Scenario& s) {
-  std::vector<Primitive> out;
-  for (int t = 0; t < static_cast<int>(s.trays.size()); ++t) {
-    const scene::Tray& tray = s.trays[t];
-    for (const scene::BoxShape& b : tray.partsInTrayFrame())
-      out.push_back({0, tray.X_MapTray * b.X_MapBox, b.size});
-    for (int o = 0; o < static_cast<int>(tray.objects.size()); ++o)
-      if (tray.objects[o].solid)
-        out.push_back({0, tray.X_MapTray * tray.objects[o].X_TrayObject, tray.objects[o].size, t, o});
-  }
-  for (const scene::Table& t : s.tables)
-    for (const scene::BoxShape& b : t.parts()) out.push_back({0, b.X_MapBox, b.size});
-  for (const scene::Shelf& sh : s.shelves)
-    for (const scene::BoxShape& b : sh.parts()) out.push_back({0, b.X_MapBox, b.size});
-  for (const scene::BoxShape& b : s.boxes) out.push_back({0, b.X_MapBox, b.size});
-  for (const scene::CylinderShape& c : s.cylinders)
-    out.push_back({1, c.X_MapCylinder, Eigen::Vector3d(c.radius, c.radius, c.length)});
-  return out;
+// A primitive's descriptor for tray `tray`: kind, pose, size, and its object index when it is one
+// of the tray's own objects (a grasp's target is left out of the checks), -1 otherwise — so that
+// renumbering other trays' objects changes nothing.
+using Descriptor = std::pair<std::uint64_t, std::uint64_t>;
+Descriptor descriptorOf(const scene::CollisionPrimitive& p, int tray) {
+  Hasher h;
+  h.add(p.kind == scene::CollisionPrimitive::Kind::kBox ? 0 : 1);
+  h.add(p.X_MapPrimitive);
+  h.add(p.size);
+  h.add(p.tray == tray ? p.object : -1);
+  return {h.a, h.b};
 }
 
-// Half extents of a primitive's Map-axis-aligned bounding box in x and y.
-Eigen::Vector2d halfExtentXY(const Primitive& p) {
-  const Eigen::Matrix3d R = p.X.linear();
-  Eigen::Vector3d h;
-  if (p.kind == 0) {
-    h = R.cwiseAbs() * (0.5 * p.size);
-  } else {
-    const Eigen::Vector3d a = R.col(2);
-    const double r = p.size.x(), half = 0.5 * p.size.z();
-    for (int i = 0; i < 3; ++i) h[i] = std::abs(a[i]) * half + r * std::sqrt(std::max(0.0, 1 - a[i] * a[i]));
+// What an entry's masks depended on (region_cache.h): the examined volume, the descriptors (and
+// ids, for the log) of the primitives meeting it and of those hit.
+struct Dependencies {
+  validity::QueryRecord volume;
+  std::vector<std::pair<Descriptor, std::string>> met, hit;  // sorted by descriptor
+};
+
+Dependencies dependenciesOf(const validity::QueryRecord& record,
+                            const std::vector<scene::CollisionPrimitive>& prims, int tray) {
+  Dependencies d;
+  d.volume = record;
+  std::vector<char> is_hit(prims.size(), 0);
+  for (int k : record.hits())
+    if (k >= 0 && k < static_cast<int>(prims.size())) is_hit[k] = 1;  // else: the OctoMap (keyed)
+  for (size_t k = 0; k < prims.size(); ++k) {
+    Eigen::Vector3d lo, hi;
+    prims[k].bounds(lo, hi);
+    const Descriptor desc = descriptorOf(prims[k], tray);
+    if (record.meets(lo, hi)) d.met.push_back({desc, prims[k].id});
+    if (is_hit[k]) d.hit.push_back({desc, prims[k].id});
   }
-  return h.head<2>();
+  std::sort(d.met.begin(), d.met.end());
+  std::sort(d.hit.begin(), d.hit.end());
+  return d;
+}
+
+// Empty when `stored` still holds for the scene's primitives; otherwise the ids of the primitives
+// that changed (left or entered the examined volume, or hit and no longer there).
+std::vector<std::string> changedDependencies(const Dependencies& stored,
+                                             const std::vector<scene::CollisionPrimitive>& prims,
+                                             int tray) {
+  std::vector<std::pair<Descriptor, std::string>> met_now;
+  std::vector<Descriptor> all;
+  for (const scene::CollisionPrimitive& p : prims) {
+    Eigen::Vector3d lo, hi;
+    p.bounds(lo, hi);
+    const Descriptor desc = descriptorOf(p, tray);
+    all.push_back(desc);
+    if (stored.volume.meets(lo, hi)) met_now.push_back({desc, p.id});
+  }
+  std::sort(met_now.begin(), met_now.end());
+  std::sort(all.begin(), all.end());
+  std::vector<std::string> changed;
+  std::vector<std::pair<Descriptor, std::string>> diff;
+  std::set_symmetric_difference(stored.met.begin(), stored.met.end(), met_now.begin(),
+                                met_now.end(), std::back_inserter(diff),
+                                [](const auto& x, const auto& y) { return x.first < y.first; });
+  for (const auto& [desc, id] : diff) changed.push_back(id);
+  for (const auto& [desc, id] : stored.hit)
+    if (!std::binary_search(all.begin(), all.end(), desc)) changed.push_back(id);
+  std::sort(changed.begin(), changed.end());
+  changed.erase(std::unique(changed.begin(), changed.end()), changed.end());
+  return changed;
+}
+
+template <typename T>
+void put(std::ostream& out, const T& v) {
+  out.write(reinterpret_cast<const char*>(&v), sizeof v);
+}
+template <typename T>
+bool get(std::istream& in, T& v) {
+  return static_cast<bool>(in.read(reinterpret_cast<char*>(&v), sizeof v));
+}
+
+void writeDependencies(std::ostream& out, const Dependencies& d) {
+  put(out, d.volume.bin());
+  const std::vector<validity::QueryRecord::Column> columns = d.volume.columns();
+  put(out, static_cast<std::uint32_t>(columns.size()));
+  for (const auto& c : columns) {
+    put(out, static_cast<std::int32_t>(c.ix));
+    put(out, static_cast<std::int32_t>(c.iy));
+    put(out, c.zlo);
+    put(out, c.zhi);
+  }
+  for (const auto* list : {&d.met, &d.hit}) {
+    put(out, static_cast<std::uint32_t>(list->size()));
+    for (const auto& [desc, id] : *list) {
+      put(out, desc.first);
+      put(out, desc.second);
+      put(out, static_cast<std::uint32_t>(id.size()));
+      out.write(id.data(), static_cast<std::streamsize>(id.size()));
+    }
+  }
+}
+
+bool readDependencies(std::istream& in, Dependencies& d) {
+  double bin = 0;
+  std::uint32_t n = 0;
+  if (!get(in, bin) || !(bin > 0) || !get(in, n) || n > (1u << 26)) return false;
+  std::vector<validity::QueryRecord::Column> columns(n);
+  for (auto& c : columns) {
+    std::int32_t ix, iy;
+    if (!get(in, ix) || !get(in, iy) || !get(in, c.zlo) || !get(in, c.zhi)) return false;
+    c.ix = ix;
+    c.iy = iy;
+  }
+  d.volume = validity::QueryRecord::fromColumns(bin, columns, {});
+  for (auto* list : {&d.met, &d.hit}) {
+    if (!get(in, n) || n > (1u << 24)) return false;
+    list->resize(n);
+    for (auto& [desc, id] : *list) {
+      std::uint32_t len = 0;
+      if (!get(in, desc.first) || !get(in, desc.second) || !get(in, len) || len > 4096)
+        return false;
+      id.resize(len);
+      if (!in.read(id.data(), len)) return false;
+    }
+    if (!std::is_sorted(list->begin(), list->end())) return false;
+  }
+  return true;
 }
 
 double resolvedReach(const ScenarioRegionContext& c, const region::RegionOptions& o) {
@@ -147,7 +231,7 @@ bool readMask(std::istream& in, const grid::BaseGrid& g, grid::RegionMask& m) {
   return true;
 }
 
-constexpr char kMagic[8] = {'B', 'P', 'R', 'E', 'G', '1', '\n', '\0'};
+constexpr char kMagic[8] = {'B', 'P', 'R', 'E', 'G', '2', '\n', '\0'};
 
 }  // namespace
 
@@ -168,7 +252,7 @@ std::string trayRegionKey(const ScenarioRegionContext& context, region::RegionOp
     throw InputError::field("trayRegionKey", "tray", "an index into the scenario's trays",
                             std::to_string(tray));
   Hasher h;
-  h.add(std::string("baseplan region cache 1"));
+  h.add(std::string("baseplan region cache 2"));
   // Robot.
   h.add(context.resources().model->hash());
   h.add(fileText(s.robot.allowed_collisions));
@@ -204,7 +288,6 @@ std::string trayRegionKey(const ScenarioRegionContext& context, region::RegionOp
   h.add(t.base_yaw);
   for (int o : t.target_objects) h.add(o);
   h.add(-1);
-  std::vector<Eigen::Vector2d> grasp_points;
   for (const region::ObjectTask& o : t.objects) {
     h.add(o.id);
     h.add(o.X_TrayObject);
@@ -212,28 +295,11 @@ std::string trayRegionKey(const ScenarioRegionContext& context, region::RegionOp
     for (const grasp::Grasp& g : o.grasps.grasps) {
       h.add(g.X_ObjectGrasp);
       h.add(g.opening_width);
-      grasp_points.push_back((t.X_MapTray * o.X_TrayObject * g.X_ObjectGrasp).translation().head<2>());
     }
   }
-  if (grasp_points.empty()) grasp_points.push_back(t.X_MapTray.translation().head<2>());
-  // Scene geometry within reach.
-  const double influence = 2 * reach + kRobotMargin;
-  for (const Primitive& q : scenePrimitives(s)) {
-    const Eigen::Vector2d c = q.X.translation().head<2>(), e = halfExtentXY(q);
-    bool near = false;
-    for (const Eigen::Vector2d& g : grasp_points) {
-      const Eigen::Vector2d d = ((g - c).cwiseAbs() - e).cwiseMax(0.0);
-      if (d.norm() <= influence) {
-        near = true;
-        break;
-      }
-    }
-    if (!near) continue;
-    h.add(q.kind);
-    h.add(q.X);
-    h.add(q.size);
-    h.add(q.own_tray == tray ? q.own_object : -1);
-  }
+  // Whether the tray's objects are solid (they are primitives of the scene and the targets of
+  // its grasps; the geometry around the tray is checked per entry, see region_cache.h).
+  for (const scene::TrayObject& o : s.trays[tray].objects) h.add(o.solid ? 1 : 0);
   h.add(fileText(s.octomap));
   return h.hex();
 }
@@ -250,7 +316,7 @@ region::RegionSet computeRegionsCached(const ScenarioRegionContext& context,
   std::vector<int> trays = options.trays;
   if (trays.empty())
     for (int t = 0; t < static_cast<int>(context.problem().trays.size()); ++t) trays.push_back(t);
-  if (!cache.enabled || options.keep_witnesses) {
+  if (!cache.enabled || options.keep_witnesses || !context.problem().checker->canRecord()) {
     region::RegionSet r = context.compute(options);
     rep.trays_computed = static_cast<int>(trays.size());
     rep.seconds = r.seconds;
@@ -259,49 +325,68 @@ region::RegionSet computeRegionsCached(const ScenarioRegionContext& context,
   rep.dir = cache.dir.empty() ? defaultCacheDir() : cache.dir;
   const fs::path folder = fs::path(rep.dir) / "regions";
   const grid::BaseGrid grid = region::makeBaseGrid(context.problem().trays, options);
+  const std::vector<scene::CollisionPrimitive> prims =
+      scene::collisionPrimitives(context.scenario());
 
   region::RegionSet out;
   out.grid = grid;
   std::vector<int> missing;
-  std::vector<std::string> keys;
+  std::vector<std::string> keys, why;
   std::map<int, std::pair<region::TrayRegion, std::vector<region::ObjectRegion>>> loaded;
   for (int t : trays) {
     const std::string key = trayRegionKey(context, options, t);
     keys.push_back(key);
+    const region::TrayTask& task = context.problem().trays[t];
     std::ifstream in(folder / (key + ".bpreg"), std::ios::binary);
-    bool ok = false;
-    if (in) {
-      char magic[8];
-      const region::TrayTask& task = context.problem().trays[t];
-      region::TrayRegion tr;
-      tr.tray = t;
-      tr.tray_id = task.id;
-      tr.yaw = task.base_yaw;
-      tr.target_objects = task.target_objects;
-      std::vector<region::ObjectRegion> objects;
-      std::uint32_t n = 0;
-      ok = in.read(magic, 8) && std::memcmp(magic, kMagic, 8) == 0 &&
-           readMask(in, grid, tr.domain) && readMask(in, grid, tr.mask) &&
-           in.read(reinterpret_cast<char*>(&n), sizeof n) && n == task.objects.size();
-      for (std::uint32_t o = 0; ok && o < n; ++o) {
-        region::ObjectRegion orr;
-        orr.tray = t;
-        orr.object = static_cast<int>(o);
-        orr.global_object = task.objects[o].global_index;
-        orr.grasp_count = static_cast<int>(task.objects[o].grasps.grasps.size());
-        orr.tray_id = task.id;
-        orr.object_id = task.objects[o].id;
-        ok = readMask(in, grid, orr.mask);
-        objects.push_back(std::move(orr));
-      }
-      if (ok) loaded[t] = {std::move(tr), std::move(objects)};
+    if (!in) {
+      missing.push_back(t);
+      why.push_back(task.id + ": no entry");
+      continue;
     }
-    if (!ok) missing.push_back(t);
+    char magic[8];
+    region::TrayRegion tr;
+    tr.tray = t;
+    tr.tray_id = task.id;
+    tr.yaw = task.base_yaw;
+    tr.target_objects = task.target_objects;
+    std::vector<region::ObjectRegion> objects;
+    std::uint32_t n = 0;
+    Dependencies deps;
+    bool ok = in.read(magic, 8) && std::memcmp(magic, kMagic, 8) == 0 &&
+              readDependencies(in, deps) && readMask(in, grid, tr.domain) &&
+              readMask(in, grid, tr.mask) && get(in, n) && n == task.objects.size();
+    for (std::uint32_t o = 0; ok && o < n; ++o) {
+      region::ObjectRegion orr;
+      orr.tray = t;
+      orr.object = static_cast<int>(o);
+      orr.global_object = task.objects[o].global_index;
+      orr.grasp_count = static_cast<int>(task.objects[o].grasps.grasps.size());
+      orr.tray_id = task.id;
+      orr.object_id = task.objects[o].id;
+      ok = readMask(in, grid, orr.mask);
+      objects.push_back(std::move(orr));
+    }
+    if (!ok) {
+      missing.push_back(t);
+      why.push_back(task.id + ": unreadable entry");
+      continue;
+    }
+    const std::vector<std::string> changed = changedDependencies(deps, prims, t);
+    if (!changed.empty()) {
+      std::string list;
+      for (const std::string& id : changed) list += (list.empty() ? "" : ", ") + id;
+      missing.push_back(t);
+      why.push_back(task.id + ": the scene changed within what its regions depended on (" + list +
+                    ")");
+      continue;
+    }
+    loaded[t] = {std::move(tr), std::move(objects)};
   }
   region::RegionSet computed;
   if (!missing.empty()) {
     region::RegionOptions o = options;
     o.trays = missing;
+    o.record_queries = true;
     computed = context.compute(o);
     out.counts = computed.counts;
     out.threads = computed.threads;
@@ -313,8 +398,12 @@ region::RegionSet computeRegionsCached(const ScenarioRegionContext& context,
     for (size_t i = 0; i < computed.trays.size(); ++i) {
       const region::TrayRegion& tr = computed.trays[i];
       const auto k = std::find(trays.begin(), trays.end(), tr.tray) - trays.begin();
+      const Dependencies deps = dependenciesOf(
+          i < computed.records.size() ? computed.records[i] : validity::QueryRecord(), prims,
+          tr.tray);
       writeFileAtomic((folder / (keys[k] + ".bpreg")).string(), [&](std::ostream& f) {
         f.write(kMagic, 8);
+        writeDependencies(f, deps);
         writeMask(f, computed.grid, tr.domain);
         writeMask(f, computed.grid, tr.mask);
         std::vector<const region::ObjectRegion*> objects;
@@ -327,7 +416,9 @@ region::RegionSet computeRegionsCached(const ScenarioRegionContext& context,
         for (const region::ObjectRegion* orr : objects) writeMask(f, computed.grid, orr->mask);
       });
     }
+    computed.records.clear();
   }
+  rep.recomputed = why;
   // Assemble in the requested order, re-gridding the computed trays onto the full grid.
   const auto regrid = [&](const grid::RegionMask& m) {
     grid::RegionMask r(grid.size());

@@ -423,7 +423,10 @@ RegionSet computeRegions(const RegionProblem& problem, const RegionOptions& opti
   };
   std::vector<TrayWork> work;
   const auto main_scratch = problem.checker->makeScratch();
+  const bool recording = options.record_queries && problem.checker->canRecord();
+  std::vector<validity::QueryRecord> records(recording ? trays.size() : 0);
   for (int t : trays) {
+    if (recording) problem.checker->setRecord(*main_scratch, &records[work.size()]);
     const TrayTask& tray = problem.trays[t];
     TrayRegion tr;
     tr.tray = t;
@@ -460,6 +463,24 @@ RegionSet computeRegions(const RegionProblem& problem, const RegionOptions& opti
     out.trays.push_back(std::move(tr));
     work.push_back(std::move(w));
   }
+  problem.checker->setRecord(*main_scratch, nullptr);
+  // Per thread: one record per tray slot, merged into `records` at the end.
+  std::mutex records_mutex;
+  const auto recordFor = [&](std::vector<std::unique_ptr<validity::QueryRecord>>& local,
+                             CheckerScratch& scratch, int slot) {
+    if (!recording) return;
+    if (local.empty()) local.resize(work.size());
+    if (!local[slot]) local[slot] = std::make_unique<validity::QueryRecord>();
+    problem.checker->setRecord(scratch, local[slot].get());
+  };
+  const auto mergeRecords = [&](std::vector<std::unique_ptr<validity::QueryRecord>>& local,
+                                CheckerScratch& scratch) {
+    if (!recording) return;
+    problem.checker->setRecord(scratch, nullptr);
+    std::lock_guard<std::mutex> lock(records_mutex);
+    for (size_t k = 0; k < local.size(); ++k)
+      if (local[k]) records[k].merge(*local[k]);
+  };
 
   // Shared IK work (candidate_cache.h) for solvers whose candidates depend on the target alone.
   std::unique_ptr<detail::CandidateCache> cache;
@@ -482,8 +503,10 @@ RegionSet computeRegions(const RegionProblem& problem, const RegionOptions& opti
     LocalCounts counts;
     std::vector<std::pair<int, std::pair<int, GraspWitness>>>
         witnesses;  // (object slot, (cell, w))
+    std::vector<std::unique_ptr<validity::QueryRecord>> local_records;
     for (int item = next++; item < items; item = next++) {
       const int slot = item / grid.ny, iy = item % grid.ny;
+      recordFor(local_records, *scratch, slot);
       const TrayWork& w = work[slot];
       const RegionMask& domain = out.trays[slot].domain;
       // Continuation along the row; reset per item, so results do not depend on the threads.
@@ -533,6 +556,7 @@ RegionSet computeRegions(const RegionProblem& problem, const RegionOptions& opti
       }
       ++done;
     }
+    mergeRecords(local_records, *scratch);
     std::lock_guard<std::mutex> lock(counts_mutex);
     total.add(counts);
     for (auto& [slot, entry] : witnesses) out.objects[slot].witnesses.push_back(std::move(entry));
@@ -571,12 +595,15 @@ RegionSet computeRegions(const RegionProblem& problem, const RegionOptions& opti
     auto grow = [&]() {
       auto scratch = problem.checker->makeScratch();
       LocalCounts counts;
+      std::vector<std::unique_ptr<validity::QueryRecord>> local_records;
       for (int o = next_object++; o < static_cast<int>(out.objects.size()); o = next_object++) {
         const auto [slot, k] = slot_and_index[o];
+        recordFor(local_records, *scratch, slot);
         const TrayWork& w = work[slot];
         grown[o] = growRegion(problem, grid, out.trays[slot].domain, w.yaw, w.X_MapGrasps[k],
                               out.objects[o], *scratch, counts);
       }
+      mergeRecords(local_records, *scratch);
       std::lock_guard<std::mutex> lock(counts_mutex);
       grow_total.add(counts);
     };
@@ -594,6 +621,7 @@ RegionSet computeRegions(const RegionProblem& problem, const RegionOptions& opti
   if (!options.keep_witnesses)
     for (ObjectRegion& orr : out.objects) orr.witnesses.clear();
   if (cache) out.counts.shared_targets = cache->entries();
+  out.records = std::move(records);
 
   updateTrayRegions(out);
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

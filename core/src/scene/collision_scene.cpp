@@ -15,6 +15,7 @@
 
 #include "baseplan/common/error.h"
 #include "baseplan/robot/kinematics.h"
+#include "baseplan/scene/collision_primitives.h"
 #include "obb_prefilter.h"
 #include "robot_geometry.h"
 
@@ -62,6 +63,8 @@ class Scratch final : public validity::CheckerScratch {
   std::vector<std::uint32_t> posed;        // per shape: pose_stamp when X_shape was computed
   std::uint32_t pose_stamp = 0;
   std::vector<int> pair_order;             // self pairs, most recently colliding first
+  validity::QueryRecord* record = nullptr;  // see setRecord
+  std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> pending;  // this query's shape boxes
   bool fk_done = false;                    // data holds a full FK: later calls update the arm only
   void pose(const robot::RobotModel& model, const Eigen::VectorXd& q) {
     if (fk_done) {
@@ -118,15 +121,6 @@ struct CollisionScene::Impl {
 
   Impl(std::shared_ptr<const robot::RobotModel> m, const CollisionOptions& o)
       : model(std::move(m)), geometry(*model), options(o) {}
-
-  void addBox(const BoxShape& b, std::intptr_t tag) {
-    auto g = std::make_shared<fcl::Boxd>(b.size.x(), b.size.y(), b.size.z());
-    auto obj = std::make_unique<fcl::CollisionObjectd>(g, b.X_MapBox);
-    obj->setUserData(reinterpret_cast<void*>(tag));
-    obj->computeAABB();
-    scene_objects.push_back(std::move(obj));
-    obb_scene.add(detail::Obb::at(b.X_MapBox, 0.5 * b.size), tag);
-  }
 
   // Self collision of the posed robot in `data`. Cheapest first: a shape pair whose bounding
   // spheres (FCL's local AABB centre and radius) are apart cannot collide, nor one that the OBB
@@ -219,16 +213,23 @@ struct CollisionScene::Impl {
     return X_RootLink * Eigen::Translation3d((v - F.held) * F.axis);
   }
 
-  // Poses one robot shape in the Map frame and queries the scene; true when it collides.
-  bool shapeHitsScene(Scratch& s, int shape, const Eigen::Isometry3d& X_MapShape,
-                      std::intptr_t exclude_tag) const {
+  // Poses one robot shape in the Map frame and queries the scene: the index of a primitive it
+  // collides with (scene_objects.size() for the OctoMap), -1 when none. While recording, the
+  // shape's box joins the query's pending boxes.
+  int shapeHit(Scratch& s, int shape, const Eigen::Isometry3d& X_MapShape,
+               std::intptr_t exclude_tag) const {
     fcl::CollisionObjectd& obj = *s.objects[shape];
     obj.setTransform(X_MapShape);
+    const detail::Obb box = detail::Obb::at(X_MapShape, scene_half[shape]);
+    if (s.record != nullptr) {
+      Eigen::Vector3d lo, hi;
+      box.bounds(lo, hi);
+      s.pending.emplace_back(lo, hi);
+    }
     bool aabb = false;
     // FCL's exact test only for the primitives the OBB pre-test cannot separate (and whose AABBs
     // overlap, as FCL's broadphase would require).
-    if (obb_scene.mayTouch(detail::Obb::at(X_MapShape, scene_half[shape]), exclude_tag,
-                           kPrefilterMargin, s.obb)) {
+    if (obb_scene.mayTouch(box, exclude_tag, kPrefilterMargin, s.obb)) {
       obj.computeAABB();
       aabb = true;
       fcl::CollisionRequestd request;
@@ -236,17 +237,32 @@ struct CollisionScene::Impl {
         fcl::CollisionObjectd* other = scene_objects[k].get();
         if (!obj.getAABB().overlap(other->getAABB())) continue;
         fcl::CollisionResultd result;
-        if (fcl::collide(&obj, other, request, result) > 0) return true;
+        if (fcl::collide(&obj, other, request, result) > 0) return k;
       }
     }
-    if (!octree_object) return false;
+    if (!octree_object) return -1;
     if (!aabb) obj.computeAABB();
     if (obj.getAABB().overlap(octree_aabb)) {
       fcl::CollisionRequestd request;
       fcl::CollisionResultd result;
-      if (fcl::collide(&obj, octree_object.get(), request, result) > 0) return true;
+      if (fcl::collide(&obj, octree_object.get(), request, result) > 0)
+        return static_cast<int>(scene_objects.size());
     }
-    return false;
+    return -1;
+  }
+
+  // The outcome of one query: a collision depends on the primitive hit alone, a free answer on
+  // every shape box tested (query_record.h).
+  static void begin(Scratch& s) { s.pending.clear(); }
+  static bool finish(Scratch& s, int hit) {
+    if (s.record != nullptr) {
+      if (hit >= 0) {
+        s.record->addHit(hit);
+      } else {
+        for (const auto& [lo, hi] : s.pending) s.record->addFree(lo, hi);
+      }
+    }
+    return hit < 0;
   }
 };
 
@@ -259,35 +275,24 @@ CollisionScene::CollisionScene(std::shared_ptr<const robot::RobotModel> model,
   Impl& I = *impl_;
   const robot::RobotModel& M = *I.model;
 
-  // Scene primitives.
-  for (int t = 0; t < static_cast<int>(scenario.trays.size()); ++t) {
-    const Tray& tray = scenario.trays[t];
-    for (BoxShape b : tray.partsInTrayFrame()) {
-      b.X_MapBox = tray.X_MapTray * b.X_MapBox;
-      I.addBox(b, kStaticTag);
+  // Scene primitives, indexed as collisionPrimitives lists them.
+  for (const CollisionPrimitive& p : collisionPrimitives(scenario)) {
+    const std::intptr_t tag =
+        p.object >= 0 ? objectTag(scenario.globalObjectIndex(p.tray, p.object)) : kStaticTag;
+    std::shared_ptr<fcl::CollisionGeometryd> g;
+    Eigen::Vector3d half;
+    if (p.kind == CollisionPrimitive::Kind::kBox) {
+      g = std::make_shared<fcl::Boxd>(p.size.x(), p.size.y(), p.size.z());
+      half = 0.5 * p.size;
+    } else {
+      g = std::make_shared<fcl::Cylinderd>(p.size.x(), p.size.z());
+      half = Eigen::Vector3d(p.size.x(), p.size.x(), 0.5 * p.size.z());
     }
-    for (int o = 0; o < static_cast<int>(tray.objects.size()); ++o) {
-      if (!tray.objects[o].solid) continue;
-      BoxShape b;
-      b.id = tray.objects[o].id;
-      b.X_MapBox = tray.X_MapTray * tray.objects[o].X_TrayObject;
-      b.size = tray.objects[o].size;
-      I.addBox(b, objectTag(scenario.globalObjectIndex(t, o)));
-    }
-  }
-  for (const Table& t : scenario.tables)
-    for (const BoxShape& b : t.parts()) I.addBox(b, kStaticTag);
-  for (const Shelf& s : scenario.shelves)
-    for (const BoxShape& b : s.parts()) I.addBox(b, kStaticTag);
-  for (const BoxShape& b : scenario.boxes) I.addBox(b, kStaticTag);
-  for (const CylinderShape& c : scenario.cylinders) {
-    auto g = std::make_shared<fcl::Cylinderd>(c.radius, c.length);
-    auto obj = std::make_unique<fcl::CollisionObjectd>(g, c.X_MapCylinder);
-    obj->setUserData(reinterpret_cast<void*>(kStaticTag));
+    auto obj = std::make_unique<fcl::CollisionObjectd>(g, p.X_MapPrimitive);
+    obj->setUserData(reinterpret_cast<void*>(tag));
     obj->computeAABB();
     I.scene_objects.push_back(std::move(obj));
-    I.obb_scene.add(detail::Obb::at(c.X_MapCylinder, {c.radius, c.radius, 0.5 * c.length}),
-                    kStaticTag);
+    I.obb_scene.add(detail::Obb::at(p.X_MapPrimitive, half), tag);
   }
   I.obb_scene.finish();
 
@@ -410,9 +415,16 @@ bool CollisionScene::isBaseCollisionFree(const Eigen::Isometry3d& X_MapBase,
                                          validity::CheckerScratch& scratch) const {
   const Impl& I = *impl_;
   auto& s = static_cast<Scratch&>(scratch);
+  Impl::begin(s);
   for (int shape : I.base_shapes)
-    if (I.shapeHitsScene(s, shape, X_MapBase * I.X_RootShape_fixed[shape], -1)) return false;
-  return true;
+    if (const int hit = I.shapeHit(s, shape, X_MapBase * I.X_RootShape_fixed[shape], -1); hit >= 0)
+      return Impl::finish(s, hit);
+  return Impl::finish(s, -1);
+}
+
+void CollisionScene::setRecord(validity::CheckerScratch& scratch,
+                               validity::QueryRecord* record) const {
+  static_cast<Scratch&>(scratch).record = record;
 }
 
 bool CollisionScene::isSelfCollisionFree(const Eigen::VectorXd& q, std::uint32_t config_id,
@@ -431,13 +443,16 @@ bool CollisionScene::isArmCollisionFree(const Eigen::Isometry3d& X_MapBase,
   s.pose(*I.model, q);
   if (!grasp.self_checked && !I.selfFreeCached(s.data, config_id, s)) return false;
   const std::intptr_t exclude = grasp.target_object >= 0 ? objectTag(grasp.target_object) : -1;
+  Impl::begin(s);
   for (int shape : I.arm_shapes) {
     if (grasp.tip_checked && I.is_tip_shape[shape]) continue;
     const detail::RobotShape& rs = I.geometry.shapes[shape];
     const Eigen::Isometry3d X_RootLink = I.fingerPose(rs.link, s.data.X_RootLink[rs.link], grasp);
-    if (I.shapeHitsScene(s, shape, X_MapBase * X_RootLink * rs.X_LinkShape, exclude)) return false;
+    if (const int hit = I.shapeHit(s, shape, X_MapBase * X_RootLink * rs.X_LinkShape, exclude);
+        hit >= 0)
+      return Impl::finish(s, hit);
   }
-  return true;
+  return Impl::finish(s, -1);
 }
 
 bool CollisionScene::isTipCollisionFree(const Eigen::Isometry3d& X_MapBase,
@@ -447,12 +462,15 @@ bool CollisionScene::isTipCollisionFree(const Eigen::Isometry3d& X_MapBase,
   const Impl& I = *impl_;
   auto& s = static_cast<Scratch&>(scratch);
   const std::intptr_t exclude = grasp.target_object >= 0 ? objectTag(grasp.target_object) : -1;
+  Impl::begin(s);
   for (int shape : I.tip_shapes) {
     const detail::RobotShape& rs = I.geometry.shapes[shape];
     const Eigen::Isometry3d X_BaseLink = I.fingerPose(rs.link, X_BaseTip * I.X_TipLink[rs.link], grasp);
-    if (I.shapeHitsScene(s, shape, X_MapBase * X_BaseLink * rs.X_LinkShape, exclude)) return false;
+    if (const int hit = I.shapeHit(s, shape, X_MapBase * X_BaseLink * rs.X_LinkShape, exclude);
+        hit >= 0)
+      return Impl::finish(s, hit);
   }
-  return true;
+  return Impl::finish(s, -1);
 }
 
 int CollisionScene::primitiveCount() const {

@@ -1,13 +1,16 @@
 // Region cache: a warm run reads every tray from disk and gives the masks of a cold run; moving
-// one tray recomputes the trays whose key covers it (that tray at least, never a tray whose key
-// is unchanged) and gives the masks of a cold run on the moved scenario; keys react to the IK
-// method and the margin, and a corrupt entry is recomputed.
+// one tray recomputes that tray and exactly the trays whose recorded dependencies (examined volume,
+// primitives hit) involve its old or new geometry, and gives the masks of a cold run on the moved
+// scenario; a box placed where a tray's free checks looked recomputes that tray; keys react to the
+// IK method and the margin, and a corrupt entry is recomputed.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
+#include <set>
 
 #include "baseplan/pipeline/region_cache.h"
+#include "baseplan/scene/collision_primitives.h"
 #include "baseplan/scene/scenario_loader.h"
 #include "test_utils/test_paths.h"
 
@@ -52,7 +55,7 @@ class RegionCacheTest : public ::testing::Test {
   static region::RegionOptions options() {
     region::RegionOptions o;
     o.grid_step = 0.06;
-    o.trays = {0, 1, 2, 8};
+    o.trays = {0, 2, 3, 4, 5};
     return o;
   }
   static RegionIkOptions analytic() {
@@ -67,7 +70,46 @@ class RegionCacheTest : public ::testing::Test {
 scene::Scenario* RegionCacheTest::scenario_ = nullptr;
 PlanningResources* RegionCacheTest::resources_ = nullptr;
 
-TEST_F(RegionCacheTest, WarmRunReadsEveryTrayAndMovingOneRecomputesOnlyChangedKeys) {
+// The trays (indices) whose recorded dependencies (a cold run with record_queries on `context`)
+// involve one of `changed` (primitives of the scene before and after a change, Map frame): their
+// examined volume meets it, or one of their queries hit it.
+std::set<int> traysDependingOn(const ScenarioRegionContext& context, region::RegionOptions o,
+                               const std::vector<scene::CollisionPrimitive>& changed) {
+  o.record_queries = true;
+  const region::RegionSet r = context.compute(o);
+  const std::vector<scene::CollisionPrimitive> prims = scene::collisionPrimitives(context.scenario());
+  std::set<int> out;
+  for (size_t i = 0; i < r.trays.size(); ++i) {
+    for (const scene::CollisionPrimitive& p : changed) {
+      Eigen::Vector3d lo, hi;
+      p.bounds(lo, hi);
+      if (r.records[i].meets(lo, hi)) out.insert(r.trays[i].tray);
+    }
+    for (int k : r.records[i].hits())
+      for (const scene::CollisionPrimitive& p : changed)
+        if (k < static_cast<int>(prims.size()) && prims[k].id == p.id &&
+            prims[k].X_MapPrimitive.isApprox(p.X_MapPrimitive, 0.0))
+          out.insert(r.trays[i].tray);
+  }
+  return out;
+}
+
+std::vector<scene::CollisionPrimitive> primitivesOfTray(const scene::Scenario& s, int tray) {
+  std::vector<scene::CollisionPrimitive> out;
+  for (const scene::CollisionPrimitive& p : scene::collisionPrimitives(s))
+    if (p.id.rfind(s.trays[tray].id + "/", 0) == 0) out.push_back(p);
+  return out;
+}
+
+std::set<int> recomputedTrays(const ScenarioRegionContext& context,
+                              const RegionCacheReport& report) {
+  std::set<int> out;
+  for (const std::string& line : report.recomputed)
+    out.insert(context.scenario().trayIndex(line.substr(0, line.find(':'))));
+  return out;
+}
+
+TEST_F(RegionCacheTest, WarmRunReadsEveryTrayAndMovingOneRecomputesWhatDependedOnIt) {
   RegionCacheOptions cache;
   cache.dir = ::baseplan::test::makeTempDir("region_cache");
   const ScenarioRegionContext context(*scenario_, *resources_, analytic());
@@ -76,27 +118,51 @@ TEST_F(RegionCacheTest, WarmRunReadsEveryTrayAndMovingOneRecomputesOnlyChangedKe
 
   RegionCacheReport first, second;
   const region::RegionSet a = computeRegionsCached(context, options(), cache, &first);
-  EXPECT_EQ(first.trays_computed, 4);
+  EXPECT_EQ(first.trays_computed, 5);
   EXPECT_EQ(first.trays_from_cache, 0);
+  EXPECT_EQ(first.recomputed.size(), 5u);
   expectSameMasks(cold, a);
   const region::RegionSet b = computeRegionsCached(context, options(), cache, &second);
   EXPECT_EQ(second.trays_computed, 0);
-  EXPECT_EQ(second.trays_from_cache, 4);
+  EXPECT_EQ(second.trays_from_cache, 5);
   expectSameMasks(cold, b);
 
-  // tray9 (index 8) moved by 5 cm along the bench: its key changes, tray1 and tray2 (4 m and
-  // 3.5 m away, beyond twice the reach) keep theirs.
+  // tray5 (index 4, mid-row) moved by 5 cm along the bench: its own key changes; every other tray
+  // is recomputed exactly when its recorded dependencies meet tray5's old or new primitives.
   scene::Scenario moved = *scenario_;
-  moved.trays[8].X_MapTray.translation().y() -= 0.05;
+  moved.trays[4].X_MapTray.translation().y() += 0.05;
   const ScenarioRegionContext moved_context(moved, *resources_, analytic());
-  for (int t : {0, 1})
+  EXPECT_NE(trayRegionKey(context, options(), 4), trayRegionKey(moved_context, options(), 4));
+  for (int t : {0, 2, 3, 5, 8})
     EXPECT_EQ(trayRegionKey(context, options(), t), trayRegionKey(moved_context, options(), t));
-  EXPECT_NE(trayRegionKey(context, options(), 8), trayRegionKey(moved_context, options(), 8));
+  std::vector<scene::CollisionPrimitive> changed = primitivesOfTray(*scenario_, 4);
+  for (const auto& p : primitivesOfTray(moved, 4)) changed.push_back(p);
+  region::RegionOptions others = options();
+  others.trays = {0, 2, 3, 5};
+  std::set<int> expected = traysDependingOn(context, others, changed);
+  expected.insert(4);
   RegionCacheReport third;
   const region::RegionSet c = computeRegionsCached(moved_context, options(), cache, &third);
-  EXPECT_GE(third.trays_computed, 1);
-  EXPECT_GE(third.trays_from_cache, 2);
+  EXPECT_EQ(recomputedTrays(moved_context, third), expected);
+  EXPECT_EQ(third.trays_computed, static_cast<int>(expected.size()));
+  EXPECT_TRUE(expected.count(0) == 0) << "tray1, 2 m away, depends on tray5";
   expectSameMasks(moved_context.compute(options()), c);
+
+  // A box dropped on the floor in front of tray1, where the robot stands: tray1's free base
+  // checks examined that volume, so tray1 is recomputed (and equals a cold run).
+  scene::Scenario boxed = moved;
+  scene::BoxShape box;
+  box.id = "crate";
+  box.X_MapBox.translation() = Eigen::Vector3d(0.1, -2.0, 0.1);
+  box.size = Eigen::Vector3d(0.2, 0.2, 0.2);
+  boxed.boxes.push_back(box);
+  const ScenarioRegionContext boxed_context(boxed, *resources_, analytic());
+  RegionCacheReport fourth;
+  const region::RegionSet d = computeRegionsCached(boxed_context, options(), cache, &fourth);
+  EXPECT_EQ(recomputedTrays(boxed_context, fourth).count(0), 1u);
+  for (const std::string& line : fourth.recomputed)
+    if (line.rfind("tray1:", 0) == 0) EXPECT_NE(line.find("crate"), std::string::npos) << line;
+  expectSameMasks(boxed_context.compute(options()), d);
 }
 
 TEST_F(RegionCacheTest, KeysFollowTheIkMethodAndTheMarginAndACorruptEntryIsRecomputed) {

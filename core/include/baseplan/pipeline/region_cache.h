@@ -1,40 +1,45 @@
 #pragma once
-// Base regions kept on disk per tray, keyed by a hash of everything a tray's regions depend on, so
-// that a re-plan recomputes only the trays whose key changed.
+// Base regions kept on disk per tray, so that a re-plan recomputes only the trays whose regions
+// can have changed.
 //
-// The key of tray t (128 bits, two FNV-1a streams) covers:
+// An entry is found by the tray's key (128 bits, two FNV-1a streams) over everything but the
+// surrounding geometry:
 //   - the robot: RobotModel::hash() (URDF text, root/tip, held joints such as the torso), the
-//     allowed-collision list's text, the collision margin (RobotSettings::padding) and the base
-//     height (RobotSettings::base_height);
+//     allowed-collision list's text, the collision margin (RobotSettings::padding), the finger
+//     gap, self collision on/off, and the base height (RobotSettings::base_height);
 //   - the IK: the RegionIk method and its options; for every method but `analytic`, which never
 //     asks the database, the database too (its robot hash, joint grid size, pose and voxel counts,
 //     voxel resolution);
 //   - the region options that change masks: grid step, sampling radius, growing;
 //   - the tray: id, pose, footprint, base yaw, targets, and per object its id, pose, grasps
 //     (X_ObjectGrasp, opening width) and whether it is solid;
-//   - the scene geometry near it: every collision primitive of the scenario (tray parts, solid
-//     objects, tables, shelves, boxes, cylinders) whose horizontal bounding box comes within
-//     2 * reach radius + kRobotMargin of one of the tray's grasps (a base cell lies within the reach
-//     radius of a grasp, and the robot within the reach radius + kRobotMargin of its cell), and the
-//     OctoMap file's bytes when there is one.
+//   - the OctoMap file's bytes when there is one.
+// The surrounding geometry is checked exactly instead (validity/query_record.h): when a tray is
+// computed, the collision scene records what its answers depended on — the primitives that
+// queries hit, and the volume examined by the queries that found no collision (a 2.5D column map
+// of the tested robot shapes' boxes, 5 cm bins). The entry stores, as primitive descriptors (kind,
+// pose, size, and whether it is one of the tray's own objects), the primitives hit and every
+// primitive that met that volume. An entry is used only while its hit primitives all still exist
+// unchanged and the primitives meeting its volume are exactly the stored ones: then every
+// collision answer the computation got would be the same, and so would the masks. Moving one
+// tray therefore recomputes that tray and those whose examined volume met the tray's old or new
+// geometry (or whose queries hit it), and no other.
 // Masks are stored on the grid lattice (cell centres at multiples of the step), so a tray's entry
 // stays valid when other trays change the grid's extent.
 //
 // Entries: <dir>/regions/<32 hex digits>.bpreg, written atomically (common/atomic_file.h). Regions
-// kept with witnesses (RegionOptions::keep_witnesses) are not cached (computed every time).
+// kept with witnesses (RegionOptions::keep_witnesses) are not cached (computed every time), nor
+// are regions of a checker that cannot record (ConfigurationChecker::canRecord).
 //
 // Frames: Map. Units m, rad.
 
 #include <string>
+#include <vector>
 
 #include "baseplan/pipeline/scenario_regions.h"
 #include "baseplan/region/region_builder.h"
 
 namespace baseplan::pipeline {
-
-/// The robot's horizontal extent beyond the tip's reach bound, for the geometry part of the key
-/// (the gripper and fingers beyond gripper_link's origin, the base cylinder's radius) [m].
-inline constexpr double kRobotMargin = 0.35;
 
 /// $BASEPLAN_CACHE_DIR, else $XDG_CACHE_HOME/baseplan, else ~/.cache/baseplan (beside the default
 /// database, io::defaultDatabasePath).
@@ -48,11 +53,15 @@ struct RegionCacheOptions {
 struct RegionCacheReport {
   int trays_from_cache = 0;
   int trays_computed = 0;
+  /// Per tray computed now, why: "<tray>: no entry", or "<tray>: the scene changed within what its
+  /// regions depended on (<primitive ids>)", or "<tray>: unreadable entry".
+  std::vector<std::string> recomputed;
   std::string dir;  ///< the cache folder used (empty when disabled)
   double seconds = 0.0;
 };
 
-/// Tray `tray`'s key (32 hex digits) for these options (reach_radius resolved as compute() does).
+/// Tray `tray`'s key (32 hex digits) for these options (reach_radius resolved as compute() does);
+/// the geometry around the tray is not part of it (see above).
 std::string trayRegionKey(const ScenarioRegionContext& context, region::RegionOptions options,
                           int tray);
 

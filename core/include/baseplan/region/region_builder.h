@@ -72,6 +72,10 @@ struct RegionOptions {
   /// between cells, objects and trays (only for solvers whose candidates depend on the target
   /// alone, ik::IkSolver::candidatesDependOnTargetOnly; same result, less work).
   bool share_candidates = true;
+  /// Record, per computed tray, what the checker's answers depended on (validity::QueryRecord:
+  /// the primitives hit, the volume examined by the free answers) in RegionSet::records, when the
+  /// checker can (ConfigurationChecker::canRecord). For caches of regions (pipeline/region_cache.h).
+  bool record_queries = false;
   std::vector<int> trays;  ///< indices of the trays to compute; empty: all trays
   /// Called from the calling thread now and then with the fraction of grid rows done.
   std::function<void(double fraction)> progress;
@@ -157,6 +161,9 @@ struct RegionSet {
   RegionStatus status = RegionStatus::kOk;
   std::string message;  ///< empty when kOk; names the object and tray (or the tray) otherwise
   RegionCounts counts;
+  /// With RegionOptions::record_queries (and a checker that can record): one per computed tray, in
+  /// `trays` order; empty otherwise.
+  std::vector<validity::QueryRecord> records;
   double seconds = 0.0;  ///< wall time
   int threads = 0;       ///< threads used
 

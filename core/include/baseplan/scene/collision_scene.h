@@ -66,7 +66,12 @@ class CollisionScene final : public validity::ConfigurationChecker {
   bool isSelfCollisionFree(const Eigen::VectorXd& q, std::uint32_t config_id,
                            validity::CheckerScratch& scratch) const override;
   bool separatesSelfCollision() const override { return true; }
-  /// Number of scene primitives (boxes, cylinders, the octree counts as one).
+  /// Hits are indices into collisionPrimitives(scenario) (collision_primitives.h); a hit of the
+  /// OctoMap is recorded as primitiveCount() - 1 when there is one. Free answers record the boxes
+  /// of the robot shapes grown by the margin.
+  void setRecord(validity::CheckerScratch& scratch, validity::QueryRecord* record) const override;
+  bool canRecord() const override { return true; }
+  /// Number of scene primitives (boxes, cylinders, the octree counts as one, last).
   int primitiveCount() const;
   /// Self-collision cache statistics: lookups that hit the cache, and entries filled.
   std::uint64_t selfCacheHits() const;

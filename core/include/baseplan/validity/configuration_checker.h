@@ -10,6 +10,8 @@
 #include <cstdint>
 #include <memory>
 
+#include "baseplan/validity/query_record.h"
+
 namespace baseplan::validity {
 
 /// Per-thread scratch of a checker (opaque to callers).
@@ -78,6 +80,12 @@ class ConfigurationChecker {
                                   CheckerScratch& scratch) const {
     return true;
   }
+
+  /// Records into `record` what the scene-dependent answers given with `scratch` depend on
+  /// (query_record.h), until called again; nullptr stops. Default: nothing is recorded and
+  /// canRecord() is false.
+  virtual void setRecord(CheckerScratch& scratch, QueryRecord* record) const {}
+  virtual bool canRecord() const { return false; }
 
   /// Both checks.
   bool isCollisionFree(const Eigen::Isometry3d& X_MapBase, const Eigen::VectorXd& q,
