@@ -413,13 +413,23 @@ bool AnalyticIk::mayHaveCandidates(const Eigen::Isometry3d& T) const {
   const Vec3 W_target = T * (M_inv_ * structure_.W);
   double dmin, dmax;
   const int f = structure_.free_joint;
+  constexpr double kSlack = 1e-9;  // [m]
   if (f >= 0) {
     const Twist& t = twists_[f];
+    // Over a full turn of the free joint |W - S| spans [sqrt((a - b)^2 + h^2),
+    // sqrt((a + b)^2 + h^2)] (a, b: the points' distances from the free axis, h: their offset
+    // along it): most targets are rejected by that alone, before the exact range.
+    const Vec3 u = structure_.S - t.r, v = W_target - t.r;
+    const double hu = t.w.dot(u), hv = t.w.dot(v);
+    const double a = std::sqrt(std::max(0.0, u.squaredNorm() - hu * hu));
+    const double b = std::sqrt(std::max(0.0, v.squaredNorm() - hv * hv));
+    const double h2 = (hu - hv) * (hu - hv);
+    if ((a - b) * (a - b) + h2 > (elbow_max_ + kSlack) * (elbow_max_ + kSlack)) return false;
+    if ((a + b) * (a + b) + h2 < (elbow_min_ - kSlack) * (elbow_min_ - kSlack)) return false;
     distanceRange(t.w, t.r, structure_.S, W_target, lower_[f], upper_[f], dmin, dmax);
   } else {
     dmin = dmax = (W_target - structure_.S).norm();
   }
-  constexpr double kSlack = 1e-9;  // [m]
   return dmax >= elbow_min_ - kSlack && dmin <= elbow_max_ + kSlack;
 }
 

@@ -103,6 +103,8 @@ struct CollisionScene::Impl {
   // The robot's shapes grown by options.padding, for the scene test (self collision uses
   // geometry's own shapes).
   std::vector<std::shared_ptr<fcl::CollisionGeometryd>> scene_shapes;
+  std::vector<char> shape_is_box;  // per robot shape: a box (its OBB is the shape)
+  std::vector<char> prim_is_box;   // per scene primitive: a box
   std::vector<Eigen::Vector3d> scene_half, self_half;  // per shape: OBB half extents, with/without
                                                        // the margin
   std::vector<int> base_shapes, arm_shapes;          // indices into geometry.shapes
@@ -161,16 +163,20 @@ struct CollisionScene::Impl {
           const double r = geometry.shapes[sa].geometry->aabb_radius +
                            geometry.shapes[sb].geometry->aabb_radius;
           if ((s.centre[sb] - s.centre[sa]).squaredNorm() > r * r) continue;
-          if (detail::obbSeparated(detail::Obb::at(s.X_shape[sa], self_half[sa]),
-                                   detail::Obb::at(s.X_shape[sb], self_half[sb]),
-                                   kPrefilterMargin))
-            continue;
-          fcl::CollisionObjectd& oa = *s.self_objects[sa];
-          fcl::CollisionObjectd& ob = *s.self_objects[sb];
-          oa.setTransform(s.X_shape[sa]);
-          ob.setTransform(s.X_shape[sb]);
-          fcl::CollisionResultd result;
-          if (fcl::collide(&oa, &ob, request, result) > 0) {
+          const detail::Obb box_a = detail::Obb::at(s.X_shape[sa], self_half[sa]);
+          const detail::Obb box_b = detail::Obb::at(s.X_shape[sb], self_half[sb]);
+          if (detail::obbSeparated(box_a, box_b, kPrefilterMargin)) continue;
+          bool hit = shape_is_box[sa] && shape_is_box[sb] &&
+                     detail::obbSurelyOverlap(box_a, box_b, kPrefilterMargin);
+          if (!hit) {
+            fcl::CollisionObjectd& oa = *s.self_objects[sa];
+            fcl::CollisionObjectd& ob = *s.self_objects[sb];
+            oa.setTransform(s.X_shape[sa]);
+            ob.setTransform(s.X_shape[sb]);
+            fcl::CollisionResultd result;
+            hit = fcl::collide(&oa, &ob, request, result) > 0;
+          }
+          if (hit) {
             std::rotate(s.pair_order.begin(), s.pair_order.begin() + i,
                         s.pair_order.begin() + i + 1);
             return false;
@@ -234,6 +240,10 @@ struct CollisionScene::Impl {
       aabb = true;
       fcl::CollisionRequestd request;
       for (int k : s.obb.maybe) {
+        // Two boxes overlapping by more than the margin on every axis are in contact.
+        if (shape_is_box[shape] && prim_is_box[k] &&
+            detail::obbSurelyOverlap(box, obb_scene.box(k), kPrefilterMargin))
+          return k;
         fcl::CollisionObjectd* other = scene_objects[k].get();
         if (!obj.getAABB().overlap(other->getAABB())) continue;
         fcl::CollisionResultd result;
@@ -293,6 +303,7 @@ CollisionScene::CollisionScene(std::shared_ptr<const robot::RobotModel> model,
     obj->computeAABB();
     I.scene_objects.push_back(std::move(obj));
     I.obb_scene.add(detail::Obb::at(p.X_MapPrimitive, half), tag);
+    I.prim_is_box.push_back(p.kind == CollisionPrimitive::Kind::kBox ? 1 : 0);
   }
   I.obb_scene.finish();
 
@@ -328,6 +339,7 @@ CollisionScene::CollisionScene(std::shared_ptr<const robot::RobotModel> model,
         grown.size += Eigen::Vector3d::Constant(p);
         break;
     }
+    I.shape_is_box.push_back(shape.kind == robot::CollisionShape::Kind::kBox ? 1 : 0);
     I.scene_half.push_back(halfExtents(grown));
     I.self_half.push_back(halfExtents(shape));
     I.scene_shapes.push_back(p > 0 ? detail::makeGeometry(grown) : I.geometry.shapes[s].geometry);

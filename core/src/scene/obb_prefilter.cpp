@@ -46,6 +46,32 @@ bool obbSeparated(const Obb& a, const Obb& b, double margin) {
   return false;
 }
 
+bool obbSurelyOverlap(const Obb& a, const Obb& b, double margin) {
+  const Eigen::Matrix3d R = a.axes.transpose() * b.axes;
+  const Eigen::Vector3d t = a.axes.transpose() * (b.centre - a.centre);
+  const Eigen::Matrix3d AR = R.cwiseAbs();
+  const Eigen::Vector3d& ha = a.half;
+  const Eigen::Vector3d& hb = b.half;
+  for (int i = 0; i < 3; ++i)
+    if (std::abs(t[i]) >= ha[i] + AR.row(i).dot(hb) - margin) return false;
+  for (int j = 0; j < 3; ++j)
+    if (std::abs(t.dot(R.col(j))) >= AR.col(j).dot(ha) + hb[j] - margin) return false;
+  for (int i = 0; i < 3; ++i) {
+    const int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
+    for (int j = 0; j < 3; ++j) {
+      const int j1 = (j + 1) % 3, j2 = (j + 2) % 3;
+      // The overlap along the unit axis is (ra + rb - tl) / |A_i x B_j|. Exactly parallel edges
+      // (length 0) never pass: FCL decides those pairs.
+      const double length = std::sqrt(std::max(0.0, 1.0 - R(i, j) * R(i, j)));
+      const double ra = ha[i1] * AR(i2, j) + ha[i2] * AR(i1, j);
+      const double rb = hb[j1] * AR(i, j2) + hb[j2] * AR(i, j1);
+      const double tl = std::abs(t[i2] * R(i1, j) - t[i1] * R(i2, j));
+      if (tl >= ra + rb - margin * length) return false;
+    }
+  }
+  return true;
+}
+
 int ObbScene::add(const Obb& box, std::intptr_t tag) {
   boxes_.push_back(box);
   tags_.push_back(tag);

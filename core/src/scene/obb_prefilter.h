@@ -36,6 +36,12 @@ struct Obb {
 /// axes (then they are apart by more than margin); false when they may touch.
 bool obbSeparated(const Obb& a, const Obb& b, double margin);
 
+/// True when a and b overlap by more than `margin` along every one of the 15 axes: two boxes that
+/// do are in contact (the separating-axis theorem), so FCL need not be asked. False whenever two
+/// edges are exactly parallel (a degenerate axis; FCL decides). Valid for boxes only — an OBB that
+/// encloses a cylinder may overlap where the cylinder does not.
+bool obbSurelyOverlap(const Obb& a, const Obb& b, double margin);
+
 struct ObbQueryScratch {
   std::vector<std::uint32_t> stamp;  // per primitive: the query that last visited it
   std::uint32_t query = 0;
@@ -50,6 +56,7 @@ class ObbScene {
   void finish();
 
   int size() const { return static_cast<int>(boxes_.size()); }
+  const Obb& box(int k) const { return boxes_[k]; }
 
   /// The primitives (indices, ascending, deduplicated) that `query` may touch (obbSeparated false
   /// with `margin`), skipping those tagged `exclude_tag`; written to scratch.maybe. Returns whether

@@ -43,11 +43,19 @@ TEST(ObbPrefilter, HandDerivedGapAlongX) {
   EXPECT_TRUE(obbSeparated(Obb::at(Eigen::Isometry3d::Identity(), half), Obb::at(X, half), 1e-5));
   X.translation().x() = 0.5 + std::sqrt(0.5) - 1e-3;
   EXPECT_FALSE(obbSeparated(Obb::at(Eigen::Isometry3d::Identity(), half), Obb::at(X, half), 1e-5));
+  // Overlapping by 1 mm, but with edges parallel (the z axes): left to FCL.
+  EXPECT_FALSE(
+      obbSurelyOverlap(Obb::at(Eigen::Isometry3d::Identity(), half), Obb::at(X, half), 1e-5));
+  // Turned about a generic axis and 0.3 apart: in contact, found without FCL.
+  Eigen::Isometry3d Y(Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()));
+  Y.translation() = Eigen::Vector3d(0.3, 0.1, 0.0);
+  EXPECT_TRUE(
+      obbSurelyOverlap(Obb::at(Eigen::Isometry3d::Identity(), half), Obb::at(Y, half), 1e-5));
 }
 
-TEST(ObbPrefilter, SeparatedPairsAreApartInFclAndMostFarPairsAreSeparated) {
+TEST(ObbPrefilter, SeparatedPairsAreApartAndSurelyOverlappingPairsInContactInFcl) {
   std::mt19937 rng(7);
-  int separated = 0, far = 0, far_separated = 0, touching = 0;
+  int separated = 0, far = 0, far_separated = 0, touching = 0, surely = 0;
   for (int k = 0; k < 20000; ++k) {
     const Eigen::Isometry3d Xa = randomPose(rng, 0.3), Xb = randomPose(rng, 0.3);
     const Eigen::Vector3d ha = randomHalf(rng), hb = randomHalf(rng);
@@ -60,6 +68,11 @@ TEST(ObbPrefilter, SeparatedPairsAreApartInFclAndMostFarPairsAreSeparated) {
     fcl::DistanceRequestd dreq;
     fcl::DistanceResultd dres;
     const double d = hit ? 0.0 : fcl::distance(&a, Xa, &b, Xb, dreq, dres);
+    const bool overlap = obbSurelyOverlap(Obb::at(Xa, ha), Obb::at(Xb, hb), 1e-5);
+    if (overlap) {
+      ++surely;
+      ASSERT_TRUE(hit) << "pair " << k << " surely overlapping by the pre-test but apart in FCL";
+    }
     if (sep) {
       ++separated;
       ASSERT_FALSE(hit) << "pair " << k << " separated by the pre-test but in contact in FCL";
@@ -71,6 +84,7 @@ TEST(ObbPrefilter, SeparatedPairsAreApartInFclAndMostFarPairsAreSeparated) {
     }
   }
   EXPECT_GT(touching, 1000);  // both outcomes occur
+  EXPECT_GT(surely, touching / 2);  // most contacts are found without FCL
   EXPECT_GT(separated, 1000);
   ASSERT_GT(far, 1000);
   // Boxes more than 5 cm apart are almost always separated by one of the 15 axes.
