@@ -10,11 +10,20 @@
 #include "baseplan/common/error.h"
 #include "baseplan/common/pose.h"
 #include "baseplan/grasp/cuboid_grasps.h"
+#include "candidate_cache.h"
 
 namespace baseplan::region {
 namespace {
 
-double trayHalfDiagonal(const TrayTask& t) { return 0.5 * t.footprint.norm(); }
+// Horizontal positions (Map) of every grasp of the tray's objects.
+std::vector<Eigen::Vector2d> graspPoints(const TrayTask& t) {
+  std::vector<Eigen::Vector2d> points;
+  for (const ObjectTask& o : t.objects)
+    for (const grasp::Grasp& g : o.grasps.grasps)
+      points.push_back((t.X_MapTray * o.X_TrayObject * g.X_ObjectGrasp).translation().head<2>());
+  if (points.empty()) points.push_back(t.X_MapTray.translation().head<2>());
+  return points;
+}
 
 std::vector<int> trayList(const std::vector<TrayTask>& trays, const RegionOptions& o) {
   if (!o.trays.empty()) return o.trays;
@@ -23,13 +32,33 @@ std::vector<int> trayList(const std::vector<TrayTask>& trays, const RegionOption
   return all;
 }
 
-// Grasps of one object in the Map frame.
-std::vector<Eigen::Isometry3d> mapGrasps(const RegionProblem& p, int tray, int object) {
+// Grasps of one object in the Map frame, and whether the links rigid with the tip are free of
+// collision at each (ConfigurationChecker::isTipCollisionFree). The tip sits at the grasp whatever
+// the base pose (X_MapBase * X_BaseGrasp = X_MapGrasp), so that test is made once per grasp, at a
+// reference base pose, instead of once per cell.
+struct ObjectGrasps {
+  std::vector<Eigen::Isometry3d> X_Map;
+  std::vector<char> tip_free;
+};
+
+ObjectGrasps mapGrasps(const RegionProblem& p, int tray, int object, CheckerScratch& scratch) {
   const TrayTask& t = p.trays[tray];
   const ObjectTask& o = t.objects[object];
   const Eigen::Isometry3d X_MapObject = t.X_MapTray * o.X_TrayObject;
-  std::vector<Eigen::Isometry3d> out;
-  for (const grasp::Grasp& g : o.grasps.grasps) out.push_back(X_MapObject * g.X_ObjectGrasp);
+  ObjectGrasps out;
+  const Eigen::Vector3d c = X_MapObject.translation();
+  const Eigen::Isometry3d X_MapBase = basePose(p, c.x(), c.y(), t.base_yaw);
+  for (const grasp::Grasp& g : o.grasps.grasps) {
+    out.X_Map.push_back(X_MapObject * g.X_ObjectGrasp);
+    GraspContext context;
+    context.target_object = o.global_index;
+    context.opening_width = g.opening_width;
+    out.tip_free.push_back(
+        p.checker->isTipCollisionFree(X_MapBase, X_MapBase.inverse() * out.X_Map.back(), context,
+                                      scratch)
+            ? 1
+            : 0);
+  }
   return out;
 }
 
@@ -42,6 +71,7 @@ struct LocalCounts {
     c.voxel_skips += o.c.voxel_skips;
     c.candidates += o.c.candidates;
     c.graspable += o.c.graspable;
+    c.tip_collisions += o.c.tip_collisions;
   }
 };
 
@@ -54,9 +84,9 @@ struct ContinuationHint {
 
 // Any grasp of the object passes the solver's cheap necessary condition at this base pose.
 bool anyGraspMayHaveCandidates(const RegionProblem& p, const Eigen::Isometry3d& X_BaseMap,
-                               const std::vector<Eigen::Isometry3d>& X_MapGrasps) {
-  for (const Eigen::Isometry3d& X_MapGrasp : X_MapGrasps)
-    if (p.ik->mayHaveCandidates(X_BaseMap * X_MapGrasp)) return true;
+                               const ObjectGrasps& grasps) {
+  for (size_t g = 0; g < grasps.X_Map.size(); ++g)
+    if (p.ik->mayHaveCandidates(X_BaseMap * grasps.X_Map[g])) return true;
   return false;
 }
 
@@ -65,14 +95,20 @@ bool anyGraspMayHaveCandidates(const RegionProblem& p, const Eigen::Isometry3d& 
 bool graspableByContinuation(const RegionProblem& p, const Eigen::Isometry3d& X_MapBase,
                              const Eigen::Isometry3d& X_BaseGrasp, int grasp,
                              const Eigen::VectorXd& seed, const grasp::GraspSet& set,
-                             int global_object, CheckerScratch& scratch, LocalCounts& counts,
+                             const ObjectGrasps& grasps, int global_object,
+                             CheckerScratch& scratch, LocalCounts& counts,
                              GraspWitness& witness) {
-  Eigen::VectorXd q;
-  if (!p.ik->solveNear(X_BaseGrasp, seed, q)) return false;
-  ++counts.c.candidates;
   GraspContext context;
   context.target_object = global_object;
   context.opening_width = set.grasps[grasp].opening_width;
+  if (!grasps.tip_free[grasp]) {
+    ++counts.c.tip_collisions;
+    return false;
+  }
+  context.tip_checked = true;
+  Eigen::VectorXd q;
+  if (!p.ik->solveNear(X_BaseGrasp, seed, q)) return false;
+  ++counts.c.candidates;
   if (!p.checker->isArmCollisionFree(X_MapBase, q, ik::kNoConfigId, context, scratch)) return false;
   witness.grasp = grasp;
   witness.q = std::move(q);
@@ -84,14 +120,16 @@ bool graspableByContinuation(const RegionProblem& p, const Eigen::Isometry3d& X_
 // The arm part of the test (the fixed links are checked by the caller). With a hint, the hint's
 // grasp is first solved near the hint's configuration; on success the hint is updated.
 bool graspableByArm(const RegionProblem& p, const Eigen::Isometry3d& X_MapBase,
-                    const std::vector<Eigen::Isometry3d>& X_MapGrasps, const grasp::GraspSet& set,
+                    const ObjectGrasps& grasps, const grasp::GraspSet& set,
                     int global_object, CheckerScratch& scratch, LocalCounts& counts,
-                    GraspWitness* witness, ContinuationHint* hint = nullptr) {
+                    GraspWitness* witness, ContinuationHint* hint = nullptr,
+                    detail::CandidateCache* cache = nullptr) {
   const Eigen::Isometry3d X_BaseMap = X_MapBase.inverse();
+  const std::vector<Eigen::Isometry3d>& X_MapGrasps = grasps.X_Map;
   if (hint != nullptr && hint->grasp >= 0) {
     GraspWitness found;
     if (graspableByContinuation(p, X_MapBase, X_BaseMap * X_MapGrasps[hint->grasp], hint->grasp,
-                                hint->q, set, global_object, scratch, counts, found)) {
+                                hint->q, set, grasps, global_object, scratch, counts, found)) {
       hint->q = found.q;
       if (witness) *witness = std::move(found);
       return true;
@@ -107,22 +145,42 @@ bool graspableByArm(const RegionProblem& p, const Eigen::Isometry3d& X_MapBase,
     GraspContext context;
     context.target_object = global_object;
     context.opening_width = set.grasps[g].opening_width;
-    const bool found =
-        p.ik->forEachCandidate(X_BaseGrasp, [&](const Eigen::VectorXd& q, std::uint32_t id) {
-          ++counts.c.candidates;
-          if (!p.checker->isArmCollisionFree(X_MapBase, q, id, context, scratch)) return false;
-          if (witness) {
-            witness->grasp = static_cast<int>(g);
-            witness->q = q;
-            witness->config_id = id;
-            witness->X_BaseGrasp = X_BaseGrasp;
-          }
-          if (hint != nullptr) {
-            hint->grasp = static_cast<int>(g);
-            hint->q = q;
-          }
-          return true;
-        });
+    // The gripper sits at the grasp whatever the configuration and the cell: one test per grasp.
+    if (!grasps.tip_free[g]) {
+      ++counts.c.tip_collisions;
+      continue;
+    }
+    context.tip_checked = true;
+    const auto accept = [&](const Eigen::VectorXd& q, std::uint32_t id,
+                            const Eigen::Isometry3d& X_target) {
+      ++counts.c.candidates;
+      if (!p.checker->isArmCollisionFree(X_MapBase, q, id, context, scratch)) return false;
+      if (witness) {
+        witness->grasp = static_cast<int>(g);
+        witness->q = q;
+        witness->config_id = id;
+        witness->X_BaseGrasp = X_target;
+      }
+      if (hint != nullptr) {
+        hint->grasp = static_cast<int>(g);
+        hint->q = q;
+      }
+      return true;
+    };
+    bool found = false;
+    if (cache != nullptr) {
+      // Self collision shared by every caller of this base-frame pose (candidate_cache.h), when
+      // the checker tests it apart from the scene.
+      context.self_checked = p.checker->separatesSelfCollision();
+      const Eigen::Isometry3d X_target = detail::CandidateCache::canonical(X_BaseGrasp);
+      found = cache->forEachSelfFree(X_BaseGrasp, scratch, [&](const Eigen::VectorXd& q) {
+        return accept(q, ik::kNoConfigId, X_target);
+      });
+    } else {
+      found = p.ik->forEachCandidate(X_BaseGrasp, [&](const Eigen::VectorXd& q, std::uint32_t id) {
+        return accept(q, id, X_BaseGrasp);
+      });
+    }
     if (found) return true;
   }
   return false;
@@ -134,7 +192,7 @@ bool graspableByArm(const RegionProblem& p, const Eigen::Isometry3d& X_MapBase,
 // region with their witness after the round. Returns the
 // cells added. Uses the same prefilter and fixed-link check as the grid.
 std::uint64_t growRegion(const RegionProblem& p, const BaseGrid& grid, const RegionMask& domain,
-                         double yaw, const std::vector<Eigen::Isometry3d>& X_MapGrasps,
+                         double yaw, const ObjectGrasps& grasps,
                          ObjectRegion& orr, CheckerScratch& scratch, LocalCounts& counts) {
   const grasp::GraspSet& set = p.trays[orr.tray].objects[orr.object].grasps;
   std::vector<int> witness_of(grid.size(), -1);  // index into orr.witnesses
@@ -165,10 +223,10 @@ std::uint64_t growRegion(const RegionProblem& p, const BaseGrid& grid, const Reg
     std::vector<int> accepted;
     for (int c : candidates) {
       const Eigen::Vector2d centre = grid.cellCentre(c);
-      const Eigen::Isometry3d X_MapBase = planarPose(centre.x(), centre.y(), yaw);
+      const Eigen::Isometry3d X_MapBase = basePose(p, centre.x(), centre.y(), yaw);
       const Eigen::Isometry3d X_BaseMap = X_MapBase.inverse();
       if (state[c] == kUnseen)
-        state[c] = anyGraspMayHaveCandidates(p, X_BaseMap, X_MapGrasps) &&
+        state[c] = anyGraspMayHaveCandidates(p, X_BaseMap, grasps) &&
                            p.checker->isBaseCollisionFree(X_MapBase, scratch)
                        ? kOpen
                        : kNever;
@@ -180,8 +238,9 @@ std::uint64_t growRegion(const RegionProblem& p, const BaseGrid& grid, const Reg
         if (witness_of[n] < 0 || !in_frontier[n]) continue;
         const GraspWitness& from = orr.witnesses[witness_of[n]].second;
         GraspWitness w;
-        if (!graspableByContinuation(p, X_MapBase, X_BaseMap * X_MapGrasps[from.grasp], from.grasp,
-                                     from.q, set, orr.global_object, scratch, counts, w))
+        if (!graspableByContinuation(p, X_MapBase, X_BaseMap * grasps.X_Map[from.grasp],
+                                     from.grasp, from.q, set, grasps, orr.global_object, scratch,
+                                     counts, w))
           continue;
         accepted.push_back(c);
         orr.witnesses.push_back({c, std::move(w)});
@@ -234,6 +293,7 @@ std::string TrayTask::validate() const {
 std::string RegionProblem::validate() const {
   if (!ik) return "ik: expected an IK solver";
   if (!checker) return "checker: expected a configuration checker";
+  if (!std::isfinite(base_height)) return "base_height: expected a finite height [m]";
   for (const TrayTask& t : trays)
     if (const std::string why = t.validate(); !why.empty())
       return "trays[" + t.id + "]." + why;
@@ -252,6 +312,12 @@ const char* toString(RegionStatus status) {
   return "?";
 }
 
+Eigen::Isometry3d basePose(const RegionProblem& problem, double x, double y, double yaw) {
+  Eigen::Isometry3d X = planarPose(x, y, yaw);
+  X.translation().z() = problem.base_height;
+  return X;
+}
+
 BaseGrid makeBaseGrid(const std::vector<TrayTask>& trays, const RegionOptions& options) {
   if (const std::string e = options.validate(); !e.empty())
     throw InputError("makeBaseGrid: options." + e);
@@ -260,11 +326,11 @@ BaseGrid makeBaseGrid(const std::vector<TrayTask>& trays, const RegionOptions& o
     if (t < 0 || t >= static_cast<int>(trays.size()))
       throw InputError::field("makeBaseGrid", "options.trays", "indices of the problem's trays",
                               std::to_string(t));
-    const TrayTask& tray = trays[t];
-    const Eigen::Vector3d c = tray.X_MapTray.translation();
-    const double r = options.reach_radius + trayHalfDiagonal(tray);
-    x0 = std::min(x0, c.x() - r), x1 = std::max(x1, c.x() + r);
-    y0 = std::min(y0, c.y() - r), y1 = std::max(y1, c.y() + r);
+    const double r = options.reach_radius;
+    for (const Eigen::Vector2d& c : graspPoints(trays[t])) {
+      x0 = std::min(x0, c.x() - r), x1 = std::max(x1, c.x() + r);
+      y0 = std::min(y0, c.y() - r), y1 = std::max(y1, c.y() + r);
+    }
   }
   BaseGrid g;
   g.step = options.grid_step;
@@ -312,9 +378,9 @@ bool objectGraspableAt(const RegionProblem& problem, const Eigen::Isometry3d& X_
   const ObjectTask& target = problem.trays[tray].objects[object];
   const int global = target.global_index;
   LocalCounts counts;
-  const std::vector<Eigen::Isometry3d> grasps = mapGrasps(problem, tray, object);
+  const ObjectGrasps grasps = mapGrasps(problem, tray, object, scratch);
   ContinuationHint hint;
-  if (seed != nullptr && seed->grasp >= 0 && seed->grasp < static_cast<int>(grasps.size()) &&
+  if (seed != nullptr && seed->grasp >= 0 && seed->grasp < static_cast<int>(grasps.X_Map.size()) &&
       seed->q.size() > 0) {
     hint.grasp = seed->grasp;
     hint.q = seed->q;
@@ -353,10 +419,14 @@ RegionSet computeRegions(const RegionProblem& problem, const RegionOptions& opti
     int tray;
     double yaw;
     std::vector<int> objects;  // indices into out.objects
-    std::vector<std::vector<Eigen::Isometry3d>> X_MapGrasps;
+    std::vector<ObjectGrasps> X_MapGrasps;
   };
   std::vector<TrayWork> work;
+  const auto main_scratch = problem.checker->makeScratch();
+  const bool recording = options.record_queries && problem.checker->canRecord();
+  std::vector<validity::QueryRecord> records(recording ? trays.size() : 0);
   for (int t : trays) {
+    if (recording) problem.checker->setRecord(*main_scratch, &records[work.size()]);
     const TrayTask& tray = problem.trays[t];
     TrayRegion tr;
     tr.tray = t;
@@ -364,12 +434,15 @@ RegionSet computeRegions(const RegionProblem& problem, const RegionOptions& opti
     tr.yaw = tray.base_yaw;
     tr.target_objects = tray.target_objects;
     tr.domain = RegionMask(grid.size());
-    const Eigen::Vector2d c = tray.X_MapTray.translation().head<2>();
-    const double r = options.reach_radius + trayHalfDiagonal(tray);
-    const Eigen::Vector2d heading(std::cos(tr.yaw), std::sin(tr.yaw));
+    const std::vector<Eigen::Vector2d> points = graspPoints(tray);
+    const double r2 = options.reach_radius * options.reach_radius;
     for (int i = 0; i < grid.size(); ++i) {
-      const Eigen::Vector2d d = c - grid.cellCentre(i);
-      if (d.norm() <= r && heading.dot(d) > 0) tr.domain.set(i);
+      const Eigen::Vector2d cell = grid.cellCentre(i);
+      for (const Eigen::Vector2d& g : points)
+        if ((g - cell).squaredNorm() <= r2) {
+          tr.domain.set(i);
+          break;
+        }
     }
     TrayWork w;
     w.tray = t;
@@ -384,12 +457,35 @@ RegionSet computeRegions(const RegionProblem& problem, const RegionOptions& opti
       orr.object_id = tray.objects[o].id;
       orr.mask = RegionMask(grid.size());
       w.objects.push_back(static_cast<int>(out.objects.size()));
-      w.X_MapGrasps.push_back(mapGrasps(problem, t, o));
+      w.X_MapGrasps.push_back(mapGrasps(problem, t, o, *main_scratch));
       out.objects.push_back(std::move(orr));
     }
     out.trays.push_back(std::move(tr));
     work.push_back(std::move(w));
   }
+  problem.checker->setRecord(*main_scratch, nullptr);
+  // Per thread: one record per tray slot, merged into `records` at the end.
+  std::mutex records_mutex;
+  const auto recordFor = [&](std::vector<std::unique_ptr<validity::QueryRecord>>& local,
+                             CheckerScratch& scratch, int slot) {
+    if (!recording) return;
+    if (local.empty()) local.resize(work.size());
+    if (!local[slot]) local[slot] = std::make_unique<validity::QueryRecord>();
+    problem.checker->setRecord(scratch, local[slot].get());
+  };
+  const auto mergeRecords = [&](std::vector<std::unique_ptr<validity::QueryRecord>>& local,
+                                CheckerScratch& scratch) {
+    if (!recording) return;
+    problem.checker->setRecord(scratch, nullptr);
+    std::lock_guard<std::mutex> lock(records_mutex);
+    for (size_t k = 0; k < local.size(); ++k)
+      if (local[k]) records[k].merge(*local[k]);
+  };
+
+  // Shared IK work (candidate_cache.h) for solvers whose candidates depend on the target alone.
+  std::unique_ptr<detail::CandidateCache> cache;
+  if (options.share_candidates && problem.ik->candidatesDependOnTargetOnly())
+    cache = std::make_unique<detail::CandidateCache>(problem.ik, problem.checker);
 
   // Work items: (tray slot, grid row). Each item writes only its own cells.
   const int items = static_cast<int>(work.size()) * grid.ny;
@@ -407,8 +503,10 @@ RegionSet computeRegions(const RegionProblem& problem, const RegionOptions& opti
     LocalCounts counts;
     std::vector<std::pair<int, std::pair<int, GraspWitness>>>
         witnesses;  // (object slot, (cell, w))
+    std::vector<std::unique_ptr<validity::QueryRecord>> local_records;
     for (int item = next++; item < items; item = next++) {
       const int slot = item / grid.ny, iy = item % grid.ny;
+      recordFor(local_records, *scratch, slot);
       const TrayWork& w = work[slot];
       const RegionMask& domain = out.trays[slot].domain;
       // Continuation along the row; reset per item, so results do not depend on the threads.
@@ -418,7 +516,7 @@ RegionSet computeRegions(const RegionProblem& problem, const RegionOptions& opti
         if (!domain.test(cell)) continue;
         ++counts.c.cells;
         const Eigen::Vector2d p = grid.cellCentre(cell);
-        const Eigen::Isometry3d X_MapBase = planarPose(p.x(), p.y(), w.yaw);
+        const Eigen::Isometry3d X_MapBase = basePose(problem, p.x(), p.y(), w.yaw);
         const Eigen::Isometry3d X_BaseMap = X_MapBase.inverse();
         // Voxel prefilter for every object before the (per cell) fixed-link collision check.
         bool any = false;
@@ -429,8 +527,8 @@ RegionSet computeRegions(const RegionProblem& problem, const RegionOptions& opti
         }
         if (!any) {
           for (size_t k = 0; k < w.objects.size(); ++k) {
-            counts.c.grasp_tests += w.X_MapGrasps[k].size();
-            counts.c.voxel_skips += w.X_MapGrasps[k].size();
+            counts.c.grasp_tests += w.X_MapGrasps[k].X_Map.size();
+            counts.c.voxel_skips += w.X_MapGrasps[k].X_Map.size();
           }
           continue;
         }
@@ -440,8 +538,8 @@ RegionSet computeRegions(const RegionProblem& problem, const RegionOptions& opti
         }
         for (size_t k = 0; k < w.objects.size(); ++k) {
           if (!maybe[k]) {
-            counts.c.grasp_tests += w.X_MapGrasps[k].size();
-            counts.c.voxel_skips += w.X_MapGrasps[k].size();
+            counts.c.grasp_tests += w.X_MapGrasps[k].X_Map.size();
+            counts.c.voxel_skips += w.X_MapGrasps[k].X_Map.size();
             continue;
           }
           ObjectRegion& orr = out.objects[w.objects[k]];
@@ -449,7 +547,7 @@ RegionSet computeRegions(const RegionProblem& problem, const RegionOptions& opti
           if (graspableByArm(problem, X_MapBase, w.X_MapGrasps[k],
                              problem.trays[w.tray].objects[orr.object].grasps, orr.global_object,
                              *scratch, counts,
-                             need_witnesses ? &witness : nullptr, &hints[k])) {
+                             need_witnesses ? &witness : nullptr, &hints[k], cache.get())) {
             orr.mask.set(cell);  // distinct cells per item: no two threads write the same byte
             ++counts.c.graspable;
             if (need_witnesses) witnesses.push_back({w.objects[k], {cell, std::move(witness)}});
@@ -458,6 +556,7 @@ RegionSet computeRegions(const RegionProblem& problem, const RegionOptions& opti
       }
       ++done;
     }
+    mergeRecords(local_records, *scratch);
     std::lock_guard<std::mutex> lock(counts_mutex);
     total.add(counts);
     for (auto& [slot, entry] : witnesses) out.objects[slot].witnesses.push_back(std::move(entry));
@@ -496,12 +595,15 @@ RegionSet computeRegions(const RegionProblem& problem, const RegionOptions& opti
     auto grow = [&]() {
       auto scratch = problem.checker->makeScratch();
       LocalCounts counts;
+      std::vector<std::unique_ptr<validity::QueryRecord>> local_records;
       for (int o = next_object++; o < static_cast<int>(out.objects.size()); o = next_object++) {
         const auto [slot, k] = slot_and_index[o];
+        recordFor(local_records, *scratch, slot);
         const TrayWork& w = work[slot];
         grown[o] = growRegion(problem, grid, out.trays[slot].domain, w.yaw, w.X_MapGrasps[k],
                               out.objects[o], *scratch, counts);
       }
+      mergeRecords(local_records, *scratch);
       std::lock_guard<std::mutex> lock(counts_mutex);
       grow_total.add(counts);
     };
@@ -514,9 +616,12 @@ RegionSet computeRegions(const RegionProblem& problem, const RegionOptions& opti
       out.counts.graspable += g;
     }
     out.counts.candidates += grow_total.c.candidates;
+    out.counts.tip_collisions += grow_total.c.tip_collisions;
   }
   if (!options.keep_witnesses)
     for (ObjectRegion& orr : out.objects) orr.witnesses.clear();
+  if (cache) out.counts.shared_targets = cache->entries();
+  out.records = std::move(records);
 
   updateTrayRegions(out);
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -1,17 +1,22 @@
 #include "baseplan/scene/collision_scene.h"
 
-#include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
 #include <fcl/geometry/octree/octree.h>
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/cylinder.h>
 #include <fcl/narrowphase/collision.h>
 #include <octomap/OcTree.h>
 
+#include <fcl/geometry/shape/sphere.h>
+
+#include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <cstdint>
 
 #include "baseplan/common/error.h"
 #include "baseplan/robot/kinematics.h"
+#include "baseplan/scene/collision_primitives.h"
+#include "obb_prefilter.h"
 #include "robot_geometry.h"
 
 namespace baseplan::scene {
@@ -20,22 +25,22 @@ namespace {
 constexpr std::intptr_t kStaticTag = 1;  // user data of scene primitives that are not tray objects
 std::intptr_t objectTag(int global_object) { return global_object + 2; }
 
-struct QueryData {
-  std::intptr_t exclude_tag = -1;
-  bool hit = false;
-};
+// Gap below which the OBB pre-test leaves a pair to FCL (obb_prefilter.h): well above FCL's own
+// tolerances (GJK/MPR on cylinders work to about 1e-6), so the pre-test never separates a pair
+// that FCL would report in contact.
+constexpr double kPrefilterMargin = 1e-5;  // [m]
 
-bool narrowphaseCallback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* cdata) {
-  auto* d = static_cast<QueryData*>(cdata);
-  fcl::CollisionObjectd* scene = o1->getUserData() ? o1 : o2;
-  if (reinterpret_cast<std::intptr_t>(scene->getUserData()) == d->exclude_tag) return false;
-  fcl::CollisionRequestd request;
-  fcl::CollisionResultd result;
-  if (fcl::collide(o1, o2, request, result) > 0) {
-    d->hit = true;
-    return true;  // stop
+// Half extents of a robot shape's OBB about its frame's origin (FCL's shapes are centred there).
+Eigen::Vector3d halfExtents(const robot::CollisionShape& shape) {
+  switch (shape.kind) {
+    case robot::CollisionShape::Kind::kBox:
+      return 0.5 * shape.size;
+    case robot::CollisionShape::Kind::kCylinder:
+      return {shape.size.x(), shape.size.x(), 0.5 * shape.size.z()};
+    case robot::CollisionShape::Kind::kSphere:
+      return Eigen::Vector3d::Constant(shape.size.x());
   }
-  return false;
+  return Eigen::Vector3d::Zero();
 }
 
 struct FingerLink {
@@ -46,12 +51,32 @@ struct FingerLink {
 
 class Scratch final : public validity::CheckerScratch {
  public:
-  Scratch(const robot::RobotModel& model, const detail::RobotGeometry& geometry) : data(model) {
-    for (const detail::RobotShape& s : geometry.shapes)
-      objects.push_back(std::make_unique<fcl::CollisionObjectd>(s.geometry));
+  Scratch(const robot::RobotModel& model,
+          const std::vector<std::shared_ptr<fcl::CollisionGeometryd>>& scene_shapes)
+      : data(model) {
+    for (const auto& g : scene_shapes) objects.push_back(std::make_unique<fcl::CollisionObjectd>(g));
+  }
+  // The robot's own shapes (no margin), for self collision; made on first use.
+  std::vector<std::unique_ptr<fcl::CollisionObjectd>> self_objects;
+  std::vector<Eigen::Isometry3d> X_shape;  // per shape, root frame (self collision)
+  std::vector<Eigen::Vector3d> centre;     // per shape: bounding-sphere centre, root frame
+  std::vector<std::uint32_t> posed;        // per shape: pose_stamp when X_shape was computed
+  std::uint32_t pose_stamp = 0;
+  std::vector<int> pair_order;             // self pairs, most recently colliding first
+  validity::QueryRecord* record = nullptr;  // see setRecord
+  std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> pending;  // this query's shape boxes
+  bool fk_done = false;                    // data holds a full FK: later calls update the arm only
+  void pose(const robot::RobotModel& model, const Eigen::VectorXd& q) {
+    if (fk_done) {
+      robot::forwardKinematicsArm(model, data, q);
+    } else {
+      robot::forwardKinematics(model, data, q);
+      fk_done = true;
+    }
   }
   robot::RobotData data;
   std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects;  // one per robot shape
+  detail::ObbQueryScratch obb;
 };
 
 }  // namespace
@@ -59,6 +84,8 @@ class Scratch final : public validity::CheckerScratch {
 std::string CollisionOptions::validate() const {
   if (!(closed_finger_gap >= 0)) return "closed_finger_gap: expected >= 0";
   if (config_id_count > (std::uint64_t{1} << 32)) return "config_id_count: expected <= 2^32";
+  if (!(padding >= 0) || !std::isfinite(padding))
+    return "padding: expected a finite margin >= 0 [m], got " + std::to_string(padding);
   return {};
 }
 
@@ -67,12 +94,23 @@ struct CollisionScene::Impl {
   detail::RobotGeometry geometry;
   CollisionOptions options;
   std::vector<std::unique_ptr<fcl::CollisionObjectd>> scene_objects;
-  fcl::DynamicAABBTreeCollisionManagerd manager;
+  // The scene primitives' OBBs, in scene_objects order (obb_prefilter.h).
+  detail::ObbScene obb_scene;
   std::shared_ptr<const octomap::OcTree> octomap;
   std::unique_ptr<fcl::CollisionObjectd> octree_object;
   fcl::AABBd octree_aabb;
 
+  // The robot's shapes grown by options.padding, for the scene test (self collision uses
+  // geometry's own shapes).
+  std::vector<std::shared_ptr<fcl::CollisionGeometryd>> scene_shapes;
+  std::vector<char> shape_is_box;  // per robot shape: a box (its OBB is the shape)
+  std::vector<char> prim_is_box;   // per scene primitive: a box
+  std::vector<Eigen::Vector3d> scene_half, self_half;  // per shape: OBB half extents, with/without
+                                                       // the margin
   std::vector<int> base_shapes, arm_shapes;          // indices into geometry.shapes
+  std::vector<int> tip_shapes;                       // of arm_shapes: rigid with the tip
+  std::vector<char> is_tip_shape;                    // per shape
+  std::vector<Eigen::Isometry3d> X_TipLink;          // per link; valid for tip-rigid links
   std::vector<Eigen::Isometry3d> X_RootShape_fixed;  // per shape; valid for base shapes
   std::vector<std::pair<int, int>> self_pairs;       // link pairs that can change with the arm
   bool static_self_collision = false;                // fixed links collide with each other
@@ -86,24 +124,70 @@ struct CollisionScene::Impl {
   Impl(std::shared_ptr<const robot::RobotModel> m, const CollisionOptions& o)
       : model(std::move(m)), geometry(*model), options(o) {}
 
-  void addBox(const BoxShape& b, std::intptr_t tag) {
-    auto g = std::make_shared<fcl::Boxd>(b.size.x(), b.size.y(), b.size.z());
-    auto obj = std::make_unique<fcl::CollisionObjectd>(g, b.X_MapBox);
-    obj->setUserData(reinterpret_cast<void*>(tag));
-    obj->computeAABB();
-    scene_objects.push_back(std::move(obj));
-  }
-
-  bool selfFree(const robot::RobotData& data) const {
+  // Self collision of the posed robot in `data`. Cheapest first: a shape pair whose bounding
+  // spheres (FCL's local AABB centre and radius) are apart cannot collide, nor one that the OBB
+  // pre-test separates; only the others go to FCL's exact test, on the scratch's persistent
+  // objects. Shapes are posed when a pair first needs them, and the pairs are tried most recently
+  // colliding first (move to front, per scratch): a colliding configuration usually stops at the
+  // first pair. The answer does not depend on the order.
+  bool selfFree(const robot::RobotData& data, Scratch& s) const {
     if (static_self_collision) return false;
-    for (const auto& [a, b] : self_pairs)
-      if (detail::linksCollide(geometry, a, data.X_RootLink[a], b, data.X_RootLink[b]))
-        return false;
+    const int n = static_cast<int>(geometry.shapes.size());
+    if (s.self_objects.empty()) {
+      for (const detail::RobotShape& rs : geometry.shapes)
+        s.self_objects.push_back(std::make_unique<fcl::CollisionObjectd>(rs.geometry));
+      s.X_shape.resize(n);
+      s.centre.resize(n);
+      s.posed.assign(n, 0);
+      s.pair_order.resize(self_pairs.size());
+      for (size_t k = 0; k < self_pairs.size(); ++k) s.pair_order[k] = static_cast<int>(k);
+    }
+    if (++s.pose_stamp == 0) {
+      std::fill(s.posed.begin(), s.posed.end(), 0);
+      s.pose_stamp = 1;
+    }
+    const auto pose = [&](int k) {
+      if (s.posed[k] == s.pose_stamp) return;
+      const detail::RobotShape& rs = geometry.shapes[k];
+      s.X_shape[k] = data.X_RootLink[rs.link] * rs.X_LinkShape;
+      s.centre[k] = s.X_shape[k] * rs.geometry->aabb_center;
+      s.posed[k] = s.pose_stamp;
+    };
+    fcl::CollisionRequestd request;
+    for (size_t i = 0; i < s.pair_order.size(); ++i) {
+      const auto [a, b] = self_pairs[s.pair_order[i]];
+      for (int sa : geometry.link_shapes[a])
+        for (int sb : geometry.link_shapes[b]) {
+          pose(sa);
+          pose(sb);
+          const double r = geometry.shapes[sa].geometry->aabb_radius +
+                           geometry.shapes[sb].geometry->aabb_radius;
+          if ((s.centre[sb] - s.centre[sa]).squaredNorm() > r * r) continue;
+          const detail::Obb box_a = detail::Obb::at(s.X_shape[sa], self_half[sa]);
+          const detail::Obb box_b = detail::Obb::at(s.X_shape[sb], self_half[sb]);
+          if (detail::obbSeparated(box_a, box_b, kPrefilterMargin)) continue;
+          bool hit = shape_is_box[sa] && shape_is_box[sb] &&
+                     detail::obbSurelyOverlap(box_a, box_b, kPrefilterMargin);
+          if (!hit) {
+            fcl::CollisionObjectd& oa = *s.self_objects[sa];
+            fcl::CollisionObjectd& ob = *s.self_objects[sb];
+            oa.setTransform(s.X_shape[sa]);
+            ob.setTransform(s.X_shape[sb]);
+            fcl::CollisionResultd result;
+            hit = fcl::collide(&oa, &ob, request, result) > 0;
+          }
+          if (hit) {
+            std::rotate(s.pair_order.begin(), s.pair_order.begin() + i,
+                        s.pair_order.begin() + i + 1);
+            return false;
+          }
+        }
+    }
     return true;
   }
 
   // Self collision of the posed robot in `data`, through the per-configuration cache.
-  bool selfFreeCached(const robot::RobotData& data, std::uint32_t config_id) const {
+  bool selfFreeCached(const robot::RobotData& data, std::uint32_t config_id, Scratch& s) const {
     if (!options.check_self_collision) return true;
     const bool cached = self_cache && config_id < options.config_id_count;
     if (cached) {
@@ -114,7 +198,7 @@ struct CollisionScene::Impl {
         return bits == 1;
       }
     }
-    const bool free = selfFree(data);
+    const bool free = selfFree(data, s);
     if (cached) {
       self_cache[config_id / 16].fetch_or((free ? 1u : 2u) << (2 * (config_id % 16)),
                                           std::memory_order_relaxed);
@@ -123,22 +207,72 @@ struct CollisionScene::Impl {
     return free;
   }
 
-  // Poses one robot shape in the Map frame and queries the scene; true when it collides.
-  bool shapeHitsScene(Scratch& s, int shape, const Eigen::Isometry3d& X_MapShape,
-                      std::intptr_t exclude_tag) const {
+  // The pose of `link` given X_RootLink at the fingers' held value: finger links moved to the
+  // grasp's opening width.
+  Eigen::Isometry3d fingerPose(int link, const Eigen::Isometry3d& X_RootLink,
+                               const validity::GraspContext& grasp) const {
+    const int f = finger_of_link[link];
+    if (f < 0 || grasp.opening_width < 0) return X_RootLink;
+    const FingerLink& F = fingers[f];
+    const double v =
+        std::clamp(0.5 * (grasp.opening_width - options.closed_finger_gap), F.lower, F.upper);
+    return X_RootLink * Eigen::Translation3d((v - F.held) * F.axis);
+  }
+
+  // Poses one robot shape in the Map frame and queries the scene: the index of a primitive it
+  // collides with (scene_objects.size() for the OctoMap), -1 when none. While recording, the
+  // shape's box joins the query's pending boxes.
+  int shapeHit(Scratch& s, int shape, const Eigen::Isometry3d& X_MapShape,
+               std::intptr_t exclude_tag) const {
     fcl::CollisionObjectd& obj = *s.objects[shape];
     obj.setTransform(X_MapShape);
-    obj.computeAABB();
-    QueryData d;
-    d.exclude_tag = exclude_tag;
-    manager.collide(&obj, &d, narrowphaseCallback);
-    if (d.hit) return true;
-    if (octree_object && obj.getAABB().overlap(octree_aabb)) {
+    const detail::Obb box = detail::Obb::at(X_MapShape, scene_half[shape]);
+    if (s.record != nullptr) {
+      Eigen::Vector3d lo, hi;
+      box.bounds(lo, hi);
+      s.pending.emplace_back(lo, hi);
+    }
+    bool aabb = false;
+    // FCL's exact test only for the primitives the OBB pre-test cannot separate (and whose AABBs
+    // overlap, as FCL's broadphase would require).
+    if (obb_scene.mayTouch(box, exclude_tag, kPrefilterMargin, s.obb)) {
+      obj.computeAABB();
+      aabb = true;
+      fcl::CollisionRequestd request;
+      for (int k : s.obb.maybe) {
+        // Two boxes overlapping by more than the margin on every axis are in contact.
+        if (shape_is_box[shape] && prim_is_box[k] &&
+            detail::obbSurelyOverlap(box, obb_scene.box(k), kPrefilterMargin))
+          return k;
+        fcl::CollisionObjectd* other = scene_objects[k].get();
+        if (!obj.getAABB().overlap(other->getAABB())) continue;
+        fcl::CollisionResultd result;
+        if (fcl::collide(&obj, other, request, result) > 0) return k;
+      }
+    }
+    if (!octree_object) return -1;
+    if (!aabb) obj.computeAABB();
+    if (obj.getAABB().overlap(octree_aabb)) {
       fcl::CollisionRequestd request;
       fcl::CollisionResultd result;
-      if (fcl::collide(&obj, octree_object.get(), request, result) > 0) return true;
+      if (fcl::collide(&obj, octree_object.get(), request, result) > 0)
+        return static_cast<int>(scene_objects.size());
     }
-    return false;
+    return -1;
+  }
+
+  // The outcome of one query: a collision depends on the primitive hit alone, a free answer on
+  // every shape box tested (query_record.h).
+  static void begin(Scratch& s) { s.pending.clear(); }
+  static bool finish(Scratch& s, int hit) {
+    if (s.record != nullptr) {
+      if (hit >= 0) {
+        s.record->addHit(hit);
+      } else {
+        for (const auto& [lo, hi] : s.pending) s.record->addFree(lo, hi);
+      }
+    }
+    return hit < 0;
   }
 };
 
@@ -151,38 +285,27 @@ CollisionScene::CollisionScene(std::shared_ptr<const robot::RobotModel> model,
   Impl& I = *impl_;
   const robot::RobotModel& M = *I.model;
 
-  // Scene primitives.
-  for (int t = 0; t < static_cast<int>(scenario.trays.size()); ++t) {
-    const Tray& tray = scenario.trays[t];
-    for (BoxShape b : tray.partsInTrayFrame()) {
-      b.X_MapBox = tray.X_MapTray * b.X_MapBox;
-      I.addBox(b, kStaticTag);
+  // Scene primitives, indexed as collisionPrimitives lists them.
+  for (const CollisionPrimitive& p : collisionPrimitives(scenario)) {
+    const std::intptr_t tag =
+        p.object >= 0 ? objectTag(scenario.globalObjectIndex(p.tray, p.object)) : kStaticTag;
+    std::shared_ptr<fcl::CollisionGeometryd> g;
+    Eigen::Vector3d half;
+    if (p.kind == CollisionPrimitive::Kind::kBox) {
+      g = std::make_shared<fcl::Boxd>(p.size.x(), p.size.y(), p.size.z());
+      half = 0.5 * p.size;
+    } else {
+      g = std::make_shared<fcl::Cylinderd>(p.size.x(), p.size.z());
+      half = Eigen::Vector3d(p.size.x(), p.size.x(), 0.5 * p.size.z());
     }
-    for (int o = 0; o < static_cast<int>(tray.objects.size()); ++o) {
-      if (!tray.objects[o].solid) continue;
-      BoxShape b;
-      b.id = tray.objects[o].id;
-      b.X_MapBox = tray.X_MapTray * tray.objects[o].X_TrayObject;
-      b.size = tray.objects[o].size;
-      I.addBox(b, objectTag(scenario.globalObjectIndex(t, o)));
-    }
-  }
-  for (const Table& t : scenario.tables)
-    for (const BoxShape& b : t.parts()) I.addBox(b, kStaticTag);
-  for (const Shelf& s : scenario.shelves)
-    for (const BoxShape& b : s.parts()) I.addBox(b, kStaticTag);
-  for (const BoxShape& b : scenario.boxes) I.addBox(b, kStaticTag);
-  for (const CylinderShape& c : scenario.cylinders) {
-    auto g = std::make_shared<fcl::Cylinderd>(c.radius, c.length);
-    auto obj = std::make_unique<fcl::CollisionObjectd>(g, c.X_MapCylinder);
-    obj->setUserData(reinterpret_cast<void*>(kStaticTag));
+    auto obj = std::make_unique<fcl::CollisionObjectd>(g, p.X_MapPrimitive);
+    obj->setUserData(reinterpret_cast<void*>(tag));
     obj->computeAABB();
     I.scene_objects.push_back(std::move(obj));
+    I.obb_scene.add(detail::Obb::at(p.X_MapPrimitive, half), tag);
+    I.prim_is_box.push_back(p.kind == CollisionPrimitive::Kind::kBox ? 1 : 0);
   }
-  std::vector<fcl::CollisionObjectd*> raw;
-  for (auto& o : I.scene_objects) raw.push_back(o.get());
-  I.manager.registerObjects(raw);
-  I.manager.setup();
+  I.obb_scene.finish();
 
   if (!scenario.octomap.empty()) {
     auto tree = std::make_shared<octomap::OcTree>(0.1);
@@ -196,6 +319,31 @@ CollisionScene::CollisionScene(std::shared_ptr<const robot::RobotModel> model,
     I.octree_object->setUserData(reinterpret_cast<void*>(kStaticTag));
     I.octree_object->computeAABB();
     I.octree_aabb = I.octree_object->getAABB();
+  }
+
+  // The robot's shapes for the scene test, grown by the margin.
+  for (int s = 0; s < static_cast<int>(I.geometry.shapes.size()); ++s) {
+    const robot::CollisionShape& shape =
+        M.links()[I.geometry.shapes[s].link]
+            .collision[s - I.geometry.link_shapes[I.geometry.shapes[s].link].front()];
+    robot::CollisionShape grown = shape;
+    const double p = options.padding;
+    switch (shape.kind) {
+      case robot::CollisionShape::Kind::kBox:
+        grown.size += Eigen::Vector3d::Constant(2 * p);
+        break;
+      case robot::CollisionShape::Kind::kCylinder:
+        grown.size += Eigen::Vector3d(p, p, 2 * p);
+        break;
+      case robot::CollisionShape::Kind::kSphere:
+        grown.size += Eigen::Vector3d::Constant(p);
+        break;
+    }
+    I.shape_is_box.push_back(shape.kind == robot::CollisionShape::Kind::kBox ? 1 : 0);
+    I.scene_half.push_back(halfExtents(grown));
+    I.self_half.push_back(halfExtents(shape));
+    I.scene_shapes.push_back(p > 0 ? detail::makeGeometry(grown) : I.geometry.shapes[s].geometry);
+    if (p > 0) I.scene_shapes.back()->computeLocalAABB();
   }
 
   // Robot shapes: fixed (base, torso, head) or moving with the arm.
@@ -217,6 +365,19 @@ CollisionScene::CollisionScene(std::shared_ptr<const robot::RobotModel> model,
     return M.firstArmJointAbove(I.geometry.shapes[a].link) >
            M.firstArmJointAbove(I.geometry.shapes[b].link);
   });
+  // Shapes rigid with the tip: on links below the last arm joint (no arm joint between them and
+  // the tip), posed from the tip by a fixed transform (fingers: plus their opening).
+  const int last_arm = M.armDof() - 1;
+  const Eigen::Isometry3d X_RootTip0 = data.X_RootLink[M.tipLink()];
+  I.X_TipLink.assign(M.links().size(), Eigen::Isometry3d::Identity());
+  I.is_tip_shape.assign(I.geometry.shapes.size(), 0);
+  for (int s : I.arm_shapes) {
+    const int link = I.geometry.shapes[s].link;
+    if (M.firstArmJointAbove(link) != last_arm) continue;
+    I.tip_shapes.push_back(s);
+    I.is_tip_shape[s] = 1;
+    I.X_TipLink[link] = X_RootTip0.inverse() * data.X_RootLink[link];
+  }
   // Fingers: links hanging from the tip by a movable joint that is not an arm joint.
   I.finger_of_link.assign(M.links().size(), -1);
   for (int l = 0; l < static_cast<int>(M.links().size()); ++l) {
@@ -257,23 +418,32 @@ CollisionScene::CollisionScene(std::shared_ptr<const robot::RobotModel> model,
 CollisionScene::~CollisionScene() = default;
 
 std::unique_ptr<validity::CheckerScratch> CollisionScene::makeScratch() const {
-  return std::make_unique<Scratch>(*impl_->model, impl_->geometry);
+  return std::make_unique<Scratch>(*impl_->model, impl_->scene_shapes);
 }
+
+const CollisionOptions& CollisionScene::options() const { return impl_->options; }
 
 bool CollisionScene::isBaseCollisionFree(const Eigen::Isometry3d& X_MapBase,
                                          validity::CheckerScratch& scratch) const {
   const Impl& I = *impl_;
   auto& s = static_cast<Scratch&>(scratch);
+  Impl::begin(s);
   for (int shape : I.base_shapes)
-    if (I.shapeHitsScene(s, shape, X_MapBase * I.X_RootShape_fixed[shape], -1)) return false;
-  return true;
+    if (const int hit = I.shapeHit(s, shape, X_MapBase * I.X_RootShape_fixed[shape], -1); hit >= 0)
+      return Impl::finish(s, hit);
+  return Impl::finish(s, -1);
+}
+
+void CollisionScene::setRecord(validity::CheckerScratch& scratch,
+                               validity::QueryRecord* record) const {
+  static_cast<Scratch&>(scratch).record = record;
 }
 
 bool CollisionScene::isSelfCollisionFree(const Eigen::VectorXd& q, std::uint32_t config_id,
                                          validity::CheckerScratch& scratch) const {
   auto& s = static_cast<Scratch&>(scratch);
-  robot::forwardKinematics(*impl_->model, s.data, q);
-  return impl_->selfFreeCached(s.data, config_id);
+  s.pose(*impl_->model, q);
+  return impl_->selfFreeCached(s.data, config_id, s);
 }
 
 bool CollisionScene::isArmCollisionFree(const Eigen::Isometry3d& X_MapBase,
@@ -282,22 +452,37 @@ bool CollisionScene::isArmCollisionFree(const Eigen::Isometry3d& X_MapBase,
                                         validity::CheckerScratch& scratch) const {
   const Impl& I = *impl_;
   auto& s = static_cast<Scratch&>(scratch);
-  robot::forwardKinematics(*I.model, s.data, q);
-  if (!I.selfFreeCached(s.data, config_id)) return false;
+  s.pose(*I.model, q);
+  if (!grasp.self_checked && !I.selfFreeCached(s.data, config_id, s)) return false;
   const std::intptr_t exclude = grasp.target_object >= 0 ? objectTag(grasp.target_object) : -1;
+  Impl::begin(s);
   for (int shape : I.arm_shapes) {
+    if (grasp.tip_checked && I.is_tip_shape[shape]) continue;
     const detail::RobotShape& rs = I.geometry.shapes[shape];
-    Eigen::Isometry3d X_RootLink = s.data.X_RootLink[rs.link];
-    const int f = I.finger_of_link[rs.link];
-    if (f >= 0 && grasp.opening_width >= 0) {
-      const FingerLink& F = I.fingers[f];
-      const double v =
-          std::clamp(0.5 * (grasp.opening_width - I.options.closed_finger_gap), F.lower, F.upper);
-      X_RootLink = X_RootLink * Eigen::Translation3d((v - F.held) * F.axis);
-    }
-    if (I.shapeHitsScene(s, shape, X_MapBase * X_RootLink * rs.X_LinkShape, exclude)) return false;
+    const Eigen::Isometry3d X_RootLink = I.fingerPose(rs.link, s.data.X_RootLink[rs.link], grasp);
+    if (const int hit = I.shapeHit(s, shape, X_MapBase * X_RootLink * rs.X_LinkShape, exclude);
+        hit >= 0)
+      return Impl::finish(s, hit);
   }
-  return true;
+  return Impl::finish(s, -1);
+}
+
+bool CollisionScene::isTipCollisionFree(const Eigen::Isometry3d& X_MapBase,
+                                        const Eigen::Isometry3d& X_BaseTip,
+                                        const validity::GraspContext& grasp,
+                                        validity::CheckerScratch& scratch) const {
+  const Impl& I = *impl_;
+  auto& s = static_cast<Scratch&>(scratch);
+  const std::intptr_t exclude = grasp.target_object >= 0 ? objectTag(grasp.target_object) : -1;
+  Impl::begin(s);
+  for (int shape : I.tip_shapes) {
+    const detail::RobotShape& rs = I.geometry.shapes[shape];
+    const Eigen::Isometry3d X_BaseLink = I.fingerPose(rs.link, X_BaseTip * I.X_TipLink[rs.link], grasp);
+    if (const int hit = I.shapeHit(s, shape, X_MapBase * X_BaseLink * rs.X_LinkShape, exclude);
+        hit >= 0)
+      return Impl::finish(s, hit);
+  }
+  return Impl::finish(s, -1);
 }
 
 int CollisionScene::primitiveCount() const {
@@ -314,12 +499,14 @@ std::shared_ptr<const robot::RobotModel> loadScenarioRobot(const Scenario& scena
 
 std::shared_ptr<const CollisionScene> makeCollisionScene(
     std::shared_ptr<const robot::RobotModel> model, const Scenario& scenario,
-    std::uint64_t config_id_count) {
+    std::uint64_t config_id_count, double padding) {
+  if (padding < 0) padding = scenario.robot.padding;
   AllowedCollisions allowed;
   if (!scenario.robot.allowed_collisions.empty())
     allowed = AllowedCollisions::load(scenario.robot.allowed_collisions, *model);
   CollisionOptions options;
   options.config_id_count = config_id_count;
+  options.padding = padding;
   return std::make_shared<CollisionScene>(std::move(model), scenario, std::move(allowed), options);
 }
 

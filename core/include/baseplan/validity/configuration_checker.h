@@ -10,6 +10,8 @@
 #include <cstdint>
 #include <memory>
 
+#include "baseplan/validity/query_record.h"
+
 namespace baseplan::validity {
 
 /// Per-thread scratch of a checker (opaque to callers).
@@ -23,6 +25,12 @@ class CheckerScratch {
 struct GraspContext {
   int target_object = -1;  ///< global object index (scene::Scenario::globalObjectIndex), -1: none
   double opening_width = -1;  ///< finger gap [m]; < 0: the fingers at the robot model's held value
+  /// The caller has already found the links rigid with the tip free of collision at q's tip pose
+  /// (isTipCollisionFree with the same base pose and context): isArmCollisionFree may skip them.
+  bool tip_checked = false;
+  /// The caller has already found q free of self collision (isSelfCollisionFree), and the checker
+  /// separatesSelfCollision(): skip it.
+  bool self_checked = false;
 };
 
 class ConfigurationChecker {
@@ -44,6 +52,40 @@ class ConfigurationChecker {
   virtual bool isArmCollisionFree(const Eigen::Isometry3d& X_MapBase, const Eigen::VectorXd& q,
                                   std::uint32_t config_id, const GraspContext& grasp,
                                   CheckerScratch& scratch) const = 0;
+
+  /// Whether the robot at arm values q is free of self collision (does not depend on the base pose
+  /// or the scene; config_id as in isArmCollisionFree). Part of isArmCollisionFree; callers that
+  /// share it between base poses test it alone and, when separatesSelfCollision() is true, set
+  /// GraspContext::self_checked. Default: true (no separate test; a necessary condition of
+  /// isArmCollisionFree, which then keeps the whole check).
+  virtual bool isSelfCollisionFree(const Eigen::VectorXd& q, std::uint32_t config_id,
+                                   CheckerScratch& scratch) const {
+    return true;
+  }
+
+  /// True when isSelfCollisionFree is the self-collision part of isArmCollisionFree, so that
+  /// isArmCollisionFree may skip it for a context with self_checked set. Default: false — callers
+  /// then never set self_checked, and a checker that does not override both need not look at it.
+  virtual bool separatesSelfCollision() const { return false; }
+
+  /// Whether the links rigidly attached to the tip (those below the last arm joint: for Fetch the
+  /// wrist roll link, the gripper and its fingers opened per `grasp`) are free of collision with
+  /// the scene (minus the grasp's target object) when the tip is at X_BaseTip (base frame). Their
+  /// pose does not depend on which configuration reaches X_BaseTip, so one test serves every IK
+  /// solution of a grasp: a necessary condition of isArmCollisionFree for any q whose tip is at
+  /// X_BaseTip. Default: true (no such pre-test); a checker that keeps the default must check those
+  /// links in isArmCollisionFree whatever GraspContext::tip_checked says.
+  virtual bool isTipCollisionFree(const Eigen::Isometry3d& X_MapBase,
+                                  const Eigen::Isometry3d& X_BaseTip, const GraspContext& grasp,
+                                  CheckerScratch& scratch) const {
+    return true;
+  }
+
+  /// Records into `record` what the scene-dependent answers given with `scratch` depend on
+  /// (query_record.h), until called again; nullptr stops. Default: nothing is recorded and
+  /// canRecord() is false.
+  virtual void setRecord(CheckerScratch& scratch, QueryRecord* record) const {}
+  virtual bool canRecord() const { return false; }
 
   /// Both checks.
   bool isCollisionFree(const Eigen::Isometry3d& X_MapBase, const Eigen::VectorXd& q,

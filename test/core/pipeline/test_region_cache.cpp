@@ -1,0 +1,196 @@
+// Region cache: a warm run reads every tray from disk and gives the masks of a cold run; moving
+// one tray recomputes that tray and exactly the trays whose recorded dependencies (examined volume,
+// primitives hit) involve its old or new geometry, and gives the masks of a cold run on the moved
+// scenario; a box placed where a tray's free checks looked recomputes that tray; keys react to the
+// IK method and the margin, and a corrupt entry is recomputed.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+#include "baseplan/pipeline/region_cache.h"
+#include "baseplan/scene/collision_primitives.h"
+#include "baseplan/scene/scenario_loader.h"
+#include "test_utils/test_paths.h"
+
+namespace baseplan::pipeline {
+namespace {
+
+// Same cells (by lattice position) in every tray and object mask.
+void expectSameMasks(const region::RegionSet& a, const region::RegionSet& b) {
+  ASSERT_EQ(a.trays.size(), b.trays.size());
+  ASSERT_EQ(a.objects.size(), b.objects.size());
+  const auto cells = [](const region::RegionSet& r, const grid::RegionMask& m) {
+    std::set<std::pair<long, long>> out;
+    for (int c = 0; c < m.size(); ++c)
+      if (m.test(c)) {
+        const Eigen::Vector2d p = r.grid.cellCentre(c);
+        out.insert({std::lround(p.x() / r.grid.step), std::lround(p.y() / r.grid.step)});
+      }
+    return out;
+  };
+  for (size_t t = 0; t < a.trays.size(); ++t) {
+    EXPECT_EQ(a.trays[t].tray_id, b.trays[t].tray_id);
+    EXPECT_EQ(cells(a, a.trays[t].mask), cells(b, b.trays[t].mask)) << a.trays[t].tray_id;
+    EXPECT_EQ(cells(a, a.trays[t].domain), cells(b, b.trays[t].domain)) << a.trays[t].tray_id;
+  }
+  for (size_t o = 0; o < a.objects.size(); ++o)
+    EXPECT_EQ(cells(a, a.objects[o].mask), cells(b, b.objects[o].mask))
+        << a.objects[o].tray_id << "/" << a.objects[o].object_id;
+  EXPECT_EQ(a.status, b.status);
+}
+
+class RegionCacheTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    scenario_ = new scene::Scenario(
+        scene::loadScenario(::baseplan::test::sourcePath("data/scenarios/paper_row9.yaml")));
+    DatabaseOptions d;
+    d.joint_step = 1.0;
+    d.xyz_resolution = 0.2;
+    d.rpy_resolution = 0.6;
+    resources_ = new PlanningResources(loadPlanningResources(*scenario_, d));
+  }
+  static region::RegionOptions options() {
+    region::RegionOptions o;
+    o.grid_step = 0.06;
+    o.trays = {0, 2, 3, 4, 5};
+    return o;
+  }
+  static RegionIkOptions analytic() {
+    RegionIkOptions ik;
+    ik.method = RegionIk::kAnalytic;
+    ik.free_joint_step = 0.2;
+    return ik;
+  }
+  static scene::Scenario* scenario_;
+  static PlanningResources* resources_;
+};
+scene::Scenario* RegionCacheTest::scenario_ = nullptr;
+PlanningResources* RegionCacheTest::resources_ = nullptr;
+
+// The trays (indices) whose recorded dependencies (a cold run with record_queries on `context`)
+// involve one of `changed` (primitives of the scene before and after a change, Map frame): their
+// examined volume meets it, or one of their queries hit it.
+std::set<int> traysDependingOn(const ScenarioRegionContext& context, region::RegionOptions o,
+                               const std::vector<scene::CollisionPrimitive>& changed) {
+  o.record_queries = true;
+  const region::RegionSet r = context.compute(o);
+  const std::vector<scene::CollisionPrimitive> prims = scene::collisionPrimitives(context.scenario());
+  std::set<int> out;
+  for (size_t i = 0; i < r.trays.size(); ++i) {
+    for (const scene::CollisionPrimitive& p : changed) {
+      Eigen::Vector3d lo, hi;
+      p.bounds(lo, hi);
+      if (r.records[i].meets(lo, hi)) out.insert(r.trays[i].tray);
+    }
+    for (int k : r.records[i].hits())
+      for (const scene::CollisionPrimitive& p : changed)
+        if (k < static_cast<int>(prims.size()) && prims[k].id == p.id &&
+            prims[k].X_MapPrimitive.isApprox(p.X_MapPrimitive, 0.0))
+          out.insert(r.trays[i].tray);
+  }
+  return out;
+}
+
+std::vector<scene::CollisionPrimitive> primitivesOfTray(const scene::Scenario& s, int tray) {
+  std::vector<scene::CollisionPrimitive> out;
+  for (const scene::CollisionPrimitive& p : scene::collisionPrimitives(s))
+    if (p.id.rfind(s.trays[tray].id + "/", 0) == 0) out.push_back(p);
+  return out;
+}
+
+std::set<int> recomputedTrays(const ScenarioRegionContext& context,
+                              const RegionCacheReport& report) {
+  std::set<int> out;
+  for (const std::string& line : report.recomputed)
+    out.insert(context.scenario().trayIndex(line.substr(0, line.find(':'))));
+  return out;
+}
+
+TEST_F(RegionCacheTest, WarmRunReadsEveryTrayAndMovingOneRecomputesWhatDependedOnIt) {
+  RegionCacheOptions cache;
+  cache.dir = ::baseplan::test::makeTempDir("region_cache");
+  const ScenarioRegionContext context(*scenario_, *resources_, analytic());
+  const region::RegionSet cold = context.compute(options());
+  ASSERT_EQ(cold.status, region::RegionStatus::kOk) << cold.message;
+
+  RegionCacheReport first, second;
+  const region::RegionSet a = computeRegionsCached(context, options(), cache, &first);
+  EXPECT_EQ(first.trays_computed, 5);
+  EXPECT_EQ(first.trays_from_cache, 0);
+  EXPECT_EQ(first.recomputed.size(), 5u);
+  expectSameMasks(cold, a);
+  const region::RegionSet b = computeRegionsCached(context, options(), cache, &second);
+  EXPECT_EQ(second.trays_computed, 0);
+  EXPECT_EQ(second.trays_from_cache, 5);
+  expectSameMasks(cold, b);
+
+  // tray5 (index 4, mid-row) moved by 5 cm along the bench: its own key changes; every other tray
+  // is recomputed exactly when its recorded dependencies meet tray5's old or new primitives.
+  scene::Scenario moved = *scenario_;
+  moved.trays[4].X_MapTray.translation().y() += 0.05;
+  const ScenarioRegionContext moved_context(moved, *resources_, analytic());
+  EXPECT_NE(trayRegionKey(context, options(), 4), trayRegionKey(moved_context, options(), 4));
+  for (int t : {0, 2, 3, 5, 8})
+    EXPECT_EQ(trayRegionKey(context, options(), t), trayRegionKey(moved_context, options(), t));
+  std::vector<scene::CollisionPrimitive> changed = primitivesOfTray(*scenario_, 4);
+  for (const auto& p : primitivesOfTray(moved, 4)) changed.push_back(p);
+  region::RegionOptions others = options();
+  others.trays = {0, 2, 3, 5};
+  std::set<int> expected = traysDependingOn(context, others, changed);
+  expected.insert(4);
+  RegionCacheReport third;
+  const region::RegionSet c = computeRegionsCached(moved_context, options(), cache, &third);
+  EXPECT_EQ(recomputedTrays(moved_context, third), expected);
+  EXPECT_EQ(third.trays_computed, static_cast<int>(expected.size()));
+  EXPECT_TRUE(expected.count(0) == 0) << "tray1, 2 m away, depends on tray5";
+  expectSameMasks(moved_context.compute(options()), c);
+
+  // A box dropped on the floor in front of tray1, where the robot stands: tray1's free base
+  // checks examined that volume, so tray1 is recomputed (and equals a cold run).
+  scene::Scenario boxed = moved;
+  scene::BoxShape box;
+  box.id = "crate";
+  box.X_MapBox.translation() = Eigen::Vector3d(0.1, -2.0, 0.1);
+  box.size = Eigen::Vector3d(0.2, 0.2, 0.2);
+  boxed.boxes.push_back(box);
+  const ScenarioRegionContext boxed_context(boxed, *resources_, analytic());
+  RegionCacheReport fourth;
+  const region::RegionSet d = computeRegionsCached(boxed_context, options(), cache, &fourth);
+  EXPECT_EQ(recomputedTrays(boxed_context, fourth).count(0), 1u);
+  for (const std::string& line : fourth.recomputed)
+    if (line.rfind("tray1:", 0) == 0) EXPECT_NE(line.find("crate"), std::string::npos) << line;
+  expectSameMasks(boxed_context.compute(options()), d);
+}
+
+TEST_F(RegionCacheTest, KeysFollowTheIkMethodAndTheMarginAndACorruptEntryIsRecomputed) {
+  const ScenarioRegionContext analytic_context(*scenario_, *resources_, analytic());
+  RegionIkOptions refined;
+  refined.method = RegionIk::kQueryRefined;
+  const ScenarioRegionContext refined_context(*scenario_, *resources_, refined);
+  EXPECT_NE(trayRegionKey(analytic_context, options(), 0),
+            trayRegionKey(refined_context, options(), 0));
+  scene::Scenario padded = *scenario_;
+  padded.robot.padding += 0.001;
+  const ScenarioRegionContext padded_context(padded, *resources_, analytic());
+  EXPECT_NE(trayRegionKey(analytic_context, options(), 0),
+            trayRegionKey(padded_context, options(), 0));
+
+  RegionCacheOptions cache;
+  cache.dir = ::baseplan::test::makeTempDir("region_cache_corrupt");
+  region::RegionOptions one = options();
+  one.trays = {0};
+  RegionCacheReport report;
+  const region::RegionSet cold = computeRegionsCached(analytic_context, one, cache, &report);
+  const std::string entry = cache.dir + "/regions/" + trayRegionKey(analytic_context, one, 0) + ".bpreg";
+  ASSERT_TRUE(std::filesystem::exists(entry));
+  std::filesystem::resize_file(entry, 20);  // truncated
+  const region::RegionSet again = computeRegionsCached(analytic_context, one, cache, &report);
+  EXPECT_EQ(report.trays_computed, 1);
+  expectSameMasks(cold, again);
+}
+
+}  // namespace
+}  // namespace baseplan::pipeline
