@@ -37,6 +37,37 @@ int nearestMemberCell(const grid::BaseGrid& grid, const grid::RegionMask& mask,
   return best;
 }
 
+double clearance(const grid::BaseGrid& grid, const grid::RegionMask& mask,
+                 const Eigen::Vector2d& p) {
+  checkMask(grid, mask, "clearance");
+  const double h = grid.step;
+  const Eigen::Vector2d f = (p - grid.cellCentre(0)) / h;
+  const int cx = static_cast<int>(std::lround(f.x())), cy = static_cast<int>(std::lround(f.y()));
+  auto member = [&](int ix, int iy) {
+    return ix >= 0 && iy >= 0 && ix < grid.nx && iy < grid.ny && mask.test(grid.index(ix, iy));
+  };
+  if (!member(cx, cy)) return 0.0;
+  // Distance from p to the square of cell (ix, iy).
+  auto toSquare = [&](int ix, int iy) {
+    const Eigen::Vector2d c = grid.cellCentre(ix, iy);
+    const double dx = std::max(std::abs(p.x() - c.x()) - 0.5 * h, 0.0),
+                 dy = std::max(std::abs(p.y() - c.y()) - 0.5 * h, 0.0);
+    return std::hypot(dx, dy);
+  };
+  // Rings of Chebyshev distance k around p's cell: every square of ring k + 1 is at least k * h
+  // from p (p lies within half a cell of its cell's centre), so the search ends once the best
+  // distance found is <= k * h. Cells outside the grid are non-members, so it always ends.
+  double best = std::numeric_limits<double>::infinity();
+  for (int k = 1;; ++k) {
+    for (int iy = cy - k; iy <= cy + k; ++iy)
+      for (int ix = cx - k; ix <= cx + k; ++ix) {
+        if (std::max(std::abs(ix - cx), std::abs(iy - cy)) != k || member(ix, iy)) continue;
+        best = std::min(best, toSquare(ix, iy));
+      }
+    if (best <= k * h) return best;
+  }
+}
+
 CellBox boundingBox(const grid::BaseGrid& grid, const grid::RegionMask& mask) {
   checkMask(grid, mask, "boundingBox");
   CellBox b{grid.nx, -1, grid.ny, -1};

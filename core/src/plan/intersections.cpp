@@ -1,8 +1,11 @@
 #include "baseplan/plan/intersections.h"
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <limits>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -10,11 +13,57 @@
 
 namespace baseplan::plan {
 
+const char* toString(AcceptanceRule r) {
+  return r == AcceptanceRule::kProbability ? "probability" : "radius";
+}
+
+const char* toString(StopPlacement p) {
+  return p == StopPlacement::kMaxProbability ? "max_probability" : "inscribed_centre";
+}
+
+namespace {
+std::string lower(std::string t) {
+  for (char& c : t) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return t;
+}
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", v);
+  return buf;
+}
+}  // namespace
+
+AcceptanceRule parseAcceptanceRule(const std::string& text) {
+  const std::string t = lower(text);
+  if (t == "radius") return AcceptanceRule::kRadius;
+  if (t == "probability") return AcceptanceRule::kProbability;
+  throw InputError::field("parseAcceptanceRule", "rule", "radius or probability", text);
+}
+
+StopPlacement parseStopPlacement(const std::string& text) {
+  const std::string t = lower(text);
+  if (t == "inscribed_centre" || t == "centre") return StopPlacement::kInscribedCentre;
+  if (t == "max_probability") return StopPlacement::kMaxProbability;
+  throw InputError::field("parseStopPlacement", "placement", "inscribed_centre or max_probability",
+                          text);
+}
+
 std::string IntersectionOptions::validate() const {
   if (!(sigma >= 0) || !std::isfinite(sigma))
     return "sigma: expected a non-negative number of metres";
   if (max_order < 0) return "max_order: expected 0 (no limit) or a positive order";
+  if (!(p_min > 0 && p_min <= 1))
+    return "p_min: expected a probability in (0, 1], got " + std::to_string(p_min);
+  const std::string e = successModel().validate();
+  if (!e.empty()) return e;
   return circle.validate();
+}
+
+SuccessModelOptions IntersectionOptions::successModel() const {
+  SuccessModelOptions o;
+  o.sigma = sigma;
+  o.kernel_extent = kernel_extent;
+  return o;
 }
 
 std::vector<int> IntersectionResult::robustIndices() const {
@@ -50,8 +99,11 @@ IntersectionResult enumerateIntersections(const grid::BaseGrid& grid,
 
   const auto t_begin = std::chrono::steady_clock::now();
   IntersectionResult result;
+  // Builds intersection x; `extend` receives whether a superset could still be accepted.
+  bool extend = false;
   auto make = [&](std::vector<int> members, std::uint64_t bits, grid::RegionMask mask,
                   const CellBox& box) {
+    extend = false;
     Intersection x;
     for (int m : members) x.trays.push_back(trays[m].tray_id);
     std::sort(x.trays.begin(), x.trays.end());
@@ -65,8 +117,63 @@ IntersectionResult enumerateIntersections(const grid::BaseGrid& grid,
     x.centre = c.centre;
     x.centroid = c.centroid;
     x.cell_count = c.cell_count;
-    x.robust = c.found && c.radius >= options.sigma;
     x.box = c.box;
+    x.position = x.centre;
+    if (!c.found) return x;
+    // Naive stop: the centroid, or the member cell nearest to it when the centroid's cell is not a
+    // member.
+    const Eigen::Vector2d f = (x.centroid - grid.cellCentre(0)) / grid.step;
+    const int cx = static_cast<int>(std::lround(f.x())), cy = static_cast<int>(std::lround(f.y()));
+    const bool inside =
+        cx >= 0 && cy >= 0 && cx < grid.nx && cy < grid.ny && x.mask.test(grid.index(cx, cy));
+    if (inside) {
+      x.naive_position = x.centroid;
+    } else {  // nearest member cell centre, lowest index on ties (members lie in the box)
+      double best_d2 = std::numeric_limits<double>::infinity();
+      for (int iy = x.box.y0; iy <= x.box.y1; ++iy)
+        for (int ix = x.box.x0; ix <= x.box.x1; ++ix) {
+          if (!x.mask.test(grid.index(ix, iy))) continue;
+          const double d2 = (grid.cellCentre(ix, iy) - x.centroid).squaredNorm();
+          if (d2 < best_d2) {
+            best_d2 = d2;
+            x.naive_position = grid.cellCentre(ix, iy);
+          }
+        }
+    }
+    const bool radius_ok = c.radius >= options.sigma;
+    extend = radius_ok;
+    if (options.rule == AcceptanceRule::kRadius && !radius_ok) {
+      x.refusal = "inscribed radius " + num(c.radius) + " m < sigma " + num(options.sigma) + " m";
+      return x;
+    }
+    // Success probabilities.
+    const auto t1 = std::chrono::steady_clock::now();
+    const SuccessModelOptions model = options.successModel();
+    const SuccessMap map = successMap(grid, x.mask, x.box, model);
+    const MaxSuccess best = maxSuccessCell(grid, x.mask, map, x.centre);
+    x.max_position = best.position;
+    x.p_max = best.p;
+    x.p_centre = successProbabilityAt(grid, x.mask, x.box, x.centre, model);
+    x.p_naive = successProbabilityAt(grid, x.mask, x.box, x.naive_position, model);
+    if (options.placement == StopPlacement::kMaxProbability) {
+      x.position = x.max_position;
+      x.p_position = x.p_max;
+    } else {
+      x.p_position = x.p_centre;
+    }
+    x.clearance = clearance(grid, x.mask, x.position);
+    result.success_s +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+    if (options.rule == AcceptanceRule::kProbability) {
+      // Every superset has P <= p_max everywhere: extendable while p_max >= p_min.
+      extend = x.p_max >= options.p_min;
+      if (x.p_position < options.p_min) {
+        x.refusal = "success probability " + num(x.p_position) + " at the " +
+                    toString(options.placement) + " < p_min " + num(options.p_min);
+        return x;
+      }
+    }
+    x.robust = true;
     return x;
   };
 
@@ -86,9 +193,9 @@ IntersectionResult enumerateIntersections(const grid::BaseGrid& grid,
       continue;
     }
     if (!x.robust) ++result.thin;
-    const bool extend = x.robust || !options.prune_thin;
+    const bool keep = extend || !options.prune_thin;
     result.intersections.push_back(std::move(x));
-    if (extend) {
+    if (keep) {
       level.push_back({{i}, static_cast<int>(result.intersections.size()) - 1});
       kept[std::uint64_t{1} << i] = level.back().index;
     }
@@ -138,9 +245,9 @@ IntersectionResult enumerateIntersections(const grid::BaseGrid& grid,
           continue;
         }
         if (!x.robust) ++result.thin;
-        const bool extend = x.robust || !options.prune_thin;
+        const bool keep = extend || !options.prune_thin;
         result.intersections.push_back(std::move(x));
-        if (extend) {
+        if (keep) {
           next.push_back({std::move(members), static_cast<int>(result.intersections.size()) - 1});
           next_kept[bits] = next.back().index;
         }
@@ -154,11 +261,15 @@ IntersectionResult enumerateIntersections(const grid::BaseGrid& grid,
       result.max_order_found = std::max(result.max_order_found, static_cast<int>(x.trays.size()));
   result.explore_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t_begin).count() -
-      result.circles_s;
+      result.circles_s - result.success_s;
   if (result.max_order_found == 0) {
     result.status = IntersectionResult::Status::kNoRobust;
     result.message =
-        "no tray region has an inscribed radius >= sigma = " + std::to_string(options.sigma) + " m";
+        options.rule == AcceptanceRule::kRadius
+            ? "no tray region has an inscribed radius >= sigma = " + std::to_string(options.sigma) +
+                  " m"
+            : "no tray region has a stop position with success probability >= p_min = " +
+                  std::to_string(options.p_min);
   }
   return result;
 }

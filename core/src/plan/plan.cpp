@@ -29,6 +29,25 @@ double Plan::meanInscribedRadius() const {
   return s / stops.size();
 }
 
+double Plan::meanSuccess() const {
+  if (stops.empty()) return 0.0;
+  double s = 0;
+  for (const auto& st : stops) s += st.p_success;
+  return s / stops.size();
+}
+
+double Plan::objectiveValue() const {
+  switch (objective) {
+    case StopObjective::kShortestRoute:
+      return route_length;
+    case StopObjective::kMostRobust:
+      return meanInscribedRadius();
+    case StopObjective::kExpectedTime:
+      return expected_time.total();
+  }
+  return 0.0;
+}
+
 const char* toString(Plan::Status s) {
   switch (s) {
     case Plan::Status::kOk:
@@ -70,15 +89,24 @@ Plan planSequence(const grid::BaseGrid& grid, const std::vector<TrayMask>& trays
   Plan plan;
   plan.start = start_Map;
   plan.goal = goal_Map;
+  plan.rule = options.intersections.rule;
+  plan.placement = options.intersections.placement;
+  plan.objective = options.selection.objective;
+  plan.sigma = options.intersections.sigma;
+  plan.p_min = options.intersections.p_min;
+  plan.plan_p_min = options.selection.plan_p_min;
+  plan.time = options.selection.time;
+  plan.max_covers = options.selection.cover.max_covers;
+  plan.success = 1.0;
 
   std::map<int, int> index_of;  // tray id -> input index
   for (size_t i = 0; i < trays.size(); ++i) index_of[trays[i].tray_id] = static_cast<int>(i);
   plan.intersections = enumerateIntersections(grid, trays, options.intersections);
   plan.timings.explore_s = plan.intersections.explore_s;
   plan.timings.robust_s = plan.intersections.circles_s;
+  plan.timings.success_s = plan.intersections.success_s;
 
   // Per-tray status from its own (first-order) region.
-  const double sigma = options.intersections.sigma;
   std::vector<TrayStatus> status(trays.size());
   std::vector<int> targets;
   for (size_t i = 0; i < trays.size(); ++i) {
@@ -87,9 +115,7 @@ Plan planSequence(const grid::BaseGrid& grid, const std::vector<TrayMask>& trays
     status[i].message = "tray " + std::to_string(trays[i].tray_id) + ": base region is empty";
     targets.push_back(trays[i].tray_id);
   }
-  std::vector<std::vector<int>> cand_trays;
-  std::vector<Eigen::Vector2d> cand_pos;
-  std::vector<double> cand_radius;
+  StopCandidates cand;
   std::vector<int> cand_index;
   for (int k = 0; k < static_cast<int>(plan.intersections.intersections.size()); ++k) {
     const Intersection& x = plan.intersections.intersections[k];
@@ -100,57 +126,58 @@ Plan planSequence(const grid::BaseGrid& grid, const std::vector<TrayMask>& trays
         s.message.clear();
       } else {
         s.status = TrayStatus::Status::kThinRegion;
-        s.message = "tray " + std::to_string(x.trays[0]) + ": base region's inscribed radius " +
-                    std::to_string(x.inscribed_radius) +
-                    " m is below sigma = " + std::to_string(sigma) + " m";
+        s.message =
+            plan.rule == AcceptanceRule::kRadius
+                ? "tray " + std::to_string(x.trays[0]) + ": base region's inscribed radius " +
+                      std::to_string(x.inscribed_radius) +
+                      " m is below sigma = " + std::to_string(plan.sigma) + " m"
+                : "tray " + std::to_string(x.trays[0]) + ": base region refused by the " +
+                      toString(plan.rule) + " rule: " + x.refusal;
       }
     }
     if (!x.robust) continue;
-    cand_trays.push_back(x.trays);
-    cand_pos.push_back(x.centre);
-    cand_radius.push_back(x.inscribed_radius);
+    cand.trays.push_back(x.trays);
+    cand.positions.push_back(x.position);
+    cand.radii.push_back(x.inscribed_radius);
+    cand.p_success.push_back(x.p_position);
     cand_index.push_back(k);
   }
 
-  auto t0 = std::chrono::steady_clock::now();
-  // Stop selection proper (exact cover) is timed alone; selectStops then routes the covers.
-  const CoverResult covers = minimumExactCovers(cand_trays, targets, options.selection.cover);
-  plan.timings.select_s = since(t0);
-  t0 = std::chrono::steady_clock::now();
-  StopSelection sel;
-  if (covers.status == CoverResult::Status::kOk)
-    sel = selectStopsFromCovers(covers, cand_pos, start_Map, goal_Map, distance,
-                                options.selection.route, options.selection.objective, cand_radius);
-  else
-    sel.status = StopSelection::Status::kNothingToCover;
-  plan.min_stops = covers.min_stops;
+  const StopSelection sel =
+      selectStops(cand, targets, start_Map, goal_Map, distance, options.selection);
+  plan.timings.select_s = sel.cover_s;
+  const auto t0 = std::chrono::steady_clock::now();
+  plan.min_stops = sel.min_stops;
   plan.covers_evaluated = sel.covers_evaluated;
+  plan.covers_truncated = sel.truncated;
+  plan.plan_target_met = sel.target_met;
 
   if (sel.status == StopSelection::Status::kOk) {
-    plan.route_length = sel.route.length;
     plan.route_exact = sel.route.exact;
     std::vector<Eigen::Vector2d> waypoints{start_Map};
+    std::vector<double> ps;
     for (int c : sel.stops) {
       const Intersection& x = plan.intersections.intersections[cand_index[c]];
       PlanStop st;
-      st.position = x.centre;
+      st.position = x.position;
+      st.centre = x.centre;
+      st.naive_position = x.naive_position;
+      st.max_position = x.max_position;
       st.trays = x.trays;
       for (int id : x.trays) {
         st.yaws.push_back(trays[index_of[id]].yaw);
         st.objects.push_back(trays[index_of[id]].objects);
       }
       st.inscribed_radius = x.inscribed_radius;
+      st.clearance = x.clearance;
+      st.p_success = x.p_position;
+      st.p_centre = x.p_centre;
+      st.p_naive = x.p_naive;
+      st.p_max = x.p_max;
       st.cell_count = x.cell_count;
       st.intersection = cand_index[c];
-      // Naive stop: the centroid, or the member cell nearest to it when the centroid's cell is
-      // outside.
-      const Eigen::Vector2d f = (x.centroid - grid.cellCentre(0)) / grid.step;
-      const int cx = static_cast<int>(std::lround(f.x())),
-                cy = static_cast<int>(std::lround(f.y()));
-      const bool inside =
-          cx >= 0 && cy >= 0 && cx < grid.nx && cy < grid.ny && x.mask.test(grid.index(cx, cy));
-      st.naive_position =
-          inside ? x.centroid : grid.cellCentre(nearestMemberCell(grid, x.mask, x.centroid));
+      ps.push_back(st.p_success);
+      plan.success *= st.p_success;
       waypoints.push_back(st.position);
       plan.stops.push_back(std::move(st));
     }
@@ -160,6 +187,13 @@ Plan planSequence(const grid::BaseGrid& grid, const std::vector<TrayMask>& trays
       if (!plan.polyline.empty() && !leg.empty()) leg.erase(leg.begin());
       plan.polyline.insert(plan.polyline.end(), leg.begin(), leg.end());
     }
+    // One number: the travelled polyline's length (equal to the selection's route length up to
+    // rounding, since DistanceModel::path() has the length of matrix()'s entries).
+    plan.route_length = 0;
+    for (size_t k = 1; k < plan.polyline.size(); ++k)
+      plan.route_length += (plan.polyline[k] - plan.polyline[k - 1]).norm();
+    plan.expected_time = expectedTime(plan.route_length, ps, plan.time);
+    if (!sel.target_met) plan.message = sel.message;
   } else if (sel.status == StopSelection::Status::kUnreachable) {
     for (auto& s : status)
       if (s.status == TrayStatus::Status::kCovered) {
@@ -167,7 +201,7 @@ Plan planSequence(const grid::BaseGrid& grid, const std::vector<TrayMask>& trays
         s.message = "tray " + std::to_string(s.tray_id) + ": " + sel.message;
       }
   }
-  plan.timings.route_s = since(t0);
+  plan.timings.route_s = sel.route_s + since(t0);
   plan.trays = std::move(status);
 
   int covered = 0;
@@ -181,7 +215,8 @@ Plan planSequence(const grid::BaseGrid& grid, const std::vector<TrayMask>& trays
     plan.status = Plan::Status::kPartial;
     plan.message = std::to_string(plan.trays.size() - covered) + " of " +
                    std::to_string(plan.trays.size()) +
-                   " trays cannot be served (see trays[].message); the plan covers the rest";
+                   " trays cannot be served (see trays[].message); the plan covers the rest" +
+                   (plan.message.empty() ? "" : "; " + plan.message);
   }
   return plan;
 }

@@ -21,6 +21,9 @@ using nlohmann::json;
 
 json xy(const Eigen::Vector2d& p) { return json::array({p.x(), p.y()}); }
 
+// NaN (not evaluated) as null.
+json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
 json planJson(const Plan& plan) {
   json j;
   j["status"] = toString(plan.status);
@@ -37,24 +40,63 @@ json planJson(const Plan& plan) {
     json st;
     st["position"] = xy(s.position);
     st["naive_position"] = xy(s.naive_position);
+    st["inscribed_centre"] = xy(s.centre);
+    st["max_probability_position"] = xy(s.max_position);
     st["trays"] = s.trays;
     st["yaw"] = s.yaws;
     st["objects"] = s.objects;
     st["inscribed_radius"] = s.inscribed_radius;
+    st["clearance"] = s.clearance;
     st["cell_count"] = s.cell_count;
+    st["p_success"] = s.p_success;
+    st["p_inscribed_centre"] = s.p_centre;
+    st["p_centroid"] = s.p_naive;
+    st["p_max"] = s.p_max;
     j["stops"].push_back(st);
   }
   j["trays"] = json::array();
   for (const auto& t : plan.trays)
     j["trays"].push_back(
         {{"id", t.tray_id}, {"status", toString(t.status)}, {"message", t.message}});
+  json refused = json::array();
+  for (const auto& x : plan.intersections.intersections)
+    if (!x.robust)
+      refused.push_back({{"trays", x.trays},
+                         {"inscribed_radius", x.inscribed_radius},
+                         {"p_max", number(x.p_max)},
+                         {"reason", x.refusal}});
   j["intersections"] = {{"visited", plan.intersections.visited},
                         {"empty", plan.intersections.empty},
                         {"thin", plan.intersections.thin},
                         {"robust", plan.intersections.robustIndices().size()},
-                        {"max_order", plan.intersections.max_order_found}};
+                        {"max_order", plan.intersections.max_order_found},
+                        {"rule", toString(plan.intersections.rule)},
+                        {"refused", refused}};
+  json success = {{"rule", toString(plan.rule)},
+                  {"placement", toString(plan.placement)},
+                  {"sigma", plan.sigma},
+                  {"plan_probability", plan.success},
+                  {"mean_stop_probability", plan.meanSuccess()},
+                  {"plan_p_min", plan.plan_p_min},
+                  {"plan_target_met", plan.plan_target_met}};
+  if (plan.rule == AcceptanceRule::kProbability) success["p_min"] = plan.p_min;
+  j["success"] = success;
+  j["objective"] = {{"name", toString(plan.objective)},
+                    {"value", plan.objectiveValue()},
+                    {"expected_time_s", plan.expected_time.total()},
+                    {"travel_s", plan.expected_time.travel_s},
+                    {"stops_s", plan.expected_time.stops_s},
+                    {"recovery_s", plan.expected_time.recovery_s},
+                    {"base_speed", plan.time.base_speed},
+                    {"stop_overhead", plan.time.stop_overhead},
+                    {"recovery_time", plan.time.recovery_time}};
+  j["cover_search"] = {{"covers_evaluated", plan.covers_evaluated},
+                       {"max_covers", plan.max_covers},
+                       {"truncated", plan.covers_truncated},
+                       {"exact", !plan.covers_truncated && plan.route_exact}};
   j["timings_s"] = {{"explore_intersections", plan.timings.explore_s},
                     {"robust_positions", plan.timings.robust_s},
+                    {"success_probability", plan.timings.success_s},
                     {"stop_selection", plan.timings.select_s},
                     {"shortest_path", plan.timings.route_s}};
   return j;
@@ -71,6 +113,8 @@ std::string schemeToJson(const SchemeResult& scheme, int indent) {
   j["message"] = scheme.message;
   j["static"] = scheme.static_plan;
   j["average_robustness"] = scheme.average_robustness;
+  j["average_success"] = scheme.average_success;
+  j["average_plan_success"] = scheme.average_plan_success;
   if (!scheme.static_plan) {
     j["update_stops"] = toString(scheme.update_stops);
     if (scheme.update_stops == UpdateStops::kStaticCount) j["stop_budget"] = scheme.stop_budget;
@@ -78,7 +122,11 @@ std::string schemeToJson(const SchemeResult& scheme, int indent) {
   j["rounds"] = json::array();
   for (const auto& r : scheme.rounds)
     j["rounds"].push_back(
-        {{"round", r.round}, {"robustness", r.robustness}, {"plan", planJson(r.plan)}});
+        {{"round", r.round},
+         {"robustness", r.robustness},
+         {"success", r.success},
+         {"plan_success", r.plan_success},
+         {"plan", planJson(r.plan)}});
   return j.dump(indent);
 }
 

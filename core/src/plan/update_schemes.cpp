@@ -29,14 +29,18 @@ const char* toString(Scheme s) {
 namespace {
 
 void finish(SchemeResult& r) {
-  double s = 0;
+  double s = 0, p = 0, pp = 0;
   for (const auto& round : r.rounds) {
     s += round.robustness;
+    p += round.success;
+    pp += round.plan_success;
     if (round.plan.status == Plan::Status::kNoPlan) r.status = SchemeResult::Status::kNoPlan;
     if (round.plan.status == Plan::Status::kPartial && r.status == SchemeResult::Status::kOk)
       r.status = SchemeResult::Status::kPartial;
   }
   r.average_robustness = r.rounds.empty() ? 0.0 : s / r.rounds.size();
+  r.average_success = r.rounds.empty() ? 0.0 : p / r.rounds.size();
+  r.average_plan_success = r.rounds.empty() ? 0.0 : pp / r.rounds.size();
   if (r.status != SchemeResult::Status::kOk) {
     for (const auto& round : r.rounds)
       if (round.plan.status != Plan::Status::kOk) {
@@ -73,6 +77,8 @@ SchemeRound makeRound(int round, Plan plan) {
   SchemeRound r;
   r.round = round;
   r.robustness = plan.meanInscribedRadius();
+  r.success = plan.meanSuccess();
+  r.plan_success = plan.stops.empty() ? 0.0 : plan.success;
   r.plan = std::move(plan);
   return r;
 }

@@ -11,3 +11,4 @@ baseplan_add_test(test_plan_execution_check SOURCES test_execution_check.cpp LIB
 baseplan_add_test(test_plan_writer SOURCES test_plan_writer.cpp
                   LIBS baseplan::plan nlohmann_json::nlohmann_json ${OpenCV_LIBS})
 baseplan_add_test(test_plan_mask_spacing_sweep SOURCES test_mask_spacing_sweep.cpp LIBS baseplan::plan)
+baseplan_add_test(test_plan_success_probability SOURCES test_success_probability.cpp LIBS baseplan::plan)

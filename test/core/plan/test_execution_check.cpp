@@ -12,13 +12,17 @@ Plan twoStopPlan() {
   Plan p;
   PlanStop a;
   a.position = {1.0, 2.0};
+  a.centre = a.position;
   a.naive_position = {1.05, 2.0};
+  a.max_position = {0.98, 2.0};
   a.trays = {1, 2};
   a.yaws = {0.0, 0.0};
   a.objects = {{0, 1}, {3}};
   PlanStop b = a;
   b.position = {4.0, 2.0};
+  b.centre = b.position;
   b.naive_position = {4.0, 2.0};
+  b.max_position = {4.0, 2.0};
   b.trays = {3};
   b.yaws = {0.0};
   b.objects = {{}};
@@ -51,6 +55,8 @@ TEST(ExecutionCheck, RayleighClosedForm) {
   // The naive stop of stop 0 is 0.05 m off the disc centre: strictly worse.
   EXPECT_LT(r.stops[0].success_naive, r.stops[0].success_centre);
   EXPECT_DOUBLE_EQ(r.stops[1].success_naive, r.stops[1].success_centre);  // same point, same errors
+  EXPECT_DOUBLE_EQ(r.stops[0].success, r.stops[0].success_centre);  // position = centre here
+  EXPECT_DOUBLE_EQ(r.plan_success, r.plan_success_centre);
 }
 
 TEST(ExecutionCheck, MeanDeviationIsSigma) {
@@ -69,6 +75,25 @@ TEST(ExecutionCheck, MeanDeviationIsSigma) {
   EXPECT_NEAR(o.axisStd() * std::sqrt(M_PI / 2), o.sigma, 1e-15);
 }
 
+TEST(ExecutionCheck, YawErrorIsApplied) {
+  // Graspable iff the base heading is within 0.05 rad of the planned yaw (0): with yaw_std 0.05 rad
+  // each stop succeeds with P(|N(0, 1)| <= 1) = erf(1 / sqrt 2); without yaw error always.
+  const Plan plan = twoStopPlan();
+  const auto pred = [](const Eigen::Vector2d&, double yaw, int, int) {
+    return std::abs(yaw) <= 0.05;
+  };
+  ExecutionCheckOptions o;
+  o.trials = 20000;
+  o.yaw_std = 0.05;
+  const ExecutionCheck r = checkExecution(plan, pred, o);
+  const double p = std::erf(1 / std::sqrt(2.0));
+  EXPECT_NEAR(r.stops[0].success, p, 4 * std::sqrt(p * (1 - p) / o.trials));
+  EXPECT_NEAR(r.plan_success, p * p, 4 * std::sqrt(p * p * (1 - p * p) / o.trials));
+  EXPECT_DOUBLE_EQ(r.yaw_std, 0.05);
+  o.yaw_std = 0;
+  EXPECT_DOUBLE_EQ(checkExecution(plan, pred, o).plan_success, 1.0);
+}
+
 TEST(ExecutionCheck, EveryAssignedObjectIsTested) {
   const Plan plan = twoStopPlan();
   std::vector<std::tuple<int, int>> calls;
@@ -80,8 +105,9 @@ TEST(ExecutionCheck, EveryAssignedObjectIsTested) {
   o.trials = 1;
   const ExecutionCheck r = checkExecution(plan, pred, o);
   EXPECT_DOUBLE_EQ(r.plan_success_centre, 1.0);
-  // 2 checks without error + 2 with error, each: stop 0 -> (1,0), (1,1), (2,3); stop 1 -> (3,-1).
-  EXPECT_EQ(calls.size(), 4u * 4u);
+  // Distinct positions: stop 0 has three (position = centre, naive, max), stop 1 one. Each is
+  // checked without error and in the one trial: stop 0 -> (1,0), (1,1), (2,3); stop 1 -> (3,-1).
+  EXPECT_EQ(calls.size(), 2u * (3u * 3u + 1u * 1u));
   EXPECT_THROW(checkExecution(plan, nullptr, o), InputError);
   o.trials = 0;
   EXPECT_THROW(checkExecution(plan, pred, o), InputError);

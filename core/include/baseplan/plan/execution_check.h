@@ -9,8 +9,11 @@
 //
 // For every trial and every stop one error is drawn; the stop succeeds when the predicate holds at
 // the arrived position for every (tray, object) assigned to the stop; a trial succeeds when every
-// stop does. The same errors are applied to the inscribed-circle centre and to the naive stop
-// (the intersection's centroid, snapped into the region), so the comparison is paired.
+// stop does. The same errors are applied at the stop's planned position (PlanStop::position), its
+// inscribed-circle centre, its naive stop (the intersection's centroid, snapped into the region)
+// and its argmax of the modelled success probability (PlanStop::max_position), so the comparison is
+// paired; positions that coincide are tested once. The model's P (success_probability.h, without
+// yaw error) is what these fractions estimate.
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -39,17 +42,24 @@ struct ExecutionCheckOptions {
 };
 
 struct StopExecution {
-  double success_centre = 0.0;  ///< fraction of trials in which the stop at the centre succeeds
+  double success = 0.0;         ///< fraction of trials in which the stop at position succeeds
+  double success_centre = 0.0;  ///< same at the inscribed centre
   double success_naive = 0.0;   ///< same at the naive stop (centroid)
-  bool centre_ok_without_error = false;  ///< the predicate holds at the planned centre itself
-  bool naive_ok_without_error = false;
+  double success_max = 0.0;     ///< same at the argmax of the modelled P
+  bool ok_without_error = false;         ///< the predicate holds at the planned position itself
+  bool centre_ok_without_error = false;  ///< ... at the inscribed centre
+  bool naive_ok_without_error = false;   ///< ... at the naive stop
+  bool max_ok_without_error = false;     ///< ... at the argmax
 };
 
 struct ExecutionCheck {
   std::vector<StopExecution> stops;  ///< as Plan::stops
-  double plan_success_centre = 0.0;  ///< fraction of trials where every stop succeeds
-  double plan_success_naive = 0.0;
+  double plan_success = 0.0;         ///< fraction of trials where every stop succeeds (positions)
+  double plan_success_centre = 0.0;  ///< same with every stop at its inscribed centre
+  double plan_success_naive = 0.0;   ///< ... at its naive stop
+  double plan_success_max = 0.0;     ///< ... at its argmax
   double axis_std = 0.0;  ///< [m]
+  double yaw_std = 0.0;   ///< [rad]
   int trials = 0;
 };
 

@@ -18,6 +18,15 @@
 // restricted to cell centres unless sub-cell refinement is on). A single isolated cell has radius
 // step/2. Ties (several cells with the same max d, within 1e-4 cell) are broken towards the
 // mask's centroid, then by the lowest cell index, so the result is deterministic.
+//
+// Convention and its bias: the radius measures from the nearest non-member cell's *centre* minus
+// half a cell, which is the distance to that cell's square only when the two cells are aligned
+// along a grid axis. Along a diagonal the square's corner is step * sqrt(2)/2 nearer than its
+// centre, so the radius exceeds the distance to the nearest non-member square by up to
+// (sqrt(2) - 1)/2 step = 0.207 step (4.1 mm at step 0.02 m): it is *not* a lower bound of the
+// clearance. The paper's rule r >= sigma is kept on this radius (so its plans stay reproducible);
+// clearance() gives the exact distance to the nearest non-member square, a lower bound that the
+// plan reports beside the radius for every stop.
 
 #include <Eigen/Core>
 #include <algorithm>
@@ -73,6 +82,12 @@ CellBox boundingBox(const grid::BaseGrid& grid, const grid::RegionMask& mask);
 InscribedCircle inscribedCircleInBox(const grid::BaseGrid& grid, const grid::RegionMask& mask,
                                      const CellBox& box,
                                      const InscribedCircleOptions& options = {});
+
+/// Distance [m] from a Map point to the nearest point outside the union of the member cells'
+/// squares (cells outside the grid count as non-members); 0 when the point lies in no member
+/// square. Throws InputError on a mask/grid size mismatch.
+double clearance(const grid::BaseGrid& grid, const grid::RegionMask& mask,
+                 const Eigen::Vector2d& p_Map);
 
 /// Member cell nearest to a Map point (Euclidean between cell centres; lowest index on ties), or -1
 /// for an empty mask.

@@ -2,18 +2,31 @@
 // Output of the sequencing stage: plan.json and a top-view PNG. Files are written atomically (to
 // "<path>.tmp.<pid>" in the same directory, then renamed), so a reader never sees a partial file.
 //
-// JSON layout (units: m, rad):
-//  plan:   {"status", "message", "start": [x, y], "goal": [x, y], "route_length", "route_exact",
-//           "polyline": [[x, y], ...], "min_stops",
-//           "stops": [{"position": [x, y], "naive_position": [x, y], "trays": [id...],
-//                      "yaw": [rad per tray], "objects": [[idx...] per tray], "inscribed_radius",
-//                      "cell_count"}...],
+// JSON layout (units: m, rad, s; probabilities in [0, 1]; null where not evaluated):
+//  plan:   {"status", "message", "start": [x, y], "goal": [x, y], "route_length" (= the polyline's
+//           length), "route_exact", "polyline": [[x, y], ...], "min_stops",
+//           "stops": [{"position": [x, y] (where the base stops), "naive_position": [x, y]
+//                      (centroid), "inscribed_centre": [x, y], "max_probability_position": [x, y],
+//                      "trays": [id...], "yaw": [rad per tray], "objects": [[idx...] per tray],
+//                      "inscribed_radius", "clearance" (to the nearest non-member square),
+//                      "cell_count", "p_success" (P at position), "p_inscribed_centre",
+//                      "p_centroid", "p_max"}...],
 //           "trays": [{"id", "status", "message"}...],
-//           "intersections": {"visited", "empty", "thin", "robust", "max_order"},
-//           "timings_s": {"explore_intersections", "robust_positions", "stop_selection",
-//           "shortest_path"}}
-//  scheme: {"scheme", "status", "message", "static", "average_robustness",
-//           "rounds": [{"round", "robustness", "plan": <plan>}...]}
+//           "intersections": {"visited", "empty", "thin" (refused), "robust" (accepted),
+//                             "max_order", "rule",
+//                             "refused": [{"trays", "inscribed_radius", "p_max", "reason"}...]},
+//           "success": {"rule", "placement", "sigma", "p_min" (probability rule), "plan_p_min",
+//                       "plan_target_met", "plan_probability" (product of p_success),
+//                       "mean_stop_probability"},
+//           "objective": {"name", "value", "expected_time_s", "travel_s", "stops_s",
+//                         "recovery_s", "base_speed", "stop_overhead", "recovery_time"},
+//           "cover_search": {"covers_evaluated", "max_covers", "truncated", "exact"},
+//           "timings_s": {"explore_intersections", "robust_positions", "success_probability",
+//                         "stop_selection", "shortest_path"}}
+//  scheme: {"scheme", "status", "message", "static", "average_robustness", "average_success"
+//           (mean over rounds of the stops' mean P), "average_plan_success" (mean over rounds of
+//           the plan's P), "rounds": [{"round", "robustness", "success", "plan_success",
+//           "plan": <plan>}...]}
 
 #include <string>
 #include <vector>

@@ -15,7 +15,10 @@
 //  - Rand/updateR: one mask per fill level (e.g. 100/75/50/25 %); round r of R uses the level
 //    whose fraction is nearest to the remaining fraction (R - r) / R (ties: the fuller level,
 //    whose region is the conservative one).
-// Average robustness = mean over rounds of (mean inscribed radius of that round's stops).
+// Average robustness = mean over rounds of (mean inscribed radius of that round's stops), the
+// paper's Table II figure; average success = mean over rounds of (mean success probability of
+// that round's stops, success_probability.h), and average plan success = mean over rounds of the
+// round plan's P (the product over its stops).
 //
 // What an update scheme spends its larger regions on (UpdateStops):
 //  - kFewest (default): every round re-planned for the fewest stops, then the shortest route.
@@ -73,7 +76,9 @@ Scheme parseRegularScheme(const std::string& name);
 struct SchemeRound {
   int round = 0;
   Plan plan;
-  double robustness = 0.0;  ///< mean inscribed radius of the round's stops [m]
+  double robustness = 0.0;    ///< mean inscribed radius of the round's stops [m]
+  double success = 0.0;       ///< mean P of the round's stops
+  double plan_success = 0.0;  ///< P of the round's plan (product over its stops)
 };
 
 struct SchemeResult {
@@ -87,7 +92,9 @@ struct SchemeResult {
   Scheme scheme = Scheme::kRegAll;
   bool static_plan = false;  ///< ALL schemes: rounds[0].plan serves every round
   std::vector<SchemeRound> rounds;
-  double average_robustness = 0.0;  ///< mean over rounds of SchemeRound::robustness [m]
+  double average_robustness = 0.0;    ///< mean over rounds of SchemeRound::robustness [m]
+  double average_success = 0.0;       ///< mean over rounds of SchemeRound::success
+  double average_plan_success = 0.0;  ///< mean over rounds of SchemeRound::plan_success
   UpdateStops update_stops = UpdateStops::kFewest;
   int stop_budget = 0;  ///< kStaticCount: the static plan's stop count every round kept within
 };
