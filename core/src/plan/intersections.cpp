@@ -99,6 +99,7 @@ IntersectionResult enumerateIntersections(const grid::BaseGrid& grid,
 
   const auto t_begin = std::chrono::steady_clock::now();
   IntersectionResult result;
+  result.rule = options.rule;
   // Builds intersection x; `extend` receives whether a superset could still be accepted.
   bool extend = false;
   auto make = [&](std::vector<int> members, std::uint64_t bits, grid::RegionMask mask,

@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 
 #include "baseplan/common/error.h"
 #include "baseplan/plan/distance.h"
@@ -50,6 +52,40 @@ TEST(FloorMap, WallForcesADetour) {
   EXPECT_NEAR(d(0, 1), p.length, 1e-9);
   EXPECT_NEAR(d(1, 0), p.length, 1e-9);
   EXPECT_NEAR(d(0, 2), std::hypot(1.0, 2.2), 1e-9);  // in free line of sight: straight
+}
+
+TEST(FloorMap, DistanceMatrixAndPathsAreOneNumber) {
+  // Around obstacles the string-pulled path searched from a and from b can differ; the distance
+  // model searches every pair from the same end, so path(a, b) is path(b, a) reversed and its
+  // length is the matrix entry.
+  auto map = std::make_shared<FloorMap>(Eigen::Vector2d(-2.5, -2.5), Eigen::Vector2d(2.5, 2.5));
+  map->addRect({{0.0, 0.0}, {0.05, 1.0}, 0.0});
+  map->addCircle({{-0.8, 1.2}, 0.1});
+  map->addCircle({{0.9, -1.1}, 0.1});
+  const FloorMapDistance dist(map);
+  std::mt19937 rng(2);
+  std::uniform_real_distribution<double> u(-2.2, 2.2);
+  std::vector<Eigen::Vector2d> pts;
+  while (pts.size() < 8) {
+    const Eigen::Vector2d p(u(rng), u(rng));
+    if (map->isFree(p)) pts.push_back(p);
+  }
+  const Eigen::MatrixXd d = dist.matrix(pts);
+  int detours = 0;
+  for (size_t i = 0; i < pts.size(); ++i)
+    for (size_t j = 0; j < pts.size(); ++j) {
+      if (i == j) continue;
+      const auto ab = dist.path(pts[i], pts[j]);
+      auto ba = dist.path(pts[j], pts[i]);
+      std::reverse(ba.begin(), ba.end());
+      EXPECT_EQ(ab, ba);
+      double len = 0;
+      for (size_t k = 1; k < ab.size(); ++k) len += (ab[k] - ab[k - 1]).norm();
+      EXPECT_NEAR(len, d(i, j), 1e-12);
+      EXPECT_EQ(d(i, j), d(j, i));
+      detours += ab.size() > 2;
+    }
+  EXPECT_GT(detours, 0);
 }
 
 TEST(FloorMap, OpenFloorGivesStraightLines) {

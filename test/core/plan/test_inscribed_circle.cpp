@@ -121,6 +121,42 @@ TEST(InscribedCircle, SubcellRefinementStaysInTheCell) {
   EXPECT_LT((fine.centre - centre).norm(), (plain.centre - centre).norm());
 }
 
+TEST(InscribedCircle, ClearanceIsTheDistanceToTheNearestNonMemberSquare) {
+  // Brute force over every non-member square (the ring outside the grid included); the radius
+  // convention overstates it by at most (sqrt 2 - 1) / 2 step and never understates it.
+  std::mt19937 rng(9);
+  double worst_over = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    BaseGrid g{0.3, -0.2, 0.05, 5 + static_cast<int>(rng() % 14), 5 + static_cast<int>(rng() % 14)};
+    RegionMask m(g.size());
+    for (int i = 0; i < g.size(); ++i) m.set(i, rng() % 5 != 0);
+    const InscribedCircle c = inscribedCircle(g, m);
+    if (!c.found) continue;
+    std::uniform_real_distribution<double> off(-0.5 * g.step, 0.5 * g.step);
+    for (const Eigen::Vector2d p :
+         {c.centre, Eigen::Vector2d(c.centre + Eigen::Vector2d(off(rng), off(rng)))}) {
+      double ref = 1e18;
+      for (int y = -1; y <= g.ny; ++y)
+        for (int x = -1; x <= g.nx; ++x) {
+          const bool outside = x < 0 || y < 0 || x >= g.nx || y >= g.ny;
+          if (!outside && m.test(g.index(x, y))) continue;
+          const Eigen::Vector2d q = g.cellCentre(0) + g.step * Eigen::Vector2d(x, y);
+          ref = std::min(ref, std::hypot(std::max(std::abs(p.x() - q.x()) - g.step / 2, 0.0),
+                                         std::max(std::abs(p.y() - q.y()) - g.step / 2, 0.0)));
+        }
+      EXPECT_NEAR(clearance(g, m, p), ref, 1e-12) << trial;
+    }
+    const double cl = clearance(g, m, c.centre);
+    EXPECT_LE(cl, c.radius + 1e-12);
+    EXPECT_GE(cl, c.radius - (std::sqrt(2.0) - 1) / 2 * g.step - 1e-12);
+    worst_over = std::max(worst_over, (c.radius - cl) / g.step);
+  }
+  EXPECT_GT(worst_over, 0.1);  // the bias is real on some masks
+  const BaseGrid g{0, 0, 0.1, 4, 4};
+  EXPECT_DOUBLE_EQ(clearance(g, RegionMask(16), {0.1, 0.1}), 0.0);  // not in the region
+  EXPECT_NEAR(clearance(g, RegionMask(16, true), {0.1, 0.1}), 0.15, 1e-12);  // the grid border
+}
+
 TEST(InscribedCircle, EmptyAndMismatch) {
   BaseGrid g{0, 0, 0.1, 4, 4};
   EXPECT_FALSE(inscribedCircle(g, RegionMask(g.size())).found);

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <map>
 #include <random>
 
@@ -122,6 +124,92 @@ TEST(Intersections, Row9HasOnlyNeighbouringPairs) {
   // a pair two trays apart, which is empty, so Apriori never forms it.
   EXPECT_EQ(r.visited, 9 + 36);
   EXPECT_EQ(r.empty, 36 - 8);
+}
+
+TEST(Intersections, ProbabilityRuleAcceptsByPAndPrunesOnlyHopelessSupersets) {
+  std::mt19937 rng(13);
+  const BaseGrid g{0, 0, 0.02, 60, 50};
+  int accepted = 0, refused = 0, radius_differs = 0;
+  for (int trial = 0; trial < 6; ++trial) {
+    const auto trays = randomTrays(g, 6, rng);
+    IntersectionOptions pruned, all;
+    pruned.rule = all.rule = AcceptanceRule::kProbability;
+    pruned.p_min = all.p_min = 0.8;
+    pruned.sigma = all.sigma = 0.06;
+    all.prune_thin = false;
+    const auto rp = enumerateIntersections(g, trays, pruned);
+    const auto ra = enumerateIntersections(g, trays, all);
+    EXPECT_EQ(rp.rule, AcceptanceRule::kProbability);
+    std::map<std::uint64_t, bool> acc_a, acc_p;
+    for (const auto& x : ra.intersections)
+      if (x.robust) acc_a[x.tray_bits] = true;
+    for (const auto& x : rp.intersections) {
+      // P as the model says, at the three positions.
+      const SuccessModelOptions m = pruned.successModel();
+      EXPECT_NEAR(x.p_centre, successProbabilityAt(g, x.mask, x.box, x.centre, m), 1e-12);
+      EXPECT_NEAR(x.p_naive, successProbabilityAt(g, x.mask, x.box, x.naive_position, m), 1e-12);
+      EXPECT_NEAR(x.p_max, successProbabilityAt(g, x.mask, x.box, x.max_position, m), 2e-6);
+      EXPECT_GE(x.p_max, x.p_centre - 2e-6);  // the centre is a member cell centre
+      EXPECT_EQ(x.position, x.centre);        // default placement
+      EXPECT_EQ(x.robust, x.p_centre >= 0.8);
+      EXPECT_EQ(x.refusal.empty(), x.robust);
+      radius_differs += (x.inscribed_radius >= pruned.sigma) != x.robust;
+      if (x.robust) {
+        acc_p[x.tray_bits] = true;
+        ++accepted;
+      } else {
+        EXPECT_NE(x.refusal.find("success probability"), std::string::npos);
+        ++refused;
+      }
+    }
+    EXPECT_EQ(acc_a, acc_p);
+    EXPECT_LE(rp.visited, ra.visited);
+  }
+  EXPECT_GT(accepted, 0);
+  EXPECT_GT(refused, 0);
+  EXPECT_GT(radius_differs, 0);  // the rules disagree on some intersections
+}
+
+TEST(Intersections, MaxProbabilityPlacement) {
+  const test::Row9 row;
+  std::vector<TrayMask> trays;
+  for (int i = 0; i < 3; ++i) {
+    grid::RegionMask m = row.trayMask(i);
+    // A lobe makes the regions asymmetric, so centre and argmax differ.
+    m |= test::ellipseMask(row.grid, row.regionCentre(i) + Eigen::Vector2d(0.16, -0.34), 0.22,
+                           0.16);
+    trays.push_back({i + 1, m});
+  }
+  IntersectionOptions o;
+  o.placement = StopPlacement::kMaxProbability;
+  const auto r = enumerateIntersections(row.grid, trays, o);
+  int moved = 0;
+  for (const auto& x : r.intersections) {
+    if (!x.robust) continue;
+    EXPECT_EQ(x.position, x.max_position);
+    EXPECT_DOUBLE_EQ(x.p_position, x.p_max);
+    EXPECT_GE(x.p_max, x.p_centre - 2e-6);
+    EXPECT_NEAR(x.clearance, clearance(row.grid, x.mask, x.position), 0.0);
+    moved += x.max_position != x.centre;
+  }
+  EXPECT_GT(moved, 0);
+  // The radius rule refuses by radius and does not evaluate P there.
+  IntersectionOptions radius;
+  radius.sigma = 0.2;
+  for (const auto& x : enumerateIntersections(row.grid, trays, radius).intersections)
+    if (!x.robust) {
+      EXPECT_TRUE(std::isnan(x.p_max));
+      EXPECT_NE(x.refusal.find("inscribed radius"), std::string::npos);
+    }
+  EXPECT_EQ(parseAcceptanceRule("Probability"), AcceptanceRule::kProbability);
+  EXPECT_EQ(parseStopPlacement("max_probability"), StopPlacement::kMaxProbability);
+  EXPECT_THROW(parseAcceptanceRule("area"), InputError);
+  IntersectionOptions bad;
+  bad.p_min = 0;
+  EXPECT_FALSE(bad.validate().empty());
+  bad = {};
+  bad.kernel_extent = 2;
+  EXPECT_FALSE(bad.validate().empty());
 }
 
 TEST(Intersections, BadInput) {

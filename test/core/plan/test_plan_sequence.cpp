@@ -95,6 +95,14 @@ TEST(PlanSequence, RouteGoesAroundATable) {
   for (size_t k = 1; k < plan.polyline.size(); ++k)
     poly += (plan.polyline[k] - plan.polyline[k - 1]).norm();
   EXPECT_NEAR(poly, plan.route_length, 1e-9);
+  // One number: the selection's route over the distance matrix has the same length.
+  std::vector<Eigen::Vector2d> pts{start};
+  for (const auto& st : plan.stops) pts.push_back(st.position);
+  pts.push_back(goal);
+  const Eigen::MatrixXd d = dist.matrix(pts);
+  double matrix_length = 0;
+  for (size_t k = 1; k < pts.size(); ++k) matrix_length += d(k - 1, k);
+  EXPECT_NEAR(matrix_length, plan.route_length, 1e-12);
 }
 
 TEST(PlanSequence, NaiveStopIsSnappedIntoTheRegion) {
@@ -119,6 +127,97 @@ TEST(PlanSequence, NaiveStopIsSnappedIntoTheRegion) {
   // The inscribed circle sits in the ring: radius about half its width, centre mid-ring.
   EXPECT_NEAR(s.inscribed_radius, 0.175, row.grid.step);
   EXPECT_NEAR((s.position - c).norm(), 0.375, 2 * row.grid.step);
+}
+
+// The lobed row (asymmetric regions, where centre, centroid and argmax differ).
+std::vector<TrayMask> lobedRow(const test::Row9& row) {
+  std::vector<TrayMask> trays;
+  for (int i = 0; i < row.kTrays; ++i) {
+    grid::RegionMask m = row.trayMask(i);
+    m |= test::ellipseMask(row.grid, row.regionCentre(i) + Eigen::Vector2d(0.16, -0.34), 0.22,
+                           0.16);
+    trays.push_back({i + 1, m, row.kYaw, {}});
+  }
+  return trays;
+}
+
+TEST(PlanSequence, StopsCarryTheirSuccessProbabilities) {
+  const test::Row9 row;
+  const auto trays = lobedRow(row);
+  const Plan plan = planSequence(row.grid, trays, row.start(), row.goal(), StraightLineDistance());
+  ASSERT_EQ(plan.status, Plan::Status::kOk);
+  EXPECT_EQ(plan.rule, AcceptanceRule::kRadius);
+  double product = 1;
+  for (const auto& st : plan.stops) {
+    const Intersection& x = plan.intersections.intersections[st.intersection];
+    const SuccessModelOptions m;
+    EXPECT_EQ(st.position, st.centre);  // default placement: the inscribed centre
+    EXPECT_NEAR(st.p_success, successProbabilityAt(row.grid, x.mask, x.box, st.position, m), 1e-12);
+    EXPECT_NEAR(st.p_naive, successProbabilityAt(row.grid, x.mask, x.box, st.naive_position, m),
+                1e-12);
+    EXPECT_GE(st.p_max, st.p_centre - 2e-6);
+    EXPECT_LE(st.clearance, st.inscribed_radius + 1e-12);
+    product *= st.p_success;
+  }
+  EXPECT_NEAR(plan.success, product, 1e-12);
+  const ExpectedTimeOptions t;
+  double expected = plan.route_length / t.base_speed;
+  for (const auto& st : plan.stops) expected += t.stop_overhead + (1 - st.p_success) * t.recovery_time;
+  EXPECT_NEAR(plan.expected_time.total(), expected, 1e-9);
+  EXPECT_DOUBLE_EQ(plan.objectiveValue(), plan.route_length);
+
+  // Argmax placement: every stop at least as likely to succeed, the plan too.
+  PlanOptions o;
+  o.intersections.placement = StopPlacement::kMaxProbability;
+  const Plan best = planSequence(row.grid, trays, row.start(), row.goal(), StraightLineDistance(), o);
+  ASSERT_EQ(best.stops.size(), plan.stops.size());
+  for (const auto& st : best.stops) {
+    EXPECT_EQ(st.position, st.max_position);
+    EXPECT_DOUBLE_EQ(st.p_success, st.p_max);
+  }
+  EXPECT_GE(best.success, plan.success - 1e-12);
+}
+
+TEST(PlanSequence, ProbabilityRuleKeepsEveryStopAboveItsThreshold) {
+  const test::Row9 row;
+  const auto trays = lobedRow(row);
+  PlanOptions o;
+  o.intersections.rule = AcceptanceRule::kProbability;
+  o.intersections.p_min = 0.95;
+  o.intersections.placement = StopPlacement::kMaxProbability;
+  const Plan plan = planSequence(row.grid, trays, row.start(), row.goal(), StraightLineDistance(), o);
+  ASSERT_NE(plan.status, Plan::Status::kNoPlan) << plan.message;
+  for (const auto& st : plan.stops) EXPECT_GE(st.p_success, 0.95);
+  const Plan radius = planSequence(row.grid, trays, row.start(), row.goal(), StraightLineDistance());
+  double worst = 1;
+  for (const auto& st : radius.stops) worst = std::min(worst, st.p_success);
+  EXPECT_LT(worst, 0.95);  // the paper's rule accepts stops the probability rule refuses
+  EXPECT_GT(plan.stops.size(), radius.stops.size());  // ... which costs stops
+  EXPECT_GT(plan.success, radius.success);
+
+  // A whole-plan target: the expected-time objective trades stops against P.
+  o.selection.objective = StopObjective::kExpectedTime;
+  o.selection.plan_p_min = 0.9;
+  const Plan timed = planSequence(row.grid, trays, row.start(), row.goal(), StraightLineDistance(), o);
+  EXPECT_TRUE(timed.plan_target_met);
+  EXPECT_GE(timed.success, 0.9);
+  EXPECT_EQ(timed.objective, StopObjective::kExpectedTime);
+  EXPECT_DOUBLE_EQ(timed.objectiveValue(), timed.expected_time.total());
+}
+
+TEST(PlanSequence, TruncatedCoverSearchIsReported) {
+  const test::Row9 row;
+  std::vector<TrayMask> trays;
+  for (int i = 0; i < row.kTrays; ++i) trays.push_back({i + 1, row.trayMask(i), row.kYaw, {}});
+  PlanOptions o;
+  o.selection.cover.max_covers = 2;  // 5 minimum covers exist
+  const Plan plan =
+      planSequence(row.grid, trays, row.start(), row.goal(), StraightLineDistance(), o);
+  EXPECT_TRUE(plan.covers_truncated);
+  EXPECT_EQ(plan.max_covers, 2);
+  const Plan full = planSequence(row.grid, trays, row.start(), row.goal(), StraightLineDistance());
+  EXPECT_FALSE(full.covers_truncated);
+  EXPECT_LE(full.route_length, plan.route_length + 1e-12);
 }
 
 }  // namespace
