@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "../common/yaml_reader.h"
+#include "../scene/planning_task_yaml.h"
 #include "baseplan/common/error.h"
 #include "baseplan/io/session.h"
 #include "baseplan/robot/robot_model.h"
@@ -57,7 +58,12 @@ Session read(const YAML::Node& root, const YamlReader& r, const std::string& fol
 
   double sigma_override = -1.0;
   if (const YAML::Node t = root["task"]) {
-    r.checkKeys(t, "task", {"scheme", "update_stops", "objects_per_round", "sigma"});
+    std::set<std::string> keys{"scheme", "update_stops", "objects_per_round", "sigma"};
+    keys.insert(detail::planningTaskKeys().begin(), detail::planningTaskKeys().end());
+    r.checkKeys(t, "task", keys);
+    scene::PlanningTask planning;
+    detail::readPlanningTask(r, t, "task", planning);
+    s.scenario.task.overrideWith(planning);
     if (t["scheme"])
       s.task.scheme = r.choice(t["scheme"], "task.scheme", {"all", "updateR", "updateT"});
     if (t["update_stops"])

@@ -64,6 +64,17 @@ std::vector<std::vector<int>> scenarioPairingOrder(
   return pairingPickOrder(p);
 }
 
+void applyPlanningTask(const scene::PlanningTask& t, PlanOptions& o) {
+  if (t.rule) o.intersections.rule = parseAcceptanceRule(*t.rule);
+  if (t.p_min) o.intersections.p_min = *t.p_min;
+  if (t.placement) o.intersections.placement = parseStopPlacement(*t.placement);
+  if (t.objective) o.selection.objective = parseStopObjective(*t.objective);
+  if (t.plan_p_min) o.selection.plan_p_min = *t.plan_p_min;
+  if (t.base_speed) o.selection.time.base_speed = *t.base_speed;
+  if (t.stop_overhead) o.selection.time.stop_overhead = *t.stop_overhead;
+  if (t.recovery_time) o.selection.time.recovery_time = *t.recovery_time;
+}
+
 std::string ScenarioPlanOptions::validate() const {
   if (scheme != Scheme::kRegAll && scheme != Scheme::kRegUpdateR && scheme != Scheme::kRegUpdateT)
     return "scheme must be a regular scheme (all, updateR, updateT)";
@@ -101,6 +112,10 @@ ScenarioPlan planScenario(const scene::Scenario& scenario, const region::RegionS
   }
   PlanOptions po = options.plan;
   po.intersections.sigma = sp.sigma;
+  applyPlanningTask(scenario.task, po);
+  applyPlanningTask(options.task, po);
+  if (const std::string e = po.validate(); !e.empty())
+    throw InputError("planScenario: plan options (scenario task and overrides): " + e);
   static_cast<SchemeResult&>(sp) = runRegularScheme(options.scheme, regions.grid, sp.trays,
                                                     sp.start, sp.goal, *distance, po,
                                                     options.update_stops);

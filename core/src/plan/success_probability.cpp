@@ -63,22 +63,27 @@ double SuccessMap::at(int ix, int iy) const {
 }
 
 SuccessMap successMap(const grid::BaseGrid& grid, const grid::RegionMask& mask,
-                      const CellBox& members, const SuccessModelOptions& options) {
+                      const CellBox& members, const SuccessModelOptions& options, int margin) {
   check(grid, mask, options, "successMap");
+  if (margin < 0)
+    throw InputError::field("successMap", "margin", ">= 0 cells", std::to_string(margin));
   SuccessMap out;
   const CellBox in = tightBox(grid, mask, clipToGrid(grid, members));
   if (in.empty()) return out;
   const double s = options.axisStd(), h = grid.step;
   // Kernel radius in cells; s = 0 degenerates to the mask itself.
   const int R = s > 0 ? static_cast<int>(std::ceil(options.kernel_extent * s / h)) : 0;
-  // Source: the members' box padded by R zero cells on every side (cells outside the grid are
-  // non-members; padding beyond the grid is simply more zeros).
-  const int w = in.x1 - in.x0 + 1 + 2 * R, hgt = in.y1 - in.y0 + 1 + 2 * R;
-  cv::Mat src(hgt, w, CV_64F, cv::Scalar(0));
+  // The output box; the source is the same box (cells beyond the members are zeros, and
+  // BORDER_CONSTANT makes everything outside it zero too: cells outside the grid are
+  // non-members).
+  out.box = clipToGrid(grid, CellBox{in.x0 - margin, in.x1 + margin, in.y0 - margin, in.y1 + margin});
+  out.nx = out.box.x1 - out.box.x0 + 1;
+  const int ny = out.box.y1 - out.box.y0 + 1;
+  cv::Mat src(ny, out.nx, CV_64F, cv::Scalar(0));
   for (int iy = in.y0; iy <= in.y1; ++iy) {
     const std::uint8_t* row = mask.cells.data() + static_cast<size_t>(iy) * grid.nx;
-    double* dst = src.ptr<double>(iy - in.y0 + R);
-    for (int ix = in.x0; ix <= in.x1; ++ix) dst[ix - in.x0 + R] = row[ix] ? 1.0 : 0.0;
+    double* dst = src.ptr<double>(iy - out.box.y0);
+    for (int ix = in.x0; ix <= in.x1; ++ix) dst[ix - out.box.x0] = row[ix] ? 1.0 : 0.0;
   }
   cv::Mat dst;
   if (R > 0) {
@@ -89,15 +94,10 @@ SuccessMap successMap(const grid::BaseGrid& grid, const grid::RegionMask& mask,
   } else {
     dst = src;
   }
-  // Output: the padded box clipped to the grid.
-  const CellBox pad{in.x0 - R, in.x1 + R, in.y0 - R, in.y1 + R};
-  out.box = clipToGrid(grid, pad);
-  out.nx = out.box.x1 - out.box.x0 + 1;
-  out.p.resize(static_cast<size_t>(out.nx) * (out.box.y1 - out.box.y0 + 1));
-  for (int iy = out.box.y0; iy <= out.box.y1; ++iy) {
-    const double* d = dst.ptr<double>(iy - pad.y0);
-    double* o = out.p.data() + static_cast<size_t>(iy - out.box.y0) * out.nx;
-    for (int ix = out.box.x0; ix <= out.box.x1; ++ix) o[ix - out.box.x0] = d[ix - pad.x0];
+  out.p.resize(static_cast<size_t>(out.nx) * ny);
+  for (int r = 0; r < ny; ++r) {
+    const double* d = dst.ptr<double>(r);
+    std::copy(d, d + out.nx, out.p.data() + static_cast<size_t>(r) * out.nx);
   }
   return out;
 }

@@ -1,6 +1,6 @@
 baseplan_add_module(scene
   SOURCES scene.cpp scenario_loader.cpp allowed_collisions.cpp robot_geometry.cpp collision_scene.cpp
-          random_bin_targets.cpp
+          random_bin_targets.cpp planning_task.cpp
   PUBLIC baseplan::robot baseplan::grasp baseplan::validity
   PRIVATE yaml-cpp fcl ${OCTOMAP_LIBRARIES})
 target_include_directories(baseplan_scene SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})

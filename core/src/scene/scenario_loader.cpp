@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "../common/yaml_reader.h"
+#include "planning_task_yaml.h"
 #include "baseplan/common/error.h"
 #include "baseplan/common/pose.h"
 
@@ -70,7 +71,7 @@ Scenario read(const YAML::Node& root, const Reader& r, const std::string& defaul
   if (!root.IsMap()) r.fail("(top level)", "a mapping", showYaml(root));
   r.checkKeys(root, "",
               {"name", "robot", "grasps", "tables", "shelves", "boxes", "cylinders", "octomap",
-               "trays", "start", "goal", "target_trays", "sigma"});
+               "trays", "start", "goal", "target_trays", "sigma", "task"});
   Scenario s;
   s.source = r.source();
   s.name = root["name"] ? r.string(root["name"], "name") : default_name;
@@ -172,6 +173,10 @@ Scenario read(const YAML::Node& root, const Reader& r, const std::string& defaul
   if (root["goal"]) s.has_goal = true, s.goal = r.planar(root["goal"], "goal");
   if (root["target_trays"]) s.target_trays = r.strings(root["target_trays"], "target_trays");
   if (root["sigma"]) s.sigma = r.nonNegative(root["sigma"], "sigma");
+  if (const YAML::Node t = root["task"]) {
+    r.checkKeys(t, "task", baseplan::detail::planningTaskKeys());
+    baseplan::detail::readPlanningTask(r, t, "task", s.task);
+  }
 
   // Cross-field consistency (unique ids, targets that exist, objects inside trays, ...).
   if (const std::string e = s.validate(); !e.empty()) throw InputError(r.source() + ": " + e);

@@ -162,6 +162,7 @@ SessionPlan planSession(const io::Session& session, const pipeline::PlanningReso
   plan_options.scheme = plan::parseRegularScheme(session.task.scheme);
   plan_options.update_stops = plan::parseUpdateStops(session.task.update_stops);
   plan_options.sigma = options.sigma >= 0 ? options.sigma : scenario.sigma;
+  plan_options.task = options.task;
   out.plan = pipeline::planScenario(scenario, out.regions, plan_options);
   out.timings.plan_s = secondsSince(t0);
 
@@ -205,18 +206,23 @@ std::string sessionSummary(const SessionPlan& r) {
       << t.tags_detected << " tag detections, " << t.tags_refined_on_image
       << " refined on the image)\n";
   const plan::Plan p = firstPlan(r);
-  s << "  stop  trays            inscribed radius [m]  position (x, y) [m]\n";
+  s << "  stop  trays            inscribed radius [m]  P success  position (x, y) [m]\n";
   for (size_t i = 0; i < p.stops.size(); ++i) {
     std::string trays;
     for (int t : p.stops[i].trays) trays += (trays.empty() ? "" : "+") + trayName(r, t);
     char line[256];
-    std::snprintf(line, sizeof line, "  %-4zu  %-15s  %20.3f  (%.3f, %.3f)\n", i + 1, trays.c_str(),
-                  p.stops[i].inscribed_radius, p.stops[i].position.x(), p.stops[i].position.y());
+    std::snprintf(line, sizeof line, "  %-4zu  %-15s  %20.3f  %9.3f  (%.3f, %.3f)\n", i + 1,
+                  trays.c_str(), p.stops[i].inscribed_radius, p.stops[i].p_success,
+                  p.stops[i].position.x(), p.stops[i].position.y());
     s << line;
   }
   s << "  route length " << fixed(p.route_length) << " m" << (p.route_exact ? " (exact order)" : "")
     << "; scheme " << schemeLabel(r) << ", " << r.plan.rounds.size()
     << " round(s), average robustness " << fixed(r.plan.average_robustness) << " m\n";
+  s << "  success probability of the plan " << fixed(p.success) << " (rule " << plan::toString(p.rule)
+    << ", stops at the " << plan::toString(p.placement) << "); objective "
+    << plan::toString(p.objective) << ", expected time " << fixed(p.expected_time.total(), 1)
+    << " s" << (p.covers_truncated ? "; cover search truncated (max_covers)" : "") << "\n";
   s << "  timings: perception " << fixed(r.timings.perception_s, 2) << " s, regions "
     << fixed(r.timings.regions_s, 2) << " s, plan " << fixed(r.timings.plan_s, 3) << " s\n";
   return s.str();

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <regex>
 
 #include "baseplan/common/error.h"
@@ -42,7 +43,7 @@ const char* kRecordings = R"(recordings:
 
 /// A session folder with a two-tray scenario, a camera file and two image files (the loader only
 /// checks that they exist), and session.yaml = `session`.
-fs::path makeSession(const std::string& session) {
+fs::path makeSession(const std::string& session, const std::string& scenario_extra = "") {
   const fs::path dir = fs::path(test::makeTempDir("session")) / "my_session";
   writeFile(dir / "scenario.yaml",
             "robot: {urdf: " + test::sourcePath("data/robots/fetch/fetch.urdf") +
@@ -50,7 +51,8 @@ fs::path makeSession(const std::string& session) {
                 "trays:\n"
                 "  - {id: tray1, pose: [0.6, 0, 0.5], tag: {id: 3, pose: [0, 0.16, 0.05]}}\n"
                 "  - {id: tray2, pose: [0.6, 0.6, 0.5]}\n"
-                "sigma: 0.1\n");
+                "sigma: 0.1\n" +
+                scenario_extra);
   writeFile(dir / "camera.yaml", "image_width: 640\nimage_height: 480\n");
   writeFile(dir / "tray1" / "tags.png", "x");
   writeFile(dir / "tray1" / "depth_0.png", "x");
@@ -116,6 +118,46 @@ TEST(SessionLoader, ValidSessionHasTheWrittenValues) {
 
   // The session file itself may be given instead of the folder.
   EXPECT_EQ(loadSession((dir / "session.yaml").string()).name, "demo");
+}
+
+TEST(SessionLoader, PlanningTaskMergesScenarioAndSession) {
+  // The scenario's task, then the session's task field by field on top.
+  const fs::path dir = makeSession(
+      std::string("scenario: scenario.yaml\n") +
+          "task: {scheme: all, p_min: 0.97, objective: expected_time, stop_overhead: 12}\n" +
+          kRecordings,
+      "task: {rule: probability, p_min: 0.9, recovery_time: 20, placement: max_probability}\n");
+  const Session s = loadSession(dir.string());
+  const scene::PlanningTask& t = s.scenario.task;
+  EXPECT_EQ(t.rule, std::optional<std::string>("probability"));
+  EXPECT_EQ(t.p_min, std::optional<double>(0.97));
+  EXPECT_EQ(t.recovery_time, std::optional<double>(20));
+  EXPECT_EQ(t.placement, std::optional<std::string>("max_probability"));
+  EXPECT_EQ(t.objective, std::optional<std::string>("expected_time"));
+  EXPECT_EQ(t.stop_overhead, std::optional<double>(12));
+  EXPECT_FALSE(t.base_speed.has_value());
+  EXPECT_FALSE(t.plan_p_min.has_value());
+  // Bad values name the file and field.
+  const std::string rule = errorOf(std::string("scenario: scenario.yaml\ntask: {rule: area}\n") +
+                                   kRecordings);
+  EXPECT_NE(rule.find("task.rule"), std::string::npos) << rule;
+  const std::string p = errorOf(std::string("scenario: scenario.yaml\ntask: {p_min: 1.5}\n") +
+                                kRecordings);
+  EXPECT_NE(p.find("task.p_min: expected a probability in (0, 1]"), std::string::npos) << p;
+  const std::string v =
+      errorOf(std::string("scenario: scenario.yaml\ntask: {base_speed: 0}\n") + kRecordings);
+  EXPECT_NE(v.find("task.base_speed"), std::string::npos) << v;
+  const std::string scen = [&] {
+    try {
+      loadSession(makeSession(std::string("scenario: scenario.yaml\n") + kRecordings,
+                              "task: {objective: cheapest}\n")
+                      .string());
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  }();
+  EXPECT_NE(scen.find("scenario.yaml: task.objective"), std::string::npos) << scen;
 }
 
 TEST(SessionLoader, DefaultsAndDefaultDatabasePath) {

@@ -178,6 +178,52 @@ TEST(ScenarioPlanning, UpdateSchemesUseTheObjectMasksAndThePairingOrder) {
   EXPECT_EQ(plan::parseRegularScheme("UPDATER"), Scheme::kRegUpdateR);
 }
 
+TEST(ScenarioPlanning, ScenarioTaskChoosesRuleObjectiveAndTimesAndOverridesWin) {
+  plan::PlanOptions o;
+  scene::PlanningTask t;
+  applyPlanningTask(t, o);  // nothing set: the planner's defaults
+  EXPECT_EQ(o.intersections.rule, plan::AcceptanceRule::kRadius);
+  EXPECT_EQ(o.selection.objective, plan::StopObjective::kShortestRoute);
+  t.rule = "probability";
+  t.p_min = 0.9;
+  t.placement = "max_probability";
+  t.objective = "expected_time";
+  t.plan_p_min = 0.5;
+  t.base_speed = 0.8;
+  t.stop_overhead = 10;
+  t.recovery_time = 40;
+  applyPlanningTask(t, o);
+  EXPECT_EQ(o.intersections.rule, plan::AcceptanceRule::kProbability);
+  EXPECT_DOUBLE_EQ(o.intersections.p_min, 0.9);
+  EXPECT_EQ(o.intersections.placement, plan::StopPlacement::kMaxProbability);
+  EXPECT_EQ(o.selection.objective, plan::StopObjective::kExpectedTime);
+  EXPECT_DOUBLE_EQ(o.selection.plan_p_min, 0.5);
+  EXPECT_DOUBLE_EQ(o.selection.time.base_speed, 0.8);
+  EXPECT_DOUBLE_EQ(o.selection.time.stop_overhead, 10);
+  EXPECT_DOUBLE_EQ(o.selection.time.recovery_time, 40);
+  scene::PlanningTask bad;
+  bad.objective = "cheapest";
+  EXPECT_THROW(applyPlanningTask(bad, o), InputError);
+
+  // Through planScenario: the scenario's task, then the options' overrides.
+  scene::Scenario s = benchScenario({-0.25, 0.25});
+  s.task.rule = "probability";
+  s.task.p_min = 0.5;
+  s.task.recovery_time = 99;
+  const ScenarioRegionContext ctx(s, resources(), RegionIkOptions{RegionIk::kQueryNeighbourhood});
+  const region::RegionSet regions = ctx.compute(coarse());
+  ScenarioPlanOptions po;
+  po.straight_line = true;
+  po.task.recovery_time = 5;
+  const ScenarioPlan sp = planScenario(s, regions, po);
+  ASSERT_NE(sp.status, SchemeResult::Status::kNoPlan) << sp.message;
+  const Plan& p = sp.rounds.at(0).plan;
+  EXPECT_EQ(p.rule, plan::AcceptanceRule::kProbability);
+  EXPECT_DOUBLE_EQ(p.p_min, 0.5);
+  EXPECT_DOUBLE_EQ(p.time.recovery_time, 5);  // the override wins over the scenario's 99
+  for (const auto& st : p.stops) EXPECT_GE(st.p_success, 0.5);
+}
+
 TEST(ScenarioPlanning, PartitionRobustnessOfHandMadeSquares) {
   // 21 x 21 cells of 0.1 m. Tray 1: columns 0..10, tray 2: columns 6..20, tray 3: all. The AND of
   // 1 and 2 is columns 6..10 (5 wide): the centre column is 3 cells from the first non-member,

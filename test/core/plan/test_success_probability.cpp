@@ -51,7 +51,9 @@ TEST(SuccessProbability, MapMatchesBruteForceOnRandomMasks) {
     const grid::RegionMask m = randomMask(g, rng);
     if (m.empty()) continue;
     const CellBox box = boundingBox(g, m);
-    const SuccessMap map = successMap(g, m, box, o);
+    const SuccessMap map = successMap(g, m, box, o, 60);  // the whole grid
+    ASSERT_EQ(map.box.x0, 0);
+    ASSERT_EQ(map.box.y1, g.ny - 1);
     for (int iy = 0; iy < g.ny; iy += 3)
       for (int ix = 0; ix < g.nx; ix += 2) {
         const double ref = bruteForce(g, m, g.cellCentre(ix, iy), s);
@@ -60,6 +62,12 @@ TEST(SuccessProbability, MapMatchesBruteForceOnRandomMasks) {
         EXPECT_NEAR(successProbabilityAt(g, m, box, g.cellCentre(ix, iy), o), ref, 1e-12);
         worst = std::max(worst, std::abs(map.at(ix, iy) - ref));
       }
+    // Margin 0 (the members' box only, smaller than the kernel): the same values there.
+    const SuccessMap tight = successMap(g, m, box, o);
+    EXPECT_EQ(tight.box.x0, box.x0);
+    EXPECT_EQ(tight.box.y1, box.y1);
+    for (int i = 0; i < g.size(); i += 5)
+      if (m.test(i)) EXPECT_NEAR(tight.at(g.ix(i), g.iy(i)), map.at(g.ix(i), g.iy(i)), 1e-12);
     // Off-centre points: the direct sum equals the reference.
     std::uniform_real_distribution<double> ux(-0.1, 0.9), uy(-0.1, 0.7);
     for (int k = 0; k < 20; ++k) {
@@ -75,7 +83,7 @@ TEST(SuccessProbability, TruncationAtFourSigmaWithinItsBound) {
   const grid::RegionMask m = test::discMask(g, {0.5, 0.5}, 0.3);
   SuccessModelOptions o;
   o.kernel_extent = 4.0;
-  const SuccessMap map = successMap(g, m, boundingBox(g, m), o);
+  const SuccessMap map = successMap(g, m, boundingBox(g, m), o, 50);
   const double s = o.axisStd();
   const double q4 = 0.5 * std::erfc(4.0 / std::sqrt(2.0));
   for (int i = 0; i < g.size(); i += 7) {
@@ -123,7 +131,7 @@ TEST(SuccessProbability, DiscMaskAgreesWithTheContinuousDisc) {
   for (double R : {0.10, 0.17, 0.25, 0.40}) {
     const Eigen::Vector2d c(0.003, -0.007);  // off the cell centres
     const grid::RegionMask m = test::discMask(g, c, R);
-    const SuccessMap map = successMap(g, m, boundingBox(g, m), o);
+    const SuccessMap map = successMap(g, m, boundingBox(g, m), o, 71);
     for (int ix = 35; ix < 71; ix += 3) {
       const Eigen::Vector2d x = g.cellCentre(ix, 35);
       const double ref = discProbability(R, (x - c).norm(), s);
@@ -145,7 +153,7 @@ TEST(SuccessProbability, MonteCarloOfTheSquaresModel) {
   std::mt19937 rng(11);
   const grid::RegionMask m = randomMask(g, rng);
   SuccessModelOptions o;
-  const SuccessMap map = successMap(g, m, boundingBox(g, m), o);
+  const SuccessMap map = successMap(g, m, boundingBox(g, m), o, 40);
   std::mt19937_64 rng64(3);
   std::normal_distribution<double> n(0.0, o.axisStd());
   for (int cell : {g.index(20, 15), g.index(5, 5), g.index(38, 2)}) {
@@ -248,11 +256,12 @@ TEST(SuccessProbability, Validation) {
   EXPECT_THROW(successMap(g, grid::RegionMask(16, true), {0, 3, 0, 3}, o), InputError);
   o = {};
   EXPECT_THROW(successMap(g, grid::RegionMask(15, true), {0, 3, 0, 3}, o), InputError);
+  EXPECT_THROW(successMap(g, grid::RegionMask(16, true), {0, 3, 0, 3}, o, -1), InputError);
   // sigma = 0: P is the mask itself.
   o.sigma = 0;
   grid::RegionMask m(16);
   m.set(5);
-  const SuccessMap map = successMap(g, m, {0, 3, 0, 3}, o);
+  const SuccessMap map = successMap(g, m, {0, 3, 0, 3}, o, 1);
   EXPECT_DOUBLE_EQ(map.at(1, 1), 1.0);
   EXPECT_DOUBLE_EQ(map.at(2, 1), 0.0);
   EXPECT_DOUBLE_EQ(successProbabilityAt(g, m, {0, 3, 0, 3}, g.cellCentre(5), o), 1.0);

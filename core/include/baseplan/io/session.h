@@ -21,6 +21,10 @@
 //     update_stops: fewest             # updateR/updateT: fewest | static (plan/update_schemes.h)
 //     objects_per_round: 1             # objects picked per tray per round; only 1 is supported
 //     sigma: 0.1                       # overrides the scenario's sigma (Session::scenario.sigma)
+//     rule: probability                # and the plan-choice keys of scene/planning_task.h (rule,
+//     p_min: 0.95                      #   p_min, plan_p_min, placement, objective, base_speed,
+//                                      #   stop_overhead, recovery_time), each overriding the
+//                                      #   scenario's task (Session::scenario.task)
 //   recordings:                        # required: one entry per tray to perceive
 //     - tray: tray1                    # a tray id of the scenario
 //       placement: regular             # regular (cuboid fitting) | random (graspability)

@@ -31,11 +31,19 @@ std::vector<std::vector<int>> scenarioPairingOrder(
     const scene::Scenario& scenario, const std::vector<plan::TrayObjectMasks>& trays,
     const std::vector<std::vector<int>>& object_index);
 
+/// Applies the fields set in `task` to `options`: rule, p_min, placement to options.intersections;
+/// objective, plan_p_min, base_speed, stop_overhead, recovery_time to options.selection. Throws
+/// InputError on an unknown rule, placement or objective name.
+void applyPlanningTask(const scene::PlanningTask& task, plan::PlanOptions& options);
+
 struct ScenarioPlanOptions {
   plan::Scheme scheme = plan::Scheme::kRegAll;                  ///< regular schemes only
   plan::UpdateStops update_stops = plan::UpdateStops::kFewest;  ///< updateR/updateT
   double sigma = -1.0;  ///< [m]; < 0: the scenario's sigma
-  plan::PlanOptions plan;  ///< plan.intersections.sigma is overwritten by sigma
+  /// The planner's options: plan.intersections.sigma is overwritten by sigma, then the scenario's
+  /// task (Scenario::task) and last `task` are applied (applyPlanningTask).
+  plan::PlanOptions plan;
+  scene::PlanningTask task;  ///< overrides of the scenario's task (e.g. command-line flags)
   ScenarioFloorOptions floor;
   bool straight_line = false;  ///< straight-line distances instead of the floor map
 

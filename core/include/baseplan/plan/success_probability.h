@@ -66,21 +66,24 @@ struct SuccessModelOptions {
   double axisStd() const;
 };
 
-/// P at the centre of every cell of `box`. Outside the box P is below the truncation error.
+/// P at the centre of every cell of `box`.
 struct SuccessMap {
-  CellBox box;            ///< the members' box grown by the kernel radius, clipped to the grid
+  CellBox box;            ///< the members' box grown by the margin, clipped to the grid
   std::vector<double> p;  ///< row-major over box: P at each cell centre
   int nx = 0;             ///< box width (p.size() = nx * box height)
 
-  /// P at cell (ix, iy) of the grid; 0 outside box.
+  /// P at cell (ix, iy) of the grid; 0 outside box (not computed there).
   double at(int ix, int iy) const;
 };
 
-/// P for every cell near the mask (see the file comment). `members` must contain every member of
-/// `mask` (e.g. boundingBox() or Intersection::box); cells outside it are not read. Throws
-/// InputError on a mask/grid size mismatch or invalid options.
+/// P for every cell of the members' bounding box grown by `margin` cells (see the file comment;
+/// margin 0, the default, is all the stop placement needs; beyond the kernel radius
+/// ceil(kernel_extent s / step) P is below the truncation error). `members` must contain every
+/// member of `mask` (e.g. boundingBox() or Intersection::box); cells outside it are not read.
+/// Throws InputError on a mask/grid size mismatch, invalid options or a negative margin.
 SuccessMap successMap(const grid::BaseGrid& grid, const grid::RegionMask& mask,
-                      const CellBox& members, const SuccessModelOptions& options = {});
+                      const CellBox& members, const SuccessModelOptions& options = {},
+                      int margin = 0);
 
 /// P at an arbitrary Map point by direct summation over the members (no truncation). Same
 /// preconditions as successMap().

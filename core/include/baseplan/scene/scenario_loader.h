@@ -29,6 +29,7 @@
 //   goal: [x, y, yaw]                    # optional
 //   target_trays: [tray1, tray2]         # optional, default all trays
 //   sigma: 0.1                           # optional
+//   task: {rule: probability, p_min: 0.95}  # optional: how the plan is chosen (planning_task.h)
 //
 // Unknown keys are refused (they are usually typos). Every error is an InputError
 // "<file>: <field>: expected <...>, got <...>".

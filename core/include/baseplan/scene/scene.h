@@ -2,7 +2,7 @@
 // The environment of a scenario as plain structs in the Map frame (x forward, y left, z up; the
 // floor at z = 0): trays with box objects, tables, shelves, box and cylinder obstacles and an
 // optional OctoMap, plus the robot settings and the planning inputs (start, goal, target trays,
-// sigma). Loaded from YAML by loadScenario (scenario_loader.h); collision geometry by
+// sigma, task). Loaded from YAML by loadScenario (scenario_loader.h); collision geometry by
 // CollisionScene (collision_scene.h). Units m, rad.
 //
 // Tray frame ("Tray"): origin at the centre of the floor's top surface, x along the tray's length
@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "baseplan/grasp/cuboid_grasps.h"
+#include "baseplan/scene/planning_task.h"
 
 namespace baseplan::scene {
 
@@ -121,6 +122,7 @@ struct Scenario {
   Eigen::Vector3d goal = Eigen::Vector3d::Zero();
   std::vector<std::string> target_trays;  ///< trays the task picks from (empty: all)
   double sigma = 0.1;                     ///< base positioning uncertainty for the planner [m]
+  PlanningTask task;                      ///< how the plan is chosen (planning_task.h)
   grasp::CuboidGraspOptions grasps;       ///< model-based grasps for the box objects
 
   int trayIndex(const std::string& id) const;  ///< -1 when absent

@@ -21,6 +21,8 @@ struct SessionPlanOptions {
   int threads = 0;          ///< 0: all cores
   pipeline::RegionIkOptions ik;  ///< the region test's IK (pipeline/region_ik.h)
   double sigma = -1.0;  ///< [m]; < 0: the session's (scenario's) sigma
+  /// Overrides of the session's plan-choice task (scene/planning_task.h; e.g. command-line flags).
+  scene::PlanningTask task;
   /// Told the stage name when each stage starts ("perception", "regions", "plan") and, for regions,
   /// the fraction done; may be empty.
   std::function<void(const std::string& stage, double fraction)> progress;
