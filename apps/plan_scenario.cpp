@@ -1,5 +1,9 @@
 // plan_scenario --scenario FILE --sigma 0.1 --scheme all|updateR|updateT --out DIR [--db FILE]
-//               [--grid-step 0.02] [--monte-carlo N] [--repeat N] [--compare-schemes]
+//               [--grid-step 0.02] [--monte-carlo N [--yaw-std RAD]] [--repeat N]
+//               [--compare-schemes] [--rule radius|probability] [--p-min P] [--plan-p-min P]
+//               [--placement inscribed_centre|max_probability]
+//               [--objective fewest_stops|most_robust|expected_time] [--base-speed M_S]
+//               [--stop-overhead S] [--recovery-time S] [--max-covers N]
 // Computes the base regions of the scenario's target trays, plans the sequence of base stops with
 // the chosen update scheme (paper section VI) on the scenario's floor map, and writes DIR/plan.json
 // and DIR/plan.png (top view of round 0: regions, the stops' intersections, inscribed circles,
@@ -45,8 +49,9 @@ int main(int argc, char** argv) {
                "plan_scenario"};
   std::string scenario_path, out_dir, scheme_name = "all", ik_name;
   std::string update_stops_name = "fewest";
-  double sigma = -1.0, grid_step = 0.02;
-  int monte_carlo = 0, threads = 0, repeat = 1;
+  double sigma = -1.0, grid_step = 0.02, yaw_std = 0.0;
+  int monte_carlo = 0, threads = 0, repeat = 1, max_covers = 0;
+  bp::scene::PlanningTask task;
   std::uint64_t seed = 1;
   bool straight = false, compare = false, quiet = false;
   bp::pipeline::DatabaseOptions db;
@@ -73,15 +78,23 @@ int main(int argc, char** argv) {
                  "plan this many times on the same regions and report each stage's median time")
       ->capture_default_str();
   app.add_option("--seed", seed, "Monte Carlo seed")->capture_default_str();
+  app.add_option("--yaw-std", yaw_std,
+                 "Monte Carlo: standard deviation of the heading error at each arrival [rad]")
+      ->capture_default_str();
+  bp::cli::addPlanningTaskOptions(app, task);
+  app.add_option("--max-covers", max_covers,
+                 "bound of the cover search (covers collected or routed; default 100000); the "
+                 "plan says when it was reached (cover_search.truncated)");
   app.add_flag("--straight-line", straight, "straight-line distances instead of the floor map");
   app.add_flag("--compare-schemes", compare,
                "also plan Reg/ALL, Reg/updateR and Reg/updateT on the same regions and report "
                "their average robustness (the paper's Table II)");
   bp::cli::addQuietFlag(app, quiet);
   return bp::cli::run(app, argc, argv, [&] {
-    if (repeat < 1 || monte_carlo < 0 || grid_step <= 0 || (sigma < 0 && app.count("--sigma")))
+    if (repeat < 1 || monte_carlo < 0 || grid_step <= 0 || (sigma < 0 && app.count("--sigma")) ||
+        yaw_std < 0 || (max_covers < 1 && app.count("--max-covers")))
       throw bp::cli::UsageError("--repeat must be >= 1, --monte-carlo >= 0, --grid-step > 0, "
-                                "--sigma >= 0");
+                                "--sigma >= 0, --yaw-std >= 0, --max-covers >= 1");
     const auto t0 = std::chrono::steady_clock::now();
     auto log = [quiet](const std::string& line) {
       if (!quiet) std::cerr << line << "\n";
@@ -109,6 +122,8 @@ int main(int argc, char** argv) {
     po.update_stops = bp::plan::parseUpdateStops(update_stops_name);
     po.sigma = sigma;
     po.straight_line = straight;
+    po.task = task;
+    if (max_covers > 0) po.plan.selection.cover.max_covers = max_covers;
     const bp::pipeline::ScenarioPlan sp = bp::pipeline::planScenario(scenario, regions, po);
     if (sp.rounds.empty()) throw bp::InputError("plan_scenario: the scheme produced no round");
     log(std::string("plan: ") + bp::plan::toString(sp.status) + ", " +
@@ -124,6 +139,8 @@ int main(int argc, char** argv) {
     out["message"] = sp.message;
     out["static"] = sp.static_plan;
     out["average_robustness"] = sp.average_robustness;
+    out["average_success"] = sp.average_success;
+    out["average_plan_success"] = sp.average_plan_success;
     if (!sp.static_plan) {
       out["update_stops"] = bp::plan::toString(sp.update_stops);
       if (sp.update_stops == bp::plan::UpdateStops::kStaticCount)
@@ -147,6 +164,8 @@ int main(int argc, char** argv) {
           bp::pipeline::withScenarioObjectIndices(r.plan, sp.trays, sp.object_index);
       rounds.push_back({{"round", r.round},
                         {"robustness", r.robustness},
+                        {"success", r.success},
+                        {"plan_success", r.plan_success},
                         {"plan", json::parse(bp::pipeline::planJsonWithIds(with_ids, scenario))}});
     }
     out["plan"] = rounds[0]["plan"];
@@ -162,19 +181,37 @@ int main(int argc, char** argv) {
       eo.sigma = sp.sigma;
       eo.trials = monte_carlo;
       eo.seed = seed;
+      eo.yaw_std = yaw_std;
       json mc = json::array();
       for (const auto& e : bp::pipeline::checkScenarioPlanExecution(ctx, regions, sp, eo)) {
+        // Beside each Monte Carlo fraction the model's P (success_probability.h, no yaw error).
+        const bp::plan::Plan& planned = sp.rounds.at(e.round).plan;
         json stops = json::array();
-        for (const auto& s : e.check.stops)
-          stops.push_back({{"success_centre", s.success_centre},
+        for (std::size_t k = 0; k < e.check.stops.size(); ++k) {
+          const auto& s = e.check.stops[k];
+          const auto& st = planned.stops.at(k);
+          stops.push_back({{"success", s.success},
+                           {"success_centre", s.success_centre},
                            {"success_centroid", s.success_naive},
+                           {"success_max", s.success_max},
+                           {"p_success", st.p_success},
+                           {"p_inscribed_centre", st.p_centre},
+                           {"p_centroid", st.p_naive},
+                           {"p_max", st.p_max},
+                           {"ok_without_error", s.ok_without_error},
                            {"centre_ok_without_error", s.centre_ok_without_error},
-                           {"centroid_ok_without_error", s.naive_ok_without_error}});
+                           {"centroid_ok_without_error", s.naive_ok_without_error},
+                           {"max_ok_without_error", s.max_ok_without_error}});
+        }
         mc.push_back({{"round", e.round},
                       {"trials", e.check.trials},
                       {"axis_std", e.check.axis_std},
+                      {"yaw_std", e.check.yaw_std},
+                      {"plan_success", e.check.plan_success},
                       {"plan_success_centre", e.check.plan_success_centre},
                       {"plan_success_centroid", e.check.plan_success_naive},
+                      {"plan_success_max", e.check.plan_success_max},
+                      {"plan_p_success", planned.success},
                       {"stops", stops},
                       {"seconds", e.seconds}});
         log("monte carlo round " + std::to_string(e.round) + ": " + mc.back().dump());
@@ -190,11 +227,15 @@ int main(int argc, char** argv) {
       for (const auto& c : bp::pipeline::compareRegularSchemes(scenario, regions, po, partition))
         comparison[bp::plan::toString(c.scheme)] = {
             {"average_robustness", c.fewest.average_robustness},
+            {"average_success", c.fewest.average_success},
+            {"average_plan_success", c.fewest.average_plan_success},
             {"stops_per_round", stopsPerRound(c.fewest)},
             {"status", bp::plan::toString(c.fewest.status)},
             {"fixed_partition_robustness", c.fixed_partition_robustness},
             {"static_count",
              {{"average_robustness", c.static_count.average_robustness},
+              {"average_success", c.static_count.average_success},
+              {"average_plan_success", c.static_count.average_plan_success},
               {"stop_budget", c.static_count.stop_budget},
               {"stops_per_round", stopsPerRound(c.static_count)},
               {"status", bp::plan::toString(c.static_count.status)}}}};
@@ -215,16 +256,25 @@ int main(int argc, char** argv) {
     timings["stops"] = sp.rounds[0].plan.stops.size();
     timings["route_length"] = sp.rounds[0].plan.route_length;
     timings["average_robustness"] = sp.average_robustness;
+    timings["average_success"] = sp.average_success;
+    timings["plan_success"] = sp.rounds[0].plan.success;
+    timings["expected_time_s"] = sp.rounds[0].plan.expected_time.total();
+    timings["objective"] = bp::plan::toString(sp.rounds[0].plan.objective);
+    timings["rule"] = bp::plan::toString(sp.rounds[0].plan.rule);
+    timings["covers_truncated"] = sp.rounds[0].plan.covers_truncated;
     timings["regions_s"] = regions.seconds;
     timings["explore_intersections_s"] = timing.largest.explore_s;
     timings["robust_positions_s"] = timing.largest.robust_s;
+    timings["success_probability_s"] = timing.largest.success_s;
     timings["stop_selection_s"] = timing.largest.select_s;
     timings["shortest_path_s"] = timing.largest.route_s;
+    timings["planning_stages_s"] = timing.median_sum_s;
     timings["floor_map_s"] = sp.floor_s;
     timings["repeat"] = repeat;
     timings["planned_rounds"] = sp.static_plan ? 1 : sp.rounds.size();
     timings["total_over_rounds_s"] = {{"explore_intersections", timing.total.explore_s},
                                       {"robust_positions", timing.total.robust_s},
+                                      {"success_probability", timing.total.success_s},
                                       {"stop_selection", timing.total.select_s},
                                       {"shortest_path", timing.total.route_s}};
     if (compare) timings["scheme_comparison"] = comparison;

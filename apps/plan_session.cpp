@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   bool ground_truth = false, quiet = false;
   double grid_step = 0.02, sigma = -1.0;
   int threads = 0;
+  bp::scene::PlanningTask task;
   app.add_option("session", session_path, "session folder (with session.yaml) or its YAML file")
       ->required();
   app.add_option("--out", out_dir, "output folder (replaced atomically when done)")->required();
@@ -36,6 +37,7 @@ int main(int argc, char** argv) {
   app.add_option("--sigma", sigma, "base positioning uncertainty [m] (default: the session's)");
   app.add_option("--threads", threads, "worker threads (0: all cores)")->capture_default_str();
   bp::cli::addRegionIkOption(app, ik_name);
+  bp::cli::addPlanningTaskOptions(app, task);
   app.add_flag("--ground-truth", ground_truth,
                "skip perception: plan with the scenario's own tray poses and objects");
   bp::cli::addQuietFlag(app, quiet);
@@ -70,6 +72,7 @@ int main(int argc, char** argv) {
     options.grid_step = grid_step;
     options.threads = threads;
     options.sigma = sigma;
+    options.task = task;
     options.perception.ground_truth = ground_truth;
     options.ik.method = bp::pipeline::parseRegionIk(ik_name);
     std::string last_stage;
@@ -95,6 +98,8 @@ int main(int argc, char** argv) {
         {"stops", any_round ? result.plan.rounds[0].plan.stops.size() : 0},
         {"route_length_m", any_round ? result.plan.rounds[0].plan.route_length : 0.0},
         {"average_robustness_m", result.plan.average_robustness},
+        {"plan_success", any_round ? result.plan.rounds[0].plan.success : 0.0},
+        {"expected_time_s", any_round ? result.plan.rounds[0].plan.expected_time.total() : 0.0},
         {"database_built", resources.db_built},
         {"seconds",
          {{"database", resources.db_seconds},

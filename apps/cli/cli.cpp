@@ -50,6 +50,38 @@ void addDatabaseOptions(CLI::App& app, pipeline::DatabaseOptions& db) {
       ->capture_default_str();
 }
 
+void addPlanningTaskOptions(CLI::App& app, scene::PlanningTask& task) {
+  app.add_option_function<std::string>(
+         "--rule", [&task](const std::string& v) { task.rule = v; },
+         "stop acceptance: radius (the paper's inscribed radius >= sigma) or probability (success "
+         "probability >= --p-min); default: the task's, else radius")
+      ->check(CLI::IsMember({"radius", "probability"}));
+  app.add_option_function<double>(
+      "--p-min", [&task](double v) { task.p_min = v; },
+      "probability rule: least success probability per stop, in (0, 1] (default 0.95)");
+  app.add_option_function<double>(
+      "--plan-p-min", [&task](double v) { task.plan_p_min = v; },
+      "whole-plan target: product of the stops' success probabilities >= this (default 0: none)");
+  app.add_option_function<std::string>(
+         "--placement", [&task](const std::string& v) { task.placement = v; },
+         "where the base stops: inscribed_centre (the paper's, default) or max_probability")
+      ->check(CLI::IsMember({"inscribed_centre", "max_probability"}));
+  app.add_option_function<std::string>(
+         "--objective", [&task](const std::string& v) { task.objective = v; },
+         "fewest_stops (then shortest route; default), most_robust or expected_time (travel / "
+         "speed + overhead per stop + (1 - P) recovery per stop, over all covers)")
+      ->check(CLI::IsMember({"fewest_stops", "most_robust", "expected_time"}));
+  app.add_option_function<double>(
+      "--base-speed", [&task](double v) { task.base_speed = v; },
+      "expected time: base travel speed [m/s] (default 0.5)");
+  app.add_option_function<double>(
+      "--stop-overhead", [&task](double v) { task.stop_overhead = v; },
+      "expected time: fixed time per stop [s] (default 17, the paper's)");
+  app.add_option_function<double>(
+      "--recovery-time", [&task](double v) { task.recovery_time = v; },
+      "expected time: time lost by a failed arrival [s] (default 30)");
+}
+
 void addRegionIkOption(CLI::App& app, std::string& name) {
   if (name.empty()) name = "query_refined";
   app.add_option("--ik", name,

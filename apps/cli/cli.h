@@ -20,6 +20,7 @@
 
 #include "baseplan/pipeline/planning_resources.h"
 #include "baseplan/robot/robot_model.h"
+#include "baseplan/scene/planning_task.h"
 
 namespace baseplan::cli {
 
@@ -44,6 +45,12 @@ void addDatabaseOptions(CLI::App& app, pipeline::DatabaseOptions& db);
 
 /// --ik with the choices of pipeline::regionIkNames() into `name` (default query_refined).
 void addRegionIkOption(CLI::App& app, std::string& name);
+
+/// How the plan is chosen (scene/planning_task.h), each flag overriding the scenario's or session's
+/// task: --rule radius|probability, --p-min P, --plan-p-min P, --placement
+/// inscribed_centre|max_probability, --objective fewest_stops|most_robust|expected_time,
+/// --base-speed M_S, --stop-overhead S, --recovery-time S; values are checked when planning.
+void addPlanningTaskOptions(CLI::App& app, scene::PlanningTask& task);
 
 /// --quiet into `quiet`: no progress lines.
 void addQuietFlag(CLI::App& app, bool& quiet);

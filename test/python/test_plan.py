@@ -225,3 +225,65 @@ def test_top_view_png(tmp_path):
     out = tmp_path / "plan.json"
     plan.write_plan_json(str(out), p)
     assert json.loads(out.read_text())["status"] == json.loads(p.to_json())["status"]
+
+
+def brute_force_success(mask, x, sigma, grid=GRID):
+    """The model of success_probability.h written out with math.erf: the Gaussian mass (per-axis
+    std sigma / sqrt(pi / 2)) of every member cell's square around x."""
+    s = sigma / math.sqrt(math.pi / 2)
+    h = grid.step / 2
+    c = grid.cell_centres()[mask.astype(bool)]
+    k = 1 / (s * math.sqrt(2))
+    erf = np.vectorize(math.erf)
+    mx = 0.5 * (erf((c[:, 0] + h - x[0]) * k) - erf((c[:, 0] - h - x[0]) * k))
+    my = 0.5 * (erf((c[:, 1] + h - x[1]) * k) - erf((c[:, 1] - h - x[1]) * k))
+    return float((mx * my).sum())
+
+
+def test_success_map_against_the_cell_sum():
+    m = disk(0.5, 0.5, 0.22) | disk(0.8, 0.45, 0.12)
+    o = plan.SuccessModelOptions()
+    o.sigma = 0.1
+    p = plan.success_map(GRID, m, o)
+    assert p.shape == (GRID.ny, GRID.nx)
+    for ix, iy in ((25, 25), (40, 22), (10, 25), (60, 30)):
+        x = GRID.cell_centre(GRID.index(ix, iy))
+        assert p[iy, ix] == pytest.approx(brute_force_success(m, x, 0.1), abs=2e-6)
+    box = plan.bounding_box(GRID, m)
+    x = np.array([0.513, 0.487])
+    assert plan.success_probability_at(GRID, m, box, x, o) == pytest.approx(
+        brute_force_success(m, x, 0.1), abs=1e-12)
+    # clearance: the distance to the nearest non-member square, at most the inscribed radius
+    c = plan.inscribed_circle(GRID, m)
+    assert 0 < plan.clearance(GRID, m, c.centre) <= c.radius + 1e-12
+
+
+def test_plan_reports_success_and_expected_time():
+    masks = [disk(0.4, 0.6, 0.3), disk(0.85, 0.6, 0.3), disk(1.6, 0.6, 0.25)]
+    trays = [plan.TrayMask(i + 1, m, 0.0, [0]) for i, m in enumerate(masks)]
+    opts = plan.PlanOptions(0.1)
+    p = plan.plan_sequence(GRID, trays, [0.0, 0.0], [2.0, 0.0], plan.StraightLineDistance(), opts)
+    assert p.status == plan.Plan.Status.OK
+    assert p.rule == plan.AcceptanceRule.RADIUS
+    assert p.objective == plan.StopObjective.SHORTEST_ROUTE
+    prod = 1.0
+    for st in p.stops:
+        x = p.intersections.intersections[st.intersection]
+        assert st.p_success == pytest.approx(brute_force_success(x.mask, st.position, 0.1), abs=1e-9)
+        assert st.p_max >= st.p_centre - 2e-6
+        prod *= st.p_success
+    assert p.success == pytest.approx(prod)
+    t = p.expected_time
+    assert t.total() == pytest.approx(p.route_length / 0.5 + sum(17 + 30 * (1 - s.p_success)
+                                                                 for s in p.stops))
+    j = json.loads(p.to_json())
+    assert j["success"]["rule"] == "radius" and j["objective"]["name"] == "fewest_stops"
+    assert j["stops"][0]["p_success"] == pytest.approx(p.stops[0].p_success)
+    assert j["cover_search"]["truncated"] is False
+    # the probability rule at 0.95 with stops at the argmax: every stop at least 0.95
+    opts.intersections.rule = plan.AcceptanceRule.PROBABILITY
+    opts.intersections.p_min = 0.95
+    opts.intersections.placement = plan.StopPlacement.MAX_PROBABILITY
+    q = plan.plan_sequence(GRID, trays, [0.0, 0.0], [2.0, 0.0], plan.StraightLineDistance(), opts)
+    assert all(st.p_success >= 0.95 for st in q.stops)
+    assert json.loads(q.to_json())["success"]["p_min"] == 0.95

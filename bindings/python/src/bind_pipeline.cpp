@@ -132,6 +132,8 @@ void bindPipelineModule(py::module_& m) {
       .def_readwrite("update_stops", &ScenarioPlanOptions::update_stops, "UpdateStops")
       .def_readwrite("sigma", &ScenarioPlanOptions::sigma, "[m]; < 0: the scenario's")
       .def_readwrite("plan", &ScenarioPlanOptions::plan, "PlanOptions")
+      .def_readwrite("task", &ScenarioPlanOptions::task,
+                     "scene.PlanningTask overriding the scenario's task")
       .def_readwrite("floor", &ScenarioPlanOptions::floor, "ScenarioFloorOptions")
       .def_readwrite("straight_line", &ScenarioPlanOptions::straight_line,
                      "straight-line distances instead of the floor map");
@@ -147,6 +149,11 @@ void bindPipelineModule(py::module_& m) {
       .def_readonly("goal", &ScenarioPlan::goal, "Map [m]")
       .def_readonly("sigma", &ScenarioPlan::sigma, "[m]")
       .def_readonly("floor_s", &ScenarioPlan::floor_s, "floor map time [s]");
+  m.def("apply_planning_task", [](const scene::PlanningTask& t, plan::PlanOptions o) {
+          applyPlanningTask(t, o);
+          return o;
+        }, py::arg("task"), py::arg("options") = plan::PlanOptions{},
+        "A copy of options with the task's set fields applied.");
   m.def("plan_scenario", &planScenario, py::arg("scenario"), py::arg("regions"),
         py::arg("options") = ScenarioPlanOptions{}, py::call_guard<py::gil_scoped_release>(),
         "Plans the scheme on computed regions (the app plan_scenario's planning step).");

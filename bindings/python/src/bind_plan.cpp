@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "baseplan/plan/distance.h"
+#include "baseplan/plan/expected_time.h"
 #include "baseplan/plan/execution_check.h"
 #include "baseplan/plan/floor_map.h"
 #include "baseplan/plan/inscribed_circle.h"
@@ -14,6 +15,7 @@
 #include "baseplan/plan/plan_writer.h"
 #include "baseplan/plan/route.h"
 #include "baseplan/plan/stop_selection.h"
+#include "baseplan/plan/success_probability.h"
 #include "baseplan/plan/update_schemes.h"
 
 namespace baseplan::python {
@@ -41,6 +43,75 @@ void bindCircles(py::module_& m) {
         "Largest inscribed circle of a mask (flat or (ny, nx) uint8) on grid (paper V-D).");
   m.def("nearest_member_cell", &nearestMemberCell, py::arg("grid"), py::arg("mask"),
         py::arg("p_Map"), "Member cell index nearest to a Map point, -1 for an empty mask.");
+  m.def("clearance", &clearance, py::arg("grid"), py::arg("mask"), py::arg("p_Map"),
+        "Distance [m] from a Map point to the nearest non-member cell square (0 outside the "
+        "region); a lower bound of the free radius, unlike inscribed_circle's radius.");
+}
+
+void bindSuccess(py::module_& m) {
+  py::class_<CellBox>(m, "CellBox", "Inclusive cell bounds [x0, x1] x [y0, y1].")
+      .def(py::init<>())
+      .def(py::init([](int x0, int x1, int y0, int y1) { return CellBox{x0, x1, y0, y1}; }),
+           py::arg("x0"), py::arg("x1"), py::arg("y0"), py::arg("y1"))
+      .def_readwrite("x0", &CellBox::x0, "first column")
+      .def_readwrite("x1", &CellBox::x1, "last column")
+      .def_readwrite("y0", &CellBox::y0, "first row")
+      .def_readwrite("y1", &CellBox::y1, "last row")
+      .def("empty", &CellBox::empty, "True when no cell is inside.");
+  m.def("bounding_box", &boundingBox, py::arg("grid"), py::arg("mask"),
+        "Tight CellBox of the mask's members.");
+  py::class_<SuccessModelOptions>(
+      m, "SuccessModelOptions",
+      "Base positioning error model of success_map: mean deviation sigma [m], kernel extent [s].")
+      .def(py::init<>())
+      .def_readwrite("sigma", &SuccessModelOptions::sigma, "mean deviation (the paper's) [m]")
+      .def_readwrite("kernel_extent", &SuccessModelOptions::kernel_extent,
+                     "Gaussian cut at this many per-axis std (>= 4)")
+      .def("axis_std", &SuccessModelOptions::axisStd, "sigma / sqrt(pi/2) [m]")
+      .def("validate", &SuccessModelOptions::validate,
+           "Empty string when valid, else what is wrong.");
+  m.def(
+      "success_map",
+      [](const BaseGrid& g, const grid::RegionMask& mask, const SuccessModelOptions& o,
+         int margin) {
+        if (margin < 0 && o.validate().empty())
+          margin = o.axisStd() > 0 ? static_cast<int>(std::ceil(o.kernel_extent * o.axisStd() /
+                                                                g.step))
+                                   : 0;
+        const SuccessMap map = successMap(g, mask, boundingBox(g, mask), o, std::max(margin, 0));
+        py::array_t<double> a({g.ny, g.nx});
+        auto r = a.mutable_unchecked<2>();
+        for (int y = 0; y < g.ny; ++y)
+          for (int x = 0; x < g.nx; ++x) r(y, x) = map.at(x, y);
+        return a;
+      },
+      py::arg("grid"), py::arg("mask"), py::arg("options") = SuccessModelOptions{},
+      py::arg("margin") = -1,
+      "(ny, nx) success probability of a base stop at every cell centre: the mask blurred by "
+      "the error's Gaussian (success_probability.h); computed on the mask's box grown by margin "
+      "cells (default: the kernel radius), 0 elsewhere.");
+  m.def("success_probability_at", &successProbabilityAt, py::arg("grid"), py::arg("mask"),
+        py::arg("members"), py::arg("p_Map"), py::arg("options") = SuccessModelOptions{},
+        "Success probability at a Map point by direct summation over the members (members: "
+        "a CellBox containing them).");
+  py::class_<ExpectedTimeOptions>(
+      m, "ExpectedTimeOptions",
+      "Expected time T = route / base_speed + sum(stop_overhead + (1 - P) recovery_time).")
+      .def(py::init<>())
+      .def_readwrite("base_speed", &ExpectedTimeOptions::base_speed, "[m/s]")
+      .def_readwrite("stop_overhead", &ExpectedTimeOptions::stop_overhead, "per stop [s]")
+      .def_readwrite("recovery_time", &ExpectedTimeOptions::recovery_time,
+                     "per failed arrival [s]")
+      .def("validate", &ExpectedTimeOptions::validate,
+           "Empty string when valid, else what is wrong.");
+  py::class_<ExpectedTime>(m, "ExpectedTime", "Expected time of a plan and its parts [s].")
+      .def_readonly("travel_s", &ExpectedTime::travel_s, "route / base_speed [s]")
+      .def_readonly("stops_s", &ExpectedTime::stops_s, "stops * stop_overhead [s]")
+      .def_readonly("recovery_s", &ExpectedTime::recovery_s, "sum (1 - P) recovery_time [s]")
+      .def("total", &ExpectedTime::total, "[s]");
+  m.def("expected_time", &expectedTime, py::arg("route_length"), py::arg("stop_success"),
+        py::arg("options") = ExpectedTimeOptions{},
+        "Expected time of a route [m] with these stop success probabilities.");
 }
 
 void bindIntersections(py::module_& m) {
@@ -65,7 +136,26 @@ void bindIntersections(py::module_& m) {
       .def_readonly("centre", &Intersection::centre, "Map [m]")
       .def_readonly("centroid", &Intersection::centroid, "Map [m]")
       .def_readonly("cell_count", &Intersection::cell_count, "member cells")
-      .def_readonly("robust", &Intersection::robust, "inscribed_radius >= sigma");
+      .def_readonly("naive_position", &Intersection::naive_position,
+                    "centroid, snapped to the nearest member cell if outside, Map [m]")
+      .def_readonly("max_position", &Intersection::max_position,
+                    "member cell of highest success probability, Map [m]")
+      .def_readonly("position", &Intersection::position, "stop position per the placement [m]")
+      .def_readonly("p_centre", &Intersection::p_centre, "P at the inscribed centre (NaN: not evaluated)")
+      .def_readonly("p_naive", &Intersection::p_naive, "P at naive_position")
+      .def_readonly("p_max", &Intersection::p_max, "P at max_position")
+      .def_readonly("p_position", &Intersection::p_position, "P at position")
+      .def_readonly("clearance", &Intersection::clearance,
+                    "distance from position to the nearest non-member square [m]")
+      .def_readonly("robust", &Intersection::robust, "accepted by the rule")
+      .def_readonly("refusal", &Intersection::refusal, "why the rule refuses it (empty: accepted)");
+  py::enum_<AcceptanceRule>(m, "AcceptanceRule", "Which intersections may be stops.")
+      .value("RADIUS", AcceptanceRule::kRadius, "inscribed radius >= sigma (the paper's)")
+      .value("PROBABILITY", AcceptanceRule::kProbability, "success probability >= p_min");
+  py::enum_<StopPlacement>(m, "StopPlacement", "Where the base stops in an intersection.")
+      .value("INSCRIBED_CENTRE", StopPlacement::kInscribedCentre, "the paper's")
+      .value("MAX_PROBABILITY", StopPlacement::kMaxProbability,
+             "the member cell of highest success probability");
   py::class_<IntersectionOptions>(
       m, "IntersectionOptions",
       "Options of enumerate_intersections: sigma [m], max order (lambda), pruning.")
@@ -73,8 +163,14 @@ void bindIntersections(py::module_& m) {
       .def_readwrite("sigma", &IntersectionOptions::sigma, "[m]")
       .def_readwrite("max_order", &IntersectionOptions::max_order, "lambda; 0: number of trays")
       .def_readwrite("prune_thin", &IntersectionOptions::prune_thin,
-                     "do not extend intersections with radius < sigma")
+                     "do not extend intersections whose every superset the rule refuses")
+      .def_readwrite("rule", &IntersectionOptions::rule, "AcceptanceRule")
+      .def_readwrite("p_min", &IntersectionOptions::p_min, "PROBABILITY: least P, in (0, 1]")
+      .def_readwrite("placement", &IntersectionOptions::placement, "StopPlacement")
+      .def_readwrite("kernel_extent", &IntersectionOptions::kernel_extent,
+                     "Gaussian cut at this many std (>= 4)")
       .def_readwrite("circle", &IntersectionOptions::circle, "inscribed circle options")
+      .def("success_model", &IntersectionOptions::successModel, "SuccessModelOptions of these")
       .def("validate", &IntersectionOptions::validate,
            "Empty string when valid, else what is wrong.");
   py::class_<IntersectionResult> ir(
@@ -88,7 +184,8 @@ void bindIntersections(py::module_& m) {
                     "intersection enumeration (options or result)")
       .def_readonly("visited", &IntersectionResult::visited, "subsets whose AND was formed")
       .def_readonly("empty", &IntersectionResult::empty, "visited subsets with an empty AND")
-      .def_readonly("thin", &IntersectionResult::thin, "non-empty but radius < sigma")
+      .def_readonly("thin", &IntersectionResult::thin, "non-empty but refused by the rule")
+      .def_readonly("rule", &IntersectionResult::rule, "the rule applied")
       .def_readonly("max_order_found", &IntersectionResult::max_order_found,
                     "largest k with a robust intersection")
       .def("robust_indices", &IntersectionResult::robustIndices,
@@ -263,13 +360,18 @@ void bindSelection(py::module_& m) {
       .value("SHORTEST_ROUTE", StopObjective::kShortestRoute,
              "fewest stops, then shortest route (the paper's)")
       .value("MOST_ROBUST", StopObjective::kMostRobust,
-             "highest mean inscribed radius, then fewest stops, then shortest route");
+             "highest mean inscribed radius, then fewest stops, then shortest route")
+      .value("EXPECTED_TIME", StopObjective::kExpectedTime,
+             "lowest expected time over all covers (needs the candidates' P)");
   py::class_<StopSelectionOptions>(m, "StopSelectionOptions",
                                    "Options of select_stops: exact cover, route and objective.")
       .def(py::init<>())
       .def_readwrite("cover", &StopSelectionOptions::cover, "exact cover options")
       .def_readwrite("route", &StopSelectionOptions::route, "visiting order and length")
-      .def_readwrite("objective", &StopSelectionOptions::objective, "StopObjective");
+      .def_readwrite("objective", &StopSelectionOptions::objective, "StopObjective")
+      .def_readwrite("time", &StopSelectionOptions::time, "ExpectedTimeOptions")
+      .def_readwrite("plan_p_min", &StopSelectionOptions::plan_p_min,
+                     "whole-plan target: product of P >= this (0: none)");
   py::class_<StopSelection> ss(m, "StopSelection",
                                "Selected and ordered stops (candidate indices) with the route.");
   py::enum_<StopSelection::Status>(ss, "Status", "Status of the result.")
@@ -285,20 +387,29 @@ void bindSelection(py::module_& m) {
       .def_readonly("mean_radius", &StopSelection::mean_radius,
                     "MOST_ROBUST: mean radius of the chosen stops [m]")
       .def_readonly("uncoverable_trays", &StopSelection::uncoverable_trays,
-                    "tray ids in no candidate");
+                    "tray ids in no candidate")
+      .def_readonly("truncated", &StopSelection::truncated,
+                    "max_covers cut the search (the choice is the best seen)")
+      .def_readonly("success", &StopSelection::success, "product of the stops' P (NaN without P)")
+      .def_readonly("expected_time", &StopSelection::expected_time, "ExpectedTime")
+      .def_readonly("target_met", &StopSelection::target_met, "plan_p_min met");
   m.def(
       "select_stops",
       [](const std::vector<std::vector<int>>& ct, const py::object& pos,
          const std::vector<int>& targets, const Eigen::Vector2d& start, const Eigen::Vector2d& goal,
-         const DistanceModel& d, const StopSelectionOptions& o, const std::vector<double>& radii) {
-        return selectStops(ct, arrayPoints<2>(pos), targets, start, goal, d, o, radii);
+         const DistanceModel& d, const StopSelectionOptions& o, const std::vector<double>& radii,
+         const std::vector<double>& p) {
+        return selectStops(StopCandidates{ct, arrayPoints<2>(pos), radii, p}, targets, start, goal,
+                           d, o);
       },
       py::arg("candidate_trays"), py::arg("candidate_positions"), py::arg("target_trays"),
       py::arg("start_Map"), py::arg("goal_Map"), py::arg("distance"),
       py::arg("options") = StopSelectionOptions{},
       py::arg("candidate_radii") = std::vector<double>{},
-      "Fewest stops covering every target tray once, shortest route among them (paper V-E); "
-      "with options.objective MOST_ROBUST, the highest mean candidate_radii first.");
+      py::arg("candidate_p") = std::vector<double>{},
+      "Stops covering every target tray once and their order (stop_selection.h): fewest stops "
+      "then shortest route (paper V-E); MOST_ROBUST: highest mean candidate_radii first; "
+      "EXPECTED_TIME (and plan_p_min): needs candidate_p, the success probabilities.");
 }
 
 void bindPlanStage(py::module_& m) {
@@ -320,8 +431,16 @@ void bindPlanStage(py::module_& m) {
           "shortcut for intersections.sigma [m]")
       .def("validate", &PlanOptions::validate, "Empty string when valid, else what is wrong.");
   py::class_<PlanStop>(m, "PlanStop", "One base stop.")
-      .def_readonly("position", &PlanStop::position, "inscribed circle centre, Map [m]")
+      .def_readonly("position", &PlanStop::position, "where the base stops (placement), Map [m]")
+      .def_readonly("centre", &PlanStop::centre, "inscribed circle centre, Map [m]")
       .def_readonly("naive_position", &PlanStop::naive_position, "centroid stop, Map [m]")
+      .def_readonly("max_position", &PlanStop::max_position, "argmax of P, Map [m]")
+      .def_readonly("p_success", &PlanStop::p_success, "success probability at position")
+      .def_readonly("p_centre", &PlanStop::p_centre, "... at the inscribed centre")
+      .def_readonly("p_naive", &PlanStop::p_naive, "... at the centroid stop")
+      .def_readonly("p_max", &PlanStop::p_max, "... at max_position")
+      .def_readonly("clearance", &PlanStop::clearance,
+                    "position to the nearest non-member square [m]")
       .def_readonly("trays", &PlanStop::trays, "tray ids served (ascending)")
       .def_readonly("yaws", &PlanStop::yaws, "base yaw per tray [rad]")
       .def_readonly("objects", &PlanStop::objects, "object indices per tray")
@@ -341,6 +460,7 @@ void bindPlanStage(py::module_& m) {
   py::class_<StageTimings>(m, "StageTimings", "[s]")
       .def_readonly("explore_s", &StageTimings::explore_s, "forming the ANDs [s]")
       .def_readonly("robust_s", &StageTimings::robust_s, "inscribed circles [s]")
+      .def_readonly("success_s", &StageTimings::success_s, "success maps [s]")
       .def_readonly("select_s", &StageTimings::select_s, "exact cover search [s]")
       .def_readonly("route_s", &StageTimings::route_s, "routing [s]");
   py::class_<Plan> plan(m, "Plan", "Stops in visiting order, route and per-tray status.");
@@ -360,11 +480,27 @@ void bindPlanStage(py::module_& m) {
           "(K, 2) travelled path, Map [m]")
       .def_readonly("trays", &Plan::trays, "tray ids / trays")
       .def_readonly("min_stops", &Plan::min_stops, "fewest stops covering the trays")
-      .def_readonly("covers_evaluated", &Plan::covers_evaluated, "minimum covers routed")
+      .def_readonly("covers_evaluated", &Plan::covers_evaluated, "covers routed")
+      .def_readonly("covers_truncated", &Plan::covers_truncated,
+                    "the cover search hit max_covers (the choice is the best seen)")
+      .def_readonly("max_covers", &Plan::max_covers, "the search bound in force")
+      .def_readonly("rule", &Plan::rule, "AcceptanceRule used")
+      .def_readonly("placement", &Plan::placement, "StopPlacement used")
+      .def_readonly("objective", &Plan::objective, "StopObjective used")
+      .def_readonly("sigma", &Plan::sigma, "[m]")
+      .def_readonly("p_min", &Plan::p_min, "PROBABILITY rule threshold")
+      .def_readonly("plan_p_min", &Plan::plan_p_min, "whole-plan target (0: none)")
+      .def_readonly("plan_target_met", &Plan::plan_target_met, "plan_p_min met")
+      .def_readonly("success", &Plan::success, "product of the stops' p_success")
+      .def_readonly("expected_time", &Plan::expected_time, "ExpectedTime [s]")
+      .def_readonly("time", &Plan::time, "ExpectedTimeOptions it was computed with")
       .def_readonly("intersections", &Plan::intersections,
                     "intersection enumeration (options or result)")
       .def_readonly("timings", &Plan::timings, "stage wall times [s]")
       .def("mean_inscribed_radius", &Plan::meanInscribedRadius, "[m]")
+      .def("mean_success", &Plan::meanSuccess, "mean p_success of the stops")
+      .def("objective_value", &Plan::objectiveValue,
+           "route [m], mean radius [m] or expected time [s], per the objective")
       .def("to_json", &planToJson, py::arg("indent") = 2, "plan.json text (see plan_writer.h)");
   m.def("plan_sequence", &planSequence, py::arg("grid"), py::arg("trays"), py::arg("start_Map"),
         py::arg("goal_Map"), py::arg("distance"), py::arg("options") = PlanOptions{},
@@ -401,7 +537,9 @@ void bindSchemes(py::module_& m) {
                           "One pick round of a scheme: its plan and robustness [m].")
       .def_readonly("round", &SchemeRound::round, "round index (0-based)")
       .def_readonly("plan", &SchemeRound::plan, "the round's plan")
-      .def_readonly("robustness", &SchemeRound::robustness, "[m]");
+      .def_readonly("robustness", &SchemeRound::robustness, "[m]")
+      .def_readonly("success", &SchemeRound::success, "mean P of the round's stops")
+      .def_readonly("plan_success", &SchemeRound::plan_success, "P of the round's plan");
   py::class_<SchemeResult> sr(m, "SchemeResult",
                               "Every round of an update scheme and the average robustness [m].");
   py::enum_<SchemeResult::Status>(sr, "Status", "Status of the result.")
@@ -414,6 +552,10 @@ void bindSchemes(py::module_& m) {
       .def_readonly("static_plan", &SchemeResult::static_plan, "one plan serves every round")
       .def_readonly("rounds", &SchemeResult::rounds, "one per pick round")
       .def_readonly("average_robustness", &SchemeResult::average_robustness, "[m]")
+      .def_readonly("average_success", &SchemeResult::average_success,
+                    "mean over rounds of the stops' mean P")
+      .def_readonly("average_plan_success", &SchemeResult::average_plan_success,
+                    "mean over rounds of the plan's P")
       .def_readonly("update_stops", &SchemeResult::update_stops, "UpdateStops")
       .def_readonly("stop_budget", &SchemeResult::stop_budget,
                     "STATIC_COUNT: the static plan's stop count")
@@ -456,8 +598,15 @@ void bindExecution(py::module_& m) {
       .def_readwrite("seed", &ExecutionCheckOptions::seed, "random seed (same seed, same result)")
       .def("axis_std", &ExecutionCheckOptions::axisStd, "sigma / sqrt(pi/2) [m]");
   py::class_<StopExecution>(m, "StopExecution", "Monte Carlo success fractions of one stop.")
+      .def_readonly("success", &StopExecution::success, "fraction of trials OK at the position")
       .def_readonly("success_centre", &StopExecution::success_centre,
                     "fraction of trials OK at the circle centre")
+      .def_readonly("success_max", &StopExecution::success_max,
+                    "fraction of trials OK at the argmax of P")
+      .def_readonly("ok_without_error", &StopExecution::ok_without_error,
+                    "predicate holds at the position")
+      .def_readonly("max_ok_without_error", &StopExecution::max_ok_without_error,
+                    "predicate holds at the argmax")
       .def_readonly("success_naive", &StopExecution::success_naive,
                     "fraction of trials OK at the naive stop")
       .def_readonly("centre_ok_without_error", &StopExecution::centre_ok_without_error,
@@ -467,6 +616,11 @@ void bindExecution(py::module_& m) {
   py::class_<ExecutionCheck>(m, "ExecutionCheck",
                              "Monte Carlo success fractions per stop and for the whole plan.")
       .def_readonly("stops", &ExecutionCheck::stops, "stops in visiting order")
+      .def_readonly("plan_success", &ExecutionCheck::plan_success,
+                    "fraction of trials where every stop succeeds at its position")
+      .def_readonly("plan_success_max", &ExecutionCheck::plan_success_max,
+                    "... at every stop's argmax")
+      .def_readonly("yaw_std", &ExecutionCheck::yaw_std, "[rad]")
       .def_readonly("plan_success_centre", &ExecutionCheck::plan_success_centre,
                     "fraction of trials where every stop succeeds")
       .def_readonly("plan_success_naive", &ExecutionCheck::plan_success_naive,
@@ -506,6 +660,7 @@ void bindWriters(py::module_& m) {
 
 void bindPlan(py::module_& m) {
   bindCircles(m);
+  bindSuccess(m);
   bindIntersections(m);
   bindRoutes(m);
   bindSelection(m);

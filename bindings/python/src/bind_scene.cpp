@@ -86,6 +86,22 @@ void bindSceneModule(py::module_& m) {
       .def_readwrite("urdf", &RobotSettings::urdf, "absolute path")
       .def_readwrite("allowed_collisions", &RobotSettings::allowed_collisions, "path or ''")
       .def_readwrite("torso_height", &RobotSettings::torso_height, "[m]");
+  py::class_<PlanningTask>(m, "PlanningTask",
+                           "How the plan is chosen (scene/planning_task.h); None: the planner's "
+                           "default.")
+      .def(py::init<>())
+      .def_readwrite("rule", &PlanningTask::rule, "'radius' or 'probability'")
+      .def_readwrite("p_min", &PlanningTask::p_min, "probability rule: least P per stop")
+      .def_readwrite("plan_p_min", &PlanningTask::plan_p_min, "whole-plan target")
+      .def_readwrite("placement", &PlanningTask::placement,
+                     "'inscribed_centre' or 'max_probability'")
+      .def_readwrite("objective", &PlanningTask::objective,
+                     "'fewest_stops', 'most_robust' or 'expected_time'")
+      .def_readwrite("base_speed", &PlanningTask::base_speed, "[m/s]")
+      .def_readwrite("stop_overhead", &PlanningTask::stop_overhead, "[s] per stop")
+      .def_readwrite("recovery_time", &PlanningTask::recovery_time, "[s] per failed arrival")
+      .def("override_with", &PlanningTask::overrideWith, py::arg("other"),
+           "Every field set in other replaces this one's.");
   py::class_<Scenario>(m, "Scenario",
                        "The environment in the Map frame plus the planning inputs (start, goal as "
                        "(x, y, yaw), target trays, sigma [m]).")
@@ -107,6 +123,7 @@ void bindSceneModule(py::module_& m) {
       .def_readwrite("goal", &Scenario::goal, "(x, y, yaw) in Map [m, rad]")
       .def_readwrite("target_trays", &Scenario::target_trays, "tray ids to pick from (empty: all)")
       .def_readwrite("sigma", &Scenario::sigma, "base positioning uncertainty [m]")
+      .def_readwrite("task", &Scenario::task, "PlanningTask: how the plan is chosen")
       .def_readwrite("grasps", &Scenario::grasps, "CuboidGraspOptions")
       .def("tray_index", &Scenario::trayIndex, py::arg("id"), "-1 when absent")
       .def("object_count", &Scenario::objectCount, "Objects over all trays.")

@@ -137,6 +137,8 @@ void bindSession(py::module_& m) {
       .def_readwrite("threads", &SessionPlanOptions::threads, "0: all cores")
       .def_readwrite("ik", &SessionPlanOptions::ik, "pipeline.RegionIkOptions")
       .def_readwrite("sigma", &SessionPlanOptions::sigma, "[m]; < 0: the session's")
+      .def_readwrite("task", &SessionPlanOptions::task,
+                     "scene.PlanningTask overriding the session's task")
       .def("validate", &SessionPlanOptions::validate,
            "Empty string when valid, else what is wrong.");
   py::enum_<SessionPlan::Status>(m, "SessionPlanStatus")

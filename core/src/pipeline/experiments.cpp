@@ -11,14 +11,16 @@
 namespace baseplan::pipeline {
 namespace {
 
-// Per stage the largest and the total over the planned rounds: {largest x4, total x4}.
-std::array<double, 8> stageFigures(const plan::SchemeResult& scheme) {
-  std::array<double, 8> a{};
+constexpr int kStages = 5;
+
+// Per stage the largest and the total over the planned rounds: {largest x5, total x5}.
+std::array<double, 2 * kStages> stageFigures(const plan::SchemeResult& scheme) {
+  std::array<double, 2 * kStages> a{};
   for (const auto& r : scheme.rounds) {
     if (scheme.static_plan && r.round > 0) continue;
     const auto& tm = r.plan.timings;
-    const double v[4] = {tm.explore_s, tm.robust_s, tm.select_s, tm.route_s};
-    for (int i = 0; i < 4; ++i) a[i] = std::max(a[i], v[i]), a[4 + i] += v[i];
+    const double v[kStages] = {tm.explore_s, tm.robust_s, tm.success_s, tm.select_s, tm.route_s};
+    for (int i = 0; i < kStages; ++i) a[i] = std::max(a[i], v[i]), a[kStages + i] += v[i];
   }
   return a;
 }
@@ -35,18 +37,23 @@ PlanStageTimings medianStageTimings(const ScenarioPlan& first, const scene::Scen
                                     const ScenarioPlanOptions& options, int repeat) {
   if (repeat < 1)
     throw InputError::field("medianStageTimings", "repeat", ">= 1", std::to_string(repeat));
-  std::vector<std::array<double, 8>> reps{stageFigures(first)};
-  for (int k = 1; k < repeat; ++k)
+  std::vector<std::array<double, 2 * kStages>> reps{stageFigures(first)};
+  std::vector<double> sums{reps[0][0] + reps[0][1] + reps[0][2] + reps[0][3] + reps[0][4]};
+  for (int k = 1; k < repeat; ++k) {
     reps.push_back(stageFigures(planScenario(scenario, regions, options)));
-  std::array<double, 8> med{};
-  for (int i = 0; i < 8; ++i) {
+    const auto& a = reps.back();
+    sums.push_back(a[0] + a[1] + a[2] + a[3] + a[4]);
+  }
+  std::array<double, 2 * kStages> med{};
+  for (int i = 0; i < 2 * kStages; ++i) {
     std::vector<double> column;
     for (const auto& a : reps) column.push_back(a[i]);
     med[i] = median(column);
   }
   PlanStageTimings out;
-  out.largest = {med[0], med[1], med[2], med[3]};
-  out.total = {med[4], med[5], med[6], med[7]};
+  out.largest = {med[0], med[1], med[2], med[3], med[4]};
+  out.total = {med[5], med[6], med[7], med[8], med[9]};
+  out.median_sum_s = median(sums);
   out.repeats = repeat;
   return out;
 }

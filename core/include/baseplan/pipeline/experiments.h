@@ -17,13 +17,17 @@ namespace baseplan::pipeline {
 
 /// Wall time of each sequencing stage [s] (plan::StageTimings without the per-plan detail).
 struct StageTimes {
-  double explore_s = 0, robust_s = 0, select_s = 0, route_s = 0;
+  double explore_s = 0, robust_s = 0, success_s = 0, select_s = 0, route_s = 0;
+  double sum() const { return explore_s + robust_s + success_s + select_s + route_s; }
 };
 
 struct PlanStageTimings {
   StageTimes largest;  ///< per stage, the largest over the planned rounds
   StageTimes total;    ///< per stage, the sum over the planned rounds
-  int repeats = 1;     ///< plans the medians are over
+  /// Median over the repetitions of the sum of the stages' largest figures [s] (the whole
+  /// sequencing stage of the slowest round, P(x) included).
+  double median_sum_s = 0;
+  int repeats = 1;  ///< plans the medians are over
 };
 
 /// The stage timings of `first` (static schemes: its one planned round) and, with repeat > 1, of
