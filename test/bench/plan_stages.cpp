@@ -1,6 +1,7 @@
-// Timings of the sequencing stages (paper Table I) on a synthetic paper_row9-like instance, the
-// route heuristic's gap to Held-Karp, synthetic Table II robustness per update scheme, and the
-// Monte Carlo success rate of the row's plan (centre vs centroid).
+// Timings of the sequencing stages (paper Table I) on a synthetic paper_row9-like instance (with
+// the success maps, and with the probability rule and the expected-time objective), the route
+// heuristic's gap to Held-Karp, synthetic Table II robustness per update scheme, and the Monte
+// Carlo success rate of the row's plan (centre vs centroid vs argmax, beside the model's P).
 //
 //   build/test/bench/bench_plan_stages --benchmark_repetitions=5
 //   --benchmark_report_aggregates_only=true
@@ -62,15 +63,17 @@ const Row9Fixture& fixture() {
 
 void BM_ExploreIntersections(benchmark::State& state) {
   const auto& f = fixture();
-  double explore = 0, circles = 0;
+  double explore = 0, circles = 0, success = 0;
   for (auto _ : state) {
     IntersectionResult r = enumerateIntersections(f.row.grid, f.regions);
     explore += r.explore_s;
     circles += r.circles_s;
+    success += r.success_s;
     benchmark::DoNotOptimize(r);
   }
   state.counters["and_ms"] = 1e3 * explore / state.iterations();
   state.counters["circles_ms"] = 1e3 * circles / state.iterations();
+  state.counters["success_ms"] = 1e3 * success / state.iterations();
   state.counters["visited"] = f.inter.visited;
   state.counters["nonempty"] = f.inter.intersections.size();
 }
@@ -123,19 +126,32 @@ BENCHMARK_TEMPLATE(BM_ShortestPath, 2)
     ->Name("BM_ShortestPath_FloorMapPillars")
     ->Unit(benchmark::kMillisecond);
 
+// The whole sequencing stage on the floor map; argument: 0 the paper's rule and objective (radius,
+// inscribed centre, fewest stops), 1 the probability rule (0.95) at the argmax of P, 2 that and
+// the expected-time objective over all covers.
 void BM_PlanSequence_FloorMap(benchmark::State& state) {
   const auto& f = fixture();
   const FloorMapDistance floor(f.floor);
+  PlanOptions o;
+  if (state.range(0) >= 1) {
+    o.intersections.rule = AcceptanceRule::kProbability;
+    o.intersections.placement = StopPlacement::kMaxProbability;
+  }
+  if (state.range(0) >= 2) o.selection.objective = StopObjective::kExpectedTime;
   Plan p;
   for (auto _ : state) {
-    p = planSequence(f.row.grid, f.targets, f.row.start(), f.row.goal(), floor);
+    p = planSequence(f.row.grid, f.targets, f.row.start(), f.row.goal(), floor, o);
     benchmark::DoNotOptimize(p);
   }
   state.counters["stops"] = p.stops.size();
   state.counters["route_m"] = p.route_length;
   state.counters["mean_radius_m"] = p.meanInscribedRadius();
+  state.counters["plan_p"] = p.success;
+  state.counters["expected_time_s"] = p.expected_time.total();
+  state.counters["covers_routed"] = p.covers_evaluated;
+  state.counters["success_ms"] = 1e3 * p.timings.success_s;
 }
-BENCHMARK(BM_PlanSequence_FloorMap)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PlanSequence_FloorMap)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
 Eigen::MatrixXd randomInstance(int n, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
@@ -308,6 +324,18 @@ void BM_ExecutionCheckLobed(benchmark::State& state) {
   state.counters["stop_success_centroid"] = mn;
   state.counters["centroid_offset_m"] = off;
   state.counters["mean_radius_m"] = plan.meanInscribedRadius();
+  // The model's P (success_probability.h) beside the Monte Carlo fractions.
+  double pc = 0, pm = 0, mx = 0;
+  for (size_t k = 0; k < r.stops.size(); ++k) {
+    pc += plan.stops[k].p_centre / r.stops.size();
+    pm += plan.stops[k].p_max / r.stops.size();
+    mx += r.stops[k].success_max / r.stops.size();
+  }
+  state.counters["model_p_centre"] = pc;
+  state.counters["model_p_max"] = pm;
+  state.counters["stop_success_max"] = mx;
+  state.counters["plan_success_max"] = r.plan_success_max;
+  state.counters["model_plan_p"] = plan.success;
 }
 BENCHMARK(BM_ExecutionCheckLobed)->Unit(benchmark::kMillisecond)->Iterations(1);
 
