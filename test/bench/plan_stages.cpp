@@ -12,6 +12,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <random>
 #include <string>
 
@@ -338,6 +339,56 @@ void BM_ExecutionCheckLobed(benchmark::State& state) {
   state.counters["model_plan_p"] = plan.success;
 }
 BENCHMARK(BM_ExecutionCheckLobed)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+// The cover search truncated at max_covers (default 100,000) on 16 trays in a row 0.5 m apart where
+// every pair is usable (a pair stops midway, 0.2 m in front; 15!! = 2,027,025 minimum covers):
+// route length for three numberings of the same problem, searched in index order
+// (minimumExactCovers + selectStopsFromCovers, what planSequence did before) and in the canonical
+// order of selectStops. Argument: the numbering's seed (0: identity).
+void BM_TruncatedCoverNumbering(benchmark::State& state) {
+  const int n = 16;
+  std::vector<int> perm(n);
+  for (int i = 0; i < n; ++i) perm[i] = i;
+  std::mt19937 rng(static_cast<unsigned>(state.range(0)));
+  if (state.range(0) > 0) std::shuffle(perm.begin(), perm.end(), rng);
+  std::vector<std::vector<int>> trays;
+  std::vector<Eigen::Vector2d> pos;
+  std::vector<int> ids(n);
+  for (int i = 0; i < n; ++i) ids[i] = perm[i];
+  std::vector<std::pair<std::vector<int>, Eigen::Vector2d>> cand;
+  for (int i = 0; i < n; ++i) cand.push_back({{perm[i]}, {0.5 * i, 0.0}});
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j) {
+      std::vector<int> t{perm[i], perm[j]};
+      std::sort(t.begin(), t.end());
+      cand.push_back({t, {0.25 * (i + j), -0.2}});
+    }
+  if (state.range(0) > 0) std::shuffle(cand.begin(), cand.end(), rng);
+  for (const auto& [t, p] : cand) {
+    trays.push_back(t);
+    pos.push_back(p);
+  }
+  const Eigen::Vector2d start(-1, -1), goal(8.5, -1);
+  const StraightLineDistance d;
+  double index_order = 0, canonical = 0;
+  bool truncated = false;
+  for (auto _ : state) {
+    const CoverResult covers = minimumExactCovers(trays, ids);
+    index_order = selectStopsFromCovers(covers, pos, start, goal, d).route.length;
+    const StopSelection s = selectStops(trays, pos, ids, start, goal, d);
+    canonical = s.route.length;
+    truncated = s.truncated && covers.truncated;
+  }
+  state.counters["route_index_order_m"] = index_order;
+  state.counters["route_canonical_m"] = canonical;
+  state.counters["truncated"] = truncated;
+}
+BENCHMARK(BM_TruncatedCoverNumbering)
+    ->Arg(0)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1);
 
 }  // namespace
 

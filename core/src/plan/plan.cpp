@@ -194,6 +194,11 @@ Plan planSequence(const grid::BaseGrid& grid, const std::vector<TrayMask>& trays
       plan.route_length += (plan.polyline[k] - plan.polyline[k - 1]).norm();
     plan.expected_time = expectedTime(plan.route_length, ps, plan.time);
     if (!sel.target_met) plan.message = sel.message;
+    if (sel.truncated)
+      plan.message += std::string(plan.message.empty() ? "" : "; ") +
+                      "the cover search stopped at max_covers = " +
+                      std::to_string(plan.max_covers) +
+                      " covers: the plan is the best among those seen, not necessarily optimal";
   } else if (sel.status == StopSelection::Status::kUnreachable) {
     for (auto& s : status)
       if (s.status == TrayStatus::Status::kCovered) {

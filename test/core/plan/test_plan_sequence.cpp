@@ -215,6 +215,7 @@ TEST(PlanSequence, TruncatedCoverSearchIsReported) {
       planSequence(row.grid, trays, row.start(), row.goal(), StraightLineDistance(), o);
   EXPECT_TRUE(plan.covers_truncated);
   EXPECT_EQ(plan.max_covers, 2);
+  EXPECT_NE(plan.message.find("max_covers = 2"), std::string::npos) << plan.message;
   const Plan full = planSequence(row.grid, trays, row.start(), row.goal(), StraightLineDistance());
   EXPECT_FALSE(full.covers_truncated);
   EXPECT_LE(full.route_length, plan.route_length + 1e-12);
