@@ -25,6 +25,8 @@ struct SessionPlanOptions {
   /// pipeline::defaultCacheDir() unless cache.dir is set.
   pipeline::RegionCacheOptions cache;
   double sigma = -1.0;  ///< [m]; < 0: the session's (scenario's) sigma
+  /// Overrides of the session's plan-choice task (scene/planning_task.h; e.g. command-line flags).
+  scene::PlanningTask task;
   /// Told the stage name when each stage starts ("perception", "regions", "plan") and, for regions,
   /// the fraction done; may be empty.
   std::function<void(const std::string& stage, double fraction)> progress;
