@@ -16,11 +16,23 @@ option(BASEPLAN_BUILD_TESTS "Build the gtest suites" ON)
 option(BASEPLAN_BUILD_BENCH "Build the Google Benchmark programs in test/bench" ON)
 option(BASEPLAN_BUILD_APPS "Build the command-line tools in apps/" ON)
 option(BASEPLAN_BUILD_PYTHON "Build the pybind11 extension in bindings/python" OFF)
+option(BASEPLAN_FUZZ "Build the libFuzzer harnesses of test/fuzz (clang; ASan + UBSan)" OFF)
 set(BASEPLAN_SHARED_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data" CACHE PATH
     "Real data used by some tests (tests skip when it is absent)")
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(BaseplanHelpers)
+
+if(BASEPLAN_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "BASEPLAN_FUZZ needs clang (-DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang)")
+  endif()
+  # Every library instrumented for coverage and checked by ASan/UBSan; the harnesses link libFuzzer.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)  # see BASEPLAN_SANITIZE below
+endif()
 
 if(BASEPLAN_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
@@ -38,7 +50,9 @@ include(BaseplanInstall)
 if(BASEPLAN_BUILD_APPS)
   add_subdirectory(apps)
 endif()
-if(BASEPLAN_BUILD_TESTS)
+if(BASEPLAN_FUZZ)
+  add_subdirectory(test/fuzz)  # the libFuzzer programs only
+elseif(BASEPLAN_BUILD_TESTS)
   enable_testing()
   add_subdirectory(test)
 endif()

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "baseplan/common/error.h"
+#include "baseplan/common/atomic_file.h"
 #include "cli/cli.h"
 #include "baseplan/reach/reachability_db.h"
 #include "baseplan/robot/robot_model.h"
@@ -32,16 +33,33 @@ int main(int argc, char** argv) {
   std::string urdf, out;
   double step = 0.35, xyz = 0.1, rpy = 0.26, torso = 0.0;
   int threads = 0;
-  bool quiet = false;
+  bool quiet = false, force = false;
   app.add_option("--urdf", urdf, "robot URDF")->required();
-  app.add_option("--out", out, "database file to write (atomically)")->required();
-  app.add_option("--step", step, "joint sampling step [rad]")->capture_default_str();
-  app.add_option("--xyz-res", xyz, "voxel size along x, y, z [m]")->capture_default_str();
-  app.add_option("--rpy-res", rpy, "voxel size in roll, pitch, yaw [rad]")->capture_default_str();
-  app.add_option("--torso", torso, "fixed torso_lift_joint height [m]")->capture_default_str();
-  app.add_option("--threads", threads, "worker threads (0: all cores)")->capture_default_str();
+  app.add_option("--out", out,
+                 "database file to write (atomically): new, or a previous database (replaced)")
+      ->required();
+  baseplan::cli::addForceFlag(app, force);
+  app.add_option("--step", step, "joint sampling step [rad]")
+      ->capture_default_str()
+      ->check(baseplan::cli::finiteIn(0.01, M_PI, " rad"));
+  app.add_option("--xyz-res", xyz, "voxel size along x, y, z [m]")
+      ->capture_default_str()
+      ->check(baseplan::cli::finiteIn(0.005, 1.0, " m"));
+  app.add_option("--rpy-res", rpy, "voxel size in roll, pitch, yaw [rad]")
+      ->capture_default_str()
+      ->check(baseplan::cli::finiteIn(0.01, M_PI, " rad"));
+  app.add_option("--torso", torso, "fixed torso_lift_joint height [m]")
+      ->capture_default_str()
+      ->check(baseplan::cli::kFinite);
+  app.add_option("--threads", threads, "worker threads (0: all cores)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1024));
   baseplan::cli::addQuietFlag(app, quiet);
   return baseplan::cli::run(app, argc, argv, [&] {
+    baseplan::OutputOptions output;  // checked before the build (which takes minutes)
+    output.force = force;
+    output.inputs = {urdf};
+    baseplan::checkOutputFile(out, output, baseplan::reach::ReachabilityDb::isDatabaseFile);
     const auto model = baseplan::cli::loadRobotWithTorso(urdf, torso);
 
     baseplan::reach::DbBuildOptions options;
@@ -66,6 +84,7 @@ int main(int argc, char** argv) {
     baseplan::reach::DbBuildSummary summary;
     const auto db = baseplan::reach::ReachabilityDb::build(model, options, &summary);
     if (!quiet) std::cerr << "\nwriting " << out << "\n";
+    baseplan::checkOutputFile(out, output, baseplan::reach::ReachabilityDb::isDatabaseFile);
     db->save(out);
     nlohmann::json line = {{"poses", summary.poses},     {"voxels", summary.voxels},
                            {"bytes", db->fileBytes()},   {"seconds", summary.seconds},

@@ -9,6 +9,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "baseplan/common/atomic_file.h"
 #include "baseplan/common/error.h"
 #include "baseplan/pipeline/scenario_regions.h"
 #include "baseplan/region/region_io.h"
@@ -22,19 +23,27 @@ int main(int argc, char** argv) {
   std::string scenario_path, out_dir, ik_name;
   double grid_step = 0.02;
   int threads = 0, kdl_attempts = 10;
-  bool neighbourhood = false, no_grow = false, quiet = false;
+  bool neighbourhood = false, no_grow = false, quiet = false, force = false;
   bp::pipeline::DatabaseOptions db;
   app.add_option("--scenario", scenario_path, "scenario YAML")->required();
-  app.add_option("--out", out_dir, "output folder (created)")->required();
+  app.add_option("--out", out_dir,
+                 "output folder: new, empty or a previous result (replaced atomically when done)")
+      ->required();
+  bp::cli::addForceFlag(app, force);
   bp::cli::addRegionIkOption(app, ik_name);
   bp::cli::addDatabaseOptions(app, db);
-  app.add_option("--grid-step", grid_step, "base grid step [m]")->capture_default_str();
+  app.add_option("--grid-step", grid_step, "base grid step [m]")
+      ->capture_default_str()
+      ->check(bp::cli::finiteIn(0.001, 1.0, " m"));
   app.add_flag("--neighbourhood", neighbourhood,
                "with --ik query: also the 3^6 - 1 neighbouring voxels of each grasp (the same as "
                "--ik query_neighbourhood)");
   app.add_option("--kdl-attempts", kdl_attempts, "KDL: LMA solves per grasp at most")
-      ->capture_default_str();
-  app.add_option("--threads", threads, "threads (0: all cores)")->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000));
+  app.add_option("--threads", threads, "threads (0: all cores)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1024));
   app.add_flag("--no-grow", no_grow,
                "skip region growing (re-trying cells next to a region by continuation from their "
                "neighbours)");
@@ -42,6 +51,12 @@ int main(int argc, char** argv) {
   return bp::cli::run(app, argc, argv, [&] {
     const auto t0 = std::chrono::steady_clock::now();
     const bp::scene::Scenario scenario = bp::scene::loadScenario(scenario_path);
+    bp::OutputOptions output;  // checked before any work
+    output.force = force;
+    output.tool = "compute_regions";
+    output.inputs = bp::scene::scenarioInputs(scenario);
+    output.inputs.push_back(db.path);
+    bp::checkOutputFolder(out_dir, output);
     if (!quiet)
       db.notice = [](const std::string& line) { std::cerr << line << "\n"; };
     const bp::pipeline::PlanningResources resources =
@@ -58,15 +73,17 @@ int main(int argc, char** argv) {
     options.progress = bp::cli::percentProgress("regions", quiet);
     const bp::region::RegionSet regions = context.compute(options);
 
-    std::filesystem::create_directories(out_dir);
+    bp::StagedFolder staged(out_dir, output);
+    const std::string dir = staged.path().string();
     const auto& trays = context.problem().trays;
-    bp::region::writeRegionsJson(out_dir + "/regions.json", regions, scenario.name);
-    bp::region::writeRegionsPng(out_dir + "/regions.png", regions, trays);
+    bp::region::writeRegionsJson(dir + "/regions.json", regions, scenario.name);
+    bp::region::writeRegionsPng(dir + "/regions.png", regions, trays);
     for (const auto& t : regions.trays) {
       bp::region::RegionImageOptions io;
       io.object_tray = t.tray;
-      bp::region::writeRegionsPng(out_dir + "/objects_" + t.tray_id + ".png", regions, trays, io);
+      bp::region::writeRegionsPng(dir + "/objects_" + t.tray_id + ".png", regions, trays, io);
     }
+    staged.commit();
     if (regions.status != bp::region::RegionStatus::kOk)
       std::cerr << "compute_regions: warning: " << regions.message << "\n";
 

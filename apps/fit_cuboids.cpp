@@ -28,23 +28,30 @@ int main(int argc, char** argv) {
   opt.min_segment_pixels = 1500;
   app.add_option("--depth", depth_path, "depth image")->required();
   app.add_option("--intrinsics", intrinsics_path, "camera_info-style YAML (else --width ... --cy)");
-  app.add_option("--width", K.width, "image width [px]");
-  app.add_option("--height", K.height, "image height [px]");
-  app.add_option("--fx", K.fx, "focal length x [px]");
-  app.add_option("--fy", K.fy, "focal length y [px]");
-  app.add_option("--cx", K.cx, "principal point x [px]");
-  app.add_option("--cy", K.cy, "principal point y [px]");
-  app.add_option("--scale", scale, "metres per unit of 16-bit images")->capture_default_str();
+  app.add_option("--width", K.width, "image width [px]")->check(CLI::Range(1, kMaxImageSide));
+  app.add_option("--height", K.height, "image height [px]")->check(CLI::Range(1, kMaxImageSide));
+  app.add_option("--fx", K.fx, "focal length x [px]")->check(baseplan::cli::kFinite);
+  app.add_option("--fy", K.fy, "focal length y [px]")->check(baseplan::cli::kFinite);
+  app.add_option("--cx", K.cx, "principal point x [px]")->check(baseplan::cli::kFinite);
+  app.add_option("--cy", K.cy, "principal point y [px]")->check(baseplan::cli::kFinite);
+  app.add_option("--scale", scale, "metres per unit of 16-bit images")
+      ->capture_default_str()
+      ->check(baseplan::cli::positiveAtMost(1.0, " m"));
   app.add_option("--plane-threshold", plane_threshold, "dominant plane RANSAC threshold [m]")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(baseplan::cli::positiveAtMost(1.0, " m"));
   app.add_option("--region", region, "side of the square region on the plane that is searched [m]")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(baseplan::cli::positiveAtMost(100.0, " m"));
   app.add_option("--floor-threshold", opt.floor_threshold, "floor refit threshold [m]")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(baseplan::cli::positiveAtMost(1.0, " m"));
   app.add_option("--min-height", opt.min_object_height, "object points above the plane [m]")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(baseplan::cli::positiveAtMost(10.0, " m"));
   app.add_option("--min-pixels", opt.min_segment_pixels, "smallest top face [px]")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100000000));
   return baseplan::cli::run(app, argc, argv, [&] {
     if (!intrinsics_path.empty()) K = loadCameraIntrinsics(intrinsics_path);
     if (auto e = K.validate(); !e.empty()) throw baseplan::InputError("intrinsics: " + e);

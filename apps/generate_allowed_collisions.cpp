@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "baseplan/common/error.h"
+#include "baseplan/common/atomic_file.h"
 #include "baseplan/robot/robot_model.h"
 #include "baseplan/scene/allowed_collisions.h"
 #include "cli/cli.h"
@@ -13,11 +14,19 @@ int main(int argc, char** argv) {
                "generate_allowed_collisions"};
   std::string urdf, out;
   baseplan::scene::AllowedCollisionOptions options;
+  bool force = false;
   app.add_option("--urdf", urdf, "robot URDF")->required();
-  app.add_option("--out", out, "output YAML")->required();
-  app.add_option("--samples", options.samples, "random configurations for 'always'");
+  app.add_option("--out", out, "output YAML: new, or a list this tool generated (replaced)")
+      ->required();
+  baseplan::cli::addForceFlag(app, force);
+  app.add_option("--samples", options.samples, "random configurations for 'always'")
+      ->check(CLI::Range(1, 10000000));
   app.add_option("--seed", options.seed, "random seed");
   return baseplan::cli::run(app, argc, argv, [&] {
+    baseplan::OutputOptions output;
+    output.force = force;
+    output.inputs = {urdf};
+    baseplan::checkOutputFile(out, output, baseplan::scene::AllowedCollisions::isGeneratedFile);
     auto model = baseplan::robot::RobotModel::fromUrdfFile(urdf);
     const auto list = baseplan::scene::generateAllowedCollisions(*model, options);
     list.save(out, model->name());

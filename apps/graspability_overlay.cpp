@@ -13,6 +13,8 @@
 #include <iostream>
 
 #include "baseplan/common/error.h"
+#include "baseplan/perception/image_file.h"
+#include "baseplan/common/atomic_file.h"
 #include "baseplan/perception/autolab_calib.h"
 #include "baseplan/perception/bin_interior.h"
 #include "baseplan/perception/depth_io.h"
@@ -32,21 +34,36 @@ int main(int argc, char** argv) {
   app.add_option("--depth", depth_path, "depth image (.npy float32 m, PNG/TIFF)")->required();
   app.add_option("--intr", intr_path, "intrinsics (autolab_core .intr JSON)")->required();
   app.add_option("--tf", tf_path, "camera-to-world transform (autolab_core .tf)");
-  app.add_option("--out", out_path, "overlay PNG")->required();
-  app.add_option("--opening", options.hand.opening_width, "opening width [m]");
-  app.add_option("--finger-width", options.hand.finger_width, "[m]");
-  app.add_option("--finger-thickness", options.hand.finger_thickness, "[m]");
-  app.add_option("--insertion", options.hand.insertion_depth, "[m]");
-  app.add_option("--rotations", options.num_rotations);
-  app.add_option("--levels", options.num_levels);
-  app.add_option("--level-step", options.level_step, "[m]");
-  app.add_option("--max-grasps", options.max_grasps);
-  app.add_option("--margin", bin.margin, "bin interior margin [m]");
+  bool force = false;
+  app.add_option("--out", out_path, "overlay PNG: new, or an overlay this tool wrote (replaced)")
+      ->required();
+  cli::addForceFlag(app, force);
+  const auto metres = cli::positiveAtMost(1.0, " m");
+  app.add_option("--opening", options.hand.opening_width, "opening width [m]")->check(metres);
+  app.add_option("--finger-width", options.hand.finger_width, "[m]")->check(metres);
+  app.add_option("--finger-thickness", options.hand.finger_thickness, "[m]")->check(metres);
+  app.add_option("--insertion", options.hand.insertion_depth, "[m]")->check(metres);
+  app.add_option("--rotations", options.num_rotations)->check(CLI::Range(1, 360));
+  app.add_option("--levels", options.num_levels)->check(CLI::Range(1, 100));
+  app.add_option("--level-step", options.level_step, "[m]")->check(metres);
+  app.add_option("--max-grasps", options.max_grasps)->check(CLI::Range(0, 1000000));
+  app.add_option("--margin", bin.margin, "bin interior margin [m]")
+      ->check(cli::finiteIn(0.0, 1.0, " m"));
   std::string debug_dir;
   int scale = 1;
-  app.add_option("--scale", scale, "enlarge the overlay by this factor (nearest)");
-  app.add_option("--debug-dir", debug_dir, "also write height.png, rim.png, bin.png here");
+  app.add_option("--scale", scale, "enlarge the overlay by this factor (nearest)")
+      ->check(CLI::Range(1, 16));
+  app.add_option("--debug-dir", debug_dir,
+                 "also write height.png, rim.png, bin.png here (new, empty or a previous debug "
+                 "folder of this tool)");
   return cli::run(app, argc, argv, [&] {
+    OutputOptions output;  // checked before any work
+    output.force = force;
+    output.inputs = {depth_path, intr_path, tf_path};
+    output.tool = "graspability_overlay";
+    checkOutputFile(out_path, output,
+                    [](const std::string& p) { return isMarkedPng(p, "baseplan graspability_overlay"); });
+    if (!debug_dir.empty()) checkOutputFolder(debug_dir, output);
     const CameraIntrinsics K = loadAutolabIntrinsics(intr_path);
     const cv::Mat depth = loadDepth(depth_path, K);
     nlohmann::json j;
@@ -58,11 +75,15 @@ int main(int argc, char** argv) {
                   {"rim_height", b.rim_height},
                   {"floor_height", b.floor_height}};
       if (!debug_dir.empty()) {
+        StagedFolder staged(debug_dir, output);
         cv::Mat h8;
         b.height.convertTo(h8, CV_8U, 255.0 / 0.2, 0.02 * 255.0 / 0.2);
-        cv::imwrite(debug_dir + "/height.png", h8);
-        cv::imwrite(debug_dir + "/rim.png", b.rim);
-        cv::imwrite(debug_dir + "/bin.png", b.mask);
+        const std::pair<const char*, const cv::Mat*> images[] = {
+            {"height.png", &h8}, {"rim.png", &b.rim}, {"bin.png", &b.mask}};
+        for (const auto& [name, image] : images)
+          writeFileAtomic((staged.path() / name).string(),
+                          encodeMarkedPng(*image, "baseplan graspability_overlay"));
+        staged.commit();
       }
       if (b.status != BinInterior::Status::Ok) {
         std::cerr << "graspability_overlay: bin interior: " << b.message << "\n";
@@ -78,8 +99,9 @@ int main(int argc, char** argv) {
     j["message"] = r.message;
     cv::Mat overlay = drawGraspabilityOverlay(depth, r, options.hand, bin_mask);
     if (scale > 1) cv::resize(overlay, overlay, {}, scale, scale, cv::INTER_NEAREST);
-    if (!cv::imwrite(out_path, overlay))
-      throw InputError::field(out_path, "file", "a writable PNG path", "write failed");
+    checkOutputFile(out_path, output,
+                    [](const std::string& p) { return isMarkedPng(p, "baseplan graspability_overlay"); });
+    writeFileAtomic(out_path, encodeMarkedPng(overlay, "baseplan graspability_overlay"));
     std::cout << j.dump() << "\n";
     return cli::kOk;
   });

@@ -3,7 +3,8 @@
 // Computes the base regions of the scenario's target trays, plans the sequence of base stops with
 // the chosen update scheme (paper section VI) on the scenario's floor map, and writes DIR/plan.json
 // and DIR/plan.png (top view of round 0: regions, the stops' intersections, inscribed circles,
-// route). Progress on stderr; last, on stdout, one JSON line with the stage timings.
+// route), and DIR/timings.json (wall-clock times, kept out of plan.json so that identical inputs give
+// identical plan.json). Progress on stderr; last, on stdout, one JSON line with the stage timings.
 // Exit codes: cli/cli.h (0 also for a partial plan, see plan.json; 4 no plan).
 // Parsing and printing only; the work is in baseplan::pipeline (scenario_plan.h, experiments.h).
 #include <chrono>
@@ -48,11 +49,15 @@ int main(int argc, char** argv) {
   double sigma = -1.0, grid_step = 0.02;
   int monte_carlo = 0, threads = 0, repeat = 1;
   std::uint64_t seed = 1;
-  bool straight = false, compare = false, quiet = false;
+  bool straight = false, compare = false, quiet = false, force = false;
   bp::pipeline::DatabaseOptions db;
   app.add_option("--scenario", scenario_path, "scenario YAML")->required();
-  app.add_option("--out", out_dir, "output folder (created)")->required();
-  app.add_option("--sigma", sigma, "base positioning uncertainty [m]; default: the scenario's");
+  app.add_option("--out", out_dir,
+                 "output folder: new, empty or a previous result (replaced atomically when done)")
+      ->required();
+  bp::cli::addForceFlag(app, force);
+  app.add_option("--sigma", sigma, "base positioning uncertainty [m]; default: the scenario's")
+      ->check(bp::cli::finiteIn(0.0, 10.0, " m"));
   app.add_option("--scheme", scheme_name, "all, updateR or updateT")
       ->check(CLI::IsMember({"all", "updateR", "updateT"}, CLI::ignore_case))
       ->capture_default_str();
@@ -64,14 +69,20 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   bp::cli::addDatabaseOptions(app, db);
   bp::cli::addRegionIkOption(app, ik_name);
-  app.add_option("--grid-step", grid_step, "base grid step [m]")->capture_default_str();
-  app.add_option("--threads", threads, "region threads (0: all cores)")->capture_default_str();
+  app.add_option("--grid-step", grid_step, "base grid step [m]")
+      ->capture_default_str()
+      ->check(bp::cli::finiteIn(0.001, 1.0, " m"));
+  app.add_option("--threads", threads, "region threads (0: all cores)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1024));
   app.add_option("--monte-carlo", monte_carlo,
                  "trials of the execution check (0: none); off-grid grasp test at each arrival")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1000000));
   app.add_option("--repeat", repeat,
                  "plan this many times on the same regions and report each stage's median time")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000));
   app.add_option("--seed", seed, "Monte Carlo seed")->capture_default_str();
   app.add_flag("--straight-line", straight, "straight-line distances instead of the floor map");
   app.add_flag("--compare-schemes", compare,
@@ -79,14 +90,17 @@ int main(int argc, char** argv) {
                "their average robustness (the paper's Table II)");
   bp::cli::addQuietFlag(app, quiet);
   return bp::cli::run(app, argc, argv, [&] {
-    if (repeat < 1 || monte_carlo < 0 || grid_step <= 0 || (sigma < 0 && app.count("--sigma")))
-      throw bp::cli::UsageError("--repeat must be >= 1, --monte-carlo >= 0, --grid-step > 0, "
-                                "--sigma >= 0");
     const auto t0 = std::chrono::steady_clock::now();
     auto log = [quiet](const std::string& line) {
       if (!quiet) std::cerr << line << "\n";
     };
     const bp::scene::Scenario scenario = bp::scene::loadScenario(scenario_path);
+    bp::OutputOptions output;  // checked before any work
+    output.force = force;
+    output.tool = "plan_scenario";
+    output.inputs = bp::scene::scenarioInputs(scenario);
+    output.inputs.push_back(db.path);
+    bp::checkOutputFolder(out_dir, output);
     db.notice = log;
     const bp::pipeline::PlanningResources resources =
         bp::pipeline::loadPlanningResources(scenario, db);
@@ -157,6 +171,7 @@ int main(int argc, char** argv) {
     const bp::pipeline::PlanStageTimings timing =
         bp::pipeline::medianStageTimings(sp, scenario, regions, po, repeat);
 
+    json mc_seconds = json::array();
     if (monte_carlo > 0) {
       bp::plan::ExecutionCheckOptions eo;
       eo.sigma = sp.sigma;
@@ -175,8 +190,8 @@ int main(int argc, char** argv) {
                       {"axis_std", e.check.axis_std},
                       {"plan_success_centre", e.check.plan_success_centre},
                       {"plan_success_centroid", e.check.plan_success_naive},
-                      {"stops", stops},
-                      {"seconds", e.seconds}});
+                      {"stops", stops}});
+        mc_seconds.push_back({{"round", e.round}, {"seconds", e.seconds}});
         log("monte carlo round " + std::to_string(e.round) + ": " + mc.back().dump());
       }
       out["monte_carlo"] = mc;
@@ -202,11 +217,11 @@ int main(int argc, char** argv) {
       out["scheme_comparison"] = comparison;
     }
 
-    std::filesystem::create_directories(out_dir);
-    bp::writeFileAtomic(out_dir + "/plan.json", out.dump(2) + "\n");
-    bp::plan::writeTopViewPng(out_dir + "/plan.png", regions.grid,
+    // plan.json holds no wall-clock time (identical inputs, identical bytes); timings.json does.
+    bp::StagedFolder staged(out_dir, output);
+    bp::writeFileAtomic((staged.path() / "plan.json").string(), out.dump(2) + "\n");
+    bp::plan::writeTopViewPng((staged.path() / "plan.png").string(), regions.grid,
                               bp::pipeline::roundTrayMasks(sp, 0), sp.rounds[0].plan);
-    log("wrote " + out_dir + "/plan.json and plan.png");
 
     json timings;
     timings["scenario"] = scenario.name;
@@ -230,6 +245,12 @@ int main(int argc, char** argv) {
     if (compare) timings["scheme_comparison"] = comparison;
     timings["seconds"] =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    json timings_file = timings;
+    timings_file["scheme_stages_s"] = json::parse(bp::plan::schemeTimingsToJson(sp));
+    if (monte_carlo > 0) timings_file["monte_carlo_s"] = mc_seconds;
+    bp::writeFileAtomic((staged.path() / "timings.json").string(), timings_file.dump(2) + "\n");
+    staged.commit();
+    log("wrote " + out_dir + "/plan.json, timings.json and plan.png");
     std::cout << timings.dump() << std::endl;
     return sp.status == bp::plan::SchemeResult::Status::kNoPlan ? bp::cli::kNoPlan : bp::cli::kOk;
   });

@@ -8,6 +8,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "baseplan/common/atomic_file.h"
 #include "baseplan/common/error.h"
 #include "baseplan/io/session.h"
 #include "baseplan/session/session_plan.h"
@@ -23,18 +24,26 @@ int main(int argc, char** argv) {
       "route.",
       "plan_session"};
   std::string session_path, out_dir, db_path, ik_name;
-  bool ground_truth = false, quiet = false;
+  bool ground_truth = false, quiet = false, force = false;
   double grid_step = 0.02, sigma = -1.0;
   int threads = 0;
   app.add_option("session", session_path, "session folder (with session.yaml) or its YAML file")
       ->required();
-  app.add_option("--out", out_dir, "output folder (replaced atomically when done)")->required();
+  app.add_option("--out", out_dir,
+                 "output folder: new, empty or a previous result (replaced atomically when done)")
+      ->required();
+  bp::cli::addForceFlag(app, force);
   app.add_option(
       "--db", db_path,
       "reachability database file (default: the session's; built and cached when missing)");
-  app.add_option("--grid-step", grid_step, "base grid step [m]")->capture_default_str();
-  app.add_option("--sigma", sigma, "base positioning uncertainty [m] (default: the session's)");
-  app.add_option("--threads", threads, "worker threads (0: all cores)")->capture_default_str();
+  app.add_option("--grid-step", grid_step, "base grid step [m]")
+      ->capture_default_str()
+      ->check(bp::cli::finiteIn(0.001, 1.0, " m"));
+  app.add_option("--sigma", sigma, "base positioning uncertainty [m] (default: the session's)")
+      ->check(bp::cli::finiteIn(0.0, 10.0, " m"));
+  app.add_option("--threads", threads, "worker threads (0: all cores)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1024));
   bp::cli::addRegionIkOption(app, ik_name);
   app.add_flag("--ground-truth", ground_truth,
                "skip perception: plan with the scenario's own tray poses and objects");
@@ -47,9 +56,20 @@ int main(int argc, char** argv) {
     const bp::io::Session session = bp::io::loadSession(session_path);
     log("session " + session.name + ": " + std::to_string(session.recordings.size()) +
         " recorded trays, scheme " + session.task.scheme);
+    // The output is checked before any work (a refused --out costs nothing).
+    bp::OutputOptions output;
+    output.force = force;
+    output.tool = "plan_session";
+    output.inputs = bp::io::sessionInputs(session);
+    if (!db_path.empty()) output.inputs.push_back(db_path);
+    bp::checkOutputFolder(out_dir, output);
 
     bp::pipeline::DatabaseOptions db;
     db.path = db_path.empty() ? session.database.path : db_path;
+    db.check_joint_step = session.database.joint_step_stated;
+    db.check_xyz_resolution = session.database.xyz_resolution_stated;
+    db.check_rpy_resolution = session.database.rpy_resolution_stated;
+    db.stated_by = session.source + " (database)";
     db.build_if_missing = true;
     db.joint_step = session.database.joint_step;
     db.xyz_resolution = session.database.xyz_resolution;
@@ -83,12 +103,12 @@ int main(int argc, char** argv) {
       if (region_progress && f > 0) region_progress(f);
     };
     const bp::session::SessionPlan result = bp::session::planSession(session, resources, options);
-    bp::session::writeSessionOutput(out_dir, session, result);
+    bp::session::writeSessionOutput(out_dir, session, result, output);
 
     std::cout << "plan for " << session.name << ": " << bp::session::toString(result.status)
               << (result.message.empty() ? "" : " (" + result.message + ")") << "\n"
               << bp::session::sessionSummary(result) << "  wrote " << out_dir
-              << "/{plan.json,plan.png,report.html,overlays/}\n";
+              << "/{plan.json,timings.json,plan.png,report.html,overlays/}\n";
     const bool any_round = !result.plan.rounds.empty();
     nlohmann::json line = {
         {"status", bp::session::toString(result.status)},

@@ -26,8 +26,12 @@ int main(int argc, char** argv) {
   app.add_option("--db", db_path, "reachability database file")->required();
   app.add_option("--urdf", urdf, "robot URDF the database was built for")->capture_default_str();
   app.add_option("--torso", torso, "torso height the database was built with [m]")
-      ->capture_default_str();
-  app.add_option("--pose", pose, "x y z [m] roll pitch yaw [rad]")->required()->expected(6);
+      ->capture_default_str()
+      ->check(baseplan::cli::kFinite);
+  app.add_option("--pose", pose, "x y z [m] roll pitch yaw [rad]")
+      ->required()
+      ->expected(6)
+      ->check(baseplan::cli::finiteIn(-1000, 1000));
   app.add_flag("--neighbours", neighbours, "also the 3^6 - 1 neighbouring voxels");
   app.add_flag("--refine", refine,
                "refine every configuration to the exact pose with Ceres (joint limits respected)");

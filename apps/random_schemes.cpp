@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "baseplan/common/error.h"
+#include "baseplan/common/atomic_file.h"
 #include "baseplan/scene/scenario_loader.h"
 #include "baseplan/session/fill_level_experiment.h"
 #include "cli/cli.h"
@@ -48,18 +49,30 @@ int main(int argc, char** argv) {
   app.add_option("--scenario", scenario_path, "scenario YAML (its target trays become bins)")
       ->required();
   app.add_option("--db", db.path, "reachability database for the scenario's robot")->required();
-  app.add_option("--out", out_dir, "folder for the recorded sessions (created)")->required();
+  app.add_option("--out", out_dir,
+                 "folder for the recorded sessions: new, empty or a previous result (replaced "
+                 "atomically when done)")
+      ->required();
+  bp::cli::addForceFlag(app, options.force);
   app.add_option("--levels", levels_text, "fill levels, fractions, the first 1")
       ->capture_default_str();
-  app.add_option("--parts", options.parts, "parts in a full bin")->capture_default_str();
+  app.add_option("--parts", options.parts, "parts in a full bin")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000));
   app.add_option("--captures", options.captures, "depth captures per bin and level")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100));
   app.add_option("--seed", options.seed, "seed of the piles and noise")->capture_default_str();
   app.add_option("--sigma", options.sigma,
-                 "base positioning uncertainty [m]; default: the scenario's");
-  app.add_option("--grid-step", options.grid_step, "base grid step [m]")->capture_default_str();
+                 "base positioning uncertainty [m]; default: the scenario's")
+      ->check(bp::cli::finiteIn(0.0, 10.0, " m"));
+  app.add_option("--grid-step", options.grid_step, "base grid step [m]")
+      ->capture_default_str()
+      ->check(bp::cli::finiteIn(0.001, 1.0, " m"));
   bp::cli::addRegionIkOption(app, ik_name);
-  app.add_option("--threads", options.threads, "threads (0: all cores)")->capture_default_str();
+  app.add_option("--threads", options.threads, "threads (0: all cores)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1024));
   bp::cli::addQuietFlag(app, quiet);
   return bp::cli::run(app, argc, argv, [&] {
     const auto t0 = std::chrono::steady_clock::now();
@@ -72,6 +85,11 @@ int main(int argc, char** argv) {
         std::cerr << "level " << f << ": " << line << "\n";
       };
     const bp::scene::Scenario scenario = bp::scene::loadScenario(scenario_path);
+    bp::OutputOptions output;  // checked before any work (the experiment checks it again)
+    output.force = options.force;
+    output.inputs = bp::scene::scenarioInputs(scenario);
+    output.inputs.push_back(db.path);
+    bp::checkOutputFolder(out_dir, output);
     const bp::pipeline::PlanningResources resources =
         bp::pipeline::loadPlanningResources(scenario, db);
     const bp::session::FillLevelExperiment e =

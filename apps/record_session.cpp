@@ -19,15 +19,20 @@ int main(int argc, char** argv) {
   std::string scenario_path, out, random_list;
   baseplan::perception::SessionRecorderOptions opt;
   app.add_option("--scenario", scenario_path, "scenario YAML")->required();
-  app.add_option("--out", out, "session folder to write (must not exist, unless --force)")
+  app.add_option("--out", out,
+                 "session folder to write: new, empty or a previous session written by "
+                 "record_session (replaced atomically when done)")
       ->required();
   app.add_option("--random", random_list, "comma-separated tray ids recorded as random bins");
   app.add_option("--captures", opt.captures, "depth captures per random bin (each a new pile)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100));
   app.add_option("--seed", opt.seed, "seed of piles and noise")->capture_default_str();
-  app.add_option("--parts", opt.pile.part_count, "parts per random pile")->capture_default_str();
+  app.add_option("--parts", opt.pile.part_count, "parts per random pile")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000));
   app.add_option("--name", opt.name, "session name (default: the folder name)");
-  app.add_flag("--force", opt.overwrite, "replace an existing output folder");
+  baseplan::cli::addForceFlag(app, opt.overwrite);
   return baseplan::cli::run(app, argc, argv, [&] {
     std::stringstream ss(random_list);
     for (std::string id; std::getline(ss, id, ',');)

@@ -32,16 +32,30 @@ int main(int argc, char** argv) {
   app.add_option("--tray", tray_id, "tray to copy (default: the middle target tray)");
   bp::cli::addDatabaseOptions(app, db);
   bp::cli::addRegionIkOption(app, ik_name);
-  app.add_option("--sigma", sigma, "required inscribed radius [m]; default: the scenario's");
-  app.add_option("--from", from, "first spacing [m]")->capture_default_str();
-  app.add_option("--to", to, "last spacing [m]")->capture_default_str();
-  app.add_option("--step", step, "spacing step [m]")->capture_default_str();
-  app.add_option("--grid-step", grid_step, "base grid step [m]")->capture_default_str();
-  app.add_option("--threads", threads, "threads (0: all cores)")->capture_default_str();
+  app.add_option("--sigma", sigma, "required inscribed radius [m]; default: the scenario's")
+      ->check(bp::cli::finiteIn(0.0, 10.0, " m"));
+  app.add_option("--from", from, "first spacing [m]")
+      ->capture_default_str()
+      ->check(bp::cli::positiveAtMost(100.0, " m"));
+  app.add_option("--to", to, "last spacing [m]")
+      ->capture_default_str()
+      ->check(bp::cli::positiveAtMost(100.0, " m"));
+  app.add_option("--step", step, "spacing step [m]")
+      ->capture_default_str()
+      ->check(bp::cli::finiteIn(0.001, 100.0, " m"));
+  app.add_option("--grid-step", grid_step, "base grid step [m]")
+      ->capture_default_str()
+      ->check(bp::cli::finiteIn(0.001, 1.0, " m"));
+  app.add_option("--threads", threads, "threads (0: all cores)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1024));
   bp::cli::addQuietFlag(app, quiet);
   return bp::cli::run(app, argc, argv, [&] {
-    if (!(from > 0) || !(to >= from) || !(step > 0) || !(grid_step > 0))
-      throw bp::cli::UsageError("need 0 < --from <= --to, --step > 0, --grid-step > 0");
+    if (!(to >= from)) throw bp::cli::UsageError("need --from <= --to");
+    if ((to - from) / step > 1000)
+      throw bp::InputError::field("tray_design", "--step",
+                                  "at most 1000 spacings from --from to --to",
+                                  std::to_string((to - from) / step));
     const bp::scene::Scenario scenario = bp::scene::loadScenario(scenario_path);
     int tray = -1;
     if (tray_id.empty()) {

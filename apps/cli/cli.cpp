@@ -1,6 +1,9 @@
 #include "cli.h"
 
+#include <cmath>
 #include <iostream>
+#include <new>
+#include <sstream>
 
 #include "baseplan/common/error.h"
 #include "baseplan/pipeline/region_ik.h"
@@ -16,12 +19,18 @@ int run(CLI::App& app, int argc, char** argv, const std::function<int()>& body) 
   app.footer(kExitCodesHelp);
   const std::string tool = app.get_name().empty() ? "baseplan" : app.get_name();
   try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? kOk : kUsage;
-  }
-  try {
+    try {
+      app.parse(argc, argv);
+    } catch (const CLI::ValidationError& e) {  // a value of the wrong kind or range: bad input
+      std::cerr << tool << ": error: " << e.what() << "\n";
+      return kBadInput;
+    } catch (const CLI::ConversionError& e) {
+      std::cerr << tool << ": error: " << e.what() << "\n";
+      return kBadInput;
+    } catch (const CLI::ParseError& e) {
+      const int code = app.exit(e);
+      return code == 0 ? kOk : kUsage;
+    }
     return body();
   } catch (const UsageError& e) {
     std::cerr << tool << ": usage error: " << e.what() << "\n";
@@ -29,6 +38,10 @@ int run(CLI::App& app, int argc, char** argv, const std::function<int()>& body) 
   } catch (const InputError& e) {
     std::cerr << tool << ": error: " << e.what() << "\n";
     return kBadInput;
+  } catch (const std::bad_alloc&) {
+    std::cerr << tool << ": internal error (please report, with the input): out of memory (an "
+                         "input passed the size checks but needs more memory than there is)\n";
+    return kInternalError;
   } catch (const std::exception& e) {
     std::cerr << tool << ": internal error (please report): " << e.what() << "\n";
     return kInternalError;
@@ -38,16 +51,79 @@ int run(CLI::App& app, int argc, char** argv, const std::function<int()>& body) 
   }
 }
 
+namespace {
+
+std::string shortNumber(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+// The number in `text`, or why it is none.
+std::string parseNumber(const std::string& text, double& v) {
+  std::istringstream in(text);
+  if (!(in >> v) || !(in >> std::ws).eof()) return "expected a number, got \"" + text + "\"";
+  if (!std::isfinite(v)) return "expected a finite number, got " + text;
+  return {};
+}
+
+}  // namespace
+
+const CLI::Validator kFinite(
+    [](std::string& text) {
+      double v = 0;
+      return parseNumber(text, v);
+    },
+    "FINITE");
+
+CLI::Validator finiteIn(double lo, double hi, const std::string& unit) {
+  const std::string range = "[" + shortNumber(lo) + ", " + shortNumber(hi) + "]" + unit;
+  return CLI::Validator(
+      [lo, hi, range](std::string& text) {
+        double v = 0;
+        if (std::string why = parseNumber(text, v); !why.empty()) return why;
+        if (!(v >= lo && v <= hi)) return "expected a number in " + range + ", got " + text;
+        return std::string();
+      },
+      "in " + range);
+}
+
+CLI::Validator positiveAtMost(double hi, const std::string& unit) {
+  const std::string range = "(0, " + shortNumber(hi) + "]" + unit;
+  return CLI::Validator(
+      [hi, range](std::string& text) {
+        double v = 0;
+        if (std::string why = parseNumber(text, v); !why.empty()) return why;
+        if (!(v > 0 && v <= hi)) return "expected a number in " + range + ", got " + text;
+        return std::string();
+      },
+      "in " + range);
+}
+
+void addForceFlag(CLI::App& app, bool& force) {
+  app.add_flag("--force", force,
+               "write --out even when it is not a previous result of this tool (a non-empty "
+               "folder keeps its other files; a regular file is replaced); inputs are never "
+               "touched");
+}
+
 void addDatabaseOptions(CLI::App& app, pipeline::DatabaseOptions& db) {
   app.add_option("--db", db.path,
                  "reachability database file; without it a coarse one is built in memory "
-                 "(--db-step, --db-xyz, --db-rpy)");
+                 "(--db-step, --db-xyz, --db-rpy; given with --db, they must match the file)");
+  db.stated_by = "the command line";
   app.add_option("--db-step", db.joint_step, "in-memory database joint step [rad]")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(finiteIn(0.01, M_PI, " rad"))
+      ->each([&db](const std::string&) { db.check_joint_step = true; });
   app.add_option("--db-xyz", db.xyz_resolution, "in-memory database voxel size [m]")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(finiteIn(0.005, 1.0, " m"))
+      ->each([&db](const std::string&) { db.check_xyz_resolution = true; });
   app.add_option("--db-rpy", db.rpy_resolution, "in-memory database voxel angle [rad]")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(finiteIn(0.01, M_PI, " rad"))
+      ->each([&db](const std::string&) { db.check_rpy_resolution = true; });
 }
 
 void addRegionIkOption(CLI::App& app, std::string& name) {

@@ -8,7 +8,8 @@
 //   1 internal error (a bug: the message says "please report")
 //   2 bad usage (unknown option, missing argument, bad combination of options)
 //   3 bad input (a file or value: the message names the file or option, the field, the value
-//     expected and the value found)
+//     expected and the value found; also a number option that is not a number, not finite or
+//     out of its range, and an --out that would replace what the run did not write)
 //   4 no feasible plan (the reason is printed and written)
 // Human-readable text goes to stderr; machine-readable output (one JSON document) to stdout.
 
@@ -35,11 +36,26 @@ class UsageError : public std::runtime_error {
 };
 
 /// Parses argv into `app` and runs `body`, returning the process exit code: --help 0; a parse
-/// error or UsageError 2 ("<tool>: usage error: …"); baseplan::InputError 3 ("<tool>: error: …");
-/// any other exception 1 ("<tool>: internal error (please report): …"); else body's return value.
+/// error or UsageError 2 ("<tool>: usage error: …"), except a value refused by its option's check
+/// or conversion, 3 ("<tool>: error: --opt: …"); baseplan::InputError 3 ("<tool>: error: …");
+/// any other exception, std::bad_alloc and exceptions of the libraries underneath (OpenCV,
+/// yaml-cpp) included, 1 ("<tool>: internal error (please report): …"); else body's return value.
+/// Nothing escapes main.
 int run(CLI::App& app, int argc, char** argv, const std::function<int()>& body);
 
-/// --db and the in-memory database parameters (--db-step, --db-xyz, --db-rpy) into `db`.
+/// Checks of number options (CLI11's own let NaN through): a finite number, and one in a range
+/// (the bounds in the message).
+extern const CLI::Validator kFinite;
+CLI::Validator finiteIn(double lo, double hi, const std::string& unit = "");
+/// > 0 and finite, at most `hi`.
+CLI::Validator positiveAtMost(double hi, const std::string& unit = "");
+
+/// --force into `force`: an --out folder or file that is not a previous result is written anyway
+/// (common/atomic_file.h: the inputs are never touched).
+void addForceFlag(CLI::App& app, bool& force);
+
+/// --db and the in-memory database parameters (--db-step, --db-xyz, --db-rpy) into `db`; a
+/// parameter given with --db must match the file (DatabaseOptions::check_*).
 void addDatabaseOptions(CLI::App& app, pipeline::DatabaseOptions& db);
 
 /// --ik with the choices of pipeline::regionIkNames() into `name` (default query_refined).

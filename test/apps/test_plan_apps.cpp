@@ -164,14 +164,15 @@ TEST_F(PlanApps, UpdateStopsStaticKeepsReg_ALLsStopCount) {
     EXPECT_LE(r.at("plan").at("stops").size(), budget);
     EXPECT_GE(r.at("robustness").get<double>(), a.at("rounds")[0].at("robustness").get<double>());
   }
-  EXPECT_EQ(runApp(plan("small.yaml", "--update-stops most --out " + dir_ + "/x")).exit_code, 2);
+  // A value outside an option's choices is bad input (3), as every refused value (cli/cli.h).
+  EXPECT_EQ(runApp(plan("small.yaml", "--update-stops most --out " + dir_ + "/x")).exit_code, 3);
 }
 
 TEST_F(PlanApps, ExitCodes) {
   EXPECT_EQ(runApp(std::string(PLAN_APP) + " --help").exit_code, 0);
   EXPECT_EQ(runApp(std::string(PLAN_APP)).exit_code, 2);  // --scenario and --out missing
-  EXPECT_EQ(runApp(plan("small.yaml", "--scheme best --out " + dir_ + "/x")).exit_code, 2);
-  EXPECT_EQ(runApp(plan("small.yaml", "--grid-step -1 --out " + dir_ + "/x")).exit_code, 2);
+  EXPECT_EQ(runApp(plan("small.yaml", "--scheme best --out " + dir_ + "/x")).exit_code, 3);
+  EXPECT_EQ(runApp(plan("small.yaml", "--grid-step -1 --out " + dir_ + "/x")).exit_code, 3);
   const AppRun missing = runApp(plan("missing.yaml", "--out " + dir_ + "/x"));
   EXPECT_EQ(missing.exit_code, 3);
   EXPECT_THAT(missing.err, ::testing::HasSubstr("error:"));
@@ -181,7 +182,7 @@ TEST_F(PlanApps, ExitCodes) {
   EXPECT_EQ(nodb.exit_code, 3);
   const AppRun none = runApp(plan("unreachable.yaml", "--out " + dir_ + "/u"));
   EXPECT_EQ(none.exit_code, 4) << none.err;
-  EXPECT_EQ(runApp(std::string(TRAY_DESIGN_APP) + " --scenario x --step 0").exit_code, 2);
+  EXPECT_EQ(runApp(std::string(TRAY_DESIGN_APP) + " --scenario x --step 0").exit_code, 3);
 }
 
 TEST_F(PlanApps, TrayDesignFindsTheLargestRobustSpacing) {

@@ -95,7 +95,7 @@ TEST_F(ReachabilityApps, UsageAndInputErrorsHaveTheirExitCodes) {
   const AppRun missing = runApp(std::string(QUERY_APP) + " --db /nonexistent.bpdb --urdf " +
                                 shellQuote(urdf()) + " --pose 0.6 0 0.8 0 0.5 0.5");
   EXPECT_EQ(missing.exit_code, 3);
-  EXPECT_THAT(missing.err, HasSubstr("/nonexistent.bpdb: cannot open"));
+  EXPECT_THAT(missing.err, HasSubstr("/nonexistent.bpdb: file: expected a regular reachability database file, got no such file"));
   const AppRun foreign = runApp(query("--torso 0.2 --pose 0.6 0 0.8 0 0.5 0.5"));
   EXPECT_EQ(foreign.exit_code, 3);
   EXPECT_THAT(foreign.err, HasSubstr("built for another robot"));

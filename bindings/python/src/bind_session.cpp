@@ -158,9 +158,18 @@ void bindSession(py::module_& m) {
   m.def("plan_session", &planSession, py::arg("session"), py::arg("resources"),
         py::arg("options") = SessionPlanOptions{}, py::call_guard<py::gil_scoped_release>(),
         "The whole plan_session pipeline: perception, regions, the session's scheme.");
-  m.def("write_session_output", &writeSessionOutput, py::arg("out_dir"), py::arg("session"),
-        py::arg("result"), py::call_guard<py::gil_scoped_release>(),
-        "Writes plan.json, plan.png, overlays/ and report.html into out_dir (atomically).");
+  m.def(
+      "write_session_output",
+      [](const std::string& out_dir, const io::Session& session, const SessionPlan& result,
+         bool force) {
+        OutputOptions output;
+        output.force = force;
+        writeSessionOutput(out_dir, session, result, output);
+      },
+      py::arg("out_dir"), py::arg("session"), py::arg("result"), py::arg("force") = false,
+      py::call_guard<py::gil_scoped_release>(),
+      "Writes plan.json, timings.json, plan.png, overlays/ and report.html into out_dir "
+      "(atomically; an out_dir that is not a previous result is refused unless force).");
   m.def("session_summary", &sessionSummary, py::arg("result"),
         "The summary table plan_session prints.");
 }

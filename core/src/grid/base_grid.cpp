@@ -8,6 +8,9 @@ namespace baseplan::grid {
 std::string BaseGrid::validate() const {
   if (!(step > 0) || !std::isfinite(step)) return "step: expected a positive number of metres";
   if (nx <= 0 || ny <= 0) return "nx, ny: expected positive cell counts";
+  if (static_cast<double>(nx) * ny > kMaxGridCells)
+    return "nx, ny: expected at most " + std::to_string(kMaxGridCells) + " cells, got " +
+           std::to_string(nx) + " x " + std::to_string(ny);
   if (!std::isfinite(origin_x) || !std::isfinite(origin_y)) return "origin: expected finite numbers";
   return {};
 }

@@ -1,3 +1,4 @@
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -8,6 +9,7 @@
 
 #include "../common/yaml_reader.h"
 #include "baseplan/common/error.h"
+#include "baseplan/common/input_file.h"
 #include "baseplan/io/session.h"
 #include "baseplan/robot/robot_model.h"
 #include "baseplan/scene/scenario_loader.h"
@@ -19,40 +21,53 @@ namespace fs = std::filesystem;
 using detail::showYaml;
 using detail::YamlReader;
 
-CameraFrame readFrame(const YamlReader& r, const YAML::Node& n, const std::string& f, bool depth) {
+constexpr std::size_t kMaxRecordings = 1000;  // trays of one session
+constexpr std::size_t kMaxFrames = 1000;      // images of one tray
+constexpr double kMaxDepthScale = 1.0;        // [m per unit]
+
+CameraFrame readFrame(const YamlReader& r, const YAML::Node& n, const std::string& f, bool depth,
+                      const std::string& confine) {
   if (depth)
     r.checkKeys(n, f, {"image", "intrinsics", "camera_pose", "scale"});
   else
     r.checkKeys(n, f, {"image", "intrinsics", "camera_pose"});
   CameraFrame c;
-  c.image = r.file(r.required(n, "image", f), f + ".image");
-  c.intrinsics = r.file(r.required(n, "intrinsics", f), f + ".intrinsics");
+  c.image = r.file(r.required(n, "image", f), f + ".image", confine);
+  c.intrinsics = r.file(r.required(n, "intrinsics", f), f + ".intrinsics", confine);
   c.X_MapCamera = r.pose(r.required(n, "camera_pose", f), f + ".camera_pose");
-  if (depth && n["scale"]) c.depth_scale = r.positive(n["scale"], f + ".scale");
+  if (depth && n["scale"]) c.depth_scale = r.positive(n["scale"], f + ".scale", kMaxDepthScale);
   return c;
 }
 
 std::vector<CameraFrame> readFrames(const YamlReader& r, const YAML::Node& rec,
-                                    const std::string& key, const std::string& f, bool depth) {
+                                    const std::string& key, const std::string& f, bool depth,
+                                    const std::string& confine) {
   const std::string g = f + "." + key;
   const YAML::Node n = r.required(rec, key, f);
   r.sequence(n, g);
   if (n.size() == 0) r.fail(g, "at least one frame", "an empty list");
+  if (n.size() > kMaxFrames)
+    r.fail(g, "at most " + std::to_string(kMaxFrames) + " frames", std::to_string(n.size()));
   std::vector<CameraFrame> out;
   for (size_t i = 0; i < n.size(); ++i)
-    out.push_back(readFrame(r, n[i], g + "[" + std::to_string(i) + "]", depth));
+    out.push_back(readFrame(r, n[i], g + "[" + std::to_string(i) + "]", depth, confine));
   return out;
 }
 
 Session read(const YAML::Node& root, const YamlReader& r, const std::string& folder) {
   if (!root.IsMap()) r.fail("(top level)", "a mapping", showYaml(root));
-  r.checkKeys(root, "", {"name", "scenario", "database", "task", "recordings"});
+  r.checkKeys(root, "",
+              {"name", "allow_absolute_paths", "scenario", "database", "task", "recordings"});
   Session s;
   s.folder = folder;
   s.source = r.source();
   s.name = root["name"] ? r.string(root["name"], "name") : fs::path(folder).filename().string();
+  const bool anywhere =
+      root["allow_absolute_paths"] && r.boolean(root["allow_absolute_paths"], "allow_absolute_paths");
+  const std::string confine = anywhere ? std::string() : folder;
 
-  const std::string scenario_file = r.file(r.required(root, "scenario", ""), "scenario");
+  const std::string scenario_file =
+      r.file(r.required(root, "scenario", ""), "scenario", confine);
   s.scenario = scene::loadScenario(scenario_file);
 
   double sigma_override = -1.0;
@@ -81,16 +96,31 @@ Session read(const YAML::Node& root, const YamlReader& r, const std::string& fol
       if (p.is_relative()) p = fs::path(folder) / p;
       db_path = p.lexically_normal().string();
     }
-    if (d["joint_step"]) s.database.joint_step = r.positive(d["joint_step"], "database.joint_step");
-    if (d["xyz_resolution"])
-      s.database.xyz_resolution = r.positive(d["xyz_resolution"], "database.xyz_resolution");
-    if (d["rpy_resolution"])
-      s.database.rpy_resolution = r.positive(d["rpy_resolution"], "database.rpy_resolution");
+    // The bounds of reach::DbBuildOptions (a finer database cannot be built, a coarser one holds
+    // no information).
+    auto& db = s.database;
+    if (d["joint_step"]) {
+      db.joint_step = r.numberIn(d["joint_step"], "database.joint_step", 0.01, M_PI, " rad");
+      db.joint_step_stated = true;
+    }
+    if (d["xyz_resolution"]) {
+      db.xyz_resolution =
+          r.numberIn(d["xyz_resolution"], "database.xyz_resolution", 0.005, 1.0, " m");
+      db.xyz_resolution_stated = true;
+    }
+    if (d["rpy_resolution"]) {
+      db.rpy_resolution =
+          r.numberIn(d["rpy_resolution"], "database.rpy_resolution", 0.01, M_PI, " rad");
+      db.rpy_resolution_stated = true;
+    }
   }
 
   const YAML::Node recs = r.required(root, "recordings", "");
   r.sequence(recs, "recordings");
   if (recs.size() == 0) r.fail("recordings", "at least one tray recording", "an empty list");
+  if (recs.size() > kMaxRecordings)
+    r.fail("recordings", "at most " + std::to_string(kMaxRecordings) + " tray recordings",
+           std::to_string(recs.size()));
   std::set<std::string> seen;
   for (size_t i = 0; i < recs.size(); ++i) {
     const std::string f = "recordings[" + std::to_string(i) + "]";
@@ -108,8 +138,8 @@ Session read(const YAML::Node& root, const YamlReader& r, const std::string& fol
     const std::string placement =
         r.choice(r.required(n, "placement", f), f + ".placement", {"regular", "random"});
     t.placement = placement == "regular" ? Placement::kRegular : Placement::kRandom;
-    t.tag_images = readFrames(r, n, "tag_images", f, false);
-    t.depth_frames = readFrames(r, n, "depth_frames", f, true);
+    t.tag_images = readFrames(r, n, "tag_images", f, false, confine);
+    t.depth_frames = readFrames(r, n, "depth_frames", f, true, confine);
     s.recordings.push_back(std::move(t));
   }
 
@@ -154,19 +184,35 @@ Session loadSession(const std::string& path) {
   fs::path file(path);
   if (fs::is_directory(file, ec)) file /= "session.yaml";
   file = fs::absolute(file, ec).lexically_normal();
-  std::ifstream in(file);
-  if (!in) throw InputError(file.string() + ": cannot open the session file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const std::string folder = file.parent_path().string();
-  const YamlReader r(file.string(), folder);
-  YAML::Node root;
+  const std::string text = readRegularFile(file.string(), "session YAML file", kMaxTextFileBytes);
+  return loadSessionFromString(text, file.parent_path().string(), file.string());
+}
+
+Session loadSessionFromString(const std::string& yaml, const std::string& folder,
+                              const std::string& source) {
+  const std::string dir = fs::absolute(fs::path(folder)).lexically_normal().string();
+  const YamlReader r(source, dir);
+  const YAML::Node root = detail::parseStrictYaml(yaml, source);
   try {
-    root = YAML::Load(ss.str());
-  } catch (const YAML::Exception& e) {
-    throw InputError(file.string() + ": malformed YAML: " + e.what());
+    return read(root, r, dir);
+  } catch (const YAML::Exception& e) {  // a conversion the reader did not guard: still bad input
+    throw InputError(source + ": malformed YAML: " + e.what());
   }
-  return read(root, r, folder);
+}
+
+std::vector<std::string> sessionInputs(const Session& session) {
+  std::vector<std::string> in = {session.folder, session.source};
+  const scene::Scenario& sc = session.scenario;
+  for (const std::string& p : {sc.source, sc.robot.urdf, sc.robot.allowed_collisions, sc.octomap})
+    if (!p.empty()) in.push_back(p);
+  for (const TrayRecording& t : session.recordings)
+    for (const auto* frames : {&t.tag_images, &t.depth_frames})
+      for (const CameraFrame& c : *frames) {
+        in.push_back(c.image);
+        in.push_back(c.intrinsics);
+      }
+  if (!session.database.path.empty()) in.push_back(session.database.path);
+  return in;
 }
 
 std::string defaultDatabasePath(const DatabaseSettings& settings, std::uint64_t robot_hash) {

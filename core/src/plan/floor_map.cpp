@@ -35,11 +35,16 @@ FloorMap::FloorMap(const Eigen::Vector2d& min_Map, const Eigen::Vector2d& max_Ma
       !(max_Map.y() > min_Map.y()))
     throw InputError::field("FloorMap", "bounds", "finite min < max",
                             vec(min_Map) + " .. " + vec(max_Map));
-  nx_ = static_cast<int>(std::ceil((max_Map.x() - min_Map.x()) / options.step)) + 1;
-  ny_ = static_cast<int>(std::ceil((max_Map.y() - min_Map.y()) / options.step)) + 1;
-  if (static_cast<double>(nx_) * ny_ > 5e7)
-    throw InputError::field("FloorMap", "bounds/step", "at most 5e7 cells",
-                            std::to_string(nx_) + " x " + std::to_string(ny_));
+  const double nx = std::ceil((max_Map.x() - min_Map.x()) / options.step) + 1;
+  const double ny = std::ceil((max_Map.y() - min_Map.y()) / options.step) + 1;
+  if (!(nx * ny <= 5e7))  // checked before the cast and the allocation
+    throw InputError::field("FloorMap", "bounds/step",
+                            "at most 5e7 cells (the scene's extent over the floor map's step)",
+                            std::to_string(nx) + " x " + std::to_string(ny) + " cells: " +
+                                vec(min_Map) + " .. " + vec(max_Map) + " at " +
+                                std::to_string(options.step) + " m");
+  nx_ = static_cast<int>(nx);
+  ny_ = static_cast<int>(ny);
   origin_ = min_Map;
   blocked_.assign(static_cast<size_t>(nx_) * ny_, 0);
 }

@@ -53,11 +53,14 @@ json planJson(const Plan& plan) {
                         {"thin", plan.intersections.thin},
                         {"robust", plan.intersections.robustIndices().size()},
                         {"max_order", plan.intersections.max_order_found}};
-  j["timings_s"] = {{"explore_intersections", plan.timings.explore_s},
-                    {"robust_positions", plan.timings.robust_s},
-                    {"stop_selection", plan.timings.select_s},
-                    {"shortest_path", plan.timings.route_s}};
   return j;
+}
+
+json timingsJson(const Plan& plan) {
+  return {{"explore_intersections", plan.timings.explore_s},
+          {"robust_positions", plan.timings.robust_s},
+          {"stop_selection", plan.timings.select_s},
+          {"shortest_path", plan.timings.route_s}};
 }
 
 }  // namespace
@@ -80,6 +83,20 @@ std::string schemeToJson(const SchemeResult& scheme, int indent) {
     j["rounds"].push_back(
         {{"round", r.round}, {"robustness", r.robustness}, {"plan", planJson(r.plan)}});
   return j.dump(indent);
+}
+
+std::string planTimingsToJson(const Plan& plan, int indent) {
+  return timingsJson(plan).dump(indent);
+}
+
+std::string schemeTimingsToJson(const SchemeResult& scheme, int indent) {
+  json rounds = json::array();
+  for (const auto& r : scheme.rounds) {
+    json t = timingsJson(r.plan);
+    t["round"] = r.round;
+    rounds.push_back(t);
+  }
+  return json{{"rounds", rounds}}.dump(indent);
 }
 
 void writePlanJson(const std::string& path, const Plan& plan) {

@@ -9,8 +9,9 @@
 namespace baseplan::reach {
 
 JointGrid JointGrid::forModel(const robot::RobotModel& model, double step) {
-  if (!(step > 0) || !std::isfinite(step))
-    throw InputError::field("reachability database", "joint_step", "a positive number of radians",
+  if (!(step > 0) || !(step <= M_PI))
+    throw InputError::field("reachability database", "joint_step",
+                            "a step in (0, pi] rad (a larger one samples a joint once)",
                             std::to_string(step));
   JointGrid grid;
   const Eigen::VectorXd lower = model.armLower(), upper = model.armUpper();
@@ -22,16 +23,28 @@ JointGrid JointGrid::forModel(const robot::RobotModel& model, double step) {
       grid.count.push_back(n);
     } else {
       const double range = upper[j] - lower[j];
-      const int n = static_cast<int>(std::floor(range / step + 1e-9)) + 1;
+      const double samples = std::floor(range / step + 1e-9) + 1;
+      if (!(samples >= 1 && samples <= static_cast<double>(kMaxConfigurations)))
+        throw InputError::field("reachability database", "joint_step",
+                                "a step giving at most " + std::to_string(kMaxConfigurations) +
+                                    " samples of joint " + std::to_string(j),
+                                std::to_string(step) + " rad over a range of " +
+                                    std::to_string(range));
+      const int n = static_cast<int>(samples);
       grid.first.push_back(lower[j] + 0.5 * (range - (n - 1) * step));
       grid.step.push_back(step);
       grid.count.push_back(n);
     }
   }
-  if (grid.size() > std::numeric_limits<ConfigIndex>::max())
-    throw InputError::field("reachability database", "joint_step",
-                            "a step giving at most 2^32 configurations",
-                            std::to_string(step) + " rad gives " + std::to_string(grid.size()));
+  // The product of the counts, without overflow (a tiny step gives huge counts).
+  double configurations = 1;
+  for (int c : grid.count) configurations *= c;
+  if (configurations > static_cast<double>(kMaxConfigurations))
+    throw InputError::field(
+        "reachability database", "joint_step",
+        "a step giving at most " + std::to_string(kMaxConfigurations) +
+            " configurations (building needs about 20 bytes per configuration)",
+        std::to_string(step) + " rad gives " + std::to_string(configurations));
   return grid;
 }
 

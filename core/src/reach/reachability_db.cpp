@@ -11,11 +11,16 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstddef>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
+#include <limits>
 
 #include "baseplan/common/atomic_file.h"
 #include "baseplan/common/error.h"
+#include "baseplan/common/input_file.h"
+#include "baseplan/robot/kinematics.h"
 
 namespace baseplan::reach {
 namespace {
@@ -79,6 +84,42 @@ std::uint64_t payloadBytes(std::uint64_t voxels, std::uint64_t configs) {
   return voxels * 8 + (voxels + 1) * 8 + configs * 4;
 }
 
+void validateHeader(const std::string& path, const FileHeader& h,
+                    const std::vector<JointRecord>& records) {
+  auto refuse = [&](const std::string& field, const std::string& expected,
+                    const std::string& got) {
+    throw InputError::field(path, "corrupt layout: " + field, expected, got);
+  };
+  VoxelGrid voxels;
+  voxels.xyz_resolution = h.xyz_resolution;
+  voxels.rpy_resolution = h.rpy_resolution;
+  voxels.binning_rpy = Eigen::Vector3d(h.binning_rpy[0], h.binning_rpy[1], h.binning_rpy[2]);
+  if (const std::string why = voxels.validate(); !why.empty())
+    refuse("voxel grid", "finite positive resolutions", why);
+  if (!std::isfinite(h.torso_height))
+    refuse("torso height", "a finite number", std::to_string(h.torso_height));
+  double configurations = 1;
+  for (std::size_t j = 0; j < records.size(); ++j) {
+    const JointRecord& r = records[j];
+    const std::string f = "joint " + std::to_string(j);
+    if (!std::isfinite(r.first)) refuse(f + " first sample", "a finite number", "NaN or infinity");
+    if (!(r.step > 0) || !std::isfinite(r.step))
+      refuse(f + " step", "a finite positive step", std::to_string(r.step));
+    if (r.count < 1 || r.count > 0x7fffffffu)
+      refuse(f + " samples", "1 to 2^31 - 1", std::to_string(r.count));
+    configurations *= r.count;
+  }
+  if (configurations != static_cast<double>(h.config_count) ||
+      h.config_count > std::numeric_limits<ConfigIndex>::max())
+    refuse("configuration count", "the product of the joint sample counts",
+           std::to_string(h.config_count) + " (the product is " + std::to_string(configurations) +
+               ")");
+  if (h.config_count > 0 && h.voxel_count == 0)
+    refuse("voxel count", "at least one voxel for " + std::to_string(h.config_count) +
+                              " configurations",
+           "0");
+}
+
 }  // namespace
 
 ReachabilityDb::~ReachabilityDb() {
@@ -122,12 +163,31 @@ void ReachabilityDb::save(const std::string& path) const {
   });
 }
 
+std::uint64_t ReachabilityDb::checksum(const void* file, std::size_t bytes) {
+  if (bytes < sizeof(FileHeader)) return 0;
+  FileHeader zeroed;
+  std::memcpy(&zeroed, file, sizeof zeroed);
+  zeroed.checksum = 0;
+  Checksum sum;
+  sum.add(&zeroed, sizeof zeroed);
+  sum.add(static_cast<const unsigned char*>(file) + sizeof zeroed, bytes - sizeof zeroed);
+  return sum.h;
+}
+
+std::size_t ReachabilityDb::checksumOffset() { return offsetof(FileHeader, checksum); }
+
+bool ReachabilityDb::isDatabaseFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  char magic[8];
+  return std::filesystem::is_regular_file(path) && in.read(magic, 8) &&
+         std::memcmp(magic, kMagic, 8) == 0;
+}
+
 std::shared_ptr<const ReachabilityDb> ReachabilityDb::load(
     const std::string& path, std::shared_ptr<const robot::RobotModel> model) {
   if (!model) throw InputError(path + ": load: expected a robot model, got null");
-  const int fd = ::open(path.c_str(), O_RDONLY);
-  if (fd < 0)
-    throw InputError(path + ": cannot open the reachability database (missing or unreadable)");
+  const int fd = openRegularFile(path, "reachability database file",
+                                 std::numeric_limits<std::size_t>::max());
   struct stat st {};
   if (fstat(fd, &st) != 0) {
     ::close(fd);
@@ -166,13 +226,11 @@ std::shared_ptr<const ReachabilityDb> ReachabilityDb::load(
 
   std::vector<JointRecord> records(header.dof);
   std::memcpy(records.data(), base + sizeof header, header.dof * sizeof(JointRecord));
-  Checksum sum;
-  FileHeader zeroed = header;
-  zeroed.checksum = 0;
-  sum.add(&zeroed, sizeof zeroed);
-  sum.add(base + sizeof header, bytes - sizeof header);
-  if (sum.h != header.checksum)
+  if (checksum(base, bytes) != header.checksum)
     throw InputError(path + ": corrupt: checksum mismatch (the file was damaged or modified)");
+  // The checksum says the file is as written, not that the writer was right: every field the
+  // queries rely on is checked too.
+  validateHeader(path, header, records);
 
   if (header.robot_hash != model->hash())
     throw InputError(path +
@@ -201,8 +259,77 @@ std::shared_ptr<const ReachabilityDb> ReachabilityDb::load(
   db->keys_ = reinterpret_cast<const VoxelKey*>(base + head);
   db->offsets_ = reinterpret_cast<const std::uint64_t*>(base + head + header.voxel_count * 8);
   db->configs_ = reinterpret_cast<const ConfigIndex*>(base + head + header.voxel_count * 16 + 8);
+  db->validateLayout(path);
   db->computeExtents();
   return db;
+}
+
+void ReachabilityDb::validateLayout(const std::string& path) const {
+  auto refuse = [&](const std::string& field, const std::string& expected,
+                    const std::string& got) {
+    throw InputError::field(path, "corrupt layout: " + field, expected, got);
+  };
+  // Voxels: keys strictly increasing (sorted, unique) and within the packed fields; offsets from 0
+  // to N, strictly increasing (no empty voxel is stored).
+  if (offsets_[0] != 0) refuse("offset of voxel 0", "0", std::to_string(offsets_[0]));
+  if (offsets_[voxel_count_] != config_count_)
+    refuse("final offset", std::to_string(config_count_) + " (the configuration count)",
+           std::to_string(offsets_[voxel_count_]));
+  for (std::uint64_t i = 0; i < voxel_count_; ++i) {
+    if ((keys_[i] >> 60) != 0)
+      refuse("key of voxel " + std::to_string(i), "a packed voxel key (top 4 bits zero)",
+             std::to_string(keys_[i]));
+    if (i > 0 && !(keys_[i - 1] < keys_[i]))
+      refuse("key of voxel " + std::to_string(i),
+             "keys sorted and unique (greater than voxel " + std::to_string(i - 1) + "'s)",
+             std::to_string(keys_[i]) + " after " + std::to_string(keys_[i - 1]));
+    if (!(offsets_[i] < offsets_[i + 1]))
+      refuse("offset of voxel " + std::to_string(i + 1),
+             "offsets increasing (every stored voxel holds a configuration)",
+             std::to_string(offsets_[i + 1]) + " after " + std::to_string(offsets_[i]));
+  }
+  // The joint grid inside the model's joint limits (queries hand its values to IK as seeds).
+  const Eigen::VectorXd lower = model_->armLower(), upper = model_->armUpper();
+  for (int j = 0; j < grid_.dof(); ++j) {
+    if (model_->armJointIsContinuous(j)) continue;
+    const double last = grid_.value(j, grid_.count[j] - 1);
+    const double tol = 1e-9 * (1 + std::abs(lower[j]) + std::abs(upper[j]));
+    if (!(grid_.first[j] >= lower[j] - tol && last <= upper[j] + tol))
+      refuse("joint " + std::to_string(j) + " samples",
+             "values within the joint's limits [" + std::to_string(lower[j]) + ", " +
+                 std::to_string(upper[j]) + "]",
+             "[" + std::to_string(grid_.first[j]) + ", " + std::to_string(last) + "]");
+  }
+  // Configurations: each index of the joint grid exactly once (the build stores every one).
+  std::vector<bool> seen(config_count_, false);
+  for (std::uint64_t i = 0; i < config_count_; ++i) {
+    const ConfigIndex c = configs_[i];
+    if (c >= config_count_)
+      refuse("configuration " + std::to_string(i),
+             "an index of the joint grid (< " + std::to_string(config_count_) + ")",
+             std::to_string(c));
+    if (seen[c])
+      refuse("configuration " + std::to_string(i), "each index of the joint grid once",
+             std::to_string(c) + " a second time");
+    seen[c] = true;
+  }
+  // A sample of configurations must lie in the voxel that holds them: their tip pose is computed
+  // again. (A configuration on a voxel boundary may fall on either side by rounding, so a few
+  // disagreements are allowed; a shuffled or forged table disagrees almost everywhere.)
+  const int samples = static_cast<int>(std::min<std::uint64_t>(64, config_count_));
+  int wrong = 0;
+  for (int k = 0; k < samples; ++k) {
+    const std::uint64_t i = config_count_ * static_cast<std::uint64_t>(k) / samples;
+    const std::uint64_t v = static_cast<std::uint64_t>(
+        std::upper_bound(offsets_, offsets_ + voxel_count_ + 1, i) - offsets_ - 1);
+    const VoxelKey key = voxels_.keyOf(robot::tipPose(*model_, grid_.decode(configs_[i])));
+    wrong += key != keys_[v];
+  }
+  if (wrong > samples / 4)
+    refuse("voxel contents",
+           "configurations whose tip pose lies in their voxel (checked on " +
+               std::to_string(samples) + ")",
+           std::to_string(wrong) + " elsewhere");
 }
 
 ConfigSpan ReachabilityDb::voxel(VoxelKey key) const {

@@ -54,8 +54,10 @@ bool VoxelGrid::contains(const VoxelCoords& v, const Pose6& tip_pose) const {
 
 VoxelKey VoxelGrid::pack(const VoxelCoords& v) {
   VoxelKey key = 0;
-  for (int d = 0; d < 6; ++d)
+  for (int d = 0; d < 6; ++d) {
+    if (v.c[d] < -kOffset || v.c[d] >= kOffset) return kNoVoxel;
     key = (key << kBits) | (static_cast<std::uint64_t>(v.c[d] + kOffset) & kMask);
+  }
   return key;
 }
 

@@ -269,6 +269,16 @@ BaseGrid makeBaseGrid(const std::vector<TrayTask>& trays, const RegionOptions& o
   BaseGrid g;
   g.step = options.grid_step;
   const double s = options.grid_step;
+  // The cell count is checked before anything is allocated (a far tray or a tiny step).
+  const double cells = (std::ceil(x1 / s) - std::floor(x0 / s) + 1) *
+                       (std::ceil(y1 / s) - std::floor(y0 / s) + 1);
+  if (!(cells <= grid::kMaxGridCells))
+    throw InputError::field("base grid", "grid_step",
+                            "a grid of at most " + std::to_string(grid::kMaxGridCells) +
+                                " cells over the trays' reach",
+                            std::to_string(cells) + " cells (" + std::to_string(x1 - x0) +
+                                " m x " + std::to_string(y1 - y0) + " m at " +
+                                std::to_string(s) + " m)");
   const long ix0 = static_cast<long>(std::floor(x0 / s)),
              ix1 = static_cast<long>(std::ceil(x1 / s));
   const long iy0 = static_cast<long>(std::floor(y0 / s)),

@@ -5,6 +5,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "baseplan/common/atomic_file.h"
 #include "baseplan/common/error.h"
 
 namespace baseplan::region {
@@ -100,10 +101,7 @@ std::string regionsJson(const RegionSet& r, const std::string& scenario_name) {
 
 void writeRegionsJson(const std::string& path, const RegionSet& regions,
                       const std::string& scenario_name) {
-  std::ofstream out(path);
-  if (!out) throw InputError(path + ": cannot write the regions file");
-  out << regionsJson(regions, scenario_name) << "\n";
-  if (!out) throw InputError(path + ": write failed");
+  writeFileAtomic(path, regionsJson(regions, scenario_name) + "\n");
 }
 
 std::string RegionImageOptions::validate() const {
@@ -161,7 +159,9 @@ void writeRegionsPng(const std::string& path, const RegionSet& r, const std::vec
     cv::putText(image, tray.id, toPixel(c.x() + 0.25, c.y()), cv::FONT_HERSHEY_SIMPLEX, 0.4, colour,
                 1);
   }
-  if (!cv::imwrite(path, image)) throw InputError(path + ": cannot write the PNG image");
+  std::vector<uchar> png;
+  if (!cv::imencode(".png", image, png)) throw InputError(path + ": cannot encode the PNG image");
+  writeFileAtomic(path, std::string(png.begin(), png.end()));
 }
 
 }  // namespace baseplan::region

@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "baseplan/common/error.h"
+#include "baseplan/common/input_file.h"
 
 namespace baseplan::robot {
 namespace {
@@ -24,6 +25,24 @@ std::uint64_t fnv1a(const std::string& text, std::uint64_t h = 14695981039346656
     h *= 1099511628211ull;
   }
   return h;
+}
+
+constexpr std::size_t kMaxLinks = 10000;
+constexpr double kMaxUrdfLength = 1000.0;  // [m]: offsets, sizes, prismatic travel
+
+// A pose of the URDF with finite numbers and an offset of at most kMaxUrdfLength.
+void checkPose(const urdf::Pose& p, const std::string& source, const std::string& field) {
+  const double v[] = {p.position.x, p.position.y, p.position.z, p.rotation.x,
+                      p.rotation.y, p.rotation.z, p.rotation.w};
+  for (double x : v)
+    if (!std::isfinite(x))
+      throw InputError::field(source, field, "finite numbers", "a NaN or infinite value");
+  for (int i = 0; i < 3; ++i)
+    if (std::abs(v[i]) > kMaxUrdfLength)
+      throw InputError::field(source, field, "an offset of at most 1000 m", "a larger one");
+  if (std::abs(p.rotation.x) + std::abs(p.rotation.y) + std::abs(p.rotation.z) +
+          std::abs(p.rotation.w) < 1e-12)
+    throw InputError::field(source, field, "a rotation", "a zero quaternion");
 }
 
 Eigen::Isometry3d toIsometry(const urdf::Pose& p) {
@@ -53,11 +72,7 @@ std::string RobotModelOptions::validate() const {
 
 std::shared_ptr<const RobotModel> RobotModel::fromUrdfFile(const std::string& path,
                                                            const RobotModelOptions& options) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open the URDF file (missing or unreadable)");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return fromUrdfString(buffer.str(), options, path);
+  return fromUrdfString(readRegularFile(path, "URDF file", kMaxTextFileBytes), options, path);
 }
 
 std::shared_ptr<const RobotModel> RobotModel::fromUrdfString(const std::string& xml,
@@ -68,7 +83,12 @@ std::shared_ptr<const RobotModel> RobotModel::fromUrdfString(const std::string& 
   if (xml.find("<robot") == std::string::npos)
     throw InputError(source + ": expected URDF XML with a <robot> element, got none");
   // urdfdom prints its own diagnostics on failure and returns null.
-  const urdf::ModelInterfaceSharedPtr urdf = urdf::parseURDF(xml);
+  urdf::ModelInterfaceSharedPtr urdf;
+  try {
+    urdf = urdf::parseURDF(xml);
+  } catch (const std::exception& e) {
+    throw InputError(source + ": malformed URDF: " + e.what());
+  }
   if (!urdf) throw InputError(source + ": malformed URDF (urdfdom could not parse it)");
 
   std::shared_ptr<RobotModel> model(new RobotModel());
@@ -77,6 +97,9 @@ std::shared_ptr<const RobotModel> RobotModel::fromUrdfString(const std::string& 
 
   const urdf::LinkConstSharedPtr root = urdf->getRoot();
   if (!root) throw InputError(source + ": the URDF has no root link");
+  if (urdf->links_.size() > kMaxLinks)
+    throw InputError::field(source, "links", "at most " + std::to_string(kMaxLinks) + " links",
+                            std::to_string(urdf->links_.size()));
   if (root->name != options.root_link)
     throw InputError::field(source, "root_link", "the URDF's root link '" + root->name + "'",
                             "'" + options.root_link + "'");
@@ -91,6 +114,7 @@ std::shared_ptr<const RobotModel> RobotModel::fromUrdfString(const std::string& 
         for (const auto& col : ulink->collision_array) {
           if (!col || !col->geometry) continue;
           CollisionShape shape;
+          checkPose(col->origin, source, "link '" + ulink->name + "' collision origin");
           shape.X_LinkShape = toIsometry(col->origin);
           switch (col->geometry->type) {
             case urdf::Geometry::BOX: {
@@ -115,9 +139,10 @@ std::shared_ptr<const RobotModel> RobotModel::fromUrdfString(const std::string& 
               throw InputError::field(source, "link '" + ulink->name + "' collision geometry",
                                       "box, cylinder or sphere", "a mesh");
           }
-          if ((shape.size.array() <= 0).any())
+          if (!(shape.size.array() > 0).all() || !(shape.size.array() <= kMaxUrdfLength).all())
             throw InputError::field(source, "link '" + ulink->name + "' collision size",
-                                    "positive dimensions", "a zero or negative size");
+                                    "positive dimensions of at most 1000 m",
+                                    "a zero, negative, too large or NaN size");
           link.collision.push_back(shape);
         }
         model->links_.push_back(link);
@@ -127,8 +152,13 @@ std::shared_ptr<const RobotModel> RobotModel::fromUrdfString(const std::string& 
           Joint joint;
           joint.name = uj->name;
           joint.parent_link = link_index;
+          checkPose(uj->parent_to_joint_origin_transform, source,
+                    "joint '" + uj->name + "' origin");
           joint.X_ParentJoint = toIsometry(uj->parent_to_joint_origin_transform);
           joint.axis = Eigen::Vector3d(uj->axis.x, uj->axis.y, uj->axis.z);
+          if (!joint.axis.allFinite())
+            throw InputError::field(source, "joint '" + uj->name + "' axis", "finite numbers",
+                                    "a NaN or infinite value");
           switch (uj->type) {
             case urdf::Joint::FIXED:
               joint.type = JointType::kFixed;
@@ -162,8 +192,9 @@ std::shared_ptr<const RobotModel> RobotModel::fromUrdfString(const std::string& 
           }
           if (uj->limits) joint.velocity = uj->limits->velocity;
           if ((joint.type == JointType::kRevolute || joint.type == JointType::kPrismatic) &&
-              !(joint.lower <= joint.upper))
-            throw InputError::field(source, "joint '" + uj->name + "' limits", "lower <= upper",
+              !(joint.lower <= joint.upper && std::abs(joint.lower) <= kMaxUrdfLength &&
+                std::abs(joint.upper) <= kMaxUrdfLength))
+            throw InputError::field(source, "joint '" + uj->name + "' limits", "finite lower <= upper (at most 1000 in size)",
                                     formatNumber(joint.lower) + " / " + formatNumber(joint.upper));
           const int joint_index = static_cast<int>(model->joints_.size());
           model->joints_.push_back(joint);

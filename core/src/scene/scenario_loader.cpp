@@ -10,6 +10,7 @@
 
 #include "../common/yaml_reader.h"
 #include "baseplan/common/error.h"
+#include "baseplan/common/input_file.h"
 #include "baseplan/common/pose.h"
 
 namespace baseplan::scene {
@@ -19,6 +20,20 @@ namespace fs = std::filesystem;
 
 using detail::showYaml;
 using Reader = detail::YamlReader;
+
+constexpr double kMaxTraySize = 10.0;  // [m]: trays, their objects and tags
+constexpr int kMaxTagId = 586;         // tag36h11 has 587 codes
+constexpr int kMaxGrasps = 10000;
+constexpr std::size_t kMaxListItems = 10000;  // trays, objects, obstacles per list
+
+// A list of at most kMaxListItems items.
+YAML::Node list(const Reader& r, const YAML::Node& n, const std::string& field) {
+  r.sequence(n, field);
+  if (n.size() > kMaxListItems)
+    r.fail(field, "at most " + std::to_string(kMaxListItems) + " items",
+           std::to_string(n.size()));
+  return n;
+}
 
 BoxShape readBox(const Reader& r, const YAML::Node& n, const std::string& f) {
   r.checkKeys(n, f, {"id", "pose", "size"});
@@ -36,7 +51,7 @@ Tray readTray(const Reader& r, const YAML::Node& n, const std::string& f) {
   Tray t;
   t.id = r.string(r.required(n, "id", f), f + ".id");
   t.X_MapTray = r.pose(r.required(n, "pose", f), f + ".pose");
-  if (n["size"]) t.size = r.positiveSize3(n["size"], f + ".size");
+  if (n["size"]) t.size = r.positiveSize3(n["size"], f + ".size", kMaxTraySize);
   if (n["wall_thickness"])
     t.wall_thickness = r.positive(n["wall_thickness"], f + ".wall_thickness");
   if (n["floor_thickness"])
@@ -45,20 +60,19 @@ Tray readTray(const Reader& r, const YAML::Node& n, const std::string& f) {
   if (n["tag"]) {
     const std::string g = f + ".tag";
     r.checkKeys(n["tag"], g, {"id", "pose", "size"});
-    if (n["tag"]["size"]) t.tag_size = r.positive(n["tag"]["size"], g + ".size");
-    t.tag_id = r.integer(r.required(n["tag"], "id", g), g + ".id");
-    if (t.tag_id < 0) r.fail(g + ".id", "a non-negative tag id", std::to_string(t.tag_id));
+    if (n["tag"]["size"]) t.tag_size = r.positive(n["tag"]["size"], g + ".size", kMaxTraySize);
+    t.tag_id = r.integerIn(r.required(n["tag"], "id", g), g + ".id", 0, kMaxTagId);
     t.X_TagTray = r.pose(r.required(n["tag"], "pose", g), g + ".pose");
   }
   if (n["objects"]) {
-    const YAML::Node& objs = r.sequence(n["objects"], f + ".objects");
+    const YAML::Node objs = list(r, n["objects"], f + ".objects");
     for (size_t i = 0; i < objs.size(); ++i) {
       const std::string g = f + ".objects[" + std::to_string(i) + "]";
       r.checkKeys(objs[i], g, {"id", "pose", "size"});
       TrayObject o;
       o.id = r.string(r.required(objs[i], "id", g), g + ".id");
       o.X_TrayObject = r.pose(r.required(objs[i], "pose", g), g + ".pose");
-      o.size = r.positiveSize3(r.required(objs[i], "size", g), g + ".size");
+      o.size = r.positiveSize3(r.required(objs[i], "size", g), g + ".size", kMaxTraySize);
       t.objects.push_back(o);
     }
   }
@@ -92,13 +106,16 @@ Scenario read(const YAML::Node& root, const Reader& r, const std::string& defaul
     if (g["clearance"]) o.clearance = r.nonNegative(g["clearance"], "grasps.clearance");
     if (g["depth"]) o.depth = r.positive(g["depth"], "grasps.depth");
     if (g["top_down"]) o.top_down = r.boolean(g["top_down"], "grasps.top_down");
-    if (g["yaw_count"]) o.yaw_count = r.integer(g["yaw_count"], "grasps.yaw_count");
+    if (g["yaw_count"]) o.yaw_count = r.integerIn(g["yaw_count"], "grasps.yaw_count", 1, 2);
     if (g["side"]) o.side = r.boolean(g["side"], "grasps.side");
-    if (g["max_grasps"]) o.max_grasps = r.integer(g["max_grasps"], "grasps.max_grasps");
+    if (g["max_grasps"])
+      o.max_grasps = r.integerIn(g["max_grasps"], "grasps.max_grasps", 0, kMaxGrasps);
+    if (const std::string e = o.validate(); !e.empty())
+      throw InputError(r.source() + ": grasps." + e);
   }
 
   if (const YAML::Node n = root["tables"]) {
-    r.sequence(n, "tables");
+    list(r, n, "tables");
     for (size_t i = 0; i < n.size(); ++i) {
       const std::string f = "tables[" + std::to_string(i) + "]";
       r.checkKeys(n[i], f, {"id", "pose", "size", "thickness", "leg"});
@@ -119,7 +136,7 @@ Scenario read(const YAML::Node& root, const Reader& r, const std::string& defaul
     }
   }
   if (const YAML::Node n = root["shelves"]) {
-    r.sequence(n, "shelves");
+    list(r, n, "shelves");
     for (size_t i = 0; i < n.size(); ++i) {
       const std::string f = "shelves[" + std::to_string(i) + "]";
       r.checkKeys(n[i], f, {"id", "pose", "size", "thickness", "boards"});
@@ -129,7 +146,7 @@ Scenario read(const YAML::Node& root, const Reader& r, const std::string& defaul
       sh.size = r.positiveSize3(r.required(n[i], "size", f), f + ".size");
       if (n[i]["thickness"]) sh.thickness = r.positive(n[i]["thickness"], f + ".thickness");
       if (const YAML::Node b = n[i]["boards"]) {
-        r.sequence(b, f + ".boards");
+        list(r, b, f + ".boards");
         for (size_t j = 0; j < b.size(); ++j)
           sh.board_heights.push_back(r.positive(b[j], f + ".boards[" + std::to_string(j) + "]"));
       }
@@ -137,12 +154,12 @@ Scenario read(const YAML::Node& root, const Reader& r, const std::string& defaul
     }
   }
   if (const YAML::Node n = root["boxes"]) {
-    r.sequence(n, "boxes");
+    list(r, n, "boxes");
     for (size_t i = 0; i < n.size(); ++i)
       s.boxes.push_back(readBox(r, n[i], "boxes[" + std::to_string(i) + "]"));
   }
   if (const YAML::Node n = root["cylinders"]) {
-    r.sequence(n, "cylinders");
+    list(r, n, "cylinders");
     for (size_t i = 0; i < n.size(); ++i) {
       const std::string f = "cylinders[" + std::to_string(i) + "]";
       r.checkKeys(n[i], f, {"id", "pose", "radius", "length"});
@@ -157,13 +174,13 @@ Scenario read(const YAML::Node& root, const Reader& r, const std::string& defaul
   if (root["octomap"]) {
     s.octomap = r.file(root["octomap"], "octomap");
     octomap::OcTree tree(0.1);
-    if (!tree.readBinary(s.octomap))
+    if (!tree.readBinary(s.octomap))  // a regular file: YamlReader::file checked it
       r.fail("octomap", "a readable OctoMap binary (.bt) file",
              "\"" + root["octomap"].as<std::string>() + "\" (not an OctoMap binary tree)");
   }
 
   const YAML::Node trays = r.required(root, "trays", "");
-  r.sequence(trays, "trays");
+  list(r, trays, "trays");
   if (trays.size() == 0) r.fail("trays", "at least one tray", "an empty list");
   for (size_t i = 0; i < trays.size(); ++i)
     s.trays.push_back(readTray(r, trays[i], "trays[" + std::to_string(i) + "]"));
@@ -183,22 +200,26 @@ Scenario read(const YAML::Node& root, const Reader& r, const std::string& defaul
 Scenario loadScenarioFromString(const std::string& yaml, const std::string& base_dir,
                                 const std::string& source) {
   const Reader r(source, base_dir);
-  YAML::Node root;
+  const YAML::Node root = detail::parseStrictYaml(yaml, source);
   try {
-    root = YAML::Load(yaml);
-  } catch (const YAML::Exception& e) {
+    return read(root, r, fs::path(source).stem().string());
+  } catch (const YAML::Exception& e) {  // a conversion the reader did not guard: still bad input
     throw InputError(source + ": malformed YAML: " + e.what());
   }
-  return read(root, r, fs::path(source).stem().string());
 }
 
 Scenario loadScenario(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open the scenario file");
-  std::stringstream ss;
-  ss << in.rdbuf();
+  const std::string text = readRegularFile(path, "scenario YAML file", kMaxTextFileBytes);
   const std::string dir = fs::absolute(fs::path(path)).parent_path().string();
-  return loadScenarioFromString(ss.str(), dir, path);
+  return loadScenarioFromString(text, dir, path);
+}
+
+std::vector<std::string> scenarioInputs(const Scenario& scenario) {
+  std::vector<std::string> in;
+  for (const std::string& p : {scenario.source, scenario.robot.urdf,
+                               scenario.robot.allowed_collisions, scenario.octomap})
+    if (!p.empty()) in.push_back(p);
+  return in;
 }
 
 }  // namespace baseplan::scene

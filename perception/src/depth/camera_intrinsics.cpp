@@ -5,13 +5,19 @@
 namespace baseplan::perception {
 
 std::string CameraIntrinsics::validate() const {
-  if (width <= 0 || height <= 0)
-    return "width and height: expected positive, got " + std::to_string(width) + " x " +
-           std::to_string(height);
-  if (!(fx > 0) || !(fy > 0) || !std::isfinite(fx) || !std::isfinite(fy))
-    return "fx, fy: expected positive focal lengths, got " + std::to_string(fx) + ", " +
-           std::to_string(fy);
-  if (!std::isfinite(cx) || !std::isfinite(cy)) return "cx, cy: expected finite numbers";
+  if (width <= 0 || height <= 0 || width > kMaxImageSide || height > kMaxImageSide)
+    return "width and height: expected 1 to " + std::to_string(kMaxImageSide) + " px, got " +
+           std::to_string(width) + " x " + std::to_string(height);
+  if (static_cast<long long>(width) * height > kMaxImagePixels)
+    return "width and height: expected at most " + std::to_string(kMaxImagePixels) +
+           " pixels, got " + std::to_string(width) + " x " + std::to_string(height);
+  if (!(fx > 0) || !(fy > 0) || !(fx <= kMaxFocalLength) || !(fy <= kMaxFocalLength))
+    return "fx, fy: expected positive focal lengths of at most " + std::to_string(kMaxFocalLength) +
+           " px, got " + std::to_string(fx) + ", " + std::to_string(fy);
+  if (!(cx >= 0 && cx <= width) || !(cy >= 0 && cy <= height))
+    return "cx, cy: expected the principal point inside the image (0 <= cx <= " +
+           std::to_string(width) + ", 0 <= cy <= " + std::to_string(height) + "), got " +
+           std::to_string(cx) + ", " + std::to_string(cy);
   return {};
 }
 
@@ -21,9 +27,9 @@ std::string CameraIntrinsics::validate() const {
 
 #include <yaml-cpp/yaml.h>
 
-#include <filesystem>
-
+#include "../../../core/src/common/yaml_reader.h"
 #include "baseplan/common/error.h"
+#include "baseplan/common/input_file.h"
 
 namespace baseplan::perception {
 
@@ -39,17 +45,22 @@ std::string describe(const YAML::Node& n) {
 
 double number(const YAML::Node& n, const std::string& path, const std::string& field) {
   if (!n || !n.IsScalar()) throw InputError::field(path, field, "a number", describe(n));
+  double v = 0;
   try {
-    return n.as<double>();
+    v = n.as<double>();
   } catch (const YAML::Exception&) {
     throw InputError::field(path, field, "a number", describe(n));
   }
+  if (!std::isfinite(v)) throw InputError::field(path, field, "a finite number", describe(n));
+  return v;
 }
 
 int positiveInt(const YAML::Node& root, const std::string& key, const std::string& alt,
                 const std::string& path) {
   const std::string field = root[key] ? key : (root[alt] ? alt : key + " (or " + alt + ")");
   const YAML::Node n = root[key] ? root[key] : root[alt];
+  if (root[key] && root[alt])
+    throw InputError::field(path, key, "one of " + key + " and " + alt, "both");
   int value = 0;
   try {
     if (!n || !n.IsScalar()) throw YAML::Exception(YAML::Mark(), "");
@@ -57,21 +68,22 @@ int positiveInt(const YAML::Node& root, const std::string& key, const std::strin
   } catch (const YAML::Exception&) {
     throw InputError::field(path, field, "a positive integer", describe(n));
   }
-  if (value <= 0) throw InputError::field(path, field, "a positive integer", std::to_string(value));
+  if (value <= 0 || value > kMaxImageSide)
+    throw InputError::field(path, field,
+                            "a positive integer of at most " + std::to_string(kMaxImageSide),
+                            std::to_string(value));
   return value;
 }
 
 }  // namespace
 
 CameraIntrinsics loadCameraIntrinsics(const std::string& path) {
-  if (!std::filesystem::is_regular_file(path))
-    throw InputError::field(path, "file", "an existing camera_info YAML file", "no such file");
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    throw InputError::field(path, "file", "valid YAML", std::string("a parse error: ") + e.what());
-  }
+  return parseCameraIntrinsics(readRegularFile(path, "camera_info YAML file", kMaxTextFileBytes),
+                               path);
+}
+
+CameraIntrinsics parseCameraIntrinsics(const std::string& yaml, const std::string& path) {
+  const YAML::Node root = detail::parseStrictYaml(yaml, path);
   if (!root.IsMap())
     throw InputError::field(path, "document", "a map of camera_info keys", describe(root));
   CameraIntrinsics K;
@@ -86,7 +98,10 @@ CameraIntrinsics loadCameraIntrinsics(const std::string& path) {
     matrix = root["k"];
     matrix_field = "k";
   } else if (root["camera_matrix"]) {
-    matrix = root["camera_matrix"]["data"];
+    const YAML::Node cm = root["camera_matrix"];
+    if (!cm.IsMap())
+      throw InputError::field(path, "camera_matrix", "a map with data: [9 numbers]", describe(cm));
+    matrix = cm["data"];
     matrix_field = "camera_matrix.data";
   }
   if (!matrix_field.empty()) {

@@ -9,8 +9,11 @@
 #include <fstream>
 #include <vector>
 
+#include "baseplan/common/atomic_file.h"
 #include "baseplan/common/error.h"
+#include "baseplan/common/input_file.h"
 #include "baseplan/perception/depth_image.h"
+#include "baseplan/perception/image_file.h"
 
 namespace baseplan::perception {
 
@@ -19,11 +22,6 @@ namespace {
 std::string typeName(const cv::Mat& m) {
   static const char* depths[] = {"8U", "8S", "16U", "16S", "32S", "32F", "64F", "16F"};
   return std::string("CV_") + depths[m.depth()] + "C" + std::to_string(m.channels());
-}
-
-void requireFile(const std::string& path) {
-  if (!std::filesystem::is_regular_file(path))
-    throw InputError::field(path, "file", "an existing depth image", "no such file");
 }
 
 bool endsWith(const std::string& s, const std::string& suffix) {
@@ -78,33 +76,36 @@ std::string DepthLoadOptions::validate() const {
 }
 
 cv::Mat readNpyFloat32(const std::string& path) {
-  requireFile(path);
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError::field(path, "file", "a readable .npy file", "cannot open");
-  char magic[8];
-  if (!in.read(magic, 8) || std::memcmp(magic, "\x93NUMPY", 6) != 0)
+  return decodeNpyFloat32(readRegularFile(path, ".npy file", kMaxImageFileBytes), path);
+}
+
+cv::Mat decodeNpyFloat32(const std::string& bytes, const std::string& path) {
+  std::size_t pos = 0;
+  auto take = [&](std::size_t n, const std::string& field, const std::string& expected) {
+    if (bytes.size() - pos < n)
+      throw InputError::field(path, field, expected, "end of file");
+    const char* p = bytes.data() + pos;
+    pos += n;
+    return p;
+  };
+  const char* magic = take(8, "npy magic", "\\x93NUMPY and a version");
+  if (std::memcmp(magic, "\x93NUMPY", 6) != 0)
     throw InputError::field(path, "npy magic", "\\x93NUMPY", "other bytes (not a .npy file)");
   const int major = static_cast<unsigned char>(magic[6]);
   uint32_t header_len = 0;
   if (major == 1) {
-    unsigned char b[2];
-    if (!in.read(reinterpret_cast<char*>(b), 2))
-      throw InputError::field(path, "npy header", "a length", "end of file");
+    const auto* b = reinterpret_cast<const unsigned char*>(take(2, "npy header", "a length"));
     header_len = b[0] | (b[1] << 8);
   } else if (major == 2 || major == 3) {
-    unsigned char b[4];
-    if (!in.read(reinterpret_cast<char*>(b), 4))
-      throw InputError::field(path, "npy header", "a length", "end of file");
+    const auto* b = reinterpret_cast<const unsigned char*>(take(4, "npy header", "a length"));
     header_len = b[0] | (b[1] << 8) | (b[2] << 16) | (static_cast<uint32_t>(b[3]) << 24);
   } else {
     throw InputError::field(path, "npy version", "1.0, 2.0 or 3.0", std::to_string(major));
   }
   if (header_len > (1u << 20))
     throw InputError::field(path, "npy header length", "< 1 MiB", std::to_string(header_len));
-  std::string header(header_len, '\0');
-  if (!in.read(header.data(), header_len))
-    throw InputError::field(path, "npy header", std::to_string(header_len) + " bytes",
-                            "end of file");
+  const std::string header(take(header_len, "npy header", std::to_string(header_len) + " bytes"),
+                           header_len);
   const std::string descr = headerValue(header, "descr", path);
   if (descr != "<f4")
     throw InputError::field(path, "npy descr", "'<f4' (little-endian float32)", "'" + descr + "'");
@@ -115,8 +116,10 @@ cv::Mat readNpyFloat32(const std::string& path) {
   std::vector<long long> dims;
   {
     std::string digits;
-    for (char c : shape) {
+    for (char c : shape + ")") {
       if (std::isdigit(static_cast<unsigned char>(c))) {
+        if (digits.size() > 12)
+          throw InputError::field(path, "npy shape", "(H, W) or (H, W, 1)", shape);
         digits += c;
       } else if (!digits.empty()) {
         dims.push_back(std::stoll(digits));
@@ -124,30 +127,39 @@ cv::Mat readNpyFloat32(const std::string& path) {
       }
     }
   }
+  const std::string limits = "(H, W) or (H, W, 1) with 1 <= H, W <= " +
+                             std::to_string(kMaxImageSide) + " and H W <= " +
+                             std::to_string(kMaxImagePixels);
   const bool ok = (dims.size() == 2 || (dims.size() == 3 && dims[2] == 1)) && dims[0] > 0 &&
-                  dims[1] > 0 && dims[0] < (1 << 16) && dims[1] < (1 << 16);
-  if (!ok) throw InputError::field(path, "npy shape", "(H, W) or (H, W, 1)", shape);
+                  dims[1] > 0 && dims[0] <= kMaxImageSide && dims[1] <= kMaxImageSide &&
+                  dims[0] * dims[1] <= kMaxImagePixels;
+  if (!ok) throw InputError::field(path, "npy shape", limits, shape);
   const int H = static_cast<int>(dims[0]), W = static_cast<int>(dims[1]);
+  // The data size is checked before anything is allocated.
+  const std::size_t data = static_cast<std::size_t>(H) * W * 4;
+  if (bytes.size() - pos != data)
+    throw InputError::field(path, "npy data",
+                            std::to_string(data) + " bytes of float32 (shape " + shape + ")",
+                            std::to_string(bytes.size() - pos) + " bytes");
   cv::Mat out(H, W, CV_32FC1);
-  const std::streamsize bytes = static_cast<std::streamsize>(H) * W * 4;
-  if (!in.read(reinterpret_cast<char*>(out.data), bytes))
-    throw InputError::field(path, "npy data", std::to_string(bytes) + " bytes of float32",
-                            std::to_string(in.gcount()) + " bytes");
+  std::memcpy(out.data, bytes.data() + pos, data);
   return out;  // the host is little-endian (x86-64), as '<f4' is
 }
 
 cv::Mat loadDepth(const std::string& path, const DepthLoadOptions& options) {
   if (auto e = options.validate(); !e.empty()) throw InputError("loadDepth: options." + e);
-  requireFile(path);
+  return decodeDepth(readRegularFile(path, "depth image", kMaxImageFileBytes), path, options);
+}
+
+cv::Mat decodeDepth(const std::string& bytes, const std::string& path,
+                    const DepthLoadOptions& options) {
+  if (auto e = options.validate(); !e.empty()) throw InputError("loadDepth: options." + e);
   cv::Mat raw;
   double scale = 1.0;
   if (endsWith(path, ".npy")) {
-    raw = readNpyFloat32(path);
+    raw = decodeNpyFloat32(bytes, path);
   } else {
-    raw = cv::imread(path, cv::IMREAD_UNCHANGED);
-    if (raw.empty())
-      throw InputError::field(path, "image", "a PNG/TIFF depth image OpenCV can read",
-                              "an unreadable file");
+    raw = decodeImage(bytes, path, cv::IMREAD_UNCHANGED);
     if (raw.channels() != 1)
       throw InputError::field(path, "image type",
                               "one channel, 16-bit unsigned (mm) or float32 (m)", typeName(raw));
@@ -202,13 +214,15 @@ void saveDepthPng16(const std::string& path, const cv::Mat& depth, double scale)
       o[u] = static_cast<uint16_t>(units);
     }
   }
+  std::vector<uchar> png;
   bool ok = false;
   try {
-    ok = cv::imwrite(path, out);
+    ok = cv::imencode(".png", out, png);
   } catch (const cv::Exception& e) {
-    throw InputError::field(path, "file", "a writable .png path", e.what());
+    throw InputError::field(path, "file", "a 16-bit image OpenCV can encode as PNG", e.what());
   }
-  if (!ok) throw InputError::field(path, "file", "a writable .png path", "write failed");
+  if (!ok) throw InputError::field(path, "file", "a 16-bit PNG", "encoding failed");
+  writeFileAtomic(path, std::string(png.begin(), png.end()));
 }
 
 }  // namespace baseplan::perception

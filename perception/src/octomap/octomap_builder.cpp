@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "baseplan/common/atomic_file.h"
 #include "baseplan/common/error.h"
 #include "baseplan/perception/depth_image.h"
 
@@ -54,10 +55,10 @@ int OctoMapBuilder::insertDepth(const cv::Mat& depth, const CameraIntrinsics& K,
 }
 
 void saveOcTree(const octomap::OcTree& tree, const std::string& path) {
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw InputError::field(path, "file", "a writable .bt path", "cannot open for writing");
-  if (!tree.writeBinaryConst(out) || !out.good())
-    throw InputError::field(path, "file", "a writable .bt path", "write failed");
+  writeFileAtomic(path, [&](std::ostream& out) {
+    if (!tree.writeBinaryConst(out) || !out.good())
+      throw InputError::field(path, "file", "a writable .bt path", "write failed");
+  });
 }
 
 std::unique_ptr<octomap::OcTree> loadOcTree(const std::string& path) {

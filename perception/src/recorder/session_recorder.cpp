@@ -15,6 +15,8 @@
 
 #include "baseplan/common/atomic_file.h"
 #include "baseplan/common/error.h"
+#include "baseplan/common/input_file.h"
+#include "baseplan/scene/scenario_loader.h"
 #include "baseplan/common/pose.h"
 #include "baseplan/perception/depth_io.h"
 #include "baseplan/perception/depth_renderer.h"
@@ -154,11 +156,11 @@ SessionRecordResult recordSession(const scene::Scenario& scenario, const std::st
 
   const fs::path out = fs::absolute(fs::path(out_dir)).lexically_normal();
   const fs::path final_dir = out.filename().empty() ? out.parent_path() : out;
-  std::error_code ec;
-  if (fs::exists(final_dir, ec) && !options.overwrite)
-    throw InputError::field(src, "out_dir", "a folder that does not exist yet (or overwrite)",
-                            "\"" + final_dir.string() + "\" exists");
-  StagedFolder staged(final_dir.string());
+  OutputOptions output;
+  output.force = options.overwrite;
+  output.inputs = scene::scenarioInputs(scenario);
+  output.tool = "record_session";
+  StagedFolder staged(final_dir.string(), output);
   const fs::path& tmp = staged.path();
 
   try {
@@ -255,9 +257,10 @@ SessionRecordResult recordSession(const scene::Scenario& scenario, const std::st
       tro.seed = subSeed(options.seed, 2000 + i, 0);
       const TagRender tr = renderTags({tag}, K, tro);
       o.tag = {t.id + "/tags.png", X_MapTagCamera};
-      if (!cv::imwrite((tmp / o.tag.image).string(), tr.image))
-        throw InputError::field(src, "out_dir", "a writable folder",
-                                "\"" + (tmp / o.tag.image).string() + "\" cannot be written");
+      std::vector<uchar> png;
+      if (!cv::imencode(".png", tr.image, png))
+        throw InputError::field(src, "tag image", "an image OpenCV can encode", "a failure");
+      writeFileAtomic((tmp / o.tag.image).string(), std::string(png.begin(), png.end()));
       ++result.tag_images;
 
       DepthRenderOptions dro;
@@ -285,16 +288,18 @@ SessionRecordResult recordSession(const scene::Scenario& scenario, const std::st
 
     // camera.yaml
     {
-      std::ofstream f(tmp / "camera.yaml");
+      std::ostringstream f;
       f << "# Pinhole intrinsics of the synthetic Primesense-like camera (no distortion).\n"
         << "image_width: " << K.width << "\nimage_height: " << K.height << "\n"
         << "fx: " << num(K.fx) << "\nfy: " << num(K.fy) << "\ncx: " << num(K.cx)
         << "\ncy: " << num(K.cy) << "\n";
+      writeFileAtomic((tmp / "camera.yaml").string(), f.str());
     }
 
     // scenario.yaml: the source YAML with paths made relative to the session folder.
     {
-      YAML::Node root = YAML::LoadFile(scenario.source);
+      YAML::Node root =
+          YAML::Load(readRegularFile(scenario.source, "scenario YAML file", kMaxTextFileBytes));
       auto rel = [&](const std::string& abs) {
         return fs::path(abs).lexically_relative(final_dir).generic_string();
       };
@@ -320,18 +325,19 @@ SessionRecordResult recordSession(const scene::Scenario& scenario, const std::st
       }
       YAML::Emitter e;
       e << root;
-      std::ofstream f(tmp / "scenario.yaml");
+      std::ostringstream f;
       f << "# Scenario of this session, written by record_session from "
         << fs::path(scenario.source).filename().string()
         << ".\n# Regular trays keep their objects (ground truth); random bins list none (their "
            "piles\n"
         << "# are in ground_truth.json).\n"
         << e.c_str() << "\n";
+      writeFileAtomic((tmp / "scenario.yaml").string(), f.str());
     }
 
     // session.yaml
     {
-      std::ofstream f(tmp / "session.yaml");
+      std::ostringstream f;
       const std::string name = options.name.empty() ? final_dir.filename().string() : options.name;
       f << "# Synthetic session written by record_session (seed " << options.seed << ").\n"
         << "name: " << name << "\nscenario: scenario.yaml\nrecordings:\n";
@@ -345,11 +351,12 @@ SessionRecordResult recordSession(const scene::Scenario& scenario, const std::st
             << ", intrinsics: camera.yaml, camera_pose: " << poseText(d.X_MapCamera)
             << ", scale: 0.001}\n";
       }
+      writeFileAtomic((tmp / "session.yaml").string(), f.str());
     }
 
     // ground_truth.json
     {
-      std::ofstream f(tmp / "ground_truth.json");
+      std::ostringstream f;
       f << "{\n  \"seed\": " << options.seed
         << ",\n  \"pose_format\": \"[x, y, z, roll, pitch, yaw], "
         << "R = Rz(yaw) Ry(pitch) Rx(roll), m, rad\",\n  \"trays\": [\n";
@@ -380,7 +387,7 @@ SessionRecordResult recordSession(const scene::Scenario& scenario, const std::st
         f << (i + 1 < outs.size() ? ",\n" : "\n");
       }
       f << "  ]\n}\n";
-      if (!f) throw InputError::field(src, "out_dir", "a writable folder", "a write error");
+      writeFileAtomic((tmp / "ground_truth.json").string(), f.str());
     }
 
     for (const auto& entry : fs::recursive_directory_iterator(tmp))

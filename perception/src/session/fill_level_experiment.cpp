@@ -1,5 +1,8 @@
 #include "baseplan/session/fill_level_experiment.h"
 
+#include "baseplan/common/atomic_file.h"
+#include "baseplan/scene/scenario_loader.h"
+
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -70,14 +73,16 @@ FillLevelExperiment runFillLevelExperiment(const scene::Scenario& scenario,
   FillLevelExperiment out;
   out.sigma = options.sigma >= 0 ? options.sigma : scenario.sigma;
   std::vector<region::RegionSet> level_regions;
-  std::filesystem::create_directories(out_dir);
+  OutputOptions output;
+  output.force = options.force;
+  output.inputs = scene::scenarioInputs(scenario);
+  output.tool = "random_schemes";
+  StagedFolder staged(out_dir, output);
   for (double f : options.levels) {
     const auto t0 = std::chrono::steady_clock::now();
     record.pile.part_count = std::max(1, static_cast<int>(std::lround(f * options.parts)));
-    const std::string folder =
-        (std::filesystem::path(out_dir) /
-         ("level_" + std::to_string(static_cast<int>(std::lround(100 * f)))))
-            .string();
+    const std::string name = "level_" + std::to_string(static_cast<int>(std::lround(100 * f)));
+    const std::string folder = (staged.path() / name).string();
     const auto rec = perception::recordSession(scenario, folder, record);
     const io::Session session = io::loadSession(folder + "/session.yaml");
     SessionPlanOptions po;
@@ -94,7 +99,7 @@ FillLevelExperiment runFillLevelExperiment(const scene::Scenario& scenario,
     for (const auto& t : sp.perception.trays) level.grasp_groups.push_back(t.targets);
     level.static_plan_robustness = sp.plan.average_robustness;
     level.note = sp.message;
-    level.session_folder = folder;
+    level.session_folder = (staged.target() / name).string();
     level.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (options.progress)
       options.progress(f, std::to_string(rec.pile_parts) + " pile parts in " +
@@ -134,6 +139,7 @@ FillLevelExperiment runFillLevelExperiment(const scene::Scenario& scenario,
                                        distance, plan_options);
   out.rand_update = plan::runRandomScheme(plan::Scheme::kRandUpdateR, full.grid, trays, start,
                                           goal, distance, plan_options);
+  staged.commit();
   return out;
 }
 

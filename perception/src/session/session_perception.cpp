@@ -12,6 +12,7 @@
 #include "baseplan/perception/camera_intrinsics.h"
 #include "baseplan/perception/depth_io.h"
 #include "baseplan/perception/graspability_overlay.h"
+#include "baseplan/perception/image_file.h"
 #include "baseplan/region/region_builder.h"
 
 namespace baseplan::session {
@@ -36,9 +37,7 @@ class IntrinsicsCache {
 };
 
 cv::Mat loadGrey(const std::string& path, const CameraIntrinsics& K) {
-  cv::Mat image = cv::imread(path, cv::IMREAD_GRAYSCALE);
-  if (image.empty())
-    throw InputError(path + ": cannot read the tag image (missing or not an image)");
+  cv::Mat image = readImageFile(path, cv::IMREAD_GRAYSCALE, "tag image");
   if (image.cols != K.width || image.rows != K.height)
     throw InputError::field(
         path, "image size",

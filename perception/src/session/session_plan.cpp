@@ -16,6 +16,7 @@
 #include "baseplan/common/atomic_file.h"
 #include "baseplan/pipeline/scenario_regions.h"
 #include "baseplan/common/error.h"
+#include "baseplan/io/session.h"
 #include "baseplan/plan/plan_writer.h"
 
 namespace baseplan::session {
@@ -223,8 +224,10 @@ std::string sessionSummary(const SessionPlan& r) {
 }
 
 void writeSessionOutput(const std::string& out_dir, const io::Session& session,
-                        const SessionPlan& r) {
-  StagedFolder staged(out_dir);
+                        const SessionPlan& r, OutputOptions output) {
+  for (const std::string& in : io::sessionInputs(session)) output.inputs.push_back(in);
+  if (output.tool == "baseplan") output.tool = "plan_session";
+  StagedFolder staged(out_dir, output);
   const fs::path& tmp = staged.path();
   std::error_code ec;
   fs::create_directories(tmp / "overlays", ec);
@@ -269,10 +272,16 @@ void writeSessionOutput(const std::string& out_dir, const io::Session& session,
       trays.push_back(tj);
     }
     j["perception"] = trays;
-    j["timings_s"] = {{"perception", r.timings.perception_s},
-                      {"regions", r.timings.regions_s},
-                      {"plan", r.timings.plan_s}};
     writeFileAtomic((tmp / "plan.json").string(), j.dump(2) + "\n");
+    // Wall-clock times apart from plan.json, which identical inputs give identically.
+    const nlohmann::json timings = {
+        {"session", session.name},
+        {"seconds",
+         {{"perception", r.timings.perception_s},
+          {"regions", r.timings.regions_s},
+          {"plan", r.timings.plan_s}}},
+        {"scheme_stages_s", nlohmann::json::parse(plan::schemeTimingsToJson(r.plan))}};
+    writeFileAtomic((tmp / "timings.json").string(), timings.dump(2) + "\n");
 
     std::vector<std::string> images;
     if (!r.plan.rounds.empty()) {
@@ -282,12 +291,14 @@ void writeSessionOutput(const std::string& out_dir, const io::Session& session,
     }
     for (const TrayPerception& t : r.perception.trays)
       for (const auto& [name, image] : t.overlays) {
-        if (!cv::imwrite((tmp / "overlays" / name).string(), image))
-          throw InputError(out_dir + ": cannot write overlays/" + name);
+        std::vector<uchar> png;
+        if (!cv::imencode(".png", image, png))
+          throw InputError(out_dir + ": cannot encode overlays/" + name);
+        writeFileAtomic((tmp / "overlays" / name).string(), std::string(png.begin(), png.end()));
         images.push_back("overlays/" + name);
       }
 
-    std::ofstream html(tmp / "report.html");
+    std::ofstream html(tmp / "report.html");  // inside the staged folder: atomic with it
     html << "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>baseplan: "
          << htmlEscape(session.name) << "</title>\n<style>body{font-family:sans-serif;margin:2em}"
          << "img{max-width:48%;margin:4px;border:1px solid #ccc}pre{background:#f4f4f4;padding:1em}"

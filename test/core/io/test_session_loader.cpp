@@ -159,12 +159,13 @@ std::string replaced(std::string s, const std::string& from, const std::string& 
 TEST(SessionLoader, MissingImageFile) {
   expectError(errorOf(std::string("scenario: scenario.yaml\n") +
                       replaced(kRecordings, "tray1/depth_0.png", "tray1/depth_9.png")),
-              {"recordings[0].depth_frames[0].image", "a readable file", "depth_9.png"});
+              {"recordings[0].depth_frames[0].image", "a readable regular file", "depth_9.png",
+               "no such file"});
 }
 
 TEST(SessionLoader, MissingScenarioFile) {
   expectError(errorOf(std::string("scenario: nowhere.yaml\n") + kRecordings),
-              {"scenario: expected a readable file", "nowhere.yaml"});
+              {"scenario: expected a readable regular file", "nowhere.yaml", "no such file"});
 }
 
 TEST(SessionLoader, UnknownTrayId) {
@@ -243,7 +244,7 @@ TEST(SessionLoader, MissingSessionFileAndMalformedYaml) {
     loadSession(dir);
     FAIL() << "no error";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("session.yaml: cannot open the session file"),
+    EXPECT_NE(std::string(e.what()).find("session.yaml: file: expected a regular session YAML file, got no such file"),
               std::string::npos)
         << e.what();
   }

@@ -49,12 +49,15 @@ TEST(PlanWriter, JsonRoundTripAndPng) {
   }
   EXPECT_DOUBLE_EQ(j["route_length"].get<double>(), plan.route_length);
   EXPECT_EQ(j["polyline"].size(), plan.polyline.size());
-  EXPECT_TRUE(j["timings_s"].contains("shortest_path"));
+  // No wall-clock time in plan.json (byte-identical runs); the timings are apart.
+  EXPECT_FALSE(j.contains("timings_s"));
+  const auto t = nlohmann::json::parse(planTimingsToJson(plan));
+  EXPECT_DOUBLE_EQ(t["shortest_path"].get<double>(), plan.timings.route_s);
   // No temporary file left behind.
   int files = 0;
   for (const auto& e : std::filesystem::directory_iterator(dir)) {
     ++files;
-    EXPECT_EQ(e.path().string().find(".tmp."), std::string::npos);
+    EXPECT_EQ(e.path().string().find(".baseplan-tmp-"), std::string::npos);
   }
   EXPECT_EQ(files, 2);
   const cv::Mat img = cv::imread(pp, cv::IMREAD_COLOR);

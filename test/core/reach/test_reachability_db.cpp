@@ -4,7 +4,13 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <map>
 #include <random>
@@ -213,7 +219,86 @@ TEST_F(DbFiles, CorruptTruncatedAndForeignFilesAreRefused) {
               HasSubstr("format version: expected 1, got 7"));
 
   EXPECT_THAT(expectLoadError(path_, fetch(0.2)), HasSubstr("built for another robot"));
-  EXPECT_THAT(expectLoadError(dir_ + "/missing.bpdb", model_), HasSubstr("cannot open"));
+  EXPECT_THAT(expectLoadError(dir_ + "/missing.bpdb", model_),
+              HasSubstr("missing.bpdb: file: expected a regular reachability database file, got "
+                        "no such file"));
+  // A FIFO is refused by name at once (opening it for reading would wait for a writer forever).
+  const std::string fifo = dir_ + "/fifo.bpdb";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_THAT(expectLoadError(fifo, model_), HasSubstr("got a FIFO (named pipe)"));
+  EXPECT_THAT(expectLoadError(dir_, model_), HasSubstr("got a directory"));
+}
+
+// Files whose checksum is right (recomputed after the change) but whose tables are not: each is
+// refused with the reason (before this check they loaded and gave empty or wrong answers).
+TEST_F(DbFiles, ValidChecksumButWrongLayoutIsRefused) {
+  const std::vector<char> good = bytes();
+  const std::uint64_t dof = db_->jointGrid().dof(), V = db_->voxelCount(), N = db_->poseCount();
+  const std::size_t records = 96, keys = 96 + 24 * dof, offsets = keys + 8 * V,
+                    configs = offsets + 8 * (V + 1);
+  auto forged = [&](const std::function<void(std::vector<char>&)>& change) {
+    std::vector<char> b = good;
+    change(b);
+    const std::uint64_t sum = ReachabilityDb::checksum(b.data(), b.size());
+    std::memcpy(b.data() + ReachabilityDb::checksumOffset(), &sum, 8);
+    write(dir_ + "/forged.bpdb", b);
+    return expectLoadError(dir_ + "/forged.bpdb", model_);
+  };
+  auto u64 = [](std::vector<char>& b, std::size_t at) -> std::uint64_t& {
+    return *reinterpret_cast<std::uint64_t*>(b.data() + at);
+  };
+  auto u32 = [](std::vector<char>& b, std::size_t at) -> std::uint32_t& {
+    return *reinterpret_cast<std::uint32_t*>(b.data() + at);
+  };
+  auto f64 = [](std::vector<char>& b, std::size_t at) -> double& {
+    return *reinterpret_cast<double*>(b.data() + at);
+  };
+  ASSERT_GT(V, 4u);
+  {  // The forging itself is right: the unchanged file with its checksum recomputed loads.
+    std::vector<char> b = good;
+    const std::uint64_t sum = ReachabilityDb::checksum(b.data(), b.size());
+    EXPECT_EQ(std::memcmp(&sum, b.data() + ReachabilityDb::checksumOffset(), 8), 0);
+    write(dir_ + "/same.bpdb", b);
+    EXPECT_NO_THROW(ReachabilityDb::load(dir_ + "/same.bpdb", model_));
+  }
+
+  EXPECT_THAT(forged([&](auto& b) { std::swap(u64(b, keys), u64(b, keys + 8)); }),
+              HasSubstr("key of voxel 1: expected keys sorted and unique"));
+  EXPECT_THAT(forged([&](auto& b) { u64(b, keys + 8) = u64(b, keys); }),
+              HasSubstr("key of voxel 1: expected keys sorted and unique"));
+  EXPECT_THAT(forged([&](auto& b) { u64(b, keys + 8 * (V - 1)) |= std::uint64_t{1} << 62; }),
+              HasSubstr("expected a packed voxel key"));
+  EXPECT_THAT(forged([&](auto& b) {  // reversed offsets
+                std::reverse(reinterpret_cast<std::uint64_t*>(b.data() + offsets),
+                             reinterpret_cast<std::uint64_t*>(b.data() + offsets) + V + 1);
+              }),
+              HasSubstr("offset of voxel 0: expected 0"));
+  EXPECT_THAT(forged([&](auto& b) { std::swap(u64(b, offsets + 8), u64(b, offsets + 16)); }),
+              HasSubstr("offset of voxel 2: expected offsets increasing"));
+  EXPECT_THAT(forged([&](auto& b) { u32(b, configs) = static_cast<std::uint32_t>(N); }),
+              HasSubstr("configuration 0: expected an index of the joint grid (< " +
+                        std::to_string(N) + ")"));
+  EXPECT_THAT(forged([&](auto& b) { u32(b, configs + 4) = u32(b, configs); }),
+              HasSubstr("configuration 1: expected each index of the joint grid once"));
+  EXPECT_THAT(forged([&](auto& b) {  // a permutation, but configurations in the wrong voxels
+                std::mt19937 rng(3);
+                auto* c = reinterpret_cast<std::uint32_t*>(b.data() + configs);
+                std::shuffle(c, c + N, rng);
+              }),
+              HasSubstr("voxel contents: expected configurations whose tip pose lies in their "
+                        "voxel"));
+  EXPECT_THAT(forged([&](auto& b) { f64(b, records + 8) = 0.0; }),
+              HasSubstr("joint 0 step: expected a finite positive step, got 0"));
+  EXPECT_THAT(forged([&](auto& b) { f64(b, records + 8) = std::nan(""); }),
+              HasSubstr("joint 0 step: expected a finite positive step"));
+  EXPECT_THAT(forged([&](auto& b) { f64(b, records) = -100.0; }),
+              HasSubstr("joint 0 samples: expected values within the joint's limits"));
+  EXPECT_THAT(forged([&](auto& b) { u32(b, records + 16) += 1; }),
+              HasSubstr("configuration count: expected the product of the joint sample counts"));
+  EXPECT_THAT(forged([&](auto& b) { f64(b, 24) = 0.0; }),
+              HasSubstr("voxel grid: expected finite positive resolutions"));
+  EXPECT_THAT(forged([&](auto& b) { f64(b, 32) = std::nan(""); }),
+              HasSubstr("voxel grid: expected finite positive resolutions"));
 }
 
 }  // namespace

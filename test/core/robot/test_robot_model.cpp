@@ -147,7 +147,8 @@ TEST(RobotModel, BadUrdfsGiveClearErrors) {
       EXPECT_THAT(e.what(), HasSubstr(fragment));
     }
   };
-  expectError([] { RobotModel::fromUrdfFile("/nonexistent/robot.urdf"); }, "cannot open");
+  expectError([] { RobotModel::fromUrdfFile("/nonexistent/robot.urdf"); },
+              "/nonexistent/robot.urdf: file: expected a regular URDF file, got no such file");
   expectError(
       [] { RobotModel::fromUrdfString("<robot name='r'><link name='a'>", {}, "broken.urdf"); },
       "broken.urdf: malformed URDF");

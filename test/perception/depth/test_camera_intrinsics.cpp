@@ -70,7 +70,7 @@ TEST(CameraIntrinsicsYaml, BadFilesNameFileAndField) {
   EXPECT_NE(e.find("fx: expected a number, got 'abc'"), std::string::npos) << e;
 
   e = errorOf(writeFile(dir, "neg.yaml", "width: -640\nheight: 480\nfx: 1\nfy: 1\ncx: 1\ncy: 1\n"));
-  EXPECT_NE(e.find("width: expected a positive integer, got -640"), std::string::npos) << e;
+  EXPECT_NE(e.find("width: expected a positive integer of at most 32767, got -640"), std::string::npos) << e;
 
   e = errorOf(
       writeFile(dir, "zerof.yaml", "width: 640\nheight: 480\nfx: 0\nfy: 1\ncx: 1\ncy: 1\n"));

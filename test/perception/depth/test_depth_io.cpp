@@ -159,7 +159,8 @@ TEST(DepthIo, NpyReaderParsesHeaderShapeAndData) {
                             "{'descr': '<f4', 'fortran_order': False, 'shape': (1, 2, 3), }", data,
                             24));
   });
-  EXPECT_NE(e.find("npy shape: expected (H, W) or (H, W, 1), got (1, 2, 3)"), std::string::npos)
+  EXPECT_NE(e.find("npy shape: expected (H, W) or (H, W, 1) with 1 <= H, W <= 32767 and H W <= "
+                   "67108864, got (1, 2, 3)"), std::string::npos)
       << e;
   e = errorOf([&] {
     readNpyFloat32(writeNpy(
@@ -200,7 +201,7 @@ TEST(DepthIo, RealPhoxiNpy) {
 TEST(DepthIo, BadInputGivesClearErrors) {
   const std::string dir = baseplan::test::makeTempDir();
   std::string e = errorOf([&] { loadDepth(dir + "/nope.png"); });
-  EXPECT_NE(e.find("nope.png: file: expected an existing depth image, got no such file"),
+  EXPECT_NE(e.find("nope.png: file: expected a regular depth image, got no such file"),
             std::string::npos)
       << e;
 

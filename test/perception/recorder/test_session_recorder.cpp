@@ -216,25 +216,30 @@ TEST(SessionRecorder, DeterministicAndAtomic) {
                         "bin1/tags.png", "bin2/depth_0.png", "bin3/depth_0.png"})
     EXPECT_EQ(readAll(root / "a" / f), readAll(root / "b" / f)) << f;
   EXPECT_NE(readAll(root / "a" / "bin2/depth_0.png"), readAll(root / "c" / "bin2/depth_0.png"));
-  // An existing folder is refused and left as it was; nothing temporary remains.
+  // A previous recording (its marker lists everything in it) is replaced whole: "b" becomes
+  // what seed 2 records, as "c".
+  recordSession(sc, (root / "b").string(), o);
+  EXPECT_EQ(readAll(root / "b" / "bin2/depth_0.png"), readAll(root / "c" / "bin2/depth_0.png"));
+  // A folder holding a file the recorder did not write is refused and left as it was.
+  { std::ofstream(root / "a" / "notes.txt") << "mine"; }
   const std::string before = readAll(root / "a" / "session.yaml");
   EXPECT_THROW(recordSession(sc, (root / "a").string(), o), InputError);
   EXPECT_EQ(readAll(root / "a" / "session.yaml"), before);
-  // Bad input (an unknown random tray) leaves no folder behind.
+  // Bad input (an unknown random tray) leaves no folder behind; nothing temporary remains.
   o.random_trays = {"bin9"};
   EXPECT_THROW(recordSession(sc, (root / "d").string(), o), InputError);
   int entries = 0;
   for (const auto& e : fs::directory_iterator(root)) {
     ++entries;
-    EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
+    EXPECT_EQ(e.path().filename().string().find(".baseplan-tmp-"), std::string::npos) << e.path();
   }
   EXPECT_EQ(entries, 3);  // a, b, c
-  // Overwrite replaces the folder.
+  // With overwrite the recording is written into "a" anyway, and notes.txt is kept.
   o.random_trays = {"bin2"};
   o.overwrite = true;
-  o.seed = 1;
-  recordSession(sc, (root / "c").string(), o);
+  recordSession(sc, (root / "a").string(), o);
   EXPECT_EQ(readAll(root / "a" / "bin2/depth_0.png"), readAll(root / "c" / "bin2/depth_0.png"));
+  EXPECT_EQ(readAll(root / "a" / "notes.txt"), "mine");
 }
 
 TEST(SessionRecorder, BundledDemoRegularIsWhatRecordSessionWrites) {

@@ -14,6 +14,9 @@
 
 namespace baseplan::grid {
 
+/// Most cells a base grid may have (masks hold one byte per cell and object).
+inline constexpr int kMaxGridCells = 20000000;
+
 struct BaseGrid {
   double origin_x = 0.0;  ///< Map x of the centre of cell (0, 0) [m]
   double origin_y = 0.0;  ///< Map y of the centre of cell (0, 0) [m]

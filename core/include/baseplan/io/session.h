@@ -5,6 +5,9 @@
 // yaw] with R = Rz(yaw) Ry(pitch) Rx(roll)):
 //
 //   name: demo_regular                 # optional, default: the folder name
+//   allow_absolute_paths: false        # optional: true lets scenario, image and intrinsics paths
+//                                      #   be absolute or lead out of the session folder; by
+//                                      #   default they must lie inside it (links resolved)
 //   scenario: scenario.yaml            # required: the scene (scene::loadScenario format): nominal
 //                                      #   tray poses with their tags, tables, obstacles, octomap,
 //                                      #   start, goal, target_trays, sigma. Objects listed in a
@@ -13,9 +16,9 @@
 //   database:                          # optional
 //     path: fetch.bpdb                 # default: $BASEPLAN_CACHE_DIR (or ~/.cache/baseplan)/
 //                                      #   fetch_<hash of the parameters and robot>.bpdb
-//     joint_step: 0.35                 # build parameters used when the file is missing
-//     xyz_resolution: 0.1
-//     rpy_resolution: 0.26
+//     joint_step: 0.35                 # build parameters used when the file is missing; a
+//     xyz_resolution: 0.1              #   parameter stated here must also match an existing
+//     rpy_resolution: 0.26             #   file (checked when it is loaded)
 //   task:                              # optional
 //     scheme: all                      # all | updateR | updateT
 //     update_stops: fewest             # updateR/updateT: fewest | static (plan/update_schemes.h)
@@ -36,7 +39,8 @@
 // Each tray id appears in at most one recording. Sessions are written by record_session
 // (perception/session_recorder.h); data/sessions/ holds two.
 // Every error is an InputError "<file>: <field>: expected <...>, got <...>"; every referenced file
-// must exist (checked at load).
+// must exist and be a regular file (checked at load). The YAML is parsed strictly (a duplicate key,
+// a second document or a non-scalar key is refused with its line).
 
 #include <Eigen/Geometry>
 #include <cstdint>
@@ -70,6 +74,8 @@ struct DatabaseSettings {
   double joint_step = 0.35;
   double xyz_resolution = 0.1;
   double rpy_resolution = 0.26;
+  /// Which of the three the session states (they must then match an existing database file).
+  bool joint_step_stated = false, xyz_resolution_stated = false, rpy_resolution_stated = false;
 };
 
 struct SessionTask {
@@ -93,6 +99,16 @@ struct Session {
 
 /// Loads <folder>/session.yaml (or the YAML file itself when `path` is a file). Throws InputError.
 Session loadSession(const std::string& path);
+
+/// Same from YAML text: `folder` is the session folder (relative paths resolve against it, and are
+/// confined to it), `source` names the text in errors.
+Session loadSessionFromString(const std::string& yaml, const std::string& folder,
+                              const std::string& source);
+
+/// Every file and folder the session reads (the session folder, its YAML, the scenario and the
+/// files the scenario names, images, intrinsics, the database file): the paths an output must
+/// never replace (common/atomic_file.h OutputOptions::inputs).
+std::vector<std::string> sessionInputs(const Session& session);
 
 /// The default database file for these build parameters and robot:
 /// $BASEPLAN_CACHE_DIR or $XDG_CACHE_HOME/baseplan or ~/.cache/baseplan, then

@@ -3,6 +3,10 @@
 // by every stage: a database file is loaded and checked against the robot; a missing cache file is
 // built and saved there (atomically) when asked to; without a path a database is built in memory.
 //
+// Concurrent runs on one cache: the builder holds an exclusive flock on the cache folder while it
+// checks for the file, builds and saves it; the others wait for the lock and then load the file, so
+// a database is built once. Stale temporary files of killed builders are removed first.
+//
 // Units: m, rad. The database is in the arm's root frame (base_link).
 
 #include <functional>
@@ -29,6 +33,11 @@ struct DatabaseOptions {
   std::function<void(double fraction, const char* stage)> progress;
   /// Told what happens before it starts ("loading …", "building …"); may be empty.
   std::function<void(const std::string&)> notice;
+  /// Parameters that must match an existing file, each compared when its flag is set (a session or
+  /// the command line stated it): the joint grid of `joint_step` for the robot, and the voxel
+  /// sizes. `stated_by` names who stated them in the message ("session.yaml database").
+  bool check_joint_step = false, check_xyz_resolution = false, check_rpy_resolution = false;
+  std::string stated_by;
 
   /// Empty when valid (positive finite parameters, threads >= 0).
   std::string validate() const;
@@ -43,8 +52,8 @@ struct PlanningResources {
 };
 
 /// The database for `model` per `options`. Throws InputError (bad options, a file that is corrupt,
-/// truncated or built for another robot — never silently rebuilt —, a cache folder that cannot be
-/// created).
+/// truncated, built for another robot or with other stated parameters — never silently rebuilt —,
+/// a cache folder that cannot be created or locked).
 PlanningResources loadPlanningResources(std::shared_ptr<const robot::RobotModel> model,
                                         const DatabaseOptions& options);
 

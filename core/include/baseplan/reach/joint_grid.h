@@ -24,13 +24,16 @@ namespace baseplan::reach {
 
 using ConfigIndex = std::uint32_t;
 
+/// Most configurations a grid may have (the build needs about 20 bytes each: 8 GB).
+inline constexpr std::uint64_t kMaxConfigurations = 400000000;
+
 struct JointGrid {
   std::vector<double> first;  ///< value of sample 0 per joint [rad or m]
   std::vector<double> step;   ///< spacing between samples per joint
   std::vector<int> count;     ///< number of samples per joint
 
   /// The grid for `model`'s arm at the requested step (see the placement rule above). Throws
-  /// InputError when step <= 0 or the grid would exceed 2^32 configurations.
+  /// InputError when the step is not in (0, pi] rad or the grid would exceed kMaxConfigurations.
   static JointGrid forModel(const robot::RobotModel& model, double step);
 
   int dof() const { return static_cast<int>(count.size()); }

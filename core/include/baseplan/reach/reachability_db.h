@@ -14,9 +14,14 @@
 //            configuration count N, checksum (FNV-1a 64 over everything after the header)
 //   voxels   V entries {VoxelKey key; uint64 offset} sorted by key, then one sentinel offset = N
 //   configs  N ConfigIndex (4 bytes each), grouped by voxel in key order
-// Written to "<path>.tmp.<pid>" and renamed, so no half-written database is ever visible. Loaded
-// with mmap; a missing, truncated or corrupt file, a wrong magic or version, or a file built for
-// another robot is refused with an InputError naming the file and the problem.
+// Written to a temporary file beside it and renamed (common/atomic_file.h), so no half-written
+// database is ever visible. Loaded with mmap; a missing, truncated or corrupt file, a wrong magic
+// or version, or a file built for another robot is refused with an InputError naming the file and
+// the problem. The checksum only says the file is as written, so the layout is checked too and a
+// file is refused naming the reason: finite positive resolutions and joint steps, joint samples
+// within the model's limits, the configuration count equal to the joint grid's, keys sorted, unique
+// and packed, offsets from 0 to N strictly increasing, every configuration index of the grid
+// exactly once, and a sample of configurations whose tip pose lies in their voxel.
 
 #include <Eigen/Geometry>
 #include <cstdint>
@@ -68,9 +73,17 @@ class ReachabilityDb {
                                                      DbBuildSummary* summary = nullptr);
   /// Writes the database atomically (temporary file + rename). Throws InputError on I/O failure.
   void save(const std::string& path) const;
-  /// Maps a database file; `model` must be the robot it was built for (hash compared).
+  /// Maps a database file; `model` must be the robot it was built for (hash compared). Only a
+  /// regular file is opened (common/input_file.h).
   static std::shared_ptr<const ReachabilityDb> load(const std::string& path,
                                                     std::shared_ptr<const robot::RobotModel> model);
+  /// Whether `path` is a regular file starting with the database's magic number (a previous
+  /// result that may be replaced).
+  static bool isDatabaseFile(const std::string& path);
+  /// The checksum field's value for the file image `file` of `bytes` bytes (the field itself taken
+  /// as zero), and the field's byte offset: for tools and tests that write files by hand.
+  static std::uint64_t checksum(const void* file, std::size_t bytes);
+  static std::size_t checksumOffset();
 
   const robot::RobotModel& model() const { return *model_; }
   std::shared_ptr<const robot::RobotModel> modelPtr() const { return model_; }
@@ -114,6 +127,8 @@ class ReachabilityDb {
  private:
   ReachabilityDb() = default;
   void computeExtents();
+  /// After load: throws InputError naming `path` and the reason when the tables are inconsistent.
+  void validateLayout(const std::string& path) const;
 
   std::shared_ptr<const robot::RobotModel> model_;
   JointGrid grid_;

@@ -26,11 +26,17 @@
 
 namespace baseplan::reach {
 
+/// The voxel number of a coordinate no voxel key can hold (outside the 10-bit fields, or NaN): its
+/// key is kNoVoxel, which no database holds, and it stays outside after a ±1 step.
+inline constexpr int kOutsideVoxel = -(1 << 20);
+
 /// The voxel number of one coordinate: floor(value / resolution), with a 1e-9 tolerance so that
-/// values on a voxel boundary up to rounding (0.6 / 0.1 = 5.999…) fall in the upper voxel. The
-/// database build and every query use this one function, so they always agree.
+/// values on a voxel boundary up to rounding (0.6 / 0.1 = 5.999…) fall in the upper voxel;
+/// kOutsideVoxel beyond the keys' range [-512, 511] and for NaN. The database build and every query
+/// use this one function, so they always agree.
 inline int voxelCoordinate(double value, double resolution) {
-  return static_cast<int>(std::floor(value / resolution + 1e-9));
+  const double c = std::floor(value / resolution + 1e-9);
+  return c >= -512 && c <= 511 ? static_cast<int>(c) : kOutsideVoxel;
 }
 
 /// The voxel number of a periodic angle (roll, yaw): voxelCoordinate after mapping angles within
@@ -41,9 +47,12 @@ inline int angleVoxelCoordinate(double angle, double resolution) {
   return voxelCoordinate(angle, resolution);
 }
 
-/// Packed voxel coordinates: six signed 10-bit fields (offset by 512), x most significant. Sorting
-/// keys sorts voxels lexicographically by (x, y, z, roll, pitch, yaw).
+/// Packed voxel coordinates: six signed 10-bit fields (offset by 512), x most significant, the top
+/// four bits zero. Sorting keys sorts voxels lexicographically by (x, y, z, roll, pitch, yaw).
 using VoxelKey = std::uint64_t;
+
+/// The key of coordinates outside the fields' range (never a voxel of a database).
+inline constexpr VoxelKey kNoVoxel = ~VoxelKey{0};
 
 struct VoxelCoords {
   std::array<int, 6> c{};  ///< x, y, z, roll, pitch, yaw voxel numbers
@@ -74,6 +83,7 @@ struct VoxelGrid {
   /// Whether a tip pose (given as six numbers of the tip frame) lies in the voxel.
   bool contains(const VoxelCoords& v, const Pose6& tip_pose) const;
 
+  /// kNoVoxel when a coordinate lies outside [-512, 511].
   static VoxelKey pack(const VoxelCoords& v);
   static VoxelCoords unpack(VoxelKey key);
 };

@@ -31,10 +31,17 @@ struct AllowedCollisions {
   std::vector<AllowedCollisionPair> pairs;  ///< sorted by (a, b)
 
   bool allowed(const std::string& a, const std::string& b) const;
-  /// Throws InputError when unreadable, malformed, or a link is not in `model`.
+  /// Throws InputError when unreadable (not a regular file), malformed (strict YAML: a duplicate
+  /// key, a second document…), or a link is not in `model`, naming the file and the pair.
   static AllowedCollisions load(const std::string& path, const robot::RobotModel& model);
-  /// Writes the YAML file (with a header comment). Throws InputError on I/O failure.
+  /// Same from YAML text; `source` names it in errors.
+  static AllowedCollisions parse(const std::string& yaml, const robot::RobotModel& model,
+                                 const std::string& source);
+  /// Writes the YAML file atomically (with a header comment naming the generator). Throws
+  /// InputError on I/O failure.
   void save(const std::string& path, const std::string& robot_name) const;
+  /// Whether `path` is a file save() wrote (its first line is the generator's header).
+  static bool isGeneratedFile(const std::string& path);
 };
 
 struct AllowedCollisionOptions {

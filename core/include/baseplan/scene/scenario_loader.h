@@ -30,10 +30,14 @@
 //   target_trays: [tray1, tray2]         # optional, default all trays
 //   sigma: 0.1                           # optional
 //
-// Unknown keys are refused (they are usually typos). Every error is an InputError
-// "<file>: <field>: expected <...>, got <...>".
+// Unknown keys are refused (they are usually typos). The YAML is parsed strictly: a key given
+// twice, a second document, a key that is not a plain scalar are refused naming the line. Numbers
+// must be finite; coordinates and lengths at most 1000 m, tray, object and tag sizes at most 10 m,
+// lists at most 10000 items. Every error is an InputError "<file>: <field>: expected <...>, got
+// <...>".
 
 #include <string>
+#include <vector>
 
 #include "baseplan/scene/scene.h"
 
@@ -48,5 +52,9 @@ Scenario loadScenario(const std::string& path);
 /// errors.
 Scenario loadScenarioFromString(const std::string& yaml, const std::string& base_dir,
                                 const std::string& source = "<scenario>");
+
+/// The files a scenario reads (its YAML, the URDF, the allowed-collision list, the OctoMap): the
+/// paths an output must never replace (common/atomic_file.h OutputOptions::inputs).
+std::vector<std::string> scenarioInputs(const Scenario& scenario);
 
 }  // namespace baseplan::scene

@@ -10,13 +10,22 @@
 
 namespace baseplan::perception {
 
+/// Limits of a camera image: a side of at most kMaxImageSide pixels and at most kMaxImagePixels
+/// pixels (a 16-bit depth image that large is 128 MiB).
+inline constexpr int kMaxImageSide = 32767;
+inline constexpr long long kMaxImagePixels = 1LL << 26;
+/// Largest focal length accepted [px] (a 1 m wide sensor of 1 um pixels at f = 1 m).
+inline constexpr double kMaxFocalLength = 1e6;
+
 struct CameraIntrinsics {
   int width = 0;          ///< image width [px]
   int height = 0;         ///< image height [px]
   double fx = 0, fy = 0;  ///< focal lengths [px]
   double cx = 0, cy = 0;  ///< principal point [px]
 
-  /// Empty when valid; otherwise says which field is wrong.
+  /// Empty when valid; otherwise says which field is wrong: the size within kMaxImageSide and
+  /// kMaxImagePixels, 0 < fx, fy <= kMaxFocalLength, the principal point inside the image
+  /// (0 <= cx <= width, 0 <= cy <= height).
   std::string validate() const;
 
   /// The camera-frame point at depth z [m] (along the optical axis) seen at pixel (u, v).
@@ -35,8 +44,13 @@ struct CameraIntrinsics {
 ///  - focal lengths and principal point, one of: `K` (9 numbers, row-major 3x3 as in
 ///    sensor_msgs/CameraInfo), `camera_matrix: {data: [9 numbers]}` (camera_calibration's YAML), or
 ///    the scalars `fx`, `fy`, `cx`, `cy`.
-/// Distortion keys are ignored (the model has none). Throws InputError naming the file, field,
-/// what was expected and what was found (missing file, missing key, wrong type, invalid values).
+/// Distortion keys are ignored (the model has none). The YAML is parsed strictly (a duplicate key,
+/// a second document, a non-scalar key are refused with the line). Throws InputError naming the
+/// file, field, what was expected and what was found (missing or non-regular file, missing key,
+/// wrong type, invalid values).
 CameraIntrinsics loadCameraIntrinsics(const std::string& path);
+
+/// Same from YAML text; `source` names it in errors.
+CameraIntrinsics parseCameraIntrinsics(const std::string& yaml, const std::string& source);
 
 }  // namespace baseplan::perception

@@ -34,6 +34,8 @@ struct FillLevelOptions {
   double grid_step = 0.02;                            ///< base grid [m]
   int threads = 0;                                    ///< 0: all cores
   pipeline::RegionIkOptions ik;
+  /// out_dir that is not a previous result is written anyway (common/atomic_file.h OutputOptions).
+  bool force = false;
   /// Told after each level: (fill level, a line on what was found).
   std::function<void(double level, const std::string& line)> progress;
 
@@ -57,9 +59,10 @@ struct FillLevelExperiment {
   plan::SchemeResult rand_update;   ///< Rand/updateR
 };
 
-/// Runs the experiment, writing the recorded sessions under out_dir (created). Throws InputError
-/// on bad options, a scenario whose target trays list no objects, or a level that cannot be
-/// perceived.
+/// Runs the experiment, writing the recorded sessions under out_dir (staged and put in place at the
+/// end by common/atomic_file.h StagedFolder; the scenario's files are never replaced). Throws
+/// InputError on bad options, an out_dir that may not be written, a scenario whose target trays
+/// list no objects, or a level that cannot be perceived.
 FillLevelExperiment runFillLevelExperiment(const scene::Scenario& scenario,
                                            const pipeline::PlanningResources& resources,
                                            const std::string& out_dir,

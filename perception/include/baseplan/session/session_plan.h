@@ -6,6 +6,8 @@
 #include <functional>
 #include <string>
 
+#include "baseplan/common/atomic_file.h"
+
 #include "baseplan/io/session.h"
 #include "baseplan/session/session_perception.h"
 #include "baseplan/pipeline/planning_resources.h"
@@ -54,12 +56,15 @@ SessionPlan planSession(const io::Session& session, const pipeline::PlanningReso
                         const SessionPlanOptions& options = {});
 
 /// Writes the results into `out_dir`: plan.json (the scheme result, see plan/plan_writer.h, plus
-/// the perception summary), plan.png (top view), overlays/*.png and report.html (one page showing
-/// them). Everything is written into a temporary folder beside out_dir and renamed into place at
-/// the end, so a failure never leaves a half-written output folder (an existing out_dir is replaced
-/// only then). Throws InputError when the folder cannot be written.
+/// the perception summary; no wall-clock time, so identical inputs give identical bytes),
+/// timings.json (the stage timings), plan.png (top view), overlays/*.png and report.html (one page
+/// showing them). Everything is written into a staged folder beside out_dir and put in place at
+/// the end (common/atomic_file.h StagedFolder: a previous result is replaced atomically, any other
+/// non-empty folder or file is refused unless output.force, the session's inputs — added to
+/// output.inputs — are never touched). Throws InputError when the folder may not or cannot be
+/// written.
 void writeSessionOutput(const std::string& out_dir, const io::Session& session,
-                        const SessionPlan& result);
+                        const SessionPlan& result, OutputOptions output = {});
 
 /// The summary table printed by plan_session: one line per stop (trays, inscribed radius,
 /// position), the route length and the stage timings.
