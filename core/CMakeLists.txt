@@ -4,6 +4,7 @@
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
 find_package(urdfdom REQUIRED)
+find_package(console_bridge REQUIRED)  # urdfdom reports parse problems through it
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(Ceres REQUIRED)

@@ -1,6 +1,7 @@
 #include "cli.h"
 
 #include <cmath>
+#include <cstdlib>
 #include <iostream>
 #include <new>
 #include <sstream>
@@ -61,8 +62,10 @@ std::string shortNumber(double v) {
 
 // The number in `text`, or why it is none.
 std::string parseNumber(const std::string& text, double& v) {
-  std::istringstream in(text);
-  if (!(in >> v) || !(in >> std::ws).eof()) return "expected a number, got \"" + text + "\"";
+  char* end = nullptr;
+  v = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size())
+    return "expected a number, got \"" + text + "\"";
   if (!std::isfinite(v)) return "expected a finite number, got " + text;
   return {};
 }

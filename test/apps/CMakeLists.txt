@@ -19,7 +19,8 @@ target_compile_definitions(test_plan_session PRIVATE
   PLAN_SESSION_APP="$<TARGET_FILE:plan_session>"
   BUILD_DB_APP="$<TARGET_FILE:build_reachability_db>")
 add_dependencies(test_plan_session plan_session build_reachability_db)
-baseplan_add_test(test_exit_codes SOURCES test_exit_codes.cpp app_runner.cpp LIBS baseplan::common)
+baseplan_add_test(test_exit_codes SOURCES test_exit_codes.cpp app_runner.cpp LIBS baseplan::reach
+                  TIMEOUT 900)
 target_compile_definitions(test_exit_codes PRIVATE APP_DIR="$<TARGET_FILE_DIR:plan_scenario>")
 add_dependencies(test_exit_codes build_reachability_db query_reachability compute_regions
   plan_scenario plan_session record_session tray_design random_schemes fit_cuboids

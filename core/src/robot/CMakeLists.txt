@@ -1,4 +1,4 @@
 baseplan_add_module(robot
   SOURCES robot_model.cpp arm_chain.cpp kinematics.cpp
   PUBLIC baseplan::common
-  PRIVATE urdfdom::urdfdom_model)
+  PRIVATE urdfdom::urdfdom_model console_bridge::console_bridge)

@@ -5,12 +5,16 @@
 #include <urdf_model/model.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include <console_bridge/console.h>
+
 #include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <cstring>
 #include <fstream>
 #include <functional>
+#include <iostream>
+#include <mutex>
 #include <sstream>
 
 #include "baseplan/common/error.h"
@@ -26,6 +30,22 @@ std::uint64_t fnv1a(const std::string& text, std::uint64_t h = 14695981039346656
   }
   return h;
 }
+
+// urdfdom reports a part it could not parse (a collision element with a bad number, a joint
+// without a parent…) through console_bridge and then goes on without that part. Its errors are
+// collected here while it parses, and make the URDF bad input instead of silently incomplete;
+// warnings go to stderr as before.
+class UrdfdomMessages : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) {
+      if (errors.size() < 3) errors.push_back(text);
+    } else if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN) {
+      std::cerr << "urdfdom: " << text << "\n";
+    }
+  }
+  std::vector<std::string> errors;
+};
 
 constexpr std::size_t kMaxLinks = 10000;
 constexpr double kMaxUrdfLength = 1000.0;  // [m]: offsets, sizes, prismatic travel
@@ -84,10 +104,23 @@ std::shared_ptr<const RobotModel> RobotModel::fromUrdfString(const std::string& 
     throw InputError(source + ": expected URDF XML with a <robot> element, got none");
   // urdfdom prints its own diagnostics on failure and returns null.
   urdf::ModelInterfaceSharedPtr urdf;
-  try {
-    urdf = urdf::parseURDF(xml);
-  } catch (const std::exception& e) {
-    throw InputError(source + ": malformed URDF: " + e.what());
+  UrdfdomMessages messages;
+  {
+    static std::mutex handler_mutex;  // console_bridge's handler is process-wide
+    const std::lock_guard<std::mutex> lock(handler_mutex);
+    console_bridge::useOutputHandler(&messages);
+    try {
+      urdf = urdf::parseURDF(xml);
+    } catch (const std::exception& e) {
+      console_bridge::restorePreviousOutputHandler();
+      throw InputError(source + ": malformed URDF: " + e.what());
+    }
+    console_bridge::restorePreviousOutputHandler();
+  }
+  if (!messages.errors.empty()) {
+    std::string why;
+    for (const std::string& m : messages.errors) why += (why.empty() ? "" : "; ") + m;
+    throw InputError(source + ": malformed URDF: " + why);
   }
   if (!urdf) throw InputError(source + ": malformed URDF (urdfdom could not parse it)");
 
@@ -111,6 +144,17 @@ std::shared_ptr<const RobotModel> RobotModel::fromUrdfString(const std::string& 
         Link link;
         link.name = ulink->name;
         link.parent_joint = parent_joint;
+        // Parts of the URDF this model does not use are still checked: a NaN anywhere is bad input.
+        if (ulink->inertial) {
+          const auto& in = *ulink->inertial;
+          checkPose(in.origin, source, "link '" + ulink->name + "' inertial origin");
+          for (double v : {in.mass, in.ixx, in.ixy, in.ixz, in.iyy, in.iyz, in.izz})
+            if (!std::isfinite(v))
+              throw InputError::field(source, "link '" + ulink->name + "' inertial",
+                                      "finite numbers", "a NaN or infinite value");
+        }
+        for (const auto& vis : ulink->visual_array)
+          if (vis) checkPose(vis->origin, source, "link '" + ulink->name + "' visual origin");
         for (const auto& col : ulink->collision_array) {
           if (!col || !col->geometry) continue;
           CollisionShape shape;

@@ -79,15 +79,23 @@ TagPose estimateTagPose(const TagDetection& detection, const CameraIntrinsics& i
   // Both IPPE solutions (the planar ambiguity) and SQPnP's. OpenCV 4.6 can return IPPE's second
   // solution with a right translation but a wrong rotation (measured: rotation vector of norm 89),
   // so every candidate is scored here, refined, and the best kept.
+  // A solver that refuses the corners (cv::Exception, e.g. degenerate corners) gives no candidate;
+  // with none at all the detection has no pose (the InputError below).
   std::vector<cv::Mat> rvecs, tvecs;
-  cv::solvePnPGeneric(object, image, K, cv::noArray(), rvecs, tvecs, false,
-                      cv::SOLVEPNP_IPPE_SQUARE);
-  {  // SQPnP (globally optimal) as a further start: it covers OpenCV 4.6's broken IPPE branch.
+  try {
+    cv::solvePnPGeneric(object, image, K, cv::noArray(), rvecs, tvecs, false,
+                        cv::SOLVEPNP_IPPE_SQUARE);
+  } catch (const cv::Exception&) {
+    rvecs.clear(), tvecs.clear();
+  }
+  try {  // SQPnP (globally optimal) as a further start: it covers OpenCV 4.6's broken IPPE branch.
     std::vector<cv::Mat> r2, t2;
     cv::solvePnPGeneric(object, image, K, cv::noArray(), r2, t2, false, cv::SOLVEPNP_SQPNP);
     rvecs.insert(rvecs.end(), r2.begin(), r2.end());
     tvecs.insert(tvecs.end(), t2.begin(), t2.end());
+  } catch (const cv::Exception&) {
   }
+  if (rvecs.size() != tvecs.size()) rvecs.resize(std::min(rvecs.size(), tvecs.size()));
   TagPose best;
   best.id = detection.id;
   bool have = false;
