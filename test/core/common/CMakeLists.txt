@@ -1,1 +1,6 @@
 baseplan_add_test(test_pose SOURCES test_pose.cpp LIBS baseplan::common)
+baseplan_add_test(test_atomic_file SOURCES test_atomic_file.cpp LIBS baseplan::common)
+# The strict YAML reader is private to core (core/src/common/yaml_reader.h): the test includes it
+# by path and links yaml-cpp itself.
+find_package(yaml-cpp REQUIRED)
+baseplan_add_test(test_strict_input SOURCES test_strict_input.cpp LIBS baseplan::common yaml-cpp)

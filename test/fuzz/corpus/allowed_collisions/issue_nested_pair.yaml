@@ -1,0 +1,2 @@
+pairs:
+  - [[base_link], torso_lift_link, adjacent]

@@ -1,0 +1,3 @@
+image_width: 640
+image_height: 480
+camera_matrix: 5

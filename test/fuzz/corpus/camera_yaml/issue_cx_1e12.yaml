@@ -1,0 +1,7 @@
+# Pinhole intrinsics of the synthetic Primesense-like camera (no distortion).
+image_width: 640
+image_height: 480
+fx: 525
+fy: 525
+cx: 1e12
+cy: 239.5

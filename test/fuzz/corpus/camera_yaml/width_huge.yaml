@@ -1,0 +1,7 @@
+# Pinhole intrinsics of the synthetic Primesense-like camera (no distortion).
+image_width: 99999999999
+image_height: 480
+fx: 525
+fy: 525
+cx: 319.5
+cy: 239.5
