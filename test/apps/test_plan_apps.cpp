@@ -168,6 +168,27 @@ TEST_F(PlanApps, UpdateStopsStaticKeepsReg_ALLsStopCount) {
   EXPECT_EQ(runApp(plan("small.yaml", "--update-stops most --out " + dir_ + "/x")).exit_code, 3);
 }
 
+// plan.json holds no wall-clock time (the Monte Carlo seconds and stage timings are in
+// timings.json): two runs, and 1 or 2 threads, give the same bytes.
+TEST_F(PlanApps, PlanJsonIsByteIdenticalAcrossRunsAndThreads) {
+  auto slurp = [](const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  const std::string args = "--scheme updateR --monte-carlo 20 --threads ";
+  ASSERT_EQ(runApp(plan("small.yaml", args + "1 --out " + dir_ + "/d1")).exit_code, 0);
+  ASSERT_EQ(runApp(plan("small.yaml", args + "1 --out " + dir_ + "/d2")).exit_code, 0);
+  ASSERT_EQ(runApp(plan("small.yaml", args + "2 --out " + dir_ + "/d3")).exit_code, 0);
+  const std::string a = slurp(dir_ + "/d1/plan.json");
+  EXPECT_EQ(a, slurp(dir_ + "/d2/plan.json"));
+  EXPECT_EQ(a, slurp(dir_ + "/d3/plan.json"));
+  EXPECT_EQ(a.find("timings"), std::string::npos);
+  EXPECT_EQ(a.find("\"seconds\""), std::string::npos);
+  const json t = json::parse(slurp(dir_ + "/d1/timings.json"));
+  EXPECT_EQ(t.at("monte_carlo_s").size(), json::parse(a).at("monte_carlo").size());
+  EXPECT_GE(t.at("regions_s").get<double>(), 0.0);
+}
+
 TEST_F(PlanApps, ExitCodes) {
   EXPECT_EQ(runApp(std::string(PLAN_APP) + " --help").exit_code, 0);
   EXPECT_EQ(runApp(std::string(PLAN_APP)).exit_code, 2);  // --scenario and --out missing

@@ -68,7 +68,7 @@ TEST_F(PlanSession, PerceivesEveryTrayAndWritesTheReport) {
   const AppRun run = plan(session, out, db_);
   // A coarse database may not find a robust plan: 0 (planned) or 4 (no feasible plan), never else.
   ASSERT_TRUE(run.exit_code == 0 || run.exit_code == 4) << run.exit_code << "\n" << run.err;
-  for (const char* f : {"plan.json", "plan.png", "report.html"})
+  for (const char* f : {"plan.json", "timings.json", "plan.png", "report.html", ".baseplan-result"})
     EXPECT_TRUE(fs::exists(out + "/" + f)) << f;
   const auto j = nlohmann::json::parse(std::ifstream(out + "/plan.json"));
   ASSERT_EQ(j.at("perception").size(), 4u);
@@ -82,6 +82,48 @@ TEST_F(PlanSession, PerceivesEveryTrayAndWritesTheReport) {
   EXPECT_TRUE(fs::exists(out + "/overlays"));
   const auto line = nlohmann::json::parse(run.lastLine());
   EXPECT_EQ(line.at("status") == "planned", run.exit_code == 0);
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// plan.json holds no wall-clock time: the same session gives the same bytes on every run and with
+// 1 or 2 threads; the timings are in timings.json beside it. The folder of a previous result is
+// replaced; one with a file the tool did not write is refused and kept.
+TEST_F(PlanSession, PlanJsonIsByteIdenticalAcrossRunsAndThreads) {
+  const std::string session = copySession("det");
+  auto run = [&](const std::string& out, int threads) {
+    return runApp(std::string(PLAN_SESSION_APP) + " " + shellQuote(session) + " --out " +
+                  shellQuote(out) + " --db " + shellQuote(db_) + " --grid-step 0.05 --quiet " +
+                  "--threads " + std::to_string(threads));
+  };
+  const std::string a = dir_ + "/det_a", b = dir_ + "/det_b", c = dir_ + "/det_c";
+  const AppRun ra = run(a, 1), rb = run(b, 1), rc = run(c, 2);
+  for (const AppRun* r : {&ra, &rb, &rc}) ASSERT_TRUE(r->exit_code == 0 || r->exit_code == 4) << r->err;
+  const std::string plan_a = slurp(a + "/plan.json");
+  EXPECT_EQ(plan_a, slurp(b + "/plan.json")) << "two runs with 1 thread differ";
+  EXPECT_EQ(plan_a, slurp(c + "/plan.json")) << "1 and 2 threads differ";
+  const auto j = nlohmann::json::parse(plan_a);
+  EXPECT_FALSE(j.contains("timings_s"));
+  EXPECT_EQ(plan_a.find("\"seconds\""), std::string::npos);
+  EXPECT_EQ(plan_a.find("timings"), std::string::npos);
+  const auto t = nlohmann::json::parse(slurp(a + "/timings.json"));
+  EXPECT_GE(t.at("seconds").at("perception").get<double>(), 0.0);
+  EXPECT_EQ(t.at("scheme_stages_s").at("rounds").size(), j.at("scheme").at("rounds").size());
+  // The stdout line keeps its timings.
+  EXPECT_TRUE(nlohmann::json::parse(ra.lastLine()).at("seconds").contains("total"));
+  // A previous result is replaced (a run into "a" again), a foreign file makes it refused.
+  ASSERT_EQ(run(a, 2).exit_code, ra.exit_code);
+  EXPECT_EQ(slurp(a + "/plan.json"), plan_a);
+  std::ofstream(a + "/notes.txt") << "mine";
+  const AppRun refused = run(a, 1);
+  EXPECT_EQ(refused.exit_code, 3);
+  EXPECT_THAT(refused.err, HasSubstr("notes.txt"));
+  EXPECT_THAT(refused.err, HasSubstr("--force"));
+  EXPECT_EQ(slurp(a + "/plan.json"), plan_a);
+  EXPECT_EQ(slurp(a + "/notes.txt"), "mine");
 }
 
 TEST_F(PlanSession, BadSessionsGiveTheirExitCodeAndLeaveNoOutput) {
