@@ -7,7 +7,8 @@
 // Computes the base regions of the scenario's target trays, plans the sequence of base stops with
 // the chosen update scheme (paper section VI) on the scenario's floor map, and writes DIR/plan.json
 // and DIR/plan.png (top view of round 0: regions, the stops' intersections, inscribed circles,
-// route). Progress on stderr; last, on stdout, one JSON line with the stage timings.
+// route), and DIR/timings.json (wall-clock times, kept out of plan.json so that identical inputs give
+// identical plan.json). Progress on stderr; last, on stdout, one JSON line with the stage timings.
 // Exit codes: cli/cli.h (0 also for a partial plan, see plan.json; 4 no plan).
 // Parsing and printing only; the work is in baseplan::pipeline (scenario_plan.h, experiments.h).
 #include <chrono>
@@ -55,11 +56,15 @@ int main(int argc, char** argv) {
   int monte_carlo = 0, threads = 0, repeat = 1, max_covers = 0;
   bp::scene::PlanningTask task;
   std::uint64_t seed = 1;
-  bool straight = false, compare = false, quiet = false;
+  bool straight = false, compare = false, quiet = false, force = false;
   bp::pipeline::DatabaseOptions db;
   app.add_option("--scenario", scenario_path, "scenario YAML")->required();
-  app.add_option("--out", out_dir, "output folder (created)")->required();
-  app.add_option("--sigma", sigma, "base positioning uncertainty [m]; default: the scenario's");
+  app.add_option("--out", out_dir,
+                 "output folder: new, empty or a previous result (replaced atomically when done)")
+      ->required();
+  bp::cli::addForceFlag(app, force);
+  app.add_option("--sigma", sigma, "base positioning uncertainty [m]; default: the scenario's")
+      ->check(bp::cli::finiteIn(0.0, 10.0, " m"));
   app.add_option("--scheme", scheme_name, "all, updateR or updateT")
       ->check(CLI::IsMember({"all", "updateR", "updateT"}, CLI::ignore_case))
       ->capture_default_str();
@@ -71,14 +76,20 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   bp::cli::addDatabaseOptions(app, db);
   bp::cli::addRegionIkOption(app, ik_name);
-  app.add_option("--grid-step", grid_step, "base grid step [m]")->capture_default_str();
-  app.add_option("--threads", threads, "region threads (0: all cores)")->capture_default_str();
+  app.add_option("--grid-step", grid_step, "base grid step [m]")
+      ->capture_default_str()
+      ->check(bp::cli::finiteIn(0.001, 1.0, " m"));
+  app.add_option("--threads", threads, "region threads (0: all cores)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1024));
   app.add_option("--monte-carlo", monte_carlo,
                  "trials of the execution check (0: none); off-grid grasp test at each arrival")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1000000));
   app.add_option("--repeat", repeat,
                  "plan this many times on the same regions and report each stage's median time")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000));
   app.add_option("--seed", seed, "Monte Carlo seed")->capture_default_str();
   bool no_cache = false;
   app.add_flag("--no-cache", no_cache,
@@ -86,26 +97,30 @@ int main(int argc, char** argv) {
                "$BASEPLAN_CACHE_DIR, $XDG_CACHE_HOME/baseplan or ~/.cache/baseplan)");
   app.add_option("--yaw-std", yaw_std,
                  "Monte Carlo: standard deviation of the heading error at each arrival [rad]")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(bp::cli::finiteIn(0.0, 3.2, " rad"));
   bp::cli::addPlanningTaskOptions(app, task);
   app.add_option("--max-covers", max_covers,
                  "bound of the cover search (covers collected or routed; default 100000); the "
-                 "plan says when it was reached (cover_search.truncated)");
+                 "plan says when it was reached (cover_search.truncated)")
+      ->check(CLI::Range(1, 1000000000));
   app.add_flag("--straight-line", straight, "straight-line distances instead of the floor map");
   app.add_flag("--compare-schemes", compare,
                "also plan Reg/ALL, Reg/updateR and Reg/updateT on the same regions and report "
                "their average robustness (the paper's Table II)");
   bp::cli::addQuietFlag(app, quiet);
   return bp::cli::run(app, argc, argv, [&] {
-    if (repeat < 1 || monte_carlo < 0 || grid_step <= 0 || (sigma < 0 && app.count("--sigma")) ||
-        yaw_std < 0 || (max_covers < 1 && app.count("--max-covers")))
-      throw bp::cli::UsageError("--repeat must be >= 1, --monte-carlo >= 0, --grid-step > 0, "
-                                "--sigma >= 0, --yaw-std >= 0, --max-covers >= 1");
     const auto t0 = std::chrono::steady_clock::now();
     auto log = [quiet](const std::string& line) {
       if (!quiet) std::cerr << line << "\n";
     };
     const bp::scene::Scenario scenario = bp::scene::loadScenario(scenario_path);
+    bp::OutputOptions output;  // checked before any work
+    output.force = force;
+    output.tool = "plan_scenario";
+    output.inputs = bp::scene::scenarioInputs(scenario);
+    output.inputs.push_back(db.path);
+    bp::checkOutputFolder(out_dir, output);
     db.notice = log;
     const bp::pipeline::PlanningResources resources =
         bp::pipeline::loadPlanningResources(scenario, db);
@@ -188,6 +203,7 @@ int main(int argc, char** argv) {
     const bp::pipeline::PlanStageTimings timing =
         bp::pipeline::medianStageTimings(sp, scenario, regions, po, repeat);
 
+    json mc_seconds = json::array();
     if (monte_carlo > 0) {
       bp::plan::ExecutionCheckOptions eo;
       eo.sigma = sp.sigma;
@@ -224,8 +240,8 @@ int main(int argc, char** argv) {
                       {"plan_success_centroid", e.check.plan_success_naive},
                       {"plan_success_max", e.check.plan_success_max},
                       {"plan_p_success", planned.success},
-                      {"stops", stops},
-                      {"seconds", e.seconds}});
+                      {"stops", stops}});
+        mc_seconds.push_back({{"round", e.round}, {"seconds", e.seconds}});
         log("monte carlo round " + std::to_string(e.round) + ": " + mc.back().dump());
       }
       out["monte_carlo"] = mc;
@@ -255,15 +271,16 @@ int main(int argc, char** argv) {
       out["scheme_comparison"] = comparison;
     }
 
-    std::filesystem::create_directories(out_dir);
-    bp::writeFileAtomic(out_dir + "/plan.json", out.dump(2) + "\n");
-    bp::report::writeTopView(out_dir + "/plan.png", bp::report::topViewOf(scenario, regions, sp, 0));
+    // plan.json holds no wall-clock time (identical inputs, identical bytes); timings.json does.
+    bp::StagedFolder staged(out_dir, output);
+    const std::string dir = staged.path().string();
+    bp::writeFileAtomic(dir + "/plan.json", out.dump(2) + "\n");
+    bp::report::writeTopView(dir + "/plan.png", bp::report::topViewOf(scenario, regions, sp, 0));
     int views = 1;
     if (!sp.static_plan)  // the update schemes: one view per round
       for (int r = 0; r < static_cast<int>(sp.rounds.size()); ++r, ++views)
-        bp::report::writeTopView(out_dir + "/plan_round_" + std::to_string(r + 1) + ".png",
+        bp::report::writeTopView(dir + "/plan_round_" + std::to_string(r + 1) + ".png",
                                  bp::report::topViewOf(scenario, regions, sp, r));
-    log("wrote " + out_dir + "/plan.json and " + std::to_string(views) + " top view(s)");
 
     json timings;
     timings["scenario"] = scenario.name;
@@ -296,6 +313,13 @@ int main(int argc, char** argv) {
     if (compare) timings["scheme_comparison"] = comparison;
     timings["seconds"] =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    json timings_file = timings;
+    timings_file["scheme_stages_s"] = json::parse(bp::plan::schemeTimingsToJson(sp));
+    if (monte_carlo > 0) timings_file["monte_carlo_s"] = mc_seconds;
+    bp::writeFileAtomic((staged.path() / "timings.json").string(), timings_file.dump(2) + "\n");
+    staged.commit();
+    log("wrote " + out_dir + "/plan.json, timings.json and " + std::to_string(views) +
+        " top view(s)");
     std::cout << timings.dump() << std::endl;
     return sp.status == bp::plan::SchemeResult::Status::kNoPlan ? bp::cli::kNoPlan : bp::cli::kOk;
   });

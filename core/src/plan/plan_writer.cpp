@@ -94,12 +94,15 @@ json planJson(const Plan& plan) {
                        {"max_covers", plan.max_covers},
                        {"truncated", plan.covers_truncated},
                        {"exact", !plan.covers_truncated && plan.route_exact}};
-  j["timings_s"] = {{"explore_intersections", plan.timings.explore_s},
-                    {"robust_positions", plan.timings.robust_s},
-                    {"success_probability", plan.timings.success_s},
-                    {"stop_selection", plan.timings.select_s},
-                    {"shortest_path", plan.timings.route_s}};
   return j;
+}
+
+json timingsJson(const Plan& plan) {
+  return {{"explore_intersections", plan.timings.explore_s},
+          {"robust_positions", plan.timings.robust_s},
+          {"success_probability", plan.timings.success_s},
+          {"stop_selection", plan.timings.select_s},
+          {"shortest_path", plan.timings.route_s}};
 }
 
 }  // namespace
@@ -128,6 +131,20 @@ std::string schemeToJson(const SchemeResult& scheme, int indent) {
          {"plan_success", r.plan_success},
          {"plan", planJson(r.plan)}});
   return j.dump(indent);
+}
+
+std::string planTimingsToJson(const Plan& plan, int indent) {
+  return timingsJson(plan).dump(indent);
+}
+
+std::string schemeTimingsToJson(const SchemeResult& scheme, int indent) {
+  json rounds = json::array();
+  for (const auto& r : scheme.rounds) {
+    json t = timingsJson(r.plan);
+    t["round"] = r.round;
+    rounds.push_back(t);
+  }
+  return json{{"rounds", rounds}}.dump(indent);
 }
 
 void writePlanJson(const std::string& path, const Plan& plan) {

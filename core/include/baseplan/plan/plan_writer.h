@@ -1,6 +1,8 @@
 #pragma once
-// Output of the sequencing stage: plan.json and a top-view PNG. Files are written atomically (to
-// "<path>.tmp.<pid>" in the same directory, then renamed), so a reader never sees a partial file.
+// Output of the sequencing stage: plan.json and a top-view PNG. Files are written atomically
+// (common/atomic_file.h), so a reader never sees a partial file. plan.json holds no wall-clock time:
+// identical inputs give byte-identical files; the stage timings are written apart (timings.json
+// beside plan.json, the layout "timings" below).
 //
 // JSON layout (units: m, rad, s; probabilities in [0, 1]; null where not evaluated):
 //  plan:   {"status", "message", "start": [x, y], "goal": [x, y], "route_length" (= the polyline's
@@ -20,13 +22,14 @@
 //                       "mean_stop_probability"},
 //           "objective": {"name", "value", "expected_time_s", "travel_s", "stops_s",
 //                         "recovery_s", "base_speed", "stop_overhead", "recovery_time"},
-//           "cover_search": {"covers_evaluated", "max_covers", "truncated", "exact"},
-//           "timings_s": {"explore_intersections", "robust_positions", "success_probability",
-//                         "stop_selection", "shortest_path"}}
+//           "cover_search": {"covers_evaluated", "max_covers", "truncated", "exact"}}
 //  scheme: {"scheme", "status", "message", "static", "average_robustness", "average_success"
 //           (mean over rounds of the stops' mean P), "average_plan_success" (mean over rounds of
 //           the plan's P), "rounds": [{"round", "robustness", "success", "plan_success",
 //           "plan": <plan>}...]}
+//  timings of a plan [s]: {"explore_intersections", "robust_positions", "success_probability",
+//           "stop_selection", "shortest_path"}; of a scheme: {"rounds": [{"round", <the plan's
+//           timings>}...]}
 
 #include <string>
 #include <vector>
@@ -41,6 +44,9 @@ namespace baseplan::plan {
 /// The plan as JSON text (layout above); indent < 0 gives one line.
 std::string planToJson(const Plan& plan, int indent = 2);
 std::string schemeToJson(const SchemeResult& scheme, int indent = 2);
+/// The stage timings (layout "timings" above), kept out of plan.json.
+std::string planTimingsToJson(const Plan& plan, int indent = 2);
+std::string schemeTimingsToJson(const SchemeResult& scheme, int indent = 2);
 
 void writePlanJson(const std::string& path, const Plan& plan);
 void writeSchemeJson(const std::string& path, const SchemeResult& scheme);

@@ -31,10 +31,14 @@
 //   sigma: 0.1                           # optional
 //   task: {rule: probability, p_min: 0.95}  # optional: how the plan is chosen (planning_task.h)
 //
-// Unknown keys are refused (they are usually typos). Every error is an InputError
-// "<file>: <field>: expected <...>, got <...>".
+// Unknown keys are refused (they are usually typos). The YAML is parsed strictly: a key given
+// twice, a second document, a key that is not a plain scalar are refused naming the line. Numbers
+// must be finite; coordinates and lengths at most 1000 m, tray, object and tag sizes at most 10 m,
+// lists at most 10000 items. Every error is an InputError "<file>: <field>: expected <...>, got
+// <...>".
 
 #include <string>
+#include <vector>
 
 #include "baseplan/scene/scene.h"
 
@@ -49,5 +53,9 @@ Scenario loadScenario(const std::string& path);
 /// errors.
 Scenario loadScenarioFromString(const std::string& yaml, const std::string& base_dir,
                                 const std::string& source = "<scenario>");
+
+/// The files a scenario reads (its YAML, the URDF, the allowed-collision list, the OctoMap): the
+/// paths an output must never replace (common/atomic_file.h OutputOptions::inputs).
+std::vector<std::string> scenarioInputs(const Scenario& scenario);
 
 }  // namespace baseplan::scene
