@@ -52,6 +52,16 @@ function(baseplan_add_subdirectories dir)
   endforeach()
 endfunction()
 
+# baseplan_sanitizer_environment(<test>…): under BASEPLAN_SANITIZE, LeakSanitizer reads the
+# suppressions of test/sanitizer/lsan.supp (leaks inside system libraries only) in these tests and
+# in the tools they run.
+function(baseplan_sanitizer_environment)
+  if(BASEPLAN_SANITIZE)
+    set_tests_properties(${ARGN} PROPERTIES ENVIRONMENT
+      "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/test/sanitizer/lsan.supp")
+  endif()
+endfunction()
+
 # baseplan_add_test(<name> SOURCES <files…> [LIBS <targets…>] [LABELS <labels…>] [TIMEOUT <s>])
 # One gtest executable registered with ctest. Tests get two compile definitions:
 #   BASEPLAN_SOURCE_DIR       the repository root (for data/…)
@@ -70,6 +80,7 @@ function(baseplan_add_test name)
   endif()
   set_tests_properties(${name} PROPERTIES TIMEOUT ${ARG_TIMEOUT}
     WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+  baseplan_sanitizer_environment(${name})
   if(ARG_LABELS)
     set_tests_properties(${name} PROPERTIES LABELS "${ARG_LABELS}")
   endif()

@@ -9,5 +9,7 @@ add_test(NAME test_cmake_export
     -DGENERATOR=${CMAKE_GENERATOR}
     -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
     -DC_COMPILER=${CMAKE_C_COMPILER}
+    -DSANITIZE=${BASEPLAN_SANITIZE}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_export_test.cmake)
 set_tests_properties(test_cmake_export PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
+baseplan_sanitizer_environment(test_cmake_export)

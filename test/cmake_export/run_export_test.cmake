@@ -16,7 +16,14 @@ step("install" ${CMAKE_COMMAND} --install "${BUILD_DIR}" --prefix "${prefix}")
 if(NOT EXISTS "${prefix}/lib/cmake/baseplan/baseplanConfig.cmake")
   message(FATAL_ERROR "install: no baseplanConfig.cmake under ${prefix}")
 endif()
-step("configure consumer" ${CMAKE_COMMAND} -S "${CONSUMER_DIR}" -B "${WORK_DIR}/consumer" -G "${GENERATOR}"
+# A sanitizer build installs instrumented static libraries: the consumer is built the same way
+# (runtime, and Eigen on plain malloc as in the top-level CMakeLists.txt).
+set(consumer_flags "")
+if(SANITIZE)
+  set(consumer_flags "-DCMAKE_CXX_FLAGS=-fsanitize=address,undefined -DEIGEN_MALLOC_ALREADY_ALIGNED=1"
+                     "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined")
+endif()
+step("configure consumer" ${CMAKE_COMMAND} ${consumer_flags} -S "${CONSUMER_DIR}" -B "${WORK_DIR}/consumer" -G "${GENERATOR}"
      -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release
      -DCMAKE_CXX_COMPILER=${CXX_COMPILER} -DCMAKE_C_COMPILER=${C_COMPILER})
 step("build consumer" ${CMAKE_COMMAND} --build "${WORK_DIR}/consumer")

@@ -33,6 +33,7 @@ foreach(name ${BASEPLAN_FUZZ_HARNESSES})
     add_test(NAME fuzz_${name}_regression
              COMMAND ${target} ${seeds} "${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name}")
     set_tests_properties(fuzz_${name}_regression PROPERTIES TIMEOUT 300 LABELS fuzz)
+    baseplan_sanitizer_environment(fuzz_${name}_regression)
   endif()
   target_link_libraries(${target} PRIVATE ${fuzz_libs_${name}})
   target_compile_definitions(${target} PRIVATE BASEPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
