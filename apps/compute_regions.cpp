@@ -45,9 +45,7 @@ int main(int argc, char** argv) {
   app.add_option("--threads", threads, "threads (0: all cores)")
       ->capture_default_str()
       ->check(CLI::Range(0, 1024));
-  app.add_flag("--no-cache", no_cache,
-               "compute every tray (do not read or write the region cache in "
-               "$BASEPLAN_CACHE_DIR, $XDG_CACHE_HOME/baseplan or ~/.cache/baseplan)");
+  bp::cli::addNoCacheFlag(app, no_cache);
   app.add_flag("--no-grow", no_grow,
                "skip region growing (re-trying cells next to a region by continuation from their "
                "neighbours)");

@@ -92,9 +92,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 1000));
   app.add_option("--seed", seed, "Monte Carlo seed")->capture_default_str();
   bool no_cache = false;
-  app.add_flag("--no-cache", no_cache,
-               "compute every tray (do not read or write the region cache in "
-               "$BASEPLAN_CACHE_DIR, $XDG_CACHE_HOME/baseplan or ~/.cache/baseplan)");
+  bp::cli::addNoCacheFlag(app, no_cache);
   app.add_option("--yaw-std", yaw_std,
                  "Monte Carlo: standard deviation of the heading error at each arrival [rad]")
       ->capture_default_str()

@@ -24,7 +24,7 @@ int main(int argc, char** argv) {
       "route.",
       "plan_session"};
   std::string session_path, out_dir, db_path, ik_name;
-  bool ground_truth = false, quiet = false, force = false;
+  bool ground_truth = false, quiet = false, force = false, no_cache = false;
   double grid_step = 0.02, sigma = -1.0;
   int threads = 0;
   bp::scene::PlanningTask task;
@@ -49,6 +49,7 @@ int main(int argc, char** argv) {
   bp::cli::addPlanningTaskOptions(app, task);
   app.add_flag("--ground-truth", ground_truth,
                "skip perception: plan with the scenario's own tray poses and objects");
+  bp::cli::addNoCacheFlag(app, no_cache);
   bp::cli::addQuietFlag(app, quiet);
   return bp::cli::run(app, argc, argv, [&] {
     const auto t0 = std::chrono::steady_clock::now();
@@ -93,6 +94,7 @@ int main(int argc, char** argv) {
     options.threads = threads;
     options.sigma = sigma;
     options.task = task;
+    options.cache.enabled = !no_cache;
     options.perception.ground_truth = ground_truth;
     options.ik.method = bp::pipeline::parseRegionIk(ik_name);
     std::string last_stage;

@@ -178,6 +178,12 @@ void addQuietFlag(CLI::App& app, bool& quiet) {
   app.add_flag("--quiet", quiet, "no progress output");
 }
 
+void addNoCacheFlag(CLI::App& app, bool& no_cache) {
+  app.add_flag("--no-cache", no_cache,
+               "compute every tray (do not read or write the region cache in "
+               "$BASEPLAN_CACHE_DIR, $XDG_CACHE_HOME/baseplan or ~/.cache/baseplan)");
+}
+
 std::shared_ptr<const robot::RobotModel> loadRobotWithTorso(const std::string& urdf,
                                                             double torso) {
   robot::RobotModelOptions options;

@@ -71,6 +71,10 @@ void addPlanningTaskOptions(CLI::App& app, scene::PlanningTask& task);
 /// --quiet into `quiet`: no progress lines.
 void addQuietFlag(CLI::App& app, bool& quiet);
 
+/// --no-cache into `no_cache`: compute every tray's region instead of using the region cache
+/// (pipeline/region_cache.h; its folder named in the help).
+void addNoCacheFlag(CLI::App& app, bool& no_cache);
+
 /// The robot of a URDF with the torso (torso_lift_joint) held at `torso` [m]. Throws InputError.
 std::shared_ptr<const robot::RobotModel> loadRobotWithTorso(const std::string& urdf, double torso);
 

@@ -324,6 +324,9 @@ region::RegionSet computeRegionsCached(const ScenarioRegionContext& context,
   }
   rep.dir = cache.dir.empty() ? defaultCacheDir() : cache.dir;
   const fs::path folder = fs::path(rep.dir) / "regions";
+  // Every run clears what killed runs left (a run that finds every tray cached writes nothing, so
+  // the writer's own clean-up would never reach them).
+  removeStaleStaging(folder);
   const grid::BaseGrid grid = region::makeBaseGrid(context.problem().trays, options);
   const std::vector<scene::CollisionPrimitive> prims =
       scene::collisionPrimitives(context.scenario());

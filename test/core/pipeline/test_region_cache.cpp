@@ -160,8 +160,11 @@ TEST_F(RegionCacheTest, WarmRunReadsEveryTrayAndMovingOneRecomputesWhatDependedO
   RegionCacheReport fourth;
   const region::RegionSet d = computeRegionsCached(boxed_context, options(), cache, &fourth);
   EXPECT_EQ(recomputedTrays(boxed_context, fourth).count(0), 1u);
-  for (const std::string& line : fourth.recomputed)
-    if (line.rfind("tray1:", 0) == 0) EXPECT_NE(line.find("crate"), std::string::npos) << line;
+  for (const std::string& line : fourth.recomputed) {
+    if (line.rfind("tray1:", 0) == 0) {
+      EXPECT_NE(line.find("crate"), std::string::npos) << line;
+    }
+  }
   expectSameMasks(boxed_context.compute(options()), d);
 }
 

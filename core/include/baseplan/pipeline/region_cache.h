@@ -27,7 +27,8 @@
 // Masks are stored on the grid lattice (cell centres at multiples of the step), so a tray's entry
 // stays valid when other trays change the grid's extent.
 //
-// Entries: <dir>/regions/<32 hex digits>.bpreg, written atomically (common/atomic_file.h). Regions
+// Entries: <dir>/regions/<32 hex digits>.bpreg, written atomically (common/atomic_file.h); every
+// run first removes the staging files of runs that were killed while writing one. Regions
 // kept with witnesses (RegionOptions::keep_witnesses) are not cached (computed every time), nor
 // are regions of a checker that cannot record (ConfigurationChecker::canRecord).
 //
