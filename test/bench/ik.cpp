@@ -15,7 +15,10 @@
 // query_refine_first (refine the voxel's first configuration), query_refine_best (refine the
 // voxel's configuration whose FK pose is nearest the target), query_refine_any (refine the voxel's
 // configurations in order until one converges), kdl_lma (KdlIkSolver, one solution, up to 30 LMA
-// solves).
+// solves), analytic_one_free_value (ik/analytic_ik.h: every branch at the free-joint value the pose
+// was made with, FK-verified; success = some branch returned) and analytic_sweep (forEachCandidate:
+// every branch at every free-joint sample, default step 0.05 rad; success = some candidate;
+// solutions counts the candidates per pose).
 //
 // DB: $BASEPLAN_DB (e.g. build-db/fetch_paper.bpdb at the paper's resolution), else a coarse one
 // built in-process (0.5 rad, 0.15 m, 0.4 rad). Run: bench_ik (5 repetitions, medians reported).
@@ -28,6 +31,7 @@
 #include <limits>
 #include <random>
 
+#include "baseplan/ik/analytic_ik.h"
 #include "baseplan/robot/arm_chain.h"
 #include "baseplan/ik/ceres_refine.h"
 #include "baseplan/ik/kdl_ik_solver.h"
@@ -47,7 +51,9 @@ struct Setup {
   std::unique_ptr<ik::DbIkQuery> query;
   std::unique_ptr<robot::ArmChain> chain;
   std::unique_ptr<ik::KdlIkSolver> kdl;
+  std::unique_ptr<ik::AnalyticIk> analytic;
   std::vector<Eigen::Isometry3d> targets;
+  std::vector<double> free_values;  ///< each target's free-joint (first arm joint) value [rad]
   ik::RefineOptions refine;
 };
 
@@ -74,6 +80,7 @@ const Setup& setup() {
     s.chain = std::make_unique<robot::ArmChain>(*s.model);
     ik::KdlIkOptions kdl;  // 1 solution, 30 attempts, same tolerances as the refinement
     s.kdl = std::make_unique<ik::KdlIkSolver>(s.model, kdl);
+    s.analytic = std::make_unique<ik::AnalyticIk>(s.model);
     std::mt19937_64 rng(4242);
     const Eigen::VectorXd lo = s.model->armLower(), hi = s.model->armUpper();
     std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -81,6 +88,7 @@ const Setup& setup() {
       Eigen::VectorXd q(lo.size());
       for (int j = 0; j < q.size(); ++j) q[j] = lo[j] + (hi[j] - lo[j]) * unit(rng);
       s.targets.push_back(robot::tipPose(*s.model, q));
+      s.free_values.push_back(q[0]);
     }
     return s;
   }();
@@ -179,6 +187,41 @@ void BM_KdlLma(benchmark::State& state) {
   report(state, solved, -1, 0);
 }
 
+void BM_AnalyticOneFreeValue(benchmark::State& state) {
+  const Setup& s = setup();
+  int solved = 0;
+  double solutions = 0;
+  ik::AnalyticSolutions out;
+  for (auto _ : state) {
+    for (std::size_t t = 0; t < s.targets.size(); ++t) {
+      const int n = s.analytic->solveAt(s.targets[t], s.free_values[t], out);
+      solved += n > 0;
+      solutions += n;
+    }
+  }
+  report(state, solved, -1, 0);
+  state.counters["solutions"] = solutions / (static_cast<double>(state.iterations()) * kTargets);
+}
+
+void BM_AnalyticSweep(benchmark::State& state) {
+  const Setup& s = setup();
+  int solved = 0;
+  double solutions = 0;
+  for (auto _ : state) {
+    for (const auto& target : s.targets) {
+      int n = 0;
+      s.analytic->forEachCandidate(target, [&n](const Eigen::VectorXd&, std::uint32_t) {
+        ++n;
+        return false;  // false: go on with the next candidate
+      });
+      solved += n > 0;
+      solutions += n;
+    }
+  }
+  report(state, solved, -1, 0);
+  state.counters["solutions"] = solutions / (static_cast<double>(state.iterations()) * kTargets);
+}
+
 // 5 repetitions; reported: median (and min, robust on a shared machine) over the repetitions.
 void configure(benchmark::internal::Benchmark* b) {
   b->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
@@ -193,6 +236,8 @@ BENCHMARK_CAPTURE(BM_Query, query_refine_any, Method::kAny)->Apply(configure);
 BENCHMARK_CAPTURE(BM_Query, query_refine_first_or_nbhd, Method::kFirstOrNeighbourhood)
     ->Apply(configure);
 BENCHMARK(BM_KdlLma)->Name("BM_KdlLma/kdl_lma")->Apply(configure);
+BENCHMARK(BM_AnalyticOneFreeValue)->Name("BM_Analytic/analytic_one_free_value")->Apply(configure);
+BENCHMARK(BM_AnalyticSweep)->Name("BM_Analytic/analytic_sweep")->Apply(configure);
 
 }  // namespace
 

@@ -68,6 +68,12 @@ double textWidth(cairo_t* cr, const std::string& s, double size) {
   return e.x_advance;
 }
 
+// A tray's line in the legend.
+std::string legendLine(const TopViewTray& tray) {
+  return tray.id + (tray.target ? ": tray and its base region" : ": not a target") +
+         (tray.note.empty() ? "" : " (" + tray.note + ")");
+}
+
 // A label on a white box, so that it stays readable over regions and lines.
 void label(cairo_t* cr, double x, double y, const std::string& s, double size, const Rgb& colour,
            bool bold = false) {
@@ -194,7 +200,17 @@ std::string renderTopView(const TopView& v, const TopViewOptions& options) {
   if (ppm <= 0) ppm = std::clamp(1100.0 / span.maxCoeff(), 60.0, 400.0);
   ppm = std::min(ppm, options.max_map_pixels / span.maxCoeff());
 
-  const double left = 70, top = 64, bottom = 56, legend_w = 330;
+  // The legend is as wide as its longest line (a tray's with its "not served" note can be long).
+  double legend_w = 330;
+  {
+    std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)> scratch(
+        cairo_image_surface_create(CAIRO_FORMAT_RGB24, 1, 1), &cairo_surface_destroy);
+    std::unique_ptr<cairo_t, decltype(&cairo_destroy)> measure(cairo_create(scratch.get()),
+                                                               &cairo_destroy);
+    for (const TopViewTray& tray : v.trays)
+      legend_w = std::max(legend_w, 30 + textWidth(measure.get(), legendLine(tray), 12) + 16);
+  }
+  const double left = 70, top = 64, bottom = 56;
   const int map_w = static_cast<int>(std::ceil(span.x() * ppm));
   const int map_h = static_cast<int>(std::ceil(span.y() * ppm));
   const int legend_rows = 9 + static_cast<int>(v.trays.size());
@@ -413,8 +429,7 @@ std::string renderTopView(const TopView& v, const TopViewOptions& options) {
           cairo_stroke(cr);
           cairo_set_dash(cr, nullptr, 0, 0);
         },
-        tray.id + (tray.target ? ": tray and its base region" : ": not a target") +
-            (tray.note.empty() ? "" : " (" + tray.note + ")"));
+        legendLine(tray));
   }
   row(
       [&](double x, double y) {
