@@ -53,12 +53,8 @@ int main(int argc, char** argv) {
   return bp::cli::run(app, argc, argv, [&] {
     const auto t0 = std::chrono::steady_clock::now();
     const bp::scene::Scenario scenario = bp::scene::loadScenario(scenario_path);
-    bp::OutputOptions output;  // checked before any work
-    output.force = force;
-    output.tool = "compute_regions";
-    output.inputs = bp::scene::scenarioInputs(scenario);
-    output.inputs.push_back(db.path);
-    bp::checkOutputFolder(out_dir, output);
+    const bp::OutputOptions output =
+        bp::cli::checkScenarioOutput(out_dir, scenario, db.path, "compute_regions", force);
     if (!quiet)
       db.notice = [](const std::string& line) { std::cerr << line << "\n"; };
     const bp::pipeline::PlanningResources resources =

@@ -113,12 +113,8 @@ int main(int argc, char** argv) {
       if (!quiet) std::cerr << line << "\n";
     };
     const bp::scene::Scenario scenario = bp::scene::loadScenario(scenario_path);
-    bp::OutputOptions output;  // checked before any work
-    output.force = force;
-    output.tool = "plan_scenario";
-    output.inputs = bp::scene::scenarioInputs(scenario);
-    output.inputs.push_back(db.path);
-    bp::checkOutputFolder(out_dir, output);
+    const bp::OutputOptions output =
+        bp::cli::checkScenarioOutput(out_dir, scenario, db.path, "plan_scenario", force);
     db.notice = log;
     const bp::pipeline::PlanningResources resources =
         bp::pipeline::loadPlanningResources(scenario, db);

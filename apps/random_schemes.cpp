@@ -85,11 +85,8 @@ int main(int argc, char** argv) {
         std::cerr << "level " << f << ": " << line << "\n";
       };
     const bp::scene::Scenario scenario = bp::scene::loadScenario(scenario_path);
-    bp::OutputOptions output;  // checked before any work (the experiment checks it again)
-    output.force = options.force;
-    output.inputs = bp::scene::scenarioInputs(scenario);
-    output.inputs.push_back(db.path);
-    bp::checkOutputFolder(out_dir, output);
+    // Checked before any work (the experiment checks it again).
+    bp::cli::checkScenarioOutput(out_dir, scenario, db.path, "random_schemes", options.force);
     const bp::pipeline::PlanningResources resources =
         bp::pipeline::loadPlanningResources(scenario, db);
     const bp::session::FillLevelExperiment e =

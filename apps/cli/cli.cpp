@@ -174,6 +174,18 @@ void addRegionIkOption(CLI::App& app, std::string& name) {
       ->capture_default_str();
 }
 
+OutputOptions checkScenarioOutput(const std::string& out_dir, const scene::Scenario& scenario,
+                                  const std::string& db_path, const std::string& tool,
+                                  bool force) {
+  OutputOptions output;
+  output.force = force;
+  output.tool = tool;
+  output.inputs = scene::scenarioInputs(scenario);
+  output.inputs.push_back(db_path);
+  checkOutputFolder(out_dir, output);
+  return output;
+}
+
 void addQuietFlag(CLI::App& app, bool& quiet) {
   app.add_flag("--quiet", quiet, "no progress output");
 }

@@ -19,9 +19,11 @@
 #include <stdexcept>
 #include <string>
 
+#include "baseplan/common/atomic_file.h"
 #include "baseplan/pipeline/planning_resources.h"
 #include "baseplan/robot/robot_model.h"
 #include "baseplan/scene/planning_task.h"
+#include "baseplan/scene/scenario_loader.h"
 
 namespace baseplan::cli {
 
@@ -67,6 +69,12 @@ void addRegionIkOption(CLI::App& app, std::string& name);
 /// inscribed_centre|max_probability, --objective fewest_stops|most_robust|expected_time,
 /// --base-speed M_S, --stop-overhead S, --recovery-time S; values are checked when planning.
 void addPlanningTaskOptions(CLI::App& app, scene::PlanningTask& task);
+
+/// The output rules of a tool planning on `scenario` with the database `db_path`
+/// (common/atomic_file.h: the scenario's files and the database are inputs, never replaced),
+/// checked at once against `out_dir` so that a refused --out costs no work. Throws InputError.
+OutputOptions checkScenarioOutput(const std::string& out_dir, const scene::Scenario& scenario,
+                                  const std::string& db_path, const std::string& tool, bool force);
 
 /// --quiet into `quiet`: no progress lines.
 void addQuietFlag(CLI::App& app, bool& quiet);

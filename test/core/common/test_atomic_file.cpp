@@ -14,6 +14,7 @@
 
 #include "baseplan/common/atomic_file.h"
 #include "baseplan/common/error.h"
+#include "test_utils/refusal.h"
 #include "test_utils/test_paths.h"
 
 namespace baseplan {
@@ -48,15 +49,7 @@ void writeResult(const fs::path& target, const std::string& text, OutputOptions 
   staged.commit();
 }
 
-std::string refusal(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "not refused";
-  return {};
-}
+using test::refusal;
 
 class OutputSafety : public ::testing::Test {
  protected:

@@ -13,6 +13,7 @@
 #include "../../../core/src/common/yaml_reader.h"
 #include "baseplan/common/error.h"
 #include "baseplan/common/input_file.h"
+#include "test_utils/refusal.h"
 #include "test_utils/test_paths.h"
 
 namespace baseplan {
@@ -21,15 +22,7 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
-std::string refusal(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "not refused";
-  return {};
-}
+using test::refusal;
 
 std::string strict(const std::string& text) {
   return refusal([&] { detail::parseStrictYaml(text, "f.yaml"); });
