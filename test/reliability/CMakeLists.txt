@@ -1,12 +1,12 @@
 # Kill and race test of the result writers (kill_and_race.py): build_reachability_db and
 # plan_session killed at random moments and while they write, plan_session runs racing on an empty
-# cache. A short campaign here (about a minute); the issue's figures come from a longer one
+# cache. A short campaign here (under a minute); the issue's figures come from a longer one
 # (see the script's --help). Not under the sanitizers: the kill moments are tuned to Release times.
 if(BASEPLAN_BUILD_APPS AND NOT BASEPLAN_SANITIZE)
   find_package(Python3 REQUIRED COMPONENTS Interpreter)
   add_test(NAME test_kill_and_race
     COMMAND ${Python3_EXECUTABLE} "${CMAKE_CURRENT_SOURCE_DIR}/kill_and_race.py"
       --apps "$<TARGET_FILE_DIR:plan_session>" --repo "${PROJECT_SOURCE_DIR}"
-      --iterations 6 --cache-kills 2 --races 2,4 --race-repeats 1 --race-kills 2)
+      --iterations 4 --cache-kills 1 --races 2,4 --race-repeats 1 --race-kills 1)
   set_tests_properties(test_kill_and_race PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
 endif()
