@@ -19,10 +19,10 @@
 //   BASEPLAN_PADDING       collision margin [m] of every method's scene (default 0: as before the
 //                          margin existed, so that masks compare with the older methods')
 //   BASEPLAN_BASE_HEIGHT   base_link above the floor [m] (default 0, as before issue 14)
-//   BASEPLAN_FREE_STEP     analytic: free-joint sample spacing [rad] (default: RegionIkOptions')
+//   BASEPLAN_FREE_STEP     analytic: free-joint sample spacing [rad] (default 0.05)
 //
-// analytic: the closed-form IK (ik/analytic_ik.h) over the free joint (every
-// RegionIkOptions::free_joint_step), the tip-rigid links checked once per grasp, continuation and growing as query_refined; its sampling radius is
+// analytic: the closed-form IK (ik/analytic_ik.h) over the free joint every 0.05 rad, the tip-rigid
+// links checked once per grasp, continuation and growing as query_refined; its sampling radius is
 // the chain's reach bound. After the table, per tray: the cells only query_refined has and the
 // cells only analytic has, each of the latter confirmed (or not) by the independent check on its
 // witness (Ceres refinement to the exact grasp, FK, a fresh FCL scene).
@@ -95,8 +95,7 @@ Setup& setup() {
     // KDL solves only where the database's voxel neighbourhood is non-empty.
     out.kdl_prefiltered = std::make_shared<bp::ik::PrefilteredIk>(out.kdl, out.neighbourhood);
     bp::ik::AnalyticIkOptions ao;
-    ao.free_joint_step = std::stod(
-        env("BASEPLAN_FREE_STEP", std::to_string(bp::pipeline::RegionIkOptions().free_joint_step)));
+    ao.free_joint_step = std::stod(env("BASEPLAN_FREE_STEP", "0.05"));
     out.analytic = std::make_shared<bp::ik::AnalyticIk>(out.model, ao);
     out.padding = std::stod(env("BASEPLAN_PADDING", "0"));
     out.base_height = std::stod(env("BASEPLAN_BASE_HEIGHT", "0"));

@@ -33,10 +33,11 @@ std::vector<std::string> regionIkNames();
 struct RegionIkOptions {
   RegionIk method = RegionIk::kQuery;  ///< the tools pass query_refined (their default)
   int kdl_attempts = 10;  ///< kdl: LMA solves per grasp at most (>= 1)
-  /// analytic: spacing of the free joint's samples [rad] (> 0). 0.01: at 0.05, collision-free
-  /// windows narrower than the step were missed (bench_region_check complete on paper_row9: 18 of
-  /// 4500 cells outside the regions were feasible; 0 at 0.01, regions 1.0 -> 1.4 s).
-  double free_joint_step = 0.01;
+  /// analytic: spacing of the free joint's samples [rad] (> 0). The trade-off, measured with
+  /// bench_region_check complete on paper_row9 (500 cells just outside each of the 9 regions):
+  /// 0.05 misses 18 of 4500 cells (collision-free windows narrower than the step), 0.02 misses 5,
+  /// 0.01 none; demo_regular's regions take 1.0 s at 0.05 and 5.7 s at 0.01.
+  double free_joint_step = 0.05;
 
   std::string validate() const;
 };
