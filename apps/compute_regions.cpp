@@ -57,11 +57,12 @@ int main(int argc, char** argv) {
         bp::cli::checkScenarioOutput(out_dir, scenario, db.path, "compute_regions", force);
     if (!quiet)
       db.notice = [](const std::string& line) { std::cerr << line << "\n"; };
-    const bp::pipeline::PlanningResources resources =
-        bp::pipeline::loadPlanningResources(scenario, db);
     bp::pipeline::RegionIkOptions ik;
     ik.method = ik_name == "query" && neighbourhood ? bp::pipeline::RegionIk::kQueryNeighbourhood
                                                     : bp::pipeline::parseRegionIk(ik_name);
+    db.needed = bp::pipeline::regionIkNeedsDatabase(ik.method);
+    const bp::pipeline::PlanningResources resources =
+        bp::pipeline::loadPlanningResources(scenario, db);
     ik.kdl_attempts = kdl_attempts;
     const bp::pipeline::ScenarioRegionContext context(scenario, resources, ik);
     bp::region::RegionOptions options;

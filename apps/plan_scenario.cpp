@@ -116,6 +116,7 @@ int main(int argc, char** argv) {
     const bp::OutputOptions output =
         bp::cli::checkScenarioOutput(out_dir, scenario, db.path, "plan_scenario", force);
     db.notice = log;
+    db.needed = bp::pipeline::regionIkNeedsDatabase(bp::pipeline::parseRegionIk(ik_name));
     const bp::pipeline::PlanningResources resources =
         bp::pipeline::loadPlanningResources(scenario, db);
     const bp::pipeline::ScenarioRegionContext ctx(

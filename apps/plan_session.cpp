@@ -36,7 +36,8 @@ int main(int argc, char** argv) {
   bp::cli::addForceFlag(app, force);
   app.add_option(
       "--db", db_path,
-      "reachability database file (default: the session's; built and cached when missing)");
+      "reachability database file (default: the session's; built and cached when missing; "
+      "loaded only when --ik needs one)");
   app.add_option("--grid-step", grid_step, "base grid step [m]")
       ->capture_default_str()
       ->check(bp::cli::finiteIn(0.001, 1.0, " m"));
@@ -79,15 +80,21 @@ int main(int argc, char** argv) {
     db.rpy_resolution = session.database.rpy_resolution;
     db.threads = threads;
     db.notice = log;
+    const bp::pipeline::RegionIk region_ik = bp::pipeline::parseRegionIk(ik_name);
+    db.needed = bp::pipeline::regionIkNeedsDatabase(region_ik);
     if (!quiet) {
       const auto percent = bp::cli::percentProgress("  database");
       db.progress = [percent](double f, const char*) { percent(f); };
     }
     const bp::pipeline::PlanningResources resources =
         bp::pipeline::loadPlanningResources(session.scenario, db);
-    log("  database: " + std::to_string(resources.db->poseCount()) + " configurations in " +
-        std::to_string(resources.db->voxelCount()) + " voxels (" +
-        std::to_string(resources.db_seconds).substr(0, 5) + " s)");
+    if (resources.db)
+      log("  database: " + std::to_string(resources.db->poseCount()) + " configurations in " +
+          std::to_string(resources.db->voxelCount()) + " voxels (" +
+          std::to_string(resources.db_seconds).substr(0, 5) + " s)");
+    else
+      log(std::string("  database: not loaded (--ik ") + bp::pipeline::toString(region_ik) +
+          " needs none)");
 
     bp::session::SessionPlanOptions options;
     options.grid_step = grid_step;
@@ -96,7 +103,7 @@ int main(int argc, char** argv) {
     options.task = task;
     options.cache.enabled = !no_cache;
     options.perception.ground_truth = ground_truth;
-    options.ik.method = bp::pipeline::parseRegionIk(ik_name);
+    options.ik.method = region_ik;
     std::string last_stage;
     std::function<void(double)> region_progress;
     options.progress = [&](const std::string& stage, double f) {

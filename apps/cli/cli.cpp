@@ -145,6 +145,11 @@ void addPlanningTaskOptions(CLI::App& app, scene::PlanningTask& task) {
          "--placement", [&task](const std::string& v) { task.placement = v; },
          "where the base stops: inscribed_centre (the paper's, default) or max_probability")
       ->check(CLI::IsMember({"inscribed_centre", "max_probability"}));
+  app.add_option_function<double>(
+         "--placement-margin", [&task](double v) { task.placement_margin = v; },
+         "max_probability: move off the inscribed centre only for a gain in success probability of "
+         "at least this (default 0.005, about the model's error; 0: always the argmax)")
+      ->check(CLI::Range(0.0, 1.0));
   app.add_option_function<std::string>(
          "--objective", [&task](const std::string& v) { task.objective = v; },
          "fewest_stops (then shortest route; default), most_robust or expected_time (travel / "

@@ -20,10 +20,14 @@
 //                          margin existed, so that masks compare with the older methods')
 //   BASEPLAN_BASE_HEIGHT   base_link above the floor [m] (default 0, as before issue 14)
 //   BASEPLAN_FREE_STEP     analytic: free-joint sample spacing [rad] (default 0.05)
+//   BASEPLAN_BORDER_STEP   analytic_border: the border search's free-joint spacing [rad] (default
+//                          0.01, RegionIkOptions::border_free_joint_step)
 //
 // analytic: the closed-form IK (ik/analytic_ik.h) over the free joint every 0.05 rad, the tip-rigid
 // links checked once per grasp, continuation and growing as query_refined; its sampling radius is
-// the chain's reach bound. After the table, per tray: the cells only query_refined has and the
+// the chain's reach bound. analytic_border: the same plus the border search of the tools' default
+// (RegionProblem::border_ik: cells next to a region that continuation does not reach searched once
+// at BASEPLAN_BORDER_STEP). After the table, per tray: the cells only query_refined has and the
 // cells only analytic has, each of the latter confirmed (or not) by the independent check on its
 // witness (Ceres refinement to the exact grasp, FK, a fresh FCL scene).
 #include <benchmark/benchmark.h>
@@ -69,7 +73,7 @@ struct Setup {
   std::shared_ptr<const bp::ik::RefinedIk> refined;
   std::shared_ptr<const bp::ik::KdlIkSolver> kdl;
   std::shared_ptr<const bp::ik::PrefilteredIk> kdl_prefiltered;
-  std::shared_ptr<const bp::ik::AnalyticIk> analytic;
+  std::shared_ptr<const bp::ik::AnalyticIk> analytic, analytic_border;
   double padding = 0.0, base_height = 0.0;
   std::vector<bp::region::TrayTask> tasks;
   std::vector<int> trays, all_trays;
@@ -97,6 +101,8 @@ Setup& setup() {
     bp::ik::AnalyticIkOptions ao;
     ao.free_joint_step = std::stod(env("BASEPLAN_FREE_STEP", "0.05"));
     out.analytic = std::make_shared<bp::ik::AnalyticIk>(out.model, ao);
+    ao.free_joint_step = std::stod(env("BASEPLAN_BORDER_STEP", "0.01"));
+    out.analytic_border = std::make_shared<bp::ik::AnalyticIk>(out.model, ao);
     out.padding = std::stod(env("BASEPLAN_PADDING", "0"));
     out.base_height = std::stod(env("BASEPLAN_BASE_HEIGHT", "0"));
     out.tasks = bp::pipeline::trayTasks(out.scenario, bp::scene::modelBasedGrasps(out.scenario));
@@ -178,7 +184,8 @@ void runRegions(benchmark::State& state, const std::string& method) {
       method == "query"           ? std::shared_ptr<const bp::ik::IkSolver>(s.query)
       : method == "query_nbhd"    ? std::shared_ptr<const bp::ik::IkSolver>(s.neighbourhood)
       : method == "query_refined" ? std::shared_ptr<const bp::ik::IkSolver>(s.refined)
-      : method == "analytic"      ? std::shared_ptr<const bp::ik::IkSolver>(s.analytic)
+      : method == "analytic" || method == "analytic_border"
+          ? std::shared_ptr<const bp::ik::IkSolver>(s.analytic)
                                   : std::shared_ptr<const bp::ik::IkSolver>(s.kdl_prefiltered);
   bp::region::RegionSet last;
   bp::region::RegionProblem problem;
@@ -189,13 +196,16 @@ void runRegions(benchmark::State& state, const std::string& method) {
                                             s.padding);
     problem.trays = s.tasks;
     problem.ik = ik;
+    problem.border_ik = method == "analytic_border" ? s.analytic_border : nullptr;
     problem.checker = checker;
     problem.base_height = s.base_height;
     bp::region::RegionOptions options;
     options.grid_step = 0.02;
     options.reach_radius =
-        method == "analytic" ? s.analytic->maxHorizontalReach() : s.db->maxHorizontalReach();
-    options.trays = method == "query" || method == "query_refined" || method == "analytic"
+        method == "analytic" || method == "analytic_border" ? s.analytic->maxHorizontalReach()
+                                                            : s.db->maxHorizontalReach();
+    options.trays = method == "query" || method == "query_refined" || method == "analytic" ||
+                            method == "analytic_border"
                         ? s.all_trays
                         : s.trays;
     options.keep_witnesses = true;
@@ -213,6 +223,8 @@ void runRegions(benchmark::State& state, const std::string& method) {
     state.counters[t.tray_id + "_m2"] = last.area(t.mask);
   }
   state.counters["cells"] = static_cast<double>(last.counts.cells);
+  state.counters["border_searches"] = static_cast<double>(last.counts.border_searches);
+  state.counters["border_found"] = static_cast<double>(last.counts.border_found);
   state.counters["candidates"] = static_cast<double>(last.counts.candidates);
   state.counters["threads"] = last.threads;
   state.SetLabel(std::string(bp::region::toString(last.status)));
@@ -230,6 +242,10 @@ BENCHMARK_CAPTURE(runRegions, query_refined, std::string("query_refined"))
     ->Iterations(1)
     ->UseRealTime();
 BENCHMARK_CAPTURE(runRegions, analytic, std::string("analytic"))
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(runRegions, analytic_border, std::string("analytic_border"))
     ->Unit(benchmark::kSecond)
     ->Iterations(1)
     ->UseRealTime();

@@ -23,7 +23,8 @@ void bindPipelineModule(py::module_& m) {
       .value("QUERY_NEIGHBOURHOOD", RegionIk::kQueryNeighbourhood)
       .value("QUERY_FILTERED", RegionIk::kQueryFiltered)
       .value("QUERY_REFINED", RegionIk::kQueryRefined)
-      .value("KDL", RegionIk::kKdl);
+      .value("KDL", RegionIk::kKdl)
+      .value("ANALYTIC", RegionIk::kAnalytic);
   py::class_<RegionIkOptions>(m, "RegionIkOptions", "The region test's IK (make_region_ik).")
       .def(py::init<>())
       .def(py::init([](RegionIk method, int kdl_attempts) {
@@ -32,14 +33,23 @@ void bindPipelineModule(py::module_& m) {
            py::arg("method"), py::arg("kdl_attempts") = 10)
       .def_readwrite("method", &RegionIkOptions::method, "RegionIk")
       .def_readwrite("kdl_attempts", &RegionIkOptions::kdl_attempts, "KDL solves per grasp")
+      .def_readwrite("free_joint_step", &RegionIkOptions::free_joint_step,
+                     "analytic: free-joint sample spacing [rad]")
+      .def_readwrite("border_free_joint_step", &RegionIkOptions::border_free_joint_step,
+                     "analytic: the border search's free-joint spacing [rad]; 0: none")
       .def("validate", &RegionIkOptions::validate, "Empty string when valid, else what is wrong.");
   m.def("parse_region_ik", &parseRegionIk, py::arg("name"),
-        "'query', 'query_neighbourhood', 'query_filtered', 'query_refined' or 'kdl' as RegionIk.");
+        "'query', 'query_neighbourhood', 'query_filtered', 'query_refined', 'kdl' or 'analytic' "
+        "as RegionIk.");
   m.def("region_ik_names", &regionIkNames, "Every RegionIk's name.");
+  m.def("region_ik_needs_database", &regionIkNeedsDatabase, py::arg("ik"),
+        "Whether the RegionIk asks the reachability database (all but ANALYTIC).");
   py::class_<DatabaseOptions>(m, "DatabaseOptions",
                               "Database file to load (or build there when missing, as a cache), "
                               "or the coarse in-memory one to build.")
       .def(py::init<>())
+      .def_readwrite("needed", &DatabaseOptions::needed,
+                     "False: load or build no database (db stays None), for the analytic IK")
       .def_readwrite("path", &DatabaseOptions::path, "file; empty: build in memory")
       .def_readwrite("build_if_missing", &DatabaseOptions::build_if_missing,
                      "build and save a missing file (a cache)")
@@ -60,7 +70,7 @@ void bindPipelineModule(py::module_& m) {
           [](const PlanningResources& r) {
             return std::const_pointer_cast<reach::ReachabilityDb>(r.db);
           },
-          "the reachability database")
+          "the reachability database (None when DatabaseOptions.needed was False)")
       .def_readonly("db_built", &PlanningResources::db_built, "built now (not loaded)")
       .def_readonly("db_seconds", &PlanningResources::db_seconds, "load or build time [s]");
   m.def(

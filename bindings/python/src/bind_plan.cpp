@@ -167,6 +167,8 @@ void bindIntersections(py::module_& m) {
       .def_readwrite("rule", &IntersectionOptions::rule, "AcceptanceRule")
       .def_readwrite("p_min", &IntersectionOptions::p_min, "PROBABILITY: least P, in (0, 1]")
       .def_readwrite("placement", &IntersectionOptions::placement, "StopPlacement")
+      .def_readwrite("placement_margin", &IntersectionOptions::placement_margin,
+                     "MAX_PROBABILITY: least gain in P over the inscribed centre to move there")
       .def_readwrite("kernel_extent", &IntersectionOptions::kernel_extent,
                      "Gaussian cut at this many std (>= 4)")
       .def_readwrite("circle", &IntersectionOptions::circle, "inscribed circle options")
@@ -486,6 +488,7 @@ void bindPlanStage(py::module_& m) {
       .def_readonly("max_covers", &Plan::max_covers, "the search bound in force")
       .def_readonly("rule", &Plan::rule, "AcceptanceRule used")
       .def_readonly("placement", &Plan::placement, "StopPlacement used")
+      .def_readonly("placement_margin", &Plan::placement_margin, "placement margin used")
       .def_readonly("objective", &Plan::objective, "StopObjective used")
       .def_readonly("sigma", &Plan::sigma, "[m]")
       .def_readonly("p_min", &Plan::p_min, "PROBABILITY rule threshold")

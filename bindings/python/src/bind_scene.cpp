@@ -95,6 +95,8 @@ void bindSceneModule(py::module_& m) {
       .def_readwrite("plan_p_min", &PlanningTask::plan_p_min, "whole-plan target")
       .def_readwrite("placement", &PlanningTask::placement,
                      "'inscribed_centre' or 'max_probability'")
+      .def_readwrite("placement_margin", &PlanningTask::placement_margin,
+                     "max_probability: least gain in P over the centre to move")
       .def_readwrite("objective", &PlanningTask::objective,
                      "'fewest_stops', 'most_robust' or 'expected_time'")
       .def_readwrite("base_speed", &PlanningTask::base_speed, "[m/s]")
@@ -363,7 +365,11 @@ void bindRegion(py::module_& m) {
                     "grasp tests rejected by may_have_candidates")
       .def_readonly("candidates", &RegionCounts::candidates, "candidate configurations checked")
       .def_readonly("graspable", &RegionCounts::graspable, "(cell, object) pairs graspable")
-      .def_readonly("grown", &RegionCounts::grown, "of which added by region growing");
+      .def_readonly("grown", &RegionCounts::grown, "of which added by region growing")
+      .def_readonly("border_searches", &RegionCounts::border_searches,
+                    "(cell, object) pairs searched with the border IK while growing")
+      .def_readonly("border_found", &RegionCounts::border_found,
+                    "of which graspable (included in grown)");
   py::class_<RegionSet>(m, "RegionSet", "Every computed object's and tray's region on one grid.")
       .def_readonly("grid", &RegionSet::grid, "the BaseGrid")
       .def_readonly("trays", &RegionSet::trays, "tray ids / trays")

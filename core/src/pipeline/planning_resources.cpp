@@ -118,6 +118,7 @@ PlanningResources loadPlanningResources(std::shared_ptr<const robot::RobotModel>
   build.voxels.rpy_resolution = options.rpy_resolution;
   build.threads = options.threads;
   build.progress = options.progress;
+  if (!options.needed) return r;
   auto load = [&] {
     if (options.notice) options.notice("loading the reachability database " + options.path);
     r.db = reach::ReachabilityDb::load(options.path, r.model);

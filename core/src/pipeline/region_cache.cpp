@@ -252,7 +252,7 @@ std::string trayRegionKey(const ScenarioRegionContext& context, region::RegionOp
     throw InputError::field("trayRegionKey", "tray", "an index into the scenario's trays",
                             std::to_string(tray));
   Hasher h;
-  h.add(std::string("baseplan region cache 2"));
+  h.add(std::string("baseplan region cache 3"));
   // Robot.
   h.add(context.resources().model->hash());
   h.add(fileText(s.robot.allowed_collisions));
@@ -265,6 +265,7 @@ std::string trayRegionKey(const ScenarioRegionContext& context, region::RegionOp
   h.add(std::string(toString(ik.method)));
   h.add(ik.kdl_attempts);
   h.add(ik.free_joint_step);
+  h.add(ik.border_free_joint_step);
   if (ik.method != RegionIk::kAnalytic) {
     const reach::ReachabilityDb& db = *context.resources().db;
     h.add(db.model().hash());

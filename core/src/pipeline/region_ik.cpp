@@ -52,15 +52,21 @@ std::string RegionIkOptions::validate() const {
   if (kdl_attempts < 1) return "kdl_attempts: expected >= 1, got " + std::to_string(kdl_attempts);
   if (!(free_joint_step > 0) || !std::isfinite(free_joint_step))
     return "free_joint_step: expected > 0, got " + std::to_string(free_joint_step);
+  if (!(border_free_joint_step >= 0) || !std::isfinite(border_free_joint_step))
+    return "border_free_joint_step: expected >= 0, got " + std::to_string(border_free_joint_step);
   return {};
 }
+
+bool regionIkNeedsDatabase(RegionIk ik) { return ik != RegionIk::kAnalytic; }
 
 std::shared_ptr<const ik::IkSolver> makeRegionIk(const PlanningResources& resources,
                                                  const RegionIkOptions& options) {
   if (const std::string why = options.validate(); !why.empty())
     throw InputError("RegionIkOptions: " + why);
-  if (!resources.model || !resources.db)
-    throw InputError("makeRegionIk: resources without a model or database");
+  if (!resources.model) throw InputError("makeRegionIk: resources without a robot model");
+  if (!resources.db && regionIkNeedsDatabase(options.method))
+    throw InputError(std::string("makeRegionIk: --ik ") + toString(options.method) +
+                     " needs a reachability database, the resources have none");
   const auto& db = resources.db;
   switch (options.method) {
     case RegionIk::kQuery:
@@ -92,6 +98,17 @@ std::shared_ptr<const ik::IkSolver> makeRegionIk(const PlanningResources& resour
     }
   }
   throw InputError("makeRegionIk: unknown RegionIk");
+}
+
+std::shared_ptr<const ik::IkSolver> makeRegionBorderIk(const PlanningResources& resources,
+                                                       const RegionIkOptions& options) {
+  if (const std::string why = options.validate(); !why.empty())
+    throw InputError("RegionIkOptions: " + why);
+  if (options.method != RegionIk::kAnalytic || options.border_free_joint_step == 0) return nullptr;
+  if (!resources.model) throw InputError("makeRegionBorderIk: resources without a robot model");
+  ik::AnalyticIkOptions ao;
+  ao.free_joint_step = options.border_free_joint_step;
+  return std::make_shared<ik::AnalyticIk>(resources.model, ao);
 }
 
 }  // namespace baseplan::pipeline

@@ -68,6 +68,7 @@ void applyPlanningTask(const scene::PlanningTask& t, PlanOptions& o) {
   if (t.rule) o.intersections.rule = parseAcceptanceRule(*t.rule);
   if (t.p_min) o.intersections.p_min = *t.p_min;
   if (t.placement) o.intersections.placement = parseStopPlacement(*t.placement);
+  if (t.placement_margin) o.intersections.placement_margin = *t.placement_margin;
   if (t.objective) o.selection.objective = parseStopObjective(*t.objective);
   if (t.plan_p_min) o.selection.plan_p_min = *t.plan_p_min;
   if (t.base_speed) o.selection.time.base_speed = *t.base_speed;

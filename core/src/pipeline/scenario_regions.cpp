@@ -43,16 +43,17 @@ ScenarioRegionContext::ScenarioRegionContext(const scene::Scenario& scenario,
                                              const PlanningResources& resources,
                                              const RegionIkOptions& ik)
     : scenario_(scenario), resources_(resources), ik_options_(ik) {
-  if (!resources_.model || !resources_.db)
-    throw InputError("ScenarioRegionContext: resources without a model or database");
-  checker_ =
-      scene::makeCollisionScene(resources_.model, scenario_, resources_.db->jointGrid().size());
-  problem_.ik = makeRegionIk(resources_, ik);
+  problem_.ik = makeRegionIk(resources_, ik);  // refuses resources without what the IK needs
+  problem_.border_ik = makeRegionBorderIk(resources_, ik);
+  // Self collision is cached per database configuration id (none without a database).
+  checker_ = scene::makeCollisionScene(resources_.model, scenario_,
+                                       resources_.db ? resources_.db->jointGrid().size() : 0);
   problem_.checker = checker_;
   problem_.base_height = scenario_.robot.base_height;
-  reach_radius_ = resources_.db->maxHorizontalReach();
   if (const auto* analytic = dynamic_cast<const ik::AnalyticIk*>(problem_.ik.get()))
     reach_radius_ = analytic->maxHorizontalReach();
+  else
+    reach_radius_ = resources_.db->maxHorizontalReach();
   problem_.trays = trayTasks(scenario_, scene::modelBasedGrasps(scenario_));
 }
 

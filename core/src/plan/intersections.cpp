@@ -54,6 +54,9 @@ std::string IntersectionOptions::validate() const {
   if (max_order < 0) return "max_order: expected 0 (no limit) or a positive order";
   if (!(p_min > 0 && p_min <= 1))
     return "p_min: expected a probability in (0, 1], got " + std::to_string(p_min);
+  if (!(placement_margin >= 0 && placement_margin <= 1))
+    return "placement_margin: expected a probability difference in [0, 1], got " +
+           std::to_string(placement_margin);
   const std::string e = successModel().validate();
   if (!e.empty()) return e;
   return circle.validate();
@@ -156,7 +159,8 @@ IntersectionResult enumerateIntersections(const grid::BaseGrid& grid,
     x.p_max = best.p;
     x.p_centre = successProbabilityAt(grid, x.mask, x.box, x.centre, model);
     x.p_naive = successProbabilityAt(grid, x.mask, x.box, x.naive_position, model);
-    if (options.placement == StopPlacement::kMaxProbability) {
+    if (options.placement == StopPlacement::kMaxProbability &&
+        (options.placement_margin <= 0 || x.p_max >= x.p_centre + options.placement_margin)) {
       x.position = x.max_position;
       x.p_position = x.p_max;
     } else {

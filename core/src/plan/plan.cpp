@@ -91,6 +91,7 @@ Plan planSequence(const grid::BaseGrid& grid, const std::vector<TrayMask>& trays
   plan.goal = goal_Map;
   plan.rule = options.intersections.rule;
   plan.placement = options.intersections.placement;
+  plan.placement_margin = options.intersections.placement_margin;
   plan.objective = options.selection.objective;
   plan.sigma = options.intersections.sigma;
   plan.p_min = options.intersections.p_min;

@@ -74,6 +74,7 @@ json planJson(const Plan& plan) {
                         {"refused", refused}};
   json success = {{"rule", toString(plan.rule)},
                   {"placement", toString(plan.placement)},
+                  {"placement_margin", plan.placement_margin},
                   {"sigma", plan.sigma},
                   {"plan_probability", plan.success},
                   {"mean_stop_probability", plan.meanSuccess()},

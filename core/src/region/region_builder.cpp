@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include "baseplan/common/error.h"
@@ -72,6 +73,8 @@ struct LocalCounts {
     c.candidates += o.c.candidates;
     c.graspable += o.c.graspable;
     c.tip_collisions += o.c.tip_collisions;
+    c.border_searches += o.c.border_searches;
+    c.border_found += o.c.border_found;
   }
 };
 
@@ -191,8 +194,9 @@ bool graspableByArm(const RegionProblem& p, const Eigen::Isometry3d& X_MapBase,
 // from those neighbours' witnesses in a fixed order (-x, +x, -y, +y); accepted cells join the
 // region with their witness after the round. Returns the
 // cells added. Uses the same prefilter and fixed-link check as the grid.
-std::uint64_t growRegion(const RegionProblem& p, const BaseGrid& grid, const RegionMask& domain,
-                         double yaw, const ObjectGrasps& grasps,
+// `border`: the problem with RegionProblem::border_ik as its solver (null: continuation only).
+std::uint64_t growRegion(const RegionProblem& p, const RegionProblem* border, const BaseGrid& grid,
+                         const RegionMask& domain, double yaw, const ObjectGrasps& grasps,
                          ObjectRegion& orr, CheckerScratch& scratch, LocalCounts& counts) {
   const grasp::GraspSet& set = p.trays[orr.tray].objects[orr.object].grasps;
   std::vector<int> witness_of(grid.size(), -1);  // index into orr.witnesses
@@ -201,53 +205,14 @@ std::uint64_t growRegion(const RegionProblem& p, const BaseGrid& grid, const Reg
   // or fixed links; decided once).
   enum : char { kUnseen, kOpen, kNever };
   std::vector<char> state(grid.size(), kUnseen);
+  std::vector<char> border_searched(border != nullptr ? grid.size() : 0, 0);
   const int dx[4] = {-1, 1, 0, 0}, dy[4] = {0, 0, -1, 1};
   std::uint64_t added = 0;
   std::vector<int> frontier;
   for (const auto& entry : orr.witnesses) frontier.push_back(entry.first);
-  while (!frontier.empty()) {
-    // Candidates: outside cells of the domain next to the frontier, in cell order.
-    std::vector<int> candidates;
-    for (int c : frontier)
-      for (int d = 0; d < 4; ++d) {
-        const int jx = grid.ix(c) + dx[d], jy = grid.iy(c) + dy[d];
-        if (jx < 0 || jy < 0 || jx >= grid.nx || jy >= grid.ny) continue;
-        const int n = grid.index(jx, jy);
-        if (domain.test(n) && !orr.mask.test(n)) candidates.push_back(n);
-      }
-    std::sort(candidates.begin(), candidates.end());
-    candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
-    // Only the frontier's witnesses are new to a candidate: the older ones were tried before.
-    std::vector<char> in_frontier(grid.size(), 0);
-    for (int c : frontier) in_frontier[c] = 1;
-    std::vector<int> accepted;
-    for (int c : candidates) {
-      const Eigen::Vector2d centre = grid.cellCentre(c);
-      const Eigen::Isometry3d X_MapBase = basePose(p, centre.x(), centre.y(), yaw);
-      const Eigen::Isometry3d X_BaseMap = X_MapBase.inverse();
-      if (state[c] == kUnseen)
-        state[c] = anyGraspMayHaveCandidates(p, X_BaseMap, grasps) &&
-                           p.checker->isBaseCollisionFree(X_MapBase, scratch)
-                       ? kOpen
-                       : kNever;
-      if (state[c] == kNever) continue;
-      for (int d = 0; d < 4; ++d) {
-        const int jx = grid.ix(c) + dx[d], jy = grid.iy(c) + dy[d];
-        if (jx < 0 || jy < 0 || jx >= grid.nx || jy >= grid.ny) continue;
-        const int n = grid.index(jx, jy);
-        if (witness_of[n] < 0 || !in_frontier[n]) continue;
-        const GraspWitness& from = orr.witnesses[witness_of[n]].second;
-        GraspWitness w;
-        if (!graspableByContinuation(p, X_MapBase, X_BaseMap * grasps.X_Map[from.grasp],
-                                     from.grasp, from.q, set, grasps, orr.global_object, scratch,
-                                     counts, w))
-          continue;
-        accepted.push_back(c);
-        orr.witnesses.push_back({c, std::move(w)});
-        break;
-      }
-    }
-    // Join after the round, so that a round's outcome does not depend on its order.
+  // Joins a round's accepted cells (after the round, so that its outcome does not depend on its
+  // order); they are the next frontier.
+  const auto join = [&](std::vector<int>& accepted) {
     for (size_t i = 0; i < accepted.size(); ++i) {
       const int c = accepted[i];
       orr.mask.set(c);
@@ -255,6 +220,87 @@ std::uint64_t growRegion(const RegionProblem& p, const BaseGrid& grid, const Reg
     }
     added += accepted.size();
     frontier = std::move(accepted);
+  };
+  // Continuation to a fixpoint first (exactly the growing without a border solver, so the border
+  // search can only add), then one border pass over the cells next to the region not searched
+  // yet, then continuation from what it added, and so on.
+  for (;;) {
+    while (!frontier.empty()) {
+      // Candidates: outside cells of the domain next to the frontier, in cell order.
+      std::vector<int> candidates;
+      for (int c : frontier)
+        for (int d = 0; d < 4; ++d) {
+          const int jx = grid.ix(c) + dx[d], jy = grid.iy(c) + dy[d];
+          if (jx < 0 || jy < 0 || jx >= grid.nx || jy >= grid.ny) continue;
+          const int n = grid.index(jx, jy);
+          if (domain.test(n) && !orr.mask.test(n)) candidates.push_back(n);
+        }
+      std::sort(candidates.begin(), candidates.end());
+      candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+      // Only the frontier's witnesses are new to a candidate: the older ones were tried before.
+      std::vector<char> in_frontier(grid.size(), 0);
+      for (int c : frontier) in_frontier[c] = 1;
+      std::vector<int> accepted;
+      for (int c : candidates) {
+        const Eigen::Vector2d centre = grid.cellCentre(c);
+        const Eigen::Isometry3d X_MapBase = basePose(p, centre.x(), centre.y(), yaw);
+        const Eigen::Isometry3d X_BaseMap = X_MapBase.inverse();
+        if (state[c] == kUnseen)
+          state[c] = anyGraspMayHaveCandidates(p, X_BaseMap, grasps) &&
+                             p.checker->isBaseCollisionFree(X_MapBase, scratch)
+                         ? kOpen
+                         : kNever;
+        if (state[c] == kNever) continue;
+        for (int d = 0; d < 4; ++d) {
+          const int jx = grid.ix(c) + dx[d], jy = grid.iy(c) + dy[d];
+          if (jx < 0 || jy < 0 || jx >= grid.nx || jy >= grid.ny) continue;
+          const int n = grid.index(jx, jy);
+          if (witness_of[n] < 0 || !in_frontier[n]) continue;
+          const GraspWitness& from = orr.witnesses[witness_of[n]].second;
+          GraspWitness w;
+          if (!graspableByContinuation(p, X_MapBase, X_BaseMap * grasps.X_Map[from.grasp],
+                                       from.grasp, from.q, set, grasps, orr.global_object, scratch,
+                                       counts, w))
+            continue;
+          accepted.push_back(c);
+          orr.witnesses.push_back({c, std::move(w)});
+          break;
+        }
+      }
+      join(accepted);
+    }
+    if (border == nullptr) break;
+    // Border pass: every domain cell next to the region, not searched before, in cell order; the
+    // border solver's full search (its answer does not depend on the neighbours).
+    std::vector<int> accepted;
+    for (int c = 0; c < grid.size(); ++c) {
+      if (orr.mask.test(c) || !domain.test(c) || border_searched[c] || state[c] == kNever) continue;
+      bool next_to_region = false;
+      for (int d = 0; d < 4 && !next_to_region; ++d) {
+        const int jx = grid.ix(c) + dx[d], jy = grid.iy(c) + dy[d];
+        next_to_region = jx >= 0 && jy >= 0 && jx < grid.nx && jy < grid.ny &&
+                         orr.mask.test(grid.index(jx, jy));
+      }
+      if (!next_to_region) continue;
+      const Eigen::Vector2d centre = grid.cellCentre(c);
+      const Eigen::Isometry3d X_MapBase = basePose(p, centre.x(), centre.y(), yaw);
+      if (state[c] == kUnseen)
+        state[c] = anyGraspMayHaveCandidates(*border, X_MapBase.inverse(), grasps) &&
+                           p.checker->isBaseCollisionFree(X_MapBase, scratch)
+                       ? kOpen
+                       : kNever;
+      if (state[c] == kNever) continue;
+      border_searched[c] = 1;
+      ++counts.c.border_searches;
+      GraspWitness w;
+      if (graspableByArm(*border, X_MapBase, grasps, set, orr.global_object, scratch, counts, &w)) {
+        ++counts.c.border_found;
+        accepted.push_back(c);
+        orr.witnesses.push_back({c, std::move(w)});
+      }
+    }
+    if (accepted.empty()) break;
+    join(accepted);
   }
   std::sort(orr.witnesses.begin(), orr.witnesses.end(),
             [](const auto& a, const auto& b) { return a.first < b.first; });
@@ -601,6 +647,11 @@ RegionSet computeRegions(const RegionProblem& problem, const RegionOptions& opti
         slot_and_index[work[slot].objects[k]] = {static_cast<int>(slot), static_cast<int>(k)};
     std::atomic<int> next_object{0};
     std::vector<std::uint64_t> grown(out.objects.size(), 0);
+    std::optional<RegionProblem> border;
+    if (problem.border_ik) {
+      border = problem;
+      border->ik = problem.border_ik;
+    }
     LocalCounts grow_total;
     auto grow = [&]() {
       auto scratch = problem.checker->makeScratch();
@@ -610,8 +661,8 @@ RegionSet computeRegions(const RegionProblem& problem, const RegionOptions& opti
         const auto [slot, k] = slot_and_index[o];
         recordFor(local_records, *scratch, slot);
         const TrayWork& w = work[slot];
-        grown[o] = growRegion(problem, grid, out.trays[slot].domain, w.yaw, w.X_MapGrasps[k],
-                              out.objects[o], *scratch, counts);
+        grown[o] = growRegion(problem, border ? &*border : nullptr, grid, out.trays[slot].domain,
+                              w.yaw, w.X_MapGrasps[k], out.objects[o], *scratch, counts);
       }
       mergeRecords(local_records, *scratch);
       std::lock_guard<std::mutex> lock(counts_mutex);
@@ -627,6 +678,8 @@ RegionSet computeRegions(const RegionProblem& problem, const RegionOptions& opti
     }
     out.counts.candidates += grow_total.c.candidates;
     out.counts.tip_collisions += grow_total.c.tip_collisions;
+    out.counts.border_searches += grow_total.c.border_searches;
+    out.counts.border_found += grow_total.c.border_found;
   }
   if (!options.keep_witnesses)
     for (ObjectRegion& orr : out.objects) orr.witnesses.clear();

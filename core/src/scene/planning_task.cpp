@@ -9,6 +9,7 @@ void PlanningTask::overrideWith(const PlanningTask& o) {
   if (o.p_min) p_min = o.p_min;
   if (o.plan_p_min) plan_p_min = o.plan_p_min;
   if (o.placement) placement = o.placement;
+  if (o.placement_margin) placement_margin = o.placement_margin;
   if (o.objective) objective = o.objective;
   if (o.base_speed) base_speed = o.base_speed;
   if (o.stop_overhead) stop_overhead = o.stop_overhead;
@@ -21,7 +22,7 @@ namespace baseplan::detail {
 
 const std::set<std::string>& planningTaskKeys() {
   static const std::set<std::string> keys{"rule",      "p_min",     "plan_p_min",
-                                          "placement", "objective", "base_speed",
+                                          "placement", "placement_margin", "objective", "base_speed",
                                           "stop_overhead", "recovery_time"};
   return keys;
 }
@@ -43,6 +44,13 @@ void readPlanningTask(const YamlReader& r, const YAML::Node& n, const std::strin
   if (n["placement"])
     t.placement =
         r.choice(n["placement"], f + ".placement", {"inscribed_centre", "max_probability"});
+  if (n["placement_margin"]) {
+    const double m = r.number(n["placement_margin"], f + ".placement_margin");
+    if (!(m >= 0 && m <= 1))
+      r.fail(f + ".placement_margin", "a probability difference in [0, 1]",
+             showYaml(n["placement_margin"]));
+    t.placement_margin = m;
+  }
   if (n["objective"])
     t.objective = r.choice(n["objective"], f + ".objective",
                            {"fewest_stops", "most_robust", "expected_time"});

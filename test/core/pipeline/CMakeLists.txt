@@ -1,3 +1,4 @@
 baseplan_add_test(test_scenario_planning SOURCES test_scenario_planning.cpp LIBS baseplan::pipeline)
 baseplan_add_test(test_planning_resources SOURCES test_planning_resources.cpp LIBS baseplan::pipeline GTest::gmock)
 baseplan_add_test(test_region_cache SOURCES test_region_cache.cpp LIBS baseplan::pipeline)
+baseplan_add_test(test_region_border_search SOURCES test_region_border_search.cpp LIBS baseplan::pipeline)

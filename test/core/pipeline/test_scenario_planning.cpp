@@ -164,6 +164,7 @@ TEST(ScenarioPlanning, ScenarioTaskChoosesRuleObjectiveAndTimesAndOverridesWin) 
   t.rule = "probability";
   t.p_min = 0.9;
   t.placement = "max_probability";
+  t.placement_margin = 0.01;
   t.objective = "expected_time";
   t.plan_p_min = 0.5;
   t.base_speed = 0.8;
@@ -173,6 +174,7 @@ TEST(ScenarioPlanning, ScenarioTaskChoosesRuleObjectiveAndTimesAndOverridesWin) 
   EXPECT_EQ(o.intersections.rule, plan::AcceptanceRule::kProbability);
   EXPECT_DOUBLE_EQ(o.intersections.p_min, 0.9);
   EXPECT_EQ(o.intersections.placement, plan::StopPlacement::kMaxProbability);
+  EXPECT_DOUBLE_EQ(o.intersections.placement_margin, 0.01);
   EXPECT_EQ(o.selection.objective, plan::StopObjective::kExpectedTime);
   EXPECT_DOUBLE_EQ(o.selection.plan_p_min, 0.5);
   EXPECT_DOUBLE_EQ(o.selection.time.base_speed, 0.8);

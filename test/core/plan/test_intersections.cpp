@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 
 #include <map>
@@ -182,8 +184,10 @@ TEST(Intersections, MaxProbabilityPlacement) {
   }
   IntersectionOptions o;
   o.placement = StopPlacement::kMaxProbability;
+  o.placement_margin = 0;  // always the argmax
   const auto r = enumerateIntersections(row.grid, trays, o);
   int moved = 0;
+  std::vector<double> gains;
   for (const auto& x : r.intersections) {
     if (!x.robust) continue;
     EXPECT_EQ(x.position, x.max_position);
@@ -191,8 +195,32 @@ TEST(Intersections, MaxProbabilityPlacement) {
     EXPECT_GE(x.p_max, x.p_centre - 2e-6);
     EXPECT_NEAR(x.clearance, clearance(row.grid, x.mask, x.position), 0.0);
     moved += x.max_position != x.centre;
+    gains.push_back(x.p_max - x.p_centre);
   }
   EXPECT_GT(moved, 0);
+  // With a margin between the smallest and the largest gain: the argmax exactly where it gains
+  // at least the margin, the inscribed centre elsewhere.
+  std::sort(gains.begin(), gains.end());
+  ASSERT_GT(gains.back(), gains.front());
+  o.placement_margin = 0.5 * (gains.front() + gains.back());
+  int at_max = 0, at_centre = 0;
+  for (const auto& x : enumerateIntersections(row.grid, trays, o).intersections) {
+    if (!x.robust) continue;
+    if (x.p_max >= x.p_centre + o.placement_margin) {
+      EXPECT_EQ(x.position, x.max_position);
+      EXPECT_DOUBLE_EQ(x.p_position, x.p_max);
+      ++at_max;
+    } else {
+      EXPECT_EQ(x.position, x.centre);
+      EXPECT_DOUBLE_EQ(x.p_position, x.p_centre);
+      ++at_centre;
+    }
+  }
+  EXPECT_GT(at_max, 0);
+  EXPECT_GT(at_centre, 0);
+  IntersectionOptions bad_margin;
+  bad_margin.placement_margin = -0.1;
+  EXPECT_FALSE(bad_margin.validate().empty());
   // The radius rule refuses by radius and does not evaluate P there.
   IntersectionOptions radius;
   radius.sigma = 0.2;

@@ -169,6 +169,7 @@ TEST(PlanSequence, StopsCarryTheirSuccessProbabilities) {
   // Argmax placement: every stop at least as likely to succeed, the plan too.
   PlanOptions o;
   o.intersections.placement = StopPlacement::kMaxProbability;
+  o.intersections.placement_margin = 0;  // always the argmax
   const Plan best = planSequence(row.grid, trays, row.start(), row.goal(), StraightLineDistance(), o);
   ASSERT_EQ(best.stops.size(), plan.stops.size());
   for (const auto& st : best.stops) {

@@ -20,6 +20,10 @@
 namespace baseplan::pipeline {
 
 struct DatabaseOptions {
+  /// False: no database is loaded or built (PlanningResources::db stays null) — for a region IK that
+  /// asks none (regionIkNeedsDatabase false: the analytic IK), which saves the 0.3–0.5 s load of
+  /// the paper-resolution file. The stated parameters below are then not checked.
+  bool needed = true;
   /// Reachability database file. Empty: a database is built in memory with the parameters below.
   std::string path;
   /// When `path` does not exist: build it with the parameters below and save it there for the next
@@ -45,7 +49,7 @@ struct DatabaseOptions {
 
 struct PlanningResources {
   std::shared_ptr<const robot::RobotModel> model;
-  std::shared_ptr<const reach::ReachabilityDb> db;
+  std::shared_ptr<const reach::ReachabilityDb> db;  ///< null when DatabaseOptions::needed was false
   bool db_built = false;         ///< the database was built now (in memory or into the cache)
   reach::DbBuildSummary build;   ///< of that build
   double db_seconds = 0.0;       ///< load or build (+ save) [s]

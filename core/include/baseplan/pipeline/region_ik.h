@@ -38,12 +38,24 @@ struct RegionIkOptions {
   /// 0.05 misses 18 of 4500 cells (collision-free windows narrower than the step), 0.02 misses 5,
   /// 0.01 none; demo_regular's regions take 1.0 s at 0.05 and 5.7 s at 0.01.
   double free_joint_step = 0.05;
+  /// analytic: the free-joint step of the border search (RegionProblem::border_ik: cells next to a
+  /// region that continuation does not reach are searched once at this step) [rad]; 0: none.
+  double border_free_joint_step = 0.01;
 
   std::string validate() const;
 };
 
+/// Whether `ik` asks the reachability database (all but analytic). Tools load the database only
+/// when it does (DatabaseOptions::needed).
+bool regionIkNeedsDatabase(RegionIk ik);
+
+/// The border search's IK (RegionProblem::border_ik): the analytic IK at border_free_joint_step;
+/// null for the other methods or when border_free_joint_step is 0.
+std::shared_ptr<const ik::IkSolver> makeRegionBorderIk(const PlanningResources& resources,
+                                                       const RegionIkOptions& options = {});
+
 /// The region test's IK for the resources' robot and database. Throws InputError when the
-/// resources lack a model or database or the options are invalid.
+/// resources lack a model, lack a database the method needs, or the options are invalid.
 std::shared_ptr<const ik::IkSolver> makeRegionIk(const PlanningResources& resources,
                                                  const RegionIkOptions& options = {});
 

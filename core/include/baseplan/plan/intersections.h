@@ -19,7 +19,13 @@
 //  - kRadius (default, the paper's): accepted when inscribed_radius >= sigma;
 //  - kProbability: accepted when P at the stop position >= p_min.
 // Stop position (IntersectionOptions::placement): the inscribed centre (default, the paper's) or
-// the argmax of P. `accepted` (alias `robust`) says whether the rule accepts it, `refusal` why not.
+// the argmax of P — the argmax only when it beats the centre by at least placement_margin, since
+// the model's own error against the real (off-grid) predicate is of the order of 0.01
+// (success_probability.h: measured up to 0.012; on paper_exp1 / paper_row9 up to 0.0104 at
+// 2,000 Monte Carlo trials): a smaller modelled gain cannot be told from the model's error, and
+// moving the stop for it moved the Monte Carlo success either way by up to 0.005 (issue 13's
+// table: 15 of 66 stops with gains of 0.0005-0.003 came out lower than at the centre).
+// `accepted` (alias `robust`) says whether the rule accepts it, `refusal` why not.
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -70,7 +76,8 @@ struct Intersection {
   double p_naive = std::numeric_limits<double>::quiet_NaN();   ///< at naive_position
   double p_max = std::numeric_limits<double>::quiet_NaN();     ///< at max_position
   Eigen::Vector2d max_position{0, 0};  ///< centre of the member cell of highest P, Map [m]
-  Eigen::Vector2d position{0, 0};      ///< the stop position per IntersectionOptions::placement
+  /// The stop position per IntersectionOptions::placement: max_position or the centre
+  Eigen::Vector2d position{0, 0};
   double p_position = std::numeric_limits<double>::quiet_NaN();  ///< P at position
   /// Distance from `position` to the nearest non-member square [m] (clearance(), a lower bound of
   /// the free radius, which inscribed_radius overstates by up to 0.21 step on diagonals).
@@ -86,6 +93,9 @@ struct IntersectionOptions {
   AcceptanceRule rule = AcceptanceRule::kRadius;
   double p_min = 0.95;  ///< kProbability: least P at the stop position, in (0, 1]
   StopPlacement placement = StopPlacement::kInscribedCentre;
+  /// max_probability: the argmax replaces the inscribed centre only when P there is at least this
+  /// much higher (see above); 0: always the argmax. In [0, 1].
+  double placement_margin = 0.005;
   double kernel_extent = 5.0;  ///< Gaussian cut at this many s (>= 4), success_probability.h
   InscribedCircleOptions circle;
 

@@ -78,6 +78,7 @@ struct Plan {
   int max_covers = 0;  ///< the search bound in force
   AcceptanceRule rule = AcceptanceRule::kRadius;
   StopPlacement placement = StopPlacement::kInscribedCentre;
+  double placement_margin = 0.0;  ///< IntersectionOptions::placement_margin used
   StopObjective objective = StopObjective::kShortestRoute;
   double sigma = 0.0;         ///< [m]
   double p_min = 0.0;         ///< kProbability's per-stop threshold

@@ -23,7 +23,10 @@
 // Region growing then closes each object's region under continuation: a domain cell next to the
 // region is tried again from each region neighbour's configuration (4-neighbours, fixed order),
 // round by round until no cell joins. Border cells that the row order happened to miss (and holes)
-// are filled, so a region no longer depends on the direction its rows were swept.
+// are filled, so a region no longer depends on the direction its rows were swept. With
+// RegionProblem::border_ik a cell that continuation does not reach is also searched once with that
+// solver's candidates (the analytic IK at a finer free-joint step): the border cells whose only
+// collision-free configurations lie between two of `ik`'s free-joint samples join too.
 //
 // Sampling area per tray: the cells whose centre lies within reach_radius (horizontally) of at
 // least one grasp of the tray's objects (reach_radius: an upper bound of the tip's horizontal
@@ -89,6 +92,11 @@ struct RegionProblem {
   /// Every tray of the workspace; RegionOptions::trays and the results index into this list.
   std::vector<TrayTask> trays;
   std::shared_ptr<const ik::IkSolver> ik;
+  /// Optional, used by region growing: a cell next to an object's region that continuation does
+  /// not reach is searched once with every candidate of this solver (e.g. the analytic IK at a
+  /// finer free-joint step), so that a collision-free window narrower than `ik`'s sampling is not
+  /// lost at the region's border. Null: continuation only.
+  std::shared_ptr<const ik::IkSolver> border_ik;
   std::shared_ptr<const ConfigurationChecker> checker;
   /// Height of base_link above the Map floor [m] (scene::RobotSettings::base_height).
   double base_height = 0.0;
@@ -152,6 +160,9 @@ struct RegionCounts {
   std::uint64_t candidates = 0;       ///< candidate configurations collision-checked
   std::uint64_t graspable = 0;        ///< (cell, object) pairs found graspable
   std::uint64_t grown = 0;            ///< of which added by region growing (see above)
+  /// Growing with RegionProblem::border_ik: (cell, object) pairs searched with it, and of those
+  /// found graspable (included in `grown`)
+  std::uint64_t border_searches = 0, border_found = 0;
 };
 
 struct RegionSet {

@@ -10,6 +10,7 @@
 //   p_min: 0.95             # probability rule: least P per stop, in (0, 1]
 //   plan_p_min: 0.9         # whole-plan target: product of the stops' P >= this, in [0, 1]
 //   placement: inscribed_centre   # inscribed_centre | max_probability
+//   placement_margin: 0.005 # max_probability: least gain in P over the centre to move, in [0, 1]
 //   objective: fewest_stops       # fewest_stops | most_robust | expected_time
 //   base_speed: 0.5         # [m/s] > 0
 //   stop_overhead: 17       # [s] >= 0, per stop
@@ -25,6 +26,7 @@ struct PlanningTask {
   std::optional<double> p_min;
   std::optional<double> plan_p_min;
   std::optional<std::string> placement;
+  std::optional<double> placement_margin;
   std::optional<std::string> objective;
   std::optional<double> base_speed;
   std::optional<double> stop_overhead;
