@@ -60,7 +60,7 @@ int main(int argc, char** argv) {
     bp::pipeline::RegionIkOptions ik;
     ik.method = ik_name == "query" && neighbourhood ? bp::pipeline::RegionIk::kQueryNeighbourhood
                                                     : bp::pipeline::parseRegionIk(ik_name);
-    db.needed = bp::pipeline::regionIkNeedsDatabase(ik.method);
+    db.needed = bp::pipeline::databaseNeeded(ik.method, db);
     const bp::pipeline::PlanningResources resources =
         bp::pipeline::loadPlanningResources(scenario, db);
     ik.kdl_attempts = kdl_attempts;

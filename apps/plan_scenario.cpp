@@ -116,7 +116,7 @@ int main(int argc, char** argv) {
     const bp::OutputOptions output =
         bp::cli::checkScenarioOutput(out_dir, scenario, db.path, "plan_scenario", force);
     db.notice = log;
-    db.needed = bp::pipeline::regionIkNeedsDatabase(bp::pipeline::parseRegionIk(ik_name));
+    db.needed = bp::pipeline::databaseNeeded(bp::pipeline::parseRegionIk(ik_name), db);
     const bp::pipeline::PlanningResources resources =
         bp::pipeline::loadPlanningResources(scenario, db);
     const bp::pipeline::ScenarioRegionContext ctx(

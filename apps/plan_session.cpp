@@ -36,8 +36,9 @@ int main(int argc, char** argv) {
   bp::cli::addForceFlag(app, force);
   app.add_option(
       "--db", db_path,
-      "reachability database file (default: the session's; built and cached when missing; "
-      "loaded only when --ik needs one)");
+      "reachability database file (default: the session's; built and cached when missing). A "
+      "database named here or in the session is loaded and checked whatever --ik; the default "
+      "cache file only when --ik needs one");
   app.add_option("--grid-step", grid_step, "base grid step [m]")
       ->capture_default_str()
       ->check(bp::cli::finiteIn(0.001, 1.0, " m"));
@@ -70,6 +71,7 @@ int main(int argc, char** argv) {
 
     bp::pipeline::DatabaseOptions db;
     db.path = db_path.empty() ? session.database.path : db_path;
+    db.path_is_default = db_path.empty() && !session.database.path_stated;
     db.check_joint_step = session.database.joint_step_stated;
     db.check_xyz_resolution = session.database.xyz_resolution_stated;
     db.check_rpy_resolution = session.database.rpy_resolution_stated;
@@ -81,7 +83,7 @@ int main(int argc, char** argv) {
     db.threads = threads;
     db.notice = log;
     const bp::pipeline::RegionIk region_ik = bp::pipeline::parseRegionIk(ik_name);
-    db.needed = bp::pipeline::regionIkNeedsDatabase(region_ik);
+    db.needed = bp::pipeline::databaseNeeded(region_ik, db);
     if (!quiet) {
       const auto percent = bp::cli::percentProgress("  database");
       db.progress = [percent](double f, const char*) { percent(f); };
@@ -94,7 +96,7 @@ int main(int argc, char** argv) {
           std::to_string(resources.db_seconds).substr(0, 5) + " s)");
     else
       log(std::string("  database: not loaded (--ik ") + bp::pipeline::toString(region_ik) +
-          " needs none)");
+          " needs none and none was named)");
 
     bp::session::SessionPlanOptions options;
     options.grid_step = grid_step;

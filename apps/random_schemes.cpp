@@ -87,7 +87,7 @@ int main(int argc, char** argv) {
     const bp::scene::Scenario scenario = bp::scene::loadScenario(scenario_path);
     // Checked before any work (the experiment checks it again).
     bp::cli::checkScenarioOutput(out_dir, scenario, db.path, "random_schemes", options.force);
-    db.needed = bp::pipeline::regionIkNeedsDatabase(options.ik.method);
+    db.needed = bp::pipeline::databaseNeeded(options.ik.method, db);
     const bp::pipeline::PlanningResources resources =
         bp::pipeline::loadPlanningResources(scenario, db);
     const bp::session::FillLevelExperiment e =

@@ -76,7 +76,7 @@ int main(int argc, char** argv) {
     if (!quiet)
       std::cerr << "tray " << scenario.trays[tray].id << ", sigma " << o.sigma << " m, "
                 << o.spacings.size() << " spacings\n";
-    db.needed = bp::pipeline::regionIkNeedsDatabase(o.ik.method);
+    db.needed = bp::pipeline::databaseNeeded(o.ik.method, db);
     const auto resources = bp::pipeline::loadPlanningResources(scenario, db);
     if (!quiet)
       std::fprintf(stderr, "%8s %10s %8s %8s %8s %9s\n", "spacing", "radius", "cells_a",

@@ -51,6 +51,8 @@ void bindPipelineModule(py::module_& m) {
       .def_readwrite("needed", &DatabaseOptions::needed,
                      "False: load or build no database (db stays None), for the analytic IK")
       .def_readwrite("path", &DatabaseOptions::path, "file; empty: build in memory")
+      .def_readwrite("path_is_default", &DatabaseOptions::path_is_default,
+                     "path is the tool's default cache file, not one the user named")
       .def_readwrite("build_if_missing", &DatabaseOptions::build_if_missing,
                      "build and save a missing file (a cache)")
       .def_readwrite("joint_step", &DatabaseOptions::joint_step, "[rad]")

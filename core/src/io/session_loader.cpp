@@ -101,6 +101,7 @@ Session read(const YAML::Node& root, const YamlReader& r, const std::string& fol
       fs::path p(r.string(d["path"], "database.path"));
       if (p.is_relative()) p = fs::path(folder) / p;
       db_path = p.lexically_normal().string();
+      s.database.path_stated = true;
     }
     // The bounds of reach::DbBuildOptions (a finer database cannot be built, a coarser one holds
     // no information).

@@ -104,6 +104,11 @@ class FolderLock {
 
 }  // namespace
 
+bool databaseNamed(const DatabaseOptions& o) {
+  return (!o.path.empty() && !o.path_is_default) || o.check_joint_step || o.check_xyz_resolution ||
+         o.check_rpy_resolution;
+}
+
 PlanningResources loadPlanningResources(std::shared_ptr<const robot::RobotModel> model,
                                         const DatabaseOptions& options) {
   if (const std::string why = options.validate(); !why.empty())

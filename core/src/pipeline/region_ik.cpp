@@ -59,6 +59,10 @@ std::string RegionIkOptions::validate() const {
 
 bool regionIkNeedsDatabase(RegionIk ik) { return ik != RegionIk::kAnalytic; }
 
+bool databaseNeeded(RegionIk ik, const DatabaseOptions& options) {
+  return regionIkNeedsDatabase(ik) || databaseNamed(options);
+}
+
 std::shared_ptr<const ik::IkSolver> makeRegionIk(const PlanningResources& resources,
                                                  const RegionIkOptions& options) {
   if (const std::string why = options.validate(); !why.empty())

@@ -80,6 +80,7 @@ struct DatabaseSettings {
   double rpy_resolution = 0.26;
   /// Which of the three the session states (they must then match an existing database file).
   bool joint_step_stated = false, xyz_resolution_stated = false, rpy_resolution_stated = false;
+  bool path_stated = false;  ///< `path` was given (else it is the cache's default file)
 };
 
 struct SessionTask {

@@ -26,6 +26,8 @@ struct DatabaseOptions {
   bool needed = true;
   /// Reachability database file. Empty: a database is built in memory with the parameters below.
   std::string path;
+  /// `path` is the tool's default (the cache file), not one the user named (databaseNamed).
+  bool path_is_default = false;
   /// When `path` does not exist: build it with the parameters below and save it there for the next
   /// runs (a cache); false: a missing file is an InputError.
   bool build_if_missing = false;
@@ -46,6 +48,11 @@ struct DatabaseOptions {
   /// Empty when valid (positive finite parameters, threads >= 0).
   std::string validate() const;
 };
+
+/// Whether the user named a database: a path that is not the tool's default, or a stated
+/// parameter. A named database is loaded and checked whatever the region IK (a bad file is never
+/// ignored silently); otherwise the tools load one only when the IK asks for it.
+bool databaseNamed(const DatabaseOptions& options);
 
 struct PlanningResources {
   std::shared_ptr<const robot::RobotModel> model;

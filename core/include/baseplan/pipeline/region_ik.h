@@ -45,9 +45,11 @@ struct RegionIkOptions {
   std::string validate() const;
 };
 
-/// Whether `ik` asks the reachability database (all but analytic). Tools load the database only
-/// when it does (DatabaseOptions::needed).
+/// Whether `ik` asks the reachability database (all but analytic).
 bool regionIkNeedsDatabase(RegionIk ik);
+/// DatabaseOptions::needed of a tool: the IK asks a database, or the user named one
+/// (databaseNamed: it is then loaded and checked anyway).
+bool databaseNeeded(RegionIk ik, const DatabaseOptions& options);
 
 /// The border search's IK (RegionProblem::border_ik): the analytic IK at border_free_joint_step;
 /// null for the other methods or when border_free_joint_step is 0.
