@@ -6,7 +6,8 @@
 //               [--stop-overhead S] [--recovery-time S] [--max-covers N]
 // Computes the base regions of the scenario's target trays, plans the sequence of base stops with
 // the chosen update scheme (paper section VI) on the scenario's floor map, and writes DIR/plan.json
-// and DIR/plan.png (top view of round 0: regions, the stops' intersections, inscribed circles,
+// (pipeline/plan_document.h; schema docs/schema/plan.schema.json), DIR/waypoints.yaml (round 0's
+// stops as a Nav2 FollowWaypoints goal) and DIR/plan.png (top view of round 0: regions, the stops' intersections, inscribed circles,
 // route), and DIR/timings.json (wall-clock times, kept out of plan.json so that identical inputs give
 // identical plan.json). Progress on stderr; last, on stdout, one JSON line with the stage timings.
 // Exit codes: cli/cli.h (0 also for a partial plan, see plan.json; 4 no plan).
@@ -19,6 +20,7 @@
 #include "baseplan/common/atomic_file.h"
 #include "baseplan/common/error.h"
 #include "baseplan/pipeline/experiments.h"
+#include "baseplan/pipeline/plan_document.h"
 #include "baseplan/pipeline/scenario_plan.h"
 #include "baseplan/pipeline/region_cache.h"
 #include "baseplan/pipeline/scenario_regions.h"
@@ -31,13 +33,6 @@ namespace bp = baseplan;
 using nlohmann::json;
 
 namespace {
-
-json cellList(const bp::grid::RegionMask& m) {
-  json a = json::array();
-  for (int i = 0; i < m.size(); ++i)
-    if (m.test(i)) a.push_back(i);
-  return a;
-}
 
 json stopsPerRound(const bp::plan::SchemeResult& r) {
   json a = json::array();
@@ -151,48 +146,11 @@ int main(int argc, char** argv) {
         std::to_string(sp.rounds.size()) + " rounds, average robustness " +
         std::to_string(sp.average_robustness) + " m");
 
-    json out;
-    out["scenario"] = scenario.name;
-    out["scheme"] = bp::plan::toString(sp.scheme);
-    out["sigma"] = sp.sigma;
-    out["ik"] = ctx.ik().name();
-    out["status"] = bp::plan::toString(sp.status);
-    out["message"] = sp.message;
-    out["static"] = sp.static_plan;
-    out["average_robustness"] = sp.average_robustness;
-    out["average_success"] = sp.average_success;
-    out["average_plan_success"] = sp.average_plan_success;
-    if (!sp.static_plan) {
-      out["update_stops"] = bp::plan::toString(sp.update_stops);
-      if (sp.update_stops == bp::plan::UpdateStops::kStaticCount)
-        out["stop_budget"] = sp.stop_budget;
-    }
-    out["distance"] = straight ? "straight_line" : "floor_map";
-    out["grid"] = {{"origin", {regions.grid.origin_x, regions.grid.origin_y}},
-                   {"step", regions.grid.step},
-                   {"nx", regions.grid.nx},
-                   {"ny", regions.grid.ny}};
-    json tray_masks = json::array();
-    for (const auto& t : bp::pipeline::roundTrayMasks(sp, 0))
-      tray_masks.push_back({{"tray", t.tray_id},
-                            {"name", scenario.trays.at(t.tray_id).id},
-                            {"cells", cellList(t.mask)}});
-    out["round0_tray_masks"] = tray_masks;
-    json rounds = json::array();
-    for (const auto& r : sp.rounds) {
-      if (sp.static_plan && r.round > 0) continue;
-      const bp::plan::Plan with_ids =
-          bp::pipeline::withScenarioObjectIndices(r.plan, sp.trays, sp.object_index);
-      rounds.push_back({{"round", r.round},
-                        {"robustness", r.robustness},
-                        {"success", r.success},
-                        {"plan_success", r.plan_success},
-                        {"plan", json::parse(bp::pipeline::planJsonWithIds(with_ids, scenario))}});
-    }
-    out["plan"] = rounds[0]["plan"];
-    out["stops"] = rounds[0]["plan"]["stops"];
-    out["route_length"] = sp.rounds[0].plan.route_length;
-    out["rounds"] = rounds;
+    bp::pipeline::PlanDocumentOptions doc;
+    doc.tool = "plan_scenario";
+    doc.ik = ctx.ik().name();
+    doc.straight_line = straight;
+    json out = json::parse(bp::pipeline::planDocumentJson(scenario, regions, sp, doc));
 
     const bp::pipeline::PlanStageTimings timing =
         bp::pipeline::medianStageTimings(sp, scenario, regions, po, repeat);
@@ -269,6 +227,7 @@ int main(int argc, char** argv) {
     bp::StagedFolder staged(out_dir, output);
     const std::string dir = staged.path().string();
     bp::writeFileAtomic(dir + "/plan.json", out.dump(2) + "\n");
+    bp::writeFileAtomic(dir + "/waypoints.yaml", bp::pipeline::waypointsYaml(scenario, sp, 0));
     bp::report::writeTopView(dir + "/plan.png", bp::report::topViewOf(scenario, regions, sp, 0));
     int views = 1;
     if (!sp.static_plan)  // the update schemes: one view per round
@@ -279,7 +238,7 @@ int main(int argc, char** argv) {
     json timings;
     timings["scenario"] = scenario.name;
     timings["scheme"] = bp::plan::toString(sp.scheme);
-    timings["status"] = bp::plan::toString(sp.status);
+    timings["status"] = out["status"];
     timings["stops"] = sp.rounds[0].plan.stops.size();
     timings["route_length"] = sp.rounds[0].plan.route_length;
     timings["average_robustness"] = sp.average_robustness;
@@ -312,7 +271,7 @@ int main(int argc, char** argv) {
     if (monte_carlo > 0) timings_file["monte_carlo_s"] = mc_seconds;
     bp::writeFileAtomic((staged.path() / "timings.json").string(), timings_file.dump(2) + "\n");
     staged.commit();
-    log("wrote " + out_dir + "/plan.json, timings.json and " + std::to_string(views) +
+    log("wrote " + out_dir + "/plan.json, waypoints.yaml, timings.json and " + std::to_string(views) +
         " top view(s)");
     std::cout << timings.dump() << std::endl;
     return sp.status == bp::plan::SchemeResult::Status::kNoPlan ? bp::cli::kNoPlan : bp::cli::kOk;

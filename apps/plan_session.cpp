@@ -1,7 +1,9 @@
 // plan_session: plans the stops for a recorded session (tag images, depth frames, scene):
-// perception per tray, base regions, the plan with the session's scheme. Writes plan.json,
-// plan.png, perception overlays and report.html into --out; prints progress, a summary table and,
-// last, one JSON line. Exit codes: cli/cli.h (4: no feasible plan, with the reason).
+// perception per tray, base regions, the plan with the session's scheme. Writes plan.json
+// (docs/schema/plan.schema.json), waypoints.yaml, plan.png, regions/, perception overlays and
+// report.html into --out; prints progress and a summary table on stderr and, on stdout, one JSON
+// line. Exit codes: cli/cli.h (0 also for a partial plan, see plan.json "dropped"; 4: no feasible
+// plan, with the reason).
 // Parsing and printing only; the work is in baseplan::session (session_plan.h).
 
 #include <chrono>
@@ -110,10 +112,11 @@ int main(int argc, char** argv) {
     const bp::session::SessionPlan result = bp::session::planSession(session, resources, options);
     bp::session::writeSessionOutput(out_dir, session, result, output);
 
-    std::cout << "plan for " << session.name << ": " << bp::session::toString(result.status)
+    if (!quiet)
+      std::cerr << "plan for " << session.name << ": " << bp::session::toString(result.status)
               << (result.message.empty() ? "" : " (" + result.message + ")") << "\n"
               << bp::session::sessionSummary(result) << "  wrote " << out_dir
-              << "/{plan.json,timings.json,plan.png,report.html,overlays/}\n";
+              << "/{plan.json,waypoints.yaml,timings.json,plan.png,regions/,overlays/,report.html}\n";
     const bool any_round = !result.plan.rounds.empty();
     nlohmann::json line = {
         {"status", bp::session::toString(result.status)},
@@ -133,7 +136,10 @@ int main(int argc, char** argv) {
           {"total",
            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()}}}};
     std::cout << line.dump() << std::endl;
-    return result.status == bp::session::SessionPlan::Status::kPlanned ? bp::cli::kOk
-                                                                       : bp::cli::kNoPlan;
+    // As plan_scenario: a partial plan is a plan (plan.json lists what is dropped).
+    return result.status == bp::session::SessionPlan::Status::kPlanned ||
+                   result.status == bp::session::SessionPlan::Status::kPartial
+               ? bp::cli::kOk
+               : bp::cli::kNoPlan;
   });
 }

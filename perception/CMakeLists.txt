@@ -40,6 +40,6 @@ target_compile_definitions(baseplan_perception PRIVATE ${PCL_DEFINITIONS})
 baseplan_add_module(session
   INCLUDE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/include"
   SOURCES ${src}/session/session_perception.cpp ${src}/session/session_plan.cpp
-          ${src}/session/fill_level_experiment.cpp
+          ${src}/session/session_report.cpp ${src}/session/fill_level_experiment.cpp
   PUBLIC baseplan::perception baseplan::pipeline
-  PRIVATE nlohmann_json::nlohmann_json)
+  PRIVATE baseplan::report nlohmann_json::nlohmann_json)

@@ -81,7 +81,18 @@ TEST_F(PlanSession, PerceivesEveryTrayAndWritesTheReport) {
   }
   EXPECT_TRUE(fs::exists(out + "/overlays"));
   const auto line = nlohmann::json::parse(run.lastLine());
-  EXPECT_EQ(line.at("status") == "planned", run.exit_code == 0);
+  // 0 for a plan (planned, or partial with what is dropped listed), 4 for none.
+  EXPECT_EQ(line.at("status") == "planned" || line.at("status") == "partial", run.exit_code == 0);
+  EXPECT_EQ(j.at("status"), line.at("status"));
+  EXPECT_EQ(j.at("status") == "partial", !j.at("dropped").empty());
+  // The unified plan document: the session's trays, the stops with poses, and the waypoints.
+  EXPECT_EQ(j.at("format"), "baseplan.plan");
+  EXPECT_EQ(j.at("session"), "demo_regular");
+  EXPECT_EQ(j.at("trays").size(), 4u);
+  for (const auto& s : j.at("stops")) EXPECT_EQ(s.at("frame_id"), "map");
+  if (!j.at("rounds").empty()) EXPECT_TRUE(fs::exists(out + "/waypoints.yaml"));
+  // Human text on stderr, stdout holds the JSON line only.
+  EXPECT_EQ(run.out.find("plan for"), std::string::npos) << run.out;
 }
 
 std::string slurp(const std::string& path) {
@@ -111,7 +122,9 @@ TEST_F(PlanSession, PlanJsonIsByteIdenticalAcrossRunsAndThreads) {
   EXPECT_EQ(plan_a.find("timings"), std::string::npos);
   const auto t = nlohmann::json::parse(slurp(a + "/timings.json"));
   EXPECT_GE(t.at("seconds").at("perception").get<double>(), 0.0);
-  EXPECT_EQ(t.at("scheme_stages_s").at("rounds").size(), j.at("scheme").at("rounds").size());
+  // timings.json times every round; plan.json lists a static scheme's plan once (round 0).
+  EXPECT_EQ(j.at("rounds").size(),
+            j.at("static").get<bool>() ? 1u : t.at("scheme_stages_s").at("rounds").size());
   // The stdout line keeps its timings.
   EXPECT_TRUE(nlohmann::json::parse(ra.lastLine()).at("seconds").contains("total"));
   // A previous result is replaced (a run into "a" again), a foreign file makes it refused.

@@ -103,3 +103,17 @@ def random_configurations(model, rng, n):
 
 
 __all__ = ["baseplan", "app_path", "run_app", "random_configurations", "COARSE", "ROOT"]
+
+
+def schema_problems(doc):
+    """The problems of a written plan.json / regions.json against docs/schema (its "format" picks
+    the schema), via test/schema/validate_json.py; empty when valid. Needs the Python package
+    jsonschema (scripts/test_python installs it)."""
+    import importlib.util
+    spec = importlib.util.spec_from_file_location(
+        "validate_json", ROOT / "test" / "schema" / "validate_json.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    name = module.SCHEMAS[doc["format"]]
+    schema = json.loads((ROOT / "docs" / "schema" / (name + ".schema.json")).read_text())
+    return module.validate(doc, schema)

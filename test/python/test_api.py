@@ -12,7 +12,7 @@ import pytest
 
 import baseplan
 from baseplan import io, ik, pipeline, plan, region, session
-from conftest import COARSE, ROOT
+from conftest import COARSE, ROOT, schema_problems
 
 PACKAGE = pathlib.Path(baseplan.__file__).parent
 STUBS = PACKAGE / "_baseplan"
@@ -167,4 +167,12 @@ def test_session_pipeline_from_python(tmp_path):
     session.write_session_output(str(out), s, result)
     doc = json.loads((out / "plan.json").read_text())
     assert doc["session"] == "demo_regular"
+    assert schema_problems(doc) == []
+    # the same stops as the result, with poses and the perceived scenario's ids
+    stops = result.plan.rounds[0].plan.stops
+    assert [(s["x"], s["y"], s["frame_id"]) for s in doc["stops"]] == [
+        (s.position[0], s.position[1], "map") for s in stops]
+    names = [t.id for t in result.perception.scenario.trays]
+    assert [s["tray_ids"] for s in doc["stops"]] == [[names[t] for t in s.trays] for s in stops]
+    assert (out / "waypoints.yaml").is_file() and (out / "report.html").is_file()
     assert "stop" in session.session_summary(result)

@@ -11,7 +11,7 @@ import pytest
 
 import baseplan
 from baseplan import ik, pipeline, plan, reach, region, robot, scene
-from conftest import COARSE, ROOT, app_path, run_app
+from conftest import COARSE, ROOT, app_path, run_app, schema_problems
 
 POSES = [
     [0.7, 0.1, 0.9, 0.0, 0.0, 0.0],
@@ -95,6 +95,7 @@ def test_regions_equal_compute_regions(app_db, tmp_path, exp1_scenario):
     )
     assert proc.returncode in (0, 4), proc.stderr  # 4: some region is empty (no feasible plan)
     doc = json.loads((out_dir / "regions.json").read_text())
+    assert schema_problems(doc) == []
 
     sc, model, db, checker = region_inputs(scenario_path, path)
     opts = region.RegionOptions()
@@ -118,6 +119,7 @@ def test_regions_equal_compute_regions(app_db, tmp_path, exp1_scenario):
     mine = json.loads(region.regions_json(regions, sc))
     for key in ("grid", "trays", "objects", "status", "message"):
         assert mine[key] == doc[key]
+    assert schema_problems(mine) == []
 
 
 @pytest.mark.parametrize("scheme", ["all", "updateR"])
@@ -136,6 +138,7 @@ def test_plan_equals_plan_scenario(app_db, tmp_path, scheme, exp1_scenario):
     )
     assert proc.returncode in (0, 4), proc.stderr
     doc = json.loads((out_dir / "plan.json").read_text())
+    assert schema_problems(doc) == []
 
     sc = scene.load_scenario(str(scenario_path))
     db_options = pipeline.DatabaseOptions()
@@ -174,6 +177,18 @@ def test_plan_equals_plan_scenario(app_db, tmp_path, scheme, exp1_scenario):
             assert s_doc["trays"] == s["trays"] and s_doc["objects"] == s["objects"]
             assert s_doc["position"] == pytest.approx(s["position"], abs=1e-12)
             assert s_doc["inscribed_radius"] == pytest.approx(s["inscribed_radius"], abs=1e-12)
+    # Python writes the same plan document (pipeline.plan_document_json) as the app
+    mine_doc = json.loads(pipeline.plan_document_json(sc, regions, sp, tool="plan_scenario",
+                                                      ik=doc["ik"]))
+    assert schema_problems(mine_doc) == []
+    for key in ("format_version", "frame_id", "status", "dropped", "trays", "scheme", "static"):
+        assert mine_doc[key] == doc[key], key
+    assert mine_doc["status"] == pipeline.plan_document_status(sp)
+    assert [(s["tray_ids"], s["object_ids"], s["frame_id"]) for s in mine_doc["stops"]] == [
+        (s["tray_ids"], s["object_ids"], s["frame_id"]) for s in doc["stops"]]
+    for a, b in zip(mine_doc["stops"], doc["stops"]):
+        assert [a["x"], a["y"], a["yaw"]] == pytest.approx([b["x"], b["y"], b["yaw"]], abs=1e-12)
+    assert pipeline.waypoints_yaml(sc, sp).count("- header: {frame_id: map}") == len(doc["stops"])
     # round 0's tray masks as listed cells
     for t_doc, t in zip(doc["round0_tray_masks"], sp.trays):
         assert t_doc["tray"] == t.tray_id

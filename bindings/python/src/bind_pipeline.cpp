@@ -5,6 +5,7 @@
 
 #include <memory>
 
+#include "baseplan/pipeline/plan_document.h"
 #include "baseplan/pipeline/planning_resources.h"
 #include "baseplan/pipeline/region_ik.h"
 #include "baseplan/pipeline/scenario_floor.h"
@@ -160,6 +161,28 @@ void bindPipelineModule(py::module_& m) {
   m.def("with_scenario_object_indices", &withScenarioObjectIndices, py::arg("plan"),
         py::arg("trays"), py::arg("object_index"),
         "The plan with stop objects as Tray.objects indices.");
+  m.def("plan_document_json",
+        [](const scene::Scenario& scenario, const region::RegionSet& regions,
+           const ScenarioPlan& plan, const std::string& tool, const std::string& ik,
+           bool straight_line, int indent) {
+          PlanDocumentOptions o;
+          o.tool = tool;
+          o.ik = ik;
+          o.straight_line = straight_line;
+          return planDocumentJson(scenario, regions, plan, o, indent);
+        },
+        py::arg("scenario"), py::arg("regions"), py::arg("plan"), py::arg("tool") = "python",
+        py::arg("ik") = "", py::arg("straight_line") = false, py::arg("indent") = 2,
+        "plan.json text: the plan document every tool writes (pipeline/plan_document.h; schema "
+        "docs/schema/plan.schema.json). Stops carry x, y, yaw, frame_id, tray and object ids and "
+        "indices; status 'partial' lists in 'dropped' what is not served.");
+  m.def("plan_document_status",
+        [](const ScenarioPlan& plan) { return planDocumentStatus(plan, {}); }, py::arg("plan"),
+        "'planned', 'partial' (a round leaves a target tray uncovered) or 'no_plan'.");
+  m.def("waypoints_yaml", &waypointsYaml, py::arg("scenario"), py::arg("plan"),
+        py::arg("round") = 0,
+        "waypoints.yaml text: the round's stops as a Nav2 FollowWaypoints goal (poses with "
+        "header.frame_id 'map' and a quaternion for the yaw).");
   m.def("tray_masks", &trayMasks, py::arg("regions"),
         "plan.TrayMask list (id = Scenario.trays index) of the computed trays.");
   m.def("round_tray_masks", &roundTrayMasks, py::arg("plan"), py::arg("round"),

@@ -38,12 +38,17 @@ json planJson(const Plan& plan) {
   j["stops"] = json::array();
   for (const auto& s : plan.stops) {
     json st;
+    // The pose a navigation stack takes: Map position and the base heading at the first tray.
+    st["x"] = s.position.x();
+    st["y"] = s.position.y();
+    st["yaw"] = s.yaws.empty() ? 0.0 : s.yaws.front();
+    st["frame_id"] = kPlanFrameId;
     st["position"] = xy(s.position);
     st["naive_position"] = xy(s.naive_position);
     st["inscribed_centre"] = xy(s.centre);
     st["max_probability_position"] = xy(s.max_position);
     st["trays"] = s.trays;
-    st["yaw"] = s.yaws;
+    st["tray_yaws"] = s.yaws;
     st["objects"] = s.objects;
     st["inscribed_radius"] = s.inscribed_radius;
     st["clearance"] = s.clearance;

@@ -57,6 +57,8 @@ RegionMask decodeRle(const std::vector<int>& runs, int size) {
 
 std::string regionsJson(const RegionSet& r, const std::string& scenario_name) {
   nlohmann::json j;
+  j["format"] = "baseplan.regions";
+  j["format_version"] = 1;  // docs/schema/regions.schema.json
   j["scenario"] = scenario_name;
   j["status"] = toString(r.status);
   j["message"] = r.message;

@@ -1,7 +1,7 @@
-# What a user looks at: the top view (Cairo) and, later, the report.
+# What a user looks at: the top view (Cairo) and the HTML helpers of the reports.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 baseplan_add_module(report
-  SOURCES top_view.cpp top_view_of.cpp
+  SOURCES top_view.cpp top_view_of.cpp html.cpp
   PUBLIC baseplan::pipeline
   PRIVATE PkgConfig::CAIRO)

@@ -127,4 +127,28 @@ TopView topViewOf(const scene::Scenario& scenario, const region::RegionSet& regi
   return v;
 }
 
+TopView trayRegionViewOf(const scene::Scenario& scenario, const region::RegionSet& regions,
+                         const pipeline::ScenarioPlan& plan, int tray, int round) {
+  if (tray < 0 || tray >= static_cast<int>(scenario.trays.size()))
+    throw InputError::field("trayRegionViewOf", "tray",
+                            "a tray index (0.." + std::to_string(scenario.trays.size()) + ")",
+                            std::to_string(tray));
+  TopView v = topViewOf(scenario, regions, plan, round);
+  const std::string& id = scenario.trays[tray].id;
+  v.title = scenario.name + ": base region of " + id;
+  const double cells = v.trays[tray].region.size() ? v.trays[tray].region.count() : 0;
+  v.subtitle = fixed(cells * regions.grid.step * regions.grid.step, 3) + " m2 (" +
+               std::to_string(static_cast<long>(cells)) + " cells of " +
+               fixed(regions.grid.step, 3) + " m) from which every target object of " + id +
+               (plan.static_plan ? " is graspable"
+                                  : " planned in round " + std::to_string(round + 1) +
+                                        " is graspable");
+  for (int t = 0; t < static_cast<int>(v.trays.size()); ++t)
+    if (t != tray) v.trays[t].region = grid::RegionMask();
+  v.stops.clear();
+  v.route.clear();
+  v.has_start = v.has_goal = false;
+  return v;
+}
+
 }  // namespace baseplan::report

@@ -17,7 +17,10 @@
 #include "baseplan/pipeline/scenario_regions.h"
 #include "baseplan/common/error.h"
 #include "baseplan/io/session.h"
+#include "baseplan/pipeline/plan_document.h"
 #include "baseplan/plan/plan_writer.h"
+#include "baseplan/report/top_view_of.h"
+#include "baseplan/session/session_report.h"
 
 namespace baseplan::session {
 
@@ -27,10 +30,11 @@ namespace {
 // A random bin's targets are grasp groups found in its captures, not parts that must all be picked:
 // a group that no base position reaches (e.g. a grasp steep against the far wall) is dropped from
 // the bin's targets, and the bin's region recomputed over the others, instead of emptying the
-// bin's region. Regular trays keep every object (an unreachable box is a real failure). Returns a
-// note naming the dropped groups (empty when none).
-std::string dropUnreachableGraspGroups(SessionPerception& perception, region::RegionSet& regions) {
-  std::string note;
+// bin's region. Regular trays keep every object (an unreachable box is a real failure). Returns
+// the dropped groups per bin (empty when none).
+std::vector<pipeline::DroppedItem> dropUnreachableGraspGroups(SessionPerception& perception,
+                                                              region::RegionSet& regions) {
+  std::vector<pipeline::DroppedItem> dropped;
   for (region::TrayRegion& tr : regions.trays) {
     const auto it = std::find_if(perception.trays.begin(), perception.trays.end(),
                                  [&](const TrayPerception& t) { return t.tray_id == tr.tray_id; });
@@ -49,15 +53,17 @@ std::string dropUnreachableGraspGroups(SessionPerception& perception, region::Re
     if (names.empty() || kept.empty()) continue;  // nothing to drop, or nothing would remain
     tr.target_objects = kept;
     it->targets = static_cast<int>(kept.size());
-    std::string list;
-    for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
-    note += (note.empty() ? "" : "; ") + std::string("bin ") + tr.tray_id + ": " +
-            std::to_string(names.size()) + " grasp group(s) reachable from no base position " +
-            "left out (" + list + ")";
+    pipeline::DroppedItem d;
+    d.kind = pipeline::DroppedItem::Kind::kGraspGroups;
+    d.tray_index = tr.tray;
+    d.object_ids = names;
+    d.reason = "bin " + tr.tray_id + ": " + std::to_string(names.size()) +
+               " grasp group(s) reachable from no base position left out";
+    dropped.push_back(std::move(d));
   }
   // The bins' regions and the status over what remains.
-  if (!note.empty()) region::updateTrayRegions(regions);
-  return note;
+  if (!dropped.empty()) region::updateTrayRegions(regions);
+  return dropped;
 }
 
 namespace fs = std::filesystem;
@@ -70,21 +76,6 @@ std::string fixed(double v, int digits = 3) {
   char buffer[64];
   std::snprintf(buffer, sizeof buffer, "%.*f", digits, v);
   return buffer;
-}
-
-std::string htmlEscape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '<')
-      out += "&lt;";
-    else if (c == '>')
-      out += "&gt;";
-    else if (c == '&')
-      out += "&amp;";
-    else
-      out += c;
-  }
-  return out;
 }
 
 // The first round's plan (the static plan of ALL schemes) with Tray::objects indices.
@@ -147,6 +138,7 @@ SessionPlan planSession(const io::Session& session, const pipeline::PlanningReso
   tell("regions", 0.0);
   t0 = std::chrono::steady_clock::now();
   pipeline::ScenarioRegionContext context(scenario, resources, options.ik);
+  out.ik_name = context.ik().name();
   context.setGrasps(out.perception.grasps);
   region::RegionOptions region_options;
   region_options.grid_step = options.grid_step;
@@ -155,7 +147,7 @@ SessionPlan planSession(const io::Session& session, const pipeline::PlanningReso
   region_options.progress = [&](double f) { tell("regions", f); };
   out.regions = pipeline::computeRegionsCached(context, region_options, options.cache, &out.cache);
   out.timings.regions_s = secondsSince(t0);
-  const std::string dropped = dropUnreachableGraspGroups(out.perception, out.regions);
+  out.dropped = dropUnreachableGraspGroups(out.perception, out.regions);
 
   tell("plan", 0.0);
   t0 = std::chrono::steady_clock::now();
@@ -167,28 +159,25 @@ SessionPlan planSession(const io::Session& session, const pipeline::PlanningReso
   out.plan = pipeline::planScenario(scenario, out.regions, plan_options);
   out.timings.plan_s = secondsSince(t0);
 
-  switch (out.plan.status) {
-    case plan::SchemeResult::Status::kOk:
-      out.status = SessionPlan::Status::kPlanned;
-      break;
-    case plan::SchemeResult::Status::kPartial:
-      out.status = SessionPlan::Status::kPartial;
-      break;
-    case plan::SchemeResult::Status::kNoPlan:
-      out.status = SessionPlan::Status::kNoPlan;
-      break;
-  }
+  // The plan document's status (pipeline/plan_document.h): partial also when grasp groups were
+  // dropped or a round leaves a target tray uncovered.
+  const std::string status = pipeline::planDocumentStatus(out.plan, out.dropped);
+  out.status = status == "planned"   ? SessionPlan::Status::kPlanned
+               : status == "partial" ? SessionPlan::Status::kPartial
+                                     : SessionPlan::Status::kNoPlan;
   out.message = out.plan.message;
   if (out.regions.status != region::RegionStatus::kOk)
     out.message += (out.message.empty() ? "" : "; ") + out.regions.message;
-  if (!dropped.empty()) out.message += (out.message.empty() ? "" : "; ") + dropped;
+  for (const pipeline::DroppedItem& d : out.dropped) {
+    std::string list;
+    for (const std::string& n : d.object_ids) list += (list.empty() ? "" : ", ") + n;
+    out.message += (out.message.empty() ? "" : "; ") + d.reason + " (" + list + ")";
+  }
   return out;
 }
 
-namespace {
-
-// The scheme as the paper names it: the static scheme over random bins' grasp groups is Rand/ALL.
 std::string schemeLabel(const SessionPlan& r) {
+  // The static scheme over random bins' grasp groups is, as the paper names it, Rand/ALL.
   const bool all_random =
       !r.perception.trays.empty() &&
       std::all_of(r.perception.trays.begin(), r.perception.trays.end(),
@@ -196,8 +185,6 @@ std::string schemeLabel(const SessionPlan& r) {
   if (all_random && r.plan.scheme == plan::Scheme::kRegAll) return "Rand/ALL";
   return plan::toString(r.plan.scheme);
 }
-
-}  // namespace
 
 std::string sessionSummary(const SessionPlan& r) {
   std::ostringstream s;
@@ -239,18 +226,31 @@ void writeSessionOutput(const std::string& out_dir, const io::Session& session,
   fs::create_directories(tmp / "overlays", ec);
   if (ec) throw InputError(out_dir + ": cannot create the output folder (" + ec.message() + ")");
   try {
-    // plan.json: the scheme (rounds of plans, with Tray::objects indices) and the perception
-    // summary.
-    plan::SchemeResult scheme = r.plan;  // the scheme part of the scenario plan
-    for (auto& round : scheme.rounds)
-      round.plan = pipeline::withScenarioObjectIndices(round.plan, r.plan.trays, r.plan.object_index);
+    // plan.json: the plan document every tool writes (pipeline/plan_document.h) with the session's
+    // name and the perception summary.
+    const bool any_round = !r.plan.rounds.empty();
     nlohmann::json j;
+    if (any_round) {
+      pipeline::PlanDocumentOptions doc;
+      doc.tool = output.tool;
+      doc.ik = r.ik_name;
+      doc.dropped = r.dropped;
+      j = nlohmann::json::parse(
+          pipeline::planDocumentJson(r.perception.scenario, r.regions, r.plan, doc));
+    } else {  // perception failed: no plan to describe
+      j["format"] = "baseplan.plan";
+      j["format_version"] = pipeline::kPlanFormatVersion;
+      j["tool"] = output.tool;
+      j["scenario"] = r.perception.scenario.name;
+      j["frame_id"] = plan::kPlanFrameId;
+      j["dropped"] = nlohmann::json::array();
+      j["trays"] = nlohmann::json::array();
+      j["stops"] = nlohmann::json::array();
+      j["rounds"] = nlohmann::json::array();
+    }
     j["session"] = session.name;
-    j["status"] = toString(r.status);
+    j["status"] = toString(r.status);  // perception_failed beside the plan's statuses
     j["message"] = r.message;
-    j["tray_ids"] = nlohmann::json::array();
-    for (const auto& t : r.perception.scenario.trays) j["tray_ids"].push_back(t.id);
-    j["scheme"] = nlohmann::json::parse(plan::schemeToJson(scheme));
     nlohmann::json trays = nlohmann::json::array();
     for (const TrayPerception& t : r.perception.trays) {
       nlohmann::json tj = {{"tray", t.tray_id},
@@ -275,6 +275,9 @@ void writeSessionOutput(const std::string& out_dir, const io::Session& session,
         tj["grasps_per_capture"] = t.grasps_per_capture;
         tj["united_grasps"] = t.united_grasps;
       }
+      nlohmann::json overlays = nlohmann::json::array();
+      for (const auto& o : t.overlays) overlays.push_back("overlays/" + o.first);
+      tj["overlays"] = overlays;
       trays.push_back(tj);
     }
     j["perception"] = trays;
@@ -289,34 +292,41 @@ void writeSessionOutput(const std::string& out_dir, const io::Session& session,
         {"scheme_stages_s", nlohmann::json::parse(plan::schemeTimingsToJson(r.plan))}};
     writeFileAtomic((tmp / "timings.json").string(), timings.dump(2) + "\n");
 
-    std::vector<std::string> images;
-    if (!r.plan.rounds.empty()) {
-      plan::writeTopViewPng((tmp / "plan.png").string(), r.regions.grid,
-                            pipeline::trayMasks(r.regions), firstPlan(r));
-      images.push_back("plan.png");
+    SessionReportImages images;
+    if (any_round) {
+      writeFileAtomic((tmp / "waypoints.yaml").string(),
+                      pipeline::waypointsYaml(r.perception.scenario, r.plan, 0));
+      images.top_views.emplace_back(
+          "plan.png", report::renderTopView(report::topViewOf(r.perception.scenario, r.regions,
+                                                              r.plan, 0)));
+      if (!r.plan.static_plan)  // the update schemes: one view per round
+        for (int k = 0; k < static_cast<int>(r.plan.rounds.size()); ++k)
+          images.top_views.emplace_back(
+              "plan_round_" + std::to_string(k + 1) + ".png",
+              report::renderTopView(
+                  report::topViewOf(r.perception.scenario, r.regions, r.plan, k)));
+      for (int t : r.perception.scenario.targetTrayIndices()) {
+        report::TopViewOptions small;
+        small.pixels_per_metre = 0;
+        small.max_map_pixels = 700;
+        images.regions.emplace_back(
+            "regions/" + r.perception.scenario.trays[t].id + ".png",
+            report::renderTopView(
+                report::trayRegionViewOf(r.perception.scenario, r.regions, r.plan, t), small));
+      }
     }
     for (const TrayPerception& t : r.perception.trays)
       for (const auto& [name, image] : t.overlays) {
         std::vector<uchar> png;
         if (!cv::imencode(".png", image, png))
           throw InputError(out_dir + ": cannot encode overlays/" + name);
-        writeFileAtomic((tmp / "overlays" / name).string(), std::string(png.begin(), png.end()));
-        images.push_back("overlays/" + name);
+        images.overlays.emplace_back("overlays/" + name, std::string(png.begin(), png.end()));
       }
-
-    std::ofstream html(tmp / "report.html");  // inside the staged folder: atomic with it
-    html << "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>baseplan: "
-         << htmlEscape(session.name) << "</title>\n<style>body{font-family:sans-serif;margin:2em}"
-         << "img{max-width:48%;margin:4px;border:1px solid #ccc}pre{background:#f4f4f4;padding:1em}"
-         << "</style></head><body>\n<h1>Plan for session " << htmlEscape(session.name) << "</h1>\n"
-         << "<p>Status: <b>" << toString(r.status) << "</b> " << htmlEscape(r.message) << "</p>\n"
-         << "<pre>" << htmlEscape(sessionSummary(r)) << "</pre>\n";
-    for (const std::string& image : images)
-      html << "<a href=\"" << image << "\"><img src=\"" << image << "\" alt=\"" << image
-           << "\"></a>\n";
-    html << "</body></html>\n";
-    html.close();
-    if (!html) throw InputError(out_dir + ": cannot write report.html");
+    fs::create_directories(tmp / "regions");
+    for (const auto* group : {&images.top_views, &images.regions, &images.overlays})
+      for (const auto& [name, png] : *group) writeFileAtomic((tmp / name).string(), png);
+    // Inside the staged folder: atomic with it.
+    writeFileAtomic((tmp / "report.html").string(), sessionReportHtml(session, r, images));
 
     staged.commit();
   } catch (const fs::filesystem_error& e) {

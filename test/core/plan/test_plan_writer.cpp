@@ -45,7 +45,12 @@ TEST(PlanWriter, JsonRoundTripAndPng) {
     EXPECT_EQ(j["stops"][k]["objects"].get<std::vector<std::vector<int>>>(), plan.stops[k].objects);
     EXPECT_DOUBLE_EQ(j["stops"][k]["inscribed_radius"].get<double>(),
                      plan.stops[k].inscribed_radius);
-    EXPECT_EQ(j["stops"][k]["yaw"].get<std::vector<double>>(), plan.stops[k].yaws);
+    EXPECT_EQ(j["stops"][k]["tray_yaws"].get<std::vector<double>>(), plan.stops[k].yaws);
+    // The pose a navigation stack takes: x, y, the heading at the first tray, the frame.
+    EXPECT_EQ(j["stops"][k]["x"].get<double>(), plan.stops[k].position.x());
+    EXPECT_EQ(j["stops"][k]["y"].get<double>(), plan.stops[k].position.y());
+    EXPECT_EQ(j["stops"][k]["yaw"].get<double>(), plan.stops[k].yaws.at(0));
+    EXPECT_EQ(j["stops"][k]["frame_id"], "map");
   }
   EXPECT_DOUBLE_EQ(j["route_length"].get<double>(), plan.route_length);
   EXPECT_EQ(j["polyline"].size(), plan.polyline.size());

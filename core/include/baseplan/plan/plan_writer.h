@@ -4,12 +4,16 @@
 // identical inputs give byte-identical files; the stage timings are written apart (timings.json
 // beside plan.json, the layout "timings" below).
 //
-// JSON layout (units: m, rad, s; probabilities in [0, 1]; null where not evaluated):
+// JSON layout (units: m, rad, s; probabilities in [0, 1]; null where not evaluated). The versioned
+// schema of the files the tools write is docs/schema/plan.schema.json ($defs/plan is this layout):
 //  plan:   {"status", "message", "start": [x, y], "goal": [x, y], "route_length" (= the polyline's
 //           length), "route_exact", "polyline": [[x, y], ...], "min_stops",
-//           "stops": [{"position": [x, y] (where the base stops), "naive_position": [x, y]
+//           "stops": [{"x", "y" (where the base stops, frame frame_id), "yaw" (base heading at
+//                      the first tray served, = tray_yaws[0]), "frame_id" ("map"),
+//                      "position": [x, y] (= [x, y]), "naive_position": [x, y]
 //                      (centroid), "inscribed_centre": [x, y], "max_probability_position": [x, y],
-//                      "trays": [id...], "yaw": [rad per tray], "objects": [[idx...] per tray],
+//                      "trays": [tray index...], "tray_yaws": [rad per tray],
+//                      "objects": [[object index...] per tray],
 //                      "inscribed_radius", "clearance" (to the nearest non-member square),
 //                      "cell_count", "p_success" (P at position), "p_inscribed_centre",
 //                      "p_centroid", "p_max"}...],
@@ -40,6 +44,9 @@
 #include "baseplan/grid/base_grid.h"
 
 namespace baseplan::plan {
+
+/// The frame every position of a plan is expressed in (REP 105 "map"; the scenario's Map frame).
+inline constexpr const char* kPlanFrameId = "map";
 
 /// The plan as JSON text (layout above); indent < 0 gives one line.
 std::string planToJson(const Plan& plan, int indent = 2);

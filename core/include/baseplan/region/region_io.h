@@ -1,8 +1,8 @@
 #pragma once
 // Writing a RegionSet: a machine-readable JSON file and a PNG top view.
 //
-// JSON (regions.json):
-//   {"scenario": name, "status": "ok"|..., "message": "",
+// JSON (regions.json; the versioned schema: docs/schema/regions.schema.json):
+//   {"format": "baseplan.regions", "format_version": 1, "scenario": name, "status": "ok"|..., "message": "",
 //    "grid": {"origin_x", "origin_y", "step", "nx", "ny"},      // BaseGrid, Map frame [m]
 //    "encoding": "rle",   // run lengths over the row-major cells (index = iy * nx + ix),
 //    alternating

@@ -22,4 +22,10 @@ std::vector<TopViewShape> scenarioShapes(const scene::Scenario& scenario);
 TopView topViewOf(const scene::Scenario& scenario, const region::RegionSet& regions,
                   const pipeline::ScenarioPlan& plan, int round);
 
+/// The base region of one tray (Scenario::trays index `tray`) as round `round` of `plan` plans it:
+/// the scenario's furniture and every tray outlined, only this tray's region filled, no stops or
+/// route. Throws InputError for a round the plan does not have or a tray out of range.
+TopView trayRegionViewOf(const scene::Scenario& scenario, const region::RegionSet& regions,
+                         const pipeline::ScenarioPlan& plan, int tray, int round = 0);
+
 }  // namespace baseplan::report

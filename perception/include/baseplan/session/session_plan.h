@@ -10,6 +10,7 @@
 
 #include "baseplan/io/session.h"
 #include "baseplan/session/session_perception.h"
+#include "baseplan/pipeline/plan_document.h"
 #include "baseplan/pipeline/planning_resources.h"
 #include "baseplan/pipeline/region_cache.h"
 #include "baseplan/pipeline/region_ik.h"
@@ -42,7 +43,8 @@ struct SessionTimings {
 struct SessionPlan {
   enum class Status {
     kPlanned,           ///< every target tray is covered
-    kPartial,           ///< a plan for some trays; others are uncoverable (message says which)
+    kPartial,           ///< a plan, but something is not served: a target tray uncoverable in
+                        ///< some round or grasp groups dropped (`dropped`, message says which)
     kNoPlan,            ///< no plan at all (message says why)
     kPerceptionFailed,  ///< a tray could not be perceived (message names the tray and image)
   };
@@ -52,6 +54,10 @@ struct SessionPlan {
   region::RegionSet regions;
   pipeline::RegionCacheReport cache;  ///< trays read from the region cache / computed now
   pipeline::ScenarioPlan plan;
+  /// Random bins' grasp groups reachable from no base position, left out of the bins' targets
+  /// before planning (the plan's own uncovered trays: pipeline::droppedItems).
+  std::vector<pipeline::DroppedItem> dropped;
+  std::string ik_name;  ///< the region IK used
   SessionTimings timings;
 };
 
@@ -62,16 +68,22 @@ const char* toString(SessionPlan::Status status);
 SessionPlan planSession(const io::Session& session, const pipeline::PlanningResources& resources,
                         const SessionPlanOptions& options = {});
 
-/// Writes the results into `out_dir`: plan.json (the scheme result, see plan/plan_writer.h, plus
-/// the perception summary; no wall-clock time, so identical inputs give identical bytes),
-/// timings.json (the stage timings), plan.png (top view), overlays/*.png and report.html (one page
-/// showing them). Everything is written into a staged folder beside out_dir and put in place at
+/// Writes the results into `out_dir`: plan.json (the plan document of pipeline/plan_document.h,
+/// schema docs/schema/plan.schema.json, plus "session" and the perception summary "perception";
+/// status also "perception_failed"; no wall-clock time, so identical inputs give identical bytes),
+/// waypoints.yaml (round 0's stops, plan_document.h), timings.json (the stage timings), plan.png
+/// (top view; update schemes also plan_round_<k>.png), regions/<tray>.png (each target tray's
+/// base region), overlays/*.png and report.html (session_report.h: one self-contained page). Everything is written into a staged folder beside out_dir and put in place at
 /// the end (common/atomic_file.h StagedFolder: a previous result is replaced atomically, any other
 /// non-empty folder or file is refused unless output.force, the session's inputs — added to
 /// output.inputs — are never touched). Throws InputError when the folder may not or cannot be
 /// written.
 void writeSessionOutput(const std::string& out_dir, const io::Session& session,
                         const SessionPlan& result, OutputOptions output = {});
+
+/// The scheme as the paper names it: "Rand/ALL" for the static scheme over random bins only, else
+/// plan::toString of the scheme ("Reg/ALL", "Reg/updateR", ...).
+std::string schemeLabel(const SessionPlan& result);
 
 /// The summary table printed by plan_session: one line per stop (trays, inscribed radius,
 /// position), the route length and the stage timings.

@@ -1,0 +1,14 @@
+# What the tools write, end to end on the bundled data: every plan.json / regions.json against the
+# versioned schemas in docs/schema (skipped, exit 77, without the Python package jsonschema), and
+# report.html in a real browser (skipped only without chromium).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+if(BASEPLAN_BUILD_APPS)
+  add_test(NAME test_output_schemas
+    COMMAND ${Python3_EXECUTABLE} "${CMAKE_CURRENT_SOURCE_DIR}/check_written_outputs.py"
+            --apps "$<TARGET_FILE_DIR:plan_session>" schema)
+  add_test(NAME test_report_in_browser
+    COMMAND ${Python3_EXECUTABLE} "${CMAKE_CURRENT_SOURCE_DIR}/check_written_outputs.py"
+            --apps "$<TARGET_FILE_DIR:plan_session>" browser)
+  set_tests_properties(test_output_schemas test_report_in_browser PROPERTIES
+    TIMEOUT 600 SKIP_RETURN_CODE 77)
+endif()
