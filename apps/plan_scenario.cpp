@@ -7,7 +7,8 @@
 // Computes the base regions of the scenario's target trays, plans the sequence of base stops with
 // the chosen update scheme (paper section VI) on the scenario's floor map, and writes DIR/plan.json
 // (pipeline/plan_document.h; schema docs/schema/plan.schema.json), DIR/waypoints.yaml (round 0's
-// stops as a Nav2 FollowWaypoints goal) and DIR/plan.png (top view of round 0: regions, the stops' intersections, inscribed circles,
+// stops as a Nav2 FollowWaypoints goal), DIR/report.html (one self-contained page), DIR/regions/
+// (each target tray's base region) and DIR/plan.png (top view of round 0: regions, the stops' intersections, inscribed circles,
 // route), and DIR/timings.json (wall-clock times, kept out of plan.json so that identical inputs give
 // identical plan.json). Progress on stderr; last, on stdout, one JSON line with the stage timings.
 // Exit codes: cli/cli.h (0 also for a partial plan, see plan.json; 4 no plan).
@@ -25,7 +26,7 @@
 #include "baseplan/pipeline/region_cache.h"
 #include "baseplan/pipeline/scenario_regions.h"
 #include "baseplan/plan/plan_writer.h"
-#include "baseplan/report/top_view_of.h"
+#include "baseplan/report/plan_report.h"
 #include "baseplan/scene/scenario_loader.h"
 #include "cli/cli.h"
 
@@ -228,12 +229,19 @@ int main(int argc, char** argv) {
     const std::string dir = staged.path().string();
     bp::writeFileAtomic(dir + "/plan.json", out.dump(2) + "\n");
     bp::writeFileAtomic(dir + "/waypoints.yaml", bp::pipeline::waypointsYaml(scenario, sp, 0));
-    bp::report::writeTopView(dir + "/plan.png", bp::report::topViewOf(scenario, regions, sp, 0));
-    int views = 1;
-    if (!sp.static_plan)  // the update schemes: one view per round
-      for (int r = 0; r < static_cast<int>(sp.rounds.size()); ++r, ++views)
-        bp::report::writeTopView(dir + "/plan_round_" + std::to_string(r + 1) + ".png",
-                                 bp::report::topViewOf(scenario, regions, sp, r));
+    // The top views, each target tray's region and report.html (report/plan_report.h).
+    bp::report::PlanReportInput report;
+    report.title = "Base stops for scenario " + scenario.name;
+    report.tool = "plan_scenario";
+    report.status = out["status"].get<std::string>();
+    report.message = sp.message;
+    report.top_views = bp::report::planTopViews(scenario, regions, sp);
+    report.regions = bp::report::planRegionImages(scenario, regions, sp);
+    std::filesystem::create_directories(staged.path() / "regions");
+    for (const auto* group : {&report.top_views, &report.regions})
+      for (const bp::report::ReportImage& image : *group)
+        bp::writeFileAtomic(dir + "/" + image.file, image.png);
+    const int views = static_cast<int>(report.top_views.size());
 
     json timings;
     timings["scenario"] = scenario.name;
@@ -270,8 +278,13 @@ int main(int argc, char** argv) {
     timings_file["scheme_stages_s"] = json::parse(bp::plan::schemeTimingsToJson(sp));
     if (monte_carlo > 0) timings_file["monte_carlo_s"] = mc_seconds;
     bp::writeFileAtomic((staged.path() / "timings.json").string(), timings_file.dump(2) + "\n");
+    report.timings = {{"base regions", std::to_string(regions.seconds).substr(0, 5) + " s"},
+                      {"floor map", std::to_string(sp.floor_s).substr(0, 5) + " s"},
+                      {"planning stages (median of " + std::to_string(repeat) + ")",
+                       std::to_string(timing.median_sum_s).substr(0, 6) + " s"}};
+    bp::writeFileAtomic(dir + "/report.html", bp::report::planReportHtml(scenario, sp, report));
     staged.commit();
-    log("wrote " + out_dir + "/plan.json, waypoints.yaml, timings.json and " + std::to_string(views) +
+    log("wrote " + out_dir + "/plan.json, waypoints.yaml, timings.json, report.html, regions/ and " + std::to_string(views) +
         " top view(s)");
     std::cout << timings.dump() << std::endl;
     return sp.status == bp::plan::SchemeResult::Status::kNoPlan ? bp::cli::kNoPlan : bp::cli::kOk;

@@ -252,14 +252,23 @@ def check_browser(apps_dir):
               "scripts/setup installs it)", file=sys.stderr)
         return SKIP
     failures = []
-    for name in ("demo_regular", "demo_random"):
-        out = apps_dir.session(name)
+    runs = [("demo_regular", apps_dir.session), ("demo_random", apps_dir.session),
+            ("updateT", apps_dir.scenario)]  # plan_session twice, plan_scenario on paper_exp1
+    for name, make in runs:
+        out = make(name)
         with open(os.path.join(out, "plan.json")) as f:
             doc = json.load(f)
         with open(os.path.join(out, "report.html")) as f:
             page = f.read()
         if "<script" in page or "src=\"http" in page:
             failures.append("%s: report.html has a script or a remote resource" % name)
+        # Each embedded image links to its file beside the page: plan.png and the rest exist.
+        links = re.findall(r'<a href="([^"]+)"><img', page)
+        if "plan.png" not in links:
+            failures.append("%s: no link to plan.png in %s" % (name, links))
+        for link in links:
+            if not os.path.isfile(os.path.join(out, link)):
+                failures.append("%s: report.html links %s, not written" % (name, link))
         # The check runs in a copy of the page, in another folder: the report must not need the
         # files beside it (self-contained).
         alone = os.path.join(apps_dir.work, "alone_" + name)
@@ -288,8 +297,9 @@ def check_browser(apps_dir):
             failures.append("%s: %d / %d stop rows for %d stops" % (
                 name, check["stop_rows"], len(parser.rows), len(doc["stops"])))
         for k, (row, stop) in enumerate(zip(parser.rows, doc["stops"])):
+            yaw = "%.1f" % math.degrees(stop["yaw"])
             want = [str(k + 1), "%.3f" % stop["x"], "%.3f" % stop["y"],
-                    "%.1f" % math.degrees(stop["yaw"]), stop["frame_id"],
+                    "0.0" if float(yaw) == 0 else yaw, stop["frame_id"],
                     ", ".join(stop["tray_ids"])]
             if row[:6] != want or row[7] != "%.3f" % stop["inscribed_radius"] or \
                     row[8] != "%.3f" % stop["p_success"]:

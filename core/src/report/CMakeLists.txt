@@ -2,6 +2,6 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 baseplan_add_module(report
-  SOURCES top_view.cpp top_view_of.cpp html.cpp
+  SOURCES top_view.cpp top_view_of.cpp html.cpp plan_report.cpp
   PUBLIC baseplan::pipeline
   PRIVATE PkgConfig::CAIRO)

@@ -19,7 +19,6 @@
 #include "baseplan/io/session.h"
 #include "baseplan/pipeline/plan_document.h"
 #include "baseplan/plan/plan_writer.h"
-#include "baseplan/report/top_view_of.h"
 #include "baseplan/session/session_report.h"
 
 namespace baseplan::session {
@@ -296,24 +295,8 @@ void writeSessionOutput(const std::string& out_dir, const io::Session& session,
     if (any_round) {
       writeFileAtomic((tmp / "waypoints.yaml").string(),
                       pipeline::waypointsYaml(r.perception.scenario, r.plan, 0));
-      images.top_views.emplace_back(
-          "plan.png", report::renderTopView(report::topViewOf(r.perception.scenario, r.regions,
-                                                              r.plan, 0)));
-      if (!r.plan.static_plan)  // the update schemes: one view per round
-        for (int k = 0; k < static_cast<int>(r.plan.rounds.size()); ++k)
-          images.top_views.emplace_back(
-              "plan_round_" + std::to_string(k + 1) + ".png",
-              report::renderTopView(
-                  report::topViewOf(r.perception.scenario, r.regions, r.plan, k)));
-      for (int t : r.perception.scenario.targetTrayIndices()) {
-        report::TopViewOptions small;
-        small.pixels_per_metre = 0;
-        small.max_map_pixels = 700;
-        images.regions.emplace_back(
-            "regions/" + r.perception.scenario.trays[t].id + ".png",
-            report::renderTopView(
-                report::trayRegionViewOf(r.perception.scenario, r.regions, r.plan, t), small));
-      }
+      images.top_views = report::planTopViews(r.perception.scenario, r.regions, r.plan);
+      images.regions = report::planRegionImages(r.perception.scenario, r.regions, r.plan);
     }
     for (const TrayPerception& t : r.perception.trays)
       for (const auto& [name, image] : t.overlays) {
@@ -323,8 +306,10 @@ void writeSessionOutput(const std::string& out_dir, const io::Session& session,
         images.overlays.emplace_back("overlays/" + name, std::string(png.begin(), png.end()));
       }
     fs::create_directories(tmp / "regions");
-    for (const auto* group : {&images.top_views, &images.regions, &images.overlays})
-      for (const auto& [name, png] : *group) writeFileAtomic((tmp / name).string(), png);
+    for (const auto* group : {&images.top_views, &images.regions})
+      for (const report::ReportImage& image : *group)
+        writeFileAtomic((tmp / image.file).string(), image.png);
+    for (const auto& [name, png] : images.overlays) writeFileAtomic((tmp / name).string(), png);
     // Inside the staged folder: atomic with it.
     writeFileAtomic((tmp / "report.html").string(), sessionReportHtml(session, r, images));
 
