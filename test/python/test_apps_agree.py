@@ -197,3 +197,42 @@ def test_plan_equals_plan_scenario(app_db, tmp_path, scheme, exp1_scenario):
             for m in t.object_masks:
                 both &= m
             assert t_doc["cells"] == np.flatnonzero(both).tolist()
+
+
+def test_grid_shorthand_gives_the_same_plan(app_db, tmp_path, exp1_scenario):
+    """paper_exp1 with each tray's twelve object lines written as one `grid:` entry loads to the
+    same objects and plan_scenario gives the same plan.json."""
+    path, _ = app_db
+    lines = exp1_scenario.read_text().splitlines()
+    grid_lines, skipping = [], False
+    for line in lines:
+        if line == "    objects:":
+            grid_lines += [line, "      - grid: {rows: 3, columns: 4, pitch: [0.08, 0.09], "
+                                 "first: [-0.12, -0.09, 0.025], size: [0.04, 0.06, 0.05]}"]
+            skipping = True
+            continue
+        if skipping and line.startswith("      - {id: o"):
+            continue
+        skipping = False
+        grid_lines.append(line)
+    assert len(lines) - len(grid_lines) == 4 * 11
+    grid_path = tmp_path / "paper_exp1_grid.yaml"
+    grid_path.write_text("\n".join(grid_lines) + "\n")
+    a, b = scene.load_scenario(str(exp1_scenario)), scene.load_scenario(str(grid_path))
+    for ta, tb in zip(a.trays, b.trays):
+        assert [o.id for o in ta.objects] == [o.id for o in tb.objects]
+        for oa, ob in zip(ta.objects, tb.objects):
+            assert np.array_equal(oa.X_TrayObject, ob.X_TrayObject)
+            assert np.array_equal(oa.size, ob.size)
+    docs = []
+    for name, scenario_path in (("list", exp1_scenario), ("grid", grid_path)):
+        out = tmp_path / name
+        proc = subprocess.run(
+            [str(app_path("plan_scenario")), "--scenario", str(scenario_path), "--db", str(path),
+             "--grid-step", "0.05", "--ik", "query_neighbourhood", "--sigma", "0.05",
+             "--out", str(out)],
+            capture_output=True, text=True, timeout=300, cwd=str(ROOT))
+        assert proc.returncode in (0, 4), proc.stderr
+        docs.append((out / "plan.json").read_bytes())
+    assert docs[0] == docs[1]
+    assert json.loads(docs[0])["stops"], "no stop: the comparison would be empty"

@@ -47,10 +47,10 @@ table.facts th{width:13em}
 .no_plan,.perception_failed{background:#c62828}
 figure{display:inline-block;margin:6px;vertical-align:top;max-width:100%}
 figure img{max-width:100%;border:1px solid #ccc}
-figure.region img,figure.overlay img{max-width:560px} figure.round img{max-width:380px}
-figure.round figcaption{max-width:380px}
+figure.region img,figure.overlay img{max-width:560px}
 figcaption{font-size:.9em;max-width:560px} figure.top-view figcaption{max-width:none}
 .file{color:#777} .note{color:#555;font-size:.92em}
+figure.top-view.round img{max-width:380px} figure.top-view.round figcaption{max-width:380px}
 )";
 
 }  // namespace

@@ -1,4 +1,5 @@
 #include "baseplan/scene/scenario_loader.h"
+#include "baseplan/scene/object_grid.h"
 
 #include <octomap/OcTree.h>
 #include <yaml-cpp/yaml.h>
@@ -69,6 +70,31 @@ Tray readTray(const Reader& r, const YAML::Node& n, const std::string& f) {
     const YAML::Node objs = list(r, n["objects"], f + ".objects");
     for (size_t i = 0; i < objs.size(); ++i) {
       const std::string g = f + ".objects[" + std::to_string(i) + "]";
+      if (objs[i].IsMap() && objs[i]["grid"]) {  // the shorthand (object_grid.h)
+        r.checkKeys(objs[i], g, {"grid"});
+        const YAML::Node n = objs[i]["grid"];
+        const std::string h = g + ".grid";
+        r.checkKeys(n, h, {"rows", "columns", "pitch", "first", "size", "id_prefix", "first_number"});
+        ObjectGrid grid;
+        grid.rows = r.integerIn(r.required(n, "rows", h), h + ".rows", 1, 10000);
+        grid.columns = r.integerIn(r.required(n, "columns", h), h + ".columns", 1, 10000);
+        const std::vector<double> pitch = r.numbers(
+            r.required(n, "pitch", h), h + ".pitch", 2,
+            "[between columns along the tray's x, between rows along its y] in m");
+        grid.pitch = {pitch[0], pitch[1]};
+        grid.X_TrayFirst = r.pose(r.required(n, "first", h), h + ".first");
+        grid.size = r.positiveSize3(r.required(n, "size", h), h + ".size", kMaxTraySize);
+        if (n["id_prefix"]) grid.id_prefix = r.string(n["id_prefix"], h + ".id_prefix");
+        if (n["first_number"])
+          grid.first_number = r.integerIn(n["first_number"], h + ".first_number", 0, 1000000);
+        if (const std::string why = grid.validate(); !why.empty())
+          r.fail(h, "a valid grid", why);
+        for (TrayObject& o : expandObjectGrid(grid)) t.objects.push_back(std::move(o));
+        if (t.objects.size() > kMaxListItems)
+          r.fail(f + ".objects", "at most " + std::to_string(kMaxListItems) + " objects",
+                 std::to_string(t.objects.size()));
+        continue;
+      }
       r.checkKeys(objs[i], g, {"id", "pose", "size"});
       TrayObject o;
       o.id = r.string(r.required(objs[i], "id", g), g + ".id");

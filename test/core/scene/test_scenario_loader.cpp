@@ -2,7 +2,9 @@
 // file, field, expected and got.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
+#include <tuple>
 
 #include "baseplan/common/error.h"
 #include "baseplan/scene/scenario_loader.h"
@@ -142,6 +144,103 @@ TEST_F(BadScenario, ObjectOutsideItsTrayAndDuplicateIds) {
                                 "}\ntrays:\n  - {id: t1, pose: [1, 0, 0.5]}\n"
                                 "  - {id: t1, pose: [2, 0, 0.5]}\n");
   EXPECT_NE(dup.find("trays[1].id"), std::string::npos) << dup;
+}
+
+}  // namespace
+}  // namespace baseplan::scene
+
+namespace baseplan::scene {
+namespace {
+
+// paper_exp1.yaml with every tray's twelve object lines replaced by the grid shorthand.
+std::string exp1AsGrid() {
+  std::ifstream in(test::sourcePath("data/scenarios/paper_exp1.yaml"));
+  std::string out, line;
+  bool in_objects = false;
+  while (std::getline(in, line)) {
+    if (line == "    objects:") {
+      in_objects = true;
+      out += line + "\n      - grid: {rows: 3, columns: 4, pitch: [0.08, 0.09], "
+                    "first: [-0.12, -0.09, 0.025], size: [0.04, 0.06, 0.05]}\n";
+      continue;
+    }
+    if (in_objects && line.rfind("      - {id: o", 0) == 0) continue;
+    in_objects = false;
+    out += line + "\n";
+  }
+  return out;
+}
+
+TEST(ObjectGrid, ExpandsRowByRowWithHandWrittenDoubles) {
+  const Scenario s = loadScenarioFromString(
+      "robot: {urdf: " + test::sourcePath("data/robots/fetch/fetch.urdf") +
+          "}\ntrays:\n  - id: t\n    pose: [1, 0, 0.5]\n    objects:\n"
+          "      - {id: x, pose: [0, 0.12, 0.02], size: [0.03, 0.03, 0.03]}\n"
+          "      - grid: {rows: 2, columns: 3, pitch: [0.08, 0.09], first: [-0.12, -0.09, 0.025],"
+          " size: [0.04, 0.06, 0.05], id_prefix: p, first_number: 0}\n",
+      "/");
+  const auto& o = s.trays.at(0).objects;
+  ASSERT_EQ(o.size(), 7u);
+  EXPECT_EQ(o[0].id, "x");
+  // Row 0: x = -0.12, -0.04, 0.04 at y = -0.09; row 1 at y = 0.00; the doubles "-0.04" parses to.
+  const std::vector<std::tuple<std::string, double, double>> want = {
+      {"p0", -0.12, -0.09}, {"p1", -0.04, -0.09}, {"p2", 0.04, -0.09},
+      {"p3", -0.12, 0.00},  {"p4", -0.04, 0.00},  {"p5", 0.04, 0.00}};
+  for (std::size_t k = 0; k < want.size(); ++k) {
+    EXPECT_EQ(o[k + 1].id, std::get<0>(want[k]));
+    EXPECT_EQ(o[k + 1].X_TrayObject.translation().x(), std::get<1>(want[k])) << k;
+    EXPECT_EQ(o[k + 1].X_TrayObject.translation().y(), std::get<2>(want[k])) << k;
+    EXPECT_EQ(o[k + 1].X_TrayObject.translation().z(), 0.025);
+    EXPECT_EQ(o[k + 1].size, Eigen::Vector3d(0.04, 0.06, 0.05));
+  }
+  // Without the rounding the second column would not be the hand-written -0.04.
+  EXPECT_NE(-0.12 + 0.08, -0.04);
+}
+
+TEST(ObjectGrid, PaperExp1WrittenAsGridsIsTheSameScenario) {
+  const std::string grid_yaml = exp1AsGrid();
+  ASSERT_EQ(std::count(grid_yaml.begin(), grid_yaml.end(), '\n') + 44,
+            [] {
+              std::ifstream in(test::sourcePath("data/scenarios/paper_exp1.yaml"));
+              std::string l;
+              long n = 0;
+              while (std::getline(in, l)) ++n;
+              return n;
+            }())
+      << "four trays of twelve lines each, one line per grid";
+  const Scenario a = loadScenario(test::sourcePath("data/scenarios/paper_exp1.yaml"));
+  const Scenario b =
+      loadScenarioFromString(grid_yaml, test::sourcePath("data/scenarios"), "exp1 grid");
+  ASSERT_EQ(a.trays.size(), b.trays.size());
+  for (std::size_t t = 0; t < a.trays.size(); ++t) {
+    ASSERT_EQ(a.trays[t].objects.size(), 12u);
+    ASSERT_EQ(b.trays[t].objects.size(), 12u);
+    for (std::size_t k = 0; k < 12; ++k) {
+      const TrayObject &x = a.trays[t].objects[k], &y = b.trays[t].objects[k];
+      EXPECT_EQ(x.id, y.id);
+      EXPECT_TRUE(x.X_TrayObject.matrix() == y.X_TrayObject.matrix()) << t << " " << k;
+      EXPECT_EQ(x.size, y.size);
+      EXPECT_EQ(x.solid, y.solid);
+    }
+  }
+}
+
+TEST_F(BadScenario, BadGridsAreRefused) {
+  const std::string zero = error(
+      "robot: {urdf: " + urdf + "}\ntrays:\n  - id: t1\n    pose: [1, 0, 0.5]\n    objects:\n"
+      "      - grid: {rows: 0, columns: 4, pitch: [0.08, 0.09], first: [0, 0, 0.02], size: [0.04, "
+      "0.04, 0.04]}\n");
+  EXPECT_NE(zero.find("trays[0].objects[0].grid.rows"), std::string::npos) << zero;
+  const std::string typo = error(
+      "robot: {urdf: " + urdf + "}\ntrays:\n  - id: t1\n    pose: [1, 0, 0.5]\n    objects:\n"
+      "      - grid: {rows: 2, colums: 4, pitch: [0.08, 0.09], first: [0, 0, 0.02], size: [0.04, "
+      "0.04, 0.04]}\n");
+  EXPECT_NE(typo.find("colums"), std::string::npos) << typo;
+  const std::string pitch = error(
+      "robot: {urdf: " + urdf + "}\ntrays:\n  - id: t1\n    pose: [1, 0, 0.5]\n    objects:\n"
+      "      - grid: {rows: 2, columns: 2, pitch: [0.08], first: [0, 0, 0.02], size: [0.04, "
+      "0.04, 0.04]}\n");
+  EXPECT_NE(pitch.find("grid.pitch"), std::string::npos) << pitch;
 }
 
 }  // namespace

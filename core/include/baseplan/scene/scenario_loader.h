@@ -23,7 +23,12 @@
 //       floor_thickness: 0.01            # optional
 //       approach_yaw: 0.0                # optional (see scene.h)
 //       tag: {id: 3, pose: [...], size: 0.08}   # optional; pose: X_TagTray; size: black square [m]
-//       objects: [{id, pose, size}]      # pose: X_TrayObject
+//       objects: [{id, pose, size}]      # pose: X_TrayObject; or, for identical objects in a grid,
+//         - grid: {rows: 3, columns: 4, pitch: [0.08, 0.09], first: [-0.12, -0.09, 0.025],
+//                  size: [0.04, 0.06, 0.05], id_prefix: o, first_number: 1}
+//                                        # pitch: [columns along Tray x, rows along Tray y] [m];
+//                                        # first: X_TrayObject of row 0, column 0; ids o1, o2, …
+//                                        # row by row (object_grid.h); may be mixed with objects
 //       targets: [o1, o2]                # optional, default all objects
 //   start: [x, y, yaw]                   # optional
 //   goal: [x, y, yaw]                    # optional
