@@ -175,4 +175,11 @@ def test_session_pipeline_from_python(tmp_path):
     names = [t.id for t in result.perception.scenario.trays]
     assert [s["tray_ids"] for s in doc["stops"]] == [[names[t] for t in s.trays] for s in stops]
     assert (out / "waypoints.yaml").is_file() and (out / "report.html").is_file()
+    # the grasp groups dropped before planning are the document's, and make the status partial
+    groups = [d for d in doc["dropped"] if d["kind"] == "grasp_groups"]
+    assert [(d.tray_index, d.object_ids) for d in result.dropped] == [
+        (d["tray_index"], d["object_ids"]) for d in groups]
+    assert all(d.kind == "grasp_groups" for d in result.dropped)
+    if result.dropped:
+        assert result.status == session.SessionPlanStatus.PARTIAL
     assert "stop" in session.session_summary(result)

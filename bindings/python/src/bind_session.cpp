@@ -150,13 +150,27 @@ void bindSession(py::module_& m) {
       .def_readonly("perception_s", &SessionTimings::perception_s, "[s]")
       .def_readonly("regions_s", &SessionTimings::regions_s, "[s]")
       .def_readonly("plan_s", &SessionTimings::plan_s, "[s]");
+  py::class_<pipeline::DroppedItem>(m, "DroppedItem",
+                                    "Something asked for that the plan does not serve "
+                                    "(pipeline/plan_document.h).")
+      .def_property_readonly("kind",
+                             [](const pipeline::DroppedItem& d) { return pipeline::toString(d.kind); },
+                             "'grasp_groups' or 'uncovered_tray'")
+      .def_readonly("tray_index", &pipeline::DroppedItem::tray_index, "into Scenario.trays")
+      .def_readonly("round", &pipeline::DroppedItem::round, "-1: before planning")
+      .def_readonly("object_ids", &pipeline::DroppedItem::object_ids, "the dropped grasp groups")
+      .def_readonly("reason", &pipeline::DroppedItem::reason);
   py::class_<SessionPlan>(m, "SessionPlan", "perception, regions and the plan of a session.")
       .def_readonly("status", &SessionPlan::status, "SessionPlanStatus")
       .def_readonly("message", &SessionPlan::message, "why (empty when planned)")
       .def_readonly("perception", &SessionPlan::perception, "SessionPerception")
       .def_readonly("regions", &SessionPlan::regions, "region.RegionSet")
       .def_readonly("plan", &SessionPlan::plan, "pipeline.ScenarioPlan")
-      .def_readonly("timings", &SessionPlan::timings, "SessionTimings");
+      .def_readonly("timings", &SessionPlan::timings, "SessionTimings")
+      .def_readonly("dropped", &SessionPlan::dropped,
+                    "list of DroppedItem: random bins' grasp groups reachable from no base "
+                    "position, left out before planning (status PARTIAL when any)")
+      .def_readonly("ik_name", &SessionPlan::ik_name, "the region IK used");
   m.def("plan_session", &planSession, py::arg("session"), py::arg("resources"),
         py::arg("options") = SessionPlanOptions{}, py::call_guard<py::gil_scoped_release>(),
         "The whole plan_session pipeline: perception, regions, the session's scheme.");
