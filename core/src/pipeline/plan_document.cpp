@@ -22,11 +22,14 @@ json cellList(const grid::RegionMask& m) {
   return a;
 }
 
-// Shortest text that reads back as the same double (YAML and JSON agree on it).
+// Text that reads back as the same double, always with a '.' or an exponent so that YAML reads a
+// float (ROS message fields are float64), e.g. 1.0 not 1.
 std::string number(double v) {
   char buffer[40];
   std::snprintf(buffer, sizeof buffer, "%.17g", v);
-  return buffer;
+  std::string s = buffer;
+  if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
+  return s;
 }
 
 }  // namespace

@@ -141,6 +141,12 @@ TEST(PlanDocument, WaypointsArePosesWithTheYawAsAQuaternion) {
   EXPECT_NEAR(w, std::sqrt(0.5), 1e-15);
   EXPECT_NEAR(2 * std::atan2(z, w), M_PI / 2, 1e-15);
   EXPECT_THROW(waypointsYaml(f.scenario, f.plan, 1), InputError);
+  // yaw 0: the identity quaternion, written as floats (ROS float64 fields).
+  f.plan.rounds[0].plan.stops[0].yaws = {0.0};
+  f.plan.rounds[0].plan.stops[0].position = {2.0, 0.0};
+  const std::string y0 = waypointsYaml(f.scenario, f.plan, 0);
+  EXPECT_NE(y0.find("position: {x: 2.0, y: 0.0, z: 0.0}"), std::string::npos) << y0;
+  EXPECT_NE(y0.find("orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}"), std::string::npos) << y0;
   f.plan.rounds[0].plan.stops.clear();
   EXPECT_NE(waypointsYaml(f.scenario, f.plan, 0).find("poses: []\n"), std::string::npos);
 }
