@@ -11,7 +11,7 @@ import pytest
 
 import baseplan
 from baseplan import ik, pipeline, plan, reach, region, robot, scene
-from conftest import COARSE, ROOT, app_path, run_app
+from conftest import COARSE, ROOT, app_path, run_app, schema_problems
 
 POSES = [
     [0.7, 0.1, 0.9, 0.0, 0.0, 0.0],
@@ -95,6 +95,7 @@ def test_regions_equal_compute_regions(app_db, tmp_path, exp1_scenario):
     )
     assert proc.returncode in (0, 4), proc.stderr  # 4: some region is empty (no feasible plan)
     doc = json.loads((out_dir / "regions.json").read_text())
+    assert schema_problems(doc) == []
 
     sc, model, db, checker = region_inputs(scenario_path, path)
     opts = region.RegionOptions()
@@ -118,6 +119,7 @@ def test_regions_equal_compute_regions(app_db, tmp_path, exp1_scenario):
     mine = json.loads(region.regions_json(regions, sc))
     for key in ("grid", "trays", "objects", "status", "message"):
         assert mine[key] == doc[key]
+    assert schema_problems(mine) == []
 
 
 @pytest.mark.parametrize("scheme", ["all", "updateR"])
@@ -136,6 +138,7 @@ def test_plan_equals_plan_scenario(app_db, tmp_path, scheme, exp1_scenario):
     )
     assert proc.returncode in (0, 4), proc.stderr
     doc = json.loads((out_dir / "plan.json").read_text())
+    assert schema_problems(doc) == []
 
     sc = scene.load_scenario(str(scenario_path))
     db_options = pipeline.DatabaseOptions()
@@ -174,6 +177,18 @@ def test_plan_equals_plan_scenario(app_db, tmp_path, scheme, exp1_scenario):
             assert s_doc["trays"] == s["trays"] and s_doc["objects"] == s["objects"]
             assert s_doc["position"] == pytest.approx(s["position"], abs=1e-12)
             assert s_doc["inscribed_radius"] == pytest.approx(s["inscribed_radius"], abs=1e-12)
+    # Python writes the same plan document (pipeline.plan_document_json) as the app
+    mine_doc = json.loads(pipeline.plan_document_json(sc, regions, sp, tool="plan_scenario",
+                                                      ik=doc["ik"]))
+    assert schema_problems(mine_doc) == []
+    for key in ("format_version", "frame_id", "status", "dropped", "trays", "scheme", "static"):
+        assert mine_doc[key] == doc[key], key
+    assert mine_doc["status"] == pipeline.plan_document_status(sp)
+    assert [(s["tray_ids"], s["object_ids"], s["frame_id"]) for s in mine_doc["stops"]] == [
+        (s["tray_ids"], s["object_ids"], s["frame_id"]) for s in doc["stops"]]
+    for a, b in zip(mine_doc["stops"], doc["stops"]):
+        assert [a["x"], a["y"], a["yaw"]] == pytest.approx([b["x"], b["y"], b["yaw"]], abs=1e-12)
+    assert pipeline.waypoints_yaml(sc, sp).count("- header: {frame_id: map}") == len(doc["stops"])
     # round 0's tray masks as listed cells
     for t_doc, t in zip(doc["round0_tray_masks"], sp.trays):
         assert t_doc["tray"] == t.tray_id
@@ -182,3 +197,42 @@ def test_plan_equals_plan_scenario(app_db, tmp_path, scheme, exp1_scenario):
             for m in t.object_masks:
                 both &= m
             assert t_doc["cells"] == np.flatnonzero(both).tolist()
+
+
+def test_grid_shorthand_gives_the_same_plan(app_db, tmp_path, exp1_scenario):
+    """paper_exp1 with each tray's twelve object lines written as one `grid:` entry loads to the
+    same objects and plan_scenario gives the same plan.json."""
+    path, _ = app_db
+    lines = exp1_scenario.read_text().splitlines()
+    grid_lines, skipping = [], False
+    for line in lines:
+        if line == "    objects:":
+            grid_lines += [line, "      - grid: {rows: 3, columns: 4, pitch: [0.08, 0.09], "
+                                 "first: [-0.12, -0.09, 0.025], size: [0.04, 0.06, 0.05]}"]
+            skipping = True
+            continue
+        if skipping and line.startswith("      - {id: o"):
+            continue
+        skipping = False
+        grid_lines.append(line)
+    assert len(lines) - len(grid_lines) == 4 * 11
+    grid_path = tmp_path / "paper_exp1_grid.yaml"
+    grid_path.write_text("\n".join(grid_lines) + "\n")
+    a, b = scene.load_scenario(str(exp1_scenario)), scene.load_scenario(str(grid_path))
+    for ta, tb in zip(a.trays, b.trays):
+        assert [o.id for o in ta.objects] == [o.id for o in tb.objects]
+        for oa, ob in zip(ta.objects, tb.objects):
+            assert np.array_equal(oa.X_TrayObject, ob.X_TrayObject)
+            assert np.array_equal(oa.size, ob.size)
+    docs = []
+    for name, scenario_path in (("list", exp1_scenario), ("grid", grid_path)):
+        out = tmp_path / name
+        proc = subprocess.run(
+            [str(app_path("plan_scenario")), "--scenario", str(scenario_path), "--db", str(path),
+             "--grid-step", "0.05", "--ik", "query_neighbourhood", "--sigma", "0.05",
+             "--out", str(out)],
+            capture_output=True, text=True, timeout=300, cwd=str(ROOT))
+        assert proc.returncode in (0, 4), proc.stderr
+        docs.append((out / "plan.json").read_bytes())
+    assert docs[0] == docs[1]
+    assert json.loads(docs[0])["stops"], "no stop: the comparison would be empty"
