@@ -32,6 +32,8 @@ int main(int argc, char** argv) {
       ->required();
   bp::cli::addForceFlag(app, force);
   bp::cli::addRegionIkOption(app, ik_name);
+  double border_step = 0.0;
+  bp::cli::addBorderStepOption(app, border_step);
   bp::cli::addDatabaseOptions(app, db);
   app.add_option("--grid-step", grid_step, "base grid step [m]")
       ->capture_default_str()
@@ -64,6 +66,7 @@ int main(int argc, char** argv) {
     const bp::pipeline::PlanningResources resources =
         bp::pipeline::loadPlanningResources(scenario, db);
     ik.kdl_attempts = kdl_attempts;
+    ik.border_free_joint_step = border_step;
     const bp::pipeline::ScenarioRegionContext context(scenario, resources, ik);
     bp::region::RegionOptions options;
     options.grid_step = grid_step;

@@ -72,6 +72,8 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   bp::cli::addDatabaseOptions(app, db);
   bp::cli::addRegionIkOption(app, ik_name);
+  double border_step = 0.0;
+  bp::cli::addBorderStepOption(app, border_step);
   app.add_option("--grid-step", grid_step, "base grid step [m]")
       ->capture_default_str()
       ->check(bp::cli::finiteIn(0.001, 1.0, " m"));
@@ -115,8 +117,10 @@ int main(int argc, char** argv) {
     db.needed = bp::pipeline::databaseNeeded(bp::pipeline::parseRegionIk(ik_name), db);
     const bp::pipeline::PlanningResources resources =
         bp::pipeline::loadPlanningResources(scenario, db);
-    const bp::pipeline::ScenarioRegionContext ctx(
-        scenario, resources, bp::pipeline::RegionIkOptions{bp::pipeline::parseRegionIk(ik_name)});
+    bp::pipeline::RegionIkOptions region_ik;
+    region_ik.method = bp::pipeline::parseRegionIk(ik_name);
+    region_ik.border_free_joint_step = border_step;
+    const bp::pipeline::ScenarioRegionContext ctx(scenario, resources, region_ik);
     bp::region::RegionOptions ro;
     ro.grid_step = grid_step;
     ro.threads = threads;

@@ -50,6 +50,8 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::Range(0, 1024));
   bp::cli::addRegionIkOption(app, ik_name);
+  double border_step = 0.0;
+  bp::cli::addBorderStepOption(app, border_step);
   bp::cli::addPlanningTaskOptions(app, task);
   app.add_flag("--ground-truth", ground_truth,
                "skip perception: plan with the scenario's own tray poses and objects");
@@ -108,6 +110,7 @@ int main(int argc, char** argv) {
     options.cache.enabled = !no_cache;
     options.perception.ground_truth = ground_truth;
     options.ik.method = region_ik;
+    options.ik.border_free_joint_step = border_step;
     std::string last_stage;
     std::function<void(double)> region_progress;
     options.progress = [&](const std::string& stage, double f) {

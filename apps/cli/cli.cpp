@@ -179,6 +179,15 @@ void addRegionIkOption(CLI::App& app, std::string& name) {
       ->capture_default_str();
 }
 
+void addBorderStepOption(CLI::App& app, double& step) {
+  app.add_option("--border-step", step,
+                 "analytic: search the cells next to each region again with the free joint every "
+                 "this many rad (0.01 finds the collision-free windows the 0.05 rad sweep steps "
+                 "over, at 1.2-3x the region time; 0: off)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
+}
+
 OutputOptions checkScenarioOutput(const std::string& out_dir, const scene::Scenario& scenario,
                                   const std::string& db_path, const std::string& tool,
                                   bool force) {

@@ -27,7 +27,8 @@
 //
 // Environment: BASEPLAN_PAPER_DB (default /work/ref/fetch_t038.bpdb), BASEPLAN_PADDING (default 0),
 // BASEPLAN_BASE_HEIGHT (default 0), BASEPLAN_FREE_STEP (analytic's sampling step, default the
-// RegionIkOptions default), BASEPLAN_THREADS (default 2).
+// RegionIkOptions default), BASEPLAN_BORDER_STEP (analytic's border search step, default the
+// RegionIkOptions default, 0: off), BASEPLAN_THREADS (default 2).
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -120,6 +121,8 @@ bp::pipeline::RegionIkOptions ikOptions(bp::pipeline::RegionIk method) {
   bp::pipeline::RegionIkOptions o;
   o.method = method;
   if (const char* s = std::getenv("BASEPLAN_FREE_STEP"); s && *s) o.free_joint_step = std::stod(s);
+  if (const char* s = std::getenv("BASEPLAN_BORDER_STEP"); s && *s)
+    o.border_free_joint_step = std::stod(s);
   return o;
 }
 

@@ -194,8 +194,10 @@ bool graspableByArm(const RegionProblem& p, const Eigen::Isometry3d& X_MapBase,
 // from those neighbours' witnesses in a fixed order (-x, +x, -y, +y); accepted cells join the
 // region with their witness after the round. Returns the
 // cells added. Uses the same prefilter and fixed-link check as the grid.
-// `border`: the problem with RegionProblem::border_ik as its solver (null: continuation only).
-std::uint64_t growRegion(const RegionProblem& p, const RegionProblem* border, const BaseGrid& grid,
+// `border`: the problem with RegionProblem::border_ik as its solver (null: continuation only);
+// `border_cache`: that solver's shared candidates (may be null).
+std::uint64_t growRegion(const RegionProblem& p, const RegionProblem* border,
+                         detail::CandidateCache* border_cache, const BaseGrid& grid,
                          const RegionMask& domain, double yaw, const ObjectGrasps& grasps,
                          ObjectRegion& orr, CheckerScratch& scratch, LocalCounts& counts) {
   const grasp::GraspSet& set = p.trays[orr.tray].objects[orr.object].grasps;
@@ -293,7 +295,8 @@ std::uint64_t growRegion(const RegionProblem& p, const RegionProblem* border, co
       border_searched[c] = 1;
       ++counts.c.border_searches;
       GraspWitness w;
-      if (graspableByArm(*border, X_MapBase, grasps, set, orr.global_object, scratch, counts, &w)) {
+      if (graspableByArm(*border, X_MapBase, grasps, set, orr.global_object, scratch, counts, &w,
+                       nullptr, border_cache)) {
         ++counts.c.border_found;
         accepted.push_back(c);
         orr.witnesses.push_back({c, std::move(w)});
@@ -648,9 +651,12 @@ RegionSet computeRegions(const RegionProblem& problem, const RegionOptions& opti
     std::atomic<int> next_object{0};
     std::vector<std::uint64_t> grown(out.objects.size(), 0);
     std::optional<RegionProblem> border;
+    std::unique_ptr<detail::CandidateCache> border_cache;
     if (problem.border_ik) {
       border = problem;
       border->ik = problem.border_ik;
+      if (options.share_candidates && problem.border_ik->candidatesDependOnTargetOnly())
+        border_cache = std::make_unique<detail::CandidateCache>(problem.border_ik, problem.checker);
     }
     LocalCounts grow_total;
     auto grow = [&]() {
@@ -661,8 +667,9 @@ RegionSet computeRegions(const RegionProblem& problem, const RegionOptions& opti
         const auto [slot, k] = slot_and_index[o];
         recordFor(local_records, *scratch, slot);
         const TrayWork& w = work[slot];
-        grown[o] = growRegion(problem, border ? &*border : nullptr, grid, out.trays[slot].domain,
-                              w.yaw, w.X_MapGrasps[k], out.objects[o], *scratch, counts);
+        grown[o] = growRegion(problem, border ? &*border : nullptr, border_cache.get(), grid,
+                              out.trays[slot].domain, w.yaw, w.X_MapGrasps[k], out.objects[o],
+                              *scratch, counts);
       }
       mergeRecords(local_records, *scratch);
       std::lock_guard<std::mutex> lock(counts_mutex);

@@ -39,8 +39,12 @@ struct RegionIkOptions {
   /// 0.01 none; demo_regular's regions take 1.0 s at 0.05 and 5.7 s at 0.01.
   double free_joint_step = 0.05;
   /// analytic: the free-joint step of the border search (RegionProblem::border_ik: cells next to a
-  /// region that continuation does not reach are searched once at this step) [rad]; 0: none.
-  double border_free_joint_step = 0.01;
+  /// region that continuation does not reach are searched once at this step) [rad]; 0: none (the
+  /// default). At 0.01 bench_region_check complete finds no miss on paper_row9 and paper_exp1
+  /// (18 and 7 tray cells of 4500 and 2000 without it); it costs 1.2x on paper_row9's regions
+  /// (whose objects share their base-frame poses, region_builder's candidate cache) but about 3x on
+  /// demo_regular's perceived trays (2.8 s instead of 1.0 s), whose poses are not shared.
+  double border_free_joint_step = 0.0;
 
   std::string validate() const;
 };
