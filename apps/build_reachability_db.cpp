@@ -30,11 +30,14 @@ int main(int argc, char** argv) {
       "Builds the reachability database: uniform samples of the arm joints, each configuration "
       "binned by the 6D voxel (x y z roll pitch yaw, base_link frame) of its gripper pose.",
       "build_reachability_db"};
-  std::string urdf, out;
+  std::string urdf, out, robot_description;
   double step = 0.35, xyz = 0.1, rpy = 0.26, torso = 0.0;
   int threads = 0;
   bool quiet = false, force = false;
   app.add_option("--urdf", urdf, "robot URDF")->required();
+  app.add_option("--robot", robot_description,
+                 "robot description YAML (root/tip links, arm and held joints; default: robot.yaml "
+                 "beside the URDF, else Fetch's names)");
   app.add_option("--out", out,
                  "database file to write (atomically): new, or a previous database (replaced)")
       ->required();
@@ -59,8 +62,9 @@ int main(int argc, char** argv) {
     baseplan::OutputOptions output;  // checked before the build (which takes minutes)
     output.force = force;
     output.inputs = {urdf};
+    if (!robot_description.empty()) output.inputs.push_back(robot_description);
     baseplan::checkOutputFile(out, output, baseplan::reach::ReachabilityDb::isDatabaseFile);
-    const auto model = baseplan::cli::loadRobotWithTorso(urdf, torso);
+    const auto model = baseplan::cli::loadRobotWithTorso(urdf, torso, robot_description);
 
     baseplan::reach::DbBuildOptions options;
     options.joint_step = step;

@@ -22,9 +22,12 @@ int main(int argc, char** argv) {
   std::string db_path, urdf = "data/robots/fetch/fetch.urdf";
   std::vector<double> pose;
   double torso = 0.0;
+  std::string robot_description;
   bool neighbours = false, refine = false;
   app.add_option("--db", db_path, "reachability database file")->required();
   app.add_option("--urdf", urdf, "robot URDF the database was built for")->capture_default_str();
+  app.add_option("--robot", robot_description,
+                 "robot description YAML (default: robot.yaml beside the URDF, else Fetch's names)");
   app.add_option("--torso", torso, "torso height the database was built with [m]")
       ->capture_default_str()
       ->check(baseplan::cli::kFinite);
@@ -36,7 +39,7 @@ int main(int argc, char** argv) {
   app.add_flag("--refine", refine,
                "refine every configuration to the exact pose with Ceres (joint limits respected)");
   return baseplan::cli::run(app, argc, argv, [&] {
-    const auto model = baseplan::cli::loadRobotWithTorso(urdf, torso);
+    const auto model = baseplan::cli::loadRobotWithTorso(urdf, torso, robot_description);
     const auto db = baseplan::reach::ReachabilityDb::load(db_path, model);
     const baseplan::Pose6 target{pose[0], pose[1], pose[2], pose[3], pose[4], pose[5]};
     const Eigen::Isometry3d X_BaseTarget = baseplan::toIsometry(target);

@@ -10,6 +10,7 @@ find_package(nlohmann_json REQUIRED)
 find_package(Ceres REQUIRED)
 find_package(orocos_kdl REQUIRED)
 find_package(fcl REQUIRED)
+find_package(assimp REQUIRED)  # collision meshes of URDFs (robot/collision_mesh.h)
 find_package(octomap REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 

@@ -2,12 +2,14 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <new>
 #include <sstream>
 
 #include "baseplan/common/error.h"
 #include "baseplan/pipeline/region_ik.h"
+#include "baseplan/scene/robot_description.h"
 
 namespace baseplan::cli {
 
@@ -197,10 +199,30 @@ void addNoCacheFlag(CLI::App& app, bool& no_cache) {
 }
 
 std::shared_ptr<const robot::RobotModel> loadRobotWithTorso(const std::string& urdf,
-                                                            double torso) {
-  robot::RobotModelOptions options;
-  options.fixed_joint_values["torso_lift_joint"] = torso;
-  return robot::RobotModel::fromUrdfFile(urdf, options);
+                                                            double torso,
+                                                            const std::string& description) {
+  namespace fs = std::filesystem;
+  std::string file = description;
+  if (file.empty()) {
+    const fs::path beside = fs::absolute(fs::path(urdf)).parent_path() / scene::kRobotDescriptionFile;
+    std::error_code ec;
+    if (fs::is_regular_file(beside, ec)) file = beside.string();
+  }
+  if (file.empty()) {  // no description: RobotModelOptions' defaults (Fetch's link and joint names)
+    robot::RobotModelOptions options;
+    options.fixed_joint_values["torso_lift_joint"] = torso;
+    return robot::RobotModel::fromUrdfFile(urdf, options);
+  }
+  scene::RobotSettings settings;
+  scene::readRobotDescription(file, settings);
+  settings.urdf = urdf;
+  if (!settings.torso_joint.empty()) {
+    settings.torso_height = torso;
+  } else if (torso != 0) {
+    throw InputError::field("--torso", "--torso", "0 (the robot of " + file + " has no torso_joint)",
+                            std::to_string(torso));
+  }
+  return scene::loadRobot(settings, file);
 }
 
 std::function<void(double fraction)> percentProgress(const std::string& label, bool quiet) {

@@ -83,8 +83,12 @@ void addQuietFlag(CLI::App& app, bool& quiet);
 /// (pipeline/region_cache.h; its folder named in the help).
 void addNoCacheFlag(CLI::App& app, bool& no_cache);
 
-/// The robot of a URDF with the torso (torso_lift_joint) held at `torso` [m]. Throws InputError.
-std::shared_ptr<const robot::RobotModel> loadRobotWithTorso(const std::string& urdf, double torso);
+/// The robot of a URDF with its torso held at `torso` [m]: the chain, held joints and torso joint
+/// from the robot description `description` (scene/robot_description.h), else from robot.yaml
+/// beside the URDF, else RobotModelOptions' defaults (Fetch's names, torso_lift_joint). Throws
+/// InputError.
+std::shared_ptr<const robot::RobotModel> loadRobotWithTorso(const std::string& urdf, double torso,
+                                                            const std::string& description = "");
 
 /// A progress callback that prints "<label>: <percent>%" on stderr every tenth (nothing when
 /// quiet).

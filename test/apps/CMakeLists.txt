@@ -25,3 +25,10 @@ target_compile_definitions(test_exit_codes PRIVATE APP_DIR="$<TARGET_FILE_DIR:pl
 add_dependencies(test_exit_codes build_reachability_db query_reachability compute_regions
   plan_scenario plan_session record_session tray_design random_schemes fit_cuboids
   graspability_overlay generate_allowed_collisions)
+baseplan_add_test(test_fetch_regression SOURCES test_fetch_regression.cpp app_runner.cpp
+                  LIBS baseplan::core nlohmann_json::nlohmann_json TIMEOUT 300)
+target_compile_definitions(test_fetch_regression PRIVATE
+  PLAN_APP="$<TARGET_FILE:plan_scenario>"
+  PLAN_SESSION_APP="$<TARGET_FILE:plan_session>"
+  BUILD_DB_APP="$<TARGET_FILE:build_reachability_db>")
+add_dependencies(test_fetch_regression plan_scenario plan_session build_reachability_db)

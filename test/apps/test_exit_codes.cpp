@@ -179,6 +179,12 @@ TEST_F(BadInput, EveryCaseEndsWithItsExitCodeAndNamesFileAndField) {
   auto scen = [&](const std::string& path) {
     return "--scenario " + q(path) + " --db " + q(db_) + " --out " + q(out);
   };
+  // Fetch's URDF with a mesh that is not there, in a folder without robot.yaml: the robot keys in
+  // the scenario.
+  const std::string mesh_urdf = dir_ + "/mesh_robot.urdf";
+  write(mesh_urdf, replaced(slurp(urdf_), "<link name=\"base_link\">",
+                            "<link name=\"base_link\"><collision><geometry><mesh "
+                            "filename=\"meshes/gone.stl\"/></geometry></collision>"));
   const std::string T = session_text_;
   auto ses = [&](const std::string& name, const std::string& text) {
     return q(session(name, text)) + " --out " + q(out) + " --quiet";
@@ -314,6 +320,39 @@ TEST_F(BadInput, EveryCaseEndsWithItsExitCodeAndNamesFileAndField) {
       {"scenario", "compute_regions",
        scen(sc("far_apart.yaml", S + "  - {id: tray2, pose: [900, 900, 0.56]}\n")), 3,
        {"base grid", "grid_step", "cells"}},
+      // --- the robot as configuration (robot: keys over data/robots/fetch/robot.yaml) ---
+      {"robot", "compute_regions",
+       scen(sc("r_tip.yaml", replaced(S, "torso_height: 0.38}", "torso_height: 0.38, tip_link: nope}"))),
+       3, {"r_tip.yaml", "robot.tip_link", "a link of the URDF", "'nope'"}},
+      {"robot", "compute_regions",
+       scen(sc("r_root.yaml",
+               replaced(S, "torso_height: 0.38}", "torso_height: 0.38, root_link: torso_fixed_link}"))),
+       3, {"r_root.yaml", "robot.tip_link", "a link below root_link 'torso_fixed_link'"}},
+      {"robot", "compute_regions",
+       scen(sc("r_root2.yaml",
+               replaced(S, "torso_height: 0.38}", "torso_height: 0.38, root_link: head_pan_link}"))),
+       3, {"r_root2.yaml", "robot.root_link", "fixed joints only", "head_pan_joint"}},
+      {"robot", "compute_regions",
+       scen(sc("r_held.yaml", replaced(S, "torso_height: 0.38}",
+                                       "torso_height: 0.38, held_joints: {head_pan_joint: 0.1}}"))),
+       3, {"r_held.yaml", "robot.held_joints", "movable joints on the path", "'head_pan_joint'"}},
+      {"robot", "compute_regions",
+       scen(sc("r_short.yaml",
+               replaced(S, "torso_height: 0.38}", "torso_height: 0.38, tip_link: forearm_roll_link}"))),
+       3, {"r_short.yaml", "robot.arm_joints", "6 or 7 arm joints", "got 5"}},
+      {"robot", "compute_regions",
+       scen(sc("r_order.yaml",
+               replaced(S, "torso_height: 0.38}",
+                        "torso_height: 0.38, arm_joints: [shoulder_lift_joint, shoulder_pan_joint]}"))),
+       3, {"r_order.yaml", "robot.arm_joints[0]", "'shoulder_lift_joint'"}},
+      {"robot", "compute_regions",
+       scen(sc("r_torso.yaml", replaced(S, "torso_height: 0.38}", "torso_height: 0.38, torso_joint: ''}"))),
+       3, {"r_torso.yaml", "robot.torso_height", "a robot with a torso_joint"}},
+      {"robot", "compute_regions", scen(sc("r_mesh.yaml", replaced(replaced(S, urdf_, mesh_urdf), ", torso_height: 0.38}",
+                                        ", tip_link: gripper_link, held_joints: "
+                                        "{torso_lift_joint: 0.38}}"))),
+       3,
+       {"mesh_robot.urdf", "link 'base_link' collision mesh", "'meshes/gone.stl', which is not there"}},
       // --- allowed collisions (through a scenario) ---
       {"allowed_collisions", "compute_regions",
        scen(sc("ac1.yaml", replaced(S, allowed_, ac_nested))), 3,

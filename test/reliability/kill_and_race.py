@@ -169,7 +169,7 @@ def validate_db(path):
     """'' when `path` is a complete reachability database (magic, size the header announces,
     checksum), else why not. Independent of the C++ loader: the layout is reach_db's FileHeader
     (96 bytes), dof joint records of 24 bytes, keys 8 B/voxel, offsets 8 B/(voxel+1),
-    configurations 4 B each."""
+    configurations 4 B each, and from version 2 the robot record and its 8-byte length."""
     try:
         with open(path, "rb") as f:
             data = f.read()
@@ -182,6 +182,11 @@ def validate_db(path):
     dof = struct.unpack_from("<I", data, 12)[0]
     voxels, configs, checksum = struct.unpack_from("<QQQ", data, 72)
     expected = 96 + 24 * dof + 8 * voxels + 8 * (voxels + 1) + 4 * configs
+    version = struct.unpack_from("<I", data, 8)[0]
+    if version >= 2 and len(data) >= expected + 8:
+        # Version 2: the robot record (text, zero-padded to 8 bytes) and its length end the file.
+        record = struct.unpack_from("<Q", data, len(data) - 8)[0]
+        expected += (record + 7) // 8 * 8 + 8
     if len(data) != expected:
         return "size %d, header announces %d" % (len(data), expected)
     zeroed = data[:88] + b"\0" * 8 + data[96:]

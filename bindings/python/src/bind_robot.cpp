@@ -72,7 +72,8 @@ void bindRobotModule(py::module_& m) {
   py::enum_<robot::CollisionShape::Kind>(shape, "Kind", "Kind of collision primitive.")
       .value("BOX", robot::CollisionShape::Kind::kBox)
       .value("CYLINDER", robot::CollisionShape::Kind::kCylinder)
-      .value("SPHERE", robot::CollisionShape::Kind::kSphere);
+      .value("SPHERE", robot::CollisionShape::Kind::kSphere)
+      .value("MESH", robot::CollisionShape::Kind::kMesh);
   shape.def_readonly("kind", &robot::CollisionShape::kind, "primitive kind")
       .def_readonly("size", &robot::CollisionShape::size,
                     "box: edge lengths; cylinder: (r, r, length); sphere: (r, r, r) [m]")
@@ -92,6 +93,8 @@ void bindRobotModule(py::module_& m) {
                      "dict joint name -> held value [rad or m] (default torso_lift_joint: 0)")
       .def_readwrite("fixed_chain_joints", &robot::RobotModelOptions::fixed_chain_joints,
                      "joints on the root->tip path held fixed (default torso_lift_joint)")
+      .def_readwrite("arm_joints", &robot::RobotModelOptions::arm_joints,
+                     "arm joints in order ([] = the movable root->tip joints not held)")
       .def("validate", &robot::RobotModelOptions::validate, "Empty string when valid.");
 
   py::class_<RobotModel, ModelPtr>(

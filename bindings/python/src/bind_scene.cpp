@@ -81,11 +81,25 @@ void bindSceneModule(py::module_& m) {
       .def("parts", &Shelf::parts, "boxes in the Map frame");
   py::class_<RobotSettings>(
       m, "RobotSettings",
-      "The scenario robot: URDF path, allowed-collision list, torso height [m].")
+      "The scenario robot: URDF, chain (root/tip links, arm joints), held joints, allowed-collision "
+      "list (scene/robot_description.h).")
       .def(py::init<>())
       .def_readwrite("urdf", &RobotSettings::urdf, "absolute path")
       .def_readwrite("allowed_collisions", &RobotSettings::allowed_collisions, "path or ''")
-      .def_readwrite("torso_height", &RobotSettings::torso_height, "[m]");
+      .def_readwrite("torso_height", &RobotSettings::torso_height, "[m]")
+      .def_readwrite("description", &RobotSettings::description,
+                     "robot.yaml read for defaults, or ''")
+      .def_readwrite("root_link", &RobotSettings::root_link, "'' = the URDF's root")
+      .def_readwrite("tip_link", &RobotSettings::tip_link, "the tool frame's link")
+      .def_readwrite("arm_joints", &RobotSettings::arm_joints, "[] = the default chain")
+      .def_readwrite("held_joints", &RobotSettings::held_joints,
+                     "dict chain joint -> held value [rad or m]")
+      .def_readwrite("joint_values", &RobotSettings::joint_values,
+                     "dict other joint -> value [rad or m]")
+      .def_readwrite("torso_joint", &RobotSettings::torso_joint,
+                     "the held joint torso_height sets, or ''")
+      .def_readwrite("base_height", &RobotSettings::base_height, "[m]")
+      .def_readwrite("padding", &RobotSettings::padding, "[m]");
   py::class_<PlanningTask>(m, "PlanningTask",
                            "How the plan is chosen (scene/planning_task.h); None: the planner's "
                            "default.")

@@ -13,6 +13,7 @@
 #include "baseplan/common/input_file.h"
 #include "baseplan/io/session.h"
 #include "baseplan/robot/robot_model.h"
+#include "baseplan/scene/collision_scene.h"
 #include "baseplan/scene/scenario_loader.h"
 
 namespace baseplan::io {
@@ -150,9 +151,7 @@ Session read(const YAML::Node& root, const YamlReader& r, const std::string& fol
   }
 
   if (db_path.empty()) {
-    robot::RobotModelOptions options;
-    options.fixed_joint_values["torso_lift_joint"] = s.scenario.robot.torso_height;
-    const auto model = robot::RobotModel::fromUrdfFile(s.scenario.robot.urdf, options);
+    const auto model = scene::loadScenarioRobot(s.scenario);
     db_path = defaultDatabasePath(s.database, model->hash());
   }
   s.database.path = db_path;
@@ -209,7 +208,8 @@ Session loadSessionFromString(const std::string& yaml, const std::string& folder
 std::vector<std::string> sessionInputs(const Session& session) {
   std::vector<std::string> in = {session.folder, session.source};
   const scene::Scenario& sc = session.scenario;
-  for (const std::string& p : {sc.source, sc.robot.urdf, sc.robot.allowed_collisions, sc.octomap})
+  for (const std::string& p :
+       {sc.source, sc.robot.urdf, sc.robot.description, sc.robot.allowed_collisions, sc.octomap})
     if (!p.empty()) in.push_back(p);
   for (const TrayRecording& t : session.recordings)
     for (const auto* frames : {&t.tag_images, &t.depth_frames})

@@ -26,7 +26,7 @@ namespace baseplan::reach {
 namespace {
 
 constexpr char kMagic[8] = {'B', 'P', 'R', 'D', 'B', '\0', '\0', '\1'};
-constexpr std::uint32_t kVersion = 1;
+constexpr std::uint32_t kVersion = 2;  // 2: the robot record at the end (1 still loads)
 
 // Fixed part of the header; the per-joint grid (JointRecord × dof) follows it.
 struct FileHeader {
@@ -84,6 +84,47 @@ std::uint64_t payloadBytes(std::uint64_t voxels, std::uint64_t configs) {
   return voxels * 8 + (voxels + 1) * 8 + configs * 4;
 }
 
+constexpr std::uint64_t kMaxRecordBytes = 1 << 20;
+
+// Bytes of the robot record trailer for a record of `length` bytes: padded text and its length.
+std::uint64_t trailerBytes(std::uint64_t length) { return (length + 7) / 8 * 8 + 8; }
+
+// The record's lines as field -> value ("held <joint>" fields for held values).
+std::vector<std::pair<std::string, std::string>> recordFields(const std::string& record) {
+  std::vector<std::pair<std::string, std::string>> out;
+  std::size_t at = 0;
+  while (at < record.size()) {
+    std::size_t end = record.find('\n', at);
+    if (end == std::string::npos) end = record.size();
+    const std::string line = record.substr(at, end - at);
+    const std::size_t eq = line.find('=');
+    if (eq != std::string::npos) out.emplace_back(line.substr(0, eq), line.substr(eq + 1));
+    at = end + 1;
+  }
+  return out;
+}
+
+// The first field in which two robot records differ, as "field: expected <model's>, got <db's>".
+std::string recordDifference(const std::string& model_record, const std::string& db_record) {
+  const auto m = recordFields(model_record), d = recordFields(db_record);
+  auto find = [](const auto& fields, const std::string& key) -> const std::string* {
+    for (const auto& [k, v] : fields)
+      if (k == key) return &v;
+    return nullptr;
+  };
+  for (const auto* side : {&m, &d})
+    for (const auto& [key, unused] : *side) {
+      (void)unused;
+      const std::string* a = find(m, key);
+      const std::string* b = find(d, key);
+      if (a && b && *a == *b) continue;
+      const std::string name = key == "urdf_hash" ? "URDF (hash of its text)" : key;
+      return name + ": expected " + (a ? *a : "none") + " (the robot given), got " +
+             (b ? *b : "none") + " (the database's)";
+    }
+  return {};
+}
+
 void validateHeader(const std::string& path, const FileHeader& h,
                     const std::vector<JointRecord>& records) {
   auto refuse = [&](const std::string& field, const std::string& expected,
@@ -127,7 +168,8 @@ ReachabilityDb::~ReachabilityDb() {
 }
 
 std::uint64_t ReachabilityDb::fileBytes() const {
-  return headerBytes(grid_.dof()) + payloadBytes(voxel_count_, config_count_);
+  return headerBytes(grid_.dof()) + payloadBytes(voxel_count_, config_count_) +
+         trailerBytes(robotRecord(*model_).size());
 }
 
 void ReachabilityDb::save(const std::string& path) const {
@@ -146,12 +188,25 @@ void ReachabilityDb::save(const std::string& path) const {
   for (int j = 0; j < grid_.dof(); ++j)
     records[j] = {grid_.first[j], grid_.step[j], static_cast<std::uint32_t>(grid_.count[j]), 0};
 
+  // The robot record, zero-padded to 8 bytes, then its length.
+  const std::string record = robotRecord(*model_);
+  std::string trailer = record;
+  trailer.resize(trailerBytes(record.size()) - 8, '\0');
+  const std::uint64_t record_length = record.size();
+  trailer.append(reinterpret_cast<const char*>(&record_length), 8);
+
+  // The checksum is FNV-1a over the file's 64-bit words in file order (checksum()): the configs'
+  // odd last 4 bytes, if any, share a word with the trailer, so they are hashed together.
   Checksum sum;
   sum.add(&header, sizeof header);
   sum.add(records.data(), records.size() * sizeof(JointRecord));
   sum.add(keys_, voxel_count_ * 8);
   sum.add(offsets_, (voxel_count_ + 1) * 8);
-  sum.add(configs_, config_count_ * 4);
+  const std::uint64_t aligned = config_count_ / 2 * 2;
+  sum.add(configs_, aligned * 4);
+  std::string tail(reinterpret_cast<const char*>(configs_ + aligned), (config_count_ - aligned) * 4);
+  tail += trailer;
+  sum.add(tail.data(), tail.size());
   header.checksum = sum.h;
 
   writeFileAtomic(path, [&](std::ostream& out) {
@@ -160,6 +215,7 @@ void ReachabilityDb::save(const std::string& path) const {
     out.write(reinterpret_cast<const char*>(keys_), voxel_count_ * 8);
     out.write(reinterpret_cast<const char*>(offsets_), (voxel_count_ + 1) * 8);
     out.write(reinterpret_cast<const char*>(configs_), config_count_ * 4);
+    out.write(trailer.data(), static_cast<std::streamsize>(trailer.size()));
   });
 }
 
@@ -175,6 +231,28 @@ std::uint64_t ReachabilityDb::checksum(const void* file, std::size_t bytes) {
 }
 
 std::size_t ReachabilityDb::checksumOffset() { return offsetof(FileHeader, checksum); }
+
+std::string ReachabilityDb::robotRecord(const robot::RobotModel& model) {
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(model.urdfHash()));
+  std::string r = "urdf_hash=" + std::string(hex) + "\n";
+  r += "root_link=" + model.links()[model.rootLink()].name + "\n";
+  r += "tip_link=" + model.links()[model.tipLink()].name + "\n";
+  std::string arm;
+  for (const std::string& n : model.armJointNames()) arm += (arm.empty() ? "" : ",") + n;
+  r += "arm_joints=" + arm + "\n";
+  const auto& arm_joints = model.armJoints();
+  for (std::size_t j = 0; j < model.joints().size(); ++j) {
+    const robot::Joint& joint = model.joints()[j];
+    if (!joint.movable() ||
+        std::find(arm_joints.begin(), arm_joints.end(), static_cast<int>(j)) != arm_joints.end())
+      continue;
+    char value[40];
+    std::snprintf(value, sizeof value, "%.17g", model.heldJointValues()[j]);
+    r += "held " + joint.name + "=" + value + "\n";
+  }
+  return r;
+}
 
 bool ReachabilityDb::isDatabaseFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -211,15 +289,26 @@ std::shared_ptr<const ReachabilityDb> ReachabilityDb::load(
   std::memcpy(&header, base, sizeof header);
   if (std::memcmp(header.magic, kMagic, 8) != 0)
     throw InputError(path + ": not a baseplan reachability database (wrong magic number)");
-  if (header.version != kVersion)
-    throw InputError::field(path, "format version", std::to_string(kVersion),
+  if (header.version != 1 && header.version != kVersion)
+    throw InputError::field(path, "format version", "1 or " + std::to_string(kVersion),
                             std::to_string(header.version));
   if (header.dof == 0 || header.dof > 64)
     throw InputError(path + ": corrupt header: dof " + std::to_string(header.dof));
   const std::size_t head = headerBytes(header.dof);
   if (header.voxel_count > bytes || header.config_count > bytes)
     throw InputError(path + ": corrupt header: voxel/configuration counts exceed the file size");
-  const std::uint64_t expected = head + payloadBytes(header.voxel_count, header.config_count);
+  std::uint64_t expected = head + payloadBytes(header.voxel_count, header.config_count);
+  std::string db_record;  // version 2: the robot record at the end
+  if (header.version >= 2) {
+    std::uint64_t length = 0;
+    if (bytes >= expected + 8) std::memcpy(&length, base + bytes - 8, 8);
+    if (length > kMaxRecordBytes)
+      throw InputError(path + ": truncated or corrupt: robot record of " + std::to_string(length) +
+                       " bytes");
+    if (bytes >= expected + trailerBytes(length))
+      db_record.assign(reinterpret_cast<const char*>(base + expected), length);
+    expected += trailerBytes(length);
+  }
   if (bytes != expected)
     throw InputError(path + ": truncated or corrupt: the header announces " +
                      std::to_string(expected) + " bytes, the file has " + std::to_string(bytes));
@@ -232,6 +321,12 @@ std::shared_ptr<const ReachabilityDb> ReachabilityDb::load(
   // queries rely on is checked too.
   validateHeader(path, header, records);
 
+  const std::string model_record = robotRecord(*model);
+  if (header.version >= 2 && db_record != model_record) {
+    const std::string why = recordDifference(model_record, db_record);
+    throw InputError(path + ": built for another robot: " +
+                     (why.empty() ? "the robot records differ" : why));
+  }
   if (header.robot_hash != model->hash())
     throw InputError(path +
                      ": built for another robot: the URDF, the chain or the held joint values "

@@ -44,8 +44,8 @@ void forwardKinematics(const RobotModel& model, RobotData& data, const Eigen::Ve
   const auto& joints = model.joints();
   for (int link : model.linkOrder()) {
     const int j = links[link].parent_joint;
-    if (j < 0) {
-      data.X_RootLink[link] = Eigen::Isometry3d::Identity();
+    if (j < 0) {  // the URDF's root
+      data.X_RootLink[link] = model.X_RootUrdfRoot();
       continue;
     }
     const Joint& joint = joints[j];

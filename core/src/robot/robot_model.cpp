@@ -11,6 +11,7 @@
 #include <cassert>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <iostream>
@@ -83,7 +84,6 @@ std::string formatNumber(double v) {
 }  // namespace
 
 std::string RobotModelOptions::validate() const {
-  if (root_link.empty()) return "root_link: expected a link name, got an empty string";
   if (tip_link.empty()) return "tip_link: expected a link name, got an empty string";
   for (const auto& [name, value] : fixed_joint_values)
     if (!std::isfinite(value)) return "fixed_joint_values[" + name + "]: expected a finite number";
@@ -133,9 +133,6 @@ std::shared_ptr<const RobotModel> RobotModel::fromUrdfString(const std::string& 
   if (urdf->links_.size() > kMaxLinks)
     throw InputError::field(source, "links", "at most " + std::to_string(kMaxLinks) + " links",
                             std::to_string(urdf->links_.size()));
-  if (root->name != options.root_link)
-    throw InputError::field(source, "root_link", "the URDF's root link '" + root->name + "'",
-                            "'" + options.root_link + "'");
 
   // Depth-first walk from the root: parents always precede children.
   std::function<void(const urdf::LinkConstSharedPtr&, int)> visit =
@@ -179,9 +176,23 @@ std::shared_ptr<const RobotModel> RobotModel::fromUrdfString(const std::string& 
               shape.size = Eigen::Vector3d::Constant(s.radius);
               break;
             }
+            case urdf::Geometry::MESH: {
+              const auto& m = static_cast<const urdf::Mesh&>(*col->geometry);
+              shape.kind = CollisionShape::Kind::kMesh;
+              shape.mesh = loadCollisionMesh(
+                  m.filename, Eigen::Vector3d(m.scale.x, m.scale.y, m.scale.z),
+                  std::filesystem::path(source).parent_path().string(), source,
+                  "link '" + ulink->name + "' collision mesh");
+              Eigen::Vector3d half = Eigen::Vector3d::Zero();
+              for (const Eigen::Vector3d& v : shape.mesh->vertices)
+                half = half.cwiseMax(v.cwiseAbs());
+              // A flat mesh (a plane) still gets a box of some thickness for the pre-tests.
+              shape.size = (2 * half).cwiseMax(Eigen::Vector3d::Constant(1e-9));
+              break;
+            }
             default:
               throw InputError::field(source, "link '" + ulink->name + "' collision geometry",
-                                      "box, cylinder or sphere", "a mesh");
+                                      "box, cylinder, sphere or mesh", "another kind");
           }
           if (!(shape.size.array() > 0).all() || !(shape.size.array() <= kMaxUrdfLength).all())
             throw InputError::field(source, "link '" + ulink->name + "' collision size",
@@ -249,18 +260,37 @@ std::shared_ptr<const RobotModel> RobotModel::fromUrdfString(const std::string& 
       };
   visit(root, -1);
 
-  model->root_link_ = model->linkIndex(options.root_link);
+  const std::string root_name = options.root_link.empty() ? root->name : options.root_link;
+  model->root_link_ = model->linkIndex(root_name);
+  if (model->root_link_ < 0)
+    throw InputError::field(source, "root_link", "a link of the URDF", "'" + root_name + "'");
   model->tip_link_ = model->linkIndex(options.tip_link);
   if (model->tip_link_ < 0)
     throw InputError::field(source, "tip_link", "a link of the URDF", "'" + options.tip_link + "'");
+  // The root must be rigidly attached to the URDF's root: its pose there is then a constant.
+  {
+    Eigen::Isometry3d X_UrdfRootRoot = Eigen::Isometry3d::Identity();
+    for (int link = model->root_link_; model->links_[link].parent_joint >= 0;) {
+      const Joint& joint = model->joints_[model->links_[link].parent_joint];
+      if (joint.movable())
+        throw InputError::field(source, "root_link",
+                                "a link joined to the URDF's root '" + root->name +
+                                    "' by fixed joints only",
+                                "'" + root_name + "', below the movable joint '" + joint.name + "'");
+      X_UrdfRootRoot = joint.X_ParentJoint * X_UrdfRootRoot;
+      link = joint.parent_link;
+    }
+    model->X_root_urdf_root_ = X_UrdfRootRoot.inverse();
+  }
 
   // Held values for every movable joint, and the arm joints on the root→tip path.
   model->held_values_.assign(model->joints_.size(), 0.0);
   for (const auto& [name, value] : options.fixed_joint_values) {
     const int j = model->jointIndex(name);
-    if (j < 0)
-      throw InputError::field(source, "fixed_joint_values", "names of joints of the URDF",
-                              "'" + name + "'");
+    if (j < 0 || !model->joints_[j].movable())
+      throw InputError::field(source, "fixed_joint_values[" + name + "]",
+                              "a movable joint of the URDF",
+                              j < 0 ? "no joint '" + name + "'" : "the fixed joint '" + name + "'");
     const Joint& joint = model->joints_[j];
     if (joint.type != JointType::kContinuous && (value < joint.lower || value > joint.upper))
       throw InputError::field(
@@ -278,11 +308,25 @@ std::shared_ptr<const RobotModel> RobotModel::fromUrdfString(const std::string& 
   std::vector<int> path;
   for (int link = model->tip_link_; link != model->root_link_;) {
     const int j = model->links_[link].parent_joint;
-    assert(j >= 0);
+    if (j < 0)
+      throw InputError::field(source, "tip_link", "a link below root_link '" + root_name + "'",
+                              "'" + options.tip_link + "'");
     path.push_back(j);
     link = model->joints_[j].parent_link;
   }
   std::reverse(path.begin(), path.end());
+  model->chain_path_ = path;
+  auto onPath = [&](const std::string& name) {
+    for (int j : path)
+      if (model->joints_[j].name == name && model->joints_[j].movable()) return true;
+    return false;
+  };
+  for (const std::string& name : options.fixed_chain_joints)
+    if (!onPath(name))
+      throw InputError::field(
+          source, "fixed_chain_joints",
+          "movable joints on the path from '" + root_name + "' to '" + options.tip_link + "'",
+          "'" + name + "'" + (model->jointIndex(name) < 0 ? " (no such joint)" : ""));
   for (int j : path) {
     const Joint& joint = model->joints_[j];
     const bool held =
@@ -290,8 +334,22 @@ std::shared_ptr<const RobotModel> RobotModel::fromUrdfString(const std::string& 
                   joint.name) != options.fixed_chain_joints.end();
     if (joint.movable() && !held) model->arm_joints_.push_back(j);
   }
+  if (!options.arm_joints.empty()) {
+    const std::vector<std::string> names = model->armJointNames();
+    for (size_t i = 0; i < std::max(names.size(), options.arm_joints.size()); ++i) {
+      const std::string want = i < options.arm_joints.size() ? options.arm_joints[i] : "";
+      const std::string have = i < names.size() ? names[i] : "";
+      if (want == have) continue;
+      std::string all;
+      for (const std::string& n : names) all += (all.empty() ? "" : ", ") + n;
+      throw InputError::field(source, "arm_joints[" + std::to_string(i) + "]",
+                              "the movable joints from '" + root_name + "' to '" +
+                                  options.tip_link + "' that are not held, in order (" + all + ")",
+                              want.empty() ? "the list ends" : "'" + want + "'");
+    }
+  }
   if (model->arm_joints_.empty())
-    throw InputError(source + ": no movable arm joint between '" + options.root_link + "' and '" +
+    throw InputError(source + ": no movable arm joint between '" + root_name + "' and '" +
                      options.tip_link + "'");
 
   // For each link, the first arm joint above it (walk up to the root).
@@ -308,7 +366,8 @@ std::shared_ptr<const RobotModel> RobotModel::fromUrdfString(const std::string& 
   }
 
   std::uint64_t h = fnv1a(xml);
-  h = fnv1a(options.root_link + "\n" + options.tip_link, h);
+  model->urdf_hash_ = h;
+  h = fnv1a(root_name + "\n" + options.tip_link, h);
   for (size_t j = 0; j < model->joints_.size(); ++j)
     if (model->joints_[j].movable()) {
       std::uint64_t bits;

@@ -1,5 +1,5 @@
 baseplan_add_module(scene
-  SOURCES scene.cpp scenario_loader.cpp allowed_collisions.cpp robot_geometry.cpp collision_scene.cpp obb_prefilter.cpp
+  SOURCES scene.cpp scenario_loader.cpp robot_description.cpp allowed_collisions.cpp robot_geometry.cpp collision_scene.cpp obb_prefilter.cpp
           collision_primitives.cpp
           random_bin_targets.cpp planning_task.cpp
   PUBLIC baseplan::robot baseplan::grasp baseplan::validity

@@ -1,6 +1,8 @@
 #include "baseplan/scene/collision_scene.h"
+#include "baseplan/scene/robot_description.h"
 
 #include <fcl/geometry/octree/octree.h>
+#include <fcl/narrowphase/distance.h>
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/cylinder.h>
 #include <fcl/narrowphase/collision.h>
@@ -34,6 +36,7 @@ constexpr double kPrefilterMargin = 1e-5;  // [m]
 Eigen::Vector3d halfExtents(const robot::CollisionShape& shape) {
   switch (shape.kind) {
     case robot::CollisionShape::Kind::kBox:
+    case robot::CollisionShape::Kind::kMesh:  // size: the origin-centred box holding the mesh
       return 0.5 * shape.size;
     case robot::CollisionShape::Kind::kCylinder:
       return {shape.size.x(), shape.size.x(), 0.5 * shape.size.z()};
@@ -104,6 +107,9 @@ struct CollisionScene::Impl {
   // geometry's own shapes).
   std::vector<std::shared_ptr<fcl::CollisionGeometryd>> scene_shapes;
   std::vector<char> shape_is_box;  // per robot shape: a box (its OBB is the shape)
+  // Per robot shape: the padding a mesh's scene test adds by distance (a mesh is not grown: its
+  // shape in scene_shapes is the mesh itself, and "within padding" is FCL's distance < padding).
+  std::vector<double> mesh_padding;
   std::vector<char> prim_is_box;   // per scene primitive: a box
   std::vector<Eigen::Vector3d> scene_half, self_half;  // per shape: OBB half extents, with/without
                                                        // the margin
@@ -219,6 +225,19 @@ struct CollisionScene::Impl {
     return X_RootLink * Eigen::Translation3d((v - F.held) * F.axis);
   }
 
+  // Whether two posed objects are in contact, or (padding > 0) closer than `padding` [m]: the
+  // padded test of a mesh, exactly the contact of the mesh grown by a ball of that radius.
+  static bool touches(fcl::CollisionObjectd& a, fcl::CollisionObjectd& b, double padding) {
+    fcl::CollisionRequestd request;
+    fcl::CollisionResultd result;
+    if (fcl::collide(&a, &b, request, result) > 0) return true;
+    if (padding <= 0) return false;
+    fcl::DistanceRequestd dreq;
+    fcl::DistanceResultd dres;
+    fcl::distance(&a, &b, dreq, dres);
+    return dres.min_distance < padding;
+  }
+
   // Poses one robot shape in the Map frame and queries the scene: the index of a primitive it
   // collides with (scene_objects.size() for the OctoMap), -1 when none. While recording, the
   // shape's box joins the query's pending boxes.
@@ -245,17 +264,14 @@ struct CollisionScene::Impl {
             detail::obbSurelyOverlap(box, obb_scene.box(k), kPrefilterMargin))
           return k;
         fcl::CollisionObjectd* other = scene_objects[k].get();
-        if (!obj.getAABB().overlap(other->getAABB())) continue;
-        fcl::CollisionResultd result;
-        if (fcl::collide(&obj, other, request, result) > 0) return k;
+        if (!obj.getAABB().overlap(other->getAABB()) && mesh_padding[shape] == 0) continue;
+        if (touches(obj, *other, mesh_padding[shape])) return k;
       }
     }
     if (!octree_object) return -1;
     if (!aabb) obj.computeAABB();
-    if (obj.getAABB().overlap(octree_aabb)) {
-      fcl::CollisionRequestd request;
-      fcl::CollisionResultd result;
-      if (fcl::collide(&obj, octree_object.get(), request, result) > 0)
+    if (obj.getAABB().overlap(octree_aabb) || mesh_padding[shape] > 0) {
+      if (touches(obj, *octree_object, mesh_padding[shape]))
         return static_cast<int>(scene_objects.size());
     }
     return -1;
@@ -338,11 +354,17 @@ CollisionScene::CollisionScene(std::shared_ptr<const robot::RobotModel> model,
       case robot::CollisionShape::Kind::kSphere:
         grown.size += Eigen::Vector3d::Constant(p);
         break;
+      case robot::CollisionShape::Kind::kMesh:  // the OBB grows; the mesh is tested by distance
+        grown.size += Eigen::Vector3d::Constant(2 * p);
+        break;
     }
+    const bool mesh = shape.kind == robot::CollisionShape::Kind::kMesh;
     I.shape_is_box.push_back(shape.kind == robot::CollisionShape::Kind::kBox ? 1 : 0);
+    I.mesh_padding.push_back(mesh ? p : 0.0);
     I.scene_half.push_back(halfExtents(grown));
     I.self_half.push_back(halfExtents(shape));
-    I.scene_shapes.push_back(p > 0 ? detail::makeGeometry(grown) : I.geometry.shapes[s].geometry);
+    I.scene_shapes.push_back(p > 0 && !mesh ? detail::makeGeometry(grown)
+                                            : I.geometry.shapes[s].geometry);
     if (p > 0) I.scene_shapes.back()->computeLocalAABB();
   }
 
@@ -492,9 +514,7 @@ std::uint64_t CollisionScene::selfCacheHits() const { return impl_->cache_hits.l
 std::uint64_t CollisionScene::selfCacheFills() const { return impl_->cache_fills.load(); }
 
 std::shared_ptr<const robot::RobotModel> loadScenarioRobot(const Scenario& scenario) {
-  robot::RobotModelOptions options;
-  options.fixed_joint_values["torso_lift_joint"] = scenario.robot.torso_height;
-  return robot::RobotModel::fromUrdfFile(scenario.robot.urdf, options);
+  return loadRobot(scenario.robot, scenario.source);
 }
 
 std::shared_ptr<const CollisionScene> makeCollisionScene(

@@ -1,5 +1,6 @@
 #include "robot_geometry.h"
 
+#include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/cylinder.h>
 #include <fcl/geometry/shape/sphere.h>
@@ -16,6 +17,20 @@ std::shared_ptr<fcl::CollisionGeometryd> makeGeometry(const robot::CollisionShap
       return std::make_shared<fcl::Cylinderd>(shape.size.x(), shape.size.z());
     case Kind::kSphere:
       return std::make_shared<fcl::Sphered>(shape.size.x());
+    case Kind::kMesh: {
+      // A BVH of the triangles themselves (robot_geometry.h says why not a convex hull).
+      auto bvh = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
+      bvh->beginModel(static_cast<int>(shape.mesh->triangles.size()),
+                      static_cast<int>(shape.mesh->vertices.size()));
+      std::vector<fcl::Triangle> triangles;
+      triangles.reserve(shape.mesh->triangles.size());
+      for (const Eigen::Vector3i& t : shape.mesh->triangles)
+        triangles.emplace_back(t[0], t[1], t[2]);
+      bvh->addSubModel(shape.mesh->vertices, triangles);
+      bvh->endModel();
+      bvh->computeLocalAABB();
+      return bvh;
+    }
   }
   return nullptr;
 }

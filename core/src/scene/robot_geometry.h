@@ -26,6 +26,14 @@ struct RobotGeometry {
   explicit RobotGeometry(const robot::RobotModel& model);
 };
 
+/// FCL geometry of a shape, centred on the shape frame. A mesh becomes a BVH (fcl::BVHModel of
+/// OBBRSS) of its own triangles, not a convex hull: links are often not convex (a gripper's palm
+/// between its fingers, a U-shaped bracket), and a hull would fill exactly the space a grasp
+/// reaches into, refusing grasps the real robot makes. FCL tests BVHs against its primitives, other
+/// BVHs and OctoMaps, and measures distances to them (used for the padding, collision_scene.cpp).
+/// The BVH is a surface: a mesh wholly inside another shape, touching no triangle, is not in
+/// contact; robot links are closed surfaces around space the scene cannot be inside of while
+/// another link shape is not also hit, so this does not arise in practice for the scene test.
 std::shared_ptr<fcl::CollisionGeometryd> makeGeometry(const robot::CollisionShape& shape);
 
 /// Whether two links collide given their poses (any pair of their shapes), in the same frame.

@@ -10,6 +10,8 @@
 
 #include "../common/yaml_reader.h"
 #include "planning_task_yaml.h"
+#include "robot_description_yaml.h"
+#include "baseplan/scene/robot_description.h"
 #include "baseplan/common/error.h"
 #include "baseplan/common/input_file.h"
 #include "baseplan/common/pose.h"
@@ -91,15 +93,35 @@ Scenario read(const YAML::Node& root, const Reader& r, const std::string& defaul
   s.name = root["name"] ? r.string(root["name"], "name") : default_name;
 
   const YAML::Node robot = r.required(root, "robot", "");
-  r.checkKeys(robot, "robot",
-              {"urdf", "allowed_collisions", "torso_height", "base_height", "padding"});
-  s.robot.urdf = r.file(r.required(robot, "urdf", "robot"), "robot.urdf");
-  if (robot["allowed_collisions"])
-    s.robot.allowed_collisions = r.file(robot["allowed_collisions"], "robot.allowed_collisions");
-  if (robot["torso_height"])
+  {
+    std::set<std::string> keys = robot_yaml::robotDescriptionKeys();
+    for (const char* k : {"description", "torso_height", "padding"}) keys.insert(k);
+    r.checkKeys(robot, "robot", keys);
+  }
+  // Defaults from the robot's description file, then the scenario's own keys over them.
+  std::string description;
+  if (robot["description"]) {
+    description = r.file(robot["description"], "robot.description");
+  } else if (robot["urdf"]) {
+    const fs::path beside =
+        fs::path(r.file(robot["urdf"], "robot.urdf")).parent_path() / kRobotDescriptionFile;
+    std::error_code ec;
+    if (fs::is_regular_file(beside, ec)) description = beside.string();
+  }
+  if (!description.empty()) readRobotDescription(description, s.robot);
+  robot_yaml::readRobotKeys(r, robot, "robot", s.robot);
+  if (s.robot.urdf.empty())
+    r.fail("robot.urdf", "a URDF file (here or in robot.description)", "none");
+  if (robot["torso_height"]) {
+    if (s.robot.torso_joint.empty())
+      r.fail("robot.torso_height",
+             "a robot with a torso_joint (its " + std::string(kRobotDescriptionFile) +
+                 " or robot.torso_joint names the held joint it sets)",
+             "none; use robot.held_joints instead");
     s.robot.torso_height = r.nonNegative(robot["torso_height"], "robot.torso_height");
-  if (robot["base_height"])
-    s.robot.base_height = r.nonNegative(robot["base_height"], "robot.base_height");
+  } else if (!s.robot.torso_joint.empty() && s.robot.held_joints.count(s.robot.torso_joint)) {
+    s.robot.torso_height = s.robot.held_joints.at(s.robot.torso_joint);
+  }
   if (robot["padding"]) s.robot.padding = r.nonNegative(robot["padding"], "robot.padding");
 
   if (const YAML::Node g = root["grasps"]) {
@@ -225,7 +247,7 @@ Scenario loadScenario(const std::string& path) {
 
 std::vector<std::string> scenarioInputs(const Scenario& scenario) {
   std::vector<std::string> in;
-  for (const std::string& p : {scenario.source, scenario.robot.urdf,
+  for (const std::string& p : {scenario.source, scenario.robot.urdf, scenario.robot.description,
                                scenario.robot.allowed_collisions, scenario.octomap})
     if (!p.empty()) in.push_back(p);
   return in;

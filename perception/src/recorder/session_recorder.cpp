@@ -306,6 +306,8 @@ SessionRecordResult recordSession(const scene::Scenario& scenario, const std::st
       root["robot"]["urdf"] = rel(scenario.robot.urdf);
       if (!scenario.robot.allowed_collisions.empty())
         root["robot"]["allowed_collisions"] = rel(scenario.robot.allowed_collisions);
+      if (root["robot"]["description"] && !scenario.robot.description.empty())
+        root["robot"]["description"] = rel(scenario.robot.description);
       if (!scenario.octomap.empty()) root["octomap"] = rel(scenario.octomap);
       YAML::Node yt = root["trays"];
       for (size_t i = 0; i < trays.size(); ++i) {

@@ -216,7 +216,7 @@ TEST_F(DbFiles, CorruptTruncatedAndForeignFilesAreRefused) {
   version[8] = 7;
   write(dir_ + "/version.bpdb", version);
   EXPECT_THAT(expectLoadError(dir_ + "/version.bpdb", model_),
-              HasSubstr("format version: expected 1, got 7"));
+              HasSubstr("format version: expected 1 or 2, got 7"));
 
   EXPECT_THAT(expectLoadError(path_, fetch(0.2)), HasSubstr("built for another robot"));
   EXPECT_THAT(expectLoadError(dir_ + "/missing.bpdb", model_),
@@ -227,6 +227,42 @@ TEST_F(DbFiles, CorruptTruncatedAndForeignFilesAreRefused) {
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   EXPECT_THAT(expectLoadError(fifo, model_), HasSubstr("got a FIFO (named pipe)"));
   EXPECT_THAT(expectLoadError(dir_, model_), HasSubstr("got a directory"));
+}
+
+// The file records the robot (URDF hash, chain, held values) and names the field that differs.
+TEST_F(DbFiles, AnotherRobotIsRefusedNamingTheField) {
+  EXPECT_THAT(expectLoadError(path_, fetch(0.2)),
+              HasSubstr("built for another robot: held torso_lift_joint: expected "
+                        "0.20000000000000001 (the robot given), got 0 (the database's)"));
+  robot::RobotModelOptions tip;
+  tip.tip_link = "wrist_roll_link";
+  const auto other = robot::RobotModel::fromUrdfFile(
+      test::sourcePath("data/robots/fetch/fetch.urdf"), tip);
+  EXPECT_THAT(expectLoadError(path_, other),
+              HasSubstr("tip_link: expected wrist_roll_link (the robot given), got gripper_link"));
+  EXPECT_THAT(ReachabilityDb::robotRecord(*model_),
+              HasSubstr("root_link=base_link\ntip_link=gripper_link\narm_joints=shoulder_pan_joint,"
+                        "shoulder_lift_joint,upperarm_roll_joint,elbow_flex_joint,"
+                        "forearm_roll_joint,wrist_flex_joint,wrist_roll_joint\n"));
+}
+
+// A version-1 file (no robot record: the format before issue 16) still loads for its robot and is
+// refused for another one by the robot hash.
+TEST_F(DbFiles, VersionOneFilesStillLoad) {
+  std::vector<char> b = bytes();
+  std::uint64_t length = 0;
+  std::memcpy(&length, b.data() + b.size() - 8, 8);
+  ASSERT_EQ(length, ReachabilityDb::robotRecord(*model_).size());
+  b.resize(b.size() - ((length + 7) / 8 * 8 + 8));
+  const std::uint32_t one = 1;
+  std::memcpy(b.data() + 8, &one, 4);
+  const std::uint64_t sum = ReachabilityDb::checksum(b.data(), b.size());
+  std::memcpy(b.data() + ReachabilityDb::checksumOffset(), &sum, 8);
+  write(dir_ + "/v1.bpdb", b);
+  const auto loaded = ReachabilityDb::load(dir_ + "/v1.bpdb", model_);
+  EXPECT_EQ(loaded->voxelKeys(), db_->voxelKeys());
+  EXPECT_THAT(expectLoadError(dir_ + "/v1.bpdb", fetch(0.2)),
+              HasSubstr("built for another robot: the URDF, the chain or the held joint values"));
 }
 
 // Files whose checksum is right (recomputed after the change) but whose tables are not: each is

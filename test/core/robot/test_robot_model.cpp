@@ -187,8 +187,9 @@ TEST(RobotModel, BadUrdfsGiveClearErrors) {
       "<robot name='r'><link name='base_link'><collision><geometry><mesh "
       "filename='a.stl'/></geometry>"
       "</collision></link></robot>";
+  // Meshes are read (robot/collision_mesh.h); a mesh that is not there is named.
   expectError([&] { RobotModel::fromUrdfString(mesh, tip, "mesh.urdf"); },
-              "box, cylinder or sphere");
+              "link 'base_link' collision mesh: expected a readable mesh file");
 }
 
 }  // namespace

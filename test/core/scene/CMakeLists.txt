@@ -6,3 +6,9 @@ baseplan_add_test(test_obb_prefilter
   SOURCES test_obb_prefilter.cpp ${PROJECT_SOURCE_DIR}/core/src/scene/obb_prefilter.cpp
   LIBS fcl baseplan::common)
 target_include_directories(test_obb_prefilter PRIVATE ${PROJECT_SOURCE_DIR}/core/src/scene)
+baseplan_add_test(test_robot_description SOURCES test_robot_description.cpp LIBS baseplan::scene)
+# Mesh collision geometry, with the internal FCL geometry builder compiled in.
+baseplan_add_test(test_collision_mesh
+  SOURCES test_collision_mesh.cpp ${PROJECT_SOURCE_DIR}/core/src/scene/robot_geometry.cpp
+  LIBS baseplan::robot fcl)
+target_include_directories(test_collision_mesh PRIVATE ${PROJECT_SOURCE_DIR}/core/src/scene)

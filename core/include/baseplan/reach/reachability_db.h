@@ -7,13 +7,19 @@
 // fixed value (recorded in the file). Immutable once built or loaded; share as shared_ptr<const
 // ...>; all queries are const and thread-safe.
 //
-// File format (little-endian), version 1:
+// File format (little-endian), version 2:
 //   header   magic "BPRDB\0\0\1", version, robot hash (RobotModel::hash), joint grid (dof, per
 //   joint
 //            first/step/count), voxel resolutions and binning frame, torso height, voxel count V,
 //            configuration count N, checksum (FNV-1a 64 over everything after the header)
 //   voxels   V entries {VoxelKey key; uint64 offset} sorted by key, then one sentinel offset = N
 //   configs  N ConfigIndex (4 bytes each), grouped by voxel in key order
+//   robot    (version 2) the robot record (robotRecord: URDF hash, root and tip links, arm joints,
+//            held joint values as text), zero-padded to 8 bytes, then its length as a uint64
+// A file built for another robot is refused naming the first field that differs (e.g. "held joint
+// torso_lift_joint: expected 0.2 (the robot given), got 0.38 (the database's)"). Version 1 files
+// (no robot record) still load when the robot hash matches; on a mismatch they are refused with
+// the torso heights, the one held value they recorded.
 // Written to a temporary file beside it and renamed (common/atomic_file.h), so no half-written
 // database is ever visible. Loaded with mmap; a missing, truncated or corrupt file, a wrong magic
 // or version, or a file built for another robot is refused with an InputError naming the file and
@@ -77,6 +83,10 @@ class ReachabilityDb {
   /// regular file is opened (common/input_file.h).
   static std::shared_ptr<const ReachabilityDb> load(const std::string& path,
                                                     std::shared_ptr<const robot::RobotModel> model);
+  /// The robot record a version-2 file holds: lines "field=value" for urdf_hash (hex), root_link,
+  /// tip_link, arm_joints (comma-separated, root first) and one "held <joint>=<value>" per movable
+  /// joint that is not an arm joint (value printed to 17 significant digits, rad or m).
+  static std::string robotRecord(const robot::RobotModel& model);
   /// Whether `path` is a regular file starting with the database's magic number (a previous
   /// result that may be replaced).
   static bool isDatabaseFile(const std::string& path);

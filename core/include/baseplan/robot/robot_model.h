@@ -10,6 +10,11 @@
 // the fixed value given in the options, as the paper keeps the torso fixed). Every other movable
 // joint (head, fingers, wheels) is held at its fixed value (default 0, or the value in
 // RobotModelOptions::fixed_joint_values).
+//
+// The root link may be the URDF's root or any link joined to it by fixed joints only (e.g.
+// base_link under a base_footprint root); links above it then have constant poses in its frame.
+// The defaults of RobotModelOptions are Fetch's; for another robot set root, tip and the held
+// joints (scene/robot_description.h reads them from a robot's robot.yaml).
 
 #include <Eigen/Geometry>
 #include <cstdint>
@@ -17,6 +22,8 @@
 #include <memory>
 #include <string>
 #include <vector>
+
+#include "baseplan/robot/collision_mesh.h"
 
 namespace baseplan::robot {
 
@@ -37,14 +44,17 @@ struct Joint {
   bool movable() const { return type != JointType::kFixed; }
 };
 
-/// A collision primitive attached to a link.
+/// A collision primitive or mesh attached to a link.
 struct CollisionShape {
-  enum class Kind { kBox, kCylinder, kSphere };
+  enum class Kind { kBox, kCylinder, kSphere, kMesh };
   Kind kind = Kind::kBox;
   /// kBox: full edge lengths (x, y, z); kCylinder: (radius, radius, length), axis along the shape's
-  /// z; kSphere: (radius, radius, radius). [m]
+  /// z; kSphere: (radius, radius, radius); kMesh: twice the largest |coordinate| of its vertices
+  /// per axis (the box centred on the shape frame's origin that holds the mesh). [m]
   Eigen::Vector3d size = Eigen::Vector3d::Zero();
   Eigen::Isometry3d X_LinkShape = Eigen::Isometry3d::Identity();
+  /// kMesh: the triangles, scaled, in the shape frame (robot/collision_mesh.h); null otherwise.
+  std::shared_ptr<const CollisionMesh> mesh;
 };
 
 struct Link {
@@ -54,13 +64,20 @@ struct Link {
 };
 
 struct RobotModelOptions {
+  /// The base frame of the arm; "" = the URDF's root link.
   std::string root_link = "base_link";
   std::string tip_link = "gripper_link";
   /// Values of movable joints that are not arm joints (e.g. torso height [m], finger opening [m]).
   /// Joints not listed are held at 0 (clamped into their limits).
   std::map<std::string, double> fixed_joint_values = {{"torso_lift_joint", 0.0}};
   /// Movable joints on the root→tip path that are NOT arm joints but held fixed.
+  /// Each must be a movable joint on the root→tip path.
   std::vector<std::string> fixed_chain_joints = {"torso_lift_joint"};
+  /// The arm joints in order, root first. Empty: every movable joint on the root→tip path that is
+  /// not in fixed_chain_joints. When given, it must be exactly that list (so the order and the
+  /// split between arm and held joints are stated, not guessed); a difference is an InputError
+  /// naming the joint.
+  std::vector<std::string> arm_joints;
 
   /// Empty when valid.
   std::string validate() const;
@@ -68,12 +85,14 @@ struct RobotModelOptions {
 
 class RobotModel {
  public:
-  /// Loads a URDF file. Throws InputError naming the file and what is wrong: missing or unreadable
-  /// file, malformed XML, no such root or tip link, tip not below root, a fixed value outside
-  /// limits.
+  /// Loads a URDF file. Throws InputError naming the file, the field (root_link, tip_link,
+  /// fixed_chain_joints, fixed_joint_values, arm_joints) and what is wrong: missing or unreadable
+  /// file, malformed XML, no such root or tip link, a root below a movable joint, tip not below
+  /// root, a held chain joint not on the root→tip path, a fixed value outside limits.
   static std::shared_ptr<const RobotModel> fromUrdfFile(const std::string& path,
                                                         const RobotModelOptions& options = {});
-  /// Same from URDF text; `source` names it in error messages.
+  /// Same from URDF text; `source` names it in error messages, and its folder is the URDF's folder
+  /// for relative mesh paths (robot/collision_mesh.h).
   static std::shared_ptr<const RobotModel> fromUrdfString(const std::string& xml,
                                                           const RobotModelOptions& options = {},
                                                           const std::string& source = "<urdf>");
@@ -104,9 +123,16 @@ class RobotModel {
   /// move with the arm (base, torso, head).
   int firstArmJointAbove(int link) const { return arm_joint_above_[link]; }
 
+  /// Pose of the URDF's root link in the root frame (identity when root_link is the URDF's root).
+  const Eigen::Isometry3d& X_RootUrdfRoot() const { return X_root_urdf_root_; }
+  /// The root→tip path's joints (fixed, held and arm), root first.
+  const std::vector<int>& chainPath() const { return chain_path_; }
+
   /// 64-bit FNV-1a hash of the URDF text, the root/tip names and the held joint values; the
   /// reachability database records it to refuse being used with another robot.
   std::uint64_t hash() const { return hash_; }
+  /// 64-bit FNV-1a hash of the URDF text alone.
+  std::uint64_t urdfHash() const { return urdf_hash_; }
   const RobotModelOptions& options() const { return options_; }
 
   /// The arm chain flattened into joints with fixed offsets (robot/arm_chain.h): the one form of the
@@ -122,10 +148,13 @@ class RobotModel {
   int root_link_ = -1;
   int tip_link_ = -1;
   std::vector<int> arm_joints_;
+  std::vector<int> chain_path_;
+  Eigen::Isometry3d X_root_urdf_root_ = Eigen::Isometry3d::Identity();
   std::vector<double> held_values_;
   std::vector<int> link_order_;
   std::vector<int> arm_joint_above_;
   std::uint64_t hash_ = 0;
+  std::uint64_t urdf_hash_ = 0;
   RobotModelOptions options_;
   std::shared_ptr<const ArmChain> chain_;
 };

@@ -7,7 +7,10 @@
 //   robot:                               # required
 //     urdf: ../robots/fetch/fetch.urdf   # relative paths are resolved against the YAML's folder
 //     allowed_collisions: ../robots/fetch/allowed_collisions.yaml   # optional
-//     torso_height: 0.0                  # optional, default 0
+//     torso_height: 0.0                  # optional: the robot's torso_joint value (Fetch: 0)
+//     # optional, defaults from the robot's description (robot.yaml beside the URDF, or
+//     # description: F): root_link, tip_link, arm_joints, held_joints, joint_values,
+//     # torso_joint, base_height, padding (scene/robot_description.h)
 //   grasps: {max_opening: 0.1, clearance: 0.01, depth: 0.02, top_down: true, yaw_count: 1,
 //            side: false, max_grasps: 1}  # optional, CuboidGraspOptions
 //   tables:    [{id, pose, size: [l, w], thickness: 0.03, leg: 0.05}]   # pose: top surface centre

@@ -17,6 +17,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -100,11 +101,26 @@ struct Shelf {
   std::vector<BoxShape> parts() const;  ///< Map frame
 };
 
-/// The robot of the scenario.
+/// The robot of the scenario: which URDF, which chain of it is the arm, which joints are held at
+/// which values, and which link pairs skip the self-collision check. Defaults come from the
+/// robot's description file (scene/robot_description.h: robot.yaml beside the URDF, or
+/// robot.description); the scenario's own keys override them.
 struct RobotSettings {
   std::string urdf;                ///< absolute path
+  std::string description;         ///< absolute path of the robot.yaml read for defaults, or ""
   std::string allowed_collisions;  ///< absolute path of the allowed-collision list, may be empty
-  double torso_height = 0.0;       ///< torso_lift_joint value [m]; must match the database's
+  std::string root_link;           ///< base frame of the arm ("" = the URDF's root link)
+  std::string tip_link;            ///< the tool frame's link (required)
+  std::vector<std::string> arm_joints;  ///< in order; empty = the movable root→tip joints not held
+  /// Joints on the root→tip path held at a value [rad or m] (a torso), not arm joints.
+  std::map<std::string, double> held_joints;
+  /// Other movable joints at a value [rad or m] (head, fingers); unlisted ones at 0 (clamped).
+  std::map<std::string, double> joint_values;
+  /// The held joint that `torso_height` sets (Fetch: torso_lift_joint), "" when the robot has none.
+  std::string torso_joint;
+  /// Value of torso_joint [m]; must match the database's. YAML robot.torso_height, a shorthand for
+  /// held_joints: {<torso_joint>: h}.
+  double torso_height = 0.0;
   /// Height of base_link above the floor [m] (YAML robot.base_height). Default: Fetch's, the wheel
   /// axle 0.055325 m above base_link minus the wheel radius 0.0603 m
   /// (../shared/reference/fetch_kinematics.md): base_link stands 4.975 mm above the floor.

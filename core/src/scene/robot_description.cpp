@@ -1,0 +1,161 @@
+#include "baseplan/scene/robot_description.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <filesystem>
+
+#include "../common/yaml_reader.h"
+#include "baseplan/common/error.h"
+#include "baseplan/common/input_file.h"
+#include "robot_description_yaml.h"
+
+namespace baseplan::scene {
+namespace robot_yaml {
+namespace {
+
+using Reader = baseplan::detail::YamlReader;
+
+constexpr std::size_t kMaxJoints = 1000;
+
+std::map<std::string, double> jointMap(const Reader& r, const YAML::Node& n,
+                                       const std::string& field) {
+  if (!n.IsMap()) r.fail(field, "a mapping {joint name: value}", baseplan::detail::showYaml(n));
+  if (n.size() > kMaxJoints) r.fail(field, "at most 1000 joints", std::to_string(n.size()));
+  std::map<std::string, double> out;
+  for (const auto& kv : n) {
+    const std::string name = r.string(kv.first, field + " key");
+    out[name] = r.number(kv.second, field + "." + name);
+  }
+  return out;
+}
+
+}  // namespace
+
+std::set<std::string> robotDescriptionKeys() {
+  return {"urdf",         "root_link",   "tip_link",           "arm_joints", "held_joints",
+          "joint_values", "torso_joint", "allowed_collisions", "base_height"};
+}
+
+void readRobotKeys(const Reader& r, const YAML::Node& n, const std::string& field,
+                   RobotSettings& s) {
+  auto f = [&](const std::string& key) { return Reader::join(field, key); };
+  if (n["urdf"]) s.urdf = r.file(n["urdf"], f("urdf"));
+  if (n["root_link"]) s.root_link = r.string(n["root_link"], f("root_link"));
+  if (n["tip_link"]) s.tip_link = r.string(n["tip_link"], f("tip_link"));
+  if (n["arm_joints"]) {
+    r.sequence(n["arm_joints"], f("arm_joints"));
+    if (n["arm_joints"].size() > kMaxJoints)
+      r.fail(f("arm_joints"), "at most 1000 joints", std::to_string(n["arm_joints"].size()));
+    s.arm_joints = r.strings(n["arm_joints"], f("arm_joints"));
+  }
+  if (n["held_joints"])
+    for (const auto& [k, v] : jointMap(r, n["held_joints"], f("held_joints"))) s.held_joints[k] = v;
+  if (n["joint_values"])
+    for (const auto& [k, v] : jointMap(r, n["joint_values"], f("joint_values")))
+      s.joint_values[k] = v;
+  if (const YAML::Node t = n["torso_joint"])  // '' says the robot has no torso joint
+    s.torso_joint = t.IsScalar() && t.as<std::string>().empty() ? "" : r.string(t, f("torso_joint"));
+  if (n["allowed_collisions"])
+    s.allowed_collisions = r.file(n["allowed_collisions"], f("allowed_collisions"));
+  if (n["base_height"]) s.base_height = r.nonNegative(n["base_height"], f("base_height"));
+}
+
+}  // namespace robot_yaml
+
+void readRobotDescription(const std::string& path, RobotSettings& settings) {
+  namespace fs = std::filesystem;
+  const std::string text = readRegularFile(path, "robot description file", kMaxTextFileBytes);
+  const std::string dir = fs::absolute(fs::path(path)).parent_path().string();
+  const baseplan::detail::YamlReader r(path, dir);
+  const YAML::Node root = baseplan::detail::parseStrictYaml(text, path);
+  try {
+    if (!root.IsMap()) r.fail("(top level)", "a mapping", baseplan::detail::showYaml(root));
+    r.checkKeys(root, "", robot_yaml::robotDescriptionKeys());
+    robot_yaml::readRobotKeys(r, root, "", settings);
+  } catch (const YAML::Exception& e) {
+    throw InputError(path + ": malformed YAML: " + e.what());
+  }
+  settings.description = fs::absolute(fs::path(path)).lexically_normal().string();
+  if (settings.torso_joint.size() && settings.held_joints.count(settings.torso_joint))
+    settings.torso_height = settings.held_joints.at(settings.torso_joint);
+}
+
+robot::RobotModelOptions robotModelOptions(const RobotSettings& s) {
+  robot::RobotModelOptions o;
+  o.root_link = s.root_link;
+  o.tip_link = s.tip_link;
+  o.arm_joints = s.arm_joints;
+  o.fixed_joint_values = s.joint_values;
+  o.fixed_chain_joints.clear();
+  std::map<std::string, double> held = s.held_joints;
+  if (!s.torso_joint.empty()) held[s.torso_joint] = s.torso_height;
+  for (const auto& [name, value] : held) {
+    o.fixed_chain_joints.push_back(name);
+    o.fixed_joint_values[name] = value;
+  }
+  return o;
+}
+
+std::shared_ptr<const robot::RobotModel> loadRobot(const RobotSettings& settings,
+                                                   const std::string& source) {
+  const std::string src = source.empty() ? std::string("<scenario>") : source;
+  // Settings made in code with only a URDF (no tip link, no description read): the defaults of
+  // the robot.yaml beside it, as a scenario file naming that URDF gets; the torso height stays.
+  RobotSettings s = settings;
+  if (s.tip_link.empty() && s.description.empty() && !s.urdf.empty()) {
+    namespace fs = std::filesystem;
+    const fs::path beside = fs::path(s.urdf).parent_path() / kRobotDescriptionFile;
+    std::error_code ec;
+    if (fs::is_regular_file(beside, ec)) {
+      readRobotDescription(beside.string(), s);
+      s.torso_height = settings.torso_height;
+    }
+  }
+  if (s.urdf.empty()) throw InputError::field(src, "robot.urdf", "a URDF file", "none");
+  if (s.tip_link.empty())
+    throw InputError::field(src, "robot.tip_link",
+                            "the tool frame's link (in the scenario or the robot's " +
+                                std::string(kRobotDescriptionFile) + ")",
+                            "none");
+  for (const auto& [name, value] : s.joint_values)
+    if (s.held_joints.count(name) || name == s.torso_joint)
+      throw InputError::field(src, "robot.joint_values." + name,
+                              "a joint not also in held_joints or torso_joint", "both");
+  std::shared_ptr<const robot::RobotModel> model;
+  try {
+    model = robot::RobotModel::fromUrdfFile(s.urdf, robotModelOptions(s));
+  } catch (const InputError& e) {
+    // The model names the URDF and its option; say which robot.* key that option came from.
+    std::string what = e.what();
+    for (const auto& [option, key] :
+         {std::pair<std::string, std::string>{"fixed_chain_joints", "held_joints"},
+          {"fixed_joint_values", "held_joints/joint_values"}}) {
+      const auto at = what.find(": " + option);
+      if (at != std::string::npos)
+        what.replace(at, option.size() + 2,
+                     ": robot." + key + (option == "fixed_joint_values" ? "" : " (" + option + ")"));
+    }
+    for (const char* key : {"root_link", "tip_link", "arm_joints"}) {
+      const auto at = what.find(std::string(": ") + key);
+      if (at != std::string::npos) what.insert(at + 2, "robot.");
+    }
+    throw InputError(src + ": " + what);
+  }
+  std::string names;
+  for (const std::string& n : model->armJointNames()) names += (names.empty() ? "" : ", ") + n;
+  if (model->armDof() < 6 || model->armDof() > 7)
+    throw InputError::field(src, "robot.arm_joints",
+                            "6 or 7 arm joints between robot.root_link and robot.tip_link (the "
+                            "reachability database and the IK need them)",
+                            std::to_string(model->armDof()) + " (" + names + ")");
+  for (int j : model->armJoints())
+    if (model->joints()[j].type == robot::JointType::kPrismatic)
+      throw InputError::field(src, "robot.arm_joints",
+                              "revolute or continuous arm joints (hold a prismatic joint in "
+                              "robot.held_joints)",
+                              "the prismatic joint '" + model->joints()[j].name + "'");
+  return model;
+}
+
+}  // namespace baseplan::scene
