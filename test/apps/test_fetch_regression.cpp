@@ -89,14 +89,16 @@ TEST_F(FetchRegression, DemoRegularSessionGivesMainsPlan) {
                             shellQuote(db) + " --quiet --out " + shellQuote(dir_ + "/demo"));
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const json plan = readJson(dir_ + "/demo/plan.json");
-  const json& rounds = plan["scheme"]["rounds"];
+  // The plan document (docs/schema/plan.schema.json) lists a static scheme's plan once, where
+  // main listed its 12 identical rounds: each of main's rounds is compared with it.
+  const json& rounds = plan["rounds"];
   const json& want = expected_["demo_regular"]["rounds"];
-  ASSERT_EQ(rounds.size(), want.size());
-  for (size_t r = 0; r < rounds.size(); ++r) {
-    expectSameStops(want[r]["stops"], rounds[r]["plan"]["stops"],
-                    "demo_regular round " + std::to_string(r));
-    EXPECT_NEAR(rounds[r]["plan"]["route_length"].get<double>(),
-                want[r]["route_length"].get<double>(), 1e-12);
+  const bool is_static = plan["static"].get<bool>();
+  ASSERT_EQ(rounds.size(), is_static ? 1u : want.size());
+  for (size_t r = 0; r < want.size(); ++r) {
+    const json& got = rounds[is_static ? 0 : r]["plan"];
+    expectSameStops(want[r]["stops"], got["stops"], "demo_regular round " + std::to_string(r));
+    EXPECT_NEAR(got["route_length"].get<double>(), want[r]["route_length"].get<double>(), 1e-12);
   }
 }
 
