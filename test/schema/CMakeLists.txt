@@ -11,4 +11,6 @@ if(BASEPLAN_BUILD_APPS)
             --apps "$<TARGET_FILE_DIR:plan_session>" browser)
   set_tests_properties(test_output_schemas test_report_in_browser PROPERTIES
     TIMEOUT 600 SKIP_RETURN_CODE 77)
+  # The tools they run draw with Cairo: fontconfig's process-lifetime cache (test/sanitizer).
+  baseplan_sanitizer_environment(test_output_schemas test_report_in_browser)
 endif()
