@@ -208,7 +208,23 @@ std::uint64_t growRegion(const RegionProblem& p, const RegionProblem* border,
   enum : char { kUnseen, kOpen, kNever };
   std::vector<char> state(grid.size(), kUnseen);
   std::vector<char> border_searched(border != nullptr ? grid.size() : 0, 0);
-  const int dx[4] = {-1, 1, 0, 0}, dy[4] = {0, 0, -1, 1};
+  // The d-th 4-neighbour of cell c in a fixed order (-x, +x, -y, +y); -1 off the grid.
+  const auto neighbour = [&grid](int c, int d) {
+    static constexpr int dx[4] = {-1, 1, 0, 0}, dy[4] = {0, 0, -1, 1};
+    const int jx = grid.ix(c) + dx[d], jy = grid.iy(c) + dy[d];
+    return jx < 0 || jy < 0 || jx >= grid.nx || jy >= grid.ny ? -1 : grid.index(jx, jy);
+  };
+  // Whether cell c (base at X_MapBase, X_BaseMap its inverse) may join at all: decided once per
+  // cell.
+  const auto open = [&](int c, const Eigen::Isometry3d& X_MapBase,
+                        const Eigen::Isometry3d& X_BaseMap) {
+    if (state[c] == kUnseen)
+      state[c] = anyGraspMayHaveCandidates(p, X_BaseMap, grasps) &&
+                         p.checker->isBaseCollisionFree(X_MapBase, scratch)
+                     ? kOpen
+                     : kNever;
+    return state[c] == kOpen;
+  };
   std::uint64_t added = 0;
   std::vector<int> frontier;
   for (const auto& entry : orr.witnesses) frontier.push_back(entry.first);
@@ -231,12 +247,9 @@ std::uint64_t growRegion(const RegionProblem& p, const RegionProblem* border,
       // Candidates: outside cells of the domain next to the frontier, in cell order.
       std::vector<int> candidates;
       for (int c : frontier)
-        for (int d = 0; d < 4; ++d) {
-          const int jx = grid.ix(c) + dx[d], jy = grid.iy(c) + dy[d];
-          if (jx < 0 || jy < 0 || jx >= grid.nx || jy >= grid.ny) continue;
-          const int n = grid.index(jx, jy);
-          if (domain.test(n) && !orr.mask.test(n)) candidates.push_back(n);
-        }
+        for (int d = 0; d < 4; ++d)
+          if (const int n = neighbour(c, d); n >= 0 && domain.test(n) && !orr.mask.test(n))
+            candidates.push_back(n);
       std::sort(candidates.begin(), candidates.end());
       candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
       // Only the frontier's witnesses are new to a candidate: the older ones were tried before.
@@ -247,17 +260,10 @@ std::uint64_t growRegion(const RegionProblem& p, const RegionProblem* border,
         const Eigen::Vector2d centre = grid.cellCentre(c);
         const Eigen::Isometry3d X_MapBase = basePose(p, centre.x(), centre.y(), yaw);
         const Eigen::Isometry3d X_BaseMap = X_MapBase.inverse();
-        if (state[c] == kUnseen)
-          state[c] = anyGraspMayHaveCandidates(p, X_BaseMap, grasps) &&
-                             p.checker->isBaseCollisionFree(X_MapBase, scratch)
-                         ? kOpen
-                         : kNever;
-        if (state[c] == kNever) continue;
+        if (!open(c, X_MapBase, X_BaseMap)) continue;
         for (int d = 0; d < 4; ++d) {
-          const int jx = grid.ix(c) + dx[d], jy = grid.iy(c) + dy[d];
-          if (jx < 0 || jy < 0 || jx >= grid.nx || jy >= grid.ny) continue;
-          const int n = grid.index(jx, jy);
-          if (witness_of[n] < 0 || !in_frontier[n]) continue;
+          const int n = neighbour(c, d);
+          if (n < 0 || witness_of[n] < 0 || !in_frontier[n]) continue;
           const GraspWitness& from = orr.witnesses[witness_of[n]].second;
           GraspWitness w;
           if (!graspableByContinuation(p, X_MapBase, X_BaseMap * grasps.X_Map[from.grasp],
@@ -279,24 +285,18 @@ std::uint64_t growRegion(const RegionProblem& p, const RegionProblem* border,
       if (orr.mask.test(c) || !domain.test(c) || border_searched[c] || state[c] == kNever) continue;
       bool next_to_region = false;
       for (int d = 0; d < 4 && !next_to_region; ++d) {
-        const int jx = grid.ix(c) + dx[d], jy = grid.iy(c) + dy[d];
-        next_to_region = jx >= 0 && jy >= 0 && jx < grid.nx && jy < grid.ny &&
-                         orr.mask.test(grid.index(jx, jy));
+        const int n = neighbour(c, d);
+        next_to_region = n >= 0 && orr.mask.test(n);
       }
       if (!next_to_region) continue;
       const Eigen::Vector2d centre = grid.cellCentre(c);
       const Eigen::Isometry3d X_MapBase = basePose(p, centre.x(), centre.y(), yaw);
-      if (state[c] == kUnseen)
-        state[c] = anyGraspMayHaveCandidates(*border, X_MapBase.inverse(), grasps) &&
-                           p.checker->isBaseCollisionFree(X_MapBase, scratch)
-                       ? kOpen
-                       : kNever;
-      if (state[c] == kNever) continue;
+      if (!open(c, X_MapBase, X_MapBase.inverse())) continue;
       border_searched[c] = 1;
       ++counts.c.border_searches;
       GraspWitness w;
       if (graspableByArm(*border, X_MapBase, grasps, set, orr.global_object, scratch, counts, &w,
-                       nullptr, border_cache)) {
+                         nullptr, border_cache)) {
         ++counts.c.border_found;
         accepted.push_back(c);
         orr.witnesses.push_back({c, std::move(w)});
