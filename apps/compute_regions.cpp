@@ -32,8 +32,10 @@ int main(int argc, char** argv) {
       ->required();
   bp::cli::addForceFlag(app, force);
   bp::cli::addRegionIkOption(app, ik_name);
-  double border_step = 0.0;
+  double border_step = bp::pipeline::RegionIkOptions{}.border_free_joint_step;
   bp::cli::addBorderStepOption(app, border_step);
+  std::string border_scope = bp::region::toString(bp::pipeline::RegionIkOptions{}.border_scope);
+  bp::cli::addBorderScopeOption(app, border_scope);
   bp::cli::addDatabaseOptions(app, db);
   app.add_option("--grid-step", grid_step, "base grid step [m]")
       ->capture_default_str()
@@ -67,6 +69,7 @@ int main(int argc, char** argv) {
         bp::pipeline::loadPlanningResources(scenario, db);
     ik.kdl_attempts = kdl_attempts;
     ik.border_free_joint_step = border_step;
+    ik.border_scope = bp::region::parseBorderScope(border_scope);
     const bp::pipeline::ScenarioRegionContext context(scenario, resources, ik);
     bp::region::RegionOptions options;
     options.grid_step = grid_step;

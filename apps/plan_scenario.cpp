@@ -72,8 +72,10 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   bp::cli::addDatabaseOptions(app, db);
   bp::cli::addRegionIkOption(app, ik_name);
-  double border_step = 0.0;
+  double border_step = bp::pipeline::RegionIkOptions{}.border_free_joint_step;
   bp::cli::addBorderStepOption(app, border_step);
+  std::string border_scope = bp::region::toString(bp::pipeline::RegionIkOptions{}.border_scope);
+  bp::cli::addBorderScopeOption(app, border_scope);
   app.add_option("--grid-step", grid_step, "base grid step [m]")
       ->capture_default_str()
       ->check(bp::cli::finiteIn(0.001, 1.0, " m"));
@@ -120,6 +122,7 @@ int main(int argc, char** argv) {
     bp::pipeline::RegionIkOptions region_ik;
     region_ik.method = bp::pipeline::parseRegionIk(ik_name);
     region_ik.border_free_joint_step = border_step;
+    region_ik.border_scope = bp::region::parseBorderScope(border_scope);
     const bp::pipeline::ScenarioRegionContext ctx(scenario, resources, region_ik);
     bp::region::RegionOptions ro;
     ro.grid_step = grid_step;

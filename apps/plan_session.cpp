@@ -50,8 +50,10 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::Range(0, 1024));
   bp::cli::addRegionIkOption(app, ik_name);
-  double border_step = 0.0;
+  double border_step = bp::pipeline::RegionIkOptions{}.border_free_joint_step;
   bp::cli::addBorderStepOption(app, border_step);
+  std::string border_scope = bp::region::toString(bp::pipeline::RegionIkOptions{}.border_scope);
+  bp::cli::addBorderScopeOption(app, border_scope);
   bp::cli::addPlanningTaskOptions(app, task);
   app.add_flag("--ground-truth", ground_truth,
                "skip perception: plan with the scenario's own tray poses and objects");
@@ -111,6 +113,7 @@ int main(int argc, char** argv) {
     options.perception.ground_truth = ground_truth;
     options.ik.method = region_ik;
     options.ik.border_free_joint_step = border_step;
+    options.ik.border_scope = bp::region::parseBorderScope(border_scope);
     std::string last_stage;
     std::function<void(double)> region_progress;
     options.progress = [&](const std::string& stage, double f) {

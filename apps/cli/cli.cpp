@@ -185,9 +185,19 @@ void addBorderStepOption(CLI::App& app, double& step) {
   app.add_option("--border-step", step,
                  "analytic: search the cells next to each region again with the free joint every "
                  "this many rad (0.01 finds the collision-free windows the 0.05 rad sweep steps "
-                 "over, at 1.2-3x the region time; 0: off)")
+                 "over; 0: off, as before issue 14)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1.0));
+}
+
+void addBorderScopeOption(CLI::App& app, std::string& scope) {
+  app.add_option("--border-scope", scope,
+                 "with the border search: the cells next to each tray's region (trays: complete "
+                 "tray regions, one object's search per failing cell) or next to every object's "
+                 "region (objects: complete object regions too, for the update schemes' object "
+                 "subsets; about one search per object per cell)")
+      ->check(CLI::IsMember({"trays", "objects"}))
+      ->capture_default_str();
 }
 
 OutputOptions checkScenarioOutput(const std::string& out_dir, const scene::Scenario& scenario,

@@ -63,8 +63,10 @@ void addDatabaseOptions(CLI::App& app, pipeline::DatabaseOptions& db);
 
 /// --ik with the choices of pipeline::regionIkNames() into `name` (default analytic).
 void addRegionIkOption(CLI::App& app, std::string& name);
-/// --border-step: RegionIkOptions::border_free_joint_step (default 0: off).
+/// --border-step: RegionIkOptions::border_free_joint_step (its default; 0: off).
 void addBorderStepOption(CLI::App& app, double& step);
+/// --border-scope trays|objects: RegionIkOptions::border_scope's name (region::BorderScope).
+void addBorderScopeOption(CLI::App& app, std::string& scope);
 
 /// How the plan is chosen (scene/planning_task.h), each flag overriding the scenario's or session's
 /// task: --rule radius|probability, --p-min P, --plan-p-min P, --placement

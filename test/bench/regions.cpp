@@ -27,7 +27,8 @@
 // links checked once per grasp, continuation and growing as query_refined; its sampling radius is
 // the chain's reach bound. analytic_border: the same plus the border search of the tools' default
 // (RegionProblem::border_ik: cells next to a region that continuation does not reach searched once
-// at BASEPLAN_BORDER_STEP). After the table, per tray: the cells only query_refined has and the
+// at BASEPLAN_BORDER_STEP, on the rings of the tray regions, region::BorderScope::kTrayRegions);
+// analytic_border_objects: the same on the rings of every object's region (kObjectRegions). After the table, per tray: the cells only query_refined has and the
 // cells only analytic has, each of the latter confirmed (or not) by the independent check on its
 // witness (Ceres refinement to the exact grasp, FK, a fresh FCL scene).
 #include <benchmark/benchmark.h>
@@ -184,7 +185,7 @@ void runRegions(benchmark::State& state, const std::string& method) {
       method == "query"           ? std::shared_ptr<const bp::ik::IkSolver>(s.query)
       : method == "query_nbhd"    ? std::shared_ptr<const bp::ik::IkSolver>(s.neighbourhood)
       : method == "query_refined" ? std::shared_ptr<const bp::ik::IkSolver>(s.refined)
-      : method == "analytic" || method == "analytic_border"
+      : method.rfind("analytic", 0) == 0
           ? std::shared_ptr<const bp::ik::IkSolver>(s.analytic)
                                   : std::shared_ptr<const bp::ik::IkSolver>(s.kdl_prefiltered);
   bp::region::RegionSet last;
@@ -196,16 +197,19 @@ void runRegions(benchmark::State& state, const std::string& method) {
                                             s.padding);
     problem.trays = s.tasks;
     problem.ik = ik;
-    problem.border_ik = method == "analytic_border" ? s.analytic_border : nullptr;
+    problem.border_ik = method.rfind("analytic_border", 0) == 0 ? s.analytic_border : nullptr;
+    problem.border_scope = method == "analytic_border_objects"
+                               ? bp::region::BorderScope::kObjectRegions
+                               : bp::region::BorderScope::kTrayRegions;
     problem.checker = checker;
     problem.base_height = s.base_height;
     bp::region::RegionOptions options;
     options.grid_step = 0.02;
     options.reach_radius =
-        method == "analytic" || method == "analytic_border" ? s.analytic->maxHorizontalReach()
-                                                            : s.db->maxHorizontalReach();
-    options.trays = method == "query" || method == "query_refined" || method == "analytic" ||
-                            method == "analytic_border"
+        method.rfind("analytic", 0) == 0 ? s.analytic->maxHorizontalReach()
+                                         : s.db->maxHorizontalReach();
+    options.trays = method == "query" || method == "query_refined" ||
+                            method.rfind("analytic", 0) == 0
                         ? s.all_trays
                         : s.trays;
     options.keep_witnesses = true;
@@ -246,6 +250,10 @@ BENCHMARK_CAPTURE(runRegions, analytic, std::string("analytic"))
     ->Iterations(1)
     ->UseRealTime();
 BENCHMARK_CAPTURE(runRegions, analytic_border, std::string("analytic_border"))
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(runRegions, analytic_border_objects, std::string("analytic_border_objects"))
     ->Unit(benchmark::kSecond)
     ->Iterations(1)
     ->UseRealTime();

@@ -38,6 +38,8 @@ void bindPipelineModule(py::module_& m) {
                      "analytic: free-joint sample spacing [rad]")
       .def_readwrite("border_free_joint_step", &RegionIkOptions::border_free_joint_step,
                      "analytic: the border search's free-joint spacing [rad]; 0: none")
+      .def_readwrite("border_scope", &RegionIkOptions::border_scope,
+                     "region.BorderScope: the tray regions' rings or every object region's")
       .def("validate", &RegionIkOptions::validate, "Empty string when valid, else what is wrong.");
   m.def("parse_region_ik", &parseRegionIk, py::arg("name"),
         "'query', 'query_neighbourhood', 'query_filtered', 'query_refined', 'kdl' or 'analytic' "

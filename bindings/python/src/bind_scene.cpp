@@ -339,6 +339,11 @@ void bindRegion(py::module_& m) {
       "mask_count", [](const RegionMask& m) { return m.count(); }, py::arg("mask"),
       "Number of member cells.");
 
+  py::enum_<BorderScope>(m, "BorderScope",
+                         "Which cells region growing's border search looks at (region_builder.h).")
+      .value("TRAY_REGIONS", BorderScope::kTrayRegions)
+      .value("OBJECT_REGIONS", BorderScope::kObjectRegions);
+
   py::class_<RegionOptions>(m, "RegionOptions", "Options of compute_regions.")
       .def(py::init<>())
       .def_readwrite("grid_step", &RegionOptions::grid_step, "[m]")

@@ -252,7 +252,7 @@ std::string trayRegionKey(const ScenarioRegionContext& context, region::RegionOp
     throw InputError::field("trayRegionKey", "tray", "an index into the scenario's trays",
                             std::to_string(tray));
   Hasher h;
-  h.add(std::string("baseplan region cache 3"));
+  h.add(std::string("baseplan region cache 4"));
   // Robot.
   h.add(context.resources().model->hash());
   h.add(fileText(s.robot.allowed_collisions));
@@ -266,6 +266,7 @@ std::string trayRegionKey(const ScenarioRegionContext& context, region::RegionOp
   h.add(ik.kdl_attempts);
   h.add(ik.free_joint_step);
   h.add(ik.border_free_joint_step);
+  h.add(std::string(region::toString(ik.border_scope)));
   if (ik.method != RegionIk::kAnalytic) {
     const reach::ReachabilityDb& db = *context.resources().db;
     h.add(db.model().hash());

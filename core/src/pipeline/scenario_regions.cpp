@@ -45,6 +45,7 @@ ScenarioRegionContext::ScenarioRegionContext(const scene::Scenario& scenario,
     : scenario_(scenario), resources_(resources), ik_options_(ik) {
   problem_.ik = makeRegionIk(resources_, ik);  // refuses resources without what the IK needs
   problem_.border_ik = makeRegionBorderIk(resources_, ik);
+  problem_.border_scope = ik.border_scope;
   // Self collision is cached per database configuration id (none without a database).
   checker_ = scene::makeCollisionScene(resources_.model, scenario_,
                                        resources_.db ? resources_.db->jointGrid().size() : 0);

@@ -196,10 +196,12 @@ bool graspableByArm(const RegionProblem& p, const Eigen::Isometry3d& X_MapBase,
 // cells added. Uses the same prefilter and fixed-link check as the grid.
 // `border`: the problem with RegionProblem::border_ik as its solver (null: continuation only);
 // `border_cache`: that solver's shared candidates (may be null).
+// `start`: the cells whose witnesses continuation starts from (null: every witness).
 std::uint64_t growRegion(const RegionProblem& p, const RegionProblem* border,
                          detail::CandidateCache* border_cache, const BaseGrid& grid,
                          const RegionMask& domain, double yaw, const ObjectGrasps& grasps,
-                         ObjectRegion& orr, CheckerScratch& scratch, LocalCounts& counts) {
+                         ObjectRegion& orr, CheckerScratch& scratch, LocalCounts& counts,
+                         const std::vector<int>* start = nullptr) {
   const grasp::GraspSet& set = p.trays[orr.tray].objects[orr.object].grasps;
   std::vector<int> witness_of(grid.size(), -1);  // index into orr.witnesses
   for (size_t i = 0; i < orr.witnesses.size(); ++i) witness_of[orr.witnesses[i].first] = i;
@@ -227,7 +229,10 @@ std::uint64_t growRegion(const RegionProblem& p, const RegionProblem* border,
   };
   std::uint64_t added = 0;
   std::vector<int> frontier;
-  for (const auto& entry : orr.witnesses) frontier.push_back(entry.first);
+  if (start != nullptr)
+    frontier = *start;
+  else
+    for (const auto& entry : orr.witnesses) frontier.push_back(entry.first);
   // Joins a round's accepted cells (after the round, so that its outcome does not depend on its
   // order); they are the next frontier.
   const auto join = [&](std::vector<int>& accepted) {
@@ -310,6 +315,87 @@ std::uint64_t growRegion(const RegionProblem& p, const RegionProblem* border,
   return added;
 }
 
+// The border search of BorderScope::kTrayRegions for one tray (region_builder.h): rounds over the
+// cells next to the tray's region (the AND of `tray.target_objects`' masks within its domain), in
+// cell order. At each, the target objects lacking it are searched with the border solver in object
+// order until one fails (a failure is kept: the search does not depend on the neighbours); an
+// object found graspable keeps the cell with its witness. Continuation then runs from every cell a
+// round added, and the next round searches the new ring, until the tray's region stops growing.
+// `objects[k]`: the region of the tray's object k; `grasps[k]`: its grasps. Returns the (object,
+// cell) pairs added.
+std::uint64_t growTrayBorder(const RegionProblem& p, const RegionProblem& border,
+                             detail::CandidateCache* border_cache, const BaseGrid& grid,
+                             const TrayRegion& tray, const std::vector<const ObjectGrasps*>& grasps,
+                             const std::vector<ObjectRegion*>& objects, CheckerScratch& scratch,
+                             LocalCounts& counts) {
+  const RegionMask& domain = tray.domain;
+  const auto trayMask = [&]() {
+    RegionMask m = domain;
+    for (int o : tray.target_objects) m &= objects[o]->mask;
+    return m;
+  };
+  const auto nextTo = [&grid](const RegionMask& m, int c) {
+    const int ix = grid.ix(c), iy = grid.iy(c);
+    return (ix > 0 && m.test(c - 1)) || (ix + 1 < grid.nx && m.test(c + 1)) ||
+           (iy > 0 && m.test(grid.index(ix, iy - 1))) ||
+           (iy + 1 < grid.ny && m.test(grid.index(ix, iy + 1)));
+  };
+  std::vector<std::vector<char>> failed(objects.size());  // per object, per cell
+  enum : char { kUnknown, kFree, kColliding };
+  std::vector<char> base(grid.size(), kUnknown);  // the fixed links at the cell
+  std::uint64_t added = 0;
+  RegionMask current = trayMask();
+  while (!current.empty()) {
+    std::vector<std::vector<int>> found(objects.size());
+    for (int c = 0; c < grid.size(); ++c) {
+      if (current.test(c) || !domain.test(c) || !nextTo(current, c)) continue;
+      bool blocked = false;
+      for (int o : tray.target_objects)
+        blocked = blocked || (!objects[o]->mask.test(c) && !failed[o].empty() && failed[o][c]);
+      if (blocked) continue;
+      const Eigen::Vector2d centre = grid.cellCentre(c);
+      const Eigen::Isometry3d X_MapBase = basePose(p, centre.x(), centre.y(), tray.yaw);
+      if (base[c] == kUnknown)
+        base[c] = p.checker->isBaseCollisionFree(X_MapBase, scratch) ? kFree : kColliding;
+      if (base[c] == kColliding) continue;
+      const Eigen::Isometry3d X_BaseMap = X_MapBase.inverse();
+      for (int o : tray.target_objects) {
+        ObjectRegion& orr = *objects[o];
+        if (orr.mask.test(c)) continue;
+        if (failed[o].empty()) failed[o].assign(grid.size(), 0);
+        failed[o][c] = 1;
+        if (!anyGraspMayHaveCandidates(p, X_BaseMap, *grasps[o])) break;
+        ++counts.c.border_searches;
+        GraspWitness w;
+        if (!graspableByArm(border, X_MapBase, *grasps[o], p.trays[orr.tray].objects[o].grasps,
+                            orr.global_object, scratch, counts, &w, nullptr, border_cache))
+          break;
+        failed[o][c] = 0;
+        ++counts.c.border_found;
+        orr.mask.set(c);
+        orr.witnesses.push_back({c, std::move(w)});
+        found[o].push_back(c);
+      }
+    }
+    bool any = false;
+    for (size_t o = 0; o < objects.size(); ++o) {
+      if (found[o].empty()) continue;
+      any = true;
+      added += found[o].size();
+      added += growRegion(p, nullptr, nullptr, grid, domain, tray.yaw, *grasps[o], *objects[o],
+                          scratch, counts, &found[o]);
+    }
+    if (!any) break;
+    RegionMask next = trayMask();
+    if (next == current) break;
+    current = std::move(next);
+  }
+  for (ObjectRegion* orr : objects)
+    std::sort(orr->witnesses.begin(), orr->witnesses.end(),
+              [](const auto& a, const auto& b) { return a.first < b.first; });
+  return added;
+}
+
 }  // namespace
 
 std::string RegionOptions::validate() const {
@@ -347,6 +433,22 @@ std::string RegionProblem::validate() const {
     if (const std::string why = t.validate(); !why.empty())
       return "trays[" + t.id + "]." + why;
   return {};
+}
+
+const char* toString(BorderScope scope) {
+  switch (scope) {
+    case BorderScope::kTrayRegions:
+      return "trays";
+    case BorderScope::kObjectRegions:
+      return "objects";
+  }
+  return "?";
+}
+
+BorderScope parseBorderScope(const std::string& name) {
+  for (BorderScope s : {BorderScope::kTrayRegions, BorderScope::kObjectRegions})
+    if (name == toString(s)) return s;
+  throw InputError::field("parseBorderScope", "border_scope", "trays or objects", name);
 }
 
 const char* toString(RegionStatus status) {
@@ -667,7 +769,9 @@ RegionSet computeRegions(const RegionProblem& problem, const RegionOptions& opti
         const auto [slot, k] = slot_and_index[o];
         recordFor(local_records, *scratch, slot);
         const TrayWork& w = work[slot];
-        grown[o] = growRegion(problem, border ? &*border : nullptr, border_cache.get(), grid,
+        const bool object_border = border && problem.border_scope == BorderScope::kObjectRegions;
+        grown[o] = growRegion(problem, object_border ? &*border : nullptr,
+                              object_border ? border_cache.get() : nullptr, grid,
                               out.trays[slot].domain, w.yaw, w.X_MapGrasps[k], out.objects[o],
                               *scratch, counts);
       }
@@ -679,6 +783,37 @@ RegionSet computeRegions(const RegionProblem& problem, const RegionOptions& opti
     for (int i = 1; i < threads; ++i) growers.emplace_back(grow);
     grow();
     for (std::thread& t : growers) t.join();
+    if (border && problem.border_scope == BorderScope::kTrayRegions) {
+      // One tray per work item (the tray's objects change together), in parallel over trays.
+      std::atomic<int> next_tray{0};
+      std::vector<std::uint64_t> tray_grown(work.size(), 0);
+      auto grow_trays = [&]() {
+        auto scratch = problem.checker->makeScratch();
+        LocalCounts counts;
+        std::vector<std::unique_ptr<validity::QueryRecord>> local_records;
+        for (int slot = next_tray++; slot < static_cast<int>(work.size()); slot = next_tray++) {
+          recordFor(local_records, *scratch, slot);
+          const TrayWork& w = work[slot];
+          std::vector<ObjectRegion*> objects;
+          std::vector<const ObjectGrasps*> grasps;
+          for (size_t k = 0; k < w.objects.size(); ++k) {
+            objects.push_back(&out.objects[w.objects[k]]);
+            grasps.push_back(&w.X_MapGrasps[k]);
+          }
+          tray_grown[slot] = growTrayBorder(problem, *border, border_cache.get(), grid,
+                                            out.trays[slot], grasps, objects, *scratch, counts);
+        }
+        mergeRecords(local_records, *scratch);
+        std::lock_guard<std::mutex> lock(counts_mutex);
+        grow_total.add(counts);
+      };
+      std::vector<std::thread> tray_growers;
+      for (int i = 1; i < std::min<int>(threads, work.size()); ++i)
+        tray_growers.emplace_back(grow_trays);
+      grow_trays();
+      for (std::thread& t : tray_growers) t.join();
+      grown.insert(grown.end(), tray_grown.begin(), tray_grown.end());
+    }
     for (std::uint64_t g : grown) {
       out.counts.grown += g;
       out.counts.graspable += g;

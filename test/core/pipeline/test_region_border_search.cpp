@@ -7,6 +7,10 @@
 //    tray, object and grasp poses and the cell's base pose (1e-6 m, 1e-6 rad), and the checker's
 //    full test (nothing skipped, a fresh scratch) accepts it;
 //  - of the cells a fine step finds everywhere, fewer are missing than without it.
+// Both scopes (region::BorderScope): every object region's ring, and the default, the tray
+// regions' rings; for the latter, brute force over each final tray region's ring (every target
+// object searched at every ring cell with the border solver alone, region::objectGraspableAt)
+// confirms that no ring cell is reachable for all targets: the tray regions are closed.
 // No reachability database is loaded: the analytic IK needs none (DatabaseOptions::needed).
 #include <gtest/gtest.h>
 
@@ -25,11 +29,13 @@ struct Regions {
 };
 
 Regions compute(const scene::Scenario& scenario, const PlanningResources& resources, double step,
-            double border_step) {
+                double border_step,
+                region::BorderScope scope = region::BorderScope::kObjectRegions) {
   RegionIkOptions ik;
   ik.method = RegionIk::kAnalytic;
   ik.free_joint_step = step;
   ik.border_free_joint_step = border_step;
+  ik.border_scope = scope;
   Regions run;
   run.context = std::make_shared<ScenarioRegionContext>(scenario, resources, ik);
   region::RegionOptions o;
@@ -48,12 +54,78 @@ int missing(const region::RegionSet& a, const region::RegionSet& b) {
   return n;
 }
 
-TEST(RegionBorderSearch, AddsOnlyExactCollisionFreeCellsAndRecoversFineStepCells) {
-  const scene::Scenario scenario =
-      scene::loadScenario(::baseplan::test::sourcePath("data/scenarios/paper_row9.yaml"));
+// Tray cells of `a` that `b` lacks.
+int missingTrayCells(const region::RegionSet& a, const region::RegionSet& b) {
+  int n = 0;
+  for (size_t t = 0; t < a.trays.size(); ++t)
+    for (int c = 0; c < a.grid.size(); ++c)
+      n += a.trays[t].mask.test(c) && !b.trays[t].mask.test(c);
+  return n;
+}
+
+// Every (object, cell) of `bordered` that `coarse` lacks: its witness is an exact, collision-free
+// solution (FK against the grasp pose computed here; the checker's full test). Returns how many.
+int expectAddedCellsExact(const Regions& bordered, const Regions& coarse,
+                          const PlanningResources& resources) {
+  const region::RegionProblem& p = bordered.context->problem();
+  const auto& checker = bordered.context->checker();
+  auto scratch = checker.makeScratch();
+  const robot::RobotModel& model = *resources.model;
+  int added = 0;
+  for (size_t o = 0; o < bordered.regions.objects.size(); ++o) {
+    const region::ObjectRegion& orr = bordered.regions.objects[o];
+    const region::ObjectTask& task = p.trays[orr.tray].objects[orr.object];
+    for (const auto& [cell, w] : orr.witnesses) {
+      if (coarse.regions.objects[o].mask.test(cell)) continue;
+      ++added;
+      const region::TrayRegion* tr = nullptr;
+      for (const auto& t : bordered.regions.trays)
+        if (t.tray == orr.tray) tr = &t;
+      if (tr == nullptr) {
+        ADD_FAILURE() << "no tray region for " << orr.tray_id;
+        return added;
+      }
+      const Eigen::Vector2d xy = bordered.regions.grid.cellCentre(cell);
+      const Eigen::Isometry3d X_MapBase = region::basePose(p, xy.x(), xy.y(), tr->yaw);
+      EXPECT_GE(w.grasp, 0);
+      if (w.grasp < 0) continue;
+      const Eigen::Isometry3d X_BaseGrasp = X_MapBase.inverse() * p.trays[orr.tray].X_MapTray *
+                                            task.X_TrayObject *
+                                            task.grasps.grasps[w.grasp].X_ObjectGrasp;
+      const Eigen::Isometry3d fk = robot::tipPose(model, w.q);
+      EXPECT_LT((fk.translation() - X_BaseGrasp.translation()).norm(), 1e-6)
+          << orr.object_id << " cell " << cell;
+      EXPECT_LT(Eigen::AngleAxisd(fk.linear().transpose() * X_BaseGrasp.linear()).angle(), 1e-6)
+          << orr.object_id << " cell " << cell;
+      validity::GraspContext context;
+      context.target_object = task.global_index;
+      context.opening_width = task.grasps.grasps[w.grasp].opening_width;
+      EXPECT_TRUE(checker.isBaseCollisionFree(X_MapBase, *scratch));
+      EXPECT_TRUE(checker.isArmCollisionFree(X_MapBase, w.q, ik::kNoConfigId, context, *scratch))
+          << orr.object_id << " cell " << cell;
+    }
+  }
+  return added;
+}
+
+struct Fixture {
+  scene::Scenario scenario;
+  PlanningResources resources;
+};
+
+Fixture loadRow9() {
+  Fixture f;
+  f.scenario = scene::loadScenario(::baseplan::test::sourcePath("data/scenarios/paper_row9.yaml"));
   DatabaseOptions d;
   d.needed = false;
-  const PlanningResources resources = loadPlanningResources(scenario, d);
+  f.resources = loadPlanningResources(f.scenario, d);
+  return f;
+}
+
+TEST(RegionBorderSearch, AddsOnlyExactCollisionFreeCellsAndRecoversFineStepCells) {
+  const Fixture f = loadRow9();
+  const scene::Scenario& scenario = f.scenario;
+  const PlanningResources& resources = f.resources;
   ASSERT_EQ(resources.db, nullptr);
 
   const Regions coarse = compute(scenario, resources, 0.4, 0.0);
@@ -71,40 +143,7 @@ TEST(RegionBorderSearch, AddsOnlyExactCollisionFreeCellsAndRecoversFineStepCells
   EXPECT_EQ(missing(coarse.regions, bordered.regions), 0);
 
   // Every added cell: exact and collision-free, checked here.
-  const region::RegionProblem& p = bordered.context->problem();
-  const auto& checker = bordered.context->checker();
-  auto scratch = checker.makeScratch();
-  const robot::RobotModel& model = *resources.model;
-  int added = 0;
-  for (size_t o = 0; o < bordered.regions.objects.size(); ++o) {
-    const region::ObjectRegion& orr = bordered.regions.objects[o];
-    const region::ObjectTask& task = p.trays[orr.tray].objects[orr.object];
-    for (const auto& [cell, w] : orr.witnesses) {
-      if (coarse.regions.objects[o].mask.test(cell)) continue;
-      ++added;
-      const region::TrayRegion* tr = nullptr;
-      for (const auto& t : bordered.regions.trays)
-        if (t.tray == orr.tray) tr = &t;
-      ASSERT_NE(tr, nullptr);
-      const Eigen::Vector2d xy = bordered.regions.grid.cellCentre(cell);
-      const Eigen::Isometry3d X_MapBase = region::basePose(p, xy.x(), xy.y(), tr->yaw);
-      ASSERT_GE(w.grasp, 0);
-      const Eigen::Isometry3d X_BaseGrasp = X_MapBase.inverse() * p.trays[orr.tray].X_MapTray *
-                                            task.X_TrayObject *
-                                            task.grasps.grasps[w.grasp].X_ObjectGrasp;
-      const Eigen::Isometry3d fk = robot::tipPose(model, w.q);
-      EXPECT_LT((fk.translation() - X_BaseGrasp.translation()).norm(), 1e-6)
-          << orr.object_id << " cell " << cell;
-      EXPECT_LT(Eigen::AngleAxisd(fk.linear().transpose() * X_BaseGrasp.linear()).angle(), 1e-6)
-          << orr.object_id << " cell " << cell;
-      validity::GraspContext context;
-      context.target_object = task.global_index;
-      context.opening_width = task.grasps.grasps[w.grasp].opening_width;
-      EXPECT_TRUE(checker.isBaseCollisionFree(X_MapBase, *scratch));
-      EXPECT_TRUE(checker.isArmCollisionFree(X_MapBase, w.q, ik::kNoConfigId, context, *scratch))
-          << orr.object_id << " cell " << cell;
-    }
-  }
+  const int added = expectAddedCellsExact(bordered, coarse, resources);
   EXPECT_GT(added, 0);
 
   // Closer to the fine step's regions.
@@ -116,6 +155,72 @@ TEST(RegionBorderSearch, AddsOnlyExactCollisionFreeCellsAndRecoversFineStepCells
               "border search, %d with it (0.05 rad); %d added, %llu border searches\n",
               without, with, added,
               static_cast<unsigned long long>(bordered.regions.counts.border_searches));
+}
+
+TEST(RegionBorderSearch, TrayScopeClosesEveryTrayRegionAndAddsOnlyExactCells) {
+  const Fixture f = loadRow9();
+  const Regions coarse = compute(f.scenario, f.resources, 0.4, 0.0);
+  const Regions bordered =
+      compute(f.scenario, f.resources, 0.4, 0.05, region::BorderScope::kTrayRegions);
+  const Regions by_object =
+      compute(f.scenario, f.resources, 0.4, 0.05, region::BorderScope::kObjectRegions);
+  const Regions fine = compute(f.scenario, f.resources, 0.05, 0.0);
+  ASSERT_EQ(coarse.regions.grid.size(), bordered.regions.grid.size());
+  EXPECT_GT(bordered.regions.counts.border_found, 0u);
+  // Fewer searches than the object scope's (a failing ring cell costs one object's search).
+  EXPECT_LT(bordered.regions.counts.border_searches, by_object.regions.counts.border_searches);
+
+  EXPECT_EQ(missing(coarse.regions, bordered.regions), 0);
+  EXPECT_EQ(missingTrayCells(coarse.regions, bordered.regions), 0);
+  EXPECT_GT(expectAddedCellsExact(bordered, coarse, f.resources), 0);
+
+  // Closed: at every cell next to a tray region (in its domain, outside it) some target object is
+  // not graspable by the border solver's full search (asked here cell by cell, no ring logic, no
+  // shared candidates, no continuation).
+  region::RegionProblem brute = bordered.context->problem();
+  brute.ik = brute.border_ik;
+  ASSERT_NE(brute.ik, nullptr);
+  auto scratch = brute.checker->makeScratch();
+  const region::BaseGrid& grid = bordered.regions.grid;
+  int ring = 0;
+  for (const region::TrayRegion& tr : bordered.regions.trays) {
+    for (int c = 0; c < grid.size(); ++c) {
+      if (tr.mask.test(c) || !tr.domain.test(c)) continue;
+      const int ix = grid.ix(c), iy = grid.iy(c);
+      const bool next_to = (ix > 0 && tr.mask.test(grid.index(ix - 1, iy))) ||
+                           (ix + 1 < grid.nx && tr.mask.test(grid.index(ix + 1, iy))) ||
+                           (iy > 0 && tr.mask.test(grid.index(ix, iy - 1))) ||
+                           (iy + 1 < grid.ny && tr.mask.test(grid.index(ix, iy + 1)));
+      if (!next_to) continue;
+      ++ring;
+      const Eigen::Vector2d xy = grid.cellCentre(c);
+      const Eigen::Isometry3d X_MapBase = region::basePose(brute, xy.x(), xy.y(), tr.yaw);
+      bool all = true;
+      for (int o : tr.target_objects) {
+        const region::ObjectRegion* orr = bordered.regions.object(tr.tray, o);
+        ASSERT_NE(orr, nullptr);
+        if (orr->mask.test(c)) continue;
+        if (!region::objectGraspableAt(brute, X_MapBase, tr.tray, o, *scratch)) {
+          all = false;
+          break;
+        }
+      }
+      EXPECT_FALSE(all) << tr.tray_id << ": ring cell " << c << " is reachable for every target";
+    }
+  }
+  EXPECT_GT(ring, 0);
+
+  // Closer to the fine step's tray regions.
+  const int without = missingTrayCells(fine.regions, coarse.regions);
+  const int with = missingTrayCells(fine.regions, bordered.regions);
+  EXPECT_GT(without, 0);
+  EXPECT_LT(with, without);
+  std::printf("tray cells of the 0.05 rad regions missing at 0.4 rad: %d without the border "
+              "search, %d with it (tray scope, 0.05 rad; %llu searches, the object scope %llu); "
+              "%d ring cells checked closed\n",
+              without, with,
+              static_cast<unsigned long long>(bordered.regions.counts.border_searches),
+              static_cast<unsigned long long>(by_object.regions.counts.border_searches), ring);
 }
 
 }  // namespace

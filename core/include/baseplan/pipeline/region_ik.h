@@ -20,6 +20,7 @@
 
 #include "baseplan/ik/ik_solver.h"
 #include "baseplan/pipeline/planning_resources.h"
+#include "baseplan/region/region_builder.h"
 
 namespace baseplan::pipeline {
 
@@ -38,13 +39,17 @@ struct RegionIkOptions {
   /// 0.05 misses 18 of 4500 cells (collision-free windows narrower than the step), 0.02 misses 5,
   /// 0.01 none; demo_regular's regions take 1.0 s at 0.05 and 5.7 s at 0.01.
   double free_joint_step = 0.05;
-  /// analytic: the free-joint step of the border search (RegionProblem::border_ik: cells next to a
-  /// region that continuation does not reach are searched once at this step) [rad]; 0: none (the
-  /// default). At 0.01 bench_region_check complete finds no miss on paper_row9 and paper_exp1
-  /// (18 and 7 tray cells of 4500 and 2000 without it); it costs 1.2x on paper_row9's regions
-  /// (whose objects share their base-frame poses, region_builder's candidate cache) but about 3x on
-  /// demo_regular's perceived trays (2.8 s instead of 1.0 s), whose poses are not shared.
-  double border_free_joint_step = 0.0;
+  /// analytic: the free-joint step of the border search (RegionProblem::border_ik: the cells next to
+  /// a region that continuation does not reach are searched once at this step) [rad]; 0: none.
+  /// Without it bench_region_check complete finds 18 and 7 tray-level misses on paper_row9 and
+  /// paper_exp1 (of 4500 and 2000 cells just outside the tray regions); at 0.01 none. Its cost
+  /// depends on border_scope: on the tray regions' rings (the default) a failing cell costs one
+  /// object's search; on every object region's ring it cost about 3x the region time on
+  /// demo_regular's perceived trays, whose base-frame grasp poses are not shared between cells.
+  double border_free_joint_step = 0.01;
+  /// Which cells the border search looks at (region::BorderScope): the rings of the tray regions
+  /// (the default) or of every object's region.
+  region::BorderScope border_scope = region::BorderScope::kTrayRegions;
 
   std::string validate() const;
 };

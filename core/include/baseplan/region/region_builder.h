@@ -86,6 +86,23 @@ struct RegionOptions {
   std::string validate() const;
 };
 
+/// Where region growing searches with RegionProblem::border_ik (after continuation has reached
+/// its fixpoint):
+/// - kTrayRegions: the cells next to each tray's region (the AND of its target objects). At such a
+///   cell every target object lacking it is searched, in object order, until one fails; an object
+///   found graspable keeps the cell whether or not the tray gains it. A cell that all targets reach
+///   joins the tray's region, continuation runs from it, and the new ring is searched, until the
+///   tray's region no longer grows. It makes the tray regions' borders complete at a fraction of the
+///   work of kObjectRegions (a failing cell usually costs one object's search, not one per object);
+///   an object's region can still lack a cell where another object of its tray cannot reach.
+/// - kObjectRegions: the cells next to each object's region, every object: the object regions'
+///   borders complete too (what regions of object subsets, e.g. the update schemes' remaining
+///   objects, rely on), at about one search per object per border cell.
+enum class BorderScope { kTrayRegions, kObjectRegions };
+const char* toString(BorderScope scope);
+/// "trays" or "objects" as BorderScope; throws InputError otherwise (naming the choices).
+BorderScope parseBorderScope(const std::string& name);
+
 /// Everything the region computation reads. The solver and the checker are shared (immutable,
 /// thread-safe); the problem keeps them alive.
 struct RegionProblem {
@@ -97,6 +114,8 @@ struct RegionProblem {
   /// finer free-joint step), so that a collision-free window narrower than `ik`'s sampling is not
   /// lost at the region's border. Null: continuation only.
   std::shared_ptr<const ik::IkSolver> border_ik;
+  /// Which cells border_ik searches (see BorderScope).
+  BorderScope border_scope = BorderScope::kTrayRegions;
   std::shared_ptr<const ConfigurationChecker> checker;
   /// Height of base_link above the Map floor [m] (scene::RobotSettings::base_height).
   double base_height = 0.0;
