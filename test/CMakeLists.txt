@@ -4,7 +4,7 @@ add_subdirectory(test_utils)
 baseplan_add_subdirectories("${CMAKE_CURRENT_SOURCE_DIR}"
   core/common core/robot core/grasp core/reach core/ik core/scene core/region core/plan core/io
   core/pipeline core/report perception/depth perception/render perception/cuboid perception/graspability
-  perception/tags perception/octomap perception/recorder apps architecture cmake_export fuzz schema
+  perception/tags perception/octomap perception/recorder perception/session apps architecture cmake_export fuzz schema
   reliability)
 if(BASEPLAN_BUILD_BENCH)
   add_subdirectory(bench)

@@ -99,6 +99,8 @@ void bindSession(py::module_& m) {
       .def_readwrite("ground_truth", &SessionPerceptionOptions::ground_truth,
                      "skip perception: the scenario's poses and objects")
       .def_readwrite("overlays", &SessionPerceptionOptions::overlays, "keep overlay images")
+      .def_readwrite("threads", &SessionPerceptionOptions::threads,
+                     "trays perceived at once (0: all hardware threads)")
       .def("validate", &SessionPerceptionOptions::validate,
            "Empty string when valid, else what is wrong.");
   py::class_<TrayPerception>(m, "TrayPerception", "What perception found for one tray.")

@@ -3,9 +3,14 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
+#include <atomic>
 #include <chrono>
+#include <exception>
 #include <filesystem>
 #include <map>
+#include <set>
+#include <thread>
 
 #include "baseplan/common/error.h"
 #include "baseplan/common/pose.h"
@@ -127,16 +132,16 @@ Eigen::Isometry3d averagePoses(const std::vector<Eigen::Isometry3d>& poses) {
   return X;
 }
 
-// Localises a tray from its tag images. Returns false (and the reason in tp.message) when no image
-// shows the tray's tag.
+// Localises a tray from its tag images with `detector` (made from options.tags once per session:
+// building the tag family's decode table is most of a detector's cost). Returns false (and the
+// reason in tp.message) when no image shows the tray's tag.
 bool localiseTray(const scene::Tray& tray, const io::TrayRecording& rec,
-                  const SessionPerceptionOptions& options, IntrinsicsCache& intrinsics,
-                  TrayPerception& tp) {
+                  const SessionPerceptionOptions& options, const TagDetector& detector,
+                  IntrinsicsCache& intrinsics, TrayPerception& tp) {
   if (tray.tag_id < 0) {
     tp.message = "tray " + tray.id + ": the scenario gives it no tag (tag: {id, pose})";
     return false;
   }
-  const TagDetector detector(options.tags);
   const TrayLocalizer localizer({{tray.tag_id, TrayTag{tray.tag_size, tray.X_TagTray}}},
                                 options.localizer);
   std::vector<Eigen::Isometry3d> estimates;
@@ -279,6 +284,8 @@ std::string SessionPerceptionOptions::validate() const {
   for (const auto& [name, why] : parts)
     if (!why.empty()) return std::string(name) + "." + why;
   if (!(box_merge_distance > 0)) return "box_merge_distance: expected a positive number of metres";
+  if (threads < 0) return "threads: expected >= 0 (0: all hardware threads), got " +
+                          std::to_string(threads);
   return {};
 }
 
@@ -294,27 +301,61 @@ SessionPerception perceiveSession(const io::Session& session,
   SessionPerception out;
   out.scenario = session.scenario;
   std::map<std::string, std::vector<grasp::GraspSet>> random_grasps;  // by tray id
-  IntrinsicsCache intrinsics;
   std::string failures;
   if (!options.ground_truth) {
+    // Each recording's tray, checked first (in order, so that the error is the sequential one).
+    std::vector<int> tray_of;
+    std::set<int> distinct;
     for (const io::TrayRecording& rec : session.recordings) {
       const int t = out.scenario.trayIndex(rec.tray_id);
       if (t < 0)
         throw InputError::field(session.source, "recordings.tray", "a tray id of the scenario",
                                 "\"" + rec.tray_id + "\"");
-      scene::Tray& tray = out.scenario.trays[t];
-      TrayPerception tp;
-      tp.tray_id = tray.id;
-      tp.placement = rec.placement;
-      tp.ok = localiseTray(tray, rec, options, intrinsics, tp);
-      if (tp.ok) {
-        tray.X_MapTray = tp.X_MapTray;
-        tp.ok = rec.placement == io::Placement::kRegular
-                    ? perceiveRegular(tray, rec, options, intrinsics, tp)
-                    : perceiveRandom(tray, rec, options, intrinsics, tp, random_grasps[tray.id]);
+      tray_of.push_back(t);
+      distinct.insert(t);
+      random_grasps[out.scenario.trays[t].id];  // every entry exists before the threads start
+    }
+    // One recording per work item; the trays are distinct (or everything runs on one thread), so
+    // no two items write the same tray.
+    const int items = static_cast<int>(tray_of.size());
+    int threads = options.threads > 0 ? options.threads
+                                      : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    if (static_cast<int>(distinct.size()) != items) threads = 1;
+    threads = std::max(1, std::min(threads, items));
+    std::vector<TrayPerception> results(items);
+    std::vector<std::exception_ptr> errors(items);
+    std::atomic<int> next{0};
+    const auto worker = [&]() {
+      const TagDetector detector(options.tags);
+      IntrinsicsCache intrinsics;
+      for (int i = next++; i < items; i = next++) {
+        try {
+          const io::TrayRecording& rec = session.recordings[i];
+          scene::Tray& tray = out.scenario.trays[tray_of[i]];
+          TrayPerception& tp = results[i];
+          tp.tray_id = tray.id;
+          tp.placement = rec.placement;
+          tp.ok = localiseTray(tray, rec, options, detector, intrinsics, tp);
+          if (tp.ok) {
+            tray.X_MapTray = tp.X_MapTray;
+            tp.ok = rec.placement == io::Placement::kRegular
+                        ? perceiveRegular(tray, rec, options, intrinsics, tp)
+                        : perceiveRandom(tray, rec, options, intrinsics, tp,
+                                         random_grasps[tray.id]);
+          }
+        } catch (...) {
+          errors[i] = std::current_exception();
+        }
       }
-      if (!tp.ok) failures += (failures.empty() ? "" : "; ") + tp.message;
-      out.trays.push_back(std::move(tp));
+    };
+    std::vector<std::thread> pool;
+    for (int i = 1; i < threads; ++i) pool.emplace_back(worker);
+    worker();
+    for (std::thread& t : pool) t.join();
+    for (int i = 0; i < items; ++i) {
+      if (errors[i]) std::rethrow_exception(errors[i]);
+      if (!results[i].ok) failures += (failures.empty() ? "" : "; ") + results[i].message;
+      out.trays.push_back(std::move(results[i]));
     }
   }
   // Grasps per global object: model-based for boxes, the groups' own for random bins.

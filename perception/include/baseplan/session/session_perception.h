@@ -42,6 +42,9 @@ struct SessionPerceptionOptions {
   bool ground_truth = false;
   /// Keep overlay images (detected tags, fitted boxes, graspability) in the result.
   bool overlays = true;
+  /// Trays perceived at once, each on its own thread with its own tag detector (0: all hardware
+  /// threads; 1: one after the other). The result does not depend on it.
+  int threads = 0;
   std::string validate() const;
 };
 

@@ -1,0 +1,2 @@
+baseplan_add_test(test_session_perception SOURCES test_session_perception.cpp
+                  LIBS baseplan::session baseplan::io)
