@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "baseplan/common/error.h"
+#include "baseplan/io/session.h"
 #include "baseplan/pipeline/region_ik.h"
 #include "baseplan/scene/robot_description.h"
 
@@ -18,8 +19,14 @@ const char* const kExitCodesHelp =
     "report), 2 bad usage, 3 bad input (the message names the file or option, field, expected "
     "and got), 4 no feasible plan.";
 
+void setExample(CLI::App& app, const std::string& command) {
+  app.footer("Example:\n  " + command);
+}
+
 int run(CLI::App& app, int argc, char** argv, const std::function<int()>& body) {
-  app.footer(kExitCodesHelp);
+  const std::string example = app.get_footer();
+  app.footer(example.empty() ? std::string(kExitCodesHelp)
+                             : example + "\n\n" + kExitCodesHelp);
   const std::string tool = app.get_name().empty() ? "baseplan" : app.get_name();
   try {
     try {
@@ -114,8 +121,11 @@ void addForceFlag(CLI::App& app, bool& force) {
 
 void addDatabaseOptions(CLI::App& app, pipeline::DatabaseOptions& db) {
   app.add_option("--db", db.path,
-                 "reachability database file; without it a coarse one is built in memory "
-                 "(--db-step, --db-xyz, --db-rpy; given with --db, they must match the file)");
+                 "reachability database file; default: the cached paper-resolution database of the "
+                 "scenario's robot ($BASEPLAN_CACHE_DIR, $XDG_CACHE_HOME/baseplan or "
+                 "~/.cache/baseplan), built once when missing; --db-step, --db-xyz or --db-rpy "
+                 "without --db: a database built in memory with them (given with --db, they must "
+                 "match the file)");
   db.stated_by = "the command line";
   app.add_option("--db-step", db.joint_step, "in-memory database joint step [rad]")
       ->capture_default_str()
@@ -129,6 +139,34 @@ void addDatabaseOptions(CLI::App& app, pipeline::DatabaseOptions& db) {
       ->capture_default_str()
       ->check(finiteIn(0.01, M_PI, " rad"))
       ->each([&db](const std::string&) { db.check_rpy_resolution = true; });
+}
+
+void useCachedDatabase(pipeline::DatabaseOptions& db, const robot::RobotModel& model,
+                       bool quiet) {
+  if (pipeline::databaseNamed(db) || !db.path.empty()) return;
+  const io::DatabaseSettings paper;  // the paper's resolution (io/session.h)
+  db.path = io::defaultDatabasePath(paper, model.hash());
+  db.path_is_default = true;
+  db.build_if_missing = true;
+  db.joint_step = paper.joint_step;
+  db.xyz_resolution = paper.xyz_resolution;
+  db.rpy_resolution = paper.rpy_resolution;
+  if (!quiet && !db.progress) {
+    const auto percent = percentProgress("  database build");
+    db.progress = [percent](double f, const char*) { percent(f); };
+  }
+}
+
+std::string databaseLine(const pipeline::PlanningResources& resources,
+                         const pipeline::DatabaseOptions& db, const std::string& ik_name) {
+  if (!resources.db)
+    return "database: not loaded (--ik " + ik_name + " needs none and none was named)";
+  std::ostringstream s;
+  s.precision(3);
+  s << "database: " << (db.path.empty() ? std::string("built in memory") : db.path) << " ("
+    << resources.db->poseCount() << " configurations, " << resources.db_seconds << " s"
+    << (resources.db_built && !db.path.empty() ? ", built now" : "") << ")";
+  return s.str();
 }
 
 void addPlanningTaskOptions(CLI::App& app, scene::PlanningTask& task) {
@@ -203,7 +241,7 @@ OutputOptions checkScenarioOutput(const std::string& out_dir, const scene::Scena
 }
 
 void addQuietFlag(CLI::App& app, bool& quiet) {
-  app.add_flag("--quiet", quiet, "no progress output");
+  app.add_flag("--quiet", quiet, "nothing on stderr but warnings and errors");
 }
 
 void addNoCacheFlag(CLI::App& app, bool& no_cache) {

@@ -29,8 +29,12 @@ namespace baseplan::cli {
 
 enum ExitCode : int { kOk = 0, kInternalError = 1, kUsage = 2, kBadInput = 3, kNoPlan = 4 };
 
-/// The footer of every tool's --help.
+/// The footer of every tool's --help (run() appends it to the example of setExample).
 extern const char* const kExitCodesHelp;
+
+/// The example of `app`'s --help: a footer "Example:\n  <command>"; run() adds the exit codes
+/// after it. Every tool states one (the README's tool table shows the same command).
+void setExample(CLI::App& app, const std::string& command);
 
 /// A bad combination of command-line options found after parsing (exit code 2).
 class UsageError : public std::runtime_error {
@@ -58,8 +62,23 @@ CLI::Validator positiveAtMost(double hi, const std::string& unit = "");
 void addForceFlag(CLI::App& app, bool& force);
 
 /// --db and the in-memory database parameters (--db-step, --db-xyz, --db-rpy) into `db`; a
-/// parameter given with --db must match the file (DatabaseOptions::check_*).
+/// parameter given with --db must match the file (DatabaseOptions::check_*). Without --db and
+/// without any of the three, useCachedDatabase picks the cached paper-resolution database.
 void addDatabaseOptions(CLI::App& app, pipeline::DatabaseOptions& db);
+
+/// The database of a tool that plans for `model` when the user named none (no --db, no stated
+/// --db-step/--db-xyz/--db-rpy): the cached paper-resolution file (io::defaultDatabasePath of
+/// io::DatabaseSettings' defaults, 0.35 rad / 0.1 m / 0.26 rad, and the robot's hash, the file
+/// plan_session uses), built once and saved there when missing, with its progress on stderr
+/// unless `quiet`. A named database (or stated parameters without --db: a coarse in-memory one)
+/// is left as it is. Call before loadPlanningResources; `db.needed` is decided there after.
+void useCachedDatabase(pipeline::DatabaseOptions& db, const robot::RobotModel& model, bool quiet);
+
+/// The one line every database-using tool prints (stderr) once the resources are loaded:
+/// "database: <file> (<configurations> configurations, <s> s[, built now])", "database: built in
+/// memory (…)" or "database: not loaded (--ik <name> needs none and none was named)".
+std::string databaseLine(const pipeline::PlanningResources& resources,
+                         const pipeline::DatabaseOptions& db, const std::string& ik_name);
 
 /// --ik with the choices of pipeline::regionIkNames() into `name` (default analytic).
 void addRegionIkOption(CLI::App& app, std::string& name);
@@ -78,7 +97,7 @@ void addPlanningTaskOptions(CLI::App& app, scene::PlanningTask& task);
 OutputOptions checkScenarioOutput(const std::string& out_dir, const scene::Scenario& scenario,
                                   const std::string& db_path, const std::string& tool, bool force);
 
-/// --quiet into `quiet`: no progress lines.
+/// --quiet into `quiet`: nothing on stderr but warnings and errors (no progress, no summary).
 void addQuietFlag(CLI::App& app, bool& quiet);
 
 /// --no-cache into `no_cache`: compute every tray's region instead of using the region cache
