@@ -16,3 +16,6 @@ foreach(src ${app_sources})
                         nlohmann_json::nlohmann_json)
   baseplan_warnings(${app})
 endforeach()
+# query_reachability's default robot: the bundled Fetch (absolute, so that any working folder works).
+target_compile_definitions(query_reachability PRIVATE
+  BASEPLAN_BUNDLED_FETCH_URDF="${PROJECT_SOURCE_DIR}/data/robots/fetch/fetch.urdf")

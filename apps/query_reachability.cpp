@@ -1,6 +1,9 @@
 // query_reachability: the paper's IK query. Prints, as JSON, the voxel of a gripper pose and every
 // configuration stored in it (joint values and FK pose), optionally over the ±1 neighbourhood and
-// refined to the exact pose.
+// refined to the exact pose. The robot is the one the database was built for: its torso height
+// is read from the file (--torso only to insist on one) and the URDF defaults to the bundled
+// Fetch's (an absolute path set at build time); the file's robot record is then checked against
+// it (a database of another robot is refused, exit 3).
 
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -19,18 +22,21 @@ int main(int argc, char** argv) {
       "Queries the reachability database with a gripper pose (x y z roll pitch yaw in the "
       "database frame, base_link) and prints the configurations of its voxel as JSON.",
       "query_reachability"};
-  std::string db_path, urdf = "data/robots/fetch/fetch.urdf";
+  std::string db_path, urdf = BASEPLAN_BUNDLED_FETCH_URDF;
   std::vector<double> pose;
   double torso = 0.0;
   std::string robot_description;
-  bool neighbours = false, refine = false;
+  bool neighbours = false, refine = false, quiet = false;
   app.add_option("--db", db_path, "reachability database file")->required();
-  app.add_option("--urdf", urdf, "robot URDF the database was built for")->capture_default_str();
+  app.add_option("--urdf", urdf, "robot URDF the database was built for (its hash is checked)")
+      ->capture_default_str();
   app.add_option("--robot", robot_description,
                  "robot description YAML (default: robot.yaml beside the URDF, else Fetch's names)");
-  app.add_option("--torso", torso, "torso height the database was built with [m]")
-      ->capture_default_str()
-      ->check(baseplan::cli::kFinite);
+  auto* torso_option =
+      app.add_option("--torso", torso,
+                     "torso height [m] (default: the one the database records; another value is "
+                     "refused as another robot)")
+          ->check(baseplan::cli::kFinite);
   app.add_option("--pose", pose, "x y z [m] roll pitch yaw [rad]")
       ->required()
       ->expected(6)
@@ -38,8 +44,16 @@ int main(int argc, char** argv) {
   app.add_flag("--neighbours", neighbours, "also the 3^6 - 1 neighbouring voxels");
   app.add_flag("--refine", refine,
                "refine every configuration to the exact pose with Ceres (joint limits respected)");
+  baseplan::cli::addQuietFlag(app, quiet);
+  baseplan::cli::setExample(app,
+                            "query_reachability --db /tmp/fetch.bpdb --pose 0.7 0 0.9 0 0 0 --neighbours");
   return baseplan::cli::run(app, argc, argv, [&] {
+    if (torso_option->count() == 0)
+      torso = baseplan::reach::ReachabilityDb::recordedTorsoHeight(db_path);
     const auto model = baseplan::cli::loadRobotWithTorso(urdf, torso, robot_description);
+    if (!quiet)
+      std::cerr << "query_reachability: database " << db_path << ", robot " << urdf
+                << ", torso " << torso << " m\n";
     const auto db = baseplan::reach::ReachabilityDb::load(db_path, model);
     const baseplan::Pose6 target{pose[0], pose[1], pose[2], pose[3], pose[4], pose[5]};
     const Eigen::Isometry3d X_BaseTarget = baseplan::toIsometry(target);

@@ -261,6 +261,31 @@ bool ReachabilityDb::isDatabaseFile(const std::string& path) {
          std::memcmp(magic, kMagic, 8) == 0;
 }
 
+double ReachabilityDb::recordedTorsoHeight(const std::string& path) {
+  const int fd = openRegularFile(path, "reachability database file",
+                                 std::numeric_limits<std::size_t>::max());
+  FileHeader header;
+  std::size_t got = 0;
+  while (got < sizeof header) {
+    const ssize_t n = ::read(fd, reinterpret_cast<char*>(&header) + got, sizeof header - got);
+    if (n <= 0) break;
+    got += static_cast<std::size_t>(n);
+  }
+  ::close(fd);
+  if (got < sizeof header)
+    throw InputError(path + ": not a reachability database or truncated: " + std::to_string(got) +
+                     " bytes, the header alone needs " + std::to_string(sizeof(FileHeader)));
+  if (std::memcmp(header.magic, kMagic, 8) != 0)
+    throw InputError(path + ": not a baseplan reachability database (wrong magic number)");
+  if (header.version != 1 && header.version != kVersion)
+    throw InputError::field(path, "format version", "1 or " + std::to_string(kVersion),
+                            std::to_string(header.version));
+  if (!std::isfinite(header.torso_height))
+    throw InputError::field(path, "torso height", "a finite number",
+                            std::to_string(header.torso_height));
+  return header.torso_height;
+}
+
 std::shared_ptr<const ReachabilityDb> ReachabilityDb::load(
     const std::string& path, std::shared_ptr<const robot::RobotModel> model) {
   if (!model) throw InputError(path + ": load: expected a robot model, got null");

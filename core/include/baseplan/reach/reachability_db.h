@@ -87,6 +87,12 @@ class ReachabilityDb {
   /// tip_link, arm_joints (comma-separated, root first) and one "held <joint>=<value>" per movable
   /// joint that is not an arm joint (value printed to 17 significant digits, rad or m).
   static std::string robotRecord(const robot::RobotModel& model);
+  /// The torso height [m] a database file records in its header (the value of the model's
+  /// torso_lift_joint it was built with; 0 for a robot without one), read without a robot model
+  /// so that a tool can load the robot the file was built for. The rest of the file is checked
+  /// by load(). Throws InputError (not a regular file, too short, wrong magic, unknown version,
+  /// a torso height that is not finite).
+  static double recordedTorsoHeight(const std::string& path);
   /// Whether `path` is a regular file starting with the database's magic number (a previous
   /// result that may be replaced).
   static bool isDatabaseFile(const std::string& path);
