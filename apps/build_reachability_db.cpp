@@ -58,6 +58,9 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::Range(0, 1024));
   baseplan::cli::addQuietFlag(app, quiet);
+  baseplan::cli::setExample(app,
+                            "build_reachability_db --urdf data/robots/fetch/fetch.urdf --step 0.6 "
+                            "--xyz-res 0.2 --rpy-res 0.5 --out /tmp/fetch.bpdb");
   return baseplan::cli::run(app, argc, argv, [&] {
     baseplan::OutputOptions output;  // checked before the build (which takes minutes)
     output.force = force;

@@ -14,6 +14,7 @@
 #include "baseplan/pipeline/region_cache.h"
 #include "baseplan/pipeline/scenario_regions.h"
 #include "baseplan/region/region_io.h"
+#include "baseplan/scene/collision_scene.h"
 #include "baseplan/scene/scenario_loader.h"
 #include "cli/cli.h"
 
@@ -52,6 +53,7 @@ int main(int argc, char** argv) {
                "skip region growing (re-trying cells next to a region by continuation from their "
                "neighbours)");
   bp::cli::addQuietFlag(app, quiet);
+  bp::cli::setExample(app, "compute_regions --scenario data/scenarios/paper_exp1.yaml --out /tmp/regions");
   return bp::cli::run(app, argc, argv, [&] {
     const auto t0 = std::chrono::steady_clock::now();
     const bp::scene::Scenario scenario = bp::scene::loadScenario(scenario_path);
@@ -62,9 +64,12 @@ int main(int argc, char** argv) {
     bp::pipeline::RegionIkOptions ik;
     ik.method = ik_name == "query" && neighbourhood ? bp::pipeline::RegionIk::kQueryNeighbourhood
                                                     : bp::pipeline::parseRegionIk(ik_name);
+    const auto model = bp::scene::loadScenarioRobot(scenario);
+    bp::cli::useCachedDatabase(db, *model, quiet);
     db.needed = bp::pipeline::databaseNeeded(ik.method, db);
     const bp::pipeline::PlanningResources resources =
-        bp::pipeline::loadPlanningResources(scenario, db);
+        bp::pipeline::loadPlanningResources(model, db);
+    if (!quiet) std::cerr << bp::cli::databaseLine(resources, db, ik_name) << "\n";
     ik.kdl_attempts = kdl_attempts;
     ik.border_free_joint_step = border_step;
     const bp::pipeline::ScenarioRegionContext context(scenario, resources, ik);

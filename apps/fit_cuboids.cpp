@@ -52,6 +52,11 @@ int main(int argc, char** argv) {
   app.add_option("--min-pixels", opt.min_segment_pixels, "smallest top face [px]")
       ->capture_default_str()
       ->check(CLI::Range(1, 100000000));
+  bool quiet = false;
+  baseplan::cli::addQuietFlag(app, quiet);
+  baseplan::cli::setExample(app,
+                            "fit_cuboids --depth data/sessions/demo_regular/tray1/depth_0.png "
+                            "--intrinsics data/sessions/demo_regular/camera.yaml --min-pixels 300 --region 1.0");
   return baseplan::cli::run(app, argc, argv, [&] {
     if (!intrinsics_path.empty()) K = loadCameraIntrinsics(intrinsics_path);
     if (auto e = K.validate(); !e.empty()) throw baseplan::InputError("intrinsics: " + e);

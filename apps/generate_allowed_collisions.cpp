@@ -22,6 +22,11 @@ int main(int argc, char** argv) {
   app.add_option("--samples", options.samples, "random configurations for 'always'")
       ->check(CLI::Range(1, 10000000));
   app.add_option("--seed", options.seed, "random seed");
+  bool quiet = false;  // the tool prints nothing on stderr but errors; accepted as everywhere
+  baseplan::cli::addQuietFlag(app, quiet);
+  baseplan::cli::setExample(app,
+                            "generate_allowed_collisions --urdf data/robots/fetch/fetch.urdf "
+                            "--out /tmp/allowed_collisions.yaml");
   return baseplan::cli::run(app, argc, argv, [&] {
     baseplan::OutputOptions output;
     output.force = force;

@@ -1,7 +1,8 @@
 // graspability_overlay: runs fast graspability evaluation on a depth image and writes a PNG
 // overlay.
 //
-//   graspability_overlay --depth d.npy --intr phoxi.intr [--tf phoxi_to_world.tf] --out o.png
+//   graspability_overlay --depth d.npy --intrinsics camera_info.yaml [--tf phoxi_to_world.tf] --out o.png
+//   graspability_overlay --depth d.npy --intr phoxi.intr ...   (autolab_core .intr JSON instead)
 //
 // With --tf (autolab_core RigidTransform text: from, to, translation, 3 rotation rows; camera to a
 // z-up world) the bin interior is found from heights and used as the ROI. Prints one JSON summary.
@@ -28,11 +29,15 @@ using namespace baseplan::perception;
 int main(int argc, char** argv) {
   CLI::App app{"Fast graspability evaluation on one depth image, with a PNG overlay",
                "graspability_overlay"};
-  std::string depth_path, intr_path, tf_path, out_path;
+  std::string depth_path, intr_path, intrinsics_path, tf_path, out_path;
+  bool quiet = false;
   GraspabilityOptions options;
   BinInteriorOptions bin;
   app.add_option("--depth", depth_path, "depth image (.npy float32 m, PNG/TIFF)")->required();
-  app.add_option("--intr", intr_path, "intrinsics (autolab_core .intr JSON)")->required();
+  auto* yaml_option = app.add_option("--intrinsics", intrinsics_path,
+                                     "camera intrinsics, camera_info YAML (as everywhere else)");
+  app.add_option("--intr", intr_path, "camera intrinsics, autolab_core .intr JSON instead")
+      ->excludes(yaml_option);
   app.add_option("--tf", tf_path, "camera-to-world transform (autolab_core .tf)");
   bool force = false;
   app.add_option("--out", out_path, "overlay PNG: new, or an overlay this tool wrote (replaced)")
@@ -56,15 +61,23 @@ int main(int argc, char** argv) {
   app.add_option("--debug-dir", debug_dir,
                  "also write height.png, rim.png, bin.png here (new, empty or a previous debug "
                  "folder of this tool)");
+  cli::addQuietFlag(app, quiet);  // nothing goes to stderr but errors and the bin warning
+  cli::setExample(app,
+                  "graspability_overlay --depth data/sessions/demo_random/bin1/depth_0.png "
+                  "--intrinsics data/sessions/demo_random/camera.yaml --out /tmp/grasps.png");
   return cli::run(app, argc, argv, [&] {
+    if (intrinsics_path.empty() == intr_path.empty())
+      throw cli::UsageError("give the camera intrinsics with --intrinsics (camera_info YAML) or "
+                            "--intr (autolab .intr JSON)");
     OutputOptions output;  // checked before any work
     output.force = force;
-    output.inputs = {depth_path, intr_path, tf_path};
+    output.inputs = {depth_path, intr_path.empty() ? intrinsics_path : intr_path, tf_path};
     output.tool = "graspability_overlay";
     checkOutputFile(out_path, output,
                     [](const std::string& p) { return isMarkedPng(p, "baseplan graspability_overlay"); });
     if (!debug_dir.empty()) checkOutputFolder(debug_dir, output);
-    const CameraIntrinsics K = loadAutolabIntrinsics(intr_path);
+    const CameraIntrinsics K = intr_path.empty() ? loadCameraIntrinsics(intrinsics_path)
+                                                 : loadAutolabIntrinsics(intr_path);
     const cv::Mat depth = loadDepth(depth_path, K);
     nlohmann::json j;
     cv::Mat bin_mask;

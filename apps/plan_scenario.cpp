@@ -27,6 +27,7 @@
 #include "baseplan/pipeline/scenario_regions.h"
 #include "baseplan/plan/plan_writer.h"
 #include "baseplan/report/plan_report.h"
+#include "baseplan/scene/collision_scene.h"
 #include "baseplan/scene/scenario_loader.h"
 #include "cli/cli.h"
 
@@ -105,6 +106,7 @@ int main(int argc, char** argv) {
                "also plan Reg/ALL, Reg/updateR and Reg/updateT on the same regions and report "
                "their average robustness (the paper's Table II)");
   bp::cli::addQuietFlag(app, quiet);
+  bp::cli::setExample(app, "plan_scenario --scenario data/scenarios/paper_exp1.yaml --scheme updateT --out /tmp/plan");
   return bp::cli::run(app, argc, argv, [&] {
     const auto t0 = std::chrono::steady_clock::now();
     auto log = [quiet](const std::string& line) {
@@ -114,9 +116,12 @@ int main(int argc, char** argv) {
     const bp::OutputOptions output =
         bp::cli::checkScenarioOutput(out_dir, scenario, db.path, "plan_scenario", force);
     db.notice = log;
+    const auto model = bp::scene::loadScenarioRobot(scenario);
+    bp::cli::useCachedDatabase(db, *model, quiet);
     db.needed = bp::pipeline::databaseNeeded(bp::pipeline::parseRegionIk(ik_name), db);
     const bp::pipeline::PlanningResources resources =
-        bp::pipeline::loadPlanningResources(scenario, db);
+        bp::pipeline::loadPlanningResources(model, db);
+    log(bp::cli::databaseLine(resources, db, ik_name));
     bp::pipeline::RegionIkOptions region_ik;
     region_ik.method = bp::pipeline::parseRegionIk(ik_name);
     region_ik.border_free_joint_step = border_step;

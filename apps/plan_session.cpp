@@ -57,6 +57,7 @@ int main(int argc, char** argv) {
                "skip perception: plan with the scenario's own tray poses and objects");
   bp::cli::addNoCacheFlag(app, no_cache);
   bp::cli::addQuietFlag(app, quiet);
+  bp::cli::setExample(app, "plan_session data/sessions/demo_regular --out /tmp/session_plan");
   return bp::cli::run(app, argc, argv, [&] {
     const auto t0 = std::chrono::steady_clock::now();
     auto log = [&](const std::string& s) {
@@ -94,13 +95,7 @@ int main(int argc, char** argv) {
     }
     const bp::pipeline::PlanningResources resources =
         bp::pipeline::loadPlanningResources(session.scenario, db);
-    if (resources.db)
-      log("  database: " + std::to_string(resources.db->poseCount()) + " configurations in " +
-          std::to_string(resources.db->voxelCount()) + " voxels (" +
-          std::to_string(resources.db_seconds).substr(0, 5) + " s)");
-    else
-      log(std::string("  database: not loaded (--ik ") + bp::pipeline::toString(region_ik) +
-          " needs none and none was named)");
+    log("  " + bp::cli::databaseLine(resources, db, bp::pipeline::toString(region_ik)));
 
     bp::session::SessionPlanOptions options;
     options.grid_step = grid_step;

@@ -1,4 +1,4 @@
-// random_schemes --scenario FILE --db FILE --out DIR [--levels 1,0.75,0.5,0.25] [--parts 20]
+// random_schemes --scenario FILE --out DIR [--db FILE] [--levels 1,0.75,0.5,0.25] [--parts 20]
 // The random-placement rows of the paper's Table II (Rand/ALL, Rand/updateR) on a scenario whose
 // target trays are filled with random piles instead of their listed objects; the experiment is
 // session::runFillLevelExperiment (session/fill_level_experiment.h). Sessions are written to
@@ -11,6 +11,7 @@
 
 #include "baseplan/common/error.h"
 #include "baseplan/common/atomic_file.h"
+#include "baseplan/scene/collision_scene.h"
 #include "baseplan/scene/scenario_loader.h"
 #include "baseplan/session/fill_level_experiment.h"
 #include "cli/cli.h"
@@ -48,7 +49,7 @@ int main(int argc, char** argv) {
   bp::pipeline::DatabaseOptions db;
   app.add_option("--scenario", scenario_path, "scenario YAML (its target trays become bins)")
       ->required();
-  app.add_option("--db", db.path, "reachability database for the scenario's robot")->required();
+  bp::cli::addDatabaseOptions(app, db);
   app.add_option("--out", out_dir,
                  "folder for the recorded sessions: new, empty or a previous result (replaced "
                  "atomically when done)")
@@ -74,6 +75,7 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::Range(0, 1024));
   bp::cli::addQuietFlag(app, quiet);
+  bp::cli::setExample(app, "random_schemes --scenario data/scenarios/paper_exp1.yaml --levels 1,0.5 --out /tmp/random");
   return bp::cli::run(app, argc, argv, [&] {
     const auto t0 = std::chrono::steady_clock::now();
     options.levels = bp::session::parseFillLevels(levels_text, "--levels");
@@ -87,9 +89,13 @@ int main(int argc, char** argv) {
     const bp::scene::Scenario scenario = bp::scene::loadScenario(scenario_path);
     // Checked before any work (the experiment checks it again).
     bp::cli::checkScenarioOutput(out_dir, scenario, db.path, "random_schemes", options.force);
+    if (!quiet) db.notice = [](const std::string& line) { std::cerr << line << "\n"; };
+    const auto model = bp::scene::loadScenarioRobot(scenario);
+    bp::cli::useCachedDatabase(db, *model, quiet);
     db.needed = bp::pipeline::databaseNeeded(options.ik.method, db);
     const bp::pipeline::PlanningResources resources =
-        bp::pipeline::loadPlanningResources(scenario, db);
+        bp::pipeline::loadPlanningResources(model, db);
+    if (!quiet) std::cerr << bp::cli::databaseLine(resources, db, ik_name) << "\n";
     const bp::session::FillLevelExperiment e =
         bp::session::runFillLevelExperiment(scenario, resources, out_dir, options);
     json levels = json::array();

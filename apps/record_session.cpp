@@ -2,9 +2,10 @@
 // renderer: tag images, depth frames, intrinsics, camera poses and ground truth. Parsing and
 // printing only; the work is perception::recordSession.
 //
-// Exit codes: cli/cli.h.
+// A summary on stderr; on stdout one JSON line (folder, counts, bytes). Exit codes: cli/cli.h.
 
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 
@@ -33,15 +34,26 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 1000));
   app.add_option("--name", opt.name, "session name (default: the folder name)");
   baseplan::cli::addForceFlag(app, opt.overwrite);
+  bool quiet = false;
+  baseplan::cli::addQuietFlag(app, quiet);
+  baseplan::cli::setExample(app,
+                            "record_session --scenario data/sessions/demo_random/scenario.yaml "
+                            "--random bin1,bin2,bin3 --out /tmp/my_session");
   return baseplan::cli::run(app, argc, argv, [&] {
     std::stringstream ss(random_list);
     for (std::string id; std::getline(ss, id, ',');)
       if (!id.empty()) opt.random_trays.push_back(id);
     const baseplan::scene::Scenario scenario = baseplan::scene::loadScenario(scenario_path);
     const auto r = baseplan::perception::recordSession(scenario, out, opt);
-    std::cout << "record_session: " << r.folder << "\n  trays: " << r.trays
-              << "\n  tag images: " << r.tag_images << "\n  depth frames: " << r.depth_frames
-              << "\n  pile parts: " << r.pile_parts << "\n  size: " << r.bytes / 1024 << " KiB\n";
+    if (!quiet)
+      std::cerr << "record_session: " << r.folder << "\n  trays: " << r.trays
+                << "\n  tag images: " << r.tag_images << "\n  depth frames: " << r.depth_frames
+                << "\n  pile parts: " << r.pile_parts << "\n  size: " << r.bytes / 1024
+                << " KiB\n";
+    const nlohmann::json line = {{"folder", r.folder},         {"trays", r.trays},
+                                 {"tag_images", r.tag_images}, {"depth_frames", r.depth_frames},
+                                 {"pile_parts", r.pile_parts}, {"bytes", r.bytes}};
+    std::cout << line.dump() << std::endl;
     return 0;
   });
 }

@@ -13,6 +13,7 @@
 
 #include "baseplan/common/error.h"
 #include "baseplan/pipeline/region_spacing_sweep.h"
+#include "baseplan/scene/collision_scene.h"
 #include "baseplan/scene/scenario_loader.h"
 #include "cli/cli.h"
 
@@ -50,6 +51,7 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::Range(0, 1024));
   bp::cli::addQuietFlag(app, quiet);
+  bp::cli::setExample(app, "tray_design --scenario data/scenarios/paper_exp1.yaml --tray tray2 --from 0.5 --to 1.0 --step 0.1");
   return bp::cli::run(app, argc, argv, [&] {
     if (!(to >= from)) throw bp::cli::UsageError("need --from <= --to");
     if ((to - from) / step > 1000)
@@ -76,8 +78,12 @@ int main(int argc, char** argv) {
     if (!quiet)
       std::cerr << "tray " << scenario.trays[tray].id << ", sigma " << o.sigma << " m, "
                 << o.spacings.size() << " spacings\n";
+    if (!quiet) db.notice = [](const std::string& line) { std::cerr << line << "\n"; };
+    const auto model = bp::scene::loadScenarioRobot(scenario);
+    bp::cli::useCachedDatabase(db, *model, quiet);
     db.needed = bp::pipeline::databaseNeeded(o.ik.method, db);
-    const auto resources = bp::pipeline::loadPlanningResources(scenario, db);
+    const auto resources = bp::pipeline::loadPlanningResources(model, db);
+    if (!quiet) std::cerr << bp::cli::databaseLine(resources, db, ik_name) << "\n";
     if (!quiet)
       std::fprintf(stderr, "%8s %10s %8s %8s %8s %9s\n", "spacing", "radius", "cells_a",
                    "cells_b", "both", "region_s");
