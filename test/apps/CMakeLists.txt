@@ -32,3 +32,12 @@ target_compile_definitions(test_fetch_regression PRIVATE
   PLAN_SESSION_APP="$<TARGET_FILE:plan_session>"
   BUILD_DB_APP="$<TARGET_FILE:build_reachability_db>")
 add_dependencies(test_fetch_regression plan_scenario plan_session build_reachability_db)
+# Every tool's conventions (issue 15, item 4): --help example and exit codes, exit 2 for a bad
+# option, exit 3 naming a missing or bad input file, --quiet, JSON (or nothing) on stdout, the
+# database line. Prints the tool x check table.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME test_tool_conventions
+  COMMAND ${Python3_EXECUTABLE} "${CMAKE_CURRENT_SOURCE_DIR}/check_tool_conventions.py"
+          --apps "$<TARGET_FILE_DIR:plan_session>" --source "${PROJECT_SOURCE_DIR}")
+set_tests_properties(test_tool_conventions PROPERTIES TIMEOUT 600)
+baseplan_sanitizer_environment(test_tool_conventions)
