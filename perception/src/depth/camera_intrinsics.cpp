@@ -55,6 +55,41 @@ double number(const YAML::Node& n, const std::string& path, const std::string& f
   return v;
 }
 
+// The distortion coefficients, when the file has them, must all be 0 (the model is a pinhole).
+void refuseDistortion(const YAML::Node& root, const std::string& path) {
+  YAML::Node d;
+  std::string field;
+  for (const char* key : {"D", "d"})
+    if (root[key]) {
+      d = root[key];
+      field = key;
+    }
+  if (field.empty() && root["distortion_coefficients"]) {
+    const YAML::Node dc = root["distortion_coefficients"];
+    if (!dc.IsMap())
+      throw InputError::field(path, "distortion_coefficients", "a map with data: [numbers]",
+                              describe(dc));
+    d = dc["data"];
+    field = "distortion_coefficients.data";
+  }
+  if (field.empty()) return;
+  if (!d.IsSequence()) throw InputError::field(path, field, "a list of numbers", describe(d));
+  const std::string model =
+      root["distortion_model"] && root["distortion_model"].IsScalar()
+          ? " (distortion_model " + root["distortion_model"].Scalar() + ")"
+          : "";
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    const std::string at = field + "[" + std::to_string(i) + "]";
+    if (number(d[i], path, at) != 0)
+      throw InputError::field(
+          path, at,
+          "0: baseplan's camera model is a pinhole without lens distortion" + model +
+              "; undistort the images first (cv::undistort, ROS image_proc) and give the "
+              "rectified camera's matrix with zero coefficients",
+          describe(d[i]));
+  }
+}
+
 int positiveInt(const YAML::Node& root, const std::string& key, const std::string& alt,
                 const std::string& path) {
   const std::string field = root[key] ? key : (root[alt] ? alt : key + " (or " + alt + ")");
@@ -124,6 +159,7 @@ CameraIntrinsics parseCameraIntrinsics(const std::string& yaml, const std::strin
     throw InputError::field(path, "K", "K, camera_matrix.data or fx/fy/cx/cy", "none of them");
   }
   if (auto e = K.validate(); !e.empty()) throw InputError(path + ": " + e);
+  refuseDistortion(root, path);
   return K;
 }
 

@@ -79,3 +79,46 @@ TEST(CameraIntrinsicsYaml, BadFilesNameFileAndField) {
   e = errorOf(writeFile(dir, "broken.yaml", "width: [640\n"));
   EXPECT_NE(e.find("broken.yaml"), std::string::npos) << e;
 }
+
+// Lens distortion is never dropped silently: zero coefficients (any layout) load, a non-zero one
+// of plumb_bob (5), rational_polynomial (8) or ROS 2's `d` is refused naming the field, its index
+// and its value.
+TEST(CameraIntrinsicsYaml, NonZeroDistortionIsRefusedNamingTheField) {
+  const std::string dir = baseplan::test::makeTempDir();
+  const std::string head =
+      "image_width: 640\nimage_height: 480\n"
+      "camera_matrix: {rows: 3, cols: 3, data: [525, 0, 320, 0, 525, 240, 0, 0, 1]}\n";
+  const CameraIntrinsics zero = loadCameraIntrinsics(writeFile(
+      dir, "zero.yaml",
+      head + "distortion_model: rational_polynomial\n"
+             "distortion_coefficients: {rows: 1, cols: 8, data: [0, 0, 0, 0, 0, 0, 0, 0]}\n"));
+  EXPECT_DOUBLE_EQ(zero.fx, 525);
+  EXPECT_NO_THROW(loadCameraIntrinsics(writeFile(
+      dir, "zero_d.yaml",
+      "width: 640\nheight: 480\nk: [525, 0, 320, 0, 525, 240, 0, 0, 1]\nd: [0.0, 0.0, 0.0, 0.0, 0.0]\n")));
+
+  std::string e = errorOf(writeFile(
+      dir, "plumb_bob.yaml",
+      head + "distortion_model: plumb_bob\n"
+             "distortion_coefficients: {rows: 1, cols: 5, data: [0.1, -0.2, 0, 0, 0]}\n"));
+  EXPECT_NE(e.find("plumb_bob.yaml"), std::string::npos) << e;
+  EXPECT_NE(e.find("distortion_coefficients.data[0]"), std::string::npos) << e;
+  EXPECT_NE(e.find("'0.1'"), std::string::npos) << e;
+  EXPECT_NE(e.find("undistort"), std::string::npos) << e;
+
+  e = errorOf(writeFile(dir, "rational.yaml",
+                        head + "distortion_model: rational_polynomial\n"
+                               "D: [0, 0, 0, 0, 0, 0, 0, 0.003]\n"));
+  EXPECT_NE(e.find("rational.yaml"), std::string::npos) << e;
+  EXPECT_NE(e.find("D[7]"), std::string::npos) << e;
+  EXPECT_NE(e.find("rational_polynomial"), std::string::npos) << e;
+
+  e = errorOf(writeFile(dir, "ros2.yaml",
+                        "width: 640\nheight: 480\nk: [525, 0, 320, 0, 525, 240, 0, 0, 1]\n"
+                        "d: [0, 0, 1e-4, 0, 0]\n"));
+  EXPECT_NE(e.find("d[2]"), std::string::npos) << e;
+
+  e = errorOf(writeFile(dir, "not_a_list.yaml", head + "D: 0.1\n"));
+  EXPECT_NE(e.find("D"), std::string::npos) << e;
+  EXPECT_NE(e.find("a list of numbers"), std::string::npos) << e;
+}

@@ -44,7 +44,11 @@ struct CameraIntrinsics {
 ///  - focal lengths and principal point, one of: `K` (9 numbers, row-major 3x3 as in
 ///    sensor_msgs/CameraInfo), `camera_matrix: {data: [9 numbers]}` (camera_calibration's YAML), or
 ///    the scalars `fx`, `fy`, `cx`, `cy`.
-/// Distortion keys are ignored (the model has none). The YAML is parsed strictly (a duplicate key,
+/// Lens distortion: the model is a pinhole, so the distortion coefficients (`D`, ROS 2's `d`, or
+/// `distortion_coefficients: {data: [...]}`, of any `distortion_model`: plumb_bob,
+/// rational_polynomial, equidistant) must all be 0; a non-zero one is refused naming the field
+/// and its value (never silently dropped): undistort the images first and give the rectified
+/// camera's matrix. The YAML is parsed strictly (a duplicate key,
 /// a second document, a non-scalar key are refused with the line). Throws InputError naming the
 /// file, field, what was expected and what was found (missing or non-regular file, missing key,
 /// wrong type, invalid values).
