@@ -18,7 +18,7 @@ baseplan_add_module(perception
   SOURCES
     ${src}/cuboid/plane_fit.cpp ${src}/cuboid/cuboid_fit.cpp
     ${src}/depth/camera_intrinsics.cpp ${src}/depth/depth_image.cpp ${src}/depth/depth_io.cpp
-    ${src}/depth/image_file.cpp
+    ${src}/depth/image_file.cpp ${src}/depth/pcd_depth.cpp
     ${src}/depth/point_cloud.cpp ${src}/depth/point_cloud_pcl.cpp
     ${src}/graspability/autolab_calib.cpp ${src}/graspability/bin_interior.cpp
     ${src}/graspability/graspability.cpp ${src}/graspability/graspability_overlay.cpp

@@ -14,6 +14,7 @@
 #include "baseplan/common/input_file.h"
 #include "baseplan/perception/depth_image.h"
 #include "baseplan/perception/image_file.h"
+#include "baseplan/perception/pcd_depth.h"
 
 namespace baseplan::perception {
 
@@ -146,14 +147,31 @@ cv::Mat decodeNpyFloat32(const std::string& bytes, const std::string& path) {
   return out;  // the host is little-endian (x86-64), as '<f4' is
 }
 
+// NaN for 0, non-finite and out-of-range values (the depth_image.h convention).
+static cv::Mat withoutInvalid(cv::Mat depth, const DepthLoadOptions& options) {
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  for (int v = 0; v < depth.rows; ++v) {
+    float* row = depth.ptr<float>(v);
+    for (int u = 0; u < depth.cols; ++u) {
+      const float z = row[u];
+      if (!std::isfinite(z) || z <= 0 || z < options.min_depth || z > options.max_depth)
+        row[u] = nan;
+    }
+  }
+  return depth;
+}
+
 cv::Mat loadDepth(const std::string& path, const DepthLoadOptions& options) {
   if (auto e = options.validate(); !e.empty()) throw InputError("loadDepth: options." + e);
+  if (endsWith(path, ".pcd")) return withoutInvalid(readPcdDepth(path), options);
   return decodeDepth(readRegularFile(path, "depth image", kMaxImageFileBytes), path, options);
 }
 
 cv::Mat decodeDepth(const std::string& bytes, const std::string& path,
                     const DepthLoadOptions& options) {
   if (auto e = options.validate(); !e.empty()) throw InputError("loadDepth: options." + e);
+  if (endsWith(path, ".pcd"))
+    throw InputError(path + ": a PCD cloud is read from its file (loadDepth), not from bytes");
   cv::Mat raw;
   double scale = 1.0;
   if (endsWith(path, ".npy")) {
@@ -172,16 +190,7 @@ cv::Mat decodeDepth(const std::string& bytes, const std::string& path,
   }
   cv::Mat depth;
   raw.convertTo(depth, CV_32FC1, scale);
-  const float nan = std::numeric_limits<float>::quiet_NaN();
-  for (int v = 0; v < depth.rows; ++v) {
-    float* row = depth.ptr<float>(v);
-    for (int u = 0; u < depth.cols; ++u) {
-      const float z = row[u];
-      if (!std::isfinite(z) || z <= 0 || z < options.min_depth || z > options.max_depth)
-        row[u] = nan;
-    }
-  }
-  return depth;
+  return withoutInvalid(depth, options);
 }
 
 cv::Mat loadDepth(const std::string& path, const CameraIntrinsics& intrinsics,

@@ -7,3 +7,7 @@ target_include_directories(test_back_projection SYSTEM PRIVATE ${PCL_INCLUDE_DIR
 target_compile_definitions(test_back_projection PRIVATE ${PCL_DEFINITIONS})
 # point_cloud_pcl.h is perception-internal (it exposes PCL types).
 target_include_directories(test_back_projection PRIVATE "${PROJECT_SOURCE_DIR}/perception/src")
+baseplan_add_test(test_pcd_depth SOURCES test_pcd_depth.cpp
+                  LIBS baseplan::perception ${PCL_LIBRARIES})
+target_include_directories(test_pcd_depth SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+target_compile_definitions(test_pcd_depth PRIVATE ${PCL_DEFINITIONS})

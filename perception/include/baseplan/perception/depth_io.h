@@ -4,7 +4,8 @@
 // Formats read (chosen by content, not by file name, except .npy):
 //  - 16-bit unsigned PNG or TIFF, in units of `DepthLoadOptions::scale` metres (default 1 mm);
 //  - 32-bit float TIFF, in metres;
-//  - NumPy .npy, dtype '<f4' (little-endian float32), C order, shape (H, W) or (H, W, 1), metres.
+//  - NumPy .npy, dtype '<f4' (little-endian float32), C order, shape (H, W) or (H, W, 1), metres;
+//  - an organised PCD point cloud (.pcd, by loadDepth only): the points' z, metres (pcd_depth.h).
 // 0, NaN, infinities and values outside [min_depth, max_depth] become NaN.
 
 #include <opencv2/core.hpp>
