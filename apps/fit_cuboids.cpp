@@ -87,6 +87,8 @@ int main(int argc, char** argv) {
            {"rms_residual", c.rms_residual}});
     }
     std::cout << out.dump(2) << "\n";
-    return r.status == CuboidFitStatus::kOk ? baseplan::cli::kOk : baseplan::cli::kNoPlan;
+    if (r.status == CuboidFitStatus::kOk) return baseplan::cli::kOk;
+    std::cerr << "fit_cuboids: no box: " << r.message << "\n";  // said even with --quiet
+    return baseplan::cli::kNoPlan;
   });
 }

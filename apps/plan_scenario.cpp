@@ -297,6 +297,11 @@ int main(int argc, char** argv) {
     log("wrote " + out_dir + "/plan.json, waypoints.yaml, timings.json, report.html, regions/ and " + std::to_string(views) +
         " top view(s)");
     std::cout << timings.dump() << std::endl;
-    return sp.status == bp::plan::SchemeResult::Status::kNoPlan ? bp::cli::kNoPlan : bp::cli::kOk;
+    if (sp.status == bp::plan::SchemeResult::Status::kNoPlan) {  // said even with --quiet
+      std::cerr << "plan_scenario: no feasible plan: "
+                << (sp.message.empty() ? std::string("see plan.json") : sp.message) << "\n";
+      return bp::cli::kNoPlan;
+    }
+    return bp::cli::kOk;
   });
 }

@@ -144,9 +144,11 @@ int main(int argc, char** argv) {
            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()}}}};
     std::cout << line.dump() << std::endl;
     // As plan_scenario: a partial plan is a plan (plan.json lists what is dropped).
-    return result.status == bp::session::SessionPlan::Status::kPlanned ||
-                   result.status == bp::session::SessionPlan::Status::kPartial
-               ? bp::cli::kOk
-               : bp::cli::kNoPlan;
+    if (result.status == bp::session::SessionPlan::Status::kPlanned ||
+        result.status == bp::session::SessionPlan::Status::kPartial)
+      return bp::cli::kOk;
+    std::cerr << "plan_session: no feasible plan: " << bp::session::toString(result.status)
+              << (result.message.empty() ? "" : " (" + result.message + ")") << "\n";  // even quiet
+    return bp::cli::kNoPlan;
   });
 }

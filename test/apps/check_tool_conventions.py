@@ -6,6 +6,8 @@
   usage    an unknown option exits 2;
   missing  a missing input file exits 3 and the message names the file;
   bad      an input file with bad content exits 3 and the message names the file;
+  no plan  where an input has no solution (the coarse database's plan, a depth frame without a box
+           as large as asked), exit 4 with the reason on stderr, even with --quiet;
   quiet    a small successful run with --quiet exits 0 with nothing on stderr (a line with
            "warning:" is allowed: warnings are not silenced);
   stdout   stdout of that run, and of the same run without --quiet, is one JSON document or empty
@@ -33,7 +35,8 @@ import tempfile
 TOOLS = ["build_reachability_db", "query_reachability", "compute_regions", "plan_scenario",
          "plan_session", "random_schemes", "tray_design", "record_session", "fit_cuboids",
          "graspability_overlay", "generate_allowed_collisions"]
-CHECKS = ["help", "readme", "usage", "missing", "bad", "quiet", "stdout", "database", "ik"]
+CHECKS = ["help", "readme", "usage", "missing", "bad", "no plan", "quiet", "stdout", "database",
+          "ik"]
 
 
 def main():
@@ -96,10 +99,14 @@ def run_all(apps, src, tmp, env, table_path):
             ok=["--scenario", exp1, "--out", T("plan")] + grid,
             bad=lambda p: ["--scenario", p, "--out", T("plan_bad")], bad_file=bad_yaml,
             db_run=["--scenario", exp1, "--out", T("plan_db"), "--ik", "query_refined", "--db",
-                    db, "--no-cache"] + grid),
+                    db, "--no-cache"] + grid,
+            no_plan=["--scenario", exp1, "--out", T("plan_none"), "--ik", "query", "--db", db,
+                     "--no-cache"] + grid),
         "plan_session": dict(
             ok=[regular, "--out", T("session_plan")] + grid,
-            bad=lambda p: [p, "--out", T("session_bad")], bad_file=bad_session),
+            bad=lambda p: [p, "--out", T("session_bad")], bad_file=bad_session,
+            no_plan=[regular, "--out", T("session_none"), "--ik", "query", "--db", db,
+                     "--no-cache"] + grid),
         "random_schemes": dict(
             ok=["--scenario", exp1, "--levels", "1", "--captures", "1", "--out",
                 T("random")] + grid,
@@ -115,7 +122,9 @@ def run_all(apps, src, tmp, env, table_path):
             ok=["--depth", os.path.join(regular, "tray1/depth_0.png"), "--intrinsics",
                 os.path.join(regular, "camera.yaml"), "--min-pixels", "300", "--region", "1.0"],
             bad=lambda p: ["--depth", p, "--intrinsics", os.path.join(regular, "camera.yaml")],
-            bad_file=bad_bin),
+            bad_file=bad_bin,
+            no_plan=["--depth", os.path.join(regular, "tray1/depth_0.png"), "--intrinsics",
+                     os.path.join(regular, "camera.yaml"), "--min-pixels", "100000"]),
         "graspability_overlay": dict(
             ok=["--depth", os.path.join(rand, "bin1/depth_0.png"), "--intrinsics",
                 os.path.join(rand, "camera.yaml"), "--out", T("grasps.png")],
@@ -184,6 +193,13 @@ def run_all(apps, src, tmp, env, table_path):
         code, out, err = run(tool, spec["bad"](spec["bad_file"]))
         check(tool, "bad", code == 3 and spec["bad_file"] in err,
               f"exit {code}: {err.strip()[:300]}")
+
+        if "no_plan" in spec:
+            code, out, err = run(tool, spec["no_plan"] + ["--quiet"])
+            check(tool, "no plan", code == 4 and err.strip() != "" and is_json_or_empty(out),
+                  f"exit {code}, stderr {err.strip()[:200]!r}")
+        else:
+            results[tool]["no plan"] = None
 
         code, out, err = run(tool, spec["ok"] + ["--quiet"])
         stray = [l for l in err.splitlines() if l.strip() and "warning:" not in l]
