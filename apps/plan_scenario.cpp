@@ -245,7 +245,7 @@ int main(int argc, char** argv) {
     report.tool = "plan_scenario";
     report.status = out["status"].get<std::string>();
     report.message = sp.message;
-    report.top_views = bp::report::planTopViews(scenario, regions, sp);
+    report.top_views = bp::report::planTopViews(scenario, regions, sp, report.status);
     report.regions = bp::report::planRegionImages(scenario, regions, sp);
     std::filesystem::create_directories(staged.path() / "regions");
     for (const auto* group : {&report.top_views, &report.regions})

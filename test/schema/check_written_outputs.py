@@ -135,6 +135,13 @@ def check_schema(apps):
                     abs(norm - 1) > 1e-12 or q["x"] != 0 or q["y"] != 0 or
                     abs(math.remainder(yaw - stop["yaw"], 2 * math.pi)) > 1e-12):
                 failures.append("%s: waypoint %s differs from stop %s" % (folder, pose, stop))
+        # The top view's subtitle (plan.png's caption in report.html) states plan.json's status,
+        # "partial" included (it used to state the scheme's "ok").
+        with open(os.path.join(folder, "report.html"), encoding="utf-8") as f:
+            m = re.search(r"<figcaption>The plan \(([^)]*)\): ", f.read())
+        if not m or not m.group(1).endswith("status " + doc["status"]):
+            failures.append("%s: plan.png's subtitle %r does not end with status %s"
+                            % (folder, m.group(1) if m else None, doc["status"]))
         # A stop carries the scenario's ids beside the indices.
         for stop in doc["stops"]:
             names = [t["id"] for t in doc["trays"]]

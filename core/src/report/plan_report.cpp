@@ -57,17 +57,19 @@ figure.top-view.round img{max-width:380px} figure.top-view.round figcaption{max-
 
 std::vector<ReportImage> planTopViews(const scene::Scenario& scenario,
                                       const region::RegionSet& regions,
-                                      const pipeline::ScenarioPlan& sp) {
+                                      const pipeline::ScenarioPlan& sp,
+                                      const std::string& status) {
   std::vector<ReportImage> out;
   if (sp.rounds.empty()) return out;
-  out.push_back({"plan.png", renderTopView(topViewOf(scenario, regions, sp, 0)),
-                 "The plan: furniture, trays (dashed: not targets), each target tray's base "
+  const TopView first = topViewOf(scenario, regions, sp, 0, status);
+  out.push_back({"plan.png", renderTopView(first),
+                 "The plan (" + first.subtitle + "): furniture, trays (dashed: not targets), each target tray's base "
                  "region, the stops numbered in route order with their inscribed circles, start, "
                  "goal and route"});
   if (!sp.static_plan)  // the update schemes: one view per round
     for (int k = 0; k < static_cast<int>(sp.rounds.size()); ++k)
       out.push_back({"plan_round_" + std::to_string(k + 1) + ".png",
-                     renderTopView(topViewOf(scenario, regions, sp, k)),
+                     renderTopView(topViewOf(scenario, regions, sp, k, status)),
                      "Round " + std::to_string(k + 1) + " of " +
                          std::to_string(sp.rounds.size()) + ": the stops re-planned for the "
                          "objects still to pick"});

@@ -75,7 +75,7 @@ std::vector<TopViewShape> scenarioShapes(const scene::Scenario& scenario) {
 }
 
 TopView topViewOf(const scene::Scenario& scenario, const region::RegionSet& regions,
-                  const pipeline::ScenarioPlan& plan, int round) {
+                  const pipeline::ScenarioPlan& plan, int round, const std::string& status) {
   if (round < 0 || round >= static_cast<int>(plan.rounds.size()))
     throw InputError::field("topViewOf", "round",
                             "a round of the plan (0.." + std::to_string(plan.rounds.size()) + ")",
@@ -90,7 +90,7 @@ TopView topViewOf(const scene::Scenario& scenario, const region::RegionSet& regi
                           : "") +
                ", sigma " + fixed(plan.sigma, 2) + " m, " + std::to_string(p.stops.size()) +
                (p.stops.size() == 1 ? " stop" : " stops") + ", route " + fixed(p.route_length, 2) +
-               " m, status " + plan::toString(plan.status);
+               " m, status " + (status.empty() ? std::string(plan::toString(plan.status)) : status);
   v.grid = regions.grid;
   v.obstacles = scenarioShapes(scenario);
   const std::vector<plan::TrayMask> masks = pipeline::roundTrayMasks(plan, round);

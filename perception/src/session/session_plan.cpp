@@ -295,7 +295,8 @@ void writeSessionOutput(const std::string& out_dir, const io::Session& session,
     if (any_round) {
       writeFileAtomic((tmp / "waypoints.yaml").string(),
                       pipeline::waypointsYaml(r.perception.scenario, r.plan, 0));
-      images.top_views = report::planTopViews(r.perception.scenario, r.regions, r.plan);
+      images.top_views = report::planTopViews(r.perception.scenario, r.regions, r.plan,
+                                              j["status"].get<std::string>());
       images.regions = report::planRegionImages(r.perception.scenario, r.regions, r.plan);
     }
     for (const TrayPerception& t : r.perception.trays)

@@ -32,10 +32,12 @@ struct ReportImage {
 };
 
 /// The top views of a plan (plan.png for round 0, and for the update schemes plan_round_<k>.png
-/// per round) and every target tray's base region (regions/<tray id>.png), rendered.
+/// per round) and every target tray's base region (regions/<tray id>.png), rendered. `status` is
+/// plan.json's (topViewOf's subtitle); plan.png's caption starts with that subtitle.
 std::vector<ReportImage> planTopViews(const scene::Scenario& scenario,
                                       const region::RegionSet& regions,
-                                      const pipeline::ScenarioPlan& plan);
+                                      const pipeline::ScenarioPlan& plan,
+                                      const std::string& status = "");
 std::vector<ReportImage> planRegionImages(const scene::Scenario& scenario,
                                           const region::RegionSet& regions,
                                           const pipeline::ScenarioPlan& plan);

@@ -17,10 +17,13 @@ namespace baseplan::report {
 std::vector<TopViewShape> scenarioShapes(const scene::Scenario& scenario);
 
 /// The view of round `round` of `plan` (computed on `regions` of `scenario`). The title names the
-/// scenario; the subtitle the scheme, the round, sigma, the stops and the route length. Throws
-/// InputError for a round the plan does not have.
+/// scenario; the subtitle the scheme, the round, sigma, the stops, the route length and `status`:
+/// plan.json's status ("planned", "partial", "no_plan", ...; pipeline/plan_document.h), which says
+/// "partial" when grasp groups were dropped; empty: the scheme's own status ("ok"/"no_plan",
+/// which knows nothing of what was dropped before planning). Throws InputError for a round the
+/// plan does not have.
 TopView topViewOf(const scene::Scenario& scenario, const region::RegionSet& regions,
-                  const pipeline::ScenarioPlan& plan, int round);
+                  const pipeline::ScenarioPlan& plan, int round, const std::string& status = "");
 
 /// The base region of one tray (Scenario::trays index `tray`) as round `round` of `plan` plans it:
 /// the scenario's furniture and every tray outlined, only this tray's region filled, no stops or
