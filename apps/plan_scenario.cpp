@@ -27,6 +27,7 @@
 #include "baseplan/pipeline/scenario_regions.h"
 #include "baseplan/plan/plan_writer.h"
 #include "baseplan/report/plan_report.h"
+#include "baseplan/scene/collision_scene.h"
 #include "baseplan/scene/scenario_loader.h"
 #include "cli/cli.h"
 
@@ -107,6 +108,7 @@ int main(int argc, char** argv) {
                "also plan Reg/ALL, Reg/updateR and Reg/updateT on the same regions and report "
                "their average robustness (the paper's Table II)");
   bp::cli::addQuietFlag(app, quiet);
+  bp::cli::setExample(app, "plan_scenario --scenario data/scenarios/paper_exp1.yaml --scheme updateT --out /tmp/plan");
   return bp::cli::run(app, argc, argv, [&] {
     const auto t0 = std::chrono::steady_clock::now();
     auto log = [quiet](const std::string& line) {
@@ -116,9 +118,12 @@ int main(int argc, char** argv) {
     const bp::OutputOptions output =
         bp::cli::checkScenarioOutput(out_dir, scenario, db.path, "plan_scenario", force);
     db.notice = log;
+    const auto model = bp::scene::loadScenarioRobot(scenario);
+    bp::cli::useCachedDatabase(db, *model, quiet);
     db.needed = bp::pipeline::databaseNeeded(bp::pipeline::parseRegionIk(ik_name), db);
     const bp::pipeline::PlanningResources resources =
-        bp::pipeline::loadPlanningResources(scenario, db);
+        bp::pipeline::loadPlanningResources(model, db);
+    log(bp::cli::databaseLine(resources, db, ik_name));
     bp::pipeline::RegionIkOptions region_ik;
     region_ik.method = bp::pipeline::parseRegionIk(ik_name);
     region_ik.border_free_joint_step = border_step;
@@ -243,7 +248,7 @@ int main(int argc, char** argv) {
     report.tool = "plan_scenario";
     report.status = out["status"].get<std::string>();
     report.message = sp.message;
-    report.top_views = bp::report::planTopViews(scenario, regions, sp);
+    report.top_views = bp::report::planTopViews(scenario, regions, sp, report.status);
     report.regions = bp::report::planRegionImages(scenario, regions, sp);
     std::filesystem::create_directories(staged.path() / "regions");
     for (const auto* group : {&report.top_views, &report.regions})
@@ -295,6 +300,11 @@ int main(int argc, char** argv) {
     log("wrote " + out_dir + "/plan.json, waypoints.yaml, timings.json, report.html, regions/ and " + std::to_string(views) +
         " top view(s)");
     std::cout << timings.dump() << std::endl;
-    return sp.status == bp::plan::SchemeResult::Status::kNoPlan ? bp::cli::kNoPlan : bp::cli::kOk;
+    if (sp.status == bp::plan::SchemeResult::Status::kNoPlan) {  // said even with --quiet
+      std::cerr << "plan_scenario: no feasible plan: "
+                << (sp.message.empty() ? std::string("see plan.json") : sp.message) << "\n";
+      return bp::cli::kNoPlan;
+    }
+    return bp::cli::kOk;
   });
 }
