@@ -11,10 +11,12 @@
 
 #include "baseplan/common/atomic_file.h"
 #include "baseplan/common/error.h"
+#include "baseplan/scene/collision_scene.h"
 #include "baseplan/pipeline/region_cache.h"
 #include "baseplan/pipeline/scenario_regions.h"
 #include "baseplan/region/region_io.h"
 #include "baseplan/scene/scenario_loader.h"
+#include "baseplan/pipeline/region_ik.h"
 #include "cli/cli.h"
 
 namespace bp = baseplan;
@@ -60,11 +62,17 @@ int main(int argc, char** argv) {
     if (!quiet)
       db.notice = [](const std::string& line) { std::cerr << line << "\n"; };
     bp::pipeline::RegionIkOptions ik;
-    ik.method = ik_name == "query" && neighbourhood ? bp::pipeline::RegionIk::kQueryNeighbourhood
-                                                    : bp::pipeline::parseRegionIk(ik_name);
+    // The IK in use, said on stderr (the analytic IK falls back to query_refined on an arm without
+    // its structure).
+    const auto model = bp::scene::loadScenarioRobot(scenario);
+    const bp::pipeline::RegionIkChoice choice = bp::pipeline::chooseRegionIk(
+        *model, ik_name == "query" && neighbourhood ? bp::pipeline::RegionIk::kQueryNeighbourhood
+                                                    : bp::pipeline::parseRegionIk(ik_name));
+    if (!quiet) std::cerr << choice.line << "\n";
+    ik.method = choice.method;
     db.needed = bp::pipeline::databaseNeeded(ik.method, db);
     const bp::pipeline::PlanningResources resources =
-        bp::pipeline::loadPlanningResources(scenario, db);
+        bp::pipeline::loadPlanningResources(model, db);
     ik.kdl_attempts = kdl_attempts;
     ik.border_free_joint_step = border_step;
     const bp::pipeline::ScenarioRegionContext context(scenario, resources, ik);

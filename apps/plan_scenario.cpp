@@ -20,6 +20,7 @@
 
 #include "baseplan/common/atomic_file.h"
 #include "baseplan/common/error.h"
+#include "baseplan/scene/collision_scene.h"
 #include "baseplan/pipeline/experiments.h"
 #include "baseplan/pipeline/plan_document.h"
 #include "baseplan/pipeline/scenario_plan.h"
@@ -28,6 +29,7 @@
 #include "baseplan/plan/plan_writer.h"
 #include "baseplan/report/plan_report.h"
 #include "baseplan/scene/scenario_loader.h"
+#include "baseplan/pipeline/region_ik.h"
 #include "cli/cli.h"
 
 namespace bp = baseplan;
@@ -114,11 +116,17 @@ int main(int argc, char** argv) {
     const bp::OutputOptions output =
         bp::cli::checkScenarioOutput(out_dir, scenario, db.path, "plan_scenario", force);
     db.notice = log;
-    db.needed = bp::pipeline::databaseNeeded(bp::pipeline::parseRegionIk(ik_name), db);
+    // The IK in use, said on stderr (the analytic IK falls back to query_refined on an arm without
+    // its structure).
+    const auto model = bp::scene::loadScenarioRobot(scenario);
+    const bp::pipeline::RegionIkChoice choice =
+        bp::pipeline::chooseRegionIk(*model, bp::pipeline::parseRegionIk(ik_name));
+    log(choice.line);
+    db.needed = bp::pipeline::databaseNeeded(choice.method, db);
     const bp::pipeline::PlanningResources resources =
-        bp::pipeline::loadPlanningResources(scenario, db);
+        bp::pipeline::loadPlanningResources(model, db);
     bp::pipeline::RegionIkOptions region_ik;
-    region_ik.method = bp::pipeline::parseRegionIk(ik_name);
+    region_ik.method = choice.method;
     region_ik.border_free_joint_step = border_step;
     const bp::pipeline::ScenarioRegionContext ctx(scenario, resources, region_ik);
     bp::region::RegionOptions ro;

@@ -14,6 +14,8 @@
 #include "baseplan/common/error.h"
 #include "baseplan/io/session.h"
 #include "baseplan/session/session_plan.h"
+#include "baseplan/pipeline/region_ik.h"
+#include "baseplan/scene/collision_scene.h"
 #include "cli/cli.h"
 
 namespace bp = baseplan;
@@ -86,14 +88,20 @@ int main(int argc, char** argv) {
     db.rpy_resolution = session.database.rpy_resolution;
     db.threads = threads;
     db.notice = log;
-    const bp::pipeline::RegionIk region_ik = bp::pipeline::parseRegionIk(ik_name);
+    // The IK in use, said on stderr (the analytic IK falls back to query_refined on an arm without
+    // its structure).
+    const auto model = bp::scene::loadScenarioRobot(session.scenario);
+    const bp::pipeline::RegionIkChoice choice =
+        bp::pipeline::chooseRegionIk(*model, bp::pipeline::parseRegionIk(ik_name));
+    log(choice.line);
+    const bp::pipeline::RegionIk region_ik = choice.method;
     db.needed = bp::pipeline::databaseNeeded(region_ik, db);
     if (!quiet) {
       const auto percent = bp::cli::percentProgress("  database");
       db.progress = [percent](double f, const char*) { percent(f); };
     }
     const bp::pipeline::PlanningResources resources =
-        bp::pipeline::loadPlanningResources(session.scenario, db);
+        bp::pipeline::loadPlanningResources(model, db);
     if (resources.db)
       log("  database: " + std::to_string(resources.db->poseCount()) + " configurations in " +
           std::to_string(resources.db->voxelCount()) + " voxels (" +

@@ -225,7 +225,16 @@ std::shared_ptr<const robot::RobotModel> loadRobotWithTorso(const std::string& u
   if (file.empty()) {  // no description: RobotModelOptions' defaults (Fetch's link and joint names)
     robot::RobotModelOptions options;
     options.fixed_joint_values["torso_lift_joint"] = torso;
-    return robot::RobotModel::fromUrdfFile(urdf, options);
+    try {
+      return robot::RobotModel::fromUrdfFile(urdf, options);
+    } catch (const InputError& e) {
+      // Another robot than Fetch: say what is missing rather than only which Fetch name failed.
+      throw InputError(std::string(e.what()) + " (no robot description was given (--robot) and " +
+                       "there is no " + scene::kRobotDescriptionFile + " beside " + urdf +
+                       ", so Fetch's names were assumed; for another robot write a " +
+                       scene::kRobotDescriptionFile + " naming its root_link, tip_link and " +
+                       "held_joints)");
+    }
   }
   scene::RobotSettings settings;
   scene::readRobotDescription(file, settings);

@@ -88,7 +88,8 @@ void addNoCacheFlag(CLI::App& app, bool& no_cache);
 /// The robot of a URDF with its torso held at `torso` [m]: the chain, held joints and torso joint
 /// from the robot description `description` (scene/robot_description.h), else from robot.yaml
 /// beside the URDF, else RobotModelOptions' defaults (Fetch's names, torso_lift_joint). Throws
-/// InputError.
+/// InputError; for a URDF without Fetch's names and no description, the message says that a
+/// robot.yaml (or --robot) is needed.
 std::shared_ptr<const robot::RobotModel> loadRobotWithTorso(const std::string& urdf, double torso,
                                                             const std::string& description = "");
 

@@ -235,6 +235,11 @@ TEST_F(BadInput, EveryCaseEndsWithItsExitCodeAndNamesFileAndField) {
   const std::string urdf_bad = file("bad.urdf", "<robot name='x'><link name='a'></robot>");
 
   // Allowed-collision variants (through a scenario).
+  const std::string srdf_bad_link = file(
+      "bad_link.srdf", "<robot name=\"fetch\">\n  <disable_collisions link1=\"base_link\" "
+                       "link2=\"torso_lift_link\" reason=\"Adjacent\"/>\n  <disable_collisions "
+                       "link1=\"base_link\" link2=\"nope_link\"/>\n</robot>\n");
+  const std::string srdf_malformed = file("malformed.srdf", "<robot name=\"fetch\">\n  <disable_collisions link1=\"a\"\n");
   const std::string ac_nested = file("ac_nested.yaml", "pairs:\n  - [[base_link], torso_lift_link, adjacent]\n");
   const std::string ac_dup = file("ac_dup.yaml", slurp(allowed_) + "robot: again\n");
 
@@ -353,6 +358,14 @@ TEST_F(BadInput, EveryCaseEndsWithItsExitCodeAndNamesFileAndField) {
                                         "{torso_lift_joint: 0.38}}"))),
        3,
        {"mesh_robot.urdf", "link 'base_link' collision mesh", "'meshes/gone.stl', which is not there"}},
+      {"robot", "compute_regions",
+       scen(sc("r_ignored.yaml", replaced(S, "torso_height: 0.38}",
+                                          "torso_height: 0.38, ignored_collision_links: [nope]}"))),
+       3, {"r_ignored.yaml", "robot.ignored_collision_links", "links of the URDF", "'nope'"}},
+      {"robot", "compute_regions",
+       scen(sc("r_package.yaml", replaced(S, urdf_, "package://no_such_package/robot.urdf"))), 3,
+       {"r_package.yaml", "robot.urdf", "package://no_such_package/robot.urdf",
+        "which is not there"}},
       // --- allowed collisions (through a scenario) ---
       {"allowed_collisions", "compute_regions",
        scen(sc("ac1.yaml", replaced(S, allowed_, ac_nested))), 3,
@@ -363,6 +376,14 @@ TEST_F(BadInput, EveryCaseEndsWithItsExitCodeAndNamesFileAndField) {
       {"allowed_collisions", "compute_regions",
        scen(sc("ac3.yaml", replaced(S, allowed_, fifo_))), 3,
        {"robot.allowed_collisions", "a FIFO"}},
+      {"srdf", "compute_regions",
+       scen(sc("srdf1.yaml", replaced(S, "allowed_collisions: " + allowed_,
+                                      "allowed_collisions: " + allowed_ + ", srdf: " + srdf_bad_link))),
+       3, {"bad_link.srdf", "disable_collisions[1].link2", "a link of robot \"fetch\"", "'nope_link'"}},
+      {"srdf", "compute_regions",
+       scen(sc("srdf2.yaml", replaced(S, "allowed_collisions: " + allowed_,
+                                      "allowed_collisions: " + allowed_ + ", srdf: " + srdf_malformed))),
+       3, {"malformed.srdf", "malformed SRDF XML", "line"}},
       // --- session loader and perception (plan_session) ---
       {"session", "plan_session", ses("s_dup.yaml", T + "name: again\n"), 3,
        {"s_dup.yaml:", "\"name\" a second time"}},

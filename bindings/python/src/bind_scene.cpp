@@ -14,6 +14,7 @@
 #include "baseplan/region/region_io.h"
 #include "baseplan/scene/allowed_collisions.h"
 #include "baseplan/scene/collision_scene.h"
+#include "baseplan/scene/robot_description.h"
 #include "baseplan/scene/scenario_loader.h"
 #include "baseplan/scene/scene.h"
 
@@ -86,6 +87,9 @@ void bindSceneModule(py::module_& m) {
       .def(py::init<>())
       .def_readwrite("urdf", &RobotSettings::urdf, "absolute path")
       .def_readwrite("allowed_collisions", &RobotSettings::allowed_collisions, "path or ''")
+      .def_readwrite("srdf", &RobotSettings::srdf, "SRDF path (disable_collisions pairs) or ''")
+      .def_readwrite("ignored_collision_links", &RobotSettings::ignored_collision_links,
+                     "links whose collision geometry is not used")
       .def_readwrite("torso_height", &RobotSettings::torso_height, "[m]")
       .def_readwrite("description", &RobotSettings::description,
                      "robot.yaml read for defaults, or ''")
@@ -156,6 +160,16 @@ void bindSceneModule(py::module_& m) {
   m.def("load_scenario_from_string", &loadScenarioFromString, py::arg("yaml"), py::arg("base_dir"),
         py::arg("source") = "<scenario>",
         "Same from YAML text; relative paths are resolved against base_dir.");
+
+  m.def(
+      "load_robot",
+      [](const RobotSettings& settings, const std::string& source) {
+        return std::const_pointer_cast<robot::RobotModel>(loadRobot(settings, source));
+      },
+      py::arg("settings"), py::arg("source") = "<python>",
+      "The RobotModel a scenario's robot settings describe (scene/robot_description.h: root/tip "
+      "links, arm and held joints), checked as a planning arm. Raises InputError naming "
+      "robot.<field>.");
 
   py::class_<AllowedCollisionPair>(m, "AllowedCollisionPair",
                                    "Two robot link names exempt from self collision, and why.")

@@ -210,7 +210,7 @@ std::vector<std::string> sessionInputs(const Session& session) {
   std::vector<std::string> in = {session.folder, session.source};
   const scene::Scenario& sc = session.scenario;
   for (const std::string& p :
-       {sc.source, sc.robot.urdf, sc.robot.description, sc.robot.allowed_collisions, sc.octomap})
+       {sc.source, sc.robot.urdf, sc.robot.description, sc.robot.allowed_collisions, sc.robot.srdf, sc.octomap})
     if (!p.empty()) in.push_back(p);
   for (const TrayRecording& t : session.recordings)
     for (const auto* frames : {&t.tag_images, &t.depth_frames})

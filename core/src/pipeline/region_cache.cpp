@@ -256,6 +256,9 @@ std::string trayRegionKey(const ScenarioRegionContext& context, region::RegionOp
   // Robot.
   h.add(context.resources().model->hash());
   h.add(fileText(s.robot.allowed_collisions));
+  if (!s.robot.srdf.empty()) h.add("srdf " + fileText(s.robot.srdf));
+  for (const std::string& link : context.resources().model->options().ignored_collision_links)
+    h.add("ignored collision link " + link);
   h.add(context.checker().options().padding);
   h.add(context.checker().options().closed_finger_gap);
   h.add(context.checker().options().check_self_collision ? 1 : 0);

@@ -57,6 +57,34 @@ std::string RegionIkOptions::validate() const {
   return {};
 }
 
+RegionIkChoice chooseRegionIk(const robot::RobotModel& model, RegionIk requested) {
+  RegionIkChoice c;
+  c.method = requested;
+  const std::string arm = model.name() + "'s arm, " + model.links()[model.rootLink()].name +
+                          " -> " + model.links()[model.tipLink()].name;
+  if (requested == RegionIk::kAnalytic) {
+    const ik::AnalyticStructure s = ik::detectAnalyticStructure(model.armChain());
+    if (s.ok) {
+      const auto& names = model.armJointNames();
+      c.line = "IK: analytic (closed form on " + arm + ": " +
+               (s.free_joint >= 0 ? "free joint " + names[s.free_joint] + ", " : "") +
+               "shoulder " + names[s.core] + "/" + names[s.core + 1] + ", elbow " +
+               names[s.core + 2] + ", spherical wrist " + names[s.core + 3] + "/" +
+               names[s.core + 4] + "/" + names[s.core + 5] + ")";
+      return c;
+    }
+    c.method = RegionIk::kQueryRefined;
+    c.fell_back = true;
+    c.line = "IK: query_refined (the analytic IK does not apply to " + arm + ": " + s.why +
+             "; falling back to the reachability database)";
+    return c;
+  }
+  c.line = std::string("IK: ") + toString(requested) + " (" + arm +
+           (requested == RegionIk::kKdl ? ", KDL LMA where the database's voxels are non-empty)"
+                                        : ", the reachability database)");
+  return c;
+}
+
 bool regionIkNeedsDatabase(RegionIk ik) { return ik != RegionIk::kAnalytic; }
 
 bool databaseNeeded(RegionIk ik, const DatabaseOptions& options) {

@@ -152,8 +152,15 @@ std::shared_ptr<const RobotModel> RobotModel::fromUrdfString(const std::string& 
         }
         for (const auto& vis : ulink->visual_array)
           if (vis) checkPose(vis->origin, source, "link '" + ulink->name + "' visual origin");
+        const bool ignored = std::find(options.ignored_collision_links.begin(),
+                                       options.ignored_collision_links.end(),
+                                       ulink->name) != options.ignored_collision_links.end();
         for (const auto& col : ulink->collision_array) {
           if (!col || !col->geometry) continue;
+          if (ignored) {
+            checkPose(col->origin, source, "link '" + ulink->name + "' collision origin");
+            continue;
+          }
           CollisionShape shape;
           checkPose(col->origin, source, "link '" + ulink->name + "' collision origin");
           shape.X_LinkShape = toIsometry(col->origin);
@@ -321,6 +328,10 @@ std::shared_ptr<const RobotModel> RobotModel::fromUrdfString(const std::string& 
       if (model->joints_[j].name == name && model->joints_[j].movable()) return true;
     return false;
   };
+  for (const std::string& name : options.ignored_collision_links)
+    if (model->linkIndex(name) < 0)
+      throw InputError::field(source, "ignored_collision_links", "links of the URDF",
+                              "'" + name + "' (no such link)");
   for (const std::string& name : options.fixed_chain_joints)
     if (!onPath(name))
       throw InputError::field(

@@ -11,6 +11,7 @@
 #include <fcl/geometry/shape/sphere.h>
 
 #include <algorithm>
+#include <tuple>
 #include <atomic>
 #include <cmath>
 #include <cstdint>
@@ -19,6 +20,7 @@
 #include "baseplan/robot/kinematics.h"
 #include "baseplan/scene/collision_primitives.h"
 #include "obb_prefilter.h"
+#include "baseplan/scene/srdf.h"
 #include "robot_geometry.h"
 
 namespace baseplan::scene {
@@ -524,6 +526,15 @@ std::shared_ptr<const CollisionScene> makeCollisionScene(
   AllowedCollisions allowed;
   if (!scenario.robot.allowed_collisions.empty())
     allowed = AllowedCollisions::load(scenario.robot.allowed_collisions, *model);
+  if (!scenario.robot.srdf.empty()) {
+    // The SRDF's pairs join the YAML list's (a pair in both keeps the YAML's reason).
+    const AllowedCollisions from_srdf = loadSrdfAllowedCollisions(scenario.robot.srdf, *model);
+    for (const AllowedCollisionPair& p : from_srdf.pairs)
+      if (!allowed.allowed(p.a, p.b)) allowed.pairs.push_back(p);
+    std::sort(allowed.pairs.begin(), allowed.pairs.end(), [](const auto& x, const auto& y) {
+      return std::tie(x.a, x.b) < std::tie(y.a, y.b);
+    });
+  }
   CollisionOptions options;
   options.config_id_count = config_id_count;
   options.padding = padding;

@@ -8,6 +8,7 @@
 #include "../common/yaml_reader.h"
 #include "baseplan/common/error.h"
 #include "baseplan/common/input_file.h"
+#include "baseplan/robot/collision_mesh.h"
 #include "robot_description_yaml.h"
 
 namespace baseplan::scene {
@@ -15,6 +16,7 @@ namespace robot_yaml {
 namespace {
 
 using Reader = baseplan::detail::YamlReader;
+namespace fs = std::filesystem;
 
 constexpr std::size_t kMaxJoints = 1000;
 
@@ -32,15 +34,32 @@ std::map<std::string, double> jointMap(const Reader& r, const YAML::Node& n,
 
 }  // namespace
 
+std::string urdfFile(const Reader& r, const YAML::Node& n, const std::string& field) {
+  const std::string value = r.string(n, field);
+  if (value.rfind("package://", 0) != 0) return r.file(n, field);
+  std::vector<std::string> searched;
+  const std::string path = robot::resolveMeshPath(value, r.baseDir(), &searched);
+  std::string places;
+  for (const std::string& p : searched) places += (places.empty() ? "" : ", ") + p;
+  if (path.empty())
+    r.fail(field,
+           "a URDF file (package:// is searched for in the folders above this file, "
+           "$BASEPLAN_PACKAGE_PATH and $ROS_PACKAGE_PATH)",
+           "'" + value + "', which is not there (searched: " +
+               (places.empty() ? std::string("nowhere: no such package folder") : places) + ")");
+  return fs::path(path).lexically_normal().string();
+}
+
 std::set<std::string> robotDescriptionKeys() {
   return {"urdf",         "root_link",   "tip_link",           "arm_joints", "held_joints",
-          "joint_values", "torso_joint", "allowed_collisions", "base_height"};
+          "joint_values", "torso_joint", "allowed_collisions", "base_height",
+          "ignored_collision_links", "srdf"};
 }
 
 void readRobotKeys(const Reader& r, const YAML::Node& n, const std::string& field,
                    RobotSettings& s) {
   auto f = [&](const std::string& key) { return Reader::join(field, key); };
-  if (n["urdf"]) s.urdf = r.file(n["urdf"], f("urdf"));
+  if (n["urdf"]) s.urdf = urdfFile(r, n["urdf"], f("urdf"));
   if (n["root_link"]) s.root_link = r.string(n["root_link"], f("root_link"));
   if (n["tip_link"]) s.tip_link = r.string(n["tip_link"], f("tip_link"));
   if (n["arm_joints"]) {
@@ -48,6 +67,14 @@ void readRobotKeys(const Reader& r, const YAML::Node& n, const std::string& fiel
     if (n["arm_joints"].size() > kMaxJoints)
       r.fail(f("arm_joints"), "at most 1000 joints", std::to_string(n["arm_joints"].size()));
     s.arm_joints = r.strings(n["arm_joints"], f("arm_joints"));
+  }
+  if (n["ignored_collision_links"]) {
+    r.sequence(n["ignored_collision_links"], f("ignored_collision_links"));
+    if (n["ignored_collision_links"].size() > kMaxJoints)
+      r.fail(f("ignored_collision_links"), "at most 1000 links",
+             std::to_string(n["ignored_collision_links"].size()));
+    s.ignored_collision_links =
+        r.strings(n["ignored_collision_links"], f("ignored_collision_links"));
   }
   if (n["held_joints"])
     for (const auto& [k, v] : jointMap(r, n["held_joints"], f("held_joints"))) s.held_joints[k] = v;
@@ -58,6 +85,7 @@ void readRobotKeys(const Reader& r, const YAML::Node& n, const std::string& fiel
     s.torso_joint = t.IsScalar() && t.as<std::string>().empty() ? "" : r.string(t, f("torso_joint"));
   if (n["allowed_collisions"])
     s.allowed_collisions = r.file(n["allowed_collisions"], f("allowed_collisions"));
+  if (n["srdf"]) s.srdf = r.file(n["srdf"], f("srdf"));
   if (n["base_height"]) s.base_height = r.nonNegative(n["base_height"], f("base_height"));
 }
 
@@ -86,6 +114,7 @@ robot::RobotModelOptions robotModelOptions(const RobotSettings& s) {
   o.root_link = s.root_link;
   o.tip_link = s.tip_link;
   o.arm_joints = s.arm_joints;
+  o.ignored_collision_links = s.ignored_collision_links;
   o.fixed_joint_values = s.joint_values;
   o.fixed_chain_joints.clear();
   std::map<std::string, double> held = s.held_joints;
@@ -136,7 +165,7 @@ std::shared_ptr<const robot::RobotModel> loadRobot(const RobotSettings& settings
         what.replace(at, option.size() + 2,
                      ": robot." + key + (option == "fixed_joint_values" ? "" : " (" + option + ")"));
     }
-    for (const char* key : {"root_link", "tip_link", "arm_joints"}) {
+    for (const char* key : {"root_link", "tip_link", "arm_joints", "ignored_collision_links"}) {
       const auto at = what.find(std::string(": ") + key);
       if (at != std::string::npos) what.insert(at + 2, "robot.");
     }

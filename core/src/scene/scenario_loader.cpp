@@ -130,7 +130,8 @@ Scenario read(const YAML::Node& root, const Reader& r, const std::string& defaul
     description = r.file(robot["description"], "robot.description");
   } else if (robot["urdf"]) {
     const fs::path beside =
-        fs::path(r.file(robot["urdf"], "robot.urdf")).parent_path() / kRobotDescriptionFile;
+        fs::path(robot_yaml::urdfFile(r, robot["urdf"], "robot.urdf")).parent_path() /
+        kRobotDescriptionFile;
     std::error_code ec;
     if (fs::is_regular_file(beside, ec)) description = beside.string();
   }
@@ -274,7 +275,7 @@ Scenario loadScenario(const std::string& path) {
 std::vector<std::string> scenarioInputs(const Scenario& scenario) {
   std::vector<std::string> in;
   for (const std::string& p : {scenario.source, scenario.robot.urdf, scenario.robot.description,
-                               scenario.robot.allowed_collisions, scenario.octomap})
+                               scenario.robot.allowed_collisions, scenario.robot.srdf, scenario.octomap})
     if (!p.empty()) in.push_back(p);
   return in;
 }

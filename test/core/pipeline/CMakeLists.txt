@@ -5,3 +5,4 @@ baseplan_add_test(test_region_cache SOURCES test_region_cache.cpp LIBS baseplan:
 baseplan_add_test(test_region_border_search SOURCES test_region_border_search.cpp LIBS baseplan::pipeline)
 baseplan_add_test(test_plan_document SOURCES test_plan_document.cpp LIBS baseplan::pipeline
                   nlohmann_json::nlohmann_json)
+baseplan_add_test(test_region_ik_choice SOURCES test_region_ik_choice.cpp LIBS baseplan::pipeline GTest::gmock)

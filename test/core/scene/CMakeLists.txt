@@ -12,3 +12,4 @@ baseplan_add_test(test_collision_mesh
   SOURCES test_collision_mesh.cpp ${PROJECT_SOURCE_DIR}/core/src/scene/robot_geometry.cpp
   LIBS baseplan::robot fcl)
 target_include_directories(test_collision_mesh PRIVATE ${PROJECT_SOURCE_DIR}/core/src/scene)
+baseplan_add_test(test_srdf SOURCES test_srdf.cpp LIBS baseplan::scene GTest::gmock)

@@ -20,6 +20,7 @@
 
 #include "baseplan/ik/ik_solver.h"
 #include "baseplan/pipeline/planning_resources.h"
+#include "baseplan/robot/robot_model.h"
 
 namespace baseplan::pipeline {
 
@@ -48,6 +49,19 @@ struct RegionIkOptions {
 
   std::string validate() const;
 };
+
+/// The IK a tool uses for a requested method on a robot, and the line it prints (stderr) saying so.
+/// The analytic IK needs the arm's structure (ik/analytic_ik.h, ik::detectAnalyticStructure);
+/// when the chain lacks it, `method` falls back to query_refined (the database's configurations
+/// refined onto each grasp, exact for any 6- or 7-joint chain) and `line` says why, e.g.
+///   "IK: query_refined (the analytic IK does not apply to this arm: the axes of a4 and a5 do not
+///    meet (...); falling back to the reachability database)".
+struct RegionIkChoice {
+  RegionIk method = RegionIk::kQueryRefined;  ///< the method to use
+  bool fell_back = false;                     ///< analytic was asked for and does not apply
+  std::string line;                           ///< "IK: <method> (<what it is, or why>)"
+};
+RegionIkChoice chooseRegionIk(const robot::RobotModel& model, RegionIk requested);
 
 /// Whether `ik` asks the reachability database (all but analytic).
 bool regionIkNeedsDatabase(RegionIk ik);

@@ -78,6 +78,12 @@ struct RobotModelOptions {
   /// split between arm and held joints are stated, not guessed); a difference is an InputError
   /// naming the joint.
   std::vector<std::string> arm_joints;
+  /// Links whose URDF <collision> elements are not used (no collision shape at all), e.g. a
+  /// conservative envelope drawn around a hand (TIAGo's hand_safety_box covers the space between
+  /// the fingers and 7 cm beyond the grasping frame, so no grasp inside a tray would pass). Each
+  /// must be a link of the URDF. Does not enter hash(): the kinematics, and so a reachability
+  /// database, do not depend on it.
+  std::vector<std::string> ignored_collision_links;
 
   /// Empty when valid.
   std::string validate() const;

@@ -14,7 +14,9 @@
 //   joint_values: {head_tilt_joint: 0.0}  # other movable joints (default 0, clamped to limits)
 //   torso_joint: torso_lift_joint         # the held joint that robot.torso_height sets
 //   allowed_collisions: allowed_collisions.yaml
+//   srdf: robot.srdf                      # MoveIt SRDF: its disable_collisions pairs are allowed
 //   base_height: 0.004975                 # root link above the floor [m]
+//   ignored_collision_links: [hand_safety_box]  # links whose <collision> is not used
 //
 // A scenario's (or session scenario's) robot: section takes the same keys plus `description`,
 // `torso_height` and `padding`; its keys override the description's (held_joints and joint_values

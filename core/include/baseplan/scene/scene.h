@@ -109,6 +109,9 @@ struct RobotSettings {
   std::string urdf;                ///< absolute path
   std::string description;         ///< absolute path of the robot.yaml read for defaults, or ""
   std::string allowed_collisions;  ///< absolute path of the allowed-collision list, may be empty
+  /// Absolute path of an SRDF whose <disable_collisions> pairs are allowed too (scene/srdf.h),
+  /// may be empty (YAML robot.srdf). With allowed_collisions also given, both lists apply.
+  std::string srdf;
   std::string root_link;           ///< base frame of the arm ("" = the URDF's root link)
   std::string tip_link;            ///< the tool frame's link (required)
   std::vector<std::string> arm_joints;  ///< in order; empty = the movable root→tip joints not held
@@ -116,6 +119,9 @@ struct RobotSettings {
   std::map<std::string, double> held_joints;
   /// Other movable joints at a value [rad or m] (head, fingers); unlisted ones at 0 (clamped).
   std::map<std::string, double> joint_values;
+  /// Links whose collision geometry is not used (YAML robot.ignored_collision_links;
+  /// RobotModelOptions::ignored_collision_links), e.g. a hand's conservative safety envelope.
+  std::vector<std::string> ignored_collision_links;
   /// The held joint that `torso_height` sets (Fetch: torso_lift_joint), "" when the robot has none.
   std::string torso_joint;
   /// Value of torso_joint [m]; must match the database's. YAML robot.torso_height, a shorthand for
