@@ -32,3 +32,13 @@ target_compile_definitions(test_fetch_regression PRIVATE
   PLAN_SESSION_APP="$<TARGET_FILE:plan_session>"
   BUILD_DB_APP="$<TARGET_FILE:build_reachability_db>")
 add_dependencies(test_fetch_regression plan_scenario plan_session build_reachability_db)
+# TIAGo end to end (test_tiago.py): needs the Python bindings, and example-robot-data and pin from
+# PyPI in that Python (installed by the test when missing; exit 77 = skipped when they cannot be).
+if(BASEPLAN_BUILD_PYTHON AND Python_EXECUTABLE)
+  add_test(NAME test_tiago
+    COMMAND ${Python_EXECUTABLE} "${CMAKE_CURRENT_SOURCE_DIR}/test_tiago.py"
+            --apps "$<TARGET_FILE_DIR:plan_scenario>")
+  set_tests_properties(test_tiago PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/bindings/python")
+  baseplan_sanitizer_environment(test_tiago)
+endif()
