@@ -15,7 +15,11 @@ Checks, on data/robots/tiago/robot.yaml and data/scenarios/tiago_exp1.yaml:
   5. plan_scenario plans tiago_exp1 with that database (query_refined) and with the analytic IK,
      says on stderr which IK it uses, and writes plan.png; at every stop, each object the plan
      assigns to it has a collision-free IK solution found here independently (Ceres refinement from
-     random seeds, checked with the scene's collision test), with the base at the stop.
+     random seeds, checked with the scene's collision test), with the base at the stop;
+  6. SRDF: the wheel has no TIAGo SRDF, so on its Panda arm (panda.urdf, panda.srdf, written with
+     MoveIt's setup assistant): our SRDF reader gives the pairs Python's ElementTree reads, and
+     every pair our generator finds (--srdf-out) is in MoveIt's list with the matching reason
+     (adjacent/Adjacent, default/Default); the counts are printed.
 
 Exit 0 pass, 1 fail, 77 skipped (example-robot-data or pin cannot be installed or imported), with
 the reason on stderr. Set BASEPLAN_TEST_NO_PIP=1 to skip rather than pip install.
@@ -167,6 +171,44 @@ def check_stops(bp, np, sc, model, plan):
     assert checked > 0
 
 
+def check_srdf(bp, share, apps, env, out):
+    import xml.etree.ElementTree as ET
+    panda = os.path.join(share, "example-robot-data/robots/panda_description")
+    urdf = os.path.join(panda, "urdf/panda.urdf")
+    theirs_path = os.path.join(panda, "srdf/panda.srdf")
+    description = os.path.join(out, "panda_robot.yaml")
+    with open(description, "w") as f:
+        f.write("root_link: panda_link0\ntip_link: panda_hand\ntorso_joint: ''\n")
+    settings = bp.scene.RobotSettings()
+    settings.urdf = urdf
+    settings.root_link = "panda_link0"
+    settings.tip_link = "panda_hand"
+    settings.torso_joint = ""
+    model = bp.scene.load_robot(settings, "panda")
+
+    def et_pairs(path):
+        root = ET.parse(path).getroot()
+        return {tuple(sorted((e.get("link1"), e.get("link2")))): e.get("reason")
+                for e in root.iter("disable_collisions")}
+
+    theirs = et_pairs(theirs_path)
+    read = bp.scene.load_srdf_allowed_collisions(theirs_path, model)
+    assert {(p.a, p.b): p.reason for p in read.pairs} == theirs, "SRDF reader differs"
+    ours_path = os.path.join(out, "panda_ours.srdf")
+    proc = run([os.path.join(apps, "generate_allowed_collisions"), "--urdf", urdf, "--robot",
+                description, "--srdf-out", ours_path, "--force"], env)
+    ours = et_pairs(ours_path)
+    common = set(ours) & set(theirs)
+    print("SRDF (Panda): generator %s; MoveIt's %d pairs, ours %d, in common %d, only MoveIt's %d "
+          "(reasons %s), only ours %d" % (
+              proc.stdout.strip(), len(theirs), len(ours), len(common), len(set(theirs) - set(ours)),
+              sorted({theirs[k] for k in set(theirs) - set(ours)}), len(set(ours) - set(theirs))))
+    assert set(ours) <= set(theirs), sorted(set(ours) - set(theirs))
+    for k in common:
+        assert theirs[k].lower() == ours[k], (k, theirs[k], ours[k])
+    assert any(r == "adjacent" for r in ours.values())
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--apps", required=True)
@@ -234,6 +276,7 @@ def main():
                             for o in sc.trays[t].target_indices())
             assert covered == wanted, (covered, wanted)
             check_stops(bp, np, sc, model, plan)
+        check_srdf(bp, share, apps, env, out)
     print("PASS")
     return 0
 

@@ -15,6 +15,7 @@
 #include "baseplan/scene/allowed_collisions.h"
 #include "baseplan/scene/collision_scene.h"
 #include "baseplan/scene/robot_description.h"
+#include "baseplan/scene/srdf.h"
 #include "baseplan/scene/scenario_loader.h"
 #include "baseplan/scene/scene.h"
 
@@ -195,6 +196,10 @@ void bindSceneModule(py::module_& m) {
                      "random configurations for 'always'")
       .def_readwrite("seed", &AllowedCollisionOptions::seed,
                      "random seed (same seed, same result)");
+  m.def("load_srdf_allowed_collisions", &loadSrdfAllowedCollisions, py::arg("path"),
+        py::arg("model"),
+        "The <disable_collisions> pairs of an SRDF as AllowedCollisions (scene/srdf.h). Raises "
+        "InputError naming the file and field.");
   m.def("generate_allowed_collisions", &generateAllowedCollisions, py::arg("model"),
         py::arg("options") = AllowedCollisionOptions{}, py::call_guard<py::gil_scoped_release>(),
         "Adjacent, default-colliding and always-colliding link pairs of the model.");
