@@ -14,6 +14,8 @@
 #include "baseplan/region/region_io.h"
 #include "baseplan/scene/allowed_collisions.h"
 #include "baseplan/scene/collision_scene.h"
+#include "baseplan/scene/robot_description.h"
+#include "baseplan/scene/srdf.h"
 #include "baseplan/scene/scenario_loader.h"
 #include "baseplan/scene/scene.h"
 
@@ -86,6 +88,9 @@ void bindSceneModule(py::module_& m) {
       .def(py::init<>())
       .def_readwrite("urdf", &RobotSettings::urdf, "absolute path")
       .def_readwrite("allowed_collisions", &RobotSettings::allowed_collisions, "path or ''")
+      .def_readwrite("srdf", &RobotSettings::srdf, "SRDF path (disable_collisions pairs) or ''")
+      .def_readwrite("ignored_collision_links", &RobotSettings::ignored_collision_links,
+                     "links whose collision geometry is not used")
       .def_readwrite("torso_height", &RobotSettings::torso_height, "[m]")
       .def_readwrite("description", &RobotSettings::description,
                      "robot.yaml read for defaults, or ''")
@@ -157,6 +162,16 @@ void bindSceneModule(py::module_& m) {
         py::arg("source") = "<scenario>",
         "Same from YAML text; relative paths are resolved against base_dir.");
 
+  m.def(
+      "load_robot",
+      [](const RobotSettings& settings, const std::string& source) {
+        return std::const_pointer_cast<robot::RobotModel>(loadRobot(settings, source));
+      },
+      py::arg("settings"), py::arg("source") = "<python>",
+      "The RobotModel a scenario's robot settings describe (scene/robot_description.h: root/tip "
+      "links, arm and held joints), checked as a planning arm. Raises InputError naming "
+      "robot.<field>.");
+
   py::class_<AllowedCollisionPair>(m, "AllowedCollisionPair",
                                    "Two robot link names exempt from self collision, and why.")
       .def(py::init<>())
@@ -181,6 +196,10 @@ void bindSceneModule(py::module_& m) {
                      "random configurations for 'always'")
       .def_readwrite("seed", &AllowedCollisionOptions::seed,
                      "random seed (same seed, same result)");
+  m.def("load_srdf_allowed_collisions", &loadSrdfAllowedCollisions, py::arg("path"),
+        py::arg("model"),
+        "The <disable_collisions> pairs of an SRDF as AllowedCollisions (scene/srdf.h). Raises "
+        "InputError naming the file and field.");
   m.def("generate_allowed_collisions", &generateAllowedCollisions, py::arg("model"),
         py::arg("options") = AllowedCollisionOptions{}, py::call_guard<py::gil_scoped_release>(),
         "Adjacent, default-colliding and always-colliding link pairs of the model.");
