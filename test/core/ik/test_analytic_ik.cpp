@@ -13,16 +13,12 @@
 #include "baseplan/reach/reachability_db.h"
 #include "baseplan/robot/kinematics.h"
 #include "ik_test_helpers.h"
+#include "test_utils/fetch_model.h"
 
 namespace baseplan::ik {
 namespace {
 
-std::string fetchUrdfText() {
-  std::ifstream in(::baseplan::test::sourcePath("data/robots/fetch/fetch.urdf"));
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using ::baseplan::test::fetchUrdfText;
 
 // Largest joint difference (continuous joints modulo 2 pi).
 double jointDistance(const robot::RobotModel& model, const Eigen::VectorXd& a,
@@ -68,10 +64,8 @@ TEST(AnalyticIk, SaysWhyAChainHasNoClosedForm) {
   const std::string urdf = fetchUrdfText();
   // Wrist roll moved off the forearm line by 1 cm: the wrist is no longer spherical.
   {
-    const std::string moved = std::regex_replace(
-        urdf, std::regex(R"((<joint name="wrist_roll_joint"[\s\S]*?<origin xyz=")0\.1385 0 0)"),
-        "$010.1385 0.01 0");
-    ASSERT_NE(moved, urdf);
+    const std::string moved = ::baseplan::test::fetchUrdfWithWristMoved();
+    ASSERT_FALSE(moved.empty());
     const auto model = robot::RobotModel::fromUrdfString(moved, {}, "moved_wrist.urdf");
     const AnalyticStructure s = detectAnalyticStructure(model->armChain());
     EXPECT_FALSE(s.ok);

@@ -18,12 +18,7 @@ namespace {
 using ::testing::HasSubstr;
 using ::testing::StartsWith;
 
-std::string fetchUrdfText() {
-  std::ifstream in(::baseplan::test::sourcePath("data/robots/fetch/fetch.urdf"));
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using ::baseplan::test::fetchUrdfText;
 
 TEST(RegionIkChoice, AnalyticOnFetchNamesItsJoints) {
   const auto model = test::fetchWithTorso(0.0);
@@ -36,11 +31,8 @@ TEST(RegionIkChoice, AnalyticOnFetchNamesItsJoints) {
 }
 
 TEST(RegionIkChoice, FallsBackToTheDatabaseWithoutASphericalWrist) {
-  const std::string urdf = fetchUrdfText();
-  const std::string moved = std::regex_replace(
-      urdf, std::regex(R"((<joint name="wrist_roll_joint"[\s\S]*?<origin xyz=")0\.1385 0 0)"),
-      "$010.1385 0.01 0");
-  ASSERT_NE(moved, urdf);
+  const std::string moved = ::baseplan::test::fetchUrdfWithWristMoved();
+  ASSERT_FALSE(moved.empty());
   const auto model = robot::RobotModel::fromUrdfString(moved, {}, "moved_wrist.urdf");
   const RegionIkChoice c = chooseRegionIk(*model, RegionIk::kAnalytic);
   EXPECT_EQ(c.method, RegionIk::kQueryRefined);
