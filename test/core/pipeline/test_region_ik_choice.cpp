@@ -18,7 +18,6 @@ namespace {
 using ::testing::HasSubstr;
 using ::testing::StartsWith;
 
-using ::baseplan::test::fetchUrdfText;
 
 TEST(RegionIkChoice, AnalyticOnFetchNamesItsJoints) {
   const auto model = test::fetchWithTorso(0.0);
