@@ -75,11 +75,11 @@ int main(int argc, char** argv) {
     options.voxels.rpy_resolution = rpy;
     options.threads = threads;
     const auto grid = baseplan::reach::JointGrid::forModel(*model, step);
+    int last_percent = -1;  // outlives the progress callback that captures it
     if (!quiet) {
       std::cerr << "sampling " << grid.size() << " configurations (samples per joint:";
       for (int c : grid.count) std::cerr << ' ' << c;
       std::cerr << ")\n";
-      int last_percent = -1;
       options.progress = [&last_percent](double fraction, const char* stage) {
         const int percent = static_cast<int>(fraction * 100);
         if (percent / 5 != last_percent / 5) {

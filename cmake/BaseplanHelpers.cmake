@@ -58,7 +58,7 @@ endfunction()
 function(baseplan_sanitizer_environment)
   if(BASEPLAN_SANITIZE)
     set_tests_properties(${ARGN} PROPERTIES ENVIRONMENT
-      "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/test/sanitizer/lsan.supp")
+      "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/test/sanitizer/lsan.supp:print_suppressions=0")
   endif()
 endfunction()
 
