@@ -64,8 +64,13 @@ def dependencies():
             print("SKIP: pip install %s failed: %s" % (" ".join(PACKAGES), proc.stderr[-500:]),
                   file=sys.stderr)
             sys.exit(SKIP)
-        import importlib
-        importlib.invalidate_caches()
+        # The wheels put their modules on sys.path through .pth files, which Python reads only at
+        # start-up: start again (once) in a fresh interpreter.
+        if not os.environ.get("BASEPLAN_TIAGO_REEXEC"):
+            os.environ["BASEPLAN_TIAGO_REEXEC"] = "1"
+            sys.stdout.flush()
+            sys.stderr.flush()
+            os.execv(sys.executable, [sys.executable, os.path.abspath(__file__)] + sys.argv[1:])
         share = locate_share()
     try:
         import pinocchio
