@@ -189,6 +189,20 @@ bool graspableByArm(const RegionProblem& p, const Eigen::Isometry3d& X_MapBase,
   return false;
 }
 
+// The d-th 4-neighbour of cell c in a fixed order (-x, +x, -y, +y); -1 off the grid.
+int neighbourCell(const BaseGrid& grid, int c, int d) {
+  static constexpr int dx[4] = {-1, 1, 0, 0}, dy[4] = {0, 0, -1, 1};
+  const int jx = grid.ix(c) + dx[d], jy = grid.iy(c) + dy[d];
+  return jx < 0 || jy < 0 || jx >= grid.nx || jy >= grid.ny ? -1 : grid.index(jx, jy);
+}
+
+// Whether cell c lies next to (4-neighbour of) a cell of `mask`.
+bool nextToMask(const BaseGrid& grid, const RegionMask& mask, int c) {
+  for (int d = 0; d < 4; ++d)
+    if (const int n = neighbourCell(grid, c, d); n >= 0 && mask.test(n)) return true;
+  return false;
+}
+
 // Grows one object's region by continuation from its witnesses (see computeRegions): rounds over
 // the cells of the domain next to the last round's new cells (first: the whole region), each tried
 // from those neighbours' witnesses in a fixed order (-x, +x, -y, +y); accepted cells join the
@@ -210,12 +224,6 @@ std::uint64_t growRegion(const RegionProblem& p, const RegionProblem* border,
   enum : char { kUnseen, kOpen, kNever };
   std::vector<char> state(grid.size(), kUnseen);
   std::vector<char> border_searched(border != nullptr ? grid.size() : 0, 0);
-  // The d-th 4-neighbour of cell c in a fixed order (-x, +x, -y, +y); -1 off the grid.
-  const auto neighbour = [&grid](int c, int d) {
-    static constexpr int dx[4] = {-1, 1, 0, 0}, dy[4] = {0, 0, -1, 1};
-    const int jx = grid.ix(c) + dx[d], jy = grid.iy(c) + dy[d];
-    return jx < 0 || jy < 0 || jx >= grid.nx || jy >= grid.ny ? -1 : grid.index(jx, jy);
-  };
   // Whether cell c (base at X_MapBase, X_BaseMap its inverse) may join at all: decided once per
   // cell.
   const auto open = [&](int c, const Eigen::Isometry3d& X_MapBase,
@@ -253,7 +261,8 @@ std::uint64_t growRegion(const RegionProblem& p, const RegionProblem* border,
       std::vector<int> candidates;
       for (int c : frontier)
         for (int d = 0; d < 4; ++d)
-          if (const int n = neighbour(c, d); n >= 0 && domain.test(n) && !orr.mask.test(n))
+          if (const int n = neighbourCell(grid, c, d);
+              n >= 0 && domain.test(n) && !orr.mask.test(n))
             candidates.push_back(n);
       std::sort(candidates.begin(), candidates.end());
       candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
@@ -267,7 +276,7 @@ std::uint64_t growRegion(const RegionProblem& p, const RegionProblem* border,
         const Eigen::Isometry3d X_BaseMap = X_MapBase.inverse();
         if (!open(c, X_MapBase, X_BaseMap)) continue;
         for (int d = 0; d < 4; ++d) {
-          const int n = neighbour(c, d);
+          const int n = neighbourCell(grid, c, d);
           if (n < 0 || witness_of[n] < 0 || !in_frontier[n]) continue;
           const GraspWitness& from = orr.witnesses[witness_of[n]].second;
           GraspWitness w;
@@ -288,12 +297,7 @@ std::uint64_t growRegion(const RegionProblem& p, const RegionProblem* border,
     std::vector<int> accepted;
     for (int c = 0; c < grid.size(); ++c) {
       if (orr.mask.test(c) || !domain.test(c) || border_searched[c] || state[c] == kNever) continue;
-      bool next_to_region = false;
-      for (int d = 0; d < 4 && !next_to_region; ++d) {
-        const int n = neighbour(c, d);
-        next_to_region = n >= 0 && orr.mask.test(n);
-      }
-      if (!next_to_region) continue;
+      if (!nextToMask(grid, orr.mask, c)) continue;
       const Eigen::Vector2d centre = grid.cellCentre(c);
       const Eigen::Isometry3d X_MapBase = basePose(p, centre.x(), centre.y(), yaw);
       if (!open(c, X_MapBase, X_MapBase.inverse())) continue;
@@ -334,12 +338,6 @@ std::uint64_t growTrayBorder(const RegionProblem& p, const RegionProblem& border
     for (int o : tray.target_objects) m &= objects[o]->mask;
     return m;
   };
-  const auto nextTo = [&grid](const RegionMask& m, int c) {
-    const int ix = grid.ix(c), iy = grid.iy(c);
-    return (ix > 0 && m.test(c - 1)) || (ix + 1 < grid.nx && m.test(c + 1)) ||
-           (iy > 0 && m.test(grid.index(ix, iy - 1))) ||
-           (iy + 1 < grid.ny && m.test(grid.index(ix, iy + 1)));
-  };
   std::vector<std::vector<char>> failed(objects.size());  // per object, per cell
   enum : char { kUnknown, kFree, kColliding };
   std::vector<char> base(grid.size(), kUnknown);  // the fixed links at the cell
@@ -348,7 +346,7 @@ std::uint64_t growTrayBorder(const RegionProblem& p, const RegionProblem& border
   while (!current.empty()) {
     std::vector<std::vector<int>> found(objects.size());
     for (int c = 0; c < grid.size(); ++c) {
-      if (current.test(c) || !domain.test(c) || !nextTo(current, c)) continue;
+      if (current.test(c) || !domain.test(c) || !nextToMask(grid, current, c)) continue;
       bool blocked = false;
       for (int o : tray.target_objects)
         blocked = blocked || (!objects[o]->mask.test(c) && !failed[o].empty() && failed[o][c]);
@@ -390,9 +388,7 @@ std::uint64_t growTrayBorder(const RegionProblem& p, const RegionProblem& border
     if (next == current) break;
     current = std::move(next);
   }
-  for (ObjectRegion* orr : objects)
-    std::sort(orr->witnesses.begin(), orr->witnesses.end(),
-              [](const auto& a, const auto& b) { return a.first < b.first; });
+  // Witnesses stay sorted by cell: every object that gained one was grown (and sorted) after.
   return added;
 }
 
