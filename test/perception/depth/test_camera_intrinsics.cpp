@@ -6,6 +6,7 @@
 
 #include "baseplan/common/error.h"
 #include "baseplan/perception/camera_intrinsics.h"
+#include "test_utils/refusal.h"
 #include "test_utils/test_paths.h"
 
 using namespace baseplan::perception;
@@ -16,13 +17,9 @@ std::string writeFile(const std::string& dir, const std::string& name, const std
   std::ofstream(path) << text;
   return path;
 }
+// The message of the InputError that loading `path` throws (a test failure when it throws none).
 std::string errorOf(const std::string& path) {
-  try {
-    loadCameraIntrinsics(path);
-  } catch (const baseplan::InputError& e) {
-    return e.what();
-  }
-  return "";
+  return baseplan::test::refusal([&] { loadCameraIntrinsics(path); });
 }
 }  // namespace
 

@@ -16,19 +16,16 @@
 #include "baseplan/perception/camera_intrinsics.h"
 #include "baseplan/perception/depth_io.h"
 #include "baseplan/perception/graspability.h"
+#include "test_utils/refusal.h"
 #include "test_utils/test_paths.h"
 
 using namespace baseplan::perception;
 
 namespace {
 
+// The message of the InputError that loading `path` throws (a test failure when it throws none).
 std::string errorOf(const std::string& path) {
-  try {
-    loadDepth(path);
-  } catch (const baseplan::InputError& e) {
-    return e.what();
-  }
-  return "";
+  return baseplan::test::refusal([&] { loadDepth(path); });
 }
 
 // Both NaN or bit-equal.
