@@ -94,10 +94,11 @@ int main(int argc, char** argv) {
     bp::pipeline::RegionCacheReport cached;
     const bp::region::RegionSet regions =
         bp::pipeline::computeRegionsCached(context, options, cache, &cached);
-    if (!quiet)
-      std::cerr << "regions: " << cached.trays_from_cache << " trays from the region cache"
-                << (cached.dir.empty() ? "" : " (" + cached.dir + ")") << ", "
-                << cached.trays_computed << " computed, " << regions.seconds << " s\n";
+    if (!quiet) {
+      std::cerr << "regions: " << regions.seconds << " s\n";
+      for (const std::string& line : bp::pipeline::regionCacheLog(cached))
+        std::cerr << "regions: " << line << "\n";
+    }
 
     bp::StagedFolder staged(out_dir, output);
     const std::string dir = staged.path().string();

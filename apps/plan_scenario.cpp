@@ -148,9 +148,8 @@ int main(int argc, char** argv) {
     const bp::region::RegionSet regions =
         bp::pipeline::computeRegionsCached(ctx, ro, cache, &cached);
     log("regions: " + std::to_string(regions.seconds) + " s, " + std::to_string(regions.grid.nx) +
-        " x " + std::to_string(regions.grid.ny) + " cells, " +
-        std::to_string(cached.trays_from_cache) + " trays from the region cache, " +
-        std::to_string(cached.trays_computed) + " computed");
+        " x " + std::to_string(regions.grid.ny) + " cells");
+    for (const std::string& line : bp::pipeline::regionCacheLog(cached)) log("regions: " + line);
     if (regions.status != bp::region::RegionStatus::kOk)
       std::cerr << "plan_scenario: warning: " << regions.message << "\n";
 

@@ -130,11 +130,15 @@ int main(int argc, char** argv) {
     const bp::session::SessionPlan result = bp::session::planSession(session, resources, options);
     bp::session::writeSessionOutput(out_dir, session, result, output);
 
-    if (!quiet)
+    if (!quiet) {
       std::cerr << "plan for " << session.name << ": " << bp::session::toString(result.status)
-              << (result.message.empty() ? "" : " (" + result.message + ")") << "\n"
-              << bp::session::sessionSummary(result) << "  wrote " << out_dir
-              << "/{plan.json,waypoints.yaml,timings.json,plan.png,regions/,overlays/,report.html}\n";
+                << (result.message.empty() ? "" : " (" + result.message + ")") << "\n"
+                << bp::session::sessionSummary(result);
+      for (const std::string& line : bp::pipeline::regionCacheLog(result.cache))
+        std::cerr << "  regions: " << line << "\n";
+      std::cerr << "  wrote " << out_dir
+                << "/{plan.json,waypoints.yaml,timings.json,plan.png,regions/,overlays/,report.html}\n";
+    }
     const bool any_round = !result.plan.rounds.empty();
     nlohmann::json line = {
         {"status", bp::session::toString(result.status)},

@@ -235,6 +235,16 @@ constexpr char kMagic[8] = {'B', 'P', 'R', 'E', 'G', '2', '\n', '\0'};
 
 }  // namespace
 
+std::vector<std::string> regionCacheLog(const RegionCacheReport& report) {
+  std::vector<std::string> lines{std::to_string(report.trays_from_cache) +
+                                 " trays from the region cache" +
+                                 (report.dir.empty() ? std::string(" (not used)")
+                                                     : " (" + report.dir + ")") +
+                                 ", " + std::to_string(report.trays_computed) + " computed"};
+  for (const std::string& why : report.recomputed) lines.push_back("  computed " + why);
+  return lines;
+}
+
 std::string defaultCacheDir() {
   if (const std::string d = envOr("BASEPLAN_CACHE_DIR"); !d.empty()) return d;
   if (const std::string x = envOr("XDG_CACHE_HOME"); !x.empty())

@@ -33,6 +33,7 @@ std::vector<CollisionPrimitive> collisionPrimitives(const Scenario& s) {
     for (BoxShape b : tray.partsInTrayFrame()) {
       b.X_MapBox = tray.X_MapTray * b.X_MapBox;
       box(b);
+      out.back().moves_with_tray = true;
     }
     for (int o = 0; o < static_cast<int>(tray.objects.size()); ++o) {
       if (!tray.objects[o].solid) continue;
@@ -42,6 +43,7 @@ std::vector<CollisionPrimitive> collisionPrimitives(const Scenario& s) {
       p.size = tray.objects[o].size;
       p.tray = t;
       p.object = o;
+      p.moves_with_tray = true;
       out.push_back(p);
     }
   }

@@ -113,6 +113,7 @@ struct CollisionScene::Impl {
   // shape in scene_shapes is the mesh itself, and "within padding" is FCL's distance < padding).
   std::vector<double> mesh_padding;
   std::vector<char> prim_is_box;   // per scene primitive: a box
+  std::vector<char> prim_moves;    // per scene primitive: moves with a tray (moves_with_tray)
   std::vector<Eigen::Vector3d> scene_half, self_half;  // per shape: OBB half extents, with/without
                                                        // the margin
   std::vector<int> base_shapes, arm_shapes;          // indices into geometry.shapes
@@ -254,29 +255,34 @@ struct CollisionScene::Impl {
       s.pending.emplace_back(lo, hi);
     }
     bool aabb = false;
+    // While recording, a hit on a tray part is kept only when the shape touches no fixed
+    // primitive (nor the OctoMap): the answer is the same, and it then survives a moved tray.
+    int tray_part_hit = -1;
     // FCL's exact test only for the primitives the OBB pre-test cannot separate (and whose AABBs
     // overlap, as FCL's broadphase would require).
     if (obb_scene.mayTouch(box, exclude_tag, kPrefilterMargin, s.obb)) {
       obj.computeAABB();
       aabb = true;
-      fcl::CollisionRequestd request;
       for (int k : s.obb.maybe) {
+        if (tray_part_hit >= 0 && prim_moves[k]) continue;
         // Two boxes overlapping by more than the margin on every axis are in contact.
-        if (shape_is_box[shape] && prim_is_box[k] &&
-            detail::obbSurelyOverlap(box, obb_scene.box(k), kPrefilterMargin))
-          return k;
-        fcl::CollisionObjectd* other = scene_objects[k].get();
-        if (!obj.getAABB().overlap(other->getAABB()) && mesh_padding[shape] == 0) continue;
-        if (touches(obj, *other, mesh_padding[shape])) return k;
+        const bool hit = (shape_is_box[shape] && prim_is_box[k] &&
+                          detail::obbSurelyOverlap(box, obb_scene.box(k), kPrefilterMargin)) ||
+                         ((obj.getAABB().overlap(scene_objects[k]->getAABB()) ||
+                           mesh_padding[shape] > 0) &&
+                          touches(obj, *scene_objects[k], mesh_padding[shape]));
+        if (!hit) continue;
+        if (s.record == nullptr || !prim_moves[k]) return k;
+        if (tray_part_hit < 0) tray_part_hit = k;
       }
     }
-    if (!octree_object) return -1;
+    if (!octree_object) return tray_part_hit;
     if (!aabb) obj.computeAABB();
     if (obj.getAABB().overlap(octree_aabb) || mesh_padding[shape] > 0) {
       if (touches(obj, *octree_object, mesh_padding[shape]))
         return static_cast<int>(scene_objects.size());
     }
-    return -1;
+    return tray_part_hit;
   }
 
   // The outcome of one query: a collision depends on the primitive hit alone, a free answer on
@@ -322,6 +328,7 @@ CollisionScene::CollisionScene(std::shared_ptr<const robot::RobotModel> model,
     I.scene_objects.push_back(std::move(obj));
     I.obb_scene.add(detail::Obb::at(p.X_MapPrimitive, half), tag);
     I.prim_is_box.push_back(p.kind == CollisionPrimitive::Kind::kBox ? 1 : 0);
+    I.prim_moves.push_back(p.moves_with_tray ? 1 : 0);
   }
   I.obb_scene.finish();
 

@@ -1,7 +1,7 @@
 // Region cache: a warm run reads every tray from disk and gives the masks of a cold run; moving
 // one tray recomputes that tray and exactly the trays whose recorded dependencies (examined volume,
-// primitives hit) involve its old or new geometry, and gives the masks of a cold run on the moved
-// scenario; a box placed where a tray's free checks looked recomputes that tray; keys react to the
+// primitives hit) involve its old or new geometry — on paper_row9 only the moved tray — and gives
+// the masks of a cold run on the moved scenario; a box placed where a tray's free checks looked recomputes that tray; keys react to the
 // IK method and the margin, and a corrupt entry is recomputed.
 #include <gtest/gtest.h>
 
@@ -146,6 +146,9 @@ TEST_F(RegionCacheTest, WarmRunReadsEveryTrayAndMovingOneRecomputesWhatDependedO
   EXPECT_EQ(recomputedTrays(moved_context, third), expected);
   EXPECT_EQ(third.trays_computed, static_cast<int>(expected.size()));
   EXPECT_TRUE(expected.count(0) == 0) << "tray1, 2 m away, depends on tray5";
+  // Its neighbours, 0.1 m away, did not depend on it either: where their queries collided with a
+  // tray part and with the bench, the bench was recorded (collision_primitives.h).
+  EXPECT_EQ(expected, std::set<int>{4});
   expectSameMasks(moved_context.compute(options()), c);
 
   // A box dropped on the floor in front of tray1, where the robot stands: tray1's free base

@@ -1,5 +1,6 @@
 baseplan_add_test(test_scenario_loader SOURCES test_scenario_loader.cpp LIBS baseplan::scene)
 baseplan_add_test(test_collision_scene SOURCES test_collision_scene.cpp LIBS baseplan::scene fcl)
+baseplan_add_test(test_query_record SOURCES test_query_record.cpp LIBS baseplan::validity)
 baseplan_add_test(test_random_bin_targets SOURCES test_random_bin_targets.cpp LIBS baseplan::scene)
 # The internal OBB pre-test, compiled in with its source (not part of the public API).
 baseplan_add_test(test_obb_prefilter

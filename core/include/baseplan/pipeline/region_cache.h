@@ -23,7 +23,11 @@
 // unchanged and the primitives meeting its volume are exactly the stored ones: then every
 // collision answer the computation got would be the same, and so would the masks. Moving one
 // tray therefore recomputes that tray and those whose examined volume met the tray's old or new
-// geometry (or whose queries hit it), and no other.
+// geometry (or whose queries hit it), and no other. A query whose shape touches both a tray part
+// and fixed geometry (a bench top, an obstacle, the OctoMap) records the fixed primitive
+// (scene/collision_primitives.h), and the examined volume keeps the base and the arm apart in z
+// (validity/query_record.h): on paper_row9, paper_exp1 and factory40, moving one tray by a few
+// centimetres recomputes that tray alone.
 // Masks are stored on the grid lattice (cell centres at multiples of the step), so a tray's entry
 // stays valid when other trays change the grid's extent.
 //
@@ -60,6 +64,11 @@ struct RegionCacheReport {
   std::string dir;  ///< the cache folder used (empty when disabled)
   double seconds = 0.0;
 };
+
+/// What the tools log: "N trays from the region cache (<dir>), M computed" ("(not used)" when the
+/// cache is off), then one line per tray computed now with its reason ("  computed tray5: no
+/// entry", "  computed tray4: the scene changed within what its regions depended on (...)").
+std::vector<std::string> regionCacheLog(const RegionCacheReport& report);
 
 /// Tray `tray`'s key (32 hex digits) for these options (reach_radius resolved as compute() does);
 /// the geometry around the tray is not part of it (see above).

@@ -25,6 +25,11 @@ struct CollisionPrimitive {
   /// For a solid tray object: its tray and object indices (Scenario::trays, Tray::objects), so that
   /// a grasp's target can be left out; -1 for every other primitive.
   int tray = -1, object = -1;
+  /// Part of a tray (its floor, a wall, a solid object): it moves with the tray. While recording,
+  /// the collision scene names a fixed primitive (furniture, obstacle) as a query's hit when the
+  /// colliding shape touches one too, so that moving a tray does not void the answer
+  /// (validity/query_record.h).
+  bool moves_with_tray = false;
 
   /// The Map-axis-aligned bounding box.
   void bounds(Eigen::Vector3d& lo, Eigen::Vector3d& hi) const;
