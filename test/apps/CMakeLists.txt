@@ -39,7 +39,7 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME test_tool_conventions
   COMMAND ${Python3_EXECUTABLE} "${CMAKE_CURRENT_SOURCE_DIR}/check_tool_conventions.py"
           --apps "$<TARGET_FILE_DIR:plan_session>" --source "${PROJECT_SOURCE_DIR}")
-set_tests_properties(test_tool_conventions PROPERTIES TIMEOUT 600)
+set_tests_properties(test_tool_conventions PROPERTIES TIMEOUT 900)
 baseplan_sanitizer_environment(test_tool_conventions)
 # TIAGo end to end (test_tiago.py): needs the Python bindings, and example-robot-data and pin from
 # PyPI in that Python (installed by the test when missing; exit 77 = skipped when they cannot be).
@@ -51,3 +51,10 @@ if(BASEPLAN_BUILD_PYTHON AND Python_EXECUTABLE)
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/bindings/python")
   baseplan_sanitizer_environment(test_tiago)
 endif()
+# ctest starts the longest tests first when it has no timings of its own (a clean clone): COST is
+# their relative time under ASan (seconds, measured at stop 20), so that -j 2 does not end with one
+# long test running alone.
+set_tests_properties(test_tool_conventions PROPERTIES COST 460)
+set_tests_properties(test_exit_codes PROPERTIES COST 160)
+set_tests_properties(test_fetch_regression test_plan_apps PROPERTIES COST 65)
+set_tests_properties(test_plan_session PROPERTIES COST 45)

@@ -14,3 +14,9 @@ if(BASEPLAN_BUILD_APPS)
   # The tools they run draw with Cairo: fontconfig's process-lifetime cache (test/sanitizer).
   baseplan_sanitizer_environment(test_output_schemas test_report_in_browser)
 endif()
+# ctest starts the longest tests first when it has no timings of its own (a clean clone): COST is
+# their relative time under ASan (seconds, measured at stop 20), so that -j 2 does not end with one
+# long test running alone.
+if(TEST test_output_schemas)
+  set_tests_properties(test_output_schemas test_report_in_browser PROPERTIES COST 180)
+endif()
