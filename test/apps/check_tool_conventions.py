@@ -98,8 +98,8 @@ def run_all(apps, src, tmp, env, table_path):
         "plan_scenario": dict(
             ok=["--scenario", exp1, "--out", T("plan")] + grid,
             bad=lambda p: ["--scenario", p, "--out", T("plan_bad")], bad_file=bad_yaml,
-            db_run=["--scenario", exp1, "--out", T("plan_db"), "--ik", "query_refined", "--db",
-                    db, "--no-cache"] + grid,
+            db_run=["--scenario", exp1, "--out", T("plan_db"), "--ik", "query", "--db", db,
+                    "--no-cache"] + grid,
             no_plan=["--scenario", exp1, "--out", T("plan_none"), "--ik", "query", "--db", db,
                      "--no-cache"] + grid),
         "plan_session": dict(
@@ -107,9 +107,11 @@ def run_all(apps, src, tmp, env, table_path):
             bad=lambda p: [p, "--out", T("session_bad")], bad_file=bad_session,
             no_plan=[regular, "--out", T("session_none"), "--ik", "query", "--db", db,
                      "--no-cache"] + grid),
+        # A 0.1 m grid: its regions are recomputed per capture (3.6 s at 0.05 m in Release,
+        # 130 s under ASan).
         "random_schemes": dict(
             ok=["--scenario", exp1, "--levels", "1", "--captures", "1", "--out",
-                T("random")] + grid,
+                T("random"), "--grid-step", "0.1"],
             bad=lambda p: ["--scenario", p, "--out", T("random_bad")], bad_file=bad_yaml),
         "tray_design": dict(
             ok=["--scenario", exp1, "--tray", "tray1", "--from", "0.5", "--to", "0.6", "--step",
