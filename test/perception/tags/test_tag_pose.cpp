@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 #include "baseplan/common/error.h"
 #include "baseplan/common/pose.h"
@@ -114,8 +115,16 @@ TEST(TagPose, EightCentimetreTagAtOneMetreWithin5mmAndHalfADegree) {
 
 TEST(TagPose, ErrorTableAgainstDistanceAndViewingAngle) {
   // Printed for the report; asserts that the tag is found up to 2 m at 45 deg, that the pipeline's
-  // error is within 5 mm / 0.5 deg up to 1.5 m and grows with distance.
-  std::printf("8 cm tag, 640x480, fx 600, blur 0.6 px, noise 2 grey levels; mean of 3 seeds\n");
+  // error is within 5 mm / 0.5 deg up to 1.5 m and grows with distance. Under AddressSanitizer
+  // (the image refinement runs about 30 times slower there) one seed per cell: every path is still
+  // checked for memory errors, and the table's figures come from the Release run's three seeds.
+#ifdef __SANITIZE_ADDRESS__
+  const std::vector<std::uint64_t> seeds = {1};
+#else
+  const std::vector<std::uint64_t> seeds = {1, 2, 3};
+#endif
+  std::printf("8 cm tag, 640x480, fx 600, blur 0.6 px, noise 2 grey levels; mean of %zu seeds\n",
+              seeds.size());
   std::printf("                       corners only            refined on the image\n");
   std::printf("dist[m] angle[deg]  pos[mm] rot[deg] corner[px]  pos[mm] rot[deg]\n");
   double near_err = 0, far_err = 0;
@@ -123,7 +132,7 @@ TEST(TagPose, ErrorTableAgainstDistanceAndViewingAngle) {
     for (double angle : {0.0, 15.0, 30.0, 45.0, 60.0}) {
       double p = 0, a = 0, c = 0, ip = 0, ia = 0;
       int n = 0;
-      for (std::uint64_t seed : {1u, 2u, 3u}) {
+      for (std::uint64_t seed : seeds) {
         const PoseError e = measure(d, angle, seed);
         if (!e.detected) continue;
         p += e.position, a += e.angle, c += e.corner, ++n;
