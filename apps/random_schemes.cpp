@@ -3,7 +3,8 @@
 // target trays are filled with random piles instead of their listed objects; the experiment is
 // session::runFillLevelExperiment (session/fill_level_experiment.h). Sessions are written to
 // DIR/level_<percent>. Progress on stderr; last, on stdout, one JSON line with each scheme's
-// average robustness, stops per round and the seconds spent per level.
+// status (plan_session's rule: "partial" when grasp groups were dropped or a round leaves a tray
+// uncovered, with the list), average robustness, stops per round and the seconds per level.
 // Exit codes: cli/cli.h.
 #include <chrono>
 #include <iostream>
@@ -21,7 +22,7 @@ using json = nlohmann::json;
 
 namespace {
 
-json schemeJson(const bp::plan::SchemeResult& r) {
+json schemeRoundsJson(const bp::plan::SchemeResult& r) {
   json stops = json::array(), robustness = json::array(), uncovered = json::array();
   for (const auto& round : r.rounds) {
     stops.push_back(round.plan.stops.size());
@@ -36,6 +37,28 @@ json schemeJson(const bp::plan::SchemeResult& r) {
           {"stops_per_round", stops},
           {"robustness_per_round", robustness},
           {"uncovered_per_round", uncovered}};
+}
+
+// A scheme's result with plan_session's status rule (session::schemeStatus) and what it plans
+// without (the drops of the fill levels it uses).
+json schemeJson(const bp::session::FillLevelExperiment& e, const bp::plan::SchemeResult& r,
+                const bp::scene::Scenario& scenario) {
+  json dropped = json::array();
+  for (const auto& d : bp::session::schemeDrops(e, r)) {
+    const int t = d.item.tray_index;
+    dropped.push_back(
+        {{"fill", d.fill},
+         {"kind", bp::pipeline::toString(d.item.kind)},
+         {"tray_id", t >= 0 && t < static_cast<int>(scenario.trays.size()) ? scenario.trays[t].id
+                                                                           : std::string()},
+         {"count", d.item.object_ids.size()},
+         {"object_ids", d.item.object_ids},
+         {"reason", d.item.reason}});
+  }
+  json out = schemeRoundsJson(r);
+  out["status"] = bp::session::schemeStatus(e, r);
+  out["dropped"] = dropped;
+  return out;
 }
 
 }  // namespace
@@ -99,19 +122,32 @@ int main(int argc, char** argv) {
     const bp::session::FillLevelExperiment e =
         bp::session::runFillLevelExperiment(scenario, resources, out_dir, options);
     json levels = json::array();
-    for (const auto& l : e.levels)
+    for (const auto& l : e.levels) {
+      json dropped = json::array();
+      for (const auto& d : l.dropped) {
+        const int t = d.tray_index;
+        dropped.push_back(
+            {{"kind", bp::pipeline::toString(d.kind)},
+             {"tray_id", t >= 0 && t < static_cast<int>(scenario.trays.size())
+                             ? scenario.trays[t].id
+                             : std::string()},
+             {"count", d.object_ids.size()},
+             {"object_ids", d.object_ids}});
+      }
       levels.push_back({{"fill", l.fill},
                         {"parts", l.parts},
                         {"grasp_groups", l.grasp_groups},
                         {"static_plan_robustness", l.static_plan_robustness},
                         {"note", l.note},
+                        {"dropped", dropped},
                         {"seconds", l.seconds}});
+    }
     const json out = {
         {"scenario", scenario.name},
         {"sigma", e.sigma},
         {"levels", levels},
-        {"Rand/ALL", schemeJson(e.rand_all)},
-        {"Rand/updateR", schemeJson(e.rand_update)},
+        {"Rand/ALL", schemeJson(e, e.rand_all, scenario)},
+        {"Rand/updateR", schemeJson(e, e.rand_update, scenario)},
         {"seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()}};
     if (!quiet)
       std::cerr << "Rand/ALL average robustness " << e.rand_all.average_robustness

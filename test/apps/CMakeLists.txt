@@ -11,8 +11,9 @@ baseplan_add_test(test_plan_apps SOURCES test_plan_apps.cpp app_runner.cpp
 target_compile_definitions(test_plan_apps PRIVATE
   PLAN_APP="$<TARGET_FILE:plan_scenario>"
   TRAY_DESIGN_APP="$<TARGET_FILE:tray_design>"
-  RANDOM_SCHEMES_APP="$<TARGET_FILE:random_schemes>")
-add_dependencies(test_plan_apps plan_scenario tray_design random_schemes)
+  RANDOM_SCHEMES_APP="$<TARGET_FILE:random_schemes>"
+  PLAN_SESSION_APP="$<TARGET_FILE:plan_session>")
+add_dependencies(test_plan_apps plan_scenario tray_design random_schemes plan_session)
 baseplan_add_test(test_plan_session SOURCES test_plan_session.cpp app_runner.cpp
                   LIBS baseplan::core nlohmann_json::nlohmann_json ${OpenCV_LIBS} TIMEOUT 600)
 target_compile_definitions(test_plan_session PRIVATE

@@ -221,6 +221,31 @@ TEST_F(PlanApps, TrayDesignFindsTheLargestRobustSpacing) {
   EXPECT_DOUBLE_EQ(j.at("largest_spacing").get<double>(), 0.5);
 }
 
+// random_schemes' status follows plan_session's rule: "partial" exactly when a round leaves a
+// tray out or the levels the scheme plans on dropped grasp groups (Rand/ALL: the full level;
+// Rand/updateR: every level), and the drops are listed.
+void expectStatusByPlanSessionsRule(const json& j) {
+  for (const char* scheme : {"Rand/ALL", "Rand/updateR"}) {
+    const json& r = j[scheme];
+    bool uncovered = false;
+    for (const auto& why : r["uncovered_per_round"]) uncovered = uncovered || !why.empty();
+    size_t level_drops = 0;
+    for (size_t l = 0; l < j["levels"].size(); ++l)
+      if (l == 0 || std::string(scheme) == "Rand/updateR")
+        level_drops += j["levels"][l]["dropped"].size();
+    EXPECT_EQ(r["dropped"].size(), level_drops) << scheme;
+    const std::string want = r["stops_per_round"].empty() ? "no_plan"
+                             : (uncovered || level_drops > 0) ? "partial"
+                                                               : "planned";
+    EXPECT_EQ(r["status"], want) << scheme << ": " << r.dump();
+    for (const auto& d : r["dropped"]) {
+      EXPECT_EQ(d["kind"], "grasp_groups");
+      EXPECT_EQ(d["count"].get<size_t>(), d["object_ids"].size());
+      EXPECT_FALSE(d["reason"].get<std::string>().empty());
+    }
+  }
+}
+
 TEST_F(PlanApps, RandomSchemesPlanTheBinsOfEveryFillLevel) {
   // The three trays as random bins at two fill levels. Rand/ALL plans on the full level's bin
   // regions with plan::runRandomScheme; the plan_session pipeline planned the same masks (the AND
@@ -250,12 +275,48 @@ TEST_F(PlanApps, RandomSchemesPlanTheBinsOfEveryFillLevel) {
   if (j["Rand/ALL"]["message"].get<std::string>().empty()) {
     EXPECT_TRUE(j["Rand/ALL"]["uncovered_per_round"][0].empty());
   }
+  expectStatusByPlanSessionsRule(j);
   // Bad levels: usage of the input, exit 3 with the field named.
   const AppRun bad =
       runApp(std::string(RANDOM_SCHEMES_APP) + " --scenario " + shellQuote(dir_ + "/small.yaml") +
              " --db " + shellQuote(db_) + " --out " + shellQuote(out + "_bad") + " --levels 0.5,1");
   EXPECT_EQ(bad.exit_code, 3);
   EXPECT_THAT(bad.err, ::testing::HasSubstr("--levels"));
+}
+
+
+TEST_F(PlanApps, RandomSchemesIsPartialWhenGraspGroupsAreDropped) {
+  // paper_exp1's bins, one capture per level: grasp groups against the far walls are reachable
+  // from no base position (plan_session drops them). The schemes must not say "planned".
+  const std::string out = dir_ + "/random_exp1";
+  const AppRun run = runApp(std::string(RANDOM_SCHEMES_APP) + " --scenario " +
+                            shellQuote(::baseplan::test::sourcePath("data/scenarios/paper_exp1.yaml")) +
+                            " --out " + shellQuote(out) +
+                            " --levels 1,0.5 --parts 12 --captures 1 --grid-step 0.05 --quiet");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const json j = json::parse(run.lastLine());
+  ASSERT_FALSE(j["levels"][0]["dropped"].empty()) << "this case is meant to drop grasp groups";
+  expectStatusByPlanSessionsRule(j);
+  EXPECT_EQ(j["Rand/ALL"]["status"], "partial");
+  EXPECT_EQ(j["Rand/updateR"]["status"], "partial");
+  // The full level's drops are the ones plan_session finds on that recorded session.
+  const std::string again = dir_ + "/random_exp1_level_100_plan";
+  const AppRun session = runApp(std::string(PLAN_SESSION_APP) + " " +
+                                shellQuote(out + "/level_100") + " --out " + shellQuote(again) +
+                                " --grid-step 0.05 --no-cache --quiet");
+  ASSERT_EQ(session.exit_code, 0) << session.err;
+  std::ifstream plan_file(again + "/plan.json");
+  const json plan = json::parse(plan_file);
+  json session_drops = json::array(), scheme_drops = json::array();
+  for (const auto& d : plan["dropped"])
+    if (d["kind"] == "grasp_groups") session_drops.push_back({d["tray_id"], d["object_ids"]});
+  for (const auto& d : j["Rand/ALL"]["dropped"])
+    scheme_drops.push_back({d["tray_id"], d["object_ids"]});
+  EXPECT_EQ(scheme_drops, session_drops);
+  EXPECT_EQ(j["levels"][0]["dropped"].size(), session_drops.size());
+  std::cerr << "Rand/ALL " << j["Rand/ALL"]["status"] << " with " << session_drops.size()
+            << " drop(s); Rand/updateR " << j["Rand/updateR"]["status"] << " with "
+            << j["Rand/updateR"]["dropped"].size() << "\n";
 }
 
 }  // namespace

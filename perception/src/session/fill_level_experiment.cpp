@@ -3,6 +3,7 @@
 #include "baseplan/common/atomic_file.h"
 #include "baseplan/scene/scenario_loader.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -48,6 +49,24 @@ std::string FillLevelOptions::validate() const {
   if (threads < 0) return "threads: expected >= 0";
   if (std::isnan(sigma)) return "sigma: expected a number";
   return ik.validate();
+}
+
+std::vector<FillLevelDrop> schemeDrops(const FillLevelExperiment& e,
+                                       const plan::SchemeResult& scheme) {
+  std::vector<FillLevelDrop> out;
+  const size_t levels = scheme.scheme == plan::Scheme::kRandAll ? std::min<size_t>(1, e.levels.size())
+                                                               : e.levels.size();
+  for (size_t l = 0; l < levels; ++l)
+    for (const pipeline::DroppedItem& d : e.levels[l].dropped) out.push_back({e.levels[l].fill, d});
+  return out;
+}
+
+std::string schemeStatus(const FillLevelExperiment& e, const plan::SchemeResult& scheme) {
+  if (scheme.status == plan::SchemeResult::Status::kNoPlan || scheme.rounds.empty())
+    return "no_plan";
+  if (scheme.status == plan::SchemeResult::Status::kPartial || !schemeDrops(e, scheme).empty())
+    return "partial";
+  return "planned";
 }
 
 FillLevelExperiment runFillLevelExperiment(const scene::Scenario& scenario,
@@ -99,6 +118,7 @@ FillLevelExperiment runFillLevelExperiment(const scene::Scenario& scenario,
     for (const auto& t : sp.perception.trays) level.grasp_groups.push_back(t.targets);
     level.static_plan_robustness = sp.plan.average_robustness;
     level.note = sp.message;
+    level.dropped = sp.dropped;
     level.session_folder = (staged.target() / name).string();
     level.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (options.progress)

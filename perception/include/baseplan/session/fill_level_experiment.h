@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "baseplan/pipeline/plan_document.h"
 #include "baseplan/pipeline/planning_resources.h"
 #include "baseplan/pipeline/region_ik.h"
 #include "baseplan/plan/update_schemes.h"
@@ -48,6 +49,9 @@ struct FillLevel {
   std::vector<int> grasp_groups;   ///< targets per perceived bin
   double static_plan_robustness = 0.0;  ///< the level's own static plan [m]
   std::string note;                ///< planSession's message (e.g. dropped grasp groups)
+  /// What planSession left out before planning (grasp groups reachable from no base position),
+  /// tray_index into the scenario's trays.
+  std::vector<pipeline::DroppedItem> dropped;
   std::string session_folder;
   double seconds = 0.0;
 };
@@ -67,6 +71,22 @@ FillLevelExperiment runFillLevelExperiment(const scene::Scenario& scenario,
                                            const pipeline::PlanningResources& resources,
                                            const std::string& out_dir,
                                            const FillLevelOptions& options = {});
+
+/// One dropped item of a fill level.
+struct FillLevelDrop {
+  double fill = 0.0;
+  pipeline::DroppedItem item;
+};
+
+/// The drops `scheme` (e.rand_all or e.rand_update) plans with: Rand/ALL plans on the full level
+/// only, so its drops; Rand/updateR on every level, so all of them (in level order).
+std::vector<FillLevelDrop> schemeDrops(const FillLevelExperiment& e,
+                                       const plan::SchemeResult& scheme);
+
+/// A scheme's status by plan_session's rule (pipeline::planDocumentStatus): "no_plan" when the
+/// scheme found no plan, "partial" when a round is partial or schemeDrops is not empty, else
+/// "planned".
+std::string schemeStatus(const FillLevelExperiment& e, const plan::SchemeResult& scheme);
 
 /// Parses "1,0.75,0.5" into fill levels: fractions in (0, 1], the first 1. Throws InputError
 /// naming `field` otherwise.
