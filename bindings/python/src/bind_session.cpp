@@ -26,7 +26,10 @@ void bindIo(py::module_& m) {
       .def_readwrite("tray_id", &TrayRecording::tray_id, "tray id")
       .def_readwrite("placement", &TrayRecording::placement, "Placement")
       .def_readwrite("tag_images", &TrayRecording::tag_images, "CameraFrame list")
-      .def_readwrite("depth_frames", &TrayRecording::depth_frames, "CameraFrame list");
+      .def_readwrite("depth_frames", &TrayRecording::depth_frames, "CameraFrame list")
+      .def_readwrite("pose_stated", &TrayRecording::pose_stated,
+                     "the session states X_MapTray (no tag images)")
+      .def_readwrite("X_MapTray", &TrayRecording::X_MapTray, "4x4 stated tray pose in Map");
   py::class_<DatabaseSettings>(m, "DatabaseSettings", "The session's reachability database.")
       .def(py::init<>())
       .def_readwrite("path", &DatabaseSettings::path, "file (the cache path by default)")
@@ -111,6 +114,8 @@ void bindSession(py::module_& m) {
       .def_readonly("X_MapTray", &TrayPerception::X_MapTray, "4x4 perceived tray pose")
       .def_readonly("correction_m", &TrayPerception::correction_m, "[m] from nominal")
       .def_readonly("correction_rad", &TrayPerception::correction_rad, "[rad] from nominal")
+      .def_readonly("pose_stated", &TrayPerception::pose_stated,
+                    "the pose is the session's stated one (no tag images)")
       .def_readonly("tags_detected", &TrayPerception::tags_detected, "tag detections")
       .def_readonly("tags_refined_on_image", &TrayPerception::tags_refined_on_image,
                     "of which refined on the image")

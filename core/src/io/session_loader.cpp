@@ -59,7 +59,8 @@ std::vector<CameraFrame> readFrames(const YamlReader& r, const YAML::Node& rec,
 Session read(const YAML::Node& root, const YamlReader& r, const std::string& folder) {
   if (!root.IsMap()) r.fail("(top level)", "a mapping", showYaml(root));
   r.checkKeys(root, "",
-              {"name", "allow_absolute_paths", "scenario", "database", "task", "recordings"});
+              {"name", "allow_absolute_paths", "scenario", "database", "task", "graspability",
+               "recordings"});
   Session s;
   s.folder = folder;
   s.source = r.source();
@@ -123,6 +124,14 @@ Session read(const YAML::Node& root, const YamlReader& r, const std::string& fol
     }
   }
 
+  if (const YAML::Node g = root["graspability"]) {
+    r.checkKeys(g, "graspability", {"levels", "level_step"});
+    if (g["levels"]) s.graspability.levels = r.integerIn(g["levels"], "graspability.levels", 1, 100);
+    if (g["level_step"])
+      s.graspability.level_step =
+          r.numberIn(g["level_step"], "graspability.level_step", 1e-4, 0.2, " m");
+  }
+
   const YAML::Node recs = r.required(root, "recordings", "");
   r.sequence(recs, "recordings");
   if (recs.size() == 0) r.fail("recordings", "at least one tray recording", "an empty list");
@@ -133,7 +142,7 @@ Session read(const YAML::Node& root, const YamlReader& r, const std::string& fol
   for (size_t i = 0; i < recs.size(); ++i) {
     const std::string f = "recordings[" + std::to_string(i) + "]";
     const YAML::Node n = recs[i];
-    r.checkKeys(n, f, {"tray", "placement", "tag_images", "depth_frames"});
+    r.checkKeys(n, f, {"tray", "placement", "tag_images", "pose", "depth_frames"});
     TrayRecording t;
     t.tray_id = r.string(r.required(n, "tray", f), f + ".tray");
     if (s.scenario.trayIndex(t.tray_id) < 0) {
@@ -146,7 +155,20 @@ Session read(const YAML::Node& root, const YamlReader& r, const std::string& fol
     const std::string placement =
         r.choice(r.required(n, "placement", f), f + ".placement", {"regular", "random"});
     t.placement = placement == "regular" ? Placement::kRegular : Placement::kRandom;
-    t.tag_images = readFrames(r, n, "tag_images", f, false, confine);
+    // The tray is localised from its tag images, or its pose is stated: one of the two.
+    if (n["pose"] && n["tag_images"])
+      r.fail(f, "either tag_images or pose (the tray's pose is stated only where no tag is seen)",
+             "both");
+    if (n["pose"]) {
+      t.X_MapTray = r.pose(n["pose"], f + ".pose");
+      t.pose_stated = true;
+    } else if (!n["tag_images"]) {
+      r.fail(f + ".tag_images",
+             "tag images to localise the tray, or the tray's pose: [x, y, z, roll, pitch, yaw]",
+             "neither");
+    } else {
+      t.tag_images = readFrames(r, n, "tag_images", f, false, confine);
+    }
     t.depth_frames = readFrames(r, n, "depth_frames", f, true, confine);
     s.recordings.push_back(std::move(t));
   }

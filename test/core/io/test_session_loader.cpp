@@ -280,6 +280,78 @@ TEST(SessionLoader, MissingOrEmptyRecordings) {
               {"recordings[0].depth_frames: expected at least one frame"});
 }
 
+// A tray seen by no tag image: the session states its pose instead (one of the two).
+const char* kStatedPose = R"(recordings:
+  - tray: tray2
+    placement: random
+    pose: [0.7, -0.3, 0.55, 0.1, -0.2, 1.2]
+    depth_frames:
+      - {image: tray1/depth_0.png, intrinsics: camera.yaml, camera_pose: [0, 0, 1, 0, 0, 0]}
+)";
+
+TEST(SessionLoader, StatedTrayPoseInsteadOfTagImages) {
+  const fs::path dir = makeSession(std::string("scenario: scenario.yaml\n") + kStatedPose);
+  const Session s = loadSession(dir.string());
+  ASSERT_EQ(s.recordings.size(), 1u);
+  const TrayRecording& r = s.recordings[0];
+  EXPECT_TRUE(r.pose_stated);
+  EXPECT_TRUE(r.tag_images.empty());
+  // The written numbers, composed independently: R = Rz(yaw) Ry(pitch) Rx(roll).
+  const Eigen::Matrix3d R = (Eigen::AngleAxisd(1.2, Eigen::Vector3d::UnitZ()) *
+                             Eigen::AngleAxisd(-0.2, Eigen::Vector3d::UnitY()) *
+                             Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitX()))
+                                .toRotationMatrix();
+  EXPECT_LT((r.X_MapTray.linear() - R).norm(), 1e-12);
+  EXPECT_LT((r.X_MapTray.translation() - Eigen::Vector3d(0.7, -0.3, 0.55)).norm(), 1e-15);
+  // A recording with tag images states no pose.
+  const Session t = loadSession(makeSession(std::string("scenario: scenario.yaml\n") + kRecordings).string());
+  EXPECT_FALSE(t.recordings[0].pose_stated);
+  EXPECT_EQ(t.recordings[0].tag_images.size(), 1u);
+}
+
+TEST(SessionLoader, StatedTrayPoseIsValidated) {
+  const std::string head = "scenario: scenario.yaml\n";
+  // Both, neither, a short pose, a non-number, a pose far outside any room.
+  expectError(errorOf(head + replaced(kStatedPose, "    depth_frames:",
+                                      "    tag_images:\n      - {image: tray1/tags.png, "
+                                      "intrinsics: camera.yaml, camera_pose: [0, 0, 1]}\n"
+                                      "    depth_frames:")),
+              {"recordings[0]: expected either tag_images or pose", "got both"});
+  expectError(errorOf(head + replaced(kStatedPose, "    pose: [0.7, -0.3, 0.55, 0.1, -0.2, 1.2]\n", "")),
+              {"recordings[0].tag_images: expected tag images to localise the tray, or the "
+               "tray's pose: [x, y, z, roll, pitch, yaw]",
+               "got neither"});
+  expectError(errorOf(head + replaced(kStatedPose, "[0.7, -0.3, 0.55, 0.1, -0.2, 1.2]", "[0.7, -0.3]")),
+              {"recordings[0].pose: expected [x, y, z, roll, pitch, yaw]", "got [0.7, -0.3]"});
+  expectError(errorOf(head + replaced(kStatedPose, "[0.7, -0.3, 0.55, 0.1, -0.2, 1.2]",
+                                      "[0.7, north, 0.55, 0, 0, 0]")),
+              {"recordings[0].pose"});
+  expectError(errorOf(head + replaced(kStatedPose, "[0.7, -0.3, 0.55, 0.1, -0.2, 1.2]",
+                                      "[5000, 0, 0.55, 0, 0, 0]")),
+              {"recordings[0].pose", "|x|, |y|, |z| <= 1000 m"});
+  expectError(errorOf(head + replaced(kStatedPose, "[0.7, -0.3, 0.55, 0.1, -0.2, 1.2]", "")),
+              {"recordings[0].pose"});
+}
+
+TEST(SessionLoader, GraspabilitySettings) {
+  const std::string head = "scenario: scenario.yaml\n";
+  const Session none = loadSession(makeSession(head + kStatedPose).string());
+  EXPECT_EQ(none.graspability.levels, 0);  // not stated: the perception options' values
+  EXPECT_EQ(none.graspability.level_step, 0.0);
+  const Session s = loadSession(
+      makeSession(head + "graspability: {levels: 10, level_step: 0.015}\n" + kStatedPose).string());
+  EXPECT_EQ(s.graspability.levels, 10);
+  EXPECT_EQ(s.graspability.level_step, 0.015);
+  expectError(errorOf(head + "graspability: {levels: 0}\n" + kStatedPose),
+              {"graspability.levels", "got 0"});
+  expectError(errorOf(head + "graspability: {levels: 2.5}\n" + kStatedPose),
+              {"graspability.levels"});
+  expectError(errorOf(head + "graspability: {level_step: 1}\n" + kStatedPose),
+              {"graspability.level_step", "got 1"});
+  expectError(errorOf(head + "graspability: {rotations: 8}\n" + kStatedPose),
+              {"graspability.rotations", "unknown key \"rotations\""});
+}
+
 TEST(SessionLoader, MissingSessionFileAndMalformedYaml) {
   const std::string dir = test::makeTempDir("empty_session");
   try {

@@ -28,6 +28,10 @@
 //     p_min: 0.95                      #   p_min, plan_p_min, placement, objective, base_speed,
 //                                      #   stop_overhead, recovery_time), each overriding the
 //                                      #   scenario's task (Session::scenario.task)
+//   graspability:                      # optional: random bins' grasp search (perception/
+//     levels: 10                       #   graspability.h num_levels, default 5: cut planes from
+//     level_step: 0.01                 #   the heap's top down, level_step [m] apart; a deep real
+//                                      #   heap needs more than the default 5 cm)
 //   recordings:                        # required: one entry per tray to perceive
 //     - tray: tray1                    # a tray id of the scenario
 //       placement: regular             # regular (cuboid fitting) | random (graspability)
@@ -35,11 +39,18 @@
 //         - {image: tray1/tags.png, intrinsics: camera.yaml, camera_pose: [...]}   # X_MapCamera
 //       depth_frames:                  # at least one
 //         - {image: tray1/depth_0.png, intrinsics: camera.yaml, camera_pose: [...], scale: 0.001}
+//     - tray: bin1                     # a tray without tag images (e.g. real captures with no
+//       placement: random              #   tag in view): its pose X_MapTray stated instead,
+//       pose: [0.62, 0, 0.56, 0, 0, -1.5707963]   # [x, y, z, roll, pitch, yaw]; exactly one of
+//       depth_frames:                  #   tag_images and pose per recording
+//         - {image: bin1/capture.npy, intrinsics: phoxi.yaml, camera_pose: [...]}
 //
 // camera_pose is the camera's optical frame (x right, y down, z forward) in the Map frame.
 // intrinsics: a camera_info-style YAML (perception/camera_intrinsics.h loadCameraIntrinsics: width/
 // height or image_width/image_height, and K, camera_matrix or fx, fy, cx, cy). Depth images: 16-bit
-// PNG/TIFF in units of `scale` metres (0 = no data), float TIFF or .npy in metres (depth_io.h).
+// PNG/TIFF in units of `scale` metres (0 = no data), float TIFF or .npy in metres, or an organised
+// .pcd point cloud whose z is the depth in metres (depth_io.h, pcd_depth.h; `scale` is not used
+// for float formats).
 // Each tray id appears in at most one recording. Sessions are written by record_session
 // (perception/session_recorder.h); data/sessions/ holds two.
 // Every error is an InputError "<file>: <field>: expected <...>, got <...>"; every referenced file
@@ -69,8 +80,12 @@ struct CameraFrame {
 struct TrayRecording {
   std::string tray_id;
   Placement placement = Placement::kRegular;
-  std::vector<CameraFrame> tag_images;
+  std::vector<CameraFrame> tag_images;  ///< empty exactly when pose_stated
   std::vector<CameraFrame> depth_frames;
+  /// The session states the tray's pose (`pose:`) instead of tag images: perception takes
+  /// X_MapTray as it is (no localisation).
+  bool pose_stated = false;
+  Eigen::Isometry3d X_MapTray = Eigen::Isometry3d::Identity();  ///< when pose_stated
 };
 
 struct DatabaseSettings {
@@ -89,6 +104,12 @@ struct SessionTask {
   int objects_per_round = 1;  ///< 1 (the update schemes pick one object per tray per round)
 };
 
+/// Graspability settings the session states (0: not stated, the perception options' value).
+struct SessionGraspability {
+  int levels = 0;           ///< depth levels (GraspabilityOptions::num_levels), in [1, 100]
+  double level_step = 0.0;  ///< [m] between cut planes, in (0, 0.2]
+};
+
 struct Session {
   std::string name;
   std::string folder;  ///< absolute path of the session folder
@@ -96,6 +117,7 @@ struct Session {
   scene::Scenario scenario;
   DatabaseSettings database;
   SessionTask task;
+  SessionGraspability graspability;
   std::vector<TrayRecording> recordings;
 
   /// The recording of a tray, nullptr when none.
