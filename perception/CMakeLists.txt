@@ -41,5 +41,6 @@ baseplan_add_module(session
   INCLUDE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/include"
   SOURCES ${src}/session/session_perception.cpp ${src}/session/session_plan.cpp
           ${src}/session/session_report.cpp ${src}/session/fill_level_experiment.cpp
+          ${src}/session/session_overlays.cpp
   PUBLIC baseplan::perception baseplan::pipeline
   PRIVATE baseplan::report nlohmann_json::nlohmann_json)

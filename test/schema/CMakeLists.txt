@@ -9,10 +9,16 @@ if(BASEPLAN_BUILD_APPS)
   add_test(NAME test_report_in_browser
     COMMAND ${Python3_EXECUTABLE} "${CMAKE_CURRENT_SOURCE_DIR}/check_written_outputs.py"
             --apps "$<TARGET_FILE_DIR:plan_session>" browser)
-  set_tests_properties(test_output_schemas test_report_in_browser PROPERTIES
-    TIMEOUT 600 SKIP_RETURN_CODE 77)
+  # plan_session on a session built from the real PhoXi captures in <repository>/../shared/data/
+  # depth (skipped only when that folder is absent).
+  add_test(NAME test_real_capture_session
+    COMMAND ${Python3_EXECUTABLE} "${CMAKE_CURRENT_SOURCE_DIR}/check_real_capture_session.py"
+            --apps "$<TARGET_FILE_DIR:plan_session>")
+  set_tests_properties(test_output_schemas test_report_in_browser test_real_capture_session
+    PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77)
   # The tools they run draw with Cairo: fontconfig's process-lifetime cache (test/sanitizer).
-  baseplan_sanitizer_environment(test_output_schemas test_report_in_browser)
+  baseplan_sanitizer_environment(test_output_schemas test_report_in_browser
+                                 test_real_capture_session)
 endif()
 # ctest starts the longest tests first when it has no timings of its own (a clean clone): COST is
 # their relative time under ASan (seconds, measured at stop 20), so that -j 2 does not end with one

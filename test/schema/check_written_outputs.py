@@ -252,6 +252,62 @@ window.addEventListener('load', function () {
 </script>"""
 
 
+def check_report_in_browser(chromium, out, doc, name, work):
+    """Failures of out/report.html against plan.json's `doc` rendered in chromium: self-contained
+    (no script, no remote resource; checked in a copy in an empty folder), every linked image
+    written beside it, every <img> loaded, table#stops with one row per stop and its numbers."""
+    failures = []
+    with open(os.path.join(out, "report.html")) as f:
+        page = f.read()
+    if "<script" in page or "src=\"http" in page:
+        failures.append("%s: report.html has a script or a remote resource" % name)
+    # Each embedded image links to its file beside the page: plan.png and the rest exist.
+    links = re.findall(r'<a href="([^"]+)"><img', page)
+    if "plan.png" not in links:
+        failures.append("%s: no link to plan.png in %s" % (name, links))
+    for link in links:
+        if not os.path.isfile(os.path.join(out, link)):
+            failures.append("%s: report.html links %s, not written" % (name, link))
+    # The check runs in a copy of the page, in another folder: the report must not need the
+    # files beside it (self-contained).
+    alone = os.path.join(work, "alone_" + name)
+    os.makedirs(alone)
+    check_html = os.path.join(alone, "check.html")
+    with open(check_html, "w") as f:
+        f.write(page.replace("</body>", CHECK_SCRIPT + "</body>"))
+    proc = subprocess.run([chromium, "--headless", "--no-sandbox", "--disable-gpu",
+                           "--virtual-time-budget=10000", "--dump-dom",
+                           "file://" + check_html], capture_output=True, text=True,
+                          timeout=180)
+    parser = ReportTable()
+    parser.feed(proc.stdout)
+    if not parser.check:
+        failures.append("%s: chromium gave no check result (exit %d): %s"
+                        % (name, proc.returncode, proc.stderr[-2000:]))
+        return failures
+    check = json.loads(parser.check)
+    n_img = page.count("<img ")
+    if check["images"] != n_img or check["images"] < 2:
+        failures.append("%s: the browser saw %d images, the page has %d"
+                        % (name, check["images"], n_img))
+    if check["broken"]:
+        failures.append("%s: images not loaded: %s" % (name, check["broken"]))
+    if check["stop_rows"] != len(doc["stops"]) or len(parser.rows) != len(doc["stops"]):
+        failures.append("%s: %d / %d stop rows for %d stops" % (
+            name, check["stop_rows"], len(parser.rows), len(doc["stops"])))
+    for k, (row, stop) in enumerate(zip(parser.rows, doc["stops"])):
+        yaw = "%.1f" % math.degrees(stop["yaw"])
+        want = [str(k + 1), "%.3f" % stop["x"], "%.3f" % stop["y"],
+                "0.0" if float(yaw) == 0 else yaw, stop["frame_id"],
+                ", ".join(stop["tray_ids"])]
+        if row[:6] != want or row[7] != "%.3f" % stop["inscribed_radius"] or \
+                row[8] != "%.3f" % stop["p_success"]:
+            failures.append("%s: stop row %s, plan.json %s" % (name, row, want))
+    print("%s: %d images loaded (widths %s), %d stop rows" % (
+        name, check["images"], check["widths"], check["stop_rows"]), file=sys.stderr)
+    return failures
+
+
 def check_browser(apps_dir):
     chromium = shutil.which("chromium") or shutil.which("chromium-browser")
     if chromium is None:
@@ -265,54 +321,7 @@ def check_browser(apps_dir):
         out = make(name)
         with open(os.path.join(out, "plan.json")) as f:
             doc = json.load(f)
-        with open(os.path.join(out, "report.html")) as f:
-            page = f.read()
-        if "<script" in page or "src=\"http" in page:
-            failures.append("%s: report.html has a script or a remote resource" % name)
-        # Each embedded image links to its file beside the page: plan.png and the rest exist.
-        links = re.findall(r'<a href="([^"]+)"><img', page)
-        if "plan.png" not in links:
-            failures.append("%s: no link to plan.png in %s" % (name, links))
-        for link in links:
-            if not os.path.isfile(os.path.join(out, link)):
-                failures.append("%s: report.html links %s, not written" % (name, link))
-        # The check runs in a copy of the page, in another folder: the report must not need the
-        # files beside it (self-contained).
-        alone = os.path.join(apps_dir.work, "alone_" + name)
-        os.makedirs(alone)
-        check_html = os.path.join(alone, "check.html")
-        with open(check_html, "w") as f:
-            f.write(page.replace("</body>", CHECK_SCRIPT + "</body>"))
-        proc = subprocess.run([chromium, "--headless", "--no-sandbox", "--disable-gpu",
-                               "--virtual-time-budget=10000", "--dump-dom",
-                               "file://" + check_html], capture_output=True, text=True,
-                              timeout=180)
-        parser = ReportTable()
-        parser.feed(proc.stdout)
-        if not parser.check:
-            failures.append("%s: chromium gave no check result (exit %d): %s"
-                            % (name, proc.returncode, proc.stderr[-2000:]))
-            continue
-        check = json.loads(parser.check)
-        n_img = page.count("<img ")
-        if check["images"] != n_img or check["images"] < 2:
-            failures.append("%s: the browser saw %d images, the page has %d"
-                            % (name, check["images"], n_img))
-        if check["broken"]:
-            failures.append("%s: images not loaded: %s" % (name, check["broken"]))
-        if check["stop_rows"] != len(doc["stops"]) or len(parser.rows) != len(doc["stops"]):
-            failures.append("%s: %d / %d stop rows for %d stops" % (
-                name, check["stop_rows"], len(parser.rows), len(doc["stops"])))
-        for k, (row, stop) in enumerate(zip(parser.rows, doc["stops"])):
-            yaw = "%.1f" % math.degrees(stop["yaw"])
-            want = [str(k + 1), "%.3f" % stop["x"], "%.3f" % stop["y"],
-                    "0.0" if float(yaw) == 0 else yaw, stop["frame_id"],
-                    ", ".join(stop["tray_ids"])]
-            if row[:6] != want or row[7] != "%.3f" % stop["inscribed_radius"] or \
-                    row[8] != "%.3f" % stop["p_success"]:
-                failures.append("%s: stop row %s, plan.json %s" % (name, row, want))
-        print("%s: %d images loaded (widths %s), %d stop rows" % (
-            name, check["images"], check["widths"], check["stop_rows"]), file=sys.stderr)
+        failures += check_report_in_browser(chromium, out, doc, name, apps_dir.work)
     for f in failures:
         print("FAIL: " + f, file=sys.stderr)
     return 1 if failures else 0

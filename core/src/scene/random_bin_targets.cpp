@@ -15,6 +15,23 @@ std::string RandomBinTargetOptions::validate() const {
   return {};
 }
 
+namespace {
+std::pair<int, int> groupCell(const Eigen::Vector3d& p, double group_size) {
+  return {static_cast<int>(std::floor(p.x() / group_size)),
+          static_cast<int>(std::floor(p.y() / group_size))};
+}
+std::string groupId(const std::pair<int, int>& cell, const std::string& prefix) {
+  return prefix + "g" + std::to_string(cell.first) + "_" + std::to_string(cell.second);
+}
+}  // namespace
+
+std::string randomBinGroupId(const Eigen::Vector3d& p_Tray, const std::string& id_prefix,
+                             const RandomBinTargetOptions& options) {
+  if (const std::string why = options.validate(); !why.empty())
+    throw InputError("randomBinGroupId: options: " + why);
+  return groupId(groupCell(p_Tray, options.group_size), id_prefix);
+}
+
 RandomBinTargets randomBinTargets(const grasp::GraspSet& grasps_in_tray,
                                   const std::string& id_prefix,
                                   const RandomBinTargetOptions& options) {
@@ -24,9 +41,7 @@ RandomBinTargets randomBinTargets(const grasp::GraspSet& grasps_in_tray,
   std::map<std::pair<int, int>, std::vector<grasp::Grasp>> cells;
   for (const grasp::Grasp& g : grasps_in_tray.grasps) {
     const Eigen::Vector3d p = g.X_ObjectGrasp.translation();
-    cells[{static_cast<int>(std::floor(p.x() / options.group_size)),
-           static_cast<int>(std::floor(p.y() / options.group_size))}]
-        .push_back(g);
+    cells[groupCell(p, options.group_size)].push_back(g);
   }
   RandomBinTargets out;
   for (auto& [cell, grasps] : cells) {
@@ -41,7 +56,7 @@ RandomBinTargets randomBinTargets(const grasp::GraspSet& grasps_in_tray,
     mean /= static_cast<double>(grasps.size());
 
     TrayObject object;
-    object.id = id_prefix + "g" + std::to_string(cell.first) + "_" + std::to_string(cell.second);
+    object.id = groupId(cell, id_prefix);
     object.X_TrayObject = Eigen::Isometry3d(Eigen::Translation3d(mean));
     object.size = Eigen::Vector3d(options.group_size, options.group_size, 0.01);
     object.solid = false;

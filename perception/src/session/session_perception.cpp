@@ -19,6 +19,8 @@
 #include "baseplan/perception/graspability_overlay.h"
 #include "baseplan/perception/image_file.h"
 #include "baseplan/region/region_builder.h"
+#include "baseplan/scene/random_bin_targets.h"
+#include "baseplan/session/session_overlays.h"
 
 namespace baseplan::session {
 
@@ -65,35 +67,6 @@ bool projectPoints(const std::vector<Eigen::Vector3d>& p_Tray,
                         static_cast<int>(std::lround(uv.y())));
   }
   return true;
-}
-
-cv::Mat depthToBgr(const cv::Mat& depth) {
-  cv::Mat valid = depth == depth;  // not NaN
-  double lo = 0, hi = 1;
-  cv::minMaxLoc(depth, &lo, &hi, nullptr, nullptr, valid);
-  cv::Mat scaled;
-  depth.convertTo(scaled, CV_8U, hi > lo ? -255.0 / (hi - lo) : 0.0,
-                  hi > lo ? 255.0 * hi / (hi - lo) : 0);
-  scaled.setTo(0, ~valid);
-  cv::Mat bgr;
-  cv::applyColorMap(scaled, bgr, cv::COLORMAP_VIRIDIS);
-  bgr.setTo(cv::Scalar(0, 0, 0), ~valid);
-  return bgr;
-}
-
-void drawBox(cv::Mat& bgr, const FittedCuboid& box, const Eigen::Isometry3d& X_TrayCamera,
-             const CameraIntrinsics& K) {
-  std::vector<Eigen::Vector3d> corners;
-  for (int i = 0; i < 8; ++i) {
-    const Eigen::Vector3d s((i & 1) ? 0.5 : -0.5, (i & 2) ? 0.5 : -0.5, (i & 4) ? 0.5 : -0.5);
-    corners.push_back(box.X_TrayBox * Eigen::Vector3d(s.cwiseProduct(box.size)));
-  }
-  std::vector<cv::Point> px;
-  if (!projectPoints(corners, X_TrayCamera, K, px)) return;
-  const int edges[12][2] = {{0, 1}, {2, 3}, {4, 5}, {6, 7}, {0, 2}, {1, 3},
-                            {4, 6}, {5, 7}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
-  for (const auto& e : edges)
-    cv::line(bgr, px[e[0]], px[e[1]], cv::Scalar(0, 0, 255), 2, cv::LINE_AA);
 }
 
 // The tray's opening (the inner rectangle at the walls' top), shrunk by `margin`, as an image mask.
@@ -159,21 +132,10 @@ bool localiseTray(const scene::Tray& tray, const io::TrayRecording& rec,
     } else {
       failures += (failures.empty() ? "" : "; ") + fileName(frame.image) + ": " + loc.message;
     }
-    if (options.overlays) {
-      cv::Mat bgr;
-      cv::cvtColor(grey, bgr, cv::COLOR_GRAY2BGR);
-      for (const TagDetection& d : detections) {
-        const bool mine = d.id == tray.tag_id;
-        for (int k = 0; k < 4; ++k)
-          cv::line(bgr, cv::Point2d(d.corners[k].x(), d.corners[k].y()),
-                   cv::Point2d(d.corners[(k + 1) % 4].x(), d.corners[(k + 1) % 4].y()),
-                   mine ? cv::Scalar(0, 200, 0) : cv::Scalar(0, 0, 255), 2, cv::LINE_AA);
-        cv::putText(bgr, "id " + std::to_string(d.id), cv::Point2d(d.centre.x(), d.centre.y()),
-                    cv::FONT_HERSHEY_SIMPLEX, 0.6, cv::Scalar(255, 128, 0), 2);
-      }
-      tp.overlays.emplace_back(tray.id + "_tags_" + std::to_string(tp.overlays.size()) + ".png",
-                               bgr);
-    }
+    if (options.overlays)
+      tp.overlays.emplace_back(
+          tray.id + "_tags_" + std::to_string(tp.overlays.size()) + ".png",
+          drawTagOverlay(grey, detections, tray.tag_id, loc.tag_poses, K, 0.75 * tray.tag_size));
   }
   if (estimates.empty()) {
     tp.message = "tray " + tray.id + ": tag " + std::to_string(tray.tag_id) + " not localised (" +
@@ -204,20 +166,22 @@ bool perceiveRegular(scene::Tray& tray, const io::TrayRecording& rec,
     const cv::Mat depth = loadFrameDepth(frame, K);
     const Eigen::Isometry3d X_TrayCamera = tp.X_MapTray.inverse() * frame.X_MapCamera;
     const CuboidFitResult fit = fitCuboids(depth, K, X_TrayCamera, inner, options.cuboids);
+    std::vector<std::string> ids;  // each fitted box's object id (the first frame's box it repeats)
     for (const FittedCuboid& box : fit.cuboids) {
-      bool duplicate = false;
-      for (const FittedCuboid& kept : tp.cuboids)
-        duplicate =
-            duplicate || (kept.X_TrayBox.translation() - box.X_TrayBox.translation()).norm() <
-                             options.box_merge_distance;
-      if (!duplicate) tp.cuboids.push_back(box);
+      int same = -1;
+      for (size_t k = 0; k < tp.cuboids.size() && same < 0; ++k)
+        if ((tp.cuboids[k].X_TrayBox.translation() - box.X_TrayBox.translation()).norm() <
+            options.box_merge_distance)
+          same = static_cast<int>(k);
+      if (same < 0) {
+        same = static_cast<int>(tp.cuboids.size());
+        tp.cuboids.push_back(box);
+      }
+      ids.push_back("box" + std::to_string(same));
     }
-    if (options.overlays) {
-      cv::Mat bgr = depthToBgr(depth);
-      for (const FittedCuboid& box : fit.cuboids) drawBox(bgr, box, X_TrayCamera, K);
+    if (options.overlays)
       tp.overlays.emplace_back(tray.id + "_boxes_" + std::to_string(tp.overlays.size()) + ".png",
-                               bgr);
-    }
+                               drawBoxOverlay(depth, fit.cuboids, ids, X_TrayCamera, K));
   }
   if (tp.cuboids.empty()) {
     tp.message = "tray " + tray.id + ": no box found in its depth frames";
@@ -239,6 +203,7 @@ bool perceiveRegular(scene::Tray& tray, const io::TrayRecording& rec,
 
 // Random bin: graspability in every frame, united in the tray frame, grouped into targets.
 bool perceiveRandom(scene::Tray& tray, const io::TrayRecording& rec,
+                    const io::SessionGraspability& graspability,
                     const SessionPerceptionOptions& options, IntrinsicsCache& intrinsics,
                     TrayPerception& tp, std::vector<grasp::GraspSet>& group_grasps) {
   std::vector<GraspCapture> captures;
@@ -247,13 +212,27 @@ bool perceiveRandom(scene::Tray& tray, const io::TrayRecording& rec,
     const cv::Mat depth = loadFrameDepth(frame, K);
     const Eigen::Isometry3d X_TrayCamera = tp.X_MapTray.inverse() * frame.X_MapCamera;
     GraspabilityOptions g = options.graspability;
+    if (graspability.levels > 0) g.num_levels = graspability.levels;
+    if (graspability.level_step > 0) g.level_step = graspability.level_step;
     g.roi_mask = binOpeningMask(tray, X_TrayCamera, K, 0.5 * g.hand.opening_width);
     const GraspabilityResult result = evaluateGraspability(depth, K, g);
     tp.grasps_per_capture.push_back(static_cast<int>(result.grasps.size()));
     captures.push_back({result.grasps, X_TrayCamera});
-    if (options.overlays)
+    if (options.overlays) {
+      GraspCaptureView view;
+      view.overlay = tp.overlays.size();
+      view.depth = depth;
+      view.result = result;
+      view.result.graspable.clear();
+      view.roi = g.roi_mask;
+      view.hand = g.hand;
+      for (const ImageGrasp& grasp : result.grasps)
+        view.group_ids.push_back(scene::randomBinGroupId(
+            X_TrayCamera * grasp.X_CameraGrasp.translation(), tray.id + "/", options.targets));
       tp.overlays.emplace_back(tray.id + "_grasps_" + std::to_string(tp.overlays.size()) + ".png",
-                               drawGraspabilityOverlay(depth, result, g.hand, g.roi_mask));
+                               drawGraspOverlay(depth, result, g.hand, g.roi_mask, {}));
+      tp.grasp_views.push_back(std::move(view));
+    }
   }
   const grasp::GraspSet united = uniteGraspSets(captures, tray.id, options.grasp_union);
   tp.united_grasps = static_cast<int>(united.grasps.size());
@@ -287,6 +266,17 @@ std::string SessionPerceptionOptions::validate() const {
   if (threads < 0) return "threads: expected >= 0 (0: all hardware threads), got " +
                           std::to_string(threads);
   return {};
+}
+
+void markDroppedGrasps(TrayPerception& tray, const std::vector<std::string>& dropped_ids) {
+  const std::set<std::string> gone(dropped_ids.begin(), dropped_ids.end());
+  for (const GraspCaptureView& view : tray.grasp_views) {
+    std::vector<bool> dropped;
+    for (const std::string& id : view.group_ids) dropped.push_back(gone.count(id) > 0);
+    if (view.overlay < tray.overlays.size())
+      tray.overlays[view.overlay].second =
+          drawGraspOverlay(view.depth, view.result, view.hand, view.roi, dropped);
+  }
 }
 
 const char* toString(SessionPerception::Status status) {
@@ -335,12 +325,20 @@ SessionPerception perceiveSession(const io::Session& session,
           TrayPerception& tp = results[i];
           tp.tray_id = tray.id;
           tp.placement = rec.placement;
-          tp.ok = localiseTray(tray, rec, options, detector, intrinsics, tp);
+          if (rec.pose_stated) {  // no tag in view: the session states the tray's pose
+            tp.pose_stated = true;
+            tp.X_MapTray = rec.X_MapTray;
+            tp.correction_m = (tp.X_MapTray.translation() - tray.X_MapTray.translation()).norm();
+            tp.correction_rad = rotationDistance(tp.X_MapTray.linear(), tray.X_MapTray.linear());
+            tp.ok = true;
+          } else {
+            tp.ok = localiseTray(tray, rec, options, detector, intrinsics, tp);
+          }
           if (tp.ok) {
             tray.X_MapTray = tp.X_MapTray;
             tp.ok = rec.placement == io::Placement::kRegular
                         ? perceiveRegular(tray, rec, options, intrinsics, tp)
-                        : perceiveRandom(tray, rec, options, intrinsics, tp,
+                        : perceiveRandom(tray, rec, session.graspability, options, intrinsics, tp,
                                          random_grasps[tray.id]);
           }
         } catch (...) {

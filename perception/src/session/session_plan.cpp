@@ -147,6 +147,11 @@ SessionPlan planSession(const io::Session& session, const pipeline::PlanningReso
   out.regions = pipeline::computeRegionsCached(context, region_options, options.cache, &out.cache);
   out.timings.regions_s = secondsSince(t0);
   out.dropped = dropUnreachableGraspGroups(out.perception, out.regions);
+  for (const pipeline::DroppedItem& d : out.dropped)  // the overlays mark the dropped grasps
+    for (TrayPerception& t : out.perception.trays)
+      if (d.tray_index >= 0 && d.tray_index < static_cast<int>(scenario.trays.size()) &&
+          t.tray_id == scenario.trays[d.tray_index].id)
+        markDroppedGrasps(t, d.object_ids);
 
   tell("plan", 0.0);
   t0 = std::chrono::steady_clock::now();
@@ -190,8 +195,10 @@ std::string sessionSummary(const SessionPlan& r) {
   for (const TrayPerception& t : r.perception.trays)
     s << "  perceived " << t.message << " (tray moved " << fixed(1000 * t.correction_m, 1)
       << " mm, " << fixed(t.correction_rad * 180 / M_PI, 2) << " deg from nominal; "
-      << t.tags_detected << " tag detections, " << t.tags_refined_on_image
-      << " refined on the image)\n";
+      << (t.pose_stated ? std::string("pose stated in the session, no tag images")
+                        : std::to_string(t.tags_detected) + " tag detections, " +
+                              std::to_string(t.tags_refined_on_image) + " refined on the image")
+      << ")\n";
   const plan::Plan p = firstPlan(r);
   s << "  stop  trays            inscribed radius [m]  P success  position (x, y) [m]\n";
   for (size_t i = 0; i < p.stops.size(); ++i) {
@@ -256,6 +263,7 @@ void writeSessionOutput(const std::string& out_dir, const io::Session& session,
                            {"placement", io::toString(t.placement)},
                            {"ok", t.ok},
                            {"message", t.message},
+                           {"localised_by", t.pose_stated ? "session_pose" : "tags"},
                            {"tags_detected", t.tags_detected},
                            {"tags_refined_on_image", t.tags_refined_on_image},
                            {"correction_m", t.correction_m},

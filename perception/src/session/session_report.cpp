@@ -29,14 +29,20 @@ std::string overlayCaption(const std::string& file, const std::vector<TrayPercep
     const std::string rest = name.substr(prefix.size());
     if (rest.rfind("tags", 0) == 0)
       return t.tray_id + ": AprilTag detections (" + std::to_string(t.tags_detected) +
-             " detections) and the tray pose found from them";
+             " of the tray's tag over all images; the tray's tag outlined green, others red) "
+             "with the pose of each tag used for the tray as axes: x red, y green, z blue (out "
+             "of the tag)";
     if (rest.rfind("boxes", 0) == 0)
-      return t.tray_id + ": boxes fitted to the depth image (" + std::to_string(t.cuboids.size()) +
-             " boxes)";
+      return t.tray_id + ": boxes fitted to the depth image (red edges, labelled with their ids; " +
+             std::to_string(t.cuboids.size()) +
+             " distinct boxes over all frames); colour = depth, scale on the right";
     if (rest.rfind("grasps", 0) == 0)
       return t.tray_id + ": grasps found in the depth image (" +
              std::to_string(t.united_grasps) + " over all captures, " +
-             std::to_string(t.targets) + " grasp groups kept as targets)";
+             std::to_string(t.targets) +
+             " grasp groups kept as targets). Kept: fingers red, closing axis green, centre "
+             "blue; magenta: grasps of groups reachable from no base position (dropped); "
+             "yellow: the bin interior searched";
     return t.tray_id + ": " + rest;
   }
   return name;
@@ -62,6 +68,7 @@ std::string sessionReportHtml(const io::Session& session, const SessionPlan& r,
   for (const TrayPerception& t : r.perception.trays)
     h << "<tr><td>" << htmlEscape(t.tray_id) << "</td><td>" << io::toString(t.placement)
       << "</td><td>" << (t.ok ? "" : "<b>failed</b>: ") << htmlEscape(t.message)
+      << (t.pose_stated ? " (tray pose stated in the session: no tag images)" : "")
       << "</td><td class=\"num\">" << fixed(1000 * t.correction_m, 1) << " mm, "
       << fixed(t.correction_rad * 180 / M_PI, 2) << "°</td><td class=\"num\">" << t.targets
       << "</td></tr>\n";

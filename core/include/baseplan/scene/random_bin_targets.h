@@ -31,6 +31,11 @@ struct RandomBinTargets {
   std::vector<grasp::GraspSet> grasps;
 };
 
+/// The id of the group a grasp at p_Tray (tray frame [m]) falls in: "<prefix>g<ix>_<iy>" with
+/// ix = floor(x / group_size), iy = floor(y / group_size) (the ids randomBinTargets gives).
+std::string randomBinGroupId(const Eigen::Vector3d& p_Tray, const std::string& id_prefix,
+                             const RandomBinTargetOptions& options = {});
+
 /// Groups grasps given in the tray frame (GraspSet::grasps[i].X_ObjectGrasp = X_TrayGrasp, as
 /// perception::uniteGraspSets returns them). Throws InputError on invalid options.
 RandomBinTargets randomBinTargets(const grasp::GraspSet& grasps_in_tray,

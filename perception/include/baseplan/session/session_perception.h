@@ -3,9 +3,11 @@
 // what the planner needs, and returns the scenario as perceived.
 //
 //  - every tray with a recording is localised from its AprilTag images (TrayLocalizer): X_MapTray;
+//    a recording that states the tray's pose instead (io::TrayRecording::pose_stated) takes it;
 //  - regular trays: cuboids fitted to each depth frame (fitCuboids, in the perceived tray frame)
 //    become the tray's box objects, with the model-based cuboid grasps (scene::modelBasedGrasps);
-//  - random bins: Domae's graspability on every depth frame inside the projected bin interior, the
+//  - random bins: Domae's graspability on every depth frame inside the projected bin interior
+//    (options.graspability, its levels and level_step overridden where the session states them), the
 //    captures united in the tray frame (G = G_1 ∪ … ∪ G_n) and grouped into non-solid targets
 //    (scene::randomBinTargets).
 // Trays without a recording keep their nominal pose and objects.
@@ -48,12 +50,28 @@ struct SessionPerceptionOptions {
   std::string validate() const;
 };
 
+/// What a random bin's grasp overlay of one capture is drawn from (kept to mark, after planning,
+/// the grasps of dropped groups: markDroppedGrasps).
+struct GraspCaptureView {
+  size_t overlay = 0;  ///< index into TrayPerception::overlays
+  cv::Mat depth;       ///< CV_32FC1 [m]
+  perception::GraspabilityResult result;  ///< its grasps (no maps)
+  cv::Mat roi;                            ///< the bin interior searched
+  perception::HandModel hand;
+  /// Per grasp of `result`, the id of the group its own position falls in
+  /// (scene::randomBinGroupId; a grasp merged into another capture's copy may be grouped by that
+  /// copy's position, a few millimetres away).
+  std::vector<std::string> group_ids;
+};
+
 struct TrayPerception {
   std::string tray_id;
   io::Placement placement = io::Placement::kRegular;
   bool ok = false;
   std::string message;  ///< what was found, or why the tray could not be perceived
-  Eigen::Isometry3d X_MapTray = Eigen::Isometry3d::Identity();  ///< perceived
+  Eigen::Isometry3d X_MapTray = Eigen::Isometry3d::Identity();  ///< perceived (or stated)
+  /// The pose is the session's stated one (no tag images), not localised.
+  bool pose_stated = false;
   double correction_m = 0.0;    ///< distance between the perceived and the nominal tray origin [m]
   double correction_rad = 0.0;  ///< rotation between the perceived and the nominal tray [rad]
   int tags_detected = 0;
@@ -63,7 +81,12 @@ struct TrayPerception {
   int united_grasps = 0;                ///< random: |G_1 ∪ … ∪ G_n|
   int targets = 0;                      ///< objects (regular) or grasp groups (random)
   std::vector<std::pair<std::string, cv::Mat>> overlays;  ///< (file name, BGR image)
+  std::vector<GraspCaptureView> grasp_views;              ///< random, with overlays: per capture
 };
+
+/// Redraws a random bin's grasp overlays with the grasps of the groups `dropped_ids` (object ids
+/// "<tray>/g<ix>_<iy>") marked as dropped (session/session_overlays.h drawGraspOverlay).
+void markDroppedGrasps(TrayPerception& tray, const std::vector<std::string>& dropped_ids);
 
 struct SessionPerception {
   enum class Status { kOk, kFailed };
