@@ -42,13 +42,16 @@ int main(int argc, char** argv) {
                  "database file to write (atomically): new, or a previous database (replaced)")
       ->required();
   baseplan::cli::addForceFlag(app, force);
-  app.add_option("--step", step, "joint sampling step [rad]")
+  // The same names as the other tools' in-memory database options (cli::addDatabaseOptions); the
+  // older --step/--xyz-res/--rpy-res still work.
+  app.add_option("--db-step,--step", step, "joint sampling step [rad] (alias: --step)")
       ->capture_default_str()
       ->check(baseplan::cli::finiteIn(0.01, M_PI, " rad"));
-  app.add_option("--xyz-res", xyz, "voxel size along x, y, z [m]")
+  app.add_option("--db-xyz,--xyz-res", xyz, "voxel size along x, y, z [m] (alias: --xyz-res)")
       ->capture_default_str()
       ->check(baseplan::cli::finiteIn(0.005, 1.0, " m"));
-  app.add_option("--rpy-res", rpy, "voxel size in roll, pitch, yaw [rad]")
+  app.add_option("--db-rpy,--rpy-res", rpy,
+                 "voxel size in roll, pitch, yaw [rad] (alias: --rpy-res)")
       ->capture_default_str()
       ->check(baseplan::cli::finiteIn(0.01, M_PI, " rad"));
   app.add_option("--torso", torso, "fixed torso_lift_joint height [m]")
@@ -59,8 +62,8 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0, 1024));
   baseplan::cli::addQuietFlag(app, quiet);
   baseplan::cli::setExample(app,
-                            "build_reachability_db --urdf data/robots/fetch/fetch.urdf --step 0.6 "
-                            "--xyz-res 0.2 --rpy-res 0.5 --out /tmp/fetch.bpdb");
+                            "build_reachability_db --urdf data/robots/fetch/fetch.urdf --db-step "
+                            "0.6 --db-xyz 0.2 --db-rpy 0.5 --out /tmp/fetch.bpdb");
   return baseplan::cli::run(app, argc, argv, [&] {
     baseplan::OutputOptions output;  // checked before the build (which takes minutes)
     output.force = force;

@@ -51,6 +51,27 @@ TEST_F(ReachabilityApps, BuildPrintsItsFiguresLast) {
   EXPECT_GE(line.at("seconds").get<double>(), 0.0);
 }
 
+TEST_F(ReachabilityApps, DatabaseOptionsHaveTheOtherToolsNamesAndTheOldOnesAsAliases) {
+  // --db-step/--db-xyz/--db-rpy (the names compute_regions & co. use) build the same file as the
+  // older --step/--xyz-res/--rpy-res the suite's database was built with.
+  ASSERT_EQ(build_.exit_code, 0) << build_.err;
+  const std::string again = dir_ + "/coarse_new_names.bpdb";
+  const AppRun run = runApp(std::string(BUILD_DB_APP) + " --urdf " + shellQuote(urdf()) +
+                            " --db-step 0.8 --db-xyz 0.2 --db-rpy 0.5 --quiet --out " +
+                            shellQuote(again));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  auto bytes = [](const std::string& path) {
+    std::ifstream f(path, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  };
+  const std::string a = bytes(db_), b = bytes(again);
+  EXPECT_GT(a.size(), 1000u);
+  EXPECT_TRUE(a == b) << a.size() << " vs " << b.size() << " bytes";
+  const AppRun help = runApp(std::string(BUILD_DB_APP) + " --help");
+  for (const char* name : {"--db-step,--step", "--db-xyz,--xyz-res", "--db-rpy,--rpy-res"})
+    EXPECT_THAT(help.out, HasSubstr(name));
+}
+
 TEST_F(ReachabilityApps, QueryReturnsConfigurationsInsideTheVoxel) {
   ASSERT_EQ(build_.exit_code, 0) << build_.err;
   // A pose the grid reaches exactly: the FK of one of its configurations, which the query must
