@@ -183,3 +183,37 @@ def test_session_pipeline_from_python(tmp_path):
     if result.dropped:
         assert result.status == session.SessionPlanStatus.PARTIAL
     assert "stop" in session.session_summary(result)
+
+
+def test_stated_tray_pose_and_graspability_from_python(tmp_path):
+    """A recording that states its tray's pose (no tag images) and the session's graspability
+    settings reach Python, and perception takes the stated pose as it is."""
+    src = ROOT / "data" / "sessions" / "demo_random"
+    if not src.is_dir():
+        pytest.skip("data/sessions/demo_random is absent")
+    text = (src / "session.yaml").read_text()
+    # bin1 keeps its depth frames; its tag image line becomes a stated pose, 2 cm off nominal.
+    head, rest = text.split("  - tray: bin2", 1)
+    tag = [l for l in head.splitlines() if "tags.png" in l][0]
+    head = head.replace("    tag_images:\n" + tag + "\n",
+                        "    pose: [0.64, -0.5, 0.56, 0, 0, -1.5707963267948966]\n")
+    head = (head.replace("scenario: scenario.yaml", "scenario: %s/scenario.yaml" % src)
+            .replace("image: bin1/", "image: %s/bin1/" % src)
+            .replace("intrinsics: camera.yaml", "intrinsics: %s/camera.yaml" % src))
+    text = "allow_absolute_paths: true\ngraspability: {levels: 6, level_step: 0.009}\n" + head
+    folder = tmp_path / "stated"
+    folder.mkdir()
+    (folder / "session.yaml").write_text(text)
+    s = io.load_session(str(folder))
+    assert len(s.recordings) == 1
+    r = s.recordings[0]
+    assert r.pose_stated and len(r.tag_images) == 0
+    assert np.allclose(np.asarray(r.X_MapTray)[:3, 3], [0.64, -0.5, 0.56])
+    assert (s.graspability.levels, s.graspability.level_step) == (6, 0.009)
+    options = session.SessionPerceptionOptions()
+    options.overlays = False
+    perceived = session.perceive_session(s, options)
+    t = perceived.trays[0]
+    assert t.ok and t.pose_stated and t.tags_detected == 0, t.message
+    assert np.array_equal(np.asarray(t.X_MapTray), np.asarray(r.X_MapTray))
+    assert abs(t.correction_m - 0.02) < 1e-12

@@ -19,8 +19,9 @@ there) become, in a temporary folder, one session with three random bins, one ca
     X_MapCamera = X_MapTray X_WTray^-1 X_WCamera.
 
 It runs plan_session (analytic IK, no database) and checks:
-  - the stated poses agree with the captures: most valid pixels, taken to the tray frame, lie in the
-    bin's footprint and below its rim (a wrong pose or camera composition puts them elsewhere);
+  - the stated poses agree with the captures: at least 97 % of the valid pixels, taken to the tray
+    frame, lie in the bin's footprint and below its rim (a wrong pose or camera composition puts
+    them elsewhere);
   - exit 0; stdout is one JSON line; plan.json validates against docs/schema/plan.schema.json;
   - every bin was perceived from its stated pose (localised_by session_pose, no tag detections)
     and grasps were found in each real capture;
@@ -220,7 +221,9 @@ def check(apps, work, keep):
         fraction = pose_agrees_with_capture(X_MapTray, X_MapCamera, intr, capture)
         print("%s (%s): %.1f %% of the valid pixels in the stated bin" % (
             tray_id, capture, 100 * fraction), file=sys.stderr)
-        if fraction < 0.9:
+        # 98.8-98.9 % at the stated poses; 0.3 rad of yaw off gives 94.5 %, 5 cm too low 91.3 %,
+        # 10 cm along the bin 74.2 % (depth_0).
+        if fraction < 0.97:
             failures.append("%s: only %.1f %% of %s's valid pixels lie in the bin at its stated "
                             "pose" % (tray_id, 100 * fraction, capture))
 

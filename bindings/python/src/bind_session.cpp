@@ -41,6 +41,11 @@ void bindIo(py::module_& m) {
       .def_readwrite("scheme", &SessionTask::scheme, "all | updateR | updateT")
       .def_readwrite("update_stops", &SessionTask::update_stops, "fewest | static")
       .def_readwrite("objects_per_round", &SessionTask::objects_per_round, "1");
+  py::class_<SessionGraspability>(m, "SessionGraspability",
+                                  "Graspability settings the session states (0: not stated).")
+      .def(py::init<>())
+      .def_readwrite("levels", &SessionGraspability::levels, "depth levels")
+      .def_readwrite("level_step", &SessionGraspability::level_step, "[m] between levels");
   py::class_<Session>(m, "Session", "A recorded session (session.yaml).")
       .def_readonly("name", &Session::name, "session name")
       .def_readonly("folder", &Session::folder, "absolute folder")
@@ -48,6 +53,7 @@ void bindIo(py::module_& m) {
       .def_readonly("scenario", &Session::scenario, "scene.Scenario")
       .def_readonly("database", &Session::database, "DatabaseSettings")
       .def_readonly("task", &Session::task, "SessionTask")
+      .def_readonly("graspability", &Session::graspability, "SessionGraspability")
       .def_readonly("recordings", &Session::recordings, "TrayRecording list");
   m.def("load_session", &loadSession, py::arg("path"),
         "Loads <folder>/session.yaml (or the YAML file itself). Raises InputError naming file "
