@@ -46,14 +46,14 @@ int main(int argc, char** argv) {
   // older --step/--xyz-res/--rpy-res still work.
   app.add_option("--db-step,--step", step, "joint sampling step [rad] (alias: --step)")
       ->capture_default_str()
-      ->check(baseplan::cli::finiteIn(0.01, M_PI, " rad"));
+      ->check(baseplan::cli::finiteIn(0.01, M_PI, " rad", " (--step is an alias of --db-step)"));
   app.add_option("--db-xyz,--xyz-res", xyz, "voxel size along x, y, z [m] (alias: --xyz-res)")
       ->capture_default_str()
-      ->check(baseplan::cli::finiteIn(0.005, 1.0, " m"));
+      ->check(baseplan::cli::finiteIn(0.005, 1.0, " m", " (--xyz-res is an alias of --db-xyz)"));
   app.add_option("--db-rpy,--rpy-res", rpy,
                  "voxel size in roll, pitch, yaw [rad] (alias: --rpy-res)")
       ->capture_default_str()
-      ->check(baseplan::cli::finiteIn(0.01, M_PI, " rad"));
+      ->check(baseplan::cli::finiteIn(0.01, M_PI, " rad", " (--rpy-res is an alias of --db-rpy)"));
   app.add_option("--torso", torso, "fixed torso_lift_joint height [m]")
       ->capture_default_str()
       ->check(baseplan::cli::kFinite);

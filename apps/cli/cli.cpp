@@ -88,13 +88,13 @@ const CLI::Validator kFinite(
     },
     "FINITE");
 
-CLI::Validator finiteIn(double lo, double hi, const std::string& unit) {
+CLI::Validator finiteIn(double lo, double hi, const std::string& unit, const std::string& note) {
   const std::string range = "[" + shortNumber(lo) + ", " + shortNumber(hi) + "]" + unit;
   return CLI::Validator(
-      [lo, hi, range](std::string& text) {
+      [lo, hi, range, note](std::string& text) {
         double v = 0;
-        if (std::string why = parseNumber(text, v); !why.empty()) return why;
-        if (!(v >= lo && v <= hi)) return "expected a number in " + range + ", got " + text;
+        if (std::string why = parseNumber(text, v); !why.empty()) return why + note;
+        if (!(v >= lo && v <= hi)) return "expected a number in " + range + ", got " + text + note;
         return std::string();
       },
       "in " + range);

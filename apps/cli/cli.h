@@ -53,7 +53,9 @@ int run(CLI::App& app, int argc, char** argv, const std::function<int()>& body);
 /// Checks of number options (CLI11's own let NaN through): a finite number, and one in a range
 /// (the bounds in the message).
 extern const CLI::Validator kFinite;
-CLI::Validator finiteIn(double lo, double hi, const std::string& unit = "");
+/// `note` is appended to a refusal (e.g. naming the alias the value may have been given under).
+CLI::Validator finiteIn(double lo, double hi, const std::string& unit = "",
+                        const std::string& note = "");
 /// > 0 and finite, at most `hi`.
 CLI::Validator positiveAtMost(double hi, const std::string& unit = "");
 

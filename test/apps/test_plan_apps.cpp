@@ -289,8 +289,8 @@ TEST_F(PlanApps, RandomSchemesIsPartialWhenGraspGroupsAreDropped) {
   // paper_exp1's bins, one capture per level: grasp groups against the far walls are reachable
   // from no base position (plan_session drops them). The schemes must not say "planned".
   const std::string out = dir_ + "/random_exp1";
-  const AppRun run = runApp(std::string(RANDOM_SCHEMES_APP) + " --scenario " +
-                            shellQuote(::baseplan::test::sourcePath("data/scenarios/paper_exp1.yaml")) +
+  const std::string exp1 = ::baseplan::test::sourcePath("data/scenarios/paper_exp1.yaml");
+  const AppRun run = runApp(std::string(RANDOM_SCHEMES_APP) + " --scenario " + shellQuote(exp1) +
                             " --out " + shellQuote(out) +
                             " --levels 1,0.5 --parts 12 --captures 1 --grid-step 0.05 --quiet");
   ASSERT_EQ(run.exit_code, 0) << run.err;

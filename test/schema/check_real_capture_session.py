@@ -15,8 +15,8 @@ there) become, in a temporary folder, one session with three random bins, one ca
     x in [0.19, 0.59] m, y in [-0.29, 0.30] m, the near wall at x = 0.155-0.177 m up to z = 0.14 m):
     a 0.64 x 0.45 m bin, walls 0.02 m, its floor centre at W (0.39, 0.0025, -0.006), its length
     along W's y axis (graspability_overlay --tf, which finds the bin from the capture alone, finds
-    its floor at -0.0066 m and its rim at 0.1425 m). Each bin stands on a bench in the Map frame; its camera pose is
-    X_MapCamera = X_MapTray X_WTray^-1 X_WCamera.
+    its floor at -0.0066 m and its rim at 0.1425 m). Each bin stands on a bench in the Map frame;
+    its camera pose is X_MapCamera = X_MapTray X_WTray^-1 X_WCamera.
 
 It runs plan_session (analytic IK, no database) and checks:
   - the stated poses agree with the captures: at least 97 % of the valid pixels, taken to the tray

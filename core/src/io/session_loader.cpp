@@ -126,7 +126,8 @@ Session read(const YAML::Node& root, const YamlReader& r, const std::string& fol
 
   if (const YAML::Node g = root["graspability"]) {
     r.checkKeys(g, "graspability", {"levels", "level_step"});
-    if (g["levels"]) s.graspability.levels = r.integerIn(g["levels"], "graspability.levels", 1, 100);
+    if (g["levels"])
+      s.graspability.levels = r.integerIn(g["levels"], "graspability.levels", 1, 100);
     if (g["level_step"])
       s.graspability.level_step =
           r.numberIn(g["level_step"], "graspability.level_step", 1e-4, 0.2, " m");

@@ -54,8 +54,9 @@ std::string FillLevelOptions::validate() const {
 std::vector<FillLevelDrop> schemeDrops(const FillLevelExperiment& e,
                                        const plan::SchemeResult& scheme) {
   std::vector<FillLevelDrop> out;
-  const size_t levels = scheme.scheme == plan::Scheme::kRandAll ? std::min<size_t>(1, e.levels.size())
-                                                               : e.levels.size();
+  const size_t levels = scheme.scheme == plan::Scheme::kRandAll
+                            ? std::min<size_t>(1, e.levels.size())
+                            : e.levels.size();
   for (size_t l = 0; l < levels; ++l)
     for (const pipeline::DroppedItem& d : e.levels[l].dropped) out.push_back({e.levels[l].fill, d});
   return out;

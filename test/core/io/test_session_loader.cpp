@@ -304,7 +304,8 @@ TEST(SessionLoader, StatedTrayPoseInsteadOfTagImages) {
   EXPECT_LT((r.X_MapTray.linear() - R).norm(), 1e-12);
   EXPECT_LT((r.X_MapTray.translation() - Eigen::Vector3d(0.7, -0.3, 0.55)).norm(), 1e-15);
   // A recording with tag images states no pose.
-  const Session t = loadSession(makeSession(std::string("scenario: scenario.yaml\n") + kRecordings).string());
+  const Session t =
+      loadSession(makeSession(std::string("scenario: scenario.yaml\n") + kRecordings).string());
   EXPECT_FALSE(t.recordings[0].pose_stated);
   EXPECT_EQ(t.recordings[0].tag_images.size(), 1u);
 }
@@ -317,11 +318,13 @@ TEST(SessionLoader, StatedTrayPoseIsValidated) {
                                       "intrinsics: camera.yaml, camera_pose: [0, 0, 1]}\n"
                                       "    depth_frames:")),
               {"recordings[0]: expected either tag_images or pose", "got both"});
-  expectError(errorOf(head + replaced(kStatedPose, "    pose: [0.7, -0.3, 0.55, 0.1, -0.2, 1.2]\n", "")),
+  expectError(errorOf(head + replaced(kStatedPose,
+                                      "    pose: [0.7, -0.3, 0.55, 0.1, -0.2, 1.2]\n", "")),
               {"recordings[0].tag_images: expected tag images to localise the tray, or the "
                "tray's pose: [x, y, z, roll, pitch, yaw]",
                "got neither"});
-  expectError(errorOf(head + replaced(kStatedPose, "[0.7, -0.3, 0.55, 0.1, -0.2, 1.2]", "[0.7, -0.3]")),
+  expectError(errorOf(head + replaced(kStatedPose, "[0.7, -0.3, 0.55, 0.1, -0.2, 1.2]",
+                                      "[0.7, -0.3]")),
               {"recordings[0].pose: expected [x, y, z, roll, pitch, yaw]", "got [0.7, -0.3]"});
   expectError(errorOf(head + replaced(kStatedPose, "[0.7, -0.3, 0.55, 0.1, -0.2, 1.2]",
                                       "[0.7, north, 0.55, 0, 0, 0]")),

@@ -34,7 +34,8 @@ cv::Point rounded(const Eigen::Vector2d& p) {
 
 std::vector<cv::Point2f> quad(const TagDetection& d) {
   std::vector<cv::Point2f> q;
-  for (const auto& c : d.corners) q.emplace_back(static_cast<float>(c.x()), static_cast<float>(c.y()));
+  for (const auto& c : d.corners)
+    q.emplace_back(static_cast<float>(c.x()), static_cast<float>(c.y()));
   return q;
 }
 

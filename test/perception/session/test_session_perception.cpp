@@ -131,7 +131,8 @@ TEST(SessionPerception, StatedTrayPoseIsUsedAsALocalisedOne) {
   const Eigen::Isometry3d nominal = tags.scenario.trays[0].X_MapTray;
   Eigen::Isometry3d moved = nominal;
   moved.translation() += Eigen::Vector3d(0.03, 0.0, 0.0);
-  moved.linear() = moved.linear() * Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  moved.linear() =
+      moved.linear() * Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   stated.recordings[0].X_MapTray = moved;
   const SessionPerception b = perceive(stated, 1);
   ASSERT_EQ(b.trays.size(), 1u);

@@ -7,7 +7,8 @@
 //  - regular trays: cuboids fitted to each depth frame (fitCuboids, in the perceived tray frame)
 //    become the tray's box objects, with the model-based cuboid grasps (scene::modelBasedGrasps);
 //  - random bins: Domae's graspability on every depth frame inside the projected bin interior
-//    (options.graspability, its levels and level_step overridden where the session states them), the
+//    (options.graspability, its levels and level_step overridden where the session states them),
+//    the
 //    captures united in the tray frame (G = G_1 ∪ … ∪ G_n) and grouped into non-solid targets
 //    (scene::randomBinTargets).
 // Trays without a recording keep their nominal pose and objects.
