@@ -1,3 +1,3 @@
 baseplan_add_module(grasp
-  SOURCES cuboid_grasps.cpp
+  SOURCES cuboid_grasps.cpp gripper.cpp
   PUBLIC baseplan::common)

@@ -29,6 +29,8 @@ Eigen::Isometry3d frame(const Eigen::Vector3d& x, const Eigen::Vector3d& y,
 
 std::string CuboidGraspOptions::validate() const {
   if (!(max_opening > 0) || !std::isfinite(max_opening)) return "max_opening: expected > 0";
+  if (!(min_opening >= 0) || !std::isfinite(min_opening)) return "min_opening: expected >= 0";
+  if (min_opening > max_opening) return "min_opening: expected at most max_opening";
   if (!(clearance >= 0) || !std::isfinite(clearance)) return "clearance: expected >= 0";
   if (!(depth > 0) || !std::isfinite(depth)) return "depth: expected > 0";
   if (yaw_count != 1 && yaw_count != 2) return "yaw_count: expected 1 or 2";
@@ -50,7 +52,9 @@ GraspSet cuboidGrasps(const std::string& object_id, const Eigen::Vector3d& size,
   const Eigen::Vector3d ex = Eigen::Vector3d::UnitX(), ey = Eigen::Vector3d::UnitY(),
                         ez = Eigen::Vector3d::UnitZ();
   std::vector<Candidate> candidates;
-  auto fits = [&](double width) { return width + 2 * options.clearance <= options.max_opening; };
+  auto fits = [&](double width) {
+    return width >= options.min_opening && width + 2 * options.clearance <= options.max_opening;
+  };
   if (options.top_down) {
     const double d = std::min(options.depth, 0.5 * size.z());
     const Eigen::Vector3d p(0, 0, 0.5 * size.z() - d);

@@ -262,7 +262,7 @@ std::string trayRegionKey(const ScenarioRegionContext& context, region::RegionOp
     throw InputError::field("trayRegionKey", "tray", "an index into the scenario's trays",
                             std::to_string(tray));
   Hasher h;
-  h.add(std::string("baseplan region cache 4"));
+  h.add(std::string("baseplan region cache 5"));
   // Robot.
   h.add(context.resources().model->hash());
   h.add(fileText(s.robot.allowed_collisions));
@@ -271,6 +271,15 @@ std::string trayRegionKey(const ScenarioRegionContext& context, region::RegionOp
     h.add("ignored collision link " + link);
   h.add(context.checker().options().padding);
   h.add(context.checker().options().closed_finger_gap);
+  // The gripper: which joints the opening moves, and the tool frame's axes (the IK's targets). Its
+  // opening range acts through the grasps, hashed with the tray below.
+  if (const auto& fingers = context.checker().options().finger_joints) {
+    h.add(static_cast<std::uint64_t>(fingers->size()));
+    for (const std::string& j : *fingers) h.add("finger joint " + j);
+  } else {
+    h.add(std::string("finger joints: the tip's prismatic joints"));
+  }
+  h.add(p.X_GraspTip);
   h.add(context.checker().options().check_self_collision ? 1 : 0);
   h.add(p.base_height);
   // IK.

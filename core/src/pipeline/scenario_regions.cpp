@@ -51,6 +51,7 @@ ScenarioRegionContext::ScenarioRegionContext(const scene::Scenario& scenario,
                                        resources_.db ? resources_.db->jointGrid().size() : 0);
   problem_.checker = checker_;
   problem_.base_height = scenario_.robot.base_height;
+  problem_.X_GraspTip = scenario_.robot.gripper.X_GraspTip();
   if (const auto* analytic = dynamic_cast<const ik::AnalyticIk*>(problem_.ik.get()))
     reach_radius_ = analytic->maxHorizontalReach();
   else

@@ -33,7 +33,7 @@ std::vector<int> trayList(const std::vector<TrayTask>& trays, const RegionOption
   return all;
 }
 
-// Grasps of one object in the Map frame, and whether the links rigid with the tip are free of
+// Grasps of one object in the Map frame (as tool-frame targets, X_GraspTip applied), and whether the links rigid with the tip are free of
 // collision at each (ConfigurationChecker::isTipCollisionFree). The tip sits at the grasp whatever
 // the base pose (X_MapBase * X_BaseGrasp = X_MapGrasp), so that test is made once per grasp, at a
 // reference base pose, instead of once per cell.
@@ -50,7 +50,7 @@ ObjectGrasps mapGrasps(const RegionProblem& p, int tray, int object, CheckerScra
   const Eigen::Vector3d c = X_MapObject.translation();
   const Eigen::Isometry3d X_MapBase = basePose(p, c.x(), c.y(), t.base_yaw);
   for (const grasp::Grasp& g : o.grasps.grasps) {
-    out.X_Map.push_back(X_MapObject * g.X_ObjectGrasp);
+    out.X_Map.push_back(X_MapObject * g.X_ObjectGrasp * p.X_GraspTip);
     GraspContext context;
     context.target_object = o.global_index;
     context.opening_width = g.opening_width;

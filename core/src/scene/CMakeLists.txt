@@ -1,6 +1,6 @@
 baseplan_add_module(scene
   SOURCES scene.cpp scenario_loader.cpp object_grid.cpp robot_description.cpp allowed_collisions.cpp
-          srdf.cpp
+          srdf.cpp finger_joints.cpp
           robot_geometry.cpp collision_scene.cpp obb_prefilter.cpp
           collision_primitives.cpp
           random_bin_targets.cpp planning_task.cpp

@@ -1,4 +1,5 @@
 #include "baseplan/scene/collision_scene.h"
+#include "baseplan/scene/finger_joints.h"
 #include "baseplan/scene/robot_description.h"
 
 #include <fcl/geometry/octree/octree.h>
@@ -125,6 +126,7 @@ struct CollisionScene::Impl {
   bool static_self_collision = false;                // fixed links collide with each other
   std::vector<int> finger_of_link;                   // per link: index into fingers or -1
   std::vector<FingerLink> fingers;
+  int finger_count = 0;                              // finger joints
 
   std::unique_ptr<std::atomic<std::uint32_t>[]>
       self_cache;  // 2 bits per config: 0 ?, 1 free, 2 hit
@@ -223,8 +225,8 @@ struct CollisionScene::Impl {
     const int f = finger_of_link[link];
     if (f < 0 || grasp.opening_width < 0) return X_RootLink;
     const FingerLink& F = fingers[f];
-    const double v =
-        std::clamp(0.5 * (grasp.opening_width - options.closed_finger_gap), F.lower, F.upper);
+    const double v = std::clamp((grasp.opening_width - options.closed_finger_gap) / finger_count,
+                                F.lower, F.upper);
     return X_RootLink * Eigen::Translation3d((v - F.held) * F.axis);
   }
 
@@ -409,21 +411,31 @@ CollisionScene::CollisionScene(std::shared_ptr<const robot::RobotModel> model,
     I.is_tip_shape[s] = 1;
     I.X_TipLink[link] = X_RootTip0.inverse() * data.X_RootLink[link];
   }
-  // Fingers: links hanging from the tip by a movable joint that is not an arm joint.
+  // Fingers: the gripper's finger joints (CollisionOptions::finger_joints); each moves its child
+  // link and every link fixed below it, along the joint's axis expressed in that link's frame.
+  const std::vector<int> finger_joints = resolveFingerJoints(M, options.finger_joints);
+  I.finger_count = static_cast<int>(finger_joints.size());
   I.finger_of_link.assign(M.links().size(), -1);
-  for (int l = 0; l < static_cast<int>(M.links().size()); ++l) {
-    const int j = M.links()[l].parent_joint;
-    if (j < 0) continue;
+  for (int j : finger_joints) {
     const robot::Joint& J = M.joints()[j];
-    if (J.type != robot::JointType::kPrismatic || J.parent_link != M.tipLink()) continue;
-    FingerLink f;
-    f.link = l;
-    f.axis = J.axis;
-    f.lower = J.lower;
-    f.upper = J.upper;
-    f.held = M.heldJointValues()[j];
-    I.finger_of_link[l] = static_cast<int>(I.fingers.size());
-    I.fingers.push_back(f);
+    for (int l = 0; l < static_cast<int>(M.links().size()); ++l) {
+      int a = l;
+      while (a >= 0 && a != J.child_link) {
+        const int pj = M.links()[a].parent_joint;
+        if (pj < 0 || M.joints()[pj].type != robot::JointType::kFixed) a = -1;
+        else a = M.joints()[pj].parent_link;
+      }
+      if (a < 0) continue;
+      FingerLink f;
+      f.link = l;
+      f.axis = data.X_RootLink[l].linear().transpose() * data.X_RootLink[J.child_link].linear() *
+               J.axis;
+      f.lower = J.lower;
+      f.upper = J.upper;
+      f.held = M.heldJointValues()[j];
+      I.finger_of_link[l] = static_cast<int>(I.fingers.size());
+      I.fingers.push_back(f);
+    }
   }
   // Self-collision pairs.
   const int n = static_cast<int>(M.links().size());
@@ -545,6 +557,8 @@ std::shared_ptr<const CollisionScene> makeCollisionScene(
   CollisionOptions options;
   options.config_id_count = config_id_count;
   options.padding = padding;
+  options.finger_joints = scenario.robot.gripper.finger_joints;
+  options.closed_finger_gap = scenario.robot.gripper.closed_gap;
   return std::make_shared<CollisionScene>(std::move(model), scenario, std::move(allowed), options);
 }
 

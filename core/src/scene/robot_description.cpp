@@ -9,6 +9,7 @@
 #include "baseplan/common/error.h"
 #include "baseplan/common/input_file.h"
 #include "baseplan/robot/collision_mesh.h"
+#include "baseplan/scene/finger_joints.h"
 #include "robot_description_yaml.h"
 
 namespace baseplan::scene {
@@ -53,8 +54,49 @@ std::string urdfFile(const Reader& r, const YAML::Node& n, const std::string& fi
 std::set<std::string> robotDescriptionKeys() {
   return {"urdf",         "root_link",   "tip_link",           "arm_joints", "held_joints",
           "joint_values", "torso_joint", "allowed_collisions", "base_height",
-          "ignored_collision_links", "srdf"};
+          "ignored_collision_links", "srdf", "gripper"};
 }
+
+namespace {
+
+// An axis of the tool frame: x, y, z, -x, -y, -z or three numbers.
+Eigen::Vector3d axis(const Reader& r, const YAML::Node& n, const std::string& field) {
+  if (n.IsScalar()) {
+    const std::string v = n.as<std::string>();
+    const std::vector<std::string> names = {"x", "y", "z", "-x", "-y", "-z"};
+    for (size_t i = 0; i < names.size(); ++i)
+      if (v == names[i]) return (i < 3 ? 1.0 : -1.0) * Eigen::Vector3d::Unit(static_cast<int>(i % 3));
+    r.fail(field, "x, y, z, -x, -y, -z or [ax, ay, az]", "'" + v + "'");
+  }
+  const std::vector<double> v = r.numbers(n, field, 3, "a unit axis [ax, ay, az]");
+  return Eigen::Vector3d(v[0], v[1], v[2]);
+}
+
+void readGripper(const Reader& r, const YAML::Node& n, const std::string& field,
+                 RobotSettings& s) {
+  auto f = [&](const std::string& key) { return Reader::join(field, key); };
+  if (!n.IsMap()) r.fail(field, "a mapping of gripper keys", baseplan::detail::showYaml(n));
+  r.checkKeys(n, field,
+              {"finger_joints", "closed_gap", "min_opening", "max_opening", "approach_axis",
+               "closing_axis"});
+  grasp::Gripper& g = s.gripper;
+  if (n["finger_joints"]) {
+    r.sequence(n["finger_joints"], f("finger_joints"));
+    if (n["finger_joints"].size() > kMaxJoints)
+      r.fail(f("finger_joints"), "at most 1000 joints", std::to_string(n["finger_joints"].size()));
+    g.finger_joints = r.strings(n["finger_joints"], f("finger_joints"));
+  }
+  if (n["closed_gap"]) g.closed_gap = r.nonNegative(n["closed_gap"], f("closed_gap"));
+  if (n["min_opening"]) g.min_opening = r.nonNegative(n["min_opening"], f("min_opening"));
+  if (n["max_opening"]) g.max_opening = r.positive(n["max_opening"], f("max_opening"));
+  if (n["approach_axis"]) g.approach_axis = axis(r, n["approach_axis"], f("approach_axis"));
+  if (n["closing_axis"]) g.closing_axis = axis(r, n["closing_axis"], f("closing_axis"));
+  // The merged block (a scenario's keys over its robot.yaml's) must hold together.
+  if (const std::string e = g.validate(); !e.empty()) throw InputError(r.source() + ": " + Reader::join(field, e));
+  s.gripper_source = r.source();
+}
+
+}  // namespace
 
 void readRobotKeys(const Reader& r, const YAML::Node& n, const std::string& field,
                    RobotSettings& s) {
@@ -87,6 +129,7 @@ void readRobotKeys(const Reader& r, const YAML::Node& n, const std::string& fiel
     s.allowed_collisions = r.file(n["allowed_collisions"], f("allowed_collisions"));
   if (n["srdf"]) s.srdf = r.file(n["srdf"], f("srdf"));
   if (n["base_height"]) s.base_height = r.nonNegative(n["base_height"], f("base_height"));
+  if (n["gripper"]) readGripper(r, n["gripper"], f("gripper"), s);
 }
 
 }  // namespace robot_yaml
@@ -105,6 +148,7 @@ void readRobotDescription(const std::string& path, RobotSettings& settings) {
     throw InputError(path + ": malformed YAML: " + e.what());
   }
   settings.description = fs::absolute(fs::path(path)).lexically_normal().string();
+  if (settings.gripper_source == path) settings.gripper_source = settings.description;
   if (settings.torso_joint.size() && settings.held_joints.count(settings.torso_joint))
     settings.torso_height = settings.held_joints.at(settings.torso_joint);
 }
@@ -184,6 +228,14 @@ std::shared_ptr<const robot::RobotModel> loadRobot(const RobotSettings& settings
                               "revolute or continuous arm joints (hold a prismatic joint in "
                               "robot.held_joints)",
                               "the prismatic joint '" + model->joints()[j].name + "'");
+  try {
+    resolveFingerJoints(*model, s.gripper.finger_joints);
+  } catch (const InputError& e) {
+    // Name the file whose gripper block set the finger joints: the robot.yaml or the scenario.
+    if (!s.gripper_source.empty() && s.gripper_source == s.description)
+      throw InputError(s.gripper_source + ": gripper." + e.what() + " (the robot of " + src + ")");
+    throw InputError(src + ": robot.gripper." + e.what());
+  }
   return model;
 }
 

@@ -20,6 +20,14 @@
 namespace baseplan::scene {
 namespace {
 
+// A length [m] for a message, to 15 significant digits (0.1 shows as 0.1).
+std::string showMetres(double v) {
+  std::ostringstream s;
+  s.precision(15);
+  s << v;
+  return s.str();
+}
+
 namespace fs = std::filesystem;
 
 using detail::showYaml;
@@ -151,12 +159,25 @@ Scenario read(const YAML::Node& root, const Reader& r, const std::string& defaul
   }
   if (robot["padding"]) s.robot.padding = r.nonNegative(robot["padding"], "robot.padding");
 
+  s.grasps.max_opening = s.robot.gripper.max_opening;  // grasps.max_opening may lower it
+  s.grasps.min_opening = s.robot.gripper.min_opening;
   if (const YAML::Node g = root["grasps"]) {
     r.checkKeys(
         g, "grasps",
         {"max_opening", "clearance", "depth", "top_down", "yaw_count", "side", "max_grasps"});
     auto& o = s.grasps;
-    if (g["max_opening"]) o.max_opening = r.positive(g["max_opening"], "grasps.max_opening");
+    if (g["max_opening"]) {
+      // A scenario may ask for less than the gripper opens, never more (grasp/gripper.h).
+      o.max_opening = r.positive(g["max_opening"], "grasps.max_opening");
+      if (o.max_opening > s.robot.gripper.max_opening)
+        r.fail("grasps.max_opening",
+               "at most the gripper's max_opening " + showMetres(s.robot.gripper.max_opening) +
+                   " m (robot.gripper" +
+                   (s.robot.gripper_source.empty() ? std::string(", the default")
+                                                   : std::string(" in ") + s.robot.gripper_source) +
+                   ")",
+               showMetres(o.max_opening));
+    }
     if (g["clearance"]) o.clearance = r.nonNegative(g["clearance"], "grasps.clearance");
     if (g["depth"]) o.depth = r.positive(g["depth"], "grasps.depth");
     if (g["top_down"]) o.top_down = r.boolean(g["top_down"], "grasps.top_down");

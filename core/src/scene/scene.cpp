@@ -1,5 +1,6 @@
 #include "baseplan/scene/scene.h"
 
+#include <algorithm>
 #include <set>
 #include <sstream>
 
@@ -197,10 +198,16 @@ std::string Scenario::validate() const {
 }
 
 std::vector<grasp::GraspSet> modelBasedGrasps(const Scenario& scenario) {
+  // The tighter of the scenario's grasp options and the robot's gripper range.
+  grasp::CuboidGraspOptions options = scenario.grasps;
+  options.max_opening = std::min(options.max_opening, scenario.robot.gripper.max_opening);
+  options.min_opening = std::max(options.min_opening, scenario.robot.gripper.min_opening);
+  const bool none_fits = options.min_opening > options.max_opening;  // disjoint ranges
   std::vector<grasp::GraspSet> out;
   for (const Tray& t : scenario.trays)
     for (const TrayObject& o : t.objects)
-      out.push_back(grasp::cuboidGrasps(o.id, o.size, scenario.grasps));
+      out.push_back(none_fits ? grasp::GraspSet{o.id, {}}
+                              : grasp::cuboidGrasps(o.id, o.size, options));
   return out;
 }
 

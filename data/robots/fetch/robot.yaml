@@ -9,3 +9,15 @@ held_joints: {torso_lift_joint: 0.0}
 torso_joint: torso_lift_joint
 allowed_collisions: allowed_collisions.yaml
 # base_height: default, Fetch's (wheel radius 0.0603 m minus the axle height 0.055325 m)
+# The parallel gripper (grasp/gripper.h). Each finger pad's inner face lies on its finger link's
+# origin, 0.015425 m from gripper_link's x-z plane with the finger joints at 0 (fetch.urdf), so the
+# closed gap is 2 x 0.015425 m and each finger moves half of the opening beyond it (joint limits
+# 0 to 0.05 m). max_opening 0.1 m: Fetch's largest finger gap. gripper_link's x points out of the
+# palm, its y is the closing axis (baseplan's grasp convention, so the axes are the defaults).
+gripper:
+  finger_joints: [l_gripper_finger_joint, r_gripper_finger_joint]
+  closed_gap: 0.03085
+  min_opening: 0.0
+  max_opening: 0.1
+  approach_axis: x
+  closing_axis: y

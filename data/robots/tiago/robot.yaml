@@ -41,3 +41,14 @@ joint_values: {
   hand_little_virtual_1_joint: 0.5, hand_little_flex_1_joint: 0.5, hand_little_virtual_2_joint: 0.5, hand_little_flex_2_joint: 0.5, hand_little_virtual_3_joint: 0.5, hand_little_flex_3_joint: 0.5,
   hand_thumb_virtual_1_joint: 0.5, hand_thumb_flex_1_joint: 0.5, hand_thumb_virtual_2_joint: 0.5, hand_thumb_flex_2_joint: 0.5}
 allowed_collisions: allowed_collisions.yaml
+# The gripper (grasp/gripper.h): the hey5 is held in one shape (above), so no finger joint moves
+# with a grasp's opening width (finger_joints: []). Its opening range is kept at the 0.1 m bound
+# tiago_exp1's grasps had used before this block existed (own choice, not measured on the hand).
+# hand_grasping_frame's x is the approach axis; its y, across the palm, is taken as the closing axis.
+gripper:
+  finger_joints: []
+  closed_gap: 0.0
+  min_opening: 0.0
+  max_opening: 0.1
+  approach_axis: x
+  closing_axis: y

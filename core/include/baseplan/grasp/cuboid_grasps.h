@@ -7,7 +7,9 @@
 // between the fingertips.
 //
 // Top-down grasps: approach along -z of the object (gripper x = -z_Object); the fingers close
-// across a horizontal pair of faces (x or y) whose width plus 2 * clearance fits max_opening. The
+// across a horizontal pair of faces (x or y) whose width w fits the gripper: w >= min_opening and
+// w + 2 * clearance <= max_opening (a scenario takes both from its robot's gripper, see
+// grasp/gripper.h and scene::modelBasedGrasps). The
 // fingertips sit `depth` below the top face (clamped to half the box height). For each fitting
 // closing axis, `yaw_count` gripper yaws are generated: 0 and pi about the approach axis (the two
 // hand orientations giving the same finger placement) when yaw_count = 2, one when 1. Side grasps
@@ -23,7 +25,9 @@
 namespace baseplan::grasp {
 
 struct CuboidGraspOptions {
-  double max_opening = 0.1;  ///< Fetch's maximum finger gap [m]
+  double max_opening = 0.1;  ///< the gripper's largest finger gap [m] (Fetch's by default)
+  /// The narrowest width [m] the fingers can hold: narrower sides are not grasped (default 0).
+  double min_opening = 0.0;
   double clearance = 0.01;   ///< extra gap on each side of the object before closing [m]
   double depth = 0.02;       ///< fingertips below the top face (top-down) [m]
   bool top_down = true;

@@ -119,6 +119,10 @@ struct RegionProblem {
   std::shared_ptr<const ConfigurationChecker> checker;
   /// Height of base_link above the Map floor [m] (scene::RobotSettings::base_height).
   double base_height = 0.0;
+  /// The robot's tool frame (the IK's tip) in the grasp frame (grasp::Gripper::X_GraspTip): the IK
+  /// is asked for X_MapObject * X_ObjectGrasp * X_GraspTip. Identity when the tool frame is the
+  /// grasp convention's (x approach, y closing axis), as Fetch's gripper_link is.
+  Eigen::Isometry3d X_GraspTip = Eigen::Isometry3d::Identity();
 
   /// Empty when complete and consistent (solver and checker set, every tray valid).
   std::string validate() const;
@@ -135,7 +139,9 @@ struct GraspWitness {
   int grasp = -1;  ///< index into the object's GraspSet
   Eigen::VectorXd q;
   std::uint32_t config_id = ik::kNoConfigId;
-  Eigen::Isometry3d X_BaseGrasp = Eigen::Isometry3d::Identity();  ///< the exact grasp in base_link
+  /// The exact tool-frame target in base_link: X_BaseObject * X_ObjectGrasp * X_GraspTip (the
+  /// grasp itself when RegionProblem::X_GraspTip is the identity).
+  Eigen::Isometry3d X_BaseGrasp = Eigen::Isometry3d::Identity();
 };
 
 struct ObjectRegion {

@@ -15,6 +15,8 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
+#include <vector>
 #include <string>
 
 #include "baseplan/validity/configuration_checker.h"
@@ -28,9 +30,13 @@ struct CollisionOptions {
   /// Number of configuration ids to cache self collision for (ReachabilityDb::jointGrid().size());
   /// 0: no cache. Ids >= this are checked uncached.
   std::uint64_t config_id_count = 0;
+  /// The gripper's finger joints by name (grasp::Gripper::finger_joints; makeCollisionScene takes
+  /// the scenario's robot.gripper). nullopt: the prismatic joints whose parent is the tip link;
+  /// empty: no finger moves. A finger joint moves its child link and the links fixed below it.
+  std::optional<std::vector<std::string>> finger_joints;
   /// Gap between the finger pads when the finger joints are at 0 [m] (Fetch: 2 x 0.015425). A
-  /// grasp's opening width w sets each finger joint to clamp((w - closed_finger_gap) / 2, lower,
-  /// upper).
+  /// grasp's opening width w sets each of the n finger joints to clamp((w - closed_finger_gap) / n,
+  /// lower, upper).
   double closed_finger_gap = 0.03085;
   bool check_self_collision = true;
   /// Collision margin [m] between the robot and the scene (not within the robot): every robot
@@ -46,7 +52,8 @@ struct CollisionOptions {
 class CollisionScene final : public validity::ConfigurationChecker {
  public:
   /// Builds the FCL geometry of `scenario` (reads its OctoMap, if any). Throws InputError when the
-  /// OctoMap cannot be read or the options are invalid.
+  /// OctoMap cannot be read, the options are invalid or a finger joint is not one
+  /// (scene/finger_joints.h).
   CollisionScene(std::shared_ptr<const robot::RobotModel> model, const Scenario& scenario,
                  AllowedCollisions allowed, const CollisionOptions& options = {});
   ~CollisionScene() override;

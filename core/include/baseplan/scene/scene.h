@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "baseplan/grasp/cuboid_grasps.h"
+#include "baseplan/grasp/gripper.h"
 #include "baseplan/scene/planning_task.h"
 
 namespace baseplan::scene {
@@ -134,6 +135,12 @@ struct RobotSettings {
   /// Collision margin between the robot and the scene [m] (YAML robot.padding; see
   /// CollisionOptions::padding). Default 5 mm; 0 reproduces the checks without a margin.
   double padding = kDefaultPadding;
+  /// The gripper: finger joints, opening range, the tool frame's approach and closing axes (YAML
+  /// robot.gripper; grasp/gripper.h). Default: Fetch's.
+  grasp::Gripper gripper;
+  /// The file whose robot.gripper block last set `gripper` (a robot.yaml or the scenario), "" when
+  /// none did: errors about the finger joints name it.
+  std::string gripper_source;
 
   static constexpr double kFetchBaseHeight = 0.0603 - 0.055325;
   static constexpr double kDefaultPadding = 0.005;
@@ -170,7 +177,9 @@ struct Scenario {
 };
 
 /// Model-based grasps (grasp::cuboidGrasps with scenario.grasps) of every object of the scenario,
-/// indexed by Scenario::globalObjectIndex.
+/// indexed by Scenario::globalObjectIndex. The opening range is the tighter of scenario.grasps'
+/// and the robot's gripper's (robot.gripper.min_opening/max_opening): an object whose widths all
+/// fall outside it has no grasp.
 std::vector<grasp::GraspSet> modelBasedGrasps(const Scenario& scenario);
 
 }  // namespace baseplan::scene
