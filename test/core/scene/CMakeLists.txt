@@ -14,3 +14,4 @@ baseplan_add_test(test_collision_mesh
   LIBS baseplan::robot fcl)
 target_include_directories(test_collision_mesh PRIVATE ${PROJECT_SOURCE_DIR}/core/src/scene)
 baseplan_add_test(test_srdf SOURCES test_srdf.cpp LIBS baseplan::scene GTest::gmock)
+baseplan_add_test(test_gripper SOURCES test_gripper.cpp LIBS baseplan::scene GTest::gmock)
