@@ -6,3 +6,4 @@ baseplan_add_test(test_region_border_search SOURCES test_region_border_search.cp
 baseplan_add_test(test_plan_document SOURCES test_plan_document.cpp LIBS baseplan::pipeline
                   nlohmann_json::nlohmann_json)
 baseplan_add_test(test_region_ik_choice SOURCES test_region_ik_choice.cpp LIBS baseplan::pipeline GTest::gmock)
+baseplan_add_test(test_gripper_regions SOURCES test_gripper_regions.cpp LIBS baseplan::pipeline)
