@@ -34,7 +34,8 @@ int main(int argc, char** argv) {
   double step = 0.35, xyz = 0.1, rpy = 0.26, torso = 0.0;
   int threads = 0;
   bool quiet = false, force = false;
-  app.add_option("--urdf", urdf, "robot URDF")->required();
+  app.add_option("--urdf", urdf,
+                 "robot URDF (default: the urdf: key of --robot; given, it overrides that key)");
   app.add_option("--robot", robot_description,
                  "robot description YAML (root/tip links, arm and held joints; default: robot.yaml "
                  "beside the URDF, else Fetch's names)");
@@ -64,10 +65,12 @@ int main(int argc, char** argv) {
   return baseplan::cli::run(app, argc, argv, [&] {
     baseplan::OutputOptions output;  // checked before the build (which takes minutes)
     output.force = force;
-    output.inputs = {urdf};
+    const auto [urdf_file, urdf_from] = baseplan::cli::robotUrdf(urdf, robot_description);
+    output.inputs = {urdf_file};
     if (!robot_description.empty()) output.inputs.push_back(robot_description);
     baseplan::checkOutputFile(out, output, baseplan::reach::ReachabilityDb::isDatabaseFile);
-    const auto model = baseplan::cli::loadRobotWithTorso(urdf, torso, robot_description);
+    const auto model = baseplan::cli::loadRobotWithTorso(urdf_file, torso, robot_description);
+    if (!quiet) std::cerr << "URDF: " << urdf_file << " (from " << urdf_from << ")\n";
 
     baseplan::reach::DbBuildOptions options;
     options.joint_step = step;

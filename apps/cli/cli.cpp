@@ -260,10 +260,25 @@ void addNoCacheFlag(CLI::App& app, bool& no_cache) {
                "$BASEPLAN_CACHE_DIR, $XDG_CACHE_HOME/baseplan or ~/.cache/baseplan)");
 }
 
-std::shared_ptr<const robot::RobotModel> loadRobotWithTorso(const std::string& urdf,
+std::pair<std::string, std::string> robotUrdf(const std::string& urdf,
+                                              const std::string& description) {
+  if (!urdf.empty()) return {urdf, "--urdf"};
+  if (!description.empty()) {
+    scene::RobotSettings settings;
+    scene::readRobotDescription(description, settings);
+    if (!settings.urdf.empty()) return {settings.urdf, description + " (urdf:)"};
+    throw InputError("--urdf: expected a URDF file (" + description +
+                     " has no urdf: key), got none");
+  }
+  throw InputError(
+      "--urdf: expected a URDF file (or --robot naming a description with a urdf: key), got none");
+}
+
+std::shared_ptr<const robot::RobotModel> loadRobotWithTorso(const std::string& given_urdf,
                                                             double torso,
                                                             const std::string& description) {
   namespace fs = std::filesystem;
+  const std::string urdf = robotUrdf(given_urdf, description).first;
   std::string file = description;
   if (file.empty()) {
     const fs::path beside = fs::absolute(fs::path(urdf)).parent_path() / scene::kRobotDescriptionFile;

@@ -18,6 +18,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "baseplan/common/atomic_file.h"
 #include "baseplan/pipeline/planning_resources.h"
@@ -106,11 +107,18 @@ void addQuietFlag(CLI::App& app, bool& quiet);
 /// (pipeline/region_cache.h; its folder named in the help).
 void addNoCacheFlag(CLI::App& app, bool& no_cache);
 
+/// The URDF a tool uses and who named it: `urdf` (--urdf) when given, which overrides the
+/// description's key; else the urdf: key of the robot description `description` (--robot). The
+/// second member says which ("--urdf", or "<description> (urdf:)"). Throws InputError when neither
+/// names one.
+std::pair<std::string, std::string> robotUrdf(const std::string& urdf,
+                                              const std::string& description);
+
 /// The robot of a URDF with its torso held at `torso` [m]: the chain, held joints and torso joint
 /// from the robot description `description` (scene/robot_description.h), else from robot.yaml
-/// beside the URDF, else RobotModelOptions' defaults (Fetch's names, torso_lift_joint). Throws
-/// InputError; for a URDF without Fetch's names and no description, the message says that a
-/// robot.yaml (or --robot) is needed.
+/// beside the URDF, else RobotModelOptions' defaults (Fetch's names, torso_lift_joint). `urdf`
+/// empty: the description's urdf: key (robotUrdf). Throws InputError; for a URDF without Fetch's
+/// names and no description, the message says that a robot.yaml (or --robot) is needed.
 std::shared_ptr<const robot::RobotModel> loadRobotWithTorso(const std::string& urdf, double torso,
                                                             const std::string& description = "");
 

@@ -10,7 +10,9 @@
 
 #include "app_runner.h"
 #include "baseplan/common/pose.h"
+#include "baseplan/common/error.h"
 #include "baseplan/reach/joint_grid.h"
+#include "baseplan/reach/reachability_db.h"
 #include "baseplan/reach/voxel_grid.h"
 #include "baseplan/robot/kinematics.h"
 #include "test_utils/test_paths.h"
@@ -103,6 +105,59 @@ TEST_F(ReachabilityApps, UsageAndInputErrorsHaveTheirExitCodes) {
                                  " --step -1 --out " + shellQuote(dir_ + "/x.bpdb"));
   EXPECT_EQ(bad_step.exit_code, 3);
   EXPECT_FALSE(std::filesystem::exists(dir_ + "/x.bpdb"));
+}
+
+
+// --robot R without --urdf builds for the URDF R's urdf: key names; --urdf overrides it; the log
+// names the file and who named it. Reference: which robot model each database loads with (the
+// file records the URDF's hash; ReachabilityDb::load refuses another URDF's model).
+TEST(ReachabilityAppsRobot, TheUrdfComesFromTheRobotsDescriptionUnlessGiven) {
+  namespace fs = std::filesystem;
+  const std::string dir = makeTempDir("baseplan_apps_robot");
+  const std::string fetch = sourcePath("data/robots/fetch/fetch.urdf");
+  // Another URDF text (a trailing comment): the same chain, another URDF hash.
+  const std::string other = dir + "/other.urdf";
+  {
+    std::ifstream in(fetch);
+    std::ofstream out(other);
+    out << in.rdbuf() << "<!-- another copy -->\n";
+  }
+  std::string keys;
+  {
+    std::ifstream in(sourcePath("data/robots/fetch/robot.yaml"));
+    std::string line;
+    while (std::getline(in, line))
+      if (line.rfind("urdf:", 0) != 0 && line.rfind("allowed_collisions:", 0) != 0) keys += line + "\n";
+  }
+  const std::string robot = dir + "/robot.yaml";
+  std::ofstream(robot) << "urdf: other.urdf\n" << keys;
+  const std::string build = std::string(BUILD_DB_APP) + " --step 0.8 --xyz-res 0.2 --rpy-res 0.5";
+  robot::RobotModelOptions torso0;
+  torso0.fixed_joint_values["torso_lift_joint"] = 0.0;
+  const auto model_other = robot::RobotModel::fromUrdfFile(other, torso0);
+  const auto model_fetch = robot::RobotModel::fromUrdfFile(fetch, torso0);
+  ASSERT_NE(model_other->hash(), model_fetch->hash());
+
+  const AppRun by_key = runApp(build + " --robot " + shellQuote(robot) + " --out " +
+                               shellQuote(dir + "/key.bpdb"));
+  ASSERT_EQ(by_key.exit_code, 0) << by_key.err;
+  EXPECT_THAT(by_key.err, HasSubstr("URDF: " + other + " (from " + robot + " (urdf:))"));
+  EXPECT_NO_THROW(reach::ReachabilityDb::load(dir + "/key.bpdb", model_other));
+  EXPECT_THROW(reach::ReachabilityDb::load(dir + "/key.bpdb", model_fetch), InputError);
+
+  const AppRun by_flag = runApp(build + " --robot " + shellQuote(robot) + " --urdf " +
+                                shellQuote(fetch) + " --out " + shellQuote(dir + "/flag.bpdb"));
+  ASSERT_EQ(by_flag.exit_code, 0) << by_flag.err;
+  EXPECT_THAT(by_flag.err, HasSubstr("URDF: " + fetch + " (from --urdf)"));
+  EXPECT_NO_THROW(reach::ReachabilityDb::load(dir + "/flag.bpdb", model_fetch));
+  EXPECT_THROW(reach::ReachabilityDb::load(dir + "/flag.bpdb", model_other), InputError);
+
+  const AppRun neither = runApp(build + " --quiet --out " + shellQuote(dir + "/none.bpdb"));
+  EXPECT_EQ(neither.exit_code, 3);
+  EXPECT_THAT(neither.err, HasSubstr("--urdf: expected a URDF file (or --robot naming a "
+                                     "description with a urdf: key), got none"));
+  EXPECT_FALSE(fs::exists(dir + "/none.bpdb"));
+  fs::remove_all(dir);
 }
 
 }  // namespace

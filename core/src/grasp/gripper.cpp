@@ -9,14 +9,14 @@ namespace {
 
 std::string show(const Eigen::Vector3d& v) {
   std::ostringstream s;
-  s.precision(17);
+  s.precision(15);
   s << "[" << v.x() << ", " << v.y() << ", " << v.z() << "]";
   return s.str();
 }
 
 std::string show(double v) {
   std::ostringstream s;
-  s.precision(17);
+  s.precision(15);
   s << v;
   return s.str();
 }

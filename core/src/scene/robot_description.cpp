@@ -65,7 +65,11 @@ Eigen::Vector3d axis(const Reader& r, const YAML::Node& n, const std::string& fi
     const std::string v = n.as<std::string>();
     const std::vector<std::string> names = {"x", "y", "z", "-x", "-y", "-z"};
     for (size_t i = 0; i < names.size(); ++i)
-      if (v == names[i]) return (i < 3 ? 1.0 : -1.0) * Eigen::Vector3d::Unit(static_cast<int>(i % 3));
+      if (v == names[i]) {
+        Eigen::Vector3d a = Eigen::Vector3d::Zero();
+        a[static_cast<int>(i % 3)] = i < 3 ? 1.0 : -1.0;
+        return a;
+      }
     r.fail(field, "x, y, z, -x, -y, -z or [ax, ay, az]", "'" + v + "'");
   }
   const std::vector<double> v = r.numbers(n, field, 3, "a unit axis [ax, ay, az]");
@@ -182,6 +186,7 @@ std::shared_ptr<const robot::RobotModel> loadRobot(const RobotSettings& settings
     std::error_code ec;
     if (fs::is_regular_file(beside, ec)) {
       readRobotDescription(beside.string(), s);
+      s.urdf = settings.urdf;  // the URDF given, not the description's urdf: key
       s.torso_height = settings.torso_height;
     }
   }

@@ -1,6 +1,7 @@
 # Fetch's robot description: the defaults of every scenario whose robot.urdf is fetch.urdf in this
 # folder (core/include/baseplan/scene/robot_description.h). The arm is the paper's: the 7 joints
 # from base_link to gripper_link, the torso held fixed (robot.torso_height sets it).
+urdf: fetch.urdf   # the tools' --robot without --urdf; a scenario's robot.urdf overrides it
 root_link: base_link
 tip_link: gripper_link
 # arm_joints default: shoulder_pan, shoulder_lift, upperarm_roll, elbow_flex, forearm_roll,
