@@ -6,6 +6,7 @@
 
 #include "baseplan/grasp/cuboid_grasps.h"
 #include "baseplan/grasp/grasp_set.h"
+#include "baseplan/grasp/gripper.h"
 #include "baseplan/ik/ik_solver.h"
 #include "baseplan/grid/base_grid.h"
 #include "baseplan/validity/configuration_checker.h"
@@ -104,7 +105,8 @@ void bindSceneModule(py::module_& m) {
       .def_readwrite("torso_joint", &RobotSettings::torso_joint,
                      "the held joint torso_height sets, or ''")
       .def_readwrite("base_height", &RobotSettings::base_height, "[m]")
-      .def_readwrite("padding", &RobotSettings::padding, "[m]");
+      .def_readwrite("padding", &RobotSettings::padding, "[m]")
+      .def_readwrite("gripper", &RobotSettings::gripper, "grasp.Gripper");
   py::class_<PlanningTask>(m, "PlanningTask",
                            "How the plan is chosen (scene/planning_task.h); None: the planner's "
                            "default.")
@@ -298,6 +300,20 @@ void bindGrasp(py::module_& m) {
       .def_readwrite("object_id", &GraspSet::object_id, "object id")
       .def_readwrite("grasps", &GraspSet::grasps, "grasps")
       .def("__len__", [](const GraspSet& g) { return g.grasps.size(); });
+  py::class_<Gripper>(m, "Gripper",
+                      "The gripper as configuration (grasp/gripper.h): finger joints, opening "
+                      "range, the tool frame's approach and closing axes. Default: Fetch's.")
+      .def(py::init<>())
+      .def_readwrite("finger_joints", &Gripper::finger_joints,
+                     "joint names; None: the tip's prismatic joints; []: none")
+      .def_readwrite("closed_gap", &Gripper::closed_gap, "finger gap at joint values 0 [m]")
+      .def_readwrite("min_opening", &Gripper::min_opening, "[m]")
+      .def_readwrite("max_opening", &Gripper::max_opening, "[m]")
+      .def_readwrite("approach_axis", &Gripper::approach_axis, "unit axis in the tip frame")
+      .def_readwrite("closing_axis", &Gripper::closing_axis, "unit axis in the tip frame")
+      .def("validate", &Gripper::validate, "Empty string when valid, else what is wrong.")
+      .def("X_GraspTip", [](const Gripper& g) { return g.X_GraspTip().matrix(); },
+           "4x4 tool frame in the grasp frame (x approach, y closing)");
   py::class_<CuboidGraspOptions>(m, "CuboidGraspOptions", "Model-based grasps of boxes.")
       .def(py::init<>())
       .def_readwrite("max_opening", &CuboidGraspOptions::max_opening, "[m]")
@@ -307,6 +323,8 @@ void bindGrasp(py::module_& m) {
       .def_readwrite("yaw_count", &CuboidGraspOptions::yaw_count, "1 or 2")
       .def_readwrite("side", &CuboidGraspOptions::side, "generate side grasps")
       .def_readwrite("max_grasps", &CuboidGraspOptions::max_grasps, "0: all")
+      .def_readwrite("min_opening", &CuboidGraspOptions::min_opening,
+                     "narrowest side the fingers hold [m]")
       .def("validate", &CuboidGraspOptions::validate,
            "Empty string when valid, else what is wrong.");
   m.def("cuboid_grasps", &cuboidGrasps, py::arg("object_id"), py::arg("size"),

@@ -128,7 +128,8 @@ TEST(GripperRegions, SrdfFromRobotYamlGivesTheYamlListsMasks) {
     std::ifstream in(fetchDir() + "/robot.yaml");
     std::string line;
     while (std::getline(in, line))
-      if (line.rfind("allowed_collisions:", 0) != 0) keys += line + "\n";
+      if (line.rfind("allowed_collisions:", 0) != 0 && line.rfind("urdf:", 0) != 0)
+        keys += line + "\n";
   }
   std::ofstream(dir + "/robot.yaml") << "urdf: " << fetchDir() << "/fetch.urdf\nsrdf: fetch.srdf\n"
                                      << keys;

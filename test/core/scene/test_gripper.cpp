@@ -151,7 +151,8 @@ TEST(Gripper, BadConfigurationNamesTheFileAndField) {
     std::string line;
     while (std::getline(in, line)) {
       if (line.rfind("gripper:", 0) == 0) break;  // Fetch's keys without its gripper block
-      if (line.rfind("allowed_collisions:", 0) == 0) continue;  // relative: given below
+      if (line.rfind("allowed_collisions:", 0) == 0 || line.rfind("urdf:", 0) == 0)
+        continue;  // relative paths: given below
       fetch_keys += line + "\n";
     }
   }

@@ -17,6 +17,8 @@
 //   srdf: robot.srdf                      # MoveIt SRDF: its disable_collisions pairs are allowed
 //   base_height: 0.004975                 # root link above the floor [m]
 //   ignored_collision_links: [hand_safety_box]  # links whose <collision> is not used
+//   gripper: {finger_joints: [...], closed_gap: 0.03085, min_opening: 0, max_opening: 0.1,
+//             approach_axis: x, closing_axis: y}   # grasp/gripper.h; keys merged one by one
 //
 // A scenario's (or session scenario's) robot: section takes the same keys plus `description`,
 // `torso_height` and `padding`; its keys override the description's (held_joints and joint_values
@@ -47,8 +49,10 @@ robot::RobotModelOptions robotModelOptions(const RobotSettings& settings);
 /// The robot the settings describe (settings made in code with a URDF and no tip link take the
 /// robot.yaml beside the URDF, keeping their torso_height), checked as a planning arm: the URDF
 /// loads (robot/
-/// robot_model.h's checks), the arm has 6 or 7 revolute or continuous joints. Every failure is an
-/// InputError "<source>: robot.<field>: expected ..., got ...", `source` naming the scenario file.
+/// robot_model.h's checks), the arm has 6 or 7 revolute or continuous joints, the gripper's finger
+/// joints are finger joints (scene/finger_joints.h). Every failure is an InputError
+/// "<source>: robot.<field>: expected ..., got ...", `source` naming the scenario file (a finger
+/// joint error of a robot.yaml's gripper block names that file and its gripper.* field).
 std::shared_ptr<const robot::RobotModel> loadRobot(const RobotSettings& settings,
                                                    const std::string& source);
 
