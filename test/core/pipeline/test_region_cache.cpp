@@ -183,6 +183,19 @@ TEST_F(RegionCacheTest, KeysFollowTheIkMethodAndTheMarginAndACorruptEntryIsRecom
   const ScenarioRegionContext padded_context(padded, *resources_, analytic());
   EXPECT_NE(trayRegionKey(analytic_context, options(), 0),
             trayRegionKey(padded_context, options(), 0));
+  // The gripper: which joints open, their closed gap, the tool frame's axes (the IK's targets).
+  scene::Scenario one_finger = *scenario_;
+  one_finger.robot.gripper.finger_joints = std::vector<std::string>{"l_gripper_finger_joint"};
+  scene::Scenario gap = *scenario_;
+  gap.robot.gripper.closed_gap += 0.001;
+  scene::Scenario axes = *scenario_;
+  axes.robot.gripper.closing_axis = -axes.robot.gripper.closing_axis;
+  for (const scene::Scenario* changed : {&one_finger, &gap, &axes}) {
+    const ScenarioRegionContext c(*changed, *resources_, analytic());
+    EXPECT_NE(trayRegionKey(analytic_context, options(), 0), trayRegionKey(c, options(), 0));
+  }
+  const ScenarioRegionContext same(scene::Scenario(*scenario_), *resources_, analytic());
+  EXPECT_EQ(trayRegionKey(analytic_context, options(), 0), trayRegionKey(same, options(), 0));
 
   RegionCacheOptions cache;
   cache.dir = ::baseplan::test::makeTempDir("region_cache_corrupt");
