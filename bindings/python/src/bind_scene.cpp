@@ -515,6 +515,7 @@ void bindRegion(py::module_& m) {
          std::shared_ptr<validity::ConfigurationChecker> checker, const RegionOptions& o) {
         RegionProblem p;
         p.trays = pipeline::trayTasks(s, grasps);
+        p.X_GraspTip = s.robot.gripper.X_GraspTip();  // the tool frame's axes
         p.ik = std::move(ik_solver);
         p.checker = std::move(checker);
         return computeRegions(p, o);
@@ -529,7 +530,8 @@ void bindRegion(py::module_& m) {
       .def_readonly("grasp", &GraspWitness::grasp, "index into the object's GraspSet")
       .def_readonly("q", &GraspWitness::q, "[rad]")
       .def_readonly("config_id", &GraspWitness::config_id, "database configuration index")
-      .def_readonly("X_BaseGrasp", &GraspWitness::X_BaseGrasp, "4x4 grasp in base_link");
+      .def_readonly("X_BaseGrasp", &GraspWitness::X_BaseGrasp,
+                    "4x4 tool-frame target in base_link (the grasp times Gripper.X_GraspTip())");
   m.def(
       "object_graspable_at",
       [](const scene::Scenario& s, const std::vector<grasp::GraspSet>& grasps,
@@ -538,6 +540,7 @@ void bindRegion(py::module_& m) {
          int tray, int object) -> py::object {
         RegionProblem p;
         p.trays = pipeline::trayTasks(s, grasps);
+        p.X_GraspTip = s.robot.gripper.X_GraspTip();  // the tool frame's axes
         p.ik = std::move(ik_solver);
         p.checker = checker;
         GraspWitness w;
