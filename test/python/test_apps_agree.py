@@ -83,9 +83,18 @@ def region_inputs(scenario_path, db_path):
     return sc, model, db, checker
 
 
-def test_regions_equal_compute_regions(app_db, tmp_path, exp1_scenario):
+@pytest.mark.parametrize("base_height", [None, 0.06])
+def test_regions_equal_compute_regions(app_db, tmp_path, exp1_scenario, base_height):
     path, _ = app_db
     scenario_path = exp1_scenario
+    if base_height is not None:
+        # The robot raised 6 cm above the floor: Python's regions must follow robot.base_height
+        # as the app's do (they did not: the binding placed base_link at the floor).
+        text = exp1_scenario.read_text().replace(
+            "robot:\n", "robot:\n  base_height: %g\n" % base_height, 1)
+        assert "base_height" in text
+        scenario_path = exp1_scenario.parent / ("raised_%s" % exp1_scenario.name)
+        scenario_path.write_text(text)
     app = app_path("compute_regions")
     out_dir = tmp_path / "regions"
     proc = subprocess.run(

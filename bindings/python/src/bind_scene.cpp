@@ -516,6 +516,7 @@ void bindRegion(py::module_& m) {
         RegionProblem p;
         p.trays = pipeline::trayTasks(s, grasps);
         p.X_GraspTip = s.robot.gripper.X_GraspTip();  // the tool frame's axes
+        p.base_height = s.robot.base_height;          // base_link above the floor
         p.ik = std::move(ik_solver);
         p.checker = std::move(checker);
         return computeRegions(p, o);
@@ -541,6 +542,7 @@ void bindRegion(py::module_& m) {
         RegionProblem p;
         p.trays = pipeline::trayTasks(s, grasps);
         p.X_GraspTip = s.robot.gripper.X_GraspTip();  // the tool frame's axes
+        p.base_height = s.robot.base_height;          // base_link above the floor
         p.ik = std::move(ik_solver);
         p.checker = checker;
         GraspWitness w;
