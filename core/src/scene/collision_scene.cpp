@@ -419,13 +419,7 @@ CollisionScene::CollisionScene(std::shared_ptr<const robot::RobotModel> model,
   for (int j : finger_joints) {
     const robot::Joint& J = M.joints()[j];
     for (int l = 0; l < static_cast<int>(M.links().size()); ++l) {
-      int a = l;
-      while (a >= 0 && a != J.child_link) {
-        const int pj = M.links()[a].parent_joint;
-        if (pj < 0 || M.joints()[pj].type != robot::JointType::kFixed) a = -1;
-        else a = M.joints()[pj].parent_link;
-      }
-      if (a < 0) continue;
+      if (rigidAnchor(M, l) != J.child_link) continue;
       FingerLink f;
       f.link = l;
       f.axis = data.X_RootLink[l].linear().transpose() * data.X_RootLink[J.child_link].linear() *

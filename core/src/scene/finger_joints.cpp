@@ -5,9 +5,6 @@
 #include "baseplan/common/error.h"
 
 namespace baseplan::scene {
-namespace {
-
-// The highest link joined to `link` by fixed joints only (links with the same anchor move as one).
 int rigidAnchor(const robot::RobotModel& model, int link) {
   for (;;) {
     const int j = model.links()[link].parent_joint;
@@ -15,8 +12,6 @@ int rigidAnchor(const robot::RobotModel& model, int link) {
     link = model.joints()[j].parent_link;
   }
 }
-
-}  // namespace
 
 std::vector<int> resolveFingerJoints(const robot::RobotModel& model,
                                      const std::optional<std::vector<std::string>>& names) {

@@ -10,6 +10,10 @@
 
 namespace baseplan::scene {
 
+/// The highest link joined to `link` by fixed joints only: links with the same anchor move as one
+/// rigid body (a finger joint moves every link whose anchor is its child link).
+int rigidAnchor(const robot::RobotModel& model, int link);
+
 /// Joint indices of `names` in `model`. nullopt: every prismatic joint whose parent link is the
 /// tip link (Fetch's two fingers). Each named joint must be a prismatic joint of the URDF that is
 /// neither an arm joint nor on the root→tip path, and whose parent link is rigid with the tip link
