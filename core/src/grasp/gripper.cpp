@@ -66,8 +66,4 @@ Eigen::Isometry3d Gripper::X_GraspTip() const {
   return X;
 }
 
-double Gripper::fingerValue(double opening_width, int finger_count) const {
-  return finger_count > 0 ? (opening_width - closed_gap) / finger_count : 0.0;
-}
-
 }  // namespace baseplan::grasp

@@ -54,10 +54,6 @@ struct Gripper {
   /// The tool frame in the grasp frame: X_ObjectTip = X_ObjectGrasp * X_GraspTip. A pure rotation;
   /// identity for approach x, closing y.
   Eigen::Isometry3d X_GraspTip() const;
-
-  /// The value each of `finger_count` finger joints takes for an opening width w [m], before
-  /// clamping to the joint's limits: (w - closed_gap) / finger_count.
-  double fingerValue(double opening_width, int finger_count) const;
 };
 
 }  // namespace baseplan::grasp
