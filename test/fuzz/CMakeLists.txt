@@ -4,7 +4,8 @@
 #  - otherwise: as fuzz_<name>_replay (replay_main.cpp) with a ctest fuzz_<name>_regression that
 #    runs it on its seeds from data/ (seeds.txt) and on its regression corpus corpus/<name>/ (every
 #    input a fuzz run found crashing, hanging or leaking, kept after the fix).
-set(BASEPLAN_FUZZ_HARNESSES scenario session database depth camera_yaml urdf allowed_collisions)
+set(BASEPLAN_FUZZ_HARNESSES scenario session database depth camera_yaml urdf allowed_collisions
+    octree)
 set(fuzz_libs_scenario baseplan::scene)
 set(fuzz_libs_session baseplan::io)
 set(fuzz_libs_database baseplan::reach)
@@ -12,6 +13,7 @@ set(fuzz_libs_depth baseplan::perception)
 set(fuzz_libs_camera_yaml baseplan::perception)
 set(fuzz_libs_urdf baseplan::robot)
 set(fuzz_libs_allowed_collisions baseplan::scene)
+set(fuzz_libs_octree baseplan::scene ${OCTOMAP_LIBRARIES})
 
 file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/seeds.txt" seed_lines REGEX "^[a-z_]+ ")
 add_custom_target(fuzz_all)
@@ -36,6 +38,9 @@ foreach(name ${BASEPLAN_FUZZ_HARNESSES})
     baseplan_sanitizer_environment(fuzz_${name}_regression)
   endif()
   target_link_libraries(${target} PRIVATE ${fuzz_libs_${name}})
+  if(name STREQUAL "octree")
+    target_include_directories(${target} SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
+  endif()
   target_compile_definitions(${target} PRIVATE BASEPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   baseplan_warnings(${target})
   add_dependencies(fuzz_all ${target})

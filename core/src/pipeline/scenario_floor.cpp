@@ -8,6 +8,7 @@
 #include <set>
 
 #include "baseplan/common/error.h"
+#include "baseplan/scene/octree_file.h"
 
 namespace baseplan::pipeline {
 
@@ -128,9 +129,8 @@ FloorFootprint scenarioFootprint(const scene::Scenario& scenario,
 
 std::vector<Eigen::Vector2d> octomapFloorPoints(const std::string& path, double min_z,
                                                 double max_z) {
-  octomap::OcTree tree(0.1);
-  if (!tree.readBinary(path))
-    throw InputError::field("octomapFloorPoints", "path", "a readable OctoMap .bt file", path);
+  const std::unique_ptr<octomap::OcTree> tree_ptr = scene::readOcTreeFile(path);
+  const octomap::OcTree& tree = *tree_ptr;
   const double res = tree.getResolution();
   std::set<std::pair<long, long>> columns;
   for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {

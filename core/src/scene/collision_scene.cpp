@@ -20,6 +20,7 @@
 #include "baseplan/common/error.h"
 #include "baseplan/robot/kinematics.h"
 #include "baseplan/scene/collision_primitives.h"
+#include "baseplan/scene/octree_file.h"
 #include "obb_prefilter.h"
 #include "baseplan/scene/srdf.h"
 #include "robot_geometry.h"
@@ -335,11 +336,13 @@ CollisionScene::CollisionScene(std::shared_ptr<const robot::RobotModel> model,
   I.obb_scene.finish();
 
   if (!scenario.octomap.empty()) {
-    auto tree = std::make_shared<octomap::OcTree>(0.1);
-    if (!tree->readBinary(scenario.octomap))
+    std::shared_ptr<octomap::OcTree> tree;
+    try {
+      tree = readOcTreeFile(scenario.octomap);
+    } catch (const InputError& e) {
       throw InputError::field(scenario.source.empty() ? "<scenario>" : scenario.source, "octomap",
-                              "a readable OctoMap binary (.bt) file",
-                              "\"" + scenario.octomap + "\"");
+                              "a valid OctoMap binary (.bt) file", e.what());
+    }
     I.octomap = tree;
     auto g = std::make_shared<fcl::OcTreed>(I.octomap);
     I.octree_object = std::make_unique<fcl::CollisionObjectd>(g, Eigen::Isometry3d::Identity());

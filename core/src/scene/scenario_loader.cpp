@@ -1,5 +1,6 @@
 #include "baseplan/scene/scenario_loader.h"
 #include "baseplan/scene/object_grid.h"
+#include "baseplan/scene/octree_file.h"
 
 #include <octomap/OcTree.h>
 #include <yaml-cpp/yaml.h>
@@ -248,10 +249,11 @@ Scenario read(const YAML::Node& root, const Reader& r, const std::string& defaul
   }
   if (root["octomap"]) {
     s.octomap = r.file(root["octomap"], "octomap");
-    octomap::OcTree tree(0.1);
-    if (!tree.readBinary(s.octomap))  // a regular file: YamlReader::file checked it
-      r.fail("octomap", "a readable OctoMap binary (.bt) file",
-             "\"" + root["octomap"].as<std::string>() + "\" (not an OctoMap binary tree)");
+    try {
+      readOcTreeFile(s.octomap);  // checked in full here, so that a bad map fails at load time
+    } catch (const InputError& e) {
+      r.fail("octomap", "a valid OctoMap binary (.bt) file", e.what());
+    }
   }
 
   const YAML::Node trays = r.required(root, "trays", "");

@@ -6,6 +6,7 @@
 
 #include "baseplan/common/atomic_file.h"
 #include "baseplan/common/error.h"
+#include "baseplan/scene/octree_file.h"
 #include "baseplan/perception/depth_image.h"
 
 namespace baseplan::perception {
@@ -62,24 +63,7 @@ void saveOcTree(const octomap::OcTree& tree, const std::string& path) {
 }
 
 std::unique_ptr<octomap::OcTree> loadOcTree(const std::string& path) {
-  if (!std::filesystem::is_regular_file(path))
-    throw InputError::field(path, "file", "an existing OctoMap .bt file", "no such file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError::field(path, "file", "a readable .bt file", "cannot open");
-  std::string first;
-  std::getline(in, first);
-  if (first.rfind("# Octomap OcTree binary file", 0) != 0)
-    throw InputError::field(path, "header", "'# Octomap OcTree binary file'",
-                            "'" + first.substr(0, 40) + "'");
-  in.seekg(0);
-  auto tree = std::make_unique<octomap::OcTree>(0.1);
-  if (!tree->readBinary(in))
-    throw InputError::field(path, "data", "a complete OcTree binary file",
-                            "a truncated or corrupt file");
-  // readBinary stops silently at a short read: check the stream reached the data's end cleanly.
-  if (in.fail())
-    throw InputError::field(path, "data", "a complete OcTree binary file", "a truncated file");
-  return tree;
+  return scene::readOcTreeFile(path);
 }
 
 }  // namespace baseplan::perception

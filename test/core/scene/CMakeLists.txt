@@ -15,3 +15,6 @@ baseplan_add_test(test_collision_mesh
 target_include_directories(test_collision_mesh PRIVATE ${PROJECT_SOURCE_DIR}/core/src/scene)
 baseplan_add_test(test_srdf SOURCES test_srdf.cpp LIBS baseplan::scene GTest::gmock)
 baseplan_add_test(test_gripper SOURCES test_gripper.cpp LIBS baseplan::scene GTest::gmock)
+baseplan_add_test(test_octree_file SOURCES test_octree_file.cpp
+                  LIBS baseplan::scene ${OCTOMAP_LIBRARIES} GTest::gmock)
+target_include_directories(test_octree_file SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
