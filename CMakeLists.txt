@@ -35,7 +35,13 @@ if(BASEPLAN_FUZZ)
 endif()
 
 if(BASEPLAN_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # -fno-sanitize-address-use-after-scope: the use-after-scope check poisons and unpoisons every
+  # stack temporary as its scope opens and closes. Eigen's fixed-size expressions are made of such
+  # temporaries, and with the check on, a 4x4 transform product ran 14x slower than with ASan's
+  # other checks alone (0.90 s vs 0.066 s for 2 M products, GCC 12 -O2). Heap overflows,
+  # use-after-free, stack and global buffer overflows and leaks are still detected.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-address-use-after-scope
+                      -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
   # Under ASan Eigen switches to its own aligned malloc (header-only, so per translation unit), while
   # the uninstrumented shared libraries built with Eigen (KDL, Ceres) use plain malloc; Eigen template

@@ -15,7 +15,9 @@ foreach(src ${app_sources})
   target_link_libraries(${app} PRIVATE baseplan_cli baseplan::session baseplan::report
                         nlohmann_json::nlohmann_json)
   baseplan_warnings(${app})
+  baseplan_sanitizer_test_optimization(${app})
 endforeach()
+baseplan_sanitizer_test_optimization(baseplan_cli)
 # query_reachability's default robot: the bundled Fetch (absolute, so that any working folder works).
 target_compile_definitions(query_reachability PRIVATE
   BASEPLAN_BUNDLED_FETCH_URDF="${PROJECT_SOURCE_DIR}/data/robots/fetch/fetch.urdf")

@@ -62,18 +62,42 @@ function(baseplan_sanitizer_environment)
   endif()
 endfunction()
 
-# baseplan_add_test(<name> SOURCES <files…> [LIBS <targets…>] [LABELS <labels…>] [TIMEOUT <s>])
+# baseplan_test_optimization(<target>): the code of a test executable is compiled at -O1 (the
+# libraries it tests keep the build type's -O2/-O3). Tests are compiled once and run once, mostly
+# inside the libraries: -O1 compiles a test 25 % (Release) to 40 % (ASan) faster (test_regions.cpp:
+# 9.7 -> 7.3 s, and 29 -> 17.5 s under ASan, GCC 12). Debug builds keep -O0.
+function(baseplan_test_optimization target)
+  target_compile_options(${target} PRIVATE $<$<NOT:$<CONFIG:Debug>>:-O1>)
+endfunction()
+
+# baseplan_sanitizer_test_optimization(<target>): the same for the tools in a BASEPLAN_SANITIZE
+# build, a build made only to be tested (the tools hold no algorithm: apps/ parses options and calls
+# the libraries). Release tools keep the build type's optimisation.
+function(baseplan_sanitizer_test_optimization target)
+  if(BASEPLAN_SANITIZE)
+    baseplan_test_optimization(${target})
+  endif()
+endfunction()
+
+# baseplan_add_test(<name> SOURCES <files…> [LIBS <targets…>] [LABELS <labels…>] [TIMEOUT <s>]
+#                   [NO_PCH])
 # One gtest executable registered with ctest. Tests get two compile definitions:
 #   BASEPLAN_SOURCE_DIR       the repository root (for data/…)
 #   BASEPLAN_SHARED_DATA_DIR  ../shared/data (real data; tests skip with a message when absent)
+# and are compiled at -O1 with the precompiled header of baseplan_test_pch (test/test_utils);
+# NO_PCH for a test that GCC could not use it in (PCL's targets add -fPIC to their users).
 function(baseplan_add_test name)
-  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "NO_PCH" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} baseplan_test_utils GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     BASEPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     BASEPLAN_SHARED_DATA_DIR="${BASEPLAN_SHARED_DATA_DIR}")
   baseplan_warnings(${name})
+  baseplan_test_optimization(${name})
+  if(TARGET baseplan_test_pch AND NOT ARG_NO_PCH)  # test/test_utils: system headers, precompiled
+    target_precompile_headers(${name} REUSE_FROM baseplan_test_pch)
+  endif()
   add_test(NAME ${name} COMMAND ${name})
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 300)

@@ -8,5 +8,8 @@ if(BASEPLAN_BUILD_APPS AND NOT BASEPLAN_SANITIZE)
     COMMAND ${Python3_EXECUTABLE} "${CMAKE_CURRENT_SOURCE_DIR}/kill_and_race.py"
       --apps "$<TARGET_FILE_DIR:plan_session>" --repo "${PROJECT_SOURCE_DIR}"
       --iterations 4 --cache-kills 1 --races 2,4 --race-repeats 1 --race-kills 1)
-  set_tests_properties(test_kill_and_race PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
+  # Not RUN_SERIAL: the kill moments are drawn from reference runs it times itself at its start,
+  # and every property it checks holds at any moment, so other tests running beside it only move
+  # the moments. COST: it starts first on a clean clone (its Release time, about 50 s).
+  set_tests_properties(test_kill_and_race PROPERTIES TIMEOUT 600 COST 60)
 endif()

@@ -2,12 +2,12 @@ find_package(PCL REQUIRED COMPONENTS common io)
 baseplan_add_test(test_depth_io SOURCES test_depth_io.cpp test_camera_intrinsics.cpp
                   LIBS baseplan::perception)
 baseplan_add_test(test_back_projection SOURCES test_back_projection.cpp
-                  LIBS baseplan::perception ${PCL_LIBRARIES})
+                  LIBS baseplan::perception ${PCL_LIBRARIES} NO_PCH)
 target_include_directories(test_back_projection SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(test_back_projection PRIVATE ${PCL_DEFINITIONS})
 # point_cloud_pcl.h is perception-internal (it exposes PCL types).
 target_include_directories(test_back_projection PRIVATE "${PROJECT_SOURCE_DIR}/perception/src")
 baseplan_add_test(test_pcd_depth SOURCES test_pcd_depth.cpp
-                  LIBS baseplan::perception ${PCL_LIBRARIES})
+                  LIBS baseplan::perception ${PCL_LIBRARIES} NO_PCH)
 target_include_directories(test_pcd_depth SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(test_pcd_depth PRIVATE ${PCL_DEFINITIONS})
