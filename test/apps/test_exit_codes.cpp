@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -207,6 +208,17 @@ TEST_F(BadInput, EveryCaseEndsWithItsExitCodeAndNamesFileAndField) {
   const std::string png_huge = file("huge.png", png);
   const std::string png_trunc = file("trunc.png", slurp(session_ + "/tray1/depth_0.png").substr(0, 200));
   const std::string garbage = file("garbage.png", "this is not an image\n");
+  // PCD clouds whose header made PCL allocate without bound (pcd_depth.h).
+  const std::string pcd_head = "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n";
+  const std::string pcd_huge =
+      file("huge.pcd", pcd_head + "WIDTH 100000\nHEIGHT 100000\nPOINTS 10000000000\nDATA binary\n");
+  std::string pcd_sizes(8, '\0');
+  const std::uint32_t pcd_stated[2] = {10, 0xFFFFFFF0u};  // compressed, "uncompressed" (4 GB)
+  std::memcpy(&pcd_sizes[0], pcd_stated, 8);
+  const std::string pcd_4gb = file("uncompressed_4gb.pcd",
+                                   pcd_head + "WIDTH 640\nHEIGHT 480\nPOINTS 307200\n"
+                                              "DATA binary_compressed\n" + pcd_sizes +
+                                              std::string(10, '\0'));
   const std::string camera_text = slurp(session_ + "/camera.yaml");
   write(session_ + "/camera_cx.yaml", replaced(camera_text, "cx: 319.5", "cx: 1e12"));
   write(session_ + "/camera_dup.yaml", camera_text + "fx: 600\n");
@@ -233,6 +245,13 @@ TEST_F(BadInput, EveryCaseEndsWithItsExitCodeAndNamesFileAndField) {
     return u.replace(i, 13, "<origin xyz=\"nan ");
   }());
   const std::string urdf_bad = file("bad.urdf", "<robot name='x'><link name='a'></robot>");
+  // 200,000 nested elements: TinyXML's recursive parser died of a stack overflow (xml_nesting.h).
+  const std::string urdf_deep = file("deep.urdf", [&] {
+    std::string u = urdf_text, nest;
+    for (int i = 0; i < 200000; ++i) nest += "<a>";
+    for (int i = 0; i < 200000; ++i) nest += "</a>";
+    return u.insert(u.find("<link"), nest);
+  }());
 
   // Allowed-collision variants (through a scenario).
   const std::string srdf_bad_link = file(
@@ -478,6 +497,10 @@ TEST_F(BadInput, EveryCaseEndsWithItsExitCodeAndNamesFileAndField) {
       {"depth", "fit_cuboids", "--depth " + q(garbage) + K, 3,
        {"garbage.png", "image format", "a PNG, TIFF or JPEG file"}},
       {"depth", "fit_cuboids", "--depth /dev/zero" + K, 3, {"/dev/zero", "a character device"}},
+      {"depth", "fit_cuboids", "--depth " + q(pcd_huge) + K, 3,
+       {"huge.pcd", "WIDTH x HEIGHT", "100000 x 100000"}},
+      {"depth", "fit_cuboids", "--depth " + q(pcd_4gb) + K, 3,
+       {"uncompressed_4gb.pcd", "uncompressed size", "3686400 bytes", "4294967280"}},
       {"depth", "fit_cuboids", "--depth " + q(fifo_) + K, 3, {fifo_, "a FIFO"}},
       {"depth", "graspability_overlay",
        "--depth " + q(zero_link_) + " --intr " + q(intr) + " --out " + q(dir_ + "/o.png"), 3,
@@ -591,6 +614,8 @@ TEST_F(BadInput, EveryCaseEndsWithItsExitCodeAndNamesFileAndField) {
        {"nan.urdf"}},
       {"urdf", "generate_allowed_collisions",
        "--urdf " + q(urdf_bad) + " --out " + q(dir_ + "/ac.yaml"), 3, {"bad.urdf", "URDF"}},
+      {"urdf", "build_reachability_db", "--urdf " + q(urdf_deep) + " --out " + q(out), 3,
+       {"deep.urdf", "XML nesting", "at most 64 levels"}},
       {"urdf", "query_reachability", "--db " + q(db_) + " --urdf /dev/zero --pose 0.7 0 0.9 0 0 0",
        3, {"/dev/zero", "a character device"}},
       // --- output targets (nothing is replaced that the run did not write) ---

@@ -20,6 +20,7 @@
 
 #include "baseplan/common/error.h"
 #include "baseplan/common/input_file.h"
+#include "baseplan/common/xml_nesting.h"
 
 namespace baseplan::robot {
 namespace {
@@ -102,6 +103,7 @@ std::shared_ptr<const RobotModel> RobotModel::fromUrdfString(const std::string& 
     throw InputError(source + ": robot options: " + why);
   if (xml.find("<robot") == std::string::npos)
     throw InputError(source + ": expected URDF XML with a <robot> element, got none");
+  checkXmlNesting(xml, source);  // TinyXML recurses once per level (xml_nesting.h)
   // urdfdom prints its own diagnostics on failure and returns null.
   urdf::ModelInterfaceSharedPtr urdf;
   UrdfdomMessages messages;

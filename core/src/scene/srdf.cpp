@@ -11,6 +11,7 @@
 #include "baseplan/common/atomic_file.h"
 #include "baseplan/common/error.h"
 #include "baseplan/common/input_file.h"
+#include "baseplan/common/xml_nesting.h"
 
 namespace baseplan::scene {
 namespace {
@@ -41,6 +42,7 @@ std::string escaped(const std::string& s) {
 AllowedCollisions parseSrdfAllowedCollisions(const std::string& xml,
                                              const robot::RobotModel& model,
                                              const std::string& source) {
+  checkXmlNesting(xml, source);  // TinyXML recurses once per level (xml_nesting.h)
   TiXmlDocument doc;
   doc.Parse(xml.c_str(), nullptr, TIXML_ENCODING_UTF8);
   if (doc.Error())

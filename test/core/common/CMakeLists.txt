@@ -4,3 +4,6 @@ baseplan_add_test(test_atomic_file SOURCES test_atomic_file.cpp LIBS baseplan::c
 # by path and links yaml-cpp itself.
 find_package(yaml-cpp REQUIRED)
 baseplan_add_test(test_strict_input SOURCES test_strict_input.cpp LIBS baseplan::common yaml-cpp)
+# Checked against TinyXML, the parser the bound protects (urdfdom's and the SRDF reader's).
+baseplan_add_test(test_xml_nesting SOURCES test_xml_nesting.cpp
+                  LIBS baseplan::common baseplan::robot tinyxml GTest::gmock)

@@ -4,6 +4,9 @@
 // both; an unorganised or broken PCD is refused naming the file and the field.
 #include <gtest/gtest.h>
 #include <pcl/io/pcd_io.h>
+
+#include <cstdint>
+#include <cstring>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
@@ -87,6 +90,8 @@ TEST(PcdDepth, AnOrganisedCloudGivesTheSameDepthAndGraspsAsTheNpyFrame) {
   ASSERT_GT(valid, K.width * K.height / 2);
   const std::string binary = dir + "/frame_binary.pcd";
   ASSERT_EQ(pcl::io::savePCDFileBinary(binary, cloud), 0);
+  const std::string compressed = dir + "/frame_binary_compressed.pcd";
+  ASSERT_EQ(pcl::io::savePCDFileBinaryCompressed(compressed, cloud), 0);
   const std::string ascii = dir + "/frame_ascii.pcd";
   {
     std::ofstream out(ascii);
@@ -103,7 +108,7 @@ TEST(PcdDepth, AnOrganisedCloudGivesTheSameDepthAndGraspsAsTheNpyFrame) {
 
   const cv::Mat from_npy = loadDepth(npy, K);
   EXPECT_EQ(differingPixels(from_npy, reference), 0);
-  for (const std::string& pcd : {binary, ascii}) {
+  for (const std::string& pcd : {binary, compressed, ascii}) {
     const cv::Mat from_pcd = loadDepth(pcd, K);
     EXPECT_EQ(differingPixels(from_pcd, from_npy), 0) << pcd;
 
@@ -145,4 +150,49 @@ TEST(PcdDepth, UnorganisedAndBrokenCloudsAreRefusedNamingTheFileAndField) {
   e = errorOf(no_z);
   EXPECT_NE(e.find("no_z.pcd"), std::string::npos) << e;
   EXPECT_NE(e.find("FIELDS"), std::string::npos) << e;
+}
+
+// Headers and data sections that made PCL allocate without bound (a 100,000 x 100,000 header: out
+// of memory in its header reader; a binary_compressed "uncompressed size" of 4 GB: 8.5 GB and 41 s
+// before it gave up) are refused from our own reading of the header, naming the field.
+TEST(PcdDepth, SizesPclWouldAllocateFromAreCheckedFirst) {
+  const std::string dir = baseplan::test::makeTempDir();
+  auto header = [](long long w, long long h, const std::string& data) {
+    return "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH " +
+           std::to_string(w) + "\nHEIGHT " + std::to_string(h) +
+           "\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " + std::to_string(w * h) + "\nDATA " + data + "\n";
+  };
+  auto sizes = [](std::uint32_t compressed, std::uint32_t uncompressed) {
+    std::string b(8, '\0');
+    std::memcpy(&b[0], &compressed, 4);
+    std::memcpy(&b[4], &uncompressed, 4);
+    return b;
+  };
+  const std::string points(4 * 3 * 12, '\0');  // 4 x 3 points of 12 bytes
+  std::string widthText = header(4, 3, "binary");
+  widthText.replace(widthText.find("WIDTH 4"), 7, "WIDTH 4x");
+  struct Case {
+    std::string name, bytes, expected;
+  };
+  const std::vector<Case> cases = {
+      {"huge.pcd", header(100000, 100000, "binary") + points, "WIDTH x HEIGHT: expected at most"},
+      {"width_text.pcd", widthText + points, "WIDTH: expected a count"},
+      {"short.pcd", header(4, 3, "binary") + points.substr(0, 50),
+       "PCD data: expected 144 bytes of binary points, got 50 bytes"},
+      {"uncompressed_4gb.pcd", header(4, 3, "binary_compressed") + sizes(10, 0xFFFFFFF0u) +
+                                   std::string(10, '\0'),
+       "uncompressed size): expected 144 bytes"},
+      {"compressed_beyond.pcd", header(4, 3, "binary_compressed") + sizes(0x7FFFFFFF, 144) +
+                                    std::string(10, '\0'),
+       "compressed size): expected at most the 10 bytes"},
+      {"no_sizes.pcd", header(4, 3, "binary_compressed") + "abc", "the two sizes"},
+      {"no_data_line.pcd", "VERSION 0.7\nFIELDS x y z\nWIDTH 4\nHEIGHT 3\n", "no DATA line"},
+  };
+  for (const Case& c : cases) {
+    const std::string path = dir + "/" + c.name;
+    std::ofstream(path, std::ios::binary) << c.bytes;
+    const std::string e = errorOf(path);
+    EXPECT_NE(e.find(c.name), std::string::npos) << e;
+    EXPECT_NE(e.find(c.expected), std::string::npos) << c.name << ": " << e;
+  }
 }

@@ -7,7 +7,11 @@
 // u = i % WIDTH, v = i / WIDTH), each with fields x, y, z in the camera's optical frame (x right,
 // y down, z forward) [m], as PCL's depth-camera grabbers and pcl::PointCloud<PointXYZ>(w, h)
 // write them. The depth of pixel (u, v) is the point's z; NaN points are pixels without data.
-// Read with pcl::io::loadPCDFile (ascii, binary and binary_compressed).
+// Read with pcl::io::loadPCDFile (ascii, binary and binary_compressed), after our own reading of the
+// header: PCL sizes its buffers from the header without a bound, so WIDTH x HEIGHT are checked
+// against the image limits, a binary section must hold WIDTH x HEIGHT points, and a
+// binary_compressed one must state that many bytes uncompressed and a compressed block inside the
+// file, before PCL reads anything.
 
 #include <opencv2/core.hpp>
 

@@ -1,0 +1,28 @@
+#pragma once
+// A bound on how deeply the elements of an XML text nest, checked before an XML parser sees it.
+//
+// Why: TinyXML (which urdfdom reads URDF with, and which reads SRDF) parses and frees elements
+// recursively, one C++ call per level. A URDF with 200,000 nested elements killed
+// build_reachability_db with SIGSEGV (stack overflow). URDF and SRDF are a few levels deep
+// (robot > link > collision > geometry > mesh), so a bound of kMaxXmlNesting levels refuses only
+// such files.
+//
+// The scan counts start tags minus end tags as TinyXML delimits them: outside comments
+// (<!-- to -->) and CDATA sections (<![CDATA[ to ]]>); a processing instruction or declaration
+// (<?...>, <!DOCTYPE ...>) ends at its first '>'; a start tag ends at the first '>' outside a
+// quoted attribute value, and one that ends in "/>" opens no level. Where it is unsure it counts a
+// level more, never one less. It does not check the XML otherwise: malformed text is left to the
+// parser, which reports it.
+
+#include <string>
+
+namespace baseplan {
+
+inline constexpr int kMaxXmlNesting = 64;
+
+/// Throws InputError::field(source, "XML nesting", "at most <max_levels> levels of elements",
+/// "level <max_levels + 1> at line L") when elements nest deeper than `max_levels`.
+void checkXmlNesting(const std::string& xml, const std::string& source,
+                     int max_levels = kMaxXmlNesting);
+
+}  // namespace baseplan
