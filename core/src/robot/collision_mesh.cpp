@@ -4,6 +4,8 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -12,6 +14,7 @@
 
 #include "baseplan/common/error.h"
 #include "baseplan/common/input_file.h"
+#include "baseplan/common/xml_nesting.h"
 
 namespace baseplan::robot {
 namespace {
@@ -100,6 +103,24 @@ std::shared_ptr<const CollisionMesh> loadCollisionMesh(const std::string& filena
   }
   // A regular file of a sane size (no FIFO, device, folder).
   ::close(openRegularFile(path, "mesh file", kMaxMeshBytes));
+  // Only the formats URDF meshes come in reach assimp: each of its other importers is more of a
+  // file format to trust. assimp picks the importer by the extension.
+  std::string ext = fs::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (ext != ".stl" && ext != ".dae" && ext != ".obj")
+    throw InputError::field(source, field,
+                            "a mesh file in STL (.stl), COLLADA (.dae) or Wavefront OBJ (.obj)",
+                            shown + " (" + path + ")");
+  // COLLADA is XML: assimp's COLLADA reader, and the node walk below, recurse once per level of
+  // nested <node>s (a file 100,000 levels deep killed generate_allowed_collisions with SIGSEGV).
+  if (ext == ".dae") {
+    try {
+      checkXmlNesting(readRegularFile(path, "mesh file", kMaxMeshBytes), path, kMaxMeshXmlNesting);
+    } catch (const InputError& e) {
+      throw InputError::field(source, field, "a COLLADA mesh file", e.what());
+    }
+  }
 
   Assimp::Importer importer;
   const aiScene* scene = importer.ReadFile(

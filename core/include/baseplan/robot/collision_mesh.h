@@ -1,6 +1,9 @@
 #pragma once
 // Triangle meshes of URDF <collision><geometry><mesh filename=... scale=.../></geometry>, read with
-// assimp (STL, COLLADA .dae, Wavefront .obj and every other format assimp reads).
+// assimp: STL (.stl), COLLADA (.dae) and Wavefront OBJ (.obj), the formats URDF meshes come in
+// (by extension, in any case; other formats are refused before assimp sees them). A COLLADA file's
+// elements may nest at most kMaxMeshXmlNesting levels deep (common/xml_nesting.h): assimp reads
+// its <node> tree recursively.
 //
 // Where a mesh file is looked for (resolveMeshPath):
 //   - "package://NAME/REST": the first existing of  D/REST  for each ancestor folder D of the URDF
@@ -21,6 +24,8 @@
 #include <vector>
 
 namespace baseplan::robot {
+
+inline constexpr int kMaxMeshXmlNesting = 256;
 
 struct CollisionMesh {
   std::string file;                       ///< the resolved path it was read from
