@@ -161,10 +161,17 @@ std::unique_ptr<octomap::OcTree> readOcTreeFile(const std::string& path) {
     throw InputError::field(path, "file", std::to_string(n) + " bytes",
                             std::to_string(f.gcount()) + " bytes read");
   const OcTreeFileInfo info = checkOcTreeBinary(bytes, path);
+  // The node stream only (the header is read above): OctoMap's readBinary would parse the header
+  // again and print it on stderr.
   auto tree = std::make_unique<octomap::OcTree>(info.resolution_m);
-  std::istringstream in(std::move(bytes));
-  if (!tree->readBinary(in))  // cannot fail on checked bytes; kept as a guard
-    throw InputError::field(path, "data", "an OcTree OctoMap reads", "a file it refused");
+  if (info.nodes > 0) {
+    std::istringstream in(std::move(bytes));
+    in.seekg(static_cast<std::streamoff>(info.data_offset));
+    tree->readBinaryData(in);
+  }
+  if (tree->size() != info.nodes)  // cannot happen on checked bytes; kept as a guard
+    throw InputError::field(path, "data", std::to_string(info.nodes) + " nodes",
+                            std::to_string(tree->size()) + " read by OctoMap");
   return tree;
 }
 
