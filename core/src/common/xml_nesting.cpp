@@ -49,12 +49,17 @@ void checkXmlNesting(const std::string& xml, const std::string& source, int max_
       if (k >= n) return;  // an unterminated tag: the parser reports it
       if (closing) {
         level = std::max(0, level - 1);
-      } else if (xml[k - 1] != '/' && ++level > max_levels) {
-        const long line = 1 + std::count(xml.begin(), xml.begin() + static_cast<long>(lt), '\n');
-        throw InputError::field(source, "XML nesting",
-                                "at most " + std::to_string(max_levels) + " levels of elements",
-                                "level " + std::to_string(level) + " at line " +
-                                    std::to_string(line));
+      } else {
+        // An element one level down; "<x/>" is there too but leaves its level at once.
+        if (level + 1 > max_levels) {
+          const long line =
+              1 + std::count(xml.begin(), xml.begin() + static_cast<long>(lt), '\n');
+          throw InputError::field(source, "XML nesting",
+                                  "at most " + std::to_string(max_levels) + " levels of elements",
+                                  "level " + std::to_string(level + 1) + " at line " +
+                                      std::to_string(line));
+        }
+        if (xml[k - 1] != '/') ++level;
       }
       i = k + 1;
     }

@@ -104,7 +104,9 @@ TEST(XmlNesting, DeepUrdfAndSrdfAreRefusedNamingTheLine) {
   for (int i = 0; i < 63; ++i) ok += "</a>";
   ok += "</robot>";
   EXPECT_NO_THROW(checkXmlNesting(ok, "ok.urdf"));
-  EXPECT_FALSE(refused(ok + "<x/>", 64)) << "a self-closing tag after the root opens no level";
+  EXPECT_FALSE(refused(ok + "<x/>", 64)) << "a self-closing tag after the root is at level 1";
+  EXPECT_TRUE(refused("<r><a><b/></a></r>", 2)) << "a self-closing element is a level down";
+  EXPECT_FALSE(refused("<r><a/><b/></r>", 2));
   // Elements after the first '>' of a processing instruction or a DOCTYPE's internal subset are
   // parsed by TinyXML as elements, so they count.
   for (const std::string& open : {std::string("<?pi "), std::string("<!DOCTYPE r [ ")}) {
