@@ -14,6 +14,7 @@
 #include <random>
 
 #include "baseplan/common/error.h"
+#include "test_utils/refusal.h"
 #include "baseplan/robot/robot_model.h"
 #include "robot_geometry.h"
 #include "test_utils/test_paths.h"
@@ -194,13 +195,9 @@ TEST_F(CollisionMesh, PackagePathSearchAndMissingMeshesNameTheFile) {
   }
   // Formats URDF meshes do not come in are refused before assimp reads them.
   std::ofstream(dir_ + "/my_robot/meshes/part.3ds") << "MM";
-  try {
-    load("../meshes/part.3ds");
-    ADD_FAILURE() << "loaded a .3ds mesh";
-  } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("expected a mesh file in STL (.stl), COLLADA (.dae) or "
-                                    "Wavefront OBJ (.obj), got '../meshes/part.3ds'"));
-  }
+  EXPECT_THAT(test::refusal([&] { load("../meshes/part.3ds"); }),
+              HasSubstr("expected a mesh file in STL (.stl), COLLADA (.dae) or Wavefront OBJ "
+                        "(.obj), got '../meshes/part.3ds'"));
   // A COLLADA scene 100,000 <node>s deep: assimp's recursive reader died of SIGSEGV on it.
   {
     std::string dae = "<?xml version=\"1.0\"?>\n<COLLADA version=\"1.4.1\"><library_visual_scenes>"
@@ -210,13 +207,9 @@ TEST_F(CollisionMesh, PackagePathSearchAndMissingMeshesNameTheFile) {
     dae += "</visual_scene></library_visual_scenes></COLLADA>\n";
     std::ofstream(dir_ + "/my_robot/meshes/deep.DAE") << dae;
   }
-  try {
-    load("../meshes/deep.DAE");
-    ADD_FAILURE() << "loaded a 100,000-level COLLADA file";
-  } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("XML nesting: expected at most 256 levels of elements, got "
-                                    "level 257 at line 2"));
-  }
+  EXPECT_THAT(test::refusal([&] { load("../meshes/deep.DAE"); }),
+              HasSubstr("XML nesting: expected at most 256 levels of elements, got level 257 at "
+                        "line 2"));
 }
 
 // The upstream Fetch description (reference data, meshes not included) is refused naming its first
