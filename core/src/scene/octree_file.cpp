@@ -5,12 +5,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
-#include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <vector>
 
 #include "baseplan/common/error.h"
+#include "baseplan/common/input_file.h"
 
 namespace baseplan::scene {
 
@@ -140,26 +139,7 @@ OcTreeFileInfo checkOcTreeBinary(const std::string& bytes, const std::string& so
 }
 
 std::unique_ptr<octomap::OcTree> readOcTreeFile(const std::string& path) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  const fs::file_status st = fs::status(path, ec);
-  if (ec || !fs::exists(st))
-    throw InputError::field(path, "file", "an existing OctoMap .bt file", "no such file");
-  if (!fs::is_regular_file(st))
-    throw InputError::field(path, "file", "a regular OctoMap .bt file",
-                            fs::is_directory(st) ? "a directory" : "a special file");
-  const std::uintmax_t n = fs::file_size(path, ec);
-  if (ec) throw InputError::field(path, "file", "a readable .bt file", ec.message());
-  if (n > kMaxOcTreeFileBytes)
-    throw InputError::field(path, "file", "at most " + std::to_string(kMaxOcTreeFileBytes) +
-                                              " bytes", std::to_string(n) + " bytes");
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw InputError::field(path, "file", "a readable .bt file", "cannot open");
-  std::string bytes(static_cast<std::size_t>(n), '\0');
-  f.read(bytes.data(), static_cast<std::streamsize>(n));
-  if (f.gcount() != static_cast<std::streamsize>(n))
-    throw InputError::field(path, "file", std::to_string(n) + " bytes",
-                            std::to_string(f.gcount()) + " bytes read");
+  std::string bytes = readRegularFile(path, "OctoMap binary (.bt) file", kMaxOcTreeFileBytes);
   const OcTreeFileInfo info = checkOcTreeBinary(bytes, path);
   // The node stream only (the header is read above): OctoMap's readBinary would parse the header
   // again and print it on stderr.

@@ -173,9 +173,11 @@ TEST(OcTreeFile, FilesThatAreNotThereOrNotRegularAreRefused) {
     }
     return "";
   };
-  EXPECT_THAT(errorOfFile(dir + "/none.bt"), HasSubstr("none.bt: file: expected an existing"));
+  EXPECT_THAT(errorOfFile(dir + "/none.bt"),
+              HasSubstr("none.bt: file: expected a regular OctoMap binary (.bt) file, got no such "
+                        "file"));
   EXPECT_THAT(errorOfFile(dir), HasSubstr("got a directory"));
-  EXPECT_THAT(errorOfFile("/dev/null"), HasSubstr("got a special file"));
+  EXPECT_THAT(errorOfFile("/dev/null"), HasSubstr("got a character device"));
 }
 
 }  // namespace

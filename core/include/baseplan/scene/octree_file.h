@@ -43,8 +43,8 @@ struct OcTreeFileInfo {
 OcTreeFileInfo checkOcTreeBinary(const std::string& bytes, const std::string& source);
 
 /// Reads and checks the file at `path`, then builds the tree. Throws InputError naming `path`:
-/// field "file" (no such file, not a regular file, unreadable, larger than kMaxOcTreeFileBytes)
-/// or those of checkOcTreeBinary.
+/// field "file" (common/input_file.h's readRegularFile: no such file, a directory, FIFO or device,
+/// larger than kMaxOcTreeFileBytes) or those of checkOcTreeBinary.
 std::unique_ptr<octomap::OcTree> readOcTreeFile(const std::string& path);
 
 }  // namespace baseplan::scene
