@@ -157,7 +157,7 @@ std::vector<TrayMask> roundTrayMasks(const ScenarioPlan& plan, int round) {
     if (objs.empty()) continue;
     grid::RegionMask m = t.object_masks.at(objs[0]);
     for (int j : objs) m &= t.object_masks.at(j);
-    out.push_back({t.tray_id, m});
+    out.push_back({t.tray_id, m, t.yaw, objs});
   }
   return out;
 }
@@ -185,7 +185,7 @@ double partitionRobustness(const grid::BaseGrid& grid, const std::vector<TrayMas
 
 std::vector<TrayMask> trayMasks(const region::RegionSet& regions) {
   std::vector<TrayMask> out;
-  for (const auto& t : regions.trays) out.push_back({t.tray, t.mask});
+  for (const auto& t : regions.trays) out.push_back({t.tray, t.mask, t.yaw, {}});
   return out;
 }
 

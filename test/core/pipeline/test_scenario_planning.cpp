@@ -147,6 +147,39 @@ TEST(ScenarioPlanning, UpdateSchemesUseTheObjectMasksAndThePairingOrder) {
           const int iy = static_cast<int>(std::lround((c.y() - regions.grid.origin_y) / 0.05));
           EXPECT_TRUE(m.test(regions.grid.index(ix, iy))) << plan::toString(sc) << " round " << r.round;
         }
+    // roundTrayMasks: per tray the AND of that round's objects, with the tray's base yaw and
+    // those objects (a Python user plans with them; they once came with yaw 0 and no objects).
+    // The bench's base yaw is 0 (the robot faces Map +x): give each tray another one, so that a
+    // yaw dropped on the way fails.
+    ScenarioPlan turned = sp;
+    for (std::size_t t = 0; t < turned.trays.size(); ++t) turned.trays[t].yaw = 0.4 + 0.5 * t;
+    for (int round = 0; round < 2; ++round) {
+      const std::vector<TrayMask> masks = roundTrayMasks(turned, round);
+      ASSERT_EQ(masks.size(), 2u) << plan::toString(sc) << " round " << round;
+      const std::vector<int> objs = sc == Scheme::kRegAll      ? std::vector<int>{0, 1}
+                                    : sc == Scheme::kRegUpdateR ? (round == 0 ? std::vector<int>{0, 1}
+                                                                              : std::vector<int>{1})
+                                                                : std::vector<int>{round};
+      for (std::size_t t = 0; t < 2; ++t) {
+        grid::RegionMask m(regions.grid.size(), true);
+        for (int o : objs) m &= trays[t].object_masks[o];
+        EXPECT_EQ(masks[t].tray_id, static_cast<int>(t));
+        EXPECT_EQ(masks[t].mask, m) << plan::toString(sc) << " round " << round;
+        EXPECT_EQ(masks[t].objects, objs) << plan::toString(sc) << " round " << round;
+        EXPECT_DOUBLE_EQ(masks[t].yaw, 0.4 + 0.5 * t);
+      }
+    }
+  }
+  // trayMasks: the computed trays' masks with their base yaw (again turned away from 0).
+  region::RegionSet turned = regions;
+  for (std::size_t t = 0; t < turned.trays.size(); ++t) turned.trays[t].yaw = -0.3 - 0.5 * t;
+  const std::vector<TrayMask> computed = trayMasks(turned);
+  ASSERT_EQ(computed.size(), 2u);
+  for (std::size_t t = 0; t < 2; ++t) {
+    EXPECT_EQ(computed[t].tray_id, regions.trays[t].tray);
+    EXPECT_EQ(computed[t].mask, regions.trays[t].mask);
+    EXPECT_DOUBLE_EQ(computed[t].yaw, -0.3 - 0.5 * t);
+    EXPECT_TRUE(computed[t].objects.empty());
   }
   // Fewer objects per round can only enlarge the regions: ALL <= updateR (round 0 is the same).
   EXPECT_LE(robustness[0], robustness[1] + 1e-12);

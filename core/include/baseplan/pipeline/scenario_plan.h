@@ -72,8 +72,8 @@ plan::Plan withScenarioObjectIndices(const plan::Plan& plan,
 
 /// The tray masks that round `round` of the plan's scheme plans with (ALL: AND of every object;
 /// updateR: AND of the objects still in the tray, pick_order[round..]; updateT: the round's target
-/// object). A tray whose pick order is exhausted by `round` is left out. Throws InputError for a
-/// negative round.
+/// object), each with its tray's base yaw and those objects (in-tray indices). A tray whose pick
+/// order is exhausted by `round` is left out. Throws InputError for a negative round.
 std::vector<plan::TrayMask> roundTrayMasks(const ScenarioPlan& plan, int round);
 
 /// Mean over the groups of a fixed partition (tray ids per stop, e.g. Reg/ALL's stops) of the
