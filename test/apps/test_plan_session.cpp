@@ -90,7 +90,9 @@ TEST_F(PlanSession, PerceivesEveryTrayAndWritesTheReport) {
   EXPECT_EQ(j.at("session"), "demo_regular");
   EXPECT_EQ(j.at("trays").size(), 4u);
   for (const auto& s : j.at("stops")) EXPECT_EQ(s.at("frame_id"), "map");
-  if (!j.at("rounds").empty()) EXPECT_TRUE(fs::exists(out + "/waypoints.yaml"));
+  if (!j.at("rounds").empty()) {
+    EXPECT_TRUE(fs::exists(out + "/waypoints.yaml"));
+  }
   // Human text on stderr, stdout holds the JSON line only.
   EXPECT_EQ(run.out.find("plan for"), std::string::npos) << run.out;
 }

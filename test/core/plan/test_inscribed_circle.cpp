@@ -133,7 +133,7 @@ TEST(InscribedCircle, ClearanceIsTheDistanceToTheNearestNonMemberSquare) {
     const InscribedCircle c = inscribedCircle(g, m);
     if (!c.found) continue;
     std::uniform_real_distribution<double> off(-0.5 * g.step, 0.5 * g.step);
-    for (const Eigen::Vector2d p :
+    for (const Eigen::Vector2d& p :
          {c.centre, Eigen::Vector2d(c.centre + Eigen::Vector2d(off(rng), off(rng)))}) {
       double ref = 1e18;
       for (int y = -1; y <= g.ny; ++y)

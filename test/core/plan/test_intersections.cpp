@@ -23,7 +23,7 @@ std::vector<TrayMask> randomTrays(const BaseGrid& g, int n, std::mt19937& rng) {
   std::uniform_real_distribution<double> ur(0.05, 0.5);
   std::vector<TrayMask> trays;
   for (int i = 0; i < n; ++i)
-    trays.push_back({10 + i, test::discMask(g, {ux(rng), uy(rng)}, ur(rng))});
+    trays.push_back({10 + i, test::discMask(g, {ux(rng), uy(rng)}, ur(rng)), 0.0, {}});
   return trays;
 }
 
@@ -106,7 +106,7 @@ TEST(Intersections, ThinPruningKeepsEveryRobustIntersection) {
 TEST(Intersections, Row9HasOnlyNeighbouringPairs) {
   const test::Row9 row;
   std::vector<TrayMask> trays;
-  for (int i = 0; i < row.kTrays; ++i) trays.push_back({i + 1, row.trayMask(i)});
+  for (int i = 0; i < row.kTrays; ++i) trays.push_back({i + 1, row.trayMask(i), 0.0, {}});
   const auto r = enumerateIntersections(row.grid, trays, {});
   EXPECT_EQ(r.status, IntersectionResult::Status::kOk);
   EXPECT_EQ(r.max_order_found, 2);
@@ -180,7 +180,7 @@ TEST(Intersections, MaxProbabilityPlacement) {
     // A lobe makes the regions asymmetric, so centre and argmax differ.
     m |= test::ellipseMask(row.grid, row.regionCentre(i) + Eigen::Vector2d(0.16, -0.34), 0.22,
                            0.16);
-    trays.push_back({i + 1, m});
+    trays.push_back({i + 1, m, 0.0, {}});
   }
   IntersectionOptions o;
   o.placement = StopPlacement::kMaxProbability;
@@ -242,12 +242,12 @@ TEST(Intersections, MaxProbabilityPlacement) {
 
 TEST(Intersections, BadInput) {
   const BaseGrid g{0, 0, 0.1, 4, 4};
-  EXPECT_THROW(enumerateIntersections(g, {{1, RegionMask(3)}}), InputError);
-  EXPECT_THROW(enumerateIntersections(g, {{1, RegionMask(16)}, {1, RegionMask(16)}}), InputError);
+  EXPECT_THROW(enumerateIntersections(g, {{1, RegionMask(3), 0.0, {}}}), InputError);
+  EXPECT_THROW(enumerateIntersections(g, {{1, RegionMask(16), 0.0, {}}, {1, RegionMask(16), 0.0, {}}}), InputError);
   IntersectionOptions o;
   o.sigma = -1;
   EXPECT_THROW(enumerateIntersections(g, {}, o), InputError);
-  const auto r = enumerateIntersections(g, {{1, RegionMask(16)}});
+  const auto r = enumerateIntersections(g, {{1, RegionMask(16), 0.0, {}}});
   EXPECT_EQ(r.status, IntersectionResult::Status::kNoRobust);
   EXPECT_EQ(r.empty, 1);
 }

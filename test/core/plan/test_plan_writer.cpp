@@ -27,7 +27,7 @@ TEST(PlanWriter, JsonRoundTripAndPng) {
   std::vector<TrayMask> regions;
   for (int id : {1, 2, 4}) {
     trays.push_back({id, row.trayMask(id - 1), row.kYaw, {id, id + 1}});
-    regions.push_back({id, row.trayMask(id - 1)});
+    regions.push_back({id, row.trayMask(id - 1), 0.0, {}});
   }
   const Plan plan =
       planSequence(row.grid, trays, {-0.5, -1.5}, {2.5, -1.5}, StraightLineDistance());

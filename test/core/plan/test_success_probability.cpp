@@ -67,7 +67,9 @@ TEST(SuccessProbability, MapMatchesBruteForceOnRandomMasks) {
     EXPECT_EQ(tight.box.x0, box.x0);
     EXPECT_EQ(tight.box.y1, box.y1);
     for (int i = 0; i < g.size(); i += 5)
-      if (m.test(i)) EXPECT_NEAR(tight.at(g.ix(i), g.iy(i)), map.at(g.ix(i), g.iy(i)), 1e-12);
+      if (m.test(i)) {
+        EXPECT_NEAR(tight.at(g.ix(i), g.iy(i)), map.at(g.ix(i), g.iy(i)), 1e-12);
+      }
     // Off-centre points: the direct sum equals the reference.
     std::uniform_real_distribution<double> ux(-0.1, 0.9), uy(-0.1, 0.7);
     for (int k = 0; k < 20; ++k) {

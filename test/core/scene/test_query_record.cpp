@@ -109,7 +109,9 @@ TEST(QueryRecordTest, ColumnsAndMergeKeepTheAnswers) {
     // Joining ranges in another order may join other gaps, but never drops a recorded box.
     bool any = false;
     for (const Box& b : boxes) any = any || overlap(query, b);
-    if (any) EXPECT_TRUE(merged.meets(query.first, query.second)) << "query " << q;
+    if (any) {
+      EXPECT_TRUE(merged.meets(query.first, query.second)) << "query " << q;
+    }
   }
 }
 
