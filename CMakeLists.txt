@@ -40,9 +40,21 @@ if(BASEPLAN_SANITIZE)
   # temporaries, and with the check on, a 4x4 transform product ran 14x slower than with ASan's
   # other checks alone (0.90 s vs 0.066 s for 2 M products, GCC 12 -O2). Heap overflows,
   # use-after-free, stack and global buffer overflows and leaks are still detected.
+  #
+  # -fno-sanitize=alignment,null,pointer-overflow: with any one of these three UBSan checks on, GCC
+  # keeps Eigen's small products out of line, and the same 2 M products took 0.45 s against 0.14 s
+  # with all three off (one alone off gains nothing). Regions are such products; the tests spent most
+  # of their time there. The fuzz build (BASEPLAN_FUZZ above: clang, every UBSan check) keeps all
+  # three on every file reader, where a misaligned or null pointer could come from the input. ASan
+  # still reports a null dereference (SEGV) and any access outside an object.
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-address-use-after-scope
+                      -fno-sanitize=alignment,null,pointer-overflow
                       -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  add_link_options(-fsanitize=address,undefined)
+  # --as-needed: Debian's GCC links with --as-needed except under -fsanitize, and then every tool
+  # loads all the libraries its link line names (283 for compute_regions instead of 168). Their
+  # symbol look-ups made each tool's start 0.54 s instead of 0.17 s, and the tests start tools
+  # about 320 times.
+  add_link_options(-fsanitize=address,undefined -Wl,--as-needed)
   # Under ASan Eigen switches to its own aligned malloc (header-only, so per translation unit), while
   # the uninstrumented shared libraries built with Eigen (KDL, Ceres) use plain malloc; Eigen template
   # code interposed across the two then frees with the wrong scheme (heap-buffer-overflow in
