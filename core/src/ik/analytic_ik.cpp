@@ -5,6 +5,7 @@
 
 #include "baseplan/common/error.h"
 #include "baseplan/common/pose.h"
+#include "required_model.h"
 
 namespace baseplan::ik {
 namespace {
@@ -110,11 +111,6 @@ double distanceToLine(const Vec3& p, const Vec3& r, const Vec3& w) {
   return (d - w * w.dot(d)).norm();
 }
 
-const robot::RobotModel& nonNull(const std::shared_ptr<const robot::RobotModel>& model) {
-  if (!model) throw InputError::field("AnalyticIk", "model", "a robot model", "null");
-  return *model;
-}
-
 }  // namespace
 
 std::string AnalyticIkOptions::validate() const {
@@ -191,7 +187,7 @@ AnalyticStructure detectAnalyticStructure(const robot::ArmChain& chain, double t
 
 AnalyticIk::AnalyticIk(std::shared_ptr<const robot::RobotModel> model,
                        const AnalyticIkOptions& options)
-    : model_(std::move(model)), chain_(nonNull(model_).armChain()), options_(options) {
+    : model_(std::move(model)), chain_(requiredModel(model_, "AnalyticIk").armChain()), options_(options) {
   if (const std::string why = options.validate(); !why.empty())
     throw InputError("AnalyticIk: options." + why);
   structure_ = detectAnalyticStructure(chain_);

@@ -8,6 +8,7 @@
 #include "baseplan/common/error.h"
 #include "baseplan/common/pose.h"
 #include "baseplan/ik/ceres_refine.h"
+#include "required_model.h"
 
 namespace baseplan::ik {
 
@@ -20,20 +21,13 @@ std::string RefinedIkOptions::validate() const {
   return {};
 }
 
-namespace {
-const robot::RobotModel& nonNull(const std::shared_ptr<const robot::RobotModel>& model) {
-  if (!model) throw InputError::field("RefinedIk", "model", "a robot model", "null");
-  return *model;
-}
-}  // namespace
-
 RefinedIk::RefinedIk(std::shared_ptr<const IkSolver> inner,
                      std::shared_ptr<const robot::RobotModel> model,
                      const RefinedIkOptions& options, std::shared_ptr<const IkSolver> fallback)
     : inner_(std::move(inner)),
       fallback_(std::move(fallback)),
       model_(std::move(model)),
-      chain_(nonNull(model_)),
+      chain_(requiredModel(model_, "RefinedIk")),
       options_(options) {
   if (!inner_) throw InputError::field("RefinedIk", "inner", "an IK solver", "null");
   if (const std::string why = options.validate(); !why.empty())

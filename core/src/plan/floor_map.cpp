@@ -6,11 +6,11 @@
 #include <queue>
 
 #include "baseplan/common/error.h"
+#include "infinity.h"
 
 namespace baseplan::plan {
 
 namespace {
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 std::string vec(const Eigen::Vector2d& v) {
   return "(" + std::to_string(v.x()) + ", " + std::to_string(v.y()) + ")";

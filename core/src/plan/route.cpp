@@ -7,11 +7,11 @@
 #include <random>
 
 #include "baseplan/common/error.h"
+#include "infinity.h"
 
 namespace baseplan::plan {
 
 namespace {
-constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr int kExactHardLimit = 20;
 
 // Full path P = [start, stops..., goal] as matrix indices.

@@ -13,12 +13,12 @@
 #include <tuple>
 
 #include "baseplan/common/error.h"
+#include "infinity.h"
 
 namespace baseplan::plan {
 
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kTie = 1e-9;
 
 double since(std::chrono::steady_clock::time_point t0) {

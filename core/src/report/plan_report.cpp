@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "baseplan/common/format.h"
 #include "baseplan/plan/plan_writer.h"
 #include "baseplan/report/html.h"
 #include "baseplan/report/top_view_of.h"
@@ -13,12 +14,11 @@ namespace baseplan::report {
 
 namespace {
 
-std::string fixed(double v, int digits) {
+// fixed() for a reader: "–" for a missing (non-finite) figure, and no "-0.0" (it reads as a sign
+// that is not there).
+std::string shown(double v, int digits) {
   if (!std::isfinite(v)) return "–";
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*f", digits, v);
-  const std::string s = buffer;
-  // "-0.0" reads as a sign that is not there.
+  const std::string s = fixed(v, digits);
   return s.find_first_not_of("-0.") == std::string::npos && s[0] == '-' ? s.substr(1) : s;
 }
 
@@ -122,7 +122,7 @@ std::string planReportHtml(const scene::Scenario& scenario, const pipeline::Scen
                      (sp.static_plan ? ", the same stops every round"
                                        : ", stops re-planned per round") +
                      ")");
-  fact("σ (base positioning error)", fixed(sp.sigma, 3) + " m");
+  fact("σ (base positioning error)", shown(sp.sigma, 3) + " m");
   if (p != nullptr) {
     const std::string robust =
         p->rule == plan::AcceptanceRule::kRadius
@@ -130,14 +130,14 @@ std::string planReportHtml(const scene::Scenario& scenario, const pipeline::Scen
               "from which all its trays' objects are graspable, so the base may arrive up to σ off "
               "and still reach them"
             : "every stop's probability that the base, arriving with a Gaussian error of σ per "
-              "axis, still reaches all its trays' objects is at least " + fixed(p->p_min, 3);
+              "axis, still reaches all its trays' objects is at least " + shown(p->p_min, 3);
     fact("Robust means", htmlEscape(robust));
     fact("Stops (round 1)", std::to_string(p->stops.size()) + ", route " +
-                                fixed(p->route_length, 2) + " m" +
+                                shown(p->route_length, 2) + " m" +
                                 (p->route_exact ? " (optimal order)" : ""));
-    fact("Success probability", fixed(p->success, 3) +
+    fact("Success probability", shown(p->success, 3) +
                                     " for the whole round (product of the stops' probabilities)");
-    fact("Expected time", fixed(p->expected_time.total(), 1) + " s (objective " +
+    fact("Expected time", shown(p->expected_time.total(), 1) + " s (objective " +
                               htmlEscape(plan::toString(p->objective)) + ")");
     fact("Frame", htmlEscape(std::string(plan::kPlanFrameId)) +
                       " (x forward, y left; yaw counter-clockwise from x)");
@@ -169,11 +169,11 @@ std::string planReportHtml(const scene::Scenario& scenario, const pipeline::Scen
       }
       const double yaw = s.yaws.empty() ? 0.0 : s.yaws.front();
       h << "<tr><td class=\"num\">" << k + 1 << "</td><td class=\"num\">"
-        << fixed(s.position.x(), 3) << "</td><td class=\"num\">" << fixed(s.position.y(), 3)
-        << "</td><td class=\"num\">" << fixed(yaw * 180.0 / M_PI, 1) << "</td><td>"
+        << shown(s.position.x(), 3) << "</td><td class=\"num\">" << shown(s.position.y(), 3)
+        << "</td><td class=\"num\">" << shown(yaw * 180.0 / M_PI, 1) << "</td><td>"
         << plan::kPlanFrameId << "</td><td>" << htmlEscape(trays) << "</td><td>" << objects
-        << "</td><td class=\"num\">" << fixed(s.inscribed_radius, 3) << "</td><td class=\"num\">"
-        << fixed(s.p_success, 3) << "</td></tr>\n";
+        << "</td><td class=\"num\">" << shown(s.inscribed_radius, 3) << "</td><td class=\"num\">"
+        << shown(s.p_success, 3) << "</td></tr>\n";
     }
   }
   h << "</tbody></table>\n";

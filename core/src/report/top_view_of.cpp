@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "baseplan/common/error.h"
+#include "baseplan/common/format.h"
 
 namespace baseplan::report {
 namespace {
@@ -12,12 +13,6 @@ namespace {
 double yawOf(const Eigen::Isometry3d& X) {
   const Eigen::Matrix3d R = X.linear();
   return std::atan2(R(1, 0), R(0, 0));
-}
-
-std::string fixed(double v, int digits) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
 }
 
 }  // namespace

@@ -6,18 +6,16 @@
 
 namespace baseplan::perception {
 
-namespace {
-std::string typeName(const cv::Mat& m) {
+std::string cvTypeName(const cv::Mat& m) {
   static const char* depths[] = {"8U", "8S", "16U", "16S", "32S", "32F", "64F", "16F"};
   return std::string("CV_") + depths[m.depth()] + "C" + std::to_string(m.channels());
 }
-}  // namespace
 
 void checkDepthImage(const cv::Mat& depth, const std::string& source) {
   if (depth.empty())
     throw InputError::field(source, "depth image", "a non-empty CV_32FC1 image", "an empty image");
   if (depth.type() != CV_32FC1)
-    throw InputError::field(source, "depth image type", "CV_32FC1 (float metres)", typeName(depth));
+    throw InputError::field(source, "depth image type", "CV_32FC1 (float metres)", cvTypeName(depth));
 }
 
 void checkDepthImage(const cv::Mat& depth, const CameraIntrinsics& K, const std::string& source) {

@@ -20,11 +20,6 @@ namespace baseplan::perception {
 
 namespace {
 
-std::string typeName(const cv::Mat& m) {
-  static const char* depths[] = {"8U", "8S", "16U", "16S", "32S", "32F", "64F", "16F"};
-  return std::string("CV_") + depths[m.depth()] + "C" + std::to_string(m.channels());
-}
-
 bool endsWith(const std::string& s, const std::string& suffix) {
   if (s.size() < suffix.size()) return false;
   for (size_t i = 0; i < suffix.size(); ++i)
@@ -180,12 +175,12 @@ cv::Mat decodeDepth(const std::string& bytes, const std::string& path,
     raw = decodeImage(bytes, path, cv::IMREAD_UNCHANGED);
     if (raw.channels() != 1)
       throw InputError::field(path, "image type",
-                              "one channel, 16-bit unsigned (mm) or float32 (m)", typeName(raw));
+                              "one channel, 16-bit unsigned (mm) or float32 (m)", cvTypeName(raw));
     if (raw.depth() == CV_16U) {
       scale = options.scale;
     } else if (raw.depth() != CV_32F) {
       throw InputError::field(path, "image bit depth", "16-bit unsigned (mm) or 32-bit float (m)",
-                              typeName(raw));
+                              cvTypeName(raw));
     }
   }
   cv::Mat depth;

@@ -16,6 +16,7 @@
 #include "baseplan/common/atomic_file.h"
 #include "baseplan/pipeline/scenario_regions.h"
 #include "baseplan/common/error.h"
+#include "baseplan/common/format.h"
 #include "baseplan/io/session.h"
 #include "baseplan/pipeline/plan_document.h"
 #include "baseplan/plan/plan_writer.h"
@@ -69,12 +70,6 @@ namespace fs = std::filesystem;
 
 double secondsSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-std::string fixed(double v, int digits = 3) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*f", digits, v);
-  return buffer;
 }
 
 // The first round's plan (the static plan of ALL schemes) with Tray::objects indices.
@@ -210,10 +205,12 @@ std::string sessionSummary(const SessionPlan& r) {
                   p.stops[i].position.x(), p.stops[i].position.y());
     s << line;
   }
-  s << "  route length " << fixed(p.route_length) << " m" << (p.route_exact ? " (exact order)" : "")
+  s << "  route length " << fixed(p.route_length, 3) << " m"
+    << (p.route_exact ? " (exact order)" : "")
     << "; scheme " << schemeLabel(r) << ", " << r.plan.rounds.size()
-    << " round(s), average robustness " << fixed(r.plan.average_robustness) << " m\n";
-  s << "  success probability of the plan " << fixed(p.success) << " (rule " << plan::toString(p.rule)
+    << " round(s), average robustness " << fixed(r.plan.average_robustness, 3) << " m\n";
+  s << "  success probability of the plan " << fixed(p.success, 3) << " (rule "
+    << plan::toString(p.rule)
     << ", stops at the " << plan::toString(p.placement) << "); objective "
     << plan::toString(p.objective) << ", expected time " << fixed(p.expected_time.total(), 1)
     << " s" << (p.covers_truncated ? "; cover search truncated (max_covers)" : "") << "\n";

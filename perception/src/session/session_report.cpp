@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "baseplan/common/format.h"
 #include "baseplan/pipeline/plan_document.h"
 #include "baseplan/report/html.h"
 #include "baseplan/report/plan_report.h"
@@ -13,12 +14,6 @@ namespace baseplan::session {
 namespace {
 
 using report::htmlEscape;
-
-std::string fixed(double v, int digits) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*f", digits, v);
-  return buffer;
-}
 
 // "tags", "boxes" or "grasps" from an overlay file name "<tray>_<kind>_<k>.png".
 std::string overlayCaption(const std::string& file, const std::vector<TrayPerception>& trays) {

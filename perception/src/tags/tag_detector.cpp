@@ -13,6 +13,7 @@ extern "C" {
 #include <apriltag/tag36h11.h>
 }
 
+#include "apriltag_handles.h"
 #include "baseplan/common/error.h"
 
 namespace baseplan::perception {
@@ -21,18 +22,10 @@ namespace {
 struct DetectorDeleter {
   void operator()(apriltag_detector_t* d) const { apriltag_detector_destroy(d); }
 };
-struct FamilyDeleter {
-  void operator()(apriltag_family_t* f) const { tag36h11_destroy(f); }
-};
-struct ImageDeleter {
-  void operator()(image_u8_t* im) const { image_u8_destroy(im); }
-};
 struct DetectionsDeleter {
   void operator()(zarray_t* z) const { apriltag_detections_destroy(z); }
 };
 using DetectorPtr = std::unique_ptr<apriltag_detector_t, DetectorDeleter>;
-using FamilyPtr = std::unique_ptr<apriltag_family_t, FamilyDeleter>;
-using ImagePtr = std::unique_ptr<image_u8_t, ImageDeleter>;
 using DetectionsPtr = std::unique_ptr<zarray_t, DetectionsDeleter>;
 
 }  // namespace
@@ -40,7 +33,7 @@ using DetectionsPtr = std::unique_ptr<zarray_t, DetectionsDeleter>;
 struct TagDetector::Impl {
   // The family must outlive the detector (the detector does not free it): declared first, so it is
   // destroyed last.
-  FamilyPtr family;
+  Tag36h11Family family;
   DetectorPtr detector;
 };
 
@@ -98,7 +91,8 @@ std::vector<TagDetection> TagDetector::detect(const cv::Mat& image) const {
   else
     throw InputError::field("TagDetector::detect", "image", "CV_8UC1 (or CV_8UC3 BGR)",
                             "OpenCV type " + std::to_string(image.type()));
-  ImagePtr im(image_u8_create(static_cast<unsigned>(grey.cols), static_cast<unsigned>(grey.rows)));
+  AprilTagImage im(
+      image_u8_create(static_cast<unsigned>(grey.cols), static_cast<unsigned>(grey.rows)));
   for (int y = 0; y < grey.rows; ++y)
     std::copy(grey.ptr<uint8_t>(y), grey.ptr<uint8_t>(y) + grey.cols, im->buf + y * im->stride);
   DetectionsPtr found(apriltag_detector_detect(impl_->detector.get(), im.get()));

@@ -11,6 +11,7 @@
 //
 // File (YAML): {robot: <name>, pairs: [[link_a, link_b, reason], ...]}, names sorted within a pair.
 
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <set>
@@ -21,6 +22,10 @@
 #include "baseplan/robot/robot_model.h"
 
 namespace baseplan::scene {
+
+/// The most pairs an allowed-collision file (YAML or SRDF) may list: a robot of 100 links has
+/// 4,950 pairs; a longer list is refused as bad input.
+inline constexpr std::size_t kMaxAllowedCollisionPairs = 100000;
 
 struct AllowedCollisionPair {
   std::string a, b;    ///< link names, a < b

@@ -13,6 +13,9 @@
 
 namespace baseplan::perception {
 
+/// OpenCV's name of an image's element type: "CV_32FC1", "CV_16UC3", … (for messages).
+std::string cvTypeName(const cv::Mat& m);
+
 /// Throws InputError ("<source>: depth image: expected …, got …") unless `depth` is a non-empty
 /// CV_32FC1 image.
 void checkDepthImage(const cv::Mat& depth, const std::string& source);
