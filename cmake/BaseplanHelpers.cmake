@@ -35,6 +35,12 @@ function(baseplan_add_module module)
       $<BUILD_INTERFACE:${ARG_INCLUDE_DIR}> $<INSTALL_INTERFACE:include>)
     target_link_libraries(${target} PUBLIC ${ARG_PUBLIC} PRIVATE ${ARG_PRIVATE})
     baseplan_warnings(${target})
+    if(BASEPLAN_UNITY_BUILD)  # see CMakeLists.txt
+      set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+      # A .cpp included in a batch looks like a header to GCC, which then warns that a class of
+      # ours has a member whose type is in that file's anonymous namespace (it is the same file).
+      target_compile_options(${target} PRIVATE -Wno-subobject-linkage)
+    endif()
   endif()
   set_target_properties(${target} PROPERTIES EXPORT_NAME ${module})
   add_library(baseplan::${module} ALIAS ${target})
