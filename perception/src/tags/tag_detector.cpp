@@ -17,24 +17,12 @@ extern "C" {
 #include "baseplan/common/error.h"
 
 namespace baseplan::perception {
-namespace {
-
-struct DetectorDeleter {
-  void operator()(apriltag_detector_t* d) const { apriltag_detector_destroy(d); }
-};
-struct DetectionsDeleter {
-  void operator()(zarray_t* z) const { apriltag_detections_destroy(z); }
-};
-using DetectorPtr = std::unique_ptr<apriltag_detector_t, DetectorDeleter>;
-using DetectionsPtr = std::unique_ptr<zarray_t, DetectionsDeleter>;
-
-}  // namespace
 
 struct TagDetector::Impl {
   // The family must outlive the detector (the detector does not free it): declared first, so it is
   // destroyed last.
   Tag36h11Family family;
-  DetectorPtr detector;
+  AprilTagDetector detector;
 };
 
 TagDetectorOptions TagDetectorOptions::reference() {
@@ -95,7 +83,7 @@ std::vector<TagDetection> TagDetector::detect(const cv::Mat& image) const {
       image_u8_create(static_cast<unsigned>(grey.cols), static_cast<unsigned>(grey.rows)));
   for (int y = 0; y < grey.rows; ++y)
     std::copy(grey.ptr<uint8_t>(y), grey.ptr<uint8_t>(y) + grey.cols, im->buf + y * im->stride);
-  DetectionsPtr found(apriltag_detector_detect(impl_->detector.get(), im.get()));
+  AprilTagDetections found(apriltag_detector_detect(impl_->detector.get(), im.get()));
   std::vector<TagDetection> out;
   for (int i = 0; i < zarray_size(found.get()); ++i) {
     apriltag_detection_t* d = nullptr;
