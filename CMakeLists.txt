@@ -20,8 +20,7 @@ option(BASEPLAN_FUZZ "Build the libFuzzer harnesses of test/fuzz (clang; ASan + 
 # Each module's sources compiled as one or a few translation units (CMake's unity build, 8 files
 # each): the headers they share (Eigen, FCL, PCL) are parsed once. A full build of the libraries
 # took 177 s of CPU against 267 s (Release, GCC 12, 2 cores); a one-file change recompiles its batch.
-# scripts/test turns it on in the sanitizer build (a clean clone builds it once); off for everyday
-# builds.
+# scripts/test turns it on (a clean clone builds everything once); off for everyday builds.
 option(BASEPLAN_UNITY_BUILD "Compile each module library as a unity build (full builds ~1/3 faster)" OFF)
 set(BASEPLAN_SHARED_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data" CACHE PATH
     "Real data used by some tests (tests skip when it is absent)")
