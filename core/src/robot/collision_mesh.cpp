@@ -101,13 +101,18 @@ std::shared_ptr<const CollisionMesh> loadCollisionMesh(const std::string& filena
                                                : where) +
                                 ")");
   }
-  // A regular file of a sane size (no FIFO, device, folder).
-  ::close(openRegularFile(path, "mesh file", kMaxMeshBytes));
-  // Only the formats URDF meshes come in reach assimp: each of its other importers is more of a
-  // file format to trust. assimp picks the importer by the extension.
   std::string ext = fs::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  // A regular file of a sane size (no FIFO, device, folder). A COLLADA file is read whole here, for
+  // the nesting check below; any other only opened.
+  std::string collada;
+  if (ext == ".dae")
+    collada = readRegularFile(path, "mesh file", kMaxMeshBytes);
+  else
+    ::close(openRegularFile(path, "mesh file", kMaxMeshBytes));
+  // Only the formats URDF meshes come in reach assimp: each of its other importers is more of a
+  // file format to trust. assimp picks the importer by the extension.
   if (ext != ".stl" && ext != ".dae" && ext != ".obj")
     throw InputError::field(source, field,
                             "a mesh file in STL (.stl), COLLADA (.dae) or Wavefront OBJ (.obj)",
@@ -116,7 +121,7 @@ std::shared_ptr<const CollisionMesh> loadCollisionMesh(const std::string& filena
   // nested <node>s (a file 100,000 levels deep killed generate_allowed_collisions with SIGSEGV).
   if (ext == ".dae") {
     try {
-      checkXmlNesting(readRegularFile(path, "mesh file", kMaxMeshBytes), path, kMaxMeshXmlNesting);
+      checkXmlNesting(collada, path, kMaxMeshXmlNesting);
     } catch (const InputError& e) {
       throw InputError::field(source, field, "a COLLADA mesh file", e.what());
     }
