@@ -121,6 +121,12 @@ TEST(ScenarioPlanning, UpdateSchemesUseTheObjectMasksAndThePairingOrder) {
   // Same layout in both trays: the pairing order is the identity.
   const auto order = scenarioPairingOrder(s, trays, idx);
   EXPECT_EQ(order, (std::vector<std::vector<int>>{{0, 1}, {0, 1}}));
+  // The objects (in-tray indices) round `round` of scheme `sc` plans with, derived by hand.
+  const auto roundObjects = [](Scheme sc, int round) {
+    if (sc == Scheme::kRegAll) return std::vector<int>{0, 1};
+    if (sc == Scheme::kRegUpdateR) return round == 0 ? std::vector<int>{0, 1} : std::vector<int>{1};
+    return std::vector<int>{round};
+  };
   double robustness[3];
   int k = 0;
   for (Scheme sc : {Scheme::kRegAll, Scheme::kRegUpdateR, Scheme::kRegUpdateT}) {
@@ -136,12 +142,7 @@ TEST(ScenarioPlanning, UpdateSchemesUseTheObjectMasksAndThePairingOrder) {
         for (std::size_t j = 0; j < stop.trays.size(); ++j) {
           const auto& tray = sp.trays.at(stop.trays[j]);
           grid::RegionMask m(regions.grid.size(), true);
-          const std::vector<int> objs =
-              sc == Scheme::kRegAll ? std::vector<int>{0, 1}
-              : sc == Scheme::kRegUpdateR
-                  ? (r.round == 0 ? std::vector<int>{0, 1} : std::vector<int>{1})
-                  : std::vector<int>{r.round};
-          for (int o : objs) m &= tray.object_masks[o];
+          for (int o : roundObjects(sc, r.round)) m &= tray.object_masks[o];
           const Eigen::Vector2d c = stop.position;
           const int ix = static_cast<int>(std::lround((c.x() - regions.grid.origin_x) / 0.05));
           const int iy = static_cast<int>(std::lround((c.y() - regions.grid.origin_y) / 0.05));
@@ -156,10 +157,7 @@ TEST(ScenarioPlanning, UpdateSchemesUseTheObjectMasksAndThePairingOrder) {
     for (int round = 0; round < 2; ++round) {
       const std::vector<TrayMask> masks = roundTrayMasks(turned, round);
       ASSERT_EQ(masks.size(), 2u) << plan::toString(sc) << " round " << round;
-      const std::vector<int> objs = sc == Scheme::kRegAll      ? std::vector<int>{0, 1}
-                                    : sc == Scheme::kRegUpdateR ? (round == 0 ? std::vector<int>{0, 1}
-                                                                              : std::vector<int>{1})
-                                                                : std::vector<int>{round};
+      const std::vector<int> objs = roundObjects(sc, round);
       for (std::size_t t = 0; t < 2; ++t) {
         grid::RegionMask m(regions.grid.size(), true);
         for (int o : objs) m &= trays[t].object_masks[o];
