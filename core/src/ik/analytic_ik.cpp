@@ -187,7 +187,9 @@ AnalyticStructure detectAnalyticStructure(const robot::ArmChain& chain, double t
 
 AnalyticIk::AnalyticIk(std::shared_ptr<const robot::RobotModel> model,
                        const AnalyticIkOptions& options)
-    : model_(std::move(model)), chain_(requiredModel(model_, "AnalyticIk").armChain()), options_(options) {
+    : model_(std::move(model)),
+      chain_(requiredModel(model_, "AnalyticIk").armChain()),
+      options_(options) {
   if (const std::string why = options.validate(); !why.empty())
     throw InputError("AnalyticIk: options." + why);
   structure_ = detectAnalyticStructure(chain_);

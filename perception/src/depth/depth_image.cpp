@@ -15,7 +15,8 @@ void checkDepthImage(const cv::Mat& depth, const std::string& source) {
   if (depth.empty())
     throw InputError::field(source, "depth image", "a non-empty CV_32FC1 image", "an empty image");
   if (depth.type() != CV_32FC1)
-    throw InputError::field(source, "depth image type", "CV_32FC1 (float metres)", cvTypeName(depth));
+    throw InputError::field(source, "depth image type", "CV_32FC1 (float metres)",
+                            cvTypeName(depth));
 }
 
 void checkDepthImage(const cv::Mat& depth, const CameraIntrinsics& K, const std::string& source) {

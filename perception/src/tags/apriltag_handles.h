@@ -12,8 +12,8 @@ extern "C" {
 
 namespace baseplan::perception {
 
-// One deleter per C type, each calling the library's own destroy function (a zarray_t is always
-// the detections of apriltag_detector_detect(): the only zarray baseplan owns).
+// One deleter, overloaded per C type, each overload calling the library's own destroy function (a
+// zarray_t is always the detections of apriltag_detector_detect(): the only zarray baseplan owns).
 struct AprilTagDeleter {
   void operator()(apriltag_detector_t* d) const { apriltag_detector_destroy(d); }
   void operator()(apriltag_family_t* f) const { tag36h11_destroy(f); }

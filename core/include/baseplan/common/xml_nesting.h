@@ -11,9 +11,8 @@
 // (<!-- to -->) and CDATA sections (<![CDATA[ to ]]>); a processing instruction or declaration
 // (<?...>, <!DOCTYPE ...>) ends at its first '>'; a start tag ends at the first '>' outside a
 // quoted attribute value, and one that ends in "/>" is an element one level down that closes at
-// once. Where it is unsure it counts a
-// level more, never one less. It does not check the XML otherwise: malformed text is left to the
-// parser, which reports it.
+// once. Where it is unsure it counts a level more, never one less. It does not check the XML
+// otherwise: malformed text is left to the parser, which reports it.
 
 #include <string>
 
