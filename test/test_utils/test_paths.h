@@ -13,7 +13,10 @@ std::string sourcePath(const std::string& relative);
 /// Absolute path of a file in ../shared/data, or "" when that file is absent.
 std::string sharedDataPath(const std::string& relative);
 
-/// A fresh empty temporary directory (removed by the OS, not by the test).
+/// A fresh empty directory in the system's temporary folder, named `<prefix>_XXXXXX`. It is
+/// removed with everything in it when the test program ends (a normal exit, whatever the tests'
+/// outcome), so a test run leaves nothing behind. Set BASEPLAN_KEEP_TEST_DIRS=1 to keep them, e.g.
+/// to look at what a failing test wrote; each kept folder is then named on stderr at exit.
 std::string makeTempDir(const std::string& prefix = "baseplan_test");
 
 }  // namespace baseplan::test
