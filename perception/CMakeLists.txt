@@ -4,7 +4,11 @@
 #    AprilTag stay in its sources (OpenCV and OctoMap types are part of its API).
 #  - baseplan::session — the recorded-session pipeline (perception → regions → plan → report), on
 #    top of perception and core's pipeline.
-find_package(PCL REQUIRED COMPONENTS common io filters segmentation search kdtree sample_consensus features)
+# Only PCL's common and sample_consensus libraries: a tool's start-up time grows with every shared
+# library it loads (each one's symbols are looked up across all the others), and PCL's io and
+# segmentation libraries, with what they load (VTK, OpenNI, libusb, …), cost 0.3 s at every start
+# of plan_session. PCD files are read by our own reader (src/depth/pcd_depth.cpp).
+find_package(PCL REQUIRED COMPONENTS common sample_consensus)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
 find_package(apriltag REQUIRED)
 find_package(Ceres REQUIRED)
@@ -18,7 +22,7 @@ baseplan_add_module(perception
   SOURCES
     ${src}/cuboid/plane_fit.cpp ${src}/cuboid/cuboid_fit.cpp
     ${src}/depth/camera_intrinsics.cpp ${src}/depth/depth_image.cpp ${src}/depth/depth_io.cpp
-    ${src}/depth/image_file.cpp ${src}/depth/pcd_depth.cpp
+    ${src}/depth/image_file.cpp ${src}/depth/lzf_decompress.cpp ${src}/depth/pcd_depth.cpp
     ${src}/depth/point_cloud.cpp ${src}/depth/point_cloud_pcl.cpp
     ${src}/graspability/autolab_calib.cpp ${src}/graspability/bin_interior.cpp
     ${src}/graspability/graspability.cpp ${src}/graspability/graspability_overlay.cpp

@@ -1,13 +1,13 @@
 #include "baseplan/perception/plane_fit.h"
 
-#include <pcl/ModelCoefficients.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
-#include <pcl/sample_consensus/method_types.h>
-#include <pcl/sample_consensus/model_types.h>
-#include <pcl/segmentation/sac_segmentation.h>
+#include <pcl/sample_consensus/ransac.h>
+#include <pcl/sample_consensus/sac_model_perpendicular_plane.h>
+#include <pcl/sample_consensus/sac_model_plane.h>
 
 #include <cmath>
+#include <memory>
 
 #include "baseplan/common/error.h"
 
@@ -41,34 +41,44 @@ PlaneFitResult fitPlane(const std::vector<Eigen::Vector3f>& points,
     result.message = "fewer than 3 finite points (" + std::to_string(cloud->size()) + ")";
     return result;
   }
-  pcl::SACSegmentation<pcl::PointXYZ> seg;
-  seg.setOptimizeCoefficients(options.refine);
-  seg.setMethodType(pcl::SAC_RANSAC);
-  seg.setDistanceThreshold(options.distance_threshold);
-  seg.setMaxIterations(options.max_iterations);
+  // RANSAC on PCL's plane model, as pcl::SACSegmentation runs it (same model, seed, iterations
+  // and probability), without the segmentation library: its start-up cost at every tool start
+  // was larger than all the rest of the tool's libraries together.
+  pcl::SampleConsensusModelPlane<pcl::PointXYZ>::Ptr model;
   if (options.axis.norm() > 0) {
-    seg.setModelType(pcl::SACMODEL_PERPENDICULAR_PLANE);
-    const Eigen::Vector3f a = options.axis.normalized().cast<float>();
-    seg.setAxis(a);
-    seg.setEpsAngle(options.max_axis_angle);
+    auto perpendicular =
+        std::make_shared<pcl::SampleConsensusModelPerpendicularPlane<pcl::PointXYZ>>(cloud);
+    perpendicular->setAxis(options.axis.normalized().cast<float>());
+    perpendicular->setEpsAngle(options.max_axis_angle);
+    model = perpendicular;
   } else {
-    seg.setModelType(pcl::SACMODEL_PLANE);
+    model = std::make_shared<pcl::SampleConsensusModelPlane<pcl::PointXYZ>>(cloud);
   }
-  seg.setInputCloud(cloud);
-  pcl::PointIndices inliers;
-  pcl::ModelCoefficients coeffs;
-  seg.segment(inliers, coeffs);
-  if (inliers.indices.empty() || coeffs.values.size() != 4) {
+  pcl::RandomSampleConsensus<pcl::PointXYZ> ransac(model, options.distance_threshold);
+  ransac.setMaxIterations(options.max_iterations);
+  pcl::Indices inliers;
+  Eigen::VectorXf coeffs;
+  if (ransac.computeModel()) {
+    ransac.getInliers(inliers);
+    ransac.getModelCoefficients(coeffs);
+    if (options.refine && !inliers.empty()) {  // least-squares fit to the inliers, then re-select
+      Eigen::VectorXf refined;
+      model->optimizeModelCoefficients(inliers, coeffs, refined);
+      coeffs = refined;
+      model->selectWithinDistance(coeffs, options.distance_threshold, inliers);
+    }
+  }
+  if (inliers.empty() || coeffs.size() != 4) {
     result.message = "RANSAC found no plane";
     return result;
   }
-  Eigen::Vector4d c(coeffs.values[0], coeffs.values[1], coeffs.values[2], coeffs.values[3]);
+  Eigen::Vector4d c = coeffs.head<4>().cast<double>();
   c /= c.head<3>().norm();
   if (c.head<3>().dot(options.viewpoint) + c[3] < 0) c = -c;
   result.found = true;
   result.coefficients = c;
-  result.inliers.reserve(inliers.indices.size());
-  for (int i : inliers.indices) result.inliers.push_back(index[static_cast<size_t>(i)]);
+  result.inliers.reserve(inliers.size());
+  for (int i : inliers) result.inliers.push_back(index[static_cast<size_t>(i)]);
   result.message = std::to_string(result.inliers.size()) + " inliers";
   return result;
 }

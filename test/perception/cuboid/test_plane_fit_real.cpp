@@ -1,10 +1,17 @@
 // Plane and cuboid fitting on PCL's real clouds: the table plane of table_scene_mug_stereo_textured
-// against PCL's tutorial coefficients, and the box beside the laptop in the Kinect frame.
+// against PCL's tutorial coefficients, fitPlane against pcl::SACSegmentation (the second method:
+// fitPlane runs PCL's RANSAC without the segmentation library), and the box beside the laptop in
+// the Kinect frame.
 #include <gtest/gtest.h>
 
+#include <pcl/ModelCoefficients.h>
 #include <pcl/io/pcd_io.h>
+#include <pcl/sample_consensus/method_types.h>
+#include <pcl/sample_consensus/model_types.h>
+#include <pcl/segmentation/sac_segmentation.h>
 
 #include <cmath>
+#include <random>
 
 #include "baseplan/perception/cuboid_fit.h"
 #include "baseplan/perception/depth_io.h"
@@ -37,6 +44,93 @@ TEST(PlaneFitReal, TableSceneMatchesPclTutorialCoefficients) {
             << std::abs(got[3] - ref[3]) * 1000 << " mm\n";
   EXPECT_LE(angle_deg, 1.0);
   EXPECT_LE(std::abs(got[3] - ref[3]), 0.005);
+}
+
+namespace {
+
+// What fitPlane gave before it ran RANSAC itself: pcl::SACSegmentation with the same options,
+// coefficients normalised and oriented the same way.
+PlaneFitResult fitPlaneBySacSegmentation(const std::vector<Eigen::Vector3f>& points,
+                                         const PlaneFitOptions& options) {
+  pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
+  for (const Eigen::Vector3f& p : points) cloud->push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
+  pcl::SACSegmentation<pcl::PointXYZ> seg;
+  seg.setOptimizeCoefficients(options.refine);
+  seg.setMethodType(pcl::SAC_RANSAC);
+  seg.setDistanceThreshold(options.distance_threshold);
+  seg.setMaxIterations(options.max_iterations);
+  if (options.axis.norm() > 0) {
+    seg.setModelType(pcl::SACMODEL_PERPENDICULAR_PLANE);
+    seg.setAxis(options.axis.normalized().cast<float>());
+    seg.setEpsAngle(options.max_axis_angle);
+  } else {
+    seg.setModelType(pcl::SACMODEL_PLANE);
+  }
+  seg.setInputCloud(cloud);
+  pcl::PointIndices inliers;
+  pcl::ModelCoefficients coeffs;
+  seg.segment(inliers, coeffs);
+  PlaneFitResult r;
+  if (inliers.indices.empty() || coeffs.values.size() != 4) return r;
+  Eigen::Vector4d c(coeffs.values[0], coeffs.values[1], coeffs.values[2], coeffs.values[3]);
+  c /= c.head<3>().norm();
+  if (c.head<3>().dot(options.viewpoint) + c[3] < 0) c = -c;
+  r.found = true;
+  r.coefficients = c;
+  r.inliers.assign(inliers.indices.begin(), inliers.indices.end());
+  return r;
+}
+
+}  // namespace
+
+// The same planes and inliers, bit for bit, on the table scene (with and without the axis
+// constraint and the refit) and on a synthetic floor with a box and outliers.
+TEST(PlaneFitReal, SameResultAsPclSacSegmentation) {
+  BASEPLAN_REQUIRE_SHARED_DATA(path, "pointclouds/table_scene_mug_stereo_textured.pcd");
+  pcl::PointCloud<pcl::PointXYZRGBA> cloud;
+  ASSERT_EQ(pcl::io::loadPCDFile(path, cloud), 0);
+  std::vector<Eigen::Vector3f> table;
+  for (const auto& p : cloud.points)
+    if (std::isfinite(p.z) && p.z >= 0 && p.z <= 1.5) table.emplace_back(p.x, p.y, p.z);
+  std::vector<Eigen::Vector3f> floor_and_box;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  for (int i = 0; i < 4000; ++i) floor_and_box.emplace_back(u(rng), u(rng), 0.002f * u(rng));
+  for (int i = 0; i < 1500; ++i)
+    floor_and_box.emplace_back(0.2f * u(rng), 0.2f * u(rng), 0.3f + 0.002f * u(rng));
+  for (int i = 0; i < 1000; ++i) floor_and_box.emplace_back(u(rng), u(rng), 0.5f + 0.5f * u(rng));
+
+  struct Case {
+    const char* name;
+    const std::vector<Eigen::Vector3f>* points;
+    PlaneFitOptions options;
+  };
+  std::vector<Case> cases;
+  PlaneFitOptions o;
+  o.distance_threshold = 0.03;
+  cases.push_back({"table, plane", &table, o});
+  o.refine = false;
+  cases.push_back({"table, plane, no refit", &table, o});
+  o.refine = true;
+  o.axis = {0, 0.84, 0.55};
+  o.viewpoint = {0, 0, 0};
+  cases.push_back({"table, perpendicular to an axis", &table, o});
+  PlaneFitOptions f;
+  f.distance_threshold = 0.005;
+  f.max_iterations = 200;
+  f.viewpoint = {0, 0, 2};
+  cases.push_back({"floor and box", &floor_and_box, f});
+  f.axis = {0.05, 0, 1};
+  cases.push_back({"floor and box, perpendicular to z", &floor_and_box, f});
+  for (const Case& c : cases) {
+    const PlaneFitResult ours = fitPlane(*c.points, c.options);
+    const PlaneFitResult pcl = fitPlaneBySacSegmentation(*c.points, c.options);
+    ASSERT_TRUE(ours.found) << c.name << ": " << ours.message;
+    ASSERT_TRUE(pcl.found) << c.name;
+    EXPECT_EQ(ours.coefficients, pcl.coefficients) << c.name;
+    EXPECT_EQ(ours.inliers, pcl.inliers) << c.name;
+    EXPECT_GT(ours.inliers.size(), c.points->size() / 3) << c.name;
+  }
 }
 
 TEST(CuboidFitReal, BoxBesideLaptop) {
