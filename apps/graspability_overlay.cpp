@@ -8,7 +8,6 @@
 // z-up world) the bin interior is found from heights and used as the ROI. Prints one JSON summary.
 // Exit codes: cli/cli.h (4: no bin interior found).
 #include <nlohmann/json.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <iostream>

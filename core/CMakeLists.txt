@@ -12,7 +12,9 @@ find_package(orocos_kdl REQUIRED)
 find_package(fcl REQUIRED)
 find_package(assimp REQUIRED)  # collision meshes of URDFs (robot/collision_mesh.h)
 find_package(octomap REQUIRED)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+# No imgcodecs: it loads GDAL and about 140 other libraries (0.1 s at every tool start); core writes
+# PNG with libpng (common/png_encode.h).
+find_package(OpenCV REQUIRED COMPONENTS core imgproc)
 
 # In dependency order.
 baseplan_add_subdirectories("${CMAKE_CURRENT_SOURCE_DIR}/src"

@@ -7,11 +7,11 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "baseplan/common/atomic_file.h"
 #include "baseplan/common/error.h"
+#include "baseplan/common/png_encode.h"
 
 namespace baseplan::plan {
 
@@ -233,9 +233,7 @@ std::string renderTopViewPng(const grid::BaseGrid& grid, const std::vector<TrayM
              2, cv::LINE_AA);
   cv::circle(img, toPixel(plan.start), 2 * k, cv::Scalar(0, 170, 0), cv::FILLED);
   cv::circle(img, toPixel(plan.goal), 2 * k, cv::Scalar(0, 0, 220), cv::FILLED);
-  std::vector<unsigned char> buf;
-  if (!cv::imencode(".png", img, buf)) throw InputError("renderTopViewPng: PNG encoding failed");
-  return std::string(buf.begin(), buf.end());
+  return encodeMatPng(img);
 }
 
 void writeTopViewPng(const std::string& path, const grid::BaseGrid& grid,

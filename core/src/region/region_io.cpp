@@ -2,11 +2,11 @@
 
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "baseplan/common/atomic_file.h"
 #include "baseplan/common/error.h"
+#include "baseplan/common/png_encode.h"
 
 namespace baseplan::region {
 namespace {
@@ -161,9 +161,7 @@ void writeRegionsPng(const std::string& path, const RegionSet& r, const std::vec
     cv::putText(image, tray.id, toPixel(c.x() + 0.25, c.y()), cv::FONT_HERSHEY_SIMPLEX, 0.4, colour,
                 1);
   }
-  std::vector<uchar> png;
-  if (!cv::imencode(".png", image, png)) throw InputError(path + ": cannot encode the PNG image");
-  writeFileAtomic(path, std::string(png.begin(), png.end()));
+  writeFileAtomic(path, encodeMatPng(image));
 }
 
 }  // namespace baseplan::region

@@ -11,6 +11,7 @@
 
 #include "baseplan/common/atomic_file.h"
 #include "baseplan/common/error.h"
+#include "baseplan/common/png_encode.h"
 #include "baseplan/common/input_file.h"
 #include "baseplan/perception/depth_image.h"
 #include "baseplan/perception/image_file.h"
@@ -218,15 +219,13 @@ void saveDepthPng16(const std::string& path, const cv::Mat& depth, double scale)
       o[u] = static_cast<uint16_t>(units);
     }
   }
-  std::vector<uchar> png;
-  bool ok = false;
+  std::string png;
   try {
-    ok = cv::imencode(".png", out, png);
-  } catch (const cv::Exception& e) {
-    throw InputError::field(path, "file", "a 16-bit image OpenCV can encode as PNG", e.what());
+    png = encodeMatPng(out);
+  } catch (const InputError& e) {
+    throw InputError::field(path, "file", "a 16-bit PNG", e.what());
   }
-  if (!ok) throw InputError::field(path, "file", "a 16-bit PNG", "encoding failed");
-  writeFileAtomic(path, std::string(png.begin(), png.end()));
+  writeFileAtomic(path, png);
 }
 
 }  // namespace baseplan::perception

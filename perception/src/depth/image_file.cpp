@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "baseplan/common/error.h"
+#include "baseplan/common/png_encode.h"
 #include "baseplan/common/input_file.h"
 #include "baseplan/perception/camera_intrinsics.h"
 
@@ -122,16 +123,7 @@ constexpr std::size_t kPngHeaderEnd = 33;  // signature and IHDR chunk
 }  // namespace
 
 std::string encodeMarkedPng(const cv::Mat& image, const std::string& software) {
-  std::vector<uchar> png;
-  bool ok = false;
-  try {
-    ok = cv::imencode(".png", image, png);
-  } catch (const cv::Exception& e) {
-    throw InputError::field("PNG", "image", "an image OpenCV can encode", e.what());
-  }
-  if (!ok || png.size() < kPngHeaderEnd)
-    throw InputError::field("PNG", "image", "an image OpenCV can encode", "a failure");
-  const std::string bytes(png.begin(), png.end());
+  const std::string bytes = encodeMatPng(image);  // signature and IHDR first: 33 bytes
   return bytes.substr(0, kPngHeaderEnd) + markerChunk(software) + bytes.substr(kPngHeaderEnd);
 }
 

@@ -2,7 +2,6 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <opencv2/imgcodecs.hpp>
 
 #include <unistd.h>
 #include <cmath>
@@ -15,6 +14,7 @@
 
 #include "baseplan/common/atomic_file.h"
 #include "baseplan/common/error.h"
+#include "baseplan/common/png_encode.h"
 #include "baseplan/common/input_file.h"
 #include "baseplan/scene/scenario_loader.h"
 #include "baseplan/common/pose.h"
@@ -257,10 +257,7 @@ SessionRecordResult recordSession(const scene::Scenario& scenario, const std::st
       tro.seed = subSeed(options.seed, 2000 + i, 0);
       const TagRender tr = renderTags({tag}, K, tro);
       o.tag = {t.id + "/tags.png", X_MapTagCamera};
-      std::vector<uchar> png;
-      if (!cv::imencode(".png", tr.image, png))
-        throw InputError::field(src, "tag image", "an image OpenCV can encode", "a failure");
-      writeFileAtomic((tmp / o.tag.image).string(), std::string(png.begin(), png.end()));
+      writeFileAtomic((tmp / o.tag.image).string(), encodeMatPng(tr.image));
       ++result.tag_images;
 
       DepthRenderOptions dro;

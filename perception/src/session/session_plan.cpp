@@ -4,7 +4,6 @@
 
 #include <unistd.h>
 
-#include <opencv2/imgcodecs.hpp>
 
 #include <chrono>
 #include <cstdio>
@@ -16,6 +15,7 @@
 #include "baseplan/common/atomic_file.h"
 #include "baseplan/pipeline/scenario_regions.h"
 #include "baseplan/common/error.h"
+#include "baseplan/common/png_encode.h"
 #include "baseplan/common/format.h"
 #include "baseplan/io/session.h"
 #include "baseplan/pipeline/plan_document.h"
@@ -306,10 +306,7 @@ void writeSessionOutput(const std::string& out_dir, const io::Session& session,
     }
     for (const TrayPerception& t : r.perception.trays)
       for (const auto& [name, image] : t.overlays) {
-        std::vector<uchar> png;
-        if (!cv::imencode(".png", image, png))
-          throw InputError(out_dir + ": cannot encode overlays/" + name);
-        images.overlays.emplace_back("overlays/" + name, std::string(png.begin(), png.end()));
+        images.overlays.emplace_back("overlays/" + name, encodeMatPng(image));
       }
     fs::create_directories(tmp / "regions");
     for (const auto* group : {&images.top_views, &images.regions})

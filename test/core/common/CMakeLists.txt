@@ -7,3 +7,6 @@ baseplan_add_test(test_strict_input SOURCES test_strict_input.cpp LIBS baseplan:
 # Checked against TinyXML, the parser the bound protects (urdfdom's and the SRDF reader's).
 baseplan_add_test(test_xml_nesting SOURCES test_xml_nesting.cpp
                   LIBS baseplan::common baseplan::robot tinyxml GTest::gmock)
+# Decoded again by OpenCV's imgcodecs, the second method (the library links only libpng).
+find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
+baseplan_add_test(test_png_encode SOURCES test_png_encode.cpp LIBS baseplan::common ${OpenCV_LIBS})
