@@ -21,32 +21,18 @@
 
 using namespace baseplan::perception;
 
-TEST(PlaneFitReal, TableSceneMatchesPclTutorialCoefficients) {
-  BASEPLAN_REQUIRE_SHARED_DATA(path, "pointclouds/table_scene_mug_stereo_textured.pcd");
-  pcl::PointCloud<pcl::PointXYZRGBA> cloud;
-  ASSERT_EQ(pcl::io::loadPCDFile(path, cloud), 0);
-  // The tutorial's pass-through: z in [0, 1.5] m (139897 points).
-  std::vector<Eigen::Vector3f> pts;
-  for (const auto& p : cloud.points)
-    if (std::isfinite(p.z) && p.z >= 0 && p.z <= 1.5) pts.emplace_back(p.x, p.y, p.z);
-  EXPECT_EQ(pts.size(), 139897u);
-  PlaneFitOptions opt;
-  opt.distance_threshold = 0.03;  // the tutorial's threshold
-  const PlaneFitResult plane = fitPlane(pts, opt);
-  ASSERT_TRUE(plane.found) << plane.message;
-  Eigen::Vector4d ref(-0.0161854, 0.837724, 0.545855, -0.528787);
-  ref /= ref.head<3>().norm();
-  Eigen::Vector4d got = plane.coefficients;
-  if (got.head<3>().dot(ref.head<3>()) < 0) got = -got;  // sign-normalise
-  const double angle_deg = std::acos(std::min(1.0, got.head<3>().dot(ref.head<3>()))) * 180 / M_PI;
-  std::cout << "table plane: (" << got.transpose() << "), " << plane.inliers.size()
-            << " inliers; angle to PCL " << angle_deg << " deg, offset difference "
-            << std::abs(got[3] - ref[3]) * 1000 << " mm\n";
-  EXPECT_LE(angle_deg, 1.0);
-  EXPECT_LE(std::abs(got[3] - ref[3]), 0.005);
-}
-
 namespace {
+
+// The points of the table scene after the PCL tutorial's pass-through (z in [0, 1.5] m); empty
+// when PCL cannot read the file.
+std::vector<Eigen::Vector3f> tableScenePoints(const std::string& path) {
+  pcl::PointCloud<pcl::PointXYZRGBA> cloud;
+  std::vector<Eigen::Vector3f> points;
+  if (pcl::io::loadPCDFile(path, cloud) != 0) return points;
+  for (const auto& p : cloud.points)
+    if (std::isfinite(p.z) && p.z >= 0 && p.z <= 1.5) points.emplace_back(p.x, p.y, p.z);
+  return points;
+}
 
 // What fitPlane gave before it ran RANSAC itself: pcl::SACSegmentation with the same options,
 // coefficients normalised and oriented the same way.
@@ -83,15 +69,32 @@ PlaneFitResult fitPlaneBySacSegmentation(const std::vector<Eigen::Vector3f>& poi
 
 }  // namespace
 
+TEST(PlaneFitReal, TableSceneMatchesPclTutorialCoefficients) {
+  BASEPLAN_REQUIRE_SHARED_DATA(path, "pointclouds/table_scene_mug_stereo_textured.pcd");
+  const std::vector<Eigen::Vector3f> pts = tableScenePoints(path);
+  EXPECT_EQ(pts.size(), 139897u);
+  PlaneFitOptions opt;
+  opt.distance_threshold = 0.03;  // the tutorial's threshold
+  const PlaneFitResult plane = fitPlane(pts, opt);
+  ASSERT_TRUE(plane.found) << plane.message;
+  Eigen::Vector4d ref(-0.0161854, 0.837724, 0.545855, -0.528787);
+  ref /= ref.head<3>().norm();
+  Eigen::Vector4d got = plane.coefficients;
+  if (got.head<3>().dot(ref.head<3>()) < 0) got = -got;  // sign-normalise
+  const double angle_deg = std::acos(std::min(1.0, got.head<3>().dot(ref.head<3>()))) * 180 / M_PI;
+  std::cout << "table plane: (" << got.transpose() << "), " << plane.inliers.size()
+            << " inliers; angle to PCL " << angle_deg << " deg, offset difference "
+            << std::abs(got[3] - ref[3]) * 1000 << " mm\n";
+  EXPECT_LE(angle_deg, 1.0);
+  EXPECT_LE(std::abs(got[3] - ref[3]), 0.005);
+}
+
 // The same planes and inliers, bit for bit, on the table scene (with and without the axis
 // constraint and the refit) and on a synthetic floor with a box and outliers.
 TEST(PlaneFitReal, SameResultAsPclSacSegmentation) {
   BASEPLAN_REQUIRE_SHARED_DATA(path, "pointclouds/table_scene_mug_stereo_textured.pcd");
-  pcl::PointCloud<pcl::PointXYZRGBA> cloud;
-  ASSERT_EQ(pcl::io::loadPCDFile(path, cloud), 0);
-  std::vector<Eigen::Vector3f> table;
-  for (const auto& p : cloud.points)
-    if (std::isfinite(p.z) && p.z >= 0 && p.z <= 1.5) table.emplace_back(p.x, p.y, p.z);
+  const std::vector<Eigen::Vector3f> table = tableScenePoints(path);
+  ASSERT_FALSE(table.empty());
   std::vector<Eigen::Vector3f> floor_and_box;
   std::mt19937 rng(7);
   std::uniform_real_distribution<float> u(-1.0f, 1.0f);
