@@ -791,6 +791,7 @@ def parse_args(argv):
     p.add_argument("--only", default="", help="comma-separated subset of: db,plan,cache,race,race-kill")
     args = p.parse_args(argv)
     args.apps = os.path.abspath(args.apps)
+    args.repo = os.path.abspath(args.repo)
     if args.iterations < 1:
         p.error("--iterations: expected >= 1")
     for tool in ("build_reachability_db", "plan_session"):
