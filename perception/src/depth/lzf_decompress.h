@@ -14,6 +14,10 @@
 
 namespace baseplan::perception {
 
+/// The most bytes one byte of an LZF block can become: a back reference of 3 bytes copies at most
+/// 7 + 255 + 2 = 264 bytes.
+inline constexpr std::size_t kLzfMaxExpansion = 88;
+
 /// Decompresses `in_size` bytes at `in` into exactly `out_size` bytes at `out`. Returns "" on
 /// success, otherwise what was wrong ("a back reference before the start of the output at byte
 /// 17", "N bytes instead of M", …).

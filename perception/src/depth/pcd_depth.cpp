@@ -219,24 +219,30 @@ cv::Mat decodePcdDepth(const std::string& bytes, const std::string& path) {
                             std::to_string(L.points));
   if (L.width == 0) throw InputError::field(path, "WIDTH", "at least 1", "0");
 
-  cv::Mat depth(static_cast<int>(L.height), static_cast<int>(L.width), CV_32FC1);
-  float* out = depth.ptr<float>(0);  // continuous: one row after the other
+  // Every size is checked against the bytes the file holds before anything is allocated, so that
+  // a small file cannot make the reader allocate for the points its header announces.
   const std::size_t points_bytes = points * L.point_step;
   const std::size_t left = bytes.size() - L.data_offset;
+  std::uint32_t sizes[2] = {0, 0};  // binary_compressed: compressed, uncompressed
   if (L.data == "ascii") {
-    readAsciiDepth(path, bytes, L, z, out, points);
+    std::size_t values_per_point = 0;
+    for (long long c : L.counts) values_per_point += static_cast<std::size_t>(c);
+    const std::size_t least = points * values_per_point * 2 - 1;  // "0 0 0\n" per point
+    if (left < least)
+      throw InputError::field(path, "PCD data",
+                              "at least " + std::to_string(least) + " bytes for " +
+                                  std::to_string(points) + " points of " +
+                                  std::to_string(values_per_point) + " ascii values",
+                              std::to_string(left) + " bytes");
   } else if (L.data == "binary") {
     // The points one after the other, each its fields packed in header order.
     if (left < points_bytes)
       throw InputError::field(path, "PCD data",
                               std::to_string(points_bytes) + " bytes of binary points",
                               std::to_string(left) + " bytes (a truncated file)");
-    const char* p = bytes.data() + L.data_offset + z.byte_offset;
-    for (std::size_t i = 0; i < points; ++i) out[i] = readZ(p + i * L.point_step, z.size);
   } else {
     // binary_compressed: the compressed and the uncompressed size (little-endian 32-bit), then an
     // LZF block holding the points field by field (every point's x, then every y, …).
-    std::uint32_t sizes[2] = {0, 0};
     if (left < 8)
       throw InputError::field(path, "PCD data", "the two sizes of binary_compressed data",
                               "the end of the file");
@@ -250,6 +256,25 @@ cv::Mat decodePcdDepth(const std::string& bytes, const std::string& path) {
       throw InputError::field(path, "PCD data (binary_compressed compressed size)",
                               "at most the " + std::to_string(left - 8) + " bytes after it",
                               std::to_string(sizes[0]));
+    // LZF expands a byte to at most 88 (a 3-byte back reference copies at most 264 bytes); and no
+    // more than a binary file of the same points may hold.
+    if (points_bytes > kLzfMaxExpansion * std::size_t{sizes[0]} ||
+        points_bytes > kMaxImageFileBytes)
+      throw InputError::field(path, "PCD data (binary_compressed uncompressed size)",
+                              "at most " + std::to_string(kLzfMaxExpansion) + " x the " +
+                                  std::to_string(sizes[0]) + " compressed bytes and at most " +
+                                  formatBytes(kMaxImageFileBytes),
+                              std::to_string(points_bytes) + " bytes");
+  }
+
+  cv::Mat depth(static_cast<int>(L.height), static_cast<int>(L.width), CV_32FC1);
+  float* out = depth.ptr<float>(0);  // continuous: one row after the other
+  if (L.data == "ascii") {
+    readAsciiDepth(path, bytes, L, z, out, points);
+  } else if (L.data == "binary") {
+    const char* p = bytes.data() + L.data_offset + z.byte_offset;
+    for (std::size_t i = 0; i < points; ++i) out[i] = readZ(p + i * L.point_step, z.size);
+  } else {
     std::vector<char> plain(points_bytes);
     const std::string problem =
         lzfDecompress(bytes.data() + L.data_offset + 8, sizes[0], plain.data(), plain.size());

@@ -190,6 +190,12 @@ TEST(PcdDepth, SizesPclWouldAllocateFromAreCheckedFirst) {
        header(4, 3, "binary_compressed") + sizes(0x7FFFFFFF, 144) + std::string(10, '\0'),
        "compressed size): expected at most the 10 bytes"},
       {"no_sizes.pcd", header(4, 3, "binary_compressed") + "abc", "the two sizes"},
+      // 1 MB of points from 10 compressed bytes: more than LZF can expand them to.
+      {"expands.pcd",
+       header(1000, 100, "binary_compressed") + sizes(10, 1200000) + std::string(10, '\0'),
+       "uncompressed size): expected at most 88 x the 10 compressed bytes"},
+      {"ascii_huge.pcd", header(8000, 8000, "ascii") + "0 0 1\n",
+       "expected at least 383999999 bytes for 64000000 points"},
       {"no_data_line.pcd", "VERSION 0.7\nFIELDS x y z\nWIDTH 4\nHEIGHT 3\n", "no DATA line"},
   };
   for (const Case& c : cases) {
@@ -284,10 +290,12 @@ TEST(PcdDepth, DamagedCompressedBlocksAndOddFieldsAreRefused) {
       {"points.pcd", ascii("x y z", "4 4 4", "F F F", "5", four), "POINTS: expected 4"},
       {"word.pcd", ascii("x y z", "4 4 4", "F F F", "4", "0 0 1\n0 0 two\n0 0 3\n0 0 4\n"),
        "line 11) z: expected a number or nan, got 'two'"},
-      {"few_values.pcd", ascii("x y z", "4 4 4", "F F F", "4", "0 0 1\n0 0\n"),
+      {"few_values.pcd", ascii("x y z", "4 4 4", "F F F", "4", "0.0 0.0 1.0\n0 0\n0.0 0.0 3.0\n"),
        "line 11): expected 3 values"},
-      {"few_lines.pcd", ascii("x y z", "4 4 4", "F F F", "4", "0 0 1\n\n0 0 2\n"),
+      {"few_lines.pcd", ascii("x y z", "4 4 4", "F F F", "4", "0.0 0.0 1.0\n\n0.0 0.0 2.0\n"),
        "expected 4 points (WIDTH x HEIGHT), got 2 lines of points"},
+      {"few_bytes.pcd", ascii("x y z", "4 4 4", "F F F", "4", "0 0 1\n0 0 2\n"),
+       "PCD data: expected at least 23 bytes for 4 points of 3 ascii values, got 12 bytes"},
       {"no_type.pcd",
        "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nWIDTH 2\nHEIGHT 2\nDATA ascii\n" + four,
        "TYPE: expected 3 types"},

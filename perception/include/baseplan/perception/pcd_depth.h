@@ -9,9 +9,11 @@
 // write them. The depth of pixel (u, v) is the point's z; NaN points are pixels without data.
 // Read by our own reader (DATA ascii, binary and binary_compressed, PCL's three layouts; the z
 // field of TYPE F, SIZE 4 or 8), from a file read once: WIDTH x HEIGHT are checked against the
-// image limits before anything is allocated, a binary section must hold WIDTH x HEIGHT points, a
-// binary_compressed one must state that many bytes uncompressed and hold an LZF block inside the
-// file that decompresses to exactly that, and an ascii one must have as many lines of points.
+// image limits, and the data section must be large enough for that many points before anything is
+// allocated: a binary section must hold WIDTH x HEIGHT points; a binary_compressed one must state
+// that many bytes uncompressed (at most 1 GiB, and at most the 88 times its compressed size that
+// LZF can reach) and hold an LZF block inside the file that decompresses to exactly that; an ascii
+// one must have at least 2 bytes per value, and as many lines of points.
 
 #include <opencv2/core.hpp>
 
