@@ -92,6 +92,14 @@ TEST(PlaneFitReal, TableSceneMatchesPclTutorialCoefficients) {
 // The same planes and inliers, bit for bit, on the table scene (with and without the axis
 // constraint and the refit) and on a synthetic floor with a box and outliers.
 TEST(PlaneFitReal, SameResultAsPclSacSegmentation) {
+#ifdef __SANITIZE_ADDRESS__
+  // The reference, not fitPlane, trips ASan: SACSegmentation's model is allocated by Eigen's
+  // aligned_malloc as the uninstrumented libpcl_io provides it and freed by the global operator
+  // delete in ~SACSegmentation (alloc-dealloc-mismatch, malloc vs operator delete; both are malloc
+  // and free underneath on x86-64). fitPlane makes its models with std::make_shared; it runs under
+  // ASan in the test above and in test_cuboid_fit. This comparison runs in the Release suite.
+  GTEST_SKIP() << "pcl::SACSegmentation's allocations mismatch under AddressSanitizer";
+#endif
   BASEPLAN_REQUIRE_SHARED_DATA(path, "pointclouds/table_scene_mug_stereo_textured.pcd");
   const std::vector<Eigen::Vector3f> table = tableScenePoints(path);
   ASSERT_FALSE(table.empty());
