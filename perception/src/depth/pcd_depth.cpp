@@ -1,10 +1,8 @@
 #include "baseplan/perception/pcd_depth.h"
 
-#include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
-#include <limits>
 #include <sstream>
 #include <vector>
 
@@ -26,7 +24,8 @@ struct PcdLayout {
   std::vector<std::string> fields;
   std::vector<long long> sizes, counts;
   std::vector<std::string> types;
-  std::size_t point_step = 0;  // bytes per point: sum of SIZE x COUNT
+  std::size_t point_step = 0;        // bytes per point: sum of SIZE x COUNT
+  std::size_t values_per_point = 0;  // values per ascii line: sum of COUNT
   long long width = -1, height = -1, points = -1;
   std::string data;             // ascii, binary or binary_compressed
   std::size_t data_offset = 0;  // first byte after the DATA line
@@ -102,8 +101,10 @@ PcdLayout readPcdLayout(const std::string& path, const std::string& bytes) {
   if (L.counts.size() != L.fields.size())
     throw InputError::field(path, "COUNT", n + " counts (one per field)",
                             std::to_string(L.counts.size()));
-  for (std::size_t i = 0; i < L.sizes.size(); ++i)
+  for (std::size_t i = 0; i < L.sizes.size(); ++i) {
     L.point_step += static_cast<std::size_t>(L.sizes[i]) * static_cast<std::size_t>(L.counts[i]);
+    L.values_per_point += static_cast<std::size_t>(L.counts[i]);
+  }
   if (L.point_step > kMaxPcdPointBytes)  // so that WIDTH x HEIGHT x point_step cannot overflow
     throw InputError::field(path, "SIZE x COUNT",
                             "at most " + std::to_string(kMaxPcdPointBytes) + " bytes per point",
@@ -111,10 +112,10 @@ PcdLayout readPcdLayout(const std::string& path, const std::string& bytes) {
   return L;
 }
 
-// Where z is in a point: its field index, its byte offset in a packed point, and the number of
-// values before it in an ascii line.
+// Where z is in a point: its byte offset in a packed point, and the number of values before it in
+// an ascii line.
 struct ZField {
-  std::size_t index = 0, byte_offset = 0, value_offset = 0;
+  std::size_t byte_offset = 0, value_offset = 0;
   int size = 4;  // 4 (float) or 8 (double)
 };
 
@@ -128,16 +129,16 @@ ZField findZ(const std::string& path, const PcdLayout& L) {
     throw InputError::field(path, "FIELDS", "x y z (points in the camera's optical frame, m)",
                             "no x, y and z");
   ZField z;
-  z.index = static_cast<std::size_t>(position("z"));
-  for (std::size_t i = 0; i < z.index; ++i) {
+  const std::size_t index = static_cast<std::size_t>(position("z"));
+  for (std::size_t i = 0; i < index; ++i) {
     z.byte_offset += static_cast<std::size_t>(L.sizes[i] * L.counts[i]);
     z.value_offset += static_cast<std::size_t>(L.counts[i]);
   }
-  const long long size = L.sizes[z.index];
-  if (L.types[z.index] != "F" || (size != 4 && size != 8) || L.counts[z.index] != 1)
+  const long long size = L.sizes[index];
+  if (L.types[index] != "F" || (size != 4 && size != 8) || L.counts[index] != 1)
     throw InputError::field(path, "z field", "TYPE F, SIZE 4 or 8, COUNT 1",
-                            "TYPE " + L.types[z.index] + ", SIZE " + std::to_string(size) +
-                                ", COUNT " + std::to_string(L.counts[z.index]));
+                            "TYPE " + L.types[index] + ", SIZE " + std::to_string(size) +
+                                ", COUNT " + std::to_string(L.counts[index]));
   z.size = static_cast<int>(size);
   return z;
 }
@@ -157,8 +158,6 @@ float readZ(const char* p, int size) {
 // and lines after the last point are ignored.
 void readAsciiDepth(const std::string& path, const std::string& bytes, const PcdLayout& L,
                     const ZField& z, float* out, std::size_t points) {
-  std::size_t values_per_point = 0;
-  for (long long c : L.counts) values_per_point += static_cast<std::size_t>(c);
   std::size_t pos = L.data_offset, point = 0;
   long long line_number = 0;
   for (std::size_t i = 0; i < L.data_offset; ++i) line_number += bytes[i] == '\n';
@@ -177,9 +176,9 @@ void readAsciiDepth(const std::string& path, const std::string& bytes, const Pcd
     pos = end + 1;
     if (words.empty()) continue;
     const std::string where = "PCD data (line " + std::to_string(line_number) + ")";
-    if (words.size() != values_per_point)
+    if (words.size() != L.values_per_point)
       throw InputError::field(path, where,
-                              std::to_string(values_per_point) + " values (the fields' COUNT)",
+                              std::to_string(L.values_per_point) + " values (the fields' COUNT)",
                               std::to_string(words.size()));
     const std::string& text = words[z.value_offset];
     char* stop = nullptr;
@@ -225,14 +224,12 @@ cv::Mat decodePcdDepth(const std::string& bytes, const std::string& path) {
   const std::size_t left = bytes.size() - L.data_offset;
   std::uint32_t sizes[2] = {0, 0};  // binary_compressed: compressed, uncompressed
   if (L.data == "ascii") {
-    std::size_t values_per_point = 0;
-    for (long long c : L.counts) values_per_point += static_cast<std::size_t>(c);
-    const std::size_t least = points * values_per_point * 2 - 1;  // "0 0 0\n" per point
+    const std::size_t least = points * L.values_per_point * 2 - 1;  // "0 0 0\n" per point
     if (left < least)
       throw InputError::field(path, "PCD data",
                               "at least " + std::to_string(least) + " bytes for " +
                                   std::to_string(points) + " points of " +
-                                  std::to_string(values_per_point) + " ascii values",
+                                  std::to_string(L.values_per_point) + " ascii values",
                               std::to_string(left) + " bytes");
   } else if (L.data == "binary") {
     // The points one after the other, each its fields packed in header order.
