@@ -19,6 +19,9 @@ void appendToString(png_structp png, png_bytep data, png_size_t length) {
 
 void flushNothing(png_structp) {}
 
+constexpr std::size_t kErrorBytes = 200;  // libpng's message, kept for the InputError
+using ErrorText = char[kErrorBytes];
+
 bool littleEndian() {
   const unsigned short one = 1;
   return *reinterpret_cast<const unsigned char*>(&one) == 1;
@@ -26,11 +29,11 @@ bool littleEndian() {
 
 // Everything libpng's longjmp may skip lives outside this function's frame (no destructor runs
 // across it): `out` is the caller's, the error text a fixed buffer.
-bool encodeInto(const PngPixels& p, std::string* out, char (&error)[200]) {
+bool encodeInto(const PngPixels& p, std::string* out, ErrorText& error) {
   png_structp png = png_create_write_struct(
       PNG_LIBPNG_VER_STRING, &error,
       [](png_structp s, png_const_charp message) {
-        auto& text = *static_cast<char(*)[200]>(png_get_error_ptr(s));
+        ErrorText& text = *static_cast<ErrorText*>(png_get_error_ptr(s));
         std::snprintf(text, sizeof text, "%s", message);
         png_longjmp(s, 1);
       },
@@ -81,7 +84,7 @@ std::string encodePng(const PngPixels& pixels) {
     throw InputError::field("PNG", "row bytes", "at least " + std::to_string(min_row),
                             std::to_string(pixels.row_bytes));
   std::string out;
-  char error[200] = {};
+  ErrorText error = {};
   if (!encodeInto(pixels, &out, error))
     throw InputError::field("PNG", "image", "an image libpng can encode", error);
   return out;
