@@ -2,7 +2,6 @@
 
 #include <yaml-cpp/yaml.h>
 
-
 #include <unistd.h>
 #include <cmath>
 #include <cstdio>
