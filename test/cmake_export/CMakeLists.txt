@@ -11,5 +11,5 @@ add_test(NAME test_cmake_export
     -DC_COMPILER=${CMAKE_C_COMPILER}
     -DSANITIZE=${BASEPLAN_SANITIZE}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_export_test.cmake)
-set_tests_properties(test_cmake_export PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
+set_tests_properties(test_cmake_export PROPERTIES TIMEOUT 600)
 baseplan_sanitizer_environment(test_cmake_export)

@@ -1,18 +1,25 @@
 #!/usr/bin/env python3
 """End-to-end checks of what the tools write, on the bundled data with a coarse database.
 
-    check_written_outputs.py --apps DIR schema    every plan.json / regions.json that compute_regions,
-                                                  plan_scenario (all, updateT) and plan_session
-                                                  (demo_regular, demo_random) write validates against
-                                                  docs/schema; the schema refuses damaged copies;
-                                                  waypoints.yaml holds plan.json's stops as poses.
-    check_written_outputs.py --apps DIR browser   report.html of plan_session renders in a real
-                                                  browser (chromium --headless): every <img> loads
-                                                  (naturalWidth > 0) and the stop table has one row
-                                                  per stop of plan.json, with its numbers.
+    check_written_outputs.py --apps DIR [--outputs OUT] schema
+                            every plan.json / regions.json that compute_regions, plan_scenario
+                            (all, updateT) and plan_session (demo_regular, demo_random) write
+                            validates against docs/schema; the schema refuses damaged copies;
+                            waypoints.yaml holds plan.json's stops as poses.
+    check_written_outputs.py --apps DIR [--outputs OUT] browser
+                            report.html of plan_session and plan_scenario renders in a real browser
+                            (chromium --headless): every <img> loads (naturalWidth > 0) and the stop
+                            table has one row per stop of plan.json, with its numbers.
+    check_written_outputs.py --apps DIR --outputs OUT write
+                            runs those tools once into OUT (a folder this script made, or a new
+                            one), so that schema and browser can check the same outputs without
+                            running the tools again (ctest's fixture: test/schema/CMakeLists.txt).
 
-Exit 0 pass, 1 fail, 77 skipped (schema: jsonschema not installed; browser: chromium absent), with
-the reason on stderr.
+Without --outputs, schema and browser run the tools they need into a temporary folder. With it,
+they read the outputs `write` left in OUT and fail when `write` did not complete there.
+
+Exit 0 pass, 1 fail, 2 bad usage (OUT is not ours), 77 skipped (schema: jsonschema not installed;
+browser: chromium absent), with the reason on stderr.
 """
 import argparse
 import copy
@@ -38,10 +45,23 @@ def run(cmd, expect=(0,)):
     return proc
 
 
+OUTPUTS_MARKER = ".check_written_outputs"    # in OUT: this script made the folder
+OUTPUTS_COMPLETE = ".check_written_outputs_complete"  # in OUT: `write` finished
+
+
 class Apps:
-    def __init__(self, apps, work):
-        self.apps, self.work = apps, work
+    """The tool runs the checks read. written=False: each method runs its tool into `work`.
+    written=True: `work` holds what `write` wrote; each method returns the folder it left."""
+
+    def __init__(self, apps, work, written=False):
+        self.apps, self.work, self.written = apps, work, written
         self.db = os.path.join(work, "coarse.bpdb")
+        if written:
+            if not os.path.isfile(os.path.join(work, OUTPUTS_COMPLETE)):
+                raise AssertionError("%s: no complete outputs of `write` there (run "
+                                     "check_written_outputs.py --outputs %s write first)"
+                                     % (work, work))
+            return
         # The bundled scenarios and sessions hold the torso at 0.38 m.
         run([self.app("build_reachability_db"), "--step", "0.8", "--xyz-res", "0.2", "--rpy-res",
              "0.5", "--quiet", "--torso", "0.38", "--urdf",
@@ -50,28 +70,61 @@ class Apps:
     def app(self, name):
         return os.path.join(self.apps, name)
 
+    def produce(self, out, cmd, expect=(0,)):
+        """Runs `cmd` (which writes `out`) unless `write` already did; returns `out`."""
+        if self.written:
+            if not os.path.isdir(out):
+                raise AssertionError("%s: not among the outputs `write` left" % out)
+        else:
+            run(cmd, expect)
+        return out
+
     def session(self, name):
         out = os.path.join(self.work, "session_" + name)
-        proc = run([self.app("plan_session"), os.path.join(ROOT, "data", "sessions", name),
-                    "--out", out, "--db", self.db, "--grid-step", "0.05", "--quiet",
-                    "--no-cache"], expect=(0, 4))
+        cmd = [self.app("plan_session"), os.path.join(ROOT, "data", "sessions", name),
+               "--out", out, "--db", self.db, "--grid-step", "0.05", "--quiet", "--no-cache"]
+        if self.written:
+            return self.produce(out, cmd)
+        proc = run(cmd, expect=(0, 4))
         json.loads(proc.stdout.strip().splitlines()[-1])  # stdout: the JSON line only
         return out
 
     def scenario(self, scheme):
         out = os.path.join(self.work, "scenario_" + scheme)
-        run([self.app("plan_scenario"), "--scenario",
-             os.path.join(ROOT, "data", "scenarios", "paper_exp1.yaml"), "--db", self.db,
-             "--grid-step", "0.05", "--scheme", scheme, "--sigma", "0.05", "--out", out],
+        return self.produce(out, [
+            self.app("plan_scenario"), "--scenario",
+            os.path.join(ROOT, "data", "scenarios", "paper_exp1.yaml"), "--db", self.db,
+            "--grid-step", "0.05", "--scheme", scheme, "--sigma", "0.05", "--out", out],
             expect=(0, 4))
-        return out
 
     def regions(self):
         out = os.path.join(self.work, "regions")
-        run([self.app("compute_regions"), "--scenario",
-             os.path.join(ROOT, "data", "scenarios", "paper_exp1.yaml"), "--db", self.db,
-             "--grid-step", "0.05", "--out", out])
-        return out
+        return self.produce(out, [
+            self.app("compute_regions"), "--scenario",
+            os.path.join(ROOT, "data", "scenarios", "paper_exp1.yaml"), "--db", self.db,
+            "--grid-step", "0.05", "--out", out])
+
+
+def write_outputs(apps_dir, out):
+    """`write`: every output schema and browser read, into `out`. Refuses a folder it did not
+    make (no marker), so that a mistyped --outputs never deletes someone's data."""
+    if os.path.lexists(out):
+        if not os.path.isfile(os.path.join(out, OUTPUTS_MARKER)):
+            print("--outputs %s: exists and was not made by check_written_outputs.py (no %s); "
+                  "expected a new folder or one of ours" % (out, OUTPUTS_MARKER), file=sys.stderr)
+            return 2
+        shutil.rmtree(out)
+    os.makedirs(out)
+    open(os.path.join(out, OUTPUTS_MARKER), "w").close()
+    apps = Apps(apps_dir, out)
+    for name in ("demo_regular", "demo_random"):
+        apps.session(name)
+    for scheme in ("all", "updateT"):
+        apps.scenario(scheme)
+    apps.regions()
+    open(os.path.join(out, OUTPUTS_COMPLETE), "w").close()
+    print("outputs written to %s" % out, file=sys.stderr)
+    return 0
 
 
 def load_yaml(path):
@@ -308,7 +361,7 @@ def check_report_in_browser(chromium, out, doc, name, work):
     return failures
 
 
-def check_browser(apps_dir):
+def check_browser(apps_dir, scratch):
     chromium = shutil.which("chromium") or shutil.which("chromium-browser")
     if chromium is None:
         print("SKIPPED: chromium is not installed (Debian: apt-get install chromium; "
@@ -321,7 +374,7 @@ def check_browser(apps_dir):
         out = make(name)
         with open(os.path.join(out, "plan.json")) as f:
             doc = json.load(f)
-        failures += check_report_in_browser(chromium, out, doc, name, apps_dir.work)
+        failures += check_report_in_browser(chromium, out, doc, name, scratch)
     for f in failures:
         print("FAIL: " + f, file=sys.stderr)
     return 1 if failures else 0
@@ -330,19 +383,30 @@ def check_browser(apps_dir):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--apps", required=True, help="folder of the built apps")
-    parser.add_argument("check", choices=["schema", "browser"])
+    parser.add_argument("--outputs", help="folder of the outputs `write` writes and the checks "
+                        "read (default: the checks run the tools into a temporary folder)")
+    parser.add_argument("check", choices=["schema", "browser", "write"])
     args = parser.parse_args()
+    if args.check == "write":
+        if not args.outputs:
+            parser.error("write: --outputs is required")
+        try:
+            return write_outputs(args.apps, os.path.abspath(args.outputs))
+        except AssertionError as e:
+            print("FAIL: %s" % e, file=sys.stderr)
+            return 1
     if args.check == "browser" and not (shutil.which("chromium") or shutil.which("chromium-browser")):
-        return check_browser(None)
-    work = tempfile.mkdtemp(prefix="baseplan_outputs_")
+        return check_browser(None, None)
+    scratch = tempfile.mkdtemp(prefix="baseplan_outputs_")
     try:
-        apps = Apps(args.apps, work)
-        return check_schema(apps) if args.check == "schema" else check_browser(apps)
+        apps = (Apps(args.apps, os.path.abspath(args.outputs), written=True) if args.outputs
+                else Apps(args.apps, scratch))
+        return check_schema(apps) if args.check == "schema" else check_browser(apps, scratch)
     except AssertionError as e:
         print("FAIL: %s" % e, file=sys.stderr)
         return 1
     finally:
-        shutil.rmtree(work, ignore_errors=True)
+        shutil.rmtree(scratch, ignore_errors=True)
 
 
 if __name__ == "__main__":
