@@ -9,7 +9,11 @@
 # segmentation libraries, with what they load (VTK, OpenNI, libusb, …), cost 0.3 s at every start
 # of plan_session. PCD files are read by our own reader (src/depth/pcd_depth.cpp).
 find_package(PCL REQUIRED COMPONENTS common sample_consensus)
+# imgcodecs is not linked: PNG is decoded by libpng (src/depth/png_decode.cpp), and imgcodecs, which
+# loads GDAL and about 110 other libraries (0.1 s at every start), is loaded by dlopen when a TIFF
+# or JPEG is read (src/depth/opencv_decode.cpp). Its target gives the soname to load.
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
+find_package(PNG REQUIRED)
 find_package(apriltag REQUIRED)
 find_package(Ceres REQUIRED)
 find_package(octomap REQUIRED)
@@ -22,7 +26,8 @@ baseplan_add_module(perception
   SOURCES
     ${src}/cuboid/plane_fit.cpp ${src}/cuboid/cuboid_fit.cpp
     ${src}/depth/camera_intrinsics.cpp ${src}/depth/depth_image.cpp ${src}/depth/depth_io.cpp
-    ${src}/depth/image_file.cpp ${src}/depth/lzf_decompress.cpp ${src}/depth/pcd_depth.cpp
+    ${src}/depth/image_file.cpp ${src}/depth/lzf_decompress.cpp ${src}/depth/opencv_decode.cpp
+    ${src}/depth/pcd_depth.cpp ${src}/depth/png_decode.cpp
     ${src}/depth/point_cloud.cpp ${src}/depth/point_cloud_pcl.cpp
     ${src}/graspability/autolab_calib.cpp ${src}/graspability/bin_interior.cpp
     ${src}/graspability/graspability.cpp ${src}/graspability/graspability_overlay.cpp
@@ -32,14 +37,16 @@ baseplan_add_module(perception
     ${src}/render/render_scene.cpp ${src}/render/depth_renderer.cpp
     ${src}/tags/tag36h11_code.cpp ${src}/tags/tag_detector.cpp ${src}/tags/tag_image_refine.cpp
     ${src}/tags/tag_pose.cpp ${src}/tags/tag_renderer.cpp ${src}/tags/tray_localizer.cpp
-  PUBLIC baseplan::common baseplan::grasp baseplan::scene baseplan::io ${OpenCV_LIBS}
+  PUBLIC baseplan::common baseplan::grasp baseplan::scene baseplan::io opencv_core opencv_imgproc
+         opencv_calib3d
          ${OCTOMAP_LIBRARIES}
   PRIVATE ${PCL_LIBRARIES} apriltag::apriltag apriltag::apriltag-utils Ceres::ceres yaml-cpp
-          nlohmann_json::nlohmann_json)
+          nlohmann_json::nlohmann_json PNG::PNG ${CMAKE_DL_LIBS})
 target_include_directories(baseplan_perception SYSTEM PUBLIC
   $<BUILD_INTERFACE:${OCTOMAP_INCLUDE_DIRS}>)
 target_include_directories(baseplan_perception SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
-target_compile_definitions(baseplan_perception PRIVATE ${PCL_DEFINITIONS})
+target_compile_definitions(baseplan_perception PRIVATE ${PCL_DEFINITIONS}
+  "BASEPLAN_IMGCODECS_SONAME=\"$<TARGET_SONAME_FILE_NAME:opencv_imgcodecs>\"")
 
 baseplan_add_module(session
   INCLUDE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/include"

@@ -1,5 +1,6 @@
 #include "baseplan/perception/image_file.h"
 
+// The IMREAD_* flags only: imgcodecs is loaded on demand (opencv_decode.h), not linked.
 #include <opencv2/imgcodecs.hpp>
 
 #include <cstdint>
@@ -7,9 +8,11 @@
 #include <vector>
 
 #include "baseplan/common/error.h"
-#include "baseplan/common/png_encode.h"
 #include "baseplan/common/input_file.h"
+#include "baseplan/common/png_encode.h"
 #include "baseplan/perception/camera_intrinsics.h"
+#include "opencv_decode.h"
+#include "png_decode.h"
 
 namespace baseplan::perception {
 namespace {
@@ -52,7 +55,8 @@ ImageHeader tiffHeader(const unsigned char* p, std::size_t n, const std::string&
   const TiffReader t{p, n, p[0] == 'I'};
   if (t.u16(2) != 42) bad(source, "TIFF header", "a classic TIFF (42)", "another variant");
   const std::size_t ifd = t.u32(4);
-  if (!t.has(ifd, 2)) bad(source, "TIFF header", "a first IFD inside the file", "an offset past it");
+  if (!t.has(ifd, 2))
+    bad(source, "TIFF header", "a first IFD inside the file", "an offset past it");
   const std::uint32_t entries = t.u16(ifd);
   if (!t.has(ifd + 2, std::size_t{entries} * 12))
     bad(source, "TIFF header", "a complete first IFD", "a truncated one");
@@ -67,7 +71,8 @@ ImageHeader tiffHeader(const unsigned char* p, std::size_t n, const std::string&
     else if (type == 4)
       v = t.u32(o + 8);  // LONG
     else
-      bad(source, "TIFF header", "an image size of type SHORT or LONG", "type " + std::to_string(type));
+      bad(source, "TIFF header", "an image size of type SHORT or LONG",
+          "type " + std::to_string(type));
     (tag == 256 ? width : height) = v;
   }
   if (width < 0 || height < 0)
@@ -87,8 +92,8 @@ ImageHeader jpegHeader(const unsigned char* p, std::size_t n, const std::string&
     }
     const std::size_t length = (std::size_t{p[o + 2]} << 8) | p[o + 3];
     if (length < 2) bad(source, "JPEG header", "a segment length >= 2", std::to_string(length));
-    const bool sof = marker >= 0xC0 && marker <= 0xCF && marker != 0xC4 && marker != 0xC8 &&
-                     marker != 0xCC;
+    const bool sof =
+        marker >= 0xC0 && marker <= 0xCF && marker != 0xC4 && marker != 0xC8 && marker != 0xCC;
     if (sof) {
       if (o + 9 > n) break;
       return {"JPEG", static_cast<int>((p[o + 7] << 8) | p[o + 8]),
@@ -164,19 +169,30 @@ ImageHeader readImageHeader(const std::string& bytes, const std::string& source)
 cv::Mat decodeImage(const std::string& bytes, const std::string& source, int imread_flags) {
   const ImageHeader h = readImageHeader(bytes, source);
   cv::Mat image;
-  try {
-    const cv::Mat buffer(1, static_cast<int>(bytes.size()), CV_8UC1,
-                         const_cast<char*>(bytes.data()));
-    image = cv::imdecode(buffer, imread_flags);
-  } catch (const cv::Exception& e) {
-    bad(source, h.format + " image", "an image OpenCV can decode", e.what());
+  // PNG in the two modes perception reads (depth unchanged, tag images grey) by libpng alone;
+  // the rest, and the PNG files it declines, by OpenCV's imdecode.
+  const bool own_png = h.format == "PNG" && (imread_flags == cv::IMREAD_UNCHANGED ||
+                                             imread_flags == cv::IMREAD_GRAYSCALE);
+  if (own_png) {
+    PngDecoding png = decodePng(
+        bytes, imread_flags == cv::IMREAD_GRAYSCALE ? PngMode::kGrey8 : PngMode::kUnchanged);
+    if (!png.error.empty()) bad(source, "PNG image", "a complete PNG image", png.error);
+    image = png.image;
   }
-  if (image.empty())
-    bad(source, h.format + " image", "an image OpenCV can decode", "a damaged or unsupported file");
+  if (image.empty()) {
+    try {
+      image = imdecodeOnDemand(bytes, imread_flags, source);
+    } catch (const cv::Exception& e) {
+      bad(source, h.format + " image", "an image OpenCV can decode", e.what());
+    }
+    if (image.empty())
+      bad(source, h.format + " image", "an image OpenCV can decode",
+          "a damaged or unsupported file");
+  }
   const bool rotated = image.cols == h.height && image.rows == h.width;  // EXIF orientation
   if ((image.cols != h.width || image.rows != h.height) && !rotated)
-    bad(source, h.format + " image size", std::to_string(h.width) + " x " + std::to_string(h.height) +
-                                              " (its header)",
+    bad(source, h.format + " image size",
+        std::to_string(h.width) + " x " + std::to_string(h.height) + " (its header)",
         std::to_string(image.cols) + " x " + std::to_string(image.rows));
   return image;
 }

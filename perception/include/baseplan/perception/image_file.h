@@ -2,7 +2,8 @@
 // Reading image files without trusting them: the format is recognised by its first bytes (PNG,
 // TIFF, JPEG; anything else is refused), the image size is read from the file's header and checked
 // against kMaxImageSide / kMaxImagePixels (camera_intrinsics.h) before the decoder allocates
-// anything, and a decoder error (cv::Exception) becomes an InputError naming the file. Files are
+// anything, and a decoder error (libpng's, or OpenCV's cv::Exception) becomes an InputError naming
+// the file. Files are
 // read through common/input_file.h (only regular files, at most kMaxImageFileBytes).
 
 #include <opencv2/core.hpp>
@@ -21,7 +22,9 @@ struct ImageHeader {
 /// `source`) for another format, a truncated or inconsistent header, or a size over the limits.
 ImageHeader readImageHeader(const std::string& bytes, const std::string& source);
 
-/// Decodes an image held in memory (cv::imdecode with `imread_flags`) after readImageHeader.
+/// Decodes an image held in memory after readImageHeader, as cv::imdecode with `imread_flags`
+/// (cv::IMREAD_*) does: PNG read unchanged or as grey by libpng (src/depth/png_decode.h), the rest
+/// by imdecode from OpenCV's imgcodecs, loaded at the first such image (src/depth/opencv_decode.h).
 /// Throws InputError naming `source`.
 cv::Mat decodeImage(const std::string& bytes, const std::string& source, int imread_flags);
 
