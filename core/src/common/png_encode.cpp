@@ -8,6 +8,7 @@
 #include <string>
 
 #include "baseplan/common/error.h"
+#include "baseplan/common/libpng_callbacks.h"
 
 namespace baseplan {
 namespace {
@@ -19,25 +20,14 @@ void appendToString(png_structp png, png_bytep data, png_size_t length) {
 
 void flushNothing(png_structp) {}
 
-constexpr std::size_t kErrorBytes = 200;  // libpng's message, kept for the InputError
-using ErrorText = char[kErrorBytes];
-
-bool littleEndian() {
-  const unsigned short one = 1;
-  return *reinterpret_cast<const unsigned char*>(&one) == 1;
-}
+using libpng::ErrorText;
+using libpng::littleEndian;
 
 // Everything libpng's longjmp may skip lives outside this function's frame (no destructor runs
 // across it): `out` is the caller's, the error text a fixed buffer.
 bool encodeInto(const PngPixels& p, std::string* out, ErrorText& error) {
-  png_structp png = png_create_write_struct(
-      PNG_LIBPNG_VER_STRING, &error,
-      [](png_structp s, png_const_charp message) {
-        ErrorText& text = *static_cast<ErrorText*>(png_get_error_ptr(s));
-        std::snprintf(text, sizeof text, "%s", message);
-        png_longjmp(s, 1);
-      },
-      [](png_structp, png_const_charp) {});
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &error, libpng::keepErrorAndJump,
+                                            libpng::ignoreWarning);
   if (png == nullptr) {
     std::snprintf(error, sizeof error, "libpng could not start");
     return false;

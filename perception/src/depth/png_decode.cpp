@@ -7,11 +7,13 @@
 #include <cstring>
 #include <vector>
 
+#include "baseplan/common/libpng_callbacks.h"
+
 namespace baseplan::perception {
 namespace {
 
-constexpr std::size_t kErrorBytes = 200;  // libpng's message, kept for the caller
-using ErrorText = char[kErrorBytes];
+using libpng::ErrorText;
+using libpng::littleEndian;
 
 struct Input {
   const unsigned char* data;
@@ -24,11 +26,6 @@ void readFromMemory(png_structp png, png_bytep out, png_size_t n) {
   if (n > in.size - in.pos) png_error(png, "the file ends inside the image (truncated)");
   std::memcpy(out, in.data + in.pos, n);
   in.pos += n;
-}
-
-bool littleEndian() {
-  const unsigned short one = 1;
-  return *reinterpret_cast<const unsigned char*>(&one) == 1;
 }
 
 // OpenCV's type for a PNG read unchanged (grfmt_png.cpp, readHeader): 3 channels for RGB and
@@ -47,14 +44,8 @@ int unchangedType(int bit_depth, int colour, bool transparency) {
 // across it): the image and row pointers are the caller's, the error text a fixed buffer.
 bool decodeInto(Input& in, PngMode mode, cv::Mat* image, std::vector<png_bytep>* rows,
                 bool* declined, ErrorText& error) {
-  png_structp png = png_create_read_struct(
-      PNG_LIBPNG_VER_STRING, &error,
-      [](png_structp s, png_const_charp message) {
-        ErrorText& text = *static_cast<ErrorText*>(png_get_error_ptr(s));
-        std::snprintf(text, sizeof text, "%s", message);
-        png_longjmp(s, 1);
-      },
-      [](png_structp, png_const_charp) {});
+  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &error, libpng::keepErrorAndJump,
+                                           libpng::ignoreWarning);
   if (png == nullptr) {
     std::snprintf(error, sizeof error, "libpng could not start");
     return false;
