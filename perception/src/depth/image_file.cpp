@@ -173,13 +173,15 @@ cv::Mat decodeImage(const std::string& bytes, const std::string& source, int imr
   // the rest, and the PNG files it declines, by OpenCV's imdecode.
   const bool own_png = h.format == "PNG" && (imread_flags == cv::IMREAD_UNCHANGED ||
                                              imread_flags == cv::IMREAD_GRAYSCALE);
+  PngDecoding png;
   if (own_png) {
-    PngDecoding png = decodePng(
-        bytes, imread_flags == cv::IMREAD_GRAYSCALE ? PngMode::kGrey8 : PngMode::kUnchanged);
+    png = decodePng(bytes,
+                    imread_flags == cv::IMREAD_GRAYSCALE ? PngMode::kGrey8 : PngMode::kUnchanged);
     if (!png.error.empty()) bad(source, "PNG image", "a complete PNG image", png.error);
-    image = png.image;
   }
-  if (image.empty()) {
+  if (own_png && !png.declined) {
+    image = png.image;
+  } else {
     try {
       image = imdecodeOnDemand(bytes, imread_flags, source);
     } catch (const cv::Exception& e) {
