@@ -70,24 +70,25 @@ class Apps:
     def app(self, name):
         return os.path.join(self.apps, name)
 
-    def produce(self, out, cmd, expect=(0,)):
-        """Runs `cmd` (which writes `out`) unless `write` already did; returns `out`."""
+    def produce(self, out, cmd, expect=(0,), check_run=None):
+        """Runs `cmd` (which writes `out`; `check_run` is called with the finished process) unless
+        `write` already did; returns `out`."""
         if self.written:
             if not os.path.isdir(out):
                 raise AssertionError("%s: not among the outputs `write` left" % out)
-        else:
-            run(cmd, expect)
+            return out
+        proc = run(cmd, expect)
+        if check_run:
+            check_run(proc)
         return out
 
     def session(self, name):
         out = os.path.join(self.work, "session_" + name)
-        cmd = [self.app("plan_session"), os.path.join(ROOT, "data", "sessions", name),
-               "--out", out, "--db", self.db, "--grid-step", "0.05", "--quiet", "--no-cache"]
-        if self.written:
-            return self.produce(out, cmd)
-        proc = run(cmd, expect=(0, 4))
-        json.loads(proc.stdout.strip().splitlines()[-1])  # stdout: the JSON line only
-        return out
+        return self.produce(out, [
+            self.app("plan_session"), os.path.join(ROOT, "data", "sessions", name),
+            "--out", out, "--db", self.db, "--grid-step", "0.05", "--quiet", "--no-cache"],
+            expect=(0, 4),  # stdout: the JSON line only
+            check_run=lambda proc: json.loads(proc.stdout.strip().splitlines()[-1]))
 
     def scenario(self, scheme):
         out = os.path.join(self.work, "scenario_" + scheme)
