@@ -192,10 +192,20 @@ def check_schema(apps):
         # The top view's subtitle (plan.png's caption in report.html) states plan.json's status,
         # "partial" included (it used to state the scheme's "ok").
         with open(os.path.join(folder, "report.html"), encoding="utf-8") as f:
-            m = re.search(r"<figcaption>The plan \(([^)]*)\): ", f.read())
+            html = f.read()
+        m = re.search(r"<figcaption>The plan \(([^)]*)\): ", html)
         if not m or not m.group(1).endswith("status " + doc["status"]):
             failures.append("%s: plan.png's subtitle %r does not end with status %s"
                             % (folder, m.group(1) if m else None, doc["status"]))
+        # The report names the scheme as plan.json does (a session of random bins only: the
+        # paper's Rand/ALL in both).
+        m = re.search(r"<th>Scheme</th><td>([^ <]+)", html)
+        if not m or m.group(1) != doc["scheme"]:
+            failures.append("%s: report.html's scheme %r, plan.json's %r"
+                            % (folder, m.group(1) if m else None, doc["scheme"]))
+        if os.path.basename(folder) == "session_demo_random" and doc["scheme"] != "Rand/ALL":
+            failures.append("demo_random (random bins only, static): scheme %r, expected Rand/ALL"
+                            % doc["scheme"])
         # A stop carries the scenario's ids beside the indices.
         for stop in doc["stops"]:
             names = [t["id"] for t in doc["trays"]]

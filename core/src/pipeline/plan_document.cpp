@@ -132,7 +132,7 @@ std::string planDocumentJson(const scene::Scenario& scenario, const region::Regi
                             {"dropped_grasp_groups", groups}});
   }
 
-  out["scheme"] = plan::toString(sp.scheme);
+  out["scheme"] = options.scheme_label.empty() ? plan::toString(sp.scheme) : options.scheme_label;
   out["sigma"] = sp.sigma;
   out["ik"] = options.ik;
   out["distance"] = options.straight_line ? "straight_line" : "floor_map";

@@ -237,6 +237,7 @@ void writeSessionOutput(const std::string& out_dir, const io::Session& session,
       doc.tool = output.tool;
       doc.ik = r.ik_name;
       doc.dropped = r.dropped;
+      doc.scheme_label = schemeLabel(r);
       j = nlohmann::json::parse(
           pipeline::planDocumentJson(r.perception.scenario, r.regions, r.plan, doc));
     } else {  // perception failed: no plan to describe

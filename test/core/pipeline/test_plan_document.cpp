@@ -126,6 +126,17 @@ TEST(PlanDocument, StatusIsPartialWhenAnythingIsDropped) {
   EXPECT_THROW(planDocumentJson(f.scenario, f.regions, f.plan, o), InputError);
 }
 
+TEST(PlanDocument, SchemeIsThePlansUnlessALabelIsGiven) {
+  Fixture f;
+  f.plan.scheme = plan::Scheme::kRegUpdateT;
+  PlanDocumentOptions o;
+  EXPECT_EQ(json::parse(planDocumentJson(f.scenario, f.regions, f.plan, o)).at("scheme"),
+            "Reg/updateT");
+  o.scheme_label = "Rand/ALL";  // plan_session on random bins only (session/session_plan.h)
+  EXPECT_EQ(json::parse(planDocumentJson(f.scenario, f.regions, f.plan, o)).at("scheme"),
+            "Rand/ALL");
+}
+
 TEST(PlanDocument, WaypointsArePosesWithTheYawAsAQuaternion) {
   Fixture f;
   const std::string y = waypointsYaml(f.scenario, f.plan, 0);

@@ -10,7 +10,8 @@
 //    "trays": [{"id", "index", "target", "served", "status": "served" | "not_target" |
 //               "empty_region" | "thin_region" | "unreachable" | "no_objects", "reason",
 //               "dropped_grasp_groups"}...],       one per scenario tray, scenario order
-//    "scheme", "sigma", "ik", "distance", "static", "average_robustness", "average_success",
+//    "scheme": "Reg/ALL" | "Reg/updateR" | "Reg/updateT" | "Rand/ALL" (PlanDocumentOptions),
+//    "sigma", "ik", "distance", "static", "average_robustness", "average_success",
 //    "average_plan_success", ["update_stops", "stop_budget"],
 //    "grid": {"origin": [x, y], "step", "nx", "ny"},
 //    "round0_tray_masks": [{"tray" (index), "name" (id), "cells": [cell index...]}...],
@@ -57,6 +58,10 @@ struct PlanDocumentOptions {
   std::string tool = "baseplan";  ///< the writing tool's name
   std::string ik;                 ///< the region IK's name ("" : not stated)
   bool straight_line = false;     ///< the plan used straight-line distances
+  /// "scheme" as the paper names it when the plan's own scheme does not say it: a session of
+  /// random bins only plans with Reg/ALL over grasp groups, which is the paper's "Rand/ALL"
+  /// (session/session_plan.h, schemeLabel). "" : plan::toString(plan.scheme).
+  std::string scheme_label;
   /// Dropped before planning (e.g. unreachable grasp groups of random bins); the uncovered trays
   /// of every round are added by planDocumentJson itself.
   std::vector<DroppedItem> dropped;
