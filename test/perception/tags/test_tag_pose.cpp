@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <map>
+#include <tuple>
 #include <vector>
 
 #include "baseplan/common/error.h"
@@ -46,7 +48,7 @@ PoseError measure(double d, double angle_deg, std::uint64_t seed, double size = 
   TagRenderOptions ro;
   ro.seed = seed;
   const TagRender render = renderTags({t}, K, ro);
-  const TagDetector detector;  // library defaults
+  static const TagDetector detector;  // library defaults, built once (its decode table)
   const auto found = detector.detect(render.image);
   PoseError e;
   if (found.size() != 1 || found[0].id != 17) return e;
@@ -63,6 +65,16 @@ PoseError measure(double d, double angle_deg, std::uint64_t seed, double size = 
   e.image_position = (refined.X_CameraTag.translation() - t.X_CameraTag.translation()).norm();
   e.image_angle = baseplan::rotationDistance(refined.X_CameraTag.linear(), t.X_CameraTag.linear());
   return e;
+}
+
+// measure() of an 8 cm tag, computed once per (distance, angle, seed): the error table's 1 m row
+// is the 1 m test's cases.
+PoseError measureOnce(double d, double angle_deg, std::uint64_t seed) {
+  static std::map<std::tuple<double, double, std::uint64_t>, PoseError> done;
+  const auto key = std::make_tuple(d, angle_deg, seed);
+  auto it = done.find(key);
+  if (it == done.end()) it = done.emplace(key, measure(d, angle_deg, seed)).first;
+  return it->second;
 }
 
 }  // namespace
@@ -100,7 +112,7 @@ TEST(TagPose, EightCentimetreTagAtOneMetreWithin5mmAndHalfADegree) {
   double corners_only_worst = 0;
   for (double angle : {0.0, 15.0, 30.0, 45.0, 60.0}) {
     for (std::uint64_t seed : {1u, 2u, 3u}) {
-      const PoseError e = measure(1.0, angle, seed);
+      const PoseError e = measureOnce(1.0, angle, seed);
       ASSERT_TRUE(e.detected) << angle;
       EXPECT_LE(e.corner, 0.5) << "angle " << angle << " seed " << seed;
       EXPECT_TRUE(e.image_refined) << "angle " << angle << " seed " << seed;
@@ -133,7 +145,7 @@ TEST(TagPose, ErrorTableAgainstDistanceAndViewingAngle) {
       double p = 0, a = 0, c = 0, ip = 0, ia = 0;
       int n = 0;
       for (std::uint64_t seed : seeds) {
-        const PoseError e = measure(d, angle, seed);
+        const PoseError e = measureOnce(d, angle, seed);
         if (!e.detected) continue;
         p += e.position, a += e.angle, c += e.corner, ++n;
         ip += e.image_position, ia += e.image_angle;
