@@ -145,7 +145,7 @@ void useCachedDatabase(pipeline::DatabaseOptions& db, const robot::RobotModel& m
                        bool quiet) {
   if (pipeline::databaseNamed(db) || !db.path.empty()) return;
   const io::DatabaseSettings paper;  // the paper's resolution (io/session.h)
-  db.path = io::defaultDatabasePath(paper, model.hash());
+  db.path = io::defaultDatabasePath(paper, model.name(), model.hash());
   db.path_is_default = true;
   db.build_if_missing = true;
   db.joint_step = paper.joint_step;

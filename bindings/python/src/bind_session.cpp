@@ -58,8 +58,10 @@ void bindIo(py::module_& m) {
   m.def("load_session", &loadSession, py::arg("path"),
         "Loads <folder>/session.yaml (or the YAML file itself). Raises InputError naming file "
         "and field.");
-  m.def("default_database_path", &defaultDatabasePath, py::arg("settings"), py::arg("robot_hash"),
-        "The cache file for these database parameters and robot (see io/session.h).");
+  m.def("default_database_path", &defaultDatabasePath, py::arg("settings"), py::arg("robot_name"),
+        py::arg("robot_hash"),
+        "The cache file for these database parameters and robot, named after the robot (see "
+        "io/session.h).");
 }
 
 void bindRecorder(py::module_& m) {

@@ -1,3 +1,4 @@
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -176,7 +177,7 @@ Session read(const YAML::Node& root, const YamlReader& r, const std::string& fol
 
   if (db_path.empty()) {
     const auto model = scene::loadScenarioRobot(s.scenario);
-    db_path = defaultDatabasePath(s.database, model->hash());
+    db_path = defaultDatabasePath(s.database, model->name(), model->hash());
   }
   s.database.path = db_path;
   return s;
@@ -245,7 +246,8 @@ std::vector<std::string> sessionInputs(const Session& session) {
   return in;
 }
 
-std::string defaultDatabasePath(const DatabaseSettings& settings, std::uint64_t robot_hash) {
+std::string defaultDatabasePath(const DatabaseSettings& settings, const std::string& robot_name,
+                                std::uint64_t robot_hash) {
   std::uint64_t h = 14695981039346656037ULL;
   h = fnv1a(h, &robot_hash, sizeof robot_hash);
   for (double v : {settings.joint_step, settings.xyz_resolution, settings.rpy_resolution})
@@ -261,7 +263,13 @@ std::string defaultDatabasePath(const DatabaseSettings& settings, std::uint64_t 
     dir = fs::temp_directory_path() / "baseplan";
   char hex[17];
   std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
-  return (dir / ("fetch_" + std::string(hex) + ".bpdb")).string();
+  std::string stem;
+  for (const unsigned char c : robot_name.substr(0, 40))
+    stem += (c < 128 && std::isalnum(c)) || c == '-' || c == '_'
+                ? static_cast<char>(std::tolower(c))
+                : '_';
+  if (stem.empty()) stem = "robot";
+  return (dir / (stem + "_" + std::string(hex) + ".bpdb")).string();
 }
 
 }  // namespace baseplan::io

@@ -175,15 +175,26 @@ TEST(SessionLoader, DefaultsAndDefaultDatabasePath) {
   o.fixed_joint_values["torso_lift_joint"] = 0.1;
   const auto model =
       robot::RobotModel::fromUrdfFile(test::sourcePath("data/robots/fetch/fetch.urdf"), o);
-  EXPECT_EQ(s.database.path, defaultDatabasePath(s.database, model->hash()));
+  EXPECT_EQ(model->name(), "fetch");  // <robot name="fetch"> of our URDF
+  EXPECT_EQ(s.database.path, defaultDatabasePath(s.database, "fetch", model->hash()));
   EXPECT_EQ(fs::path(s.database.path).parent_path(), fs::path(cache));
   EXPECT_TRUE(std::regex_match(fs::path(s.database.path).filename().string(),
                                std::regex("fetch_[0-9a-f]{16}\\.bpdb")));
   // Another robot hash or another parameter: another file.
   DatabaseSettings d = s.database;
-  EXPECT_NE(defaultDatabasePath(d, model->hash() + 1), s.database.path);
+  EXPECT_NE(defaultDatabasePath(d, "fetch", model->hash() + 1), s.database.path);
   d.xyz_resolution = 0.05;
-  EXPECT_NE(defaultDatabasePath(d, model->hash()), s.database.path);
+  EXPECT_NE(defaultDatabasePath(d, "fetch", model->hash()), s.database.path);
+  // The file is named after the robot, the name made safe for a file name.
+  const auto file = [&](const std::string& name) {
+    return fs::path(defaultDatabasePath(s.database, name, model->hash())).filename().string();
+  };
+  const std::string hash = file("fetch").substr(5);  // "_<16 hex>.bpdb"
+  EXPECT_EQ(file("UR5"), "ur5" + hash);
+  EXPECT_EQ(file("my robot/../x"), "my_robot____x" + hash);
+  EXPECT_EQ(file(""), "robot" + hash);
+  EXPECT_EQ(file(std::string(60, 'a')), std::string(40, 'a') + hash);
+  EXPECT_EQ(file("tiago-dual_v2"), "tiago-dual_v2" + hash);
   unsetenv("BASEPLAN_CACHE_DIR");
 }
 

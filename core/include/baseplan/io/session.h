@@ -139,7 +139,10 @@ std::vector<std::string> sessionInputs(const Session& session);
 
 /// The default database file for these build parameters and robot:
 /// $BASEPLAN_CACHE_DIR or $XDG_CACHE_HOME/baseplan or ~/.cache/baseplan, then
-/// "fetch_<16 hex digits of a hash of the parameters and the robot's hash>.bpdb".
-std::string defaultDatabasePath(const DatabaseSettings& settings, std::uint64_t robot_hash);
+/// "<robot>_<16 hex digits of a hash of the parameters and the robot's hash>.bpdb", <robot> being
+/// `robot_name` (the URDF's robot name, e.g. "fetch") lower-cased, with every character other than
+/// a-z, 0-9, '-' and '_' replaced by '_', at most 40 characters, "robot" when empty.
+std::string defaultDatabasePath(const DatabaseSettings& settings, const std::string& robot_name,
+                                std::uint64_t robot_hash);
 
 }  // namespace baseplan::io
