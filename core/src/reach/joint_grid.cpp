@@ -2,11 +2,36 @@
 
 #include <cassert>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "baseplan/common/error.h"
 
 namespace baseplan::reach {
+namespace {
+
+// The number of configurations forModel samples at `step` (as a double: no overflow).
+double configurationsAt(const robot::RobotModel& model, double step) {
+  double n = 1;
+  for (int j = 0; j < model.armDof(); ++j) {
+    const double range =
+        model.armJointIsContinuous(j) ? 2.0 * M_PI : model.armUpper()[j] - model.armLower()[j];
+    n *= std::floor(range / step + 1e-9) + 1;
+  }
+  return n;
+}
+
+// The smallest step (to 0.01 rad, rounded up) whose grid fits in kMaxConfigurations.
+double smallestFittingStep(const robot::RobotModel& model) {
+  double lo = 0, hi = M_PI;  // configurationsAt(hi) fits: every joint sampled at most 3 times
+  for (int i = 0; i < 60; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (configurationsAt(model, mid) <= static_cast<double>(kMaxConfigurations) ? hi : lo) = mid;
+  }
+  return std::ceil(hi * 100) / 100;
+}
+
+}  // namespace
 
 JointGrid JointGrid::forModel(const robot::RobotModel& model, double step) {
   if (!(step > 0) || !(step <= M_PI))
@@ -39,12 +64,15 @@ JointGrid JointGrid::forModel(const robot::RobotModel& model, double step) {
   // The product of the counts, without overflow (a tiny step gives huge counts).
   double configurations = 1;
   for (int c : grid.count) configurations *= c;
-  if (configurations > static_cast<double>(kMaxConfigurations))
-    throw InputError::field(
-        "reachability database", "joint_step",
-        "a step giving at most " + std::to_string(kMaxConfigurations) +
-            " configurations (building needs about 20 bytes per configuration)",
-        std::to_string(step) + " rad gives " + std::to_string(configurations));
+  if (configurations > static_cast<double>(kMaxConfigurations)) {
+    char got[160];
+    std::snprintf(got, sizeof got, "%g rad gives %.0f for this arm's %d joints (%.2f rad or more fits)",
+                  step, configurations, model.armDof(), smallestFittingStep(model));
+    throw InputError::field("reachability database", "joint_step",
+                            "a step giving at most " + std::to_string(kMaxConfigurations) +
+                                " configurations (building needs about 20 bytes per configuration)",
+                            got);
+  }
   return grid;
 }
 

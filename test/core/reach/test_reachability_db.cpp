@@ -14,9 +14,11 @@
 #include <fstream>
 #include <map>
 #include <random>
+#include <regex>
 
 #include "baseplan/common/error.h"
 #include "baseplan/ik/db_ik_query.h"
+#include "baseplan/reach/joint_grid.h"
 #include "baseplan/reach/reachability_db.h"
 #include "baseplan/robot/kinematics.h"
 #include "test_utils/fetch_model.h"
@@ -54,6 +56,24 @@ class CoarseDb : public ::testing::Test {
 std::shared_ptr<const robot::RobotModel> CoarseDb::model_;
 std::shared_ptr<const ReachabilityDb> CoarseDb::db_;
 DbBuildSummary CoarseDb::summary_;
+
+TEST(JointGridSize, ATooFineStepIsRefusedNamingTheSmallestThatFits) {
+  // Fetch's 7 joints at 0.1 rad: about 8e11 configurations. The message names the smallest step
+  // (to 0.01 rad) that fits in kMaxConfigurations: that step builds, 0.01 rad less does not.
+  const auto model = test::fetchWithTorso();
+  std::string message;
+  try {
+    JointGrid::forModel(*model, 0.1);
+  } catch (const InputError& e) {
+    message = e.what();
+  }
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(message, m, std::regex(R"(for this arm's 7 joints \(([0-9.]+) rad or more fits\))")))
+      << message;
+  const double fits = std::stod(m[1]);
+  EXPECT_LE(JointGrid::forModel(*model, fits).size(), kMaxConfigurations);
+  EXPECT_THROW(JointGrid::forModel(*model, fits - 0.01), InputError);
+}
 
 TEST_F(CoarseDb, CountsAreConsistent) {
   EXPECT_EQ(summary_.poses, db_->jointGrid().size());
