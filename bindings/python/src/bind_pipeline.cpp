@@ -118,7 +118,14 @@ void bindPipelineModule(py::module_& m) {
       .def(py::init<>())
       .def_readwrite("map", &ScenarioFloorOptions::map, "FloorMapOptions")
       .def_readwrite("octomap_min_z", &ScenarioFloorOptions::octomap_min_z, "[m]")
-      .def_readwrite("robot_height", &ScenarioFloorOptions::robot_height, "[m]")
+      .def_readwrite("base_radius", &ScenarioFloorOptions::base_radius,
+                     "[m]; nan: the scenario robot's footprint.radius")
+      .def_readwrite("robot_height", &ScenarioFloorOptions::robot_height,
+                     "[m]; nan: the scenario robot's footprint.height")
+      .def_readwrite("base_height", &ScenarioFloorOptions::base_height,
+                     "kick space [m]; nan: the scenario robot's footprint.base_top")
+      .def_readwrite("upper_body_radius", &ScenarioFloorOptions::upper_body_radius,
+                     "[m]; nan: the scenario robot's footprint.upper_body_radius")
       .def_readwrite("margin", &ScenarioFloorOptions::margin, "[m]")
       .def_readwrite("include_trays", &ScenarioFloorOptions::include_trays,
                      "tray footprints are obstacles");

@@ -82,6 +82,18 @@ void bindSceneModule(py::module_& m) {
       .def_readwrite("thickness", &Shelf::thickness, "[m]")
       .def_readwrite("board_heights", &Shelf::board_heights, "[m]")
       .def("parts", &Shelf::parts, "boxes in the Map frame");
+  py::class_<BaseFootprint>(m, "BaseFootprint",
+                            "The mobile base as the floor map sees it, for routing between stops "
+                            "(YAML robot.footprint; scene/scene.h). Default: Fetch's.")
+      .def(py::init<>())
+      .def_readwrite("radius", &BaseFootprint::radius, "floor obstacles are grown by it [m]")
+      .def_readwrite("base_top", &BaseFootprint::base_top,
+                     "the base fits under table tops and trays higher than this [m]")
+      .def_readwrite("upper_body_radius", &BaseFootprint::upper_body_radius,
+                     "a table top over the base is grown by it instead of radius [m]")
+      .def_readwrite("height", &BaseFootprint::height,
+                     "obstacles below this height block the floor [m]")
+      .def("validate", &BaseFootprint::validate, "Empty string when valid, else what is wrong.");
   py::class_<RobotSettings>(
       m, "RobotSettings",
       "The scenario robot: URDF, chain (root/tip links, arm joints), held joints, allowed-collision "
@@ -106,7 +118,8 @@ void bindSceneModule(py::module_& m) {
                      "the held joint torso_height sets, or ''")
       .def_readwrite("base_height", &RobotSettings::base_height, "[m]")
       .def_readwrite("padding", &RobotSettings::padding, "[m]")
-      .def_readwrite("gripper", &RobotSettings::gripper, "grasp.Gripper");
+      .def_readwrite("gripper", &RobotSettings::gripper, "grasp.Gripper")
+      .def_readwrite("footprint", &RobotSettings::footprint, "BaseFootprint (routing)");
   py::class_<PlanningTask>(m, "PlanningTask",
                            "How the plan is chosen (scene/planning_task.h); None: the planner's "
                            "default.")

@@ -62,15 +62,40 @@ Eigen::Vector2d boxHeightRange(const Eigen::Isometry3d& X, const Eigen::Vector3d
 std::string ScenarioFloorOptions::validate() const {
   const std::string m = map.validate();
   if (!m.empty()) return m;
-  if (!(robot_height > octomap_min_z)) return "robot_height must exceed octomap_min_z";
-  if (!(margin >= 0)) return "margin must be >= 0";
-  if (!(base_height >= 0)) return "base_height must be >= 0";
-  if (!(upper_body_radius >= 0)) return "upper_body_radius must be >= 0";
+  const auto given = [](double v) { return !std::isnan(v); };
+  if (!std::isfinite(octomap_min_z)) return "octomap_min_z must be a finite number";
+  if (given(robot_height) && !(robot_height > octomap_min_z && std::isfinite(robot_height)))
+    return "robot_height must exceed octomap_min_z";
+  if (!(margin >= 0) || !std::isfinite(margin)) return "margin must be >= 0";
+  for (const auto& [name, v] : {std::pair{"base_radius", base_radius},
+                                {"base_height", base_height},
+                                {"upper_body_radius", upper_body_radius}})
+    if (given(v) && !(v >= 0 && std::isfinite(v))) return std::string(name) + " must be >= 0";
   return "";
 }
 
+ScenarioFloorOptions resolveFloorOptions(const scene::Scenario& scenario,
+                                         const ScenarioFloorOptions& options) {
+  const scene::BaseFootprint& robot = scenario.robot.footprint;
+  if (const std::string e = robot.validate(); !e.empty())
+    throw InputError(scenario.source + ": robot.footprint." + e);
+  ScenarioFloorOptions o = options;
+  const auto fill = [](double& v, double from_robot) {
+    if (std::isnan(v)) v = from_robot;
+  };
+  fill(o.base_radius, robot.radius);
+  fill(o.robot_height, robot.height);
+  fill(o.base_height, robot.base_top);
+  fill(o.upper_body_radius, robot.upper_body_radius);
+  o.map.inflation_radius = o.base_radius;
+  if (const std::string e = o.validate(); !e.empty())
+    throw InputError("ScenarioFloorOptions: " + e);
+  return o;
+}
+
 FloorFootprint scenarioFootprint(const scene::Scenario& scenario,
-                                 const ScenarioFloorOptions& options) {
+                                 const ScenarioFloorOptions& given) {
+  const ScenarioFloorOptions options = resolveFloorOptions(scenario, given);
   FloorFootprint fp;
   const auto spansBody = [&](const Eigen::Vector2d& z) {
     return z.y() >= options.octomap_min_z && z.x() <= options.robot_height;
@@ -171,9 +196,8 @@ Eigen::Vector2d scenarioGoal(const scene::Scenario& scenario, const grid::BaseGr
 
 std::shared_ptr<FloorMap> scenarioFloorMap(const scene::Scenario& scenario,
                                            const grid::BaseGrid& grid,
-                                           const ScenarioFloorOptions& options) {
-  const std::string err = options.validate();
-  if (!err.empty()) throw InputError("ScenarioFloorOptions: " + err);
+                                           const ScenarioFloorOptions& given) {
+  const ScenarioFloorOptions options = resolveFloorOptions(scenario, given);
   const FloorFootprint fp = scenarioFootprint(scenario, options);
   std::vector<Eigen::Vector2d> points;
   if (!scenario.octomap.empty())

@@ -54,7 +54,7 @@ std::string urdfFile(const Reader& r, const YAML::Node& n, const std::string& fi
 std::set<std::string> robotDescriptionKeys() {
   return {"urdf",         "root_link",   "tip_link",           "arm_joints", "held_joints",
           "joint_values", "torso_joint", "allowed_collisions", "base_height",
-          "ignored_collision_links", "srdf", "gripper"};
+          "ignored_collision_links", "srdf", "gripper", "footprint"};
 }
 
 namespace {
@@ -100,6 +100,21 @@ void readGripper(const Reader& r, const YAML::Node& n, const std::string& field,
   s.gripper_source = r.source();
 }
 
+void readFootprint(const Reader& r, const YAML::Node& n, const std::string& field,
+                   RobotSettings& s) {
+  auto f = [&](const std::string& key) { return Reader::join(field, key); };
+  if (!n.IsMap()) r.fail(field, "a mapping of footprint keys", baseplan::detail::showYaml(n));
+  r.checkKeys(n, field, {"radius", "base_top", "upper_body_radius", "height"});
+  BaseFootprint& b = s.footprint;
+  if (n["radius"]) b.radius = r.positive(n["radius"], f("radius"));
+  if (n["base_top"]) b.base_top = r.nonNegative(n["base_top"], f("base_top"));
+  if (n["upper_body_radius"])
+    b.upper_body_radius = r.nonNegative(n["upper_body_radius"], f("upper_body_radius"));
+  if (n["height"]) b.height = r.positive(n["height"], f("height"));
+  if (const std::string e = b.validate(); !e.empty())
+    throw InputError(r.source() + ": " + Reader::join(field, e));
+}
+
 }  // namespace
 
 void readRobotKeys(const Reader& r, const YAML::Node& n, const std::string& field,
@@ -134,6 +149,7 @@ void readRobotKeys(const Reader& r, const YAML::Node& n, const std::string& fiel
   if (n["srdf"]) s.srdf = r.file(n["srdf"], f("srdf"));
   if (n["base_height"]) s.base_height = r.nonNegative(n["base_height"], f("base_height"));
   if (n["gripper"]) readGripper(r, n["gripper"], f("gripper"), s);
+  if (n["footprint"]) readFootprint(r, n["footprint"], f("footprint"), s);
 }
 
 }  // namespace robot_yaml

@@ -1,6 +1,7 @@
 #include "baseplan/scene/scene.h"
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 #include <sstream>
 
@@ -120,7 +121,22 @@ std::vector<int> Scenario::targetTrayIndices() const {
   return out;
 }
 
+std::string BaseFootprint::validate() const {
+  const auto bad = [](const char* field, bool positive, double v) -> std::string {
+    if (std::isfinite(v) && v <= 10 && (positive ? v > 0 : v >= 0)) return "";
+    std::ostringstream s;
+    s << field << ": expected a number in " << (positive ? "(0, 10]" : "[0, 10]") << " m, got " << v;
+    return s.str();
+  };
+  for (const std::string& e : {bad("radius", true, radius), bad("base_top", false, base_top),
+                               bad("upper_body_radius", false, upper_body_radius),
+                               bad("height", true, height)})
+    if (!e.empty()) return e;
+  return "";
+}
+
 std::string Scenario::validate() const {
+  if (const std::string e = robot.footprint.validate(); !e.empty()) return "robot.footprint." + e;
   std::set<std::string> tray_ids;
   for (size_t i = 0; i < trays.size(); ++i) {
     const Tray& t = trays[i];

@@ -22,3 +22,8 @@ gripper:
   max_opening: 0.1
   approach_axis: x
   closing_axis: y
+# The base on the floor, for routing between stops (scene/scene.h BaseFootprint; these are the
+# defaults): floor obstacles grown by the 0.30 m base radius; the 0.36 m tall base fits under a
+# table top above 0.38 m, where the torso column (0.10 m) is what meets it; obstacles below 1.10 m
+# (the robot, torso down) block the floor.
+footprint: {radius: 0.30, base_top: 0.38, upper_body_radius: 0.10, height: 1.10}

@@ -362,6 +362,62 @@ TEST(ScenarioPlanning, TableWithKickSpaceBlocksItsLegsAndTheUpperBodyOnly) {
   EXPECT_FALSE(solid.isFree({0.18, 0.0}));
 }
 
+TEST(ScenarioPlanning, TheRobotsFootprintSizesTheFloorUnlessTheOptionsDo) {
+  // A solid bench (no kick space) whose front is at x = 0.45, and a box 1.2-1.5 m high in the
+  // aisle. The floor map keeps the base radius from the bench's face: Fetch's 0.30 m by default,
+  // the robot's footprint.radius when the scenario states one, options.base_radius over both; the
+  // box blocks only a robot taller than its underside.
+  scene::Scenario s;
+  scene::Table bench;
+  bench.id = "bench";
+  bench.X_MapTable.translation() = Eigen::Vector3d(0.75, 0, 0.55);
+  bench.size = {0.6, 2.0};
+  bench.leg = 0;
+  s.tables = {bench};
+  scene::BoxShape high;
+  high.id = "high";
+  high.X_MapBox.translation() = Eigen::Vector3d(-0.5, 0, 1.35);
+  high.size = {0.1, 0.1, 0.3};
+  s.boxes = {high};
+  grid::BaseGrid g;
+  g.origin_x = -1.0;
+  g.origin_y = -0.5;
+  g.step = 0.05;
+  g.nx = 30;
+  g.ny = 20;
+  const auto free = [&](const ScenarioFloorOptions& o, double x, double y = 0.0) {
+    return scenarioFloorMap(s, g, o)->isFree({x, y});
+  };
+  const ScenarioFloorOptions from_robot;
+  EXPECT_TRUE(free(from_robot, 0.12));   // 0.33 m from the face
+  EXPECT_FALSE(free(from_robot, 0.18));  // 0.27 m
+  EXPECT_TRUE(free(from_robot, -0.5));   // under the box: Fetch is 1.10 m tall
+  s.robot.footprint.radius = 0.10;       // e.g. an arm on a slim column
+  s.robot.footprint.height = 1.6;
+  EXPECT_TRUE(free(from_robot, 0.32));   // 0.13 m
+  EXPECT_FALSE(free(from_robot, 0.38));  // 0.07 m
+  EXPECT_FALSE(free(from_robot, -0.5));  // the box is below its 1.6 m
+  ScenarioFloorOptions given;
+  given.base_radius = 0.20;
+  given.robot_height = 1.0;
+  EXPECT_TRUE(free(given, 0.22));   // 0.23 m
+  EXPECT_FALSE(free(given, 0.28));  // 0.17 m
+  EXPECT_TRUE(free(given, -0.5));
+  EXPECT_EQ(resolveFloorOptions(s, given).map.inflation_radius, 0.20);
+  EXPECT_EQ(resolveFloorOptions(s, from_robot).map.inflation_radius, 0.10);
+  // A bad footprint or option is refused, naming it.
+  s.robot.footprint.radius = -1;
+  try {
+    scenarioFloorMap(s, g, from_robot);
+    ADD_FAILURE() << "a negative footprint radius was taken";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("robot.footprint.radius"), std::string::npos) << e.what();
+  }
+  s.robot.footprint.radius = 0.3;
+  given.base_radius = -0.1;
+  EXPECT_THROW(scenarioFloorMap(s, g, given), InputError);
+}
+
 TEST(ScenarioPlanning, TraySpacingSweepWithRecomputedRegions) {
   // Two copies of the bench tray: close together their regions overlap widely, 2.4 m apart they
   // cannot (the coarse database's voxels reach at most about 1.2 m from the base axis).

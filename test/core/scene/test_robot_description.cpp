@@ -114,6 +114,33 @@ TEST(RobotDescription, BadConfigurationNamesTheField) {
   EXPECT_THAT(loadError(u, ", torso_joint: '', torso_height: 0.1"),
               HasSubstr("robot.torso_height: expected a robot with a torso_joint"));
   EXPECT_THAT(loadError(u, ", tip_lnk: gripper_link"), HasSubstr("tip_lnk"));
+  EXPECT_THAT(loadError(u, ", footprint: {radius: 0}"),
+              HasSubstr("robot.footprint.radius: expected a positive number"));
+  EXPECT_THAT(loadError(u, ", footprint: {height: 11}"),
+              HasSubstr("robot.footprint.height: expected a number in (0, 10] m, got 11"));
+  EXPECT_THAT(loadError(u, ", footprint: {base_top: -1}"), HasSubstr("robot.footprint.base_top"));
+  EXPECT_THAT(loadError(u, ", footprint: {radius: .nan}"), HasSubstr("robot.footprint.radius"));
+  EXPECT_THAT(loadError(u, ", footprint: {radious: 0.2}"), HasSubstr("radious"));
+  EXPECT_THAT(loadError(u, ", footprint: 0.3"),
+              HasSubstr("robot.footprint: expected a mapping of footprint keys"));
+}
+
+TEST(RobotDescription, FootprintKeysMergeOverTheDescriptions) {
+  // Fetch's robot.yaml states Fetch's footprint (the defaults); a scenario's keys replace the ones
+  // they name and keep the others.
+  const std::string u = fetchUrdf();
+  const Scenario fetch = loadScenarioFromString(scenarioText(u, ""), "/tmp", "t.yaml");
+  const BaseFootprint defaults;
+  EXPECT_EQ(fetch.robot.footprint.radius, defaults.radius);
+  EXPECT_EQ(fetch.robot.footprint.base_top, defaults.base_top);
+  EXPECT_EQ(fetch.robot.footprint.upper_body_radius, defaults.upper_body_radius);
+  EXPECT_EQ(fetch.robot.footprint.height, defaults.height);
+  const Scenario s = loadScenarioFromString(
+      scenarioText(u, ", footprint: {radius: 0.12, height: 1.6}"), "/tmp", "t.yaml");
+  EXPECT_EQ(s.robot.footprint.radius, 0.12);
+  EXPECT_EQ(s.robot.footprint.height, 1.6);
+  EXPECT_EQ(s.robot.footprint.base_top, defaults.base_top);
+  EXPECT_EQ(s.robot.footprint.upper_body_radius, defaults.upper_body_radius);
 }
 
 // A root link below the URDF's root: Fetch's URDF under a new root base_footprint (base_link fixed

@@ -2,11 +2,14 @@
 // The floor a scenario's base drives on, for routing between stops: the scenario's obstacles
 // projected to the floor (tables, shelves, box and cylinder obstacles, tray footprints and the
 // OctoMap's occupied voxels between octomap_min_z and robot_height), inflated by the base radius,
-// and the start and goal of the route.
+// and the start and goal of the route. The base's sizes are the scenario robot's footprint
+// (scene::RobotSettings::footprint, YAML robot.footprint; Fetch's unless stated) unless the options
+// give them.
 //
 // Frames: Map (x forward, y left, z up; the floor at z = 0). Units m, rad.
 
 #include <Eigen/Core>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -18,22 +21,36 @@
 namespace baseplan::pipeline {
 
 struct ScenarioFloorOptions {
-  plan::FloorMapOptions map;    ///< step, inflation (base radius 0.30 m), snap radius
+  /// NaN in the four base sizes below: the scenario robot's footprint value.
+  static constexpr double kFromRobot = std::numeric_limits<double>::quiet_NaN();
+
+  /// Step and snap radius; its inflation_radius is replaced by base_radius.
+  plan::FloorMapOptions map;
+  /// Floor obstacles are inflated by it (default: robot.footprint.radius; Fetch 0.30 m) [m].
+  double base_radius = kFromRobot;
   double octomap_min_z = 0.02;  ///< OctoMap voxels whose centre is above this height... [m]
-  double robot_height = 1.10;   ///< ...and below this one block the floor (Fetch, torso down) [m]
+  /// ...and below this one block the floor, so do boxes and cylinders spanning a height below it
+  /// (default: robot.footprint.height; Fetch, torso down: 1.10 m) [m].
+  double robot_height = kFromRobot;
   double margin = 1.0;          ///< the map covers the base grid, start, goal, obstacles + this
   bool include_trays = true;    ///< tray footprints are obstacles (they stand on furniture anyway)
   /// Kick space: a table on legs whose underside is higher than base_height lets the base under its
-  /// top (Fetch's base: 0.36 m tall). Its top then blocks only the upper body: the top's rectangle
-  /// is inflated by upper_body_radius instead of the base radius (FloorRect::inflation); its legs
-  /// block as usual. The region computation has checked every stop's whole robot against the table
-  /// in 3D; this only lets routes reach the stops it found under a top. Trays whose bottom is above
+  /// top. Its top then blocks only the upper body: the top's rectangle is inflated by
+  /// upper_body_radius instead of the base radius (FloorRect::inflation); its legs block as usual.
+  /// The region computation has checked every stop's whole robot against the table in 3D; this
+  /// only lets routes reach the stops it found under a top. Trays whose bottom is above
   /// base_height are inflated the same way.
-  double base_height = 0.38;        ///< [m]
-  double upper_body_radius = 0.10;  ///< Fetch: the torso column ahead of the base centre [m]
+  double base_height = kFromRobot;        ///< default: robot.footprint.base_top (Fetch 0.38) [m]
+  double upper_body_radius = kFromRobot;  ///< default: robot.footprint.upper_body_radius [m]
 
+  /// "" when valid (NaN allowed in the four base sizes), else what is wrong.
   std::string validate() const;
 };
+
+/// `options` with every base size left at kFromRobot taken from scenario.robot.footprint, and
+/// map.inflation_radius = base_radius. Throws InputError when the result is invalid.
+ScenarioFloorOptions resolveFloorOptions(const scene::Scenario& scenario,
+                                         const ScenarioFloorOptions& options);
 
 /// The scenario's obstacles projected to the floor: tables and shelves (their full top/footprint
 /// rectangle; a table with kick space: its legs and its top shrunk as above), boxes (the footprint

@@ -19,6 +19,9 @@
 //   ignored_collision_links: [hand_safety_box]  # links whose <collision> is not used
 //   gripper: {finger_joints: [...], closed_gap: 0.03085, min_opening: 0, max_opening: 0.1,
 //             approach_axis: x, closing_axis: y}   # grasp/gripper.h; keys merged one by one
+//   footprint: {radius: 0.30, base_top: 0.38, upper_body_radius: 0.10, height: 1.10}
+//                                         # the base on the floor, for routes (scene.h
+//                                         # BaseFootprint); keys merged one by one
 //
 // A scenario's (or session scenario's) robot: section takes the same keys plus `description`,
 // `torso_height` and `padding`; its keys override the description's (held_joints and joint_values

@@ -106,6 +106,27 @@ struct Shelf {
 /// which values, and which link pairs skip the self-collision check. Defaults come from the
 /// robot's description file (scene/robot_description.h: robot.yaml beside the URDF, or
 /// robot.description); the scenario's own keys override them.
+/// The mobile base as the floor map sees it when it routes the base between stops
+/// (pipeline/scenario_floor.h; YAML robot.footprint). The region computation checks the whole robot
+/// against the scene in 3D; this is only what keeps routes clear. Default: Fetch's.
+struct BaseFootprint {
+  /// Radius of the base around base_link's vertical axis: floor obstacles are grown by it [m].
+  double radius = 0.30;
+  /// Top of the base above the floor: the base fits under a table top or tray higher than this
+  /// (kick space), where only the upper body meets it [m]. Fetch's base: 0.36 m tall.
+  double base_top = 0.38;
+  /// Radius of what stands above the base (Fetch: the torso column ahead of the base centre):
+  /// a table top or tray over the base is grown by it instead of `radius` [m].
+  double upper_body_radius = 0.10;
+  /// Height of the robot: boxes, cylinders and OctoMap voxels below it block the floor (Fetch,
+  /// torso down: 1.10 m) [m].
+  double height = 1.10;
+
+  /// "" when every field is a finite number within [0, 10] m (radius and height > 0), else what is
+  /// wrong ("<field>: expected ..., got ...").
+  std::string validate() const;
+};
+
 struct RobotSettings {
   std::string urdf;                ///< absolute path
   std::string description;         ///< absolute path of the robot.yaml read for defaults, or ""
@@ -141,6 +162,9 @@ struct RobotSettings {
   /// The file whose robot.gripper block last set `gripper` (a robot.yaml or the scenario), "" when
   /// none did: errors about the finger joints name it.
   std::string gripper_source;
+  /// The base on the floor, for routing (YAML robot.footprint; keys merged one by one). Default:
+  /// Fetch's.
+  BaseFootprint footprint;
 
   static constexpr double kFetchBaseHeight = 0.0603 - 0.055325;
   static constexpr double kDefaultPadding = 0.005;
