@@ -78,7 +78,8 @@ ScenarioFloorOptions resolveFloorOptions(const scene::Scenario& scenario,
                                          const ScenarioFloorOptions& options) {
   const scene::BaseFootprint& robot = scenario.robot.footprint;
   if (const std::string e = robot.validate(); !e.empty())
-    throw InputError(scenario.source + ": robot.footprint." + e);
+    throw InputError((scenario.source.empty() ? std::string("scenario") : scenario.source) +
+                     ": robot.footprint." + e);
   ScenarioFloorOptions o = options;
   const auto fill = [](double& v, double from_robot) {
     if (std::isnan(v)) v = from_robot;
