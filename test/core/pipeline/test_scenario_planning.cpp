@@ -323,17 +323,23 @@ TEST(ScenarioPlanning, FootprintKeepsBodyHeightObstaclesOnly) {
   EXPECT_EQ(scenarioFootprint(s, no_trays).rects.size(), 2u);
 }
 
-TEST(ScenarioPlanning, TableWithKickSpaceBlocksItsLegsAndTheUpperBodyOnly) {
-  // A bench top 0.55 m high, 0.03 m thick on 0.05 m legs, front edge at x = 0.45; the base (0.30 m
-  // inflation) may go under the top until its centre is upper_body_radius (0.10 m) from the edge.
-  scene::Scenario s;
+// A bench top 0.55 m high and 0.03 m thick, 0.6 x 2 m, its front edge at x = 0.45, on legs of this
+// size (0: a solid block).
+scene::Table benchWithFrontAt045(double leg) {
   scene::Table bench;
   bench.id = "bench";
   bench.X_MapTable.translation() = Eigen::Vector3d(0.75, 0, 0.55);
   bench.size = {0.6, 2.0};
   bench.thickness = 0.03;
-  bench.leg = 0.05;
-  s.tables = {bench};
+  bench.leg = leg;
+  return bench;
+}
+
+TEST(ScenarioPlanning, TableWithKickSpaceBlocksItsLegsAndTheUpperBodyOnly) {
+  // The bench on 0.05 m legs; the base (0.30 m inflation) may go under the top until its centre is
+  // upper_body_radius (0.10 m) from the edge.
+  scene::Scenario s;
+  s.tables = {benchWithFrontAt045(0.05)};
   const ScenarioFloorOptions options;
   const FloorFootprint fp = scenarioFootprint(s, options);
   ASSERT_EQ(fp.rects.size(), 5u);  // the shrunk top and four legs
@@ -368,12 +374,7 @@ TEST(ScenarioPlanning, TheRobotsFootprintSizesTheFloorUnlessTheOptionsDo) {
   // the robot's footprint.radius when the scenario states one, options.base_radius over both; the
   // box blocks only a robot taller than its underside.
   scene::Scenario s;
-  scene::Table bench;
-  bench.id = "bench";
-  bench.X_MapTable.translation() = Eigen::Vector3d(0.75, 0, 0.55);
-  bench.size = {0.6, 2.0};
-  bench.leg = 0;
-  s.tables = {bench};
+  s.tables = {benchWithFrontAt045(0)};
   scene::BoxShape high;
   high.id = "high";
   high.X_MapBox.translation() = Eigen::Vector3d(-0.5, 0, 1.35);
