@@ -102,10 +102,6 @@ struct Shelf {
   std::vector<BoxShape> parts() const;  ///< Map frame
 };
 
-/// The robot of the scenario: which URDF, which chain of it is the arm, which joints are held at
-/// which values, and which link pairs skip the self-collision check. Defaults come from the
-/// robot's description file (scene/robot_description.h: robot.yaml beside the URDF, or
-/// robot.description); the scenario's own keys override them.
 /// The mobile base as the floor map sees it when it routes the base between stops
 /// (pipeline/scenario_floor.h; YAML robot.footprint). The region computation checks the whole robot
 /// against the scene in 3D; this is only what keeps routes clear. Default: Fetch's.
@@ -127,6 +123,10 @@ struct BaseFootprint {
   std::string validate() const;
 };
 
+/// The robot of the scenario: which URDF, which chain of it is the arm, which joints are held at
+/// which values, and which link pairs skip the self-collision check. Defaults come from the
+/// robot's description file (scene/robot_description.h: robot.yaml beside the URDF, or
+/// robot.description); the scenario's own keys override them.
 struct RobotSettings {
   std::string urdf;                ///< absolute path
   std::string description;         ///< absolute path of the robot.yaml read for defaults, or ""
