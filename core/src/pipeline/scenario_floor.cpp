@@ -94,9 +94,11 @@ ScenarioFloorOptions resolveFloorOptions(const scene::Scenario& scenario,
   return o;
 }
 
-FloorFootprint scenarioFootprint(const scene::Scenario& scenario,
-                                 const ScenarioFloorOptions& given) {
-  const ScenarioFloorOptions options = resolveFloorOptions(scenario, given);
+namespace {
+
+// scenarioFootprint with options already resolved (resolveFloorOptions).
+FloorFootprint footprintWithResolved(const scene::Scenario& scenario,
+                                     const ScenarioFloorOptions& options) {
   FloorFootprint fp;
   const auto spansBody = [&](const Eigen::Vector2d& z) {
     return z.y() >= options.octomap_min_z && z.x() <= options.robot_height;
@@ -153,6 +155,13 @@ FloorFootprint scenarioFootprint(const scene::Scenario& scenario,
   return fp;
 }
 
+}  // namespace
+
+FloorFootprint scenarioFootprint(const scene::Scenario& scenario,
+                                 const ScenarioFloorOptions& options) {
+  return footprintWithResolved(scenario, resolveFloorOptions(scenario, options));
+}
+
 std::vector<Eigen::Vector2d> octomapFloorPoints(const std::string& path, double min_z,
                                                 double max_z) {
   const std::unique_ptr<octomap::OcTree> tree_ptr = scene::readOcTreeFile(path);
@@ -199,7 +208,7 @@ std::shared_ptr<FloorMap> scenarioFloorMap(const scene::Scenario& scenario,
                                            const grid::BaseGrid& grid,
                                            const ScenarioFloorOptions& given) {
   const ScenarioFloorOptions options = resolveFloorOptions(scenario, given);
-  const FloorFootprint fp = scenarioFootprint(scenario, options);
+  const FloorFootprint fp = footprintWithResolved(scenario, options);
   std::vector<Eigen::Vector2d> points;
   if (!scenario.octomap.empty())
     points = octomapFloorPoints(scenario.octomap, options.octomap_min_z, options.robot_height);

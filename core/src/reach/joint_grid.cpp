@@ -10,14 +10,18 @@
 namespace baseplan::reach {
 namespace {
 
+// The samples of arm joint j at `step` (as a double: a tiny step gives huge counts); a continuous
+// joint spans 2 pi.
+double jointSamples(const robot::RobotModel& model, int j, double step) {
+  const double range =
+      model.armJointIsContinuous(j) ? 2.0 * M_PI : model.armUpper()[j] - model.armLower()[j];
+  return std::floor(range / step + 1e-9) + 1;
+}
+
 // The number of configurations forModel samples at `step` (as a double: no overflow).
 double configurationsAt(const robot::RobotModel& model, double step) {
   double n = 1;
-  for (int j = 0; j < model.armDof(); ++j) {
-    const double range =
-        model.armJointIsContinuous(j) ? 2.0 * M_PI : model.armUpper()[j] - model.armLower()[j];
-    n *= std::floor(range / step + 1e-9) + 1;
-  }
+  for (int j = 0; j < model.armDof(); ++j) n *= jointSamples(model, j, step);
   return n;
 }
 
@@ -42,13 +46,13 @@ JointGrid JointGrid::forModel(const robot::RobotModel& model, double step) {
   const Eigen::VectorXd lower = model.armLower(), upper = model.armUpper();
   for (int j = 0; j < model.armDof(); ++j) {
     if (model.armJointIsContinuous(j)) {
-      const int n = static_cast<int>(std::floor(2.0 * M_PI / step + 1e-9)) + 1;
+      const int n = static_cast<int>(jointSamples(model, j, step));
       grid.first.push_back(-M_PI);
       grid.step.push_back(2.0 * M_PI / n);
       grid.count.push_back(n);
     } else {
       const double range = upper[j] - lower[j];
-      const double samples = std::floor(range / step + 1e-9) + 1;
+      const double samples = jointSamples(model, j, step);
       if (!(samples >= 1 && samples <= static_cast<double>(kMaxConfigurations)))
         throw InputError::field("reachability database", "joint_step",
                                 "a step giving at most " + std::to_string(kMaxConfigurations) +
