@@ -11,13 +11,13 @@
 
 #include "baseplan/common/atomic_file.h"
 #include "baseplan/common/error.h"
-#include "baseplan/scene/collision_scene.h"
 #include "baseplan/pipeline/region_cache.h"
+#include "baseplan/pipeline/region_ik.h"
 #include "baseplan/pipeline/scenario_regions.h"
 #include "baseplan/region/region_io.h"
+#include "baseplan/region/unreachable_object.h"
 #include "baseplan/scene/collision_scene.h"
 #include "baseplan/scene/scenario_loader.h"
-#include "baseplan/pipeline/region_ik.h"
 #include "cli/cli.h"
 
 namespace bp = baseplan;
@@ -92,8 +92,9 @@ int main(int argc, char** argv) {
     bp::pipeline::RegionCacheOptions cache;
     cache.enabled = !no_cache;
     bp::pipeline::RegionCacheReport cached;
-    const bp::region::RegionSet regions =
+    bp::region::RegionSet regions =
         bp::pipeline::computeRegionsCached(context, options, cache, &cached);
+    bp::region::explainUnreachableObject(context.problem(), regions);
     if (!quiet) {
       std::cerr << "regions: " << regions.seconds << " s\n";
       for (const std::string& line : bp::pipeline::regionCacheLog(cached))

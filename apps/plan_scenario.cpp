@@ -20,17 +20,17 @@
 
 #include "baseplan/common/atomic_file.h"
 #include "baseplan/common/error.h"
-#include "baseplan/scene/collision_scene.h"
 #include "baseplan/pipeline/experiments.h"
 #include "baseplan/pipeline/plan_document.h"
-#include "baseplan/pipeline/scenario_plan.h"
 #include "baseplan/pipeline/region_cache.h"
+#include "baseplan/pipeline/region_ik.h"
+#include "baseplan/pipeline/scenario_plan.h"
 #include "baseplan/pipeline/scenario_regions.h"
 #include "baseplan/plan/plan_writer.h"
+#include "baseplan/region/unreachable_object.h"
 #include "baseplan/report/plan_report.h"
 #include "baseplan/scene/collision_scene.h"
 #include "baseplan/scene/scenario_loader.h"
-#include "baseplan/pipeline/region_ik.h"
 #include "cli/cli.h"
 
 namespace bp = baseplan;
@@ -145,8 +145,8 @@ int main(int argc, char** argv) {
     bp::pipeline::RegionCacheOptions cache;
     cache.enabled = !no_cache;
     bp::pipeline::RegionCacheReport cached;
-    const bp::region::RegionSet regions =
-        bp::pipeline::computeRegionsCached(ctx, ro, cache, &cached);
+    bp::region::RegionSet regions = bp::pipeline::computeRegionsCached(ctx, ro, cache, &cached);
+    bp::region::explainUnreachableObject(ctx.problem(), regions);
     log("regions: " + std::to_string(regions.seconds) + " s, " + std::to_string(regions.grid.nx) +
         " x " + std::to_string(regions.grid.ny) + " cells");
     for (const std::string& line : bp::pipeline::regionCacheLog(cached)) log("regions: " + line);

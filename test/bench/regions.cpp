@@ -28,9 +28,14 @@
 // the chain's reach bound. analytic_border: the same plus the border search of the tools' default
 // (RegionProblem::border_ik: cells next to a region that continuation does not reach searched once
 // at BASEPLAN_BORDER_STEP, on the rings of the tray regions, region::BorderScope::kTrayRegions);
-// analytic_border_objects: the same on the rings of every object's region (kObjectRegions). After the table, per tray: the cells only query_refined has and the
-// cells only analytic has, each of the latter confirmed (or not) by the independent check on its
-// witness (Ceres refinement to the exact grasp, FK, a fresh FCL scene).
+// analytic_border_objects: the same on the rings of every object's region (kObjectRegions). After
+// the table, per tray: the cells only query_refined has and the cells only analytic has, each of
+// the latter confirmed (or not) by the independent check on its witness (Ceres refinement to the
+// exact grasp, FK, a fresh FCL scene). analytic_border_whole_arm: analytic_border with the tip
+// pre-test off (the solver says its candidates do not reach the target,
+// ik::IkSolver::candidatesReachTarget, so every candidate is checked whole, the gripper included,
+// as before stop 27 for every robot): the pre-test's share of the time, and the same masks (printed
+// after the table).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -121,6 +126,42 @@ Setup& setup() {
   return s;
 }
 
+// The analytic IK as it is, but saying that its candidates do not reach the target: the region
+// builder then checks the links rigid with the tip with every candidate instead of once per grasp.
+class WithoutTipPretest final : public bp::ik::IkSolver {
+ public:
+  explicit WithoutTipPretest(std::shared_ptr<const bp::ik::IkSolver> inner)
+      : inner_(std::move(inner)) {}
+  bool forEachCandidate(
+      const Eigen::Isometry3d& X,
+      const std::function<bool(const Eigen::VectorXd&, std::uint32_t)>& visit) const override {
+    return inner_->forEachCandidate(X, visit);
+  }
+  bool mayHaveCandidates(const Eigen::Isometry3d& X) const override {
+    return inner_->mayHaveCandidates(X);
+  }
+  bool solveNear(const Eigen::Isometry3d& X, const Eigen::VectorXd& seed,
+                 Eigen::VectorXd& q) const override {
+    return inner_->solveNear(X, seed, q);
+  }
+  bool candidatesDependOnTargetOnly() const override {
+    return inner_->candidatesDependOnTargetOnly();
+  }
+  std::vector<double> candidateBatches(const Eigen::Isometry3d& X) const override {
+    return inner_->candidateBatches(X);
+  }
+  bool forEachCandidateInBatch(
+      const Eigen::Isometry3d& X, double batch,
+      const std::function<bool(const Eigen::VectorXd&, std::uint32_t)>& visit) const override {
+    return inner_->forEachCandidateInBatch(X, batch, visit);
+  }
+  bool candidatesReachTarget() const override { return false; }
+  const char* name() const override { return inner_->name(); }
+
+ private:
+  std::shared_ptr<const bp::ik::IkSolver> inner_;
+};
+
 struct Outcome {
   bp::region::RegionSet regions;
   double seconds = 0, seconds_per_tray = 0;
@@ -185,9 +226,10 @@ void runRegions(benchmark::State& state, const std::string& method) {
       method == "query"           ? std::shared_ptr<const bp::ik::IkSolver>(s.query)
       : method == "query_nbhd"    ? std::shared_ptr<const bp::ik::IkSolver>(s.neighbourhood)
       : method == "query_refined" ? std::shared_ptr<const bp::ik::IkSolver>(s.refined)
+      : method == "analytic_border_whole_arm" ? std::make_shared<WithoutTipPretest>(s.analytic)
       : method.rfind("analytic", 0) == 0
           ? std::shared_ptr<const bp::ik::IkSolver>(s.analytic)
-                                  : std::shared_ptr<const bp::ik::IkSolver>(s.kdl_prefiltered);
+          : std::shared_ptr<const bp::ik::IkSolver>(s.kdl_prefiltered);
   bp::region::RegionSet last;
   bp::region::RegionProblem problem;
   std::shared_ptr<const bp::scene::CollisionScene> checker;
@@ -197,7 +239,11 @@ void runRegions(benchmark::State& state, const std::string& method) {
                                             s.padding);
     problem.trays = s.tasks;
     problem.ik = ik;
-    problem.border_ik = method.rfind("analytic_border", 0) == 0 ? s.analytic_border : nullptr;
+    problem.border_ik = method == "analytic_border_whole_arm"
+                            ? std::make_shared<WithoutTipPretest>(s.analytic_border)
+                        : method.rfind("analytic_border", 0) == 0
+                            ? std::shared_ptr<const bp::ik::IkSolver>(s.analytic_border)
+                            : nullptr;
     problem.border_scope = method == "analytic_border_objects"
                                ? bp::region::BorderScope::kObjectRegions
                                : bp::region::BorderScope::kTrayRegions;
@@ -254,6 +300,10 @@ BENCHMARK_CAPTURE(runRegions, analytic_border, std::string("analytic_border"))
     ->Iterations(1)
     ->UseRealTime();
 BENCHMARK_CAPTURE(runRegions, analytic_border_objects, std::string("analytic_border_objects"))
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(runRegions, analytic_border_whole_arm, std::string("analytic_border_whole_arm"))
     ->Unit(benchmark::kSecond)
     ->Iterations(1)
     ->UseRealTime();
@@ -356,6 +406,22 @@ int main(int argc, char** argv) {
                   A.area(A.trays[t].mask), B.area(B.trays[t].mask), only_a, only_b, obj_only_a,
                   obj_only_b, confirmed);
     }
+  }
+  // The tip pre-test: the same regions with and without it (same grid), and the time ratio.
+  if (m.count("analytic_border") && m.count("analytic_border_whole_arm")) {
+    const auto& A = m.at("analytic_border");
+    const auto& B = m.at("analytic_border_whole_arm");
+    int differing_objects = 0;
+    for (size_t o = 0; o < A.regions.objects.size() && o < B.regions.objects.size(); ++o)
+      differing_objects += !(A.regions.objects[o].mask == B.regions.objects[o].mask);
+    int differing_trays = 0;
+    for (size_t t = 0; t < A.regions.trays.size() && t < B.regions.trays.size(); ++t)
+      differing_trays += !(A.regions.trays[t].mask == B.regions.trays[t].mask);
+    std::printf(
+        "\ntip pre-test: analytic_border %.3f s, without it %.3f s (ratio %.2f); "
+        "object masks differing %d of %zu, tray masks differing %d of %zu\n",
+        A.seconds, B.seconds, A.seconds > 0 ? B.seconds / A.seconds : 0.0, differing_objects,
+        A.regions.objects.size(), differing_trays, A.regions.trays.size());
   }
   return 0;
 }

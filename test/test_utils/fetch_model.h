@@ -28,6 +28,27 @@ inline std::string fetchUrdfText() {
   return s.str();
 }
 
+/// fetch.urdf without the head camera's three frames and the bellows (links and joints): the same
+/// arm, its first joint (shoulder_pan_joint) now the 7th joint of the URDF's tree (index 6, the
+/// arm's last index) instead of the 11th. Empty when one of them is not found as written.
+inline std::string fetchUrdfWithoutHeadFramesAndBellows() {
+  std::string urdf = fetchUrdfText();
+  for (const char* pattern :
+       {R"(<link name="bellows_link">[\s\S]*?</link>)",
+        R"(<joint name="bellows_joint"[\s\S]*?</joint>)", R"(<link name="head_camera_link"/>)",
+        R"(<joint name="head_camera_joint"[\s\S]*?</joint>)",
+        R"(<link name="head_camera_depth_frame"/>)",
+        R"(<joint name="head_camera_depth_joint"[\s\S]*?</joint>)",
+        R"(<link name="head_camera_depth_optical_frame"/>)",
+        R"(<joint name="head_camera_depth_optical_joint"[\s\S]*?</joint>)"}) {
+    const std::string cut =
+        std::regex_replace(urdf, std::regex(pattern), "", std::regex_constants::format_first_only);
+    if (cut == urdf) return {};
+    urdf = cut;
+  }
+  return urdf;
+}
+
 /// fetch.urdf with wrist_roll_joint moved 1 cm off the forearm line (y 0 -> 0.01 m): the wrist is
 /// no longer spherical, so the analytic IK does not apply. Empty when the URDF lacks the joint's
 /// origin as written (the caller asserts it is not empty).

@@ -88,7 +88,10 @@ std::string planDocumentJson(const scene::Scenario& scenario, const region::Regi
   out["scenario"] = scenario.name;
   out["frame_id"] = plan::kPlanFrameId;
   out["status"] = planDocumentStatus(sp, options.dropped);
-  out["message"] = sp.message;
+  std::string message = sp.message;
+  if (regions.status != region::RegionStatus::kOk)
+    message += (message.empty() ? "" : "; ") + regions.message;
+  out["message"] = message;
   const std::vector<DroppedItem> dropped = droppedItems(sp, options.dropped);
   out["dropped"] = json::array();
   for (const DroppedItem& d : dropped)

@@ -262,7 +262,10 @@ std::string trayRegionKey(const ScenarioRegionContext& context, region::RegionOp
     throw InputError::field("trayRegionKey", "tray", "an index into the scenario's trays",
                             std::to_string(tray));
   Hasher h;
-  h.add(std::string("baseplan region cache 5"));
+  // The region test's version: raised when the same inputs may give other regions. 6: the links
+  // rigid with the tip found by their nearest arm joint (robot::RobotModel::armJointAbove); a URDF
+  // whose first arm joint was its (armDof - 1)-th joint had its arm links skipped before.
+  h.add(std::string("baseplan region cache 6"));
   // Robot.
   h.add(context.resources().model->hash());
   h.add(fileText(s.robot.allowed_collisions));

@@ -11,10 +11,15 @@
 #include "baseplan/common/error.h"
 #include "baseplan/common/pose.h"
 #include "baseplan/grasp/cuboid_grasps.h"
+#include "baseplan/region/unreachable_object.h"
 #include "candidate_cache.h"
+#include "object_grasps.h"
 
 namespace baseplan::region {
 namespace {
+
+using detail::mapGrasps;
+using detail::ObjectGrasps;
 
 // Horizontal positions (Map) of every grasp of the tray's objects.
 std::vector<Eigen::Vector2d> graspPoints(const TrayTask& t) {
@@ -31,36 +36,6 @@ std::vector<int> trayList(const std::vector<TrayTask>& trays, const RegionOption
   std::vector<int> all(trays.size());
   for (size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
   return all;
-}
-
-// Grasps of one object in the Map frame (as tool-frame targets, X_GraspTip applied), and whether the links rigid with the tip are free of
-// collision at each (ConfigurationChecker::isTipCollisionFree). The tip sits at the grasp whatever
-// the base pose (X_MapBase * X_BaseGrasp = X_MapGrasp), so that test is made once per grasp, at a
-// reference base pose, instead of once per cell.
-struct ObjectGrasps {
-  std::vector<Eigen::Isometry3d> X_Map;
-  std::vector<char> tip_free;
-};
-
-ObjectGrasps mapGrasps(const RegionProblem& p, int tray, int object, CheckerScratch& scratch) {
-  const TrayTask& t = p.trays[tray];
-  const ObjectTask& o = t.objects[object];
-  const Eigen::Isometry3d X_MapObject = t.X_MapTray * o.X_TrayObject;
-  ObjectGrasps out;
-  const Eigen::Vector3d c = X_MapObject.translation();
-  const Eigen::Isometry3d X_MapBase = basePose(p, c.x(), c.y(), t.base_yaw);
-  for (const grasp::Grasp& g : o.grasps.grasps) {
-    out.X_Map.push_back(X_MapObject * g.X_ObjectGrasp * p.X_GraspTip);
-    GraspContext context;
-    context.target_object = o.global_index;
-    context.opening_width = g.opening_width;
-    out.tip_free.push_back(
-        p.checker->isTipCollisionFree(X_MapBase, X_MapBase.inverse() * out.X_Map.back(), context,
-                                      scratch)
-            ? 1
-            : 0);
-  }
-  return out;
 }
 
 struct LocalCounts {
@@ -148,12 +123,15 @@ bool graspableByArm(const RegionProblem& p, const Eigen::Isometry3d& X_MapBase,
     GraspContext context;
     context.target_object = global_object;
     context.opening_width = set.grasps[g].opening_width;
-    // The gripper sits at the grasp whatever the configuration and the cell: one test per grasp.
-    if (!grasps.tip_free[g]) {
-      ++counts.c.tip_collisions;
-      continue;
+    // With candidates on the target, the gripper sits at the grasp whatever the configuration and
+    // the cell: one test per grasp (ik::IkSolver::candidatesReachTarget).
+    if (p.ik->candidatesReachTarget()) {
+      if (!grasps.tip_free[g]) {
+        ++counts.c.tip_collisions;
+        continue;
+      }
+      context.tip_checked = true;
     }
-    context.tip_checked = true;
     const auto accept = [&](const Eigen::VectorXd& q, std::uint32_t id,
                             const Eigen::Isometry3d& X_target) {
       ++counts.c.candidates;
@@ -843,17 +821,14 @@ void updateTrayRegions(RegionSet& regions) {
   }
   regions.status = RegionStatus::kOk;
   regions.message.clear();
-  for (const TrayRegion& tr : regions.trays)
-    for (int o : tr.target_objects) {
-      const ObjectRegion& orr = objectRegion(tr.tray, o);
-      if (!orr.mask.empty()) continue;
-      regions.status = RegionStatus::kUnreachableObject;
-      regions.message = "object \"" + orr.object_id + "\" in tray \"" + orr.tray_id +
-                        "\" cannot be grasped from any base position (" +
-                        std::to_string(orr.grasp_count) +
-                        " grasps tested)";
-      return;
-    }
+  if (const ObjectRegion* orr = firstUnreachableObject(regions)) {
+    regions.status = RegionStatus::kUnreachableObject;
+    regions.message = "object \"" + orr->object_id + "\" in tray \"" + orr->tray_id +
+                      "\" cannot be grasped from any base position (" +
+                      std::to_string(orr->grasp_count) +
+                      (orr->grasp_count == 1 ? " grasp tested)" : " grasps tested)");
+    return;
+  }
   for (const TrayRegion& tr : regions.trays)
     if (tr.mask.empty()) {
       regions.status = RegionStatus::kEmptyTrayRegion;

@@ -60,7 +60,7 @@ void forwardKinematicsArm(const RobotModel& model, RobotData& data, const Eigen:
   const auto& links = model.links();
   const auto& joints = model.joints();
   for (int link : model.linkOrder()) {
-    if (model.firstArmJointAbove(link) < 0) continue;  // does not move with the arm
+    if (model.armJointAbove(link) < 0) continue;  // does not move with the arm
     const int j = links[link].parent_joint;
     const Joint& joint = joints[j];
     data.X_RootJoint[j] = data.X_RootLink[joint.parent_link] * joint.X_ParentJoint *

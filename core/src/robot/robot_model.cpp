@@ -365,17 +365,16 @@ std::shared_ptr<const RobotModel> RobotModel::fromUrdfString(const std::string& 
     throw InputError(source + ": no movable arm joint between '" + root_name + "' and '" +
                      options.tip_link + "'");
 
-  // For each link, the first arm joint above it (walk up to the root).
+  // For each link, the arm joint nearest above it: its parent joint when that is an arm joint,
+  // else its parent link's (parents come first in link_order_).
   model->arm_joint_above_.assign(model->links_.size(), -1);
   for (int link : model->link_order_) {
     const int j = model->links_[link].parent_joint;
     if (j < 0) continue;
     const auto it = std::find(model->arm_joints_.begin(), model->arm_joints_.end(), j);
-    const int above = model->arm_joint_above_[model->joints_[j].parent_link];
-    if (above >= 0)
-      model->arm_joint_above_[link] = above;
-    else if (it != model->arm_joints_.end())
-      model->arm_joint_above_[link] = j;
+    model->arm_joint_above_[link] = it != model->arm_joints_.end()
+                                        ? static_cast<int>(it - model->arm_joints_.begin())
+                                        : model->arm_joint_above_[model->joints_[j].parent_link];
   }
 
   std::uint64_t h = fnv1a(xml);

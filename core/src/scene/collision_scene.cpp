@@ -84,6 +84,14 @@ class Scratch final : public validity::CheckerScratch {
   robot::RobotData data;
   std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects;  // one per robot shape
   detail::ObbQueryScratch obb;
+  // What the last query answering "in collision" hit (lastCollision): a robot shape and a scene
+  // primitive (scene_objects.size() for the OctoMap), or two links in self collision (-1: not
+  // known, a cached answer). Reset at the start of every query.
+  struct LastHit {
+    int shape = -1, primitive = -1;
+    bool self = false;
+    int link_a = -1, link_b = -1;
+  } last;
 };
 
 }  // namespace
@@ -116,6 +124,7 @@ struct CollisionScene::Impl {
   std::vector<double> mesh_padding;
   std::vector<char> prim_is_box;   // per scene primitive: a box
   std::vector<char> prim_moves;    // per scene primitive: moves with a tray (moves_with_tray)
+  std::vector<std::string> primitive_ids;  // per scene primitive: CollisionPrimitive::id
   std::vector<Eigen::Vector3d> scene_half, self_half;  // per shape: OBB half extents, with/without
                                                        // the margin
   std::vector<int> base_shapes, arm_shapes;          // indices into geometry.shapes
@@ -143,7 +152,10 @@ struct CollisionScene::Impl {
   // colliding first (move to front, per scratch): a colliding configuration usually stops at the
   // first pair. The answer does not depend on the order.
   bool selfFree(const robot::RobotData& data, Scratch& s) const {
-    if (static_self_collision) return false;
+    if (static_self_collision) {
+      s.last.self = true;  // fixed links in contact with each other: no pair kept
+      return false;
+    }
     const int n = static_cast<int>(geometry.shapes.size());
     if (s.self_objects.empty()) {
       for (const detail::RobotShape& rs : geometry.shapes)
@@ -191,6 +203,9 @@ struct CollisionScene::Impl {
           if (hit) {
             std::rotate(s.pair_order.begin(), s.pair_order.begin() + i,
                         s.pair_order.begin() + i + 1);
+            s.last.self = true;
+            s.last.link_a = a;
+            s.last.link_b = b;
             return false;
           }
         }
@@ -207,6 +222,7 @@ struct CollisionScene::Impl {
       const std::uint32_t bits = (word >> (2 * (config_id % 16))) & 3u;
       if (bits != 0) {
         cache_hits.fetch_add(1, std::memory_order_relaxed);
+        if (bits != 1) s.last.self = true;  // which pair is not cached
         return bits == 1;
       }
     }
@@ -291,6 +307,13 @@ struct CollisionScene::Impl {
   // The outcome of one query: a collision depends on the primitive hit alone, a free answer on
   // every shape box tested (query_record.h).
   static void begin(Scratch& s) { s.pending.clear(); }
+  static bool finishAt(Scratch& s, int shape, int hit) {
+    if (hit >= 0) {
+      s.last.shape = shape;
+      s.last.primitive = hit;
+    }
+    return finish(s, hit);
+  }
   static bool finish(Scratch& s, int hit) {
     if (s.record != nullptr) {
       if (hit >= 0) {
@@ -332,6 +355,7 @@ CollisionScene::CollisionScene(std::shared_ptr<const robot::RobotModel> model,
     I.obb_scene.add(detail::Obb::at(p.X_MapPrimitive, half), tag);
     I.prim_is_box.push_back(p.kind == CollisionPrimitive::Kind::kBox ? 1 : 0);
     I.prim_moves.push_back(p.moves_with_tray ? 1 : 0);
+    I.primitive_ids.push_back(p.id);
   }
   I.obb_scene.finish();
 
@@ -388,7 +412,7 @@ CollisionScene::CollisionScene(std::shared_ptr<const robot::RobotModel> model,
   I.X_RootShape_fixed.resize(I.geometry.shapes.size());
   for (int s = 0; s < static_cast<int>(I.geometry.shapes.size()); ++s) {
     const int link = I.geometry.shapes[s].link;
-    if (M.firstArmJointAbove(link) < 0) {
+    if (M.armJointAbove(link) < 0) {
       I.base_shapes.push_back(s);
       I.X_RootShape_fixed[s] = data.X_RootLink[link] * I.geometry.shapes[s].X_LinkShape;
     } else {
@@ -398,8 +422,7 @@ CollisionScene::CollisionScene(std::shared_ptr<const robot::RobotModel> model,
   // Check the links nearest the tip first: the gripper and fingers, close to the tray and the
   // neighbouring objects, collide most often, so rejected configurations are rejected early.
   std::stable_sort(I.arm_shapes.begin(), I.arm_shapes.end(), [&](int a, int b) {
-    return M.firstArmJointAbove(I.geometry.shapes[a].link) >
-           M.firstArmJointAbove(I.geometry.shapes[b].link);
+    return M.armJointAbove(I.geometry.shapes[a].link) > M.armJointAbove(I.geometry.shapes[b].link);
   });
   // Shapes rigid with the tip: on links below the last arm joint (no arm joint between them and
   // the tip), posed from the tip by a fixed transform (fingers: plus their opening).
@@ -409,7 +432,7 @@ CollisionScene::CollisionScene(std::shared_ptr<const robot::RobotModel> model,
   I.is_tip_shape.assign(I.geometry.shapes.size(), 0);
   for (int s : I.arm_shapes) {
     const int link = I.geometry.shapes[s].link;
-    if (M.firstArmJointAbove(link) != last_arm) continue;
+    if (M.armJointAbove(link) != last_arm) continue;
     I.tip_shapes.push_back(s);
     I.is_tip_shape[s] = 1;
     I.X_TipLink[link] = X_RootTip0.inverse() * data.X_RootLink[link];
@@ -440,7 +463,7 @@ CollisionScene::CollisionScene(std::shared_ptr<const robot::RobotModel> model,
     for (int b = a + 1; b < n; ++b) {
       if (I.geometry.link_shapes[a].empty() || I.geometry.link_shapes[b].empty()) continue;
       if (allowed.allowed(M.links()[a].name, M.links()[b].name)) continue;
-      const int ja = M.firstArmJointAbove(a), jb = M.firstArmJointAbove(b);
+      const int ja = M.armJointAbove(a), jb = M.armJointAbove(b);
       if (ja < 0 && jb < 0) {
         // Rigidly attached to each other whatever q: check once.
         if (detail::linksCollide(I.geometry, a, data.X_RootLink[a], b, data.X_RootLink[b]))
@@ -467,10 +490,11 @@ bool CollisionScene::isBaseCollisionFree(const Eigen::Isometry3d& X_MapBase,
                                          validity::CheckerScratch& scratch) const {
   const Impl& I = *impl_;
   auto& s = static_cast<Scratch&>(scratch);
+  s.last = {};
   Impl::begin(s);
   for (int shape : I.base_shapes)
     if (const int hit = I.shapeHit(s, shape, X_MapBase * I.X_RootShape_fixed[shape], -1); hit >= 0)
-      return Impl::finish(s, hit);
+      return Impl::finishAt(s, shape, hit);
   return Impl::finish(s, -1);
 }
 
@@ -482,6 +506,7 @@ void CollisionScene::setRecord(validity::CheckerScratch& scratch,
 bool CollisionScene::isSelfCollisionFree(const Eigen::VectorXd& q, std::uint32_t config_id,
                                          validity::CheckerScratch& scratch) const {
   auto& s = static_cast<Scratch&>(scratch);
+  s.last = {};
   s.pose(*impl_->model, q);
   return impl_->selfFreeCached(s.data, config_id, s);
 }
@@ -492,6 +517,7 @@ bool CollisionScene::isArmCollisionFree(const Eigen::Isometry3d& X_MapBase,
                                         validity::CheckerScratch& scratch) const {
   const Impl& I = *impl_;
   auto& s = static_cast<Scratch&>(scratch);
+  s.last = {};
   s.pose(*I.model, q);
   if (!grasp.self_checked && !I.selfFreeCached(s.data, config_id, s)) return false;
   const std::intptr_t exclude = grasp.target_object >= 0 ? objectTag(grasp.target_object) : -1;
@@ -502,7 +528,7 @@ bool CollisionScene::isArmCollisionFree(const Eigen::Isometry3d& X_MapBase,
     const Eigen::Isometry3d X_RootLink = I.fingerPose(rs.link, s.data.X_RootLink[rs.link], grasp);
     if (const int hit = I.shapeHit(s, shape, X_MapBase * X_RootLink * rs.X_LinkShape, exclude);
         hit >= 0)
-      return Impl::finish(s, hit);
+      return Impl::finishAt(s, shape, hit);
   }
   return Impl::finish(s, -1);
 }
@@ -514,15 +540,38 @@ bool CollisionScene::isTipCollisionFree(const Eigen::Isometry3d& X_MapBase,
   const Impl& I = *impl_;
   auto& s = static_cast<Scratch&>(scratch);
   const std::intptr_t exclude = grasp.target_object >= 0 ? objectTag(grasp.target_object) : -1;
+  s.last = {};
   Impl::begin(s);
   for (int shape : I.tip_shapes) {
     const detail::RobotShape& rs = I.geometry.shapes[shape];
     const Eigen::Isometry3d X_BaseLink = I.fingerPose(rs.link, X_BaseTip * I.X_TipLink[rs.link], grasp);
     if (const int hit = I.shapeHit(s, shape, X_MapBase * X_BaseLink * rs.X_LinkShape, exclude);
         hit >= 0)
-      return Impl::finish(s, hit);
+      return Impl::finishAt(s, shape, hit);
   }
   return Impl::finish(s, -1);
+}
+
+std::optional<validity::CollisionContact> CollisionScene::lastCollision(
+    const validity::CheckerScratch& scratch) const {
+  const Impl& I = *impl_;
+  const Scratch::LastHit& last = static_cast<const Scratch&>(scratch).last;
+  const auto linkName = [&](int link) {
+    return link >= 0 ? I.model->links()[link].name : std::string();
+  };
+  validity::CollisionContact c;
+  if (last.self) {
+    c.self = true;
+    c.link = linkName(last.link_a);
+    c.other = linkName(last.link_b);
+    return c;
+  }
+  if (last.shape < 0) return std::nullopt;
+  c.link = linkName(I.geometry.shapes[last.shape].link);
+  c.other = last.primitive < static_cast<int>(I.primitive_ids.size())
+                ? I.primitive_ids[last.primitive]
+                : std::string("octomap");
+  return c;
 }
 
 int CollisionScene::primitiveCount() const {

@@ -10,6 +10,7 @@
 #include <set>
 
 #include "baseplan/pipeline/region_cache.h"
+#include "baseplan/region/unreachable_object.h"
 #include "baseplan/scene/collision_primitives.h"
 #include "baseplan/scene/scenario_loader.h"
 #include "test_utils/test_paths.h"
@@ -169,6 +170,40 @@ TEST_F(RegionCacheTest, WarmRunReadsEveryTrayAndMovingOneRecomputesWhatDependedO
     }
   }
   expectSameMasks(boxed_context.compute(options()), d);
+}
+
+// An object no base position reaches is explained the same whether its tray's regions were
+// computed or read from the cache: the diagnosis runs on the regions afterwards.
+TEST_F(RegionCacheTest, AnUnreachableObjectIsExplainedTheSameFromTheCache) {
+  // A 2 cm lid 1 cm above the parts of tray index 2, over the whole tray.
+  scene::Scenario lidded = *scenario_;
+  const scene::Tray& tray = lidded.trays[2];
+  double top = 0.0;
+  for (const scene::TrayObject& o : tray.objects)
+    top = std::max(top, o.X_TrayObject.translation().z() + 0.5 * o.size.z());
+  scene::BoxShape lid;
+  lid.id = "lid";
+  lid.X_MapBox = tray.X_MapTray * Eigen::Translation3d(0, 0, top + 0.02);
+  lid.size = {tray.size.x(), tray.size.y(), 0.02};
+  lidded.boxes.push_back(lid);
+  const ScenarioRegionContext context(lidded, *resources_, analytic());
+  RegionCacheOptions cache;
+  cache.dir = ::baseplan::test::makeTempDir("region_cache_why");
+  region::RegionSet cold = context.compute(options());
+  ASSERT_EQ(cold.status, region::RegionStatus::kUnreachableObject) << cold.message;
+  region::explainUnreachableObject(context.problem(), cold);
+  RegionCacheReport first, second;
+  region::RegionSet computed = computeRegionsCached(context, options(), cache, &first);
+  region::RegionSet read = computeRegionsCached(context, options(), cache, &second);
+  ASSERT_EQ(first.trays_computed, 5);
+  ASSERT_EQ(second.trays_from_cache, 5);
+  region::explainUnreachableObject(context.problem(), computed);
+  region::explainUnreachableObject(context.problem(), read);
+  EXPECT_NE(cold.message.find("in tray \"" + tray.id + "\""), std::string::npos) << cold.message;
+  EXPECT_NE(cold.message.find("; why: "), std::string::npos) << cold.message;
+  EXPECT_NE(cold.message.find(" with lid"), std::string::npos) << cold.message;
+  EXPECT_EQ(computed.message, cold.message);
+  EXPECT_EQ(read.message, cold.message);
 }
 
 TEST_F(RegionCacheTest, KeysFollowTheIkMethodAndTheMarginAndACorruptEntryIsRecomputed) {

@@ -84,7 +84,7 @@ TEST(Kinematics, ArmOnlyUpdateEqualsFullForwardKinematics) {
   forwardKinematics(*model, updated, randomConfiguration(*model, rng));
   int moving = 0;
   for (int l = 0; l < static_cast<int>(model->links().size()); ++l)
-    moving += model->firstArmJointAbove(l) >= 0;
+    moving += model->armJointAbove(l) >= 0;
   ASSERT_GT(moving, 5);  // the arm's links
   ASSERT_LT(moving, static_cast<int>(model->links().size()));  // and fixed ones (base, torso, head)
   for (int i = 0; i < 100; ++i) {

@@ -112,10 +112,16 @@ TEST(RobotModel, ArmChainIsTheSevenArmJoints) {
   EXPECT_TRUE(model->armJointIsContinuous(2));
   EXPECT_FALSE(model->armJointIsContinuous(3));
   EXPECT_EQ(model->links()[model->tipLink()].name, "gripper_link");
-  // Links that do not move with the arm have no arm joint above them.
-  EXPECT_EQ(model->firstArmJointAbove(model->linkIndex("head_tilt_link")), -1);
-  EXPECT_EQ(model->firstArmJointAbove(model->linkIndex("gripper_link")),
-            model->jointIndex("shoulder_pan_joint"));
+  // Links that do not move with the arm have no arm joint above them; the others their nearest
+  // (an index into the arm's joints, whatever the URDF's joint order).
+  EXPECT_EQ(model->armJointAbove(model->linkIndex("head_tilt_link")), -1);
+  EXPECT_EQ(model->armJointAbove(model->linkIndex("torso_lift_link")), -1);
+  EXPECT_EQ(model->armJointAbove(model->linkIndex("shoulder_pan_link")), 0);
+  EXPECT_EQ(model->armJointAbove(model->linkIndex("elbow_flex_link")), 3);
+  EXPECT_EQ(model->armJointAbove(model->linkIndex("wrist_flex_link")), 5);
+  for (const char* rigid_with_tip :
+       {"wrist_roll_link", "gripper_link", "l_gripper_finger_link", "r_gripper_finger_link"})
+    EXPECT_EQ(model->armJointAbove(model->linkIndex(rigid_with_tip)), 6) << rigid_with_tip;
 }
 
 TEST(RobotModel, EveryLinkWithAMeshFreeShapeHasPrimitiveCollision) {

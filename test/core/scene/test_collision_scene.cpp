@@ -13,6 +13,7 @@
 #include "baseplan/ik/ik_solver.h"
 #include "baseplan/robot/kinematics.h"
 #include "baseplan/scene/collision_scene.h"
+#include "test_utils/fetch_model.h"
 #include "test_utils/test_paths.h"
 
 namespace baseplan::scene {
@@ -230,6 +231,79 @@ TEST(CollisionScene, TargetIsExcludedAndFingersOpen) {
   // Closed fingers (pads up to 0.0297) clear the neighbour; the target is excluded.
   EXPECT_TRUE(
       with_neighbour.isArmCollisionFree(X_MapBase, q, ik::kNoConfigId, closed_target, *scratch2));
+}
+
+// The links rigid with the tip (Fetch: wrist_roll_link, gripper_link and the fingers) are the ones
+// isTipCollisionFree tests and isArmCollisionFree with tip_checked skips, whatever the order of
+// the URDF's joints. Before stop 27 they were found by comparing the index of a link's first arm
+// joint among all the URDF's joints with the arm's last index: Fetch had none (its tip test
+// passed everything, the gripper was tested with each configuration instead), and Fetch without
+// its head camera frames and bellows, whose first arm joint is the URDF's 7th, had every arm link
+// "rigid with the tip", so that isArmCollisionFree with tip_checked tested no arm link at all.
+TEST(CollisionScene, TheTipLinksAreTheOnesBelowTheLastArmJointWhateverTheJointOrder) {
+  const std::string trimmed_urdf = test::fetchUrdfWithoutHeadFramesAndBellows();
+  ASSERT_FALSE(trimmed_urdf.empty());
+  const auto trimmed = robot::RobotModel::fromUrdfString(trimmed_urdf);
+  ASSERT_EQ(trimmed->jointIndex("shoulder_pan_joint"), trimmed->armDof() - 1);
+  const std::vector<std::string> tip_links = {"wrist_roll_link", "gripper_link",
+                                              "l_gripper_finger_link", "r_gripper_finger_link"};
+  for (const auto& [name, model] :
+       {std::pair{"fetch.urdf", fetch()}, std::pair{"without head frames and bellows", trimmed}}) {
+    SCOPED_TRACE(name);
+    EXPECT_EQ(model->armJointAbove(model->linkIndex("elbow_flex_link")), 3);
+    for (const std::string& link : tip_links)
+      EXPECT_EQ(model->armJointAbove(model->linkIndex(link)), model->armDof() - 1) << link;
+    // The arm stretched out ahead (q = 0); boxes of 4 cm at the elbow joint and at the gripper.
+    const Eigen::VectorXd q = Eigen::VectorXd::Zero(model->armDof());
+    robot::RobotData data(*model);
+    robot::forwardKinematics(*model, data, q);
+    const Eigen::Isometry3d X_BaseTip = robot::tipPose(*model, q);
+    const auto sceneWithBoxAt = [&](const char* id, const Eigen::Vector3d& at) {
+      Scenario s = emptyScenario();
+      BoxShape box;
+      box.id = id;
+      box.X_MapBox.translation() = at;
+      box.size = {0.04, 0.04, 0.04};
+      s.boxes.push_back(box);
+      return std::make_unique<CollisionScene>(model, s, generateAllowedCollisions(*model));
+    };
+    const Eigen::Isometry3d X_MapBase = Eigen::Isometry3d::Identity();
+    validity::GraspContext tip_checked;
+    tip_checked.tip_checked = true;
+    validity::GraspContext whole;
+
+    const auto at_elbow = sceneWithBoxAt(
+        "elbow box", data.X_RootLink[model->linkIndex("elbow_flex_link")].translation());
+    auto scratch = at_elbow->makeScratch();
+    EXPECT_TRUE(at_elbow->isTipCollisionFree(X_MapBase, X_BaseTip, whole, *scratch));
+    EXPECT_FALSE(
+        at_elbow->isArmCollisionFree(X_MapBase, q, ik::kNoConfigId, tip_checked, *scratch));
+    const auto elbow_contact = at_elbow->lastCollision(*scratch);
+    EXPECT_TRUE(elbow_contact.has_value());
+    if (elbow_contact) {
+      EXPECT_FALSE(elbow_contact->self);
+      EXPECT_EQ(elbow_contact->other, "elbow box");
+      EXPECT_EQ(std::count(tip_links.begin(), tip_links.end(), elbow_contact->link), 0)
+          << elbow_contact->link;
+    }
+
+    const auto at_gripper = sceneWithBoxAt("gripper box", X_BaseTip.translation());
+    auto scratch2 = at_gripper->makeScratch();
+    EXPECT_FALSE(at_gripper->isTipCollisionFree(X_MapBase, X_BaseTip, whole, *scratch2));
+    const auto tip_contact = at_gripper->lastCollision(*scratch2);
+    EXPECT_TRUE(tip_contact.has_value());
+    if (tip_contact) {
+      EXPECT_EQ(tip_contact->other, "gripper box");
+      EXPECT_EQ(std::count(tip_links.begin(), tip_links.end(), tip_contact->link), 1)
+          << tip_contact->link;
+    }
+    // The whole arm test sees the box too; with tip_checked it skips the links rigid with the tip
+    // (the box is 4 cm wide at the gripper's frame, clear of the wrist flex link behind it).
+    EXPECT_FALSE(at_gripper->isArmCollisionFree(X_MapBase, q, ik::kNoConfigId, whole, *scratch2));
+    EXPECT_TRUE(
+        at_gripper->isArmCollisionFree(X_MapBase, q, ik::kNoConfigId, tip_checked, *scratch2));
+    EXPECT_FALSE(at_gripper->lastCollision(*scratch2).has_value());  // the last answer was free
+  }
 }
 
 }  // namespace

@@ -121,6 +121,7 @@ class AnalyticIk final : public IkSolver {
   bool solveNear(const Eigen::Isometry3d& X_RootTip, const Eigen::VectorXd& seed,
                  Eigen::VectorXd& q) const override;
   bool candidatesDependOnTargetOnly() const override { return true; }
+  bool candidatesReachTarget() const override { return true; }
   /// The solution of the seed's branch at the seed's free-joint value: each subproblem's root
   /// nearest the seed (elbow, then shoulder, then wrist), every joint within near_distance of the
   /// seed, verified by FK. False when that branch has no admissible solution there.

@@ -56,6 +56,14 @@ class IkSolver {
   /// target and share them (region/candidate_cache.h). Default: false.
   virtual bool candidatesDependOnTargetOnly() const { return false; }
 
+  /// True when every candidate puts the tip on the target (within planning tolerances: the
+  /// analytic IK, refined database candidates, KDL), so that what is rigid with the tip sits at
+  /// the target whatever the candidate: the region test then checks those links once per grasp
+  /// (validity::ConfigurationChecker::isTipCollisionFree) instead of once per candidate. False
+  /// (the default) for approximate candidates (the database query), whose tip lies up to a voxel
+  /// away: each is checked whole where it puts the tip.
+  virtual bool candidatesReachTarget() const { return false; }
+
   /// Candidates in batches, for callers that compute them lazily and may stop early (e.g. the
   /// region builder's shared candidates, region/candidate_cache.h): candidateBatches lists the
   /// batches in visiting order (for a redundant arm: the free-joint values) and

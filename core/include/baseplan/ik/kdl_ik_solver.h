@@ -54,6 +54,7 @@ class KdlIkSolver final : public IkSolver {
   bool forEachCandidate(
       const Eigen::Isometry3d& X_RootTip,
       const std::function<bool(const Eigen::VectorXd& q, std::uint32_t id)>& visit) const override;
+  bool candidatesReachTarget() const override { return true; }  // converged solutions only
   const char* name() const override { return "kdl_lma"; }
 
   /// All distinct solutions found for X_RootTip (up to max_solutions), in the order found.

@@ -24,6 +24,7 @@ class PrefilteredIk final : public IkSolver {
   bool mayHaveCandidates(const Eigen::Isometry3d& X_RootTip) const override {
     return prefilter_->mayHaveCandidates(X_RootTip) && solver_->mayHaveCandidates(X_RootTip);
   }
+  bool candidatesReachTarget() const override { return solver_->candidatesReachTarget(); }
   const char* name() const override { return solver_->name(); }
 
  private:

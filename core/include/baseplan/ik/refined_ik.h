@@ -69,6 +69,7 @@ class RefinedIk final : public IkSolver {
   }
   bool solveNear(const Eigen::Isometry3d& X_RootTip, const Eigen::VectorXd& seed,
                  Eigen::VectorXd& q) const override;
+  bool candidatesReachTarget() const override { return true; }
   const char* name() const override { return "query_refined"; }
 
  private:

@@ -24,7 +24,7 @@ struct RobotData {
 /// Computes the pose of every link for arm values q (links off the root→tip path use held values).
 void forwardKinematics(const RobotModel& model, RobotData& data, const Eigen::VectorXd& q);
 
-/// forwardKinematics for the links that move with the arm only (RobotModel::firstArmJointAbove >=
+/// forwardKinematics for the links that move with the arm only (RobotModel::armJointAbove >=
 /// 0). The other links do not depend on q, so their poses in `data` are kept: `data` must hold a
 /// forwardKinematics result of the same model (at any q). For repeated checks of one robot.
 void forwardKinematicsArm(const RobotModel& model, RobotData& data, const Eigen::VectorXd& q);

@@ -125,9 +125,11 @@ class RobotModel {
   const std::vector<double>& heldJointValues() const { return held_values_; }
   /// Links in an order where each link's parent comes first (root first).
   const std::vector<int>& linkOrder() const { return link_order_; }
-  /// For each link, the index of the first arm joint at or above it, or -1 when the link does not
-  /// move with the arm (base, torso, head).
-  int firstArmJointAbove(int link) const { return arm_joint_above_[link]; }
+  /// The arm joint nearest above `link` (its parent joint if that is an arm joint, else the first
+  /// arm joint met walking up towards the root), as an index into armJoints() (0 … armDof() - 1);
+  /// -1 when the link does not move with the arm (base, torso, head). armDof() - 1: the link is
+  /// rigid with the tip (e.g. Fetch's wrist_roll_link, gripper_link and fingers).
+  int armJointAbove(int link) const { return arm_joint_above_[link]; }
 
   /// Pose of the URDF's root link in the root frame (identity when root_link is the URDF's root).
   const Eigen::Isometry3d& X_RootUrdfRoot() const { return X_root_urdf_root_; }

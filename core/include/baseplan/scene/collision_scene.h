@@ -78,6 +78,11 @@ class CollisionScene final : public validity::ConfigurationChecker {
   /// of the robot shapes grown by the margin.
   void setRecord(validity::CheckerScratch& scratch, validity::QueryRecord* record) const override;
   bool canRecord() const override { return true; }
+  /// The robot link and the primitive (CollisionPrimitive::id, "octomap" for the OctoMap) of the
+  /// last rejected query, or the two links of a self collision (names empty when the answer came
+  /// from the self-collision cache: ask again with ik::kNoConfigId to name them).
+  std::optional<validity::CollisionContact> lastCollision(
+      const validity::CheckerScratch& scratch) const override;
   /// Number of scene primitives (boxes, cylinders, the octree counts as one, last).
   int primitiveCount() const;
   /// Self-collision cache statistics: lookups that hit the cache, and entries filled.

@@ -9,6 +9,8 @@
 #include <Eigen/Geometry>
 #include <cstdint>
 #include <memory>
+#include <optional>
+#include <string>
 
 #include "baseplan/validity/query_record.h"
 
@@ -31,6 +33,16 @@ struct GraspContext {
   /// The caller has already found q free of self collision (isSelfCollisionFree), and the checker
   /// separatesSelfCollision(): skip it.
   bool self_checked = false;
+};
+
+/// What a rejected query touched, for messages (ConfigurationChecker::lastCollision): a robot link
+/// and a scene primitive (its id, e.g. "tray1/wall_+x", or "octomap"), or two robot links (self
+/// collision). Names are empty when the checker does not know them (e.g. a self-collision answer
+/// taken from a cache).
+struct CollisionContact {
+  std::string link;   ///< the robot link in contact
+  std::string other;  ///< the scene primitive's id, or the other link when `self`
+  bool self = false;  ///< a collision of the robot with itself
 };
 
 class ConfigurationChecker {
@@ -86,6 +98,13 @@ class ConfigurationChecker {
   /// canRecord() is false.
   virtual void setRecord(CheckerScratch& scratch, QueryRecord* record) const {}
   virtual bool canRecord() const { return false; }
+
+  /// What the last query made with `scratch` hit, when it answered "in collision" (any of the
+  /// is*CollisionFree methods): for diagnostics, not for decisions. nullopt when the last answer
+  /// was "free", no query was made, or the checker cannot tell (the default).
+  virtual std::optional<CollisionContact> lastCollision(const CheckerScratch& scratch) const {
+    return std::nullopt;
+  }
 
   /// Both checks.
   bool isCollisionFree(const Eigen::Isometry3d& X_MapBase, const Eigen::VectorXd& q,
