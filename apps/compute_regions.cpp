@@ -15,7 +15,7 @@
 #include "baseplan/pipeline/region_ik.h"
 #include "baseplan/pipeline/scenario_regions.h"
 #include "baseplan/region/region_io.h"
-#include "baseplan/region/unreachable_object.h"
+#include "baseplan/region/region_diagnosis.h"
 #include "baseplan/scene/collision_scene.h"
 #include "baseplan/scene/scenario_loader.h"
 #include "cli/cli.h"
@@ -94,7 +94,7 @@ int main(int argc, char** argv) {
     bp::pipeline::RegionCacheReport cached;
     bp::region::RegionSet regions =
         bp::pipeline::computeRegionsCached(context, options, cache, &cached);
-    bp::region::explainUnreachableObject(context.problem(), regions);
+    bp::region::explainEmptyRegions(context.problem(), regions);
     if (!quiet) {
       std::cerr << "regions: " << regions.seconds << " s\n";
       for (const std::string& line : bp::pipeline::regionCacheLog(cached))

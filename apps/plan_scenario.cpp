@@ -27,7 +27,7 @@
 #include "baseplan/pipeline/scenario_plan.h"
 #include "baseplan/pipeline/scenario_regions.h"
 #include "baseplan/plan/plan_writer.h"
-#include "baseplan/region/unreachable_object.h"
+#include "baseplan/region/region_diagnosis.h"
 #include "baseplan/report/plan_report.h"
 #include "baseplan/scene/collision_scene.h"
 #include "baseplan/scene/scenario_loader.h"
@@ -146,7 +146,7 @@ int main(int argc, char** argv) {
     cache.enabled = !no_cache;
     bp::pipeline::RegionCacheReport cached;
     bp::region::RegionSet regions = bp::pipeline::computeRegionsCached(ctx, ro, cache, &cached);
-    bp::region::explainUnreachableObject(ctx.problem(), regions);
+    bp::region::explainEmptyRegions(ctx.problem(), regions);
     log("regions: " + std::to_string(regions.seconds) + " s, " + std::to_string(regions.grid.nx) +
         " x " + std::to_string(regions.grid.ny) + " cells");
     for (const std::string& line : bp::pipeline::regionCacheLog(cached)) log("regions: " + line);

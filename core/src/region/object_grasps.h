@@ -1,7 +1,7 @@
 #pragma once
 // Internal to the region module: one object's grasps as Map-frame tool targets, and which of them
 // leave the links rigid with the tip free of collision. Used by the region builder and by the
-// diagnosis of an unreachable object (unreachable_object.cpp), which must test what the builder
+// diagnosis of an unreachable object (region_diagnosis.cpp), which must test what the builder
 // tests.
 
 #include <Eigen/Geometry>

@@ -11,7 +11,7 @@
 #include "baseplan/common/error.h"
 #include "baseplan/common/pose.h"
 #include "baseplan/grasp/cuboid_grasps.h"
-#include "baseplan/region/unreachable_object.h"
+#include "baseplan/region/region_diagnosis.h"
 #include "candidate_cache.h"
 #include "object_grasps.h"
 

@@ -19,7 +19,7 @@
 #include "baseplan/pipeline/plan_document.h"
 #include "baseplan/pipeline/scenario_regions.h"
 #include "baseplan/plan/plan_writer.h"
-#include "baseplan/region/unreachable_object.h"
+#include "baseplan/region/region_diagnosis.h"
 #include "baseplan/session/session_report.h"
 
 namespace baseplan::session {
@@ -142,7 +142,7 @@ SessionPlan planSession(const io::Session& session, const pipeline::PlanningReso
   out.regions = pipeline::computeRegionsCached(context, region_options, options.cache, &out.cache);
   out.timings.regions_s = secondsSince(t0);
   out.dropped = dropUnreachableGraspGroups(out.perception, out.regions);
-  region::explainUnreachableObject(context.problem(), out.regions);
+  region::explainEmptyRegions(context.problem(), out.regions);
   for (const pipeline::DroppedItem& d : out.dropped)  // the overlays mark the dropped grasps
     for (TrayPerception& t : out.perception.trays)
       if (d.tray_index >= 0 && d.tray_index < static_cast<int>(scenario.trays.size()) &&

@@ -10,7 +10,7 @@
 #include <set>
 
 #include "baseplan/pipeline/region_cache.h"
-#include "baseplan/region/unreachable_object.h"
+#include "baseplan/region/region_diagnosis.h"
 #include "baseplan/scene/collision_primitives.h"
 #include "baseplan/scene/scenario_loader.h"
 #include "test_utils/test_paths.h"
@@ -191,14 +191,14 @@ TEST_F(RegionCacheTest, AnUnreachableObjectIsExplainedTheSameFromTheCache) {
   cache.dir = ::baseplan::test::makeTempDir("region_cache_why");
   region::RegionSet cold = context.compute(options());
   ASSERT_EQ(cold.status, region::RegionStatus::kUnreachableObject) << cold.message;
-  region::explainUnreachableObject(context.problem(), cold);
+  region::explainEmptyRegions(context.problem(), cold);
   RegionCacheReport first, second;
   region::RegionSet computed = computeRegionsCached(context, options(), cache, &first);
   region::RegionSet read = computeRegionsCached(context, options(), cache, &second);
   ASSERT_EQ(first.trays_computed, 5);
   ASSERT_EQ(second.trays_from_cache, 5);
-  region::explainUnreachableObject(context.problem(), computed);
-  region::explainUnreachableObject(context.problem(), read);
+  region::explainEmptyRegions(context.problem(), computed);
+  region::explainEmptyRegions(context.problem(), read);
   EXPECT_NE(cold.message.find("in tray \"" + tray.id + "\""), std::string::npos) << cold.message;
   EXPECT_NE(cold.message.find("; why: "), std::string::npos) << cold.message;
   EXPECT_NE(cold.message.find(" with lid"), std::string::npos) << cold.message;

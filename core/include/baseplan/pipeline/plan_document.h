@@ -23,7 +23,7 @@
 // Tray::objects), and per tray status a "name". "status" is "partial" whenever something a user
 // asked for is not served: a grasp group dropped, a target tray uncovered in some round.
 // "message" is the plan's, followed by the regions' when they are not ok (an object no base
-// position reaches, with region::explainUnreachableObject's "why", or an empty tray region).
+// position reaches, with region::explainEmptyRegions's "why", or an empty tray region).
 //
 // Waypoints (waypoints.yaml): round 0's stops in route order as the goal of a Nav2
 // FollowWaypoints action (nav2_msgs/action/FollowWaypoints: geometry_msgs/PoseStamped[] poses),

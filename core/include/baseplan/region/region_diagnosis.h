@@ -1,9 +1,11 @@
 #pragma once
-// Why an object has no base region: the region test (region_builder.h) taken apart at a sample of
-// the tray's sampling area, so that a user can tell "out of reach" from "the gripper hits the
-// tray's wall" from "the arm hits the shelf above", and which link meets what.
+// Why a region is empty, for the message a user reads (RegionSet::message).
 //
-// At each sampled cell, for each of the object's grasps, the test stops at the first of:
+// An object with no base region (RegionStatus::kUnreachableObject): the region test
+// (region_builder.h) taken apart at a sample of the tray's sampling area, so that a user can tell
+// "out of reach" from "the gripper hits the tray's wall" from "the arm hits the shelf above", and
+// which link meets what. At each sampled cell, for each of the object's grasps, the test stops at
+// the first of:
 //   1. the links rigid with the tip collide at the grasp (one test per grasp: it does not depend
 //      on the cell or the arm; ConfigurationChecker::isTipCollisionFree). Only with a solver whose
 //      candidates reach the grasp (ik::IkSolver::candidatesReachTarget), as in the region test;
@@ -17,9 +19,16 @@
 // (a nonzero count means the region missed a cell; the continuation and border searches see only
 // some of the candidates at a cell, this looks at all of them).
 //
-// Made only when something is unreachable (it visits every candidate of every sampled cell, about
-// a second at the default sample), after the regions are known, so that regions computed and
-// regions read from a cache get the same explanation.
+// Made only when something is unreachable, after the regions are known, so that regions computed
+// and regions read from a cache get the same explanation. It visits every candidate of every
+// sampled cell on one thread: about 2 s on paper_exp1 with a board 0.25 m above tray1's parts (the
+// analytic IK, 8,000 configurations collision-checked), well under 0.1 s when the gripper or the
+// reach already decides.
+//
+// A tray whose objects are each reachable but not all from one position
+// (RegionStatus::kEmptyTrayRegion): from the object masks alone, how many targets one position
+// reaches at most (and which), and two targets whose regions share no cell, with the distance
+// between them — the tray needs two stops, or its parts closer together.
 //
 // Frames: Map. Units: m.
 
@@ -83,9 +92,29 @@ UnreachableObjectDiagnosis diagnoseUnreachableObject(const RegionProblem& proble
 /// object, tray by tray, whose region is empty. nullptr when there is none.
 const ObjectRegion* firstUnreachableObject(const RegionSet& regions);
 
-/// When regions.status is kUnreachableObject, appends the diagnosis of firstUnreachableObject to
-/// regions.message ("…; why: …"); otherwise does nothing.
-void explainUnreachableObject(const RegionProblem& problem, RegionSet& regions,
-                              const UnreachableObjectOptions& options = {});
+struct EmptyTrayRegionDiagnosis {
+  std::string tray_id;
+  int targets = 0;     ///< the tray's target objects
+  int most_from_one = 0;  ///< the most targets whose regions share one cell of the tray's domain
+  Eigen::Vector2d best_cell = Eigen::Vector2d::Zero();  ///< such a cell's centre, lowest index [m]
+  std::vector<std::string> best_objects;  ///< the targets reached from best_cell, tray order
+  /// Two targets whose regions share no cell, the pair farthest apart (by the distance between
+  /// their closest cells); empty when every two targets share one.
+  std::string apart_a, apart_b;
+  double apart_distance = 0.0;  ///< centre distance of their closest cells [m]
+
+  std::string explanation() const;
+};
+
+/// Diagnoses tray `tray` (an index into the problem's trays, as TrayRegion::tray) of `regions`
+/// from its target objects' masks. Throws InputError when that tray was not computed or a target
+/// has no ObjectRegion.
+EmptyTrayRegionDiagnosis diagnoseEmptyTrayRegion(const RegionSet& regions, int tray);
+
+/// Appends to regions.message ("…; why: …") the diagnosis of what regions.status names: the
+/// object of firstUnreachableObject (kUnreachableObject), or the first tray with an empty region
+/// (kEmptyTrayRegion). Does nothing when the status is kOk.
+void explainEmptyRegions(const RegionProblem& problem, RegionSet& regions,
+                         const UnreachableObjectOptions& options = {});
 
 }  // namespace baseplan::region

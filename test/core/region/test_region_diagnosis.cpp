@@ -1,6 +1,7 @@
-// The diagnosis of an unreachable object (region/unreachable_object.h): against a brute-force count
-// with an injected IK and checker whose answers follow simple rules, and on the bench scene with
-// the real collision scene and the analytic IK (a lid over the tray, a tray out of reach).
+// Why a region is empty (region/region_diagnosis.h). An unreachable object: against a brute-force
+// count with an injected IK and checker whose answers follow simple rules, and on the bench scene
+// with the real collision scene and the analytic IK (a lid over the tray, a tray out of reach). An
+// empty tray region: on hand-made masks with a hand-derived answer.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,7 +11,7 @@
 #include "baseplan/ik/analytic_ik.h"
 #include "baseplan/pipeline/scenario_regions.h"
 #include "baseplan/region/region_builder.h"
-#include "baseplan/region/unreachable_object.h"
+#include "baseplan/region/region_diagnosis.h"
 #include "baseplan/scene/collision_scene.h"
 #include "test_utils/bench_scene.h"
 #include "test_utils/fetch_model.h"
@@ -173,7 +174,7 @@ TEST(UnreachableObject, CountsEveryRejectionAsABruteForceCountOfTheRules) {
   EXPECT_NE(why.find("self collision upperarm / shoulder 33 %"), std::string::npos) << why;
 
   // The message gains the explanation; a sample of the area tests at most max_cells cells.
-  explainUnreachableObject(problem, regions);
+  explainEmptyRegions(problem, regions);
   EXPECT_NE(regions.message.find("; why: at 1 of its 2 grasps"), std::string::npos)
       << regions.message;
   UnreachableObjectOptions few;
@@ -183,6 +184,64 @@ TEST(UnreachableObject, CountsEveryRejectionAsABruteForceCountOfTheRules) {
   EXPECT_THROW(diagnoseUnreachableObject(problem, regions, 0, 0, few), InputError);
   EXPECT_THROW(diagnoseUnreachableObject(problem, regions, 0, 1), InputError);
   EXPECT_THROW(diagnoseUnreachableObject(problem, regions, 1, 0), InputError);
+}
+
+// A tray of three targets on a row of five cells 0.1 m apart: A reaches cells 0-1, B 3-4, C 1-3.
+TEST(EmptyTrayRegion, NamesTheBestPartialCoverAndTheTargetsFarthestApart) {
+  RegionSet r;
+  r.grid.step = 0.1;
+  r.grid.nx = 5;
+  r.grid.ny = 1;
+  TrayRegion tray;
+  tray.tray = 0;
+  tray.tray_id = "t";
+  tray.target_objects = {0, 1, 2};
+  tray.domain = RegionMask(5);
+  for (int c = 0; c < 5; ++c) tray.domain.set(c);
+  r.trays.push_back(tray);
+  const std::vector<std::pair<const char*, std::vector<int>>> objects = {
+      {"A", {0, 1}}, {"B", {3, 4}}, {"C", {1, 2, 3}}};
+  for (size_t o = 0; o < objects.size(); ++o) {
+    ObjectRegion orr;
+    orr.tray = 0;
+    orr.object = static_cast<int>(o);
+    orr.tray_id = "t";
+    orr.object_id = objects[o].first;
+    orr.mask = RegionMask(5);
+    for (int c : objects[o].second) orr.mask.set(c);
+    r.objects.push_back(orr);
+  }
+  updateTrayRegions(r);
+  ASSERT_EQ(r.status, RegionStatus::kEmptyTrayRegion);
+  const EmptyTrayRegionDiagnosis d = diagnoseEmptyTrayRegion(r, 0);
+  EXPECT_EQ(d.targets, 3);
+  EXPECT_EQ(d.most_from_one, 2);  // cells 1 (A, C) and 3 (B, C); the lower index is named
+  EXPECT_EQ(d.best_objects, (std::vector<std::string>{"A", "C"}));
+  EXPECT_NEAR(d.best_cell.x(), 0.1, 1e-12);
+  EXPECT_EQ(d.apart_a, "A");  // the only pair sharing no cell: closest cells 1 and 3
+  EXPECT_EQ(d.apart_b, "B");
+  EXPECT_NEAR(d.apart_distance, 0.2, 1e-12);
+  const RegionProblem unused = ruleProblem();  // the tray diagnosis reads masks only
+  explainEmptyRegions(unused, r);
+  EXPECT_NE(r.message.find("; why: one base position reaches at most 2 of its 3 targets (A, C "
+                           "from (0.10, 0.00)); A and B share no base position"),
+            std::string::npos)
+      << r.message;
+  // Every two sharing a cell, no cell for all three: said so, no pair named.
+  r.objects[1].mask.set(1, false);
+  r.objects[1].mask.set(2);  // B: 2-4, meets A nowhere
+  r.objects[0].mask.set(2);  // A: 0-2 now meets B at 2, and C
+  r.objects[2].mask = RegionMask(5);
+  r.objects[2].mask.set(0);
+  r.objects[2].mask.set(4);  // C: 0 and 4: meets A at 0, B at 4
+  updateTrayRegions(r);
+  ASSERT_EQ(r.status, RegionStatus::kEmptyTrayRegion);
+  const EmptyTrayRegionDiagnosis e = diagnoseEmptyTrayRegion(r, 0);
+  EXPECT_EQ(e.most_from_one, 2);
+  EXPECT_TRUE(e.apart_a.empty());
+  EXPECT_NE(e.explanation().find("every two of them share base positions"), std::string::npos)
+      << e.explanation();
+  EXPECT_THROW(diagnoseEmptyTrayRegion(r, 1), InputError);
 }
 
 // Regions of the bench scene (one tray, Fetch, analytic IK, 0.05 m grid).
@@ -224,7 +283,7 @@ TEST(UnreachableObject, ALidOverTheTrayIsNamedAsWhatTheGripperMeets) {
   EXPECT_EQ(d.grasps_tip_blocked, d.grasps);
   ASSERT_FALSE(d.tip_contacts.empty());
   EXPECT_EQ(d.tip_contacts[0].contact.other, "lid");
-  explainUnreachableObject(run.problem, run.regions);
+  explainEmptyRegions(run.problem, run.regions);
   EXPECT_NE(run.regions.message.find("the gripper itself collides, whatever the arm does"),
             std::string::npos)
       << run.regions.message;
@@ -237,7 +296,7 @@ TEST(UnreachableObject, ATrayOutOfReachIsSaidToBeOutOfReach) {
   s.trays[0].X_MapTray.translation().z() = 2.0;  // far above Fetch's reach with the torso down
   BenchRun run = benchRegions(s);
   ASSERT_EQ(run.regions.status, RegionStatus::kUnreachableObject);
-  explainUnreachableObject(run.problem, run.regions);
+  explainEmptyRegions(run.problem, run.regions);
   EXPECT_NE(run.regions.message.find("out of the arm's reach (grasps at z = 2."), std::string::npos)
       << run.regions.message;
   const UnreachableObjectDiagnosis d = diagnoseUnreachableObject(run.problem, run.regions, 0, 0);

@@ -1,4 +1,4 @@
-#include "baseplan/region/unreachable_object.h"
+#include "baseplan/region/region_diagnosis.h"
 
 #include <algorithm>
 #include <cmath>
@@ -234,14 +234,90 @@ std::string UnreachableObjectDiagnosis::explanation() const {
   return out;
 }
 
-void explainUnreachableObject(const RegionProblem& problem, RegionSet& regions,
-                              const UnreachableObjectOptions& options) {
-  if (regions.status != RegionStatus::kUnreachableObject) return;
-  const ObjectRegion* orr = firstUnreachableObject(regions);
-  if (orr == nullptr) return;
-  const UnreachableObjectDiagnosis d =
-      diagnoseUnreachableObject(problem, regions, orr->tray, orr->object, options);
-  regions.message += "; why: " + d.explanation();
+EmptyTrayRegionDiagnosis diagnoseEmptyTrayRegion(const RegionSet& regions, int tray) {
+  const TrayRegion* region = nullptr;
+  for (const TrayRegion& tr : regions.trays)
+    if (tr.tray == tray) region = &tr;
+  if (region == nullptr)
+    throw InputError::field("diagnoseEmptyTrayRegion", "tray", "a tray of the regions",
+                            std::to_string(tray) + " (not computed)");
+  std::vector<const ObjectRegion*> targets;
+  for (int o : region->target_objects) {
+    const ObjectRegion* orr = regions.object(tray, o);
+    if (orr == nullptr)
+      throw InputError::field("diagnoseEmptyTrayRegion", "regions.objects",
+                              "a region for every target", "none for object " + std::to_string(o));
+    targets.push_back(orr);
+  }
+  EmptyTrayRegionDiagnosis d;
+  d.tray_id = region->tray_id;
+  d.targets = static_cast<int>(targets.size());
+  // The cell of the domain that the most targets reach.
+  int best = -1;
+  for (int c = 0; c < region->domain.size(); ++c) {
+    if (!region->domain.test(c)) continue;
+    int n = 0;
+    for (const ObjectRegion* o : targets) n += o->mask.test(c) ? 1 : 0;
+    if (n > d.most_from_one) d.most_from_one = n, best = c;
+  }
+  if (best >= 0) {
+    d.best_cell = regions.grid.cellCentre(best);
+    for (const ObjectRegion* o : targets)
+      if (o->mask.test(best)) d.best_objects.push_back(o->object_id);
+  }
+  // Pairs sharing no cell: the one whose closest cells are farthest apart.
+  const auto cells = [&](const RegionMask& m) {
+    std::vector<Eigen::Vector2d> out;
+    for (int c = 0; c < m.size(); ++c)
+      if (m.test(c)) out.push_back(regions.grid.cellCentre(c));
+    return out;
+  };
+  for (size_t a = 0; a < targets.size(); ++a)
+    for (size_t b = a + 1; b < targets.size(); ++b) {
+      RegionMask both = targets[a]->mask;
+      both &= targets[b]->mask;
+      if (!both.empty()) continue;
+      double closest = INFINITY;
+      const std::vector<Eigen::Vector2d> pa = cells(targets[a]->mask), pb = cells(targets[b]->mask);
+      for (const Eigen::Vector2d& p : pa)
+        for (const Eigen::Vector2d& q : pb) closest = std::min(closest, (p - q).norm());
+      if (!std::isfinite(closest) || (!d.apart_a.empty() && closest <= d.apart_distance)) continue;
+      d.apart_a = targets[a]->object_id;
+      d.apart_b = targets[b]->object_id;
+      d.apart_distance = closest;
+    }
+  return d;
+}
+
+std::string EmptyTrayRegionDiagnosis::explanation() const {
+  std::string list;
+  for (const std::string& id : best_objects) list += (list.empty() ? "" : ", ") + id;
+  std::string out = "one base position reaches at most " + std::to_string(most_from_one) +
+                    " of its " + std::to_string(targets) + " targets (" + list + " from (" +
+                    fixed(best_cell.x(), 2) + ", " + fixed(best_cell.y(), 2) + "))";
+  if (!apart_a.empty())
+    out += "; " + apart_a + " and " + apart_b + " share no base position (their regions' " +
+           "closest cells are " + fixed(apart_distance, 2) + " m apart)";
+  else
+    out += "; every two of them share base positions, but no position serves all";
+  return out + ": no single stop serves the whole tray";
+}
+
+void explainEmptyRegions(const RegionProblem& problem, RegionSet& regions,
+                         const UnreachableObjectOptions& options) {
+  if (regions.status == RegionStatus::kUnreachableObject) {
+    const ObjectRegion* orr = firstUnreachableObject(regions);
+    if (orr == nullptr) return;
+    const UnreachableObjectDiagnosis d =
+        diagnoseUnreachableObject(problem, regions, orr->tray, orr->object, options);
+    regions.message += "; why: " + d.explanation();
+  } else if (regions.status == RegionStatus::kEmptyTrayRegion) {
+    for (const TrayRegion& tr : regions.trays)
+      if (tr.mask.empty()) {
+        regions.message += "; why: " + diagnoseEmptyTrayRegion(regions, tr.tray).explanation();
+        return;
+      }
+  }
 }
 
 }  // namespace baseplan::region
