@@ -110,9 +110,10 @@ def test_regions_equal_compute_regions(app_db, tmp_path, exp1_scenario, base_hei
     opts = region.RegionOptions()
     opts.grid_step = 0.05
     opts.reach_radius = db.max_horizontal_reach
-    regions = region.compute_regions(
-        sc, scene.model_based_grasps(sc), ik.DbIkQuery(db), checker, opts
-    )
+    grasps, solver = scene.model_based_grasps(sc), ik.DbIkQuery(db)
+    regions = region.compute_regions(sc, grasps, solver, checker, opts)
+    # The app explains an empty region (region_diagnosis.h); so does Python, given the same inputs.
+    region.explain_empty_regions(sc, grasps, solver, checker, regions)
     g = regions.grid
     assert doc["grid"] == pytest.approx(
         {"origin_x": g.origin_x, "origin_y": g.origin_y, "step": g.step, "nx": g.nx, "ny": g.ny}

@@ -77,19 +77,25 @@ def test_cuboid_grasps_geometry():
         grasp.cuboid_grasps("box", np.array([0.0, 0.1, 0.1]))
 
 
+def query_regions(sc, model, db, grid_step, trays=()):
+    """Regions of `sc` with the IK query over the voxel neighbourhood of `db`: (checker, solver,
+    grasps, regions)."""
+    checker = scene.make_collision_scene(model, sc, db.joint_grid.size())
+    solver = ik.DbIkQuery(db, True)
+    grasps = scene.model_based_grasps(sc)
+    opts = region.RegionOptions()
+    opts.grid_step = grid_step
+    opts.reach_radius = db.max_horizontal_reach
+    opts.trays = list(trays)
+    return checker, solver, grasps, region.compute_regions(sc, grasps, solver, checker, opts)
+
+
 @pytest.fixture(scope="module")
 def exp1_tray1(coarse_db_file, exp1_scenario):
     sc = scene.load_scenario(str(exp1_scenario))
     model = scene.load_scenario_robot(sc)
     db = baseplan.reach.ReachabilityDb.load(str(coarse_db_file), model)
-    checker = scene.make_collision_scene(model, sc, db.joint_grid.size())
-    solver = ik.DbIkQuery(db, True)
-    grasps = scene.model_based_grasps(sc)
-    opts = region.RegionOptions()
-    opts.grid_step = 0.05
-    opts.reach_radius = db.max_horizontal_reach
-    opts.trays = [0]
-    regions = region.compute_regions(sc, grasps, solver, checker, opts)
+    checker, solver, grasps, regions = query_regions(sc, model, db, 0.05, [0])
     return sc, model, db, checker, solver, grasps, regions
 
 
@@ -139,3 +145,20 @@ def test_region_rle_round_trip(exp1_tray1):
     runs = region.encode_rle(m)
     assert sum(runs) == m.size
     np.testing.assert_array_equal(region.decode_rle(runs, m.size), m)
+
+
+def test_an_unreachable_object_is_explained(model, coarse_db):
+    # The small scenario with a 0.2 m pallet on the floor under every base position of the
+    # sampling area (x -0.6 ... 2.4, y -1.5 ... 1.5): the base collides wherever it could stand.
+    blocked = YAML.replace(
+        "trays:", "boxes:\n  - {id: pallet, pose: [0.9, 0.0, 0.1, 0, 0, 0], size: [3.0, 3.0, 0.2]}"
+        "\ntrays:")
+    sc = scene.load_scenario_from_string(blocked, str(ROOT))
+    checker, solver, grasps, regions = query_regions(sc, model, coarse_db, 0.1)
+    assert regions.status == region.RegionStatus.UNREACHABLE_OBJECT
+    before = regions.message
+    message = region.explain_empty_regions(sc, grasps, solver, checker, regions)
+    assert message == regions.message
+    assert message.startswith(before + "; why: ")
+    assert "put the robot's base into a collision" in message
+    assert "with pallet" in message  # what the robot meets, by the box's id

@@ -11,6 +11,7 @@
 #include "baseplan/pipeline/scenario_floor.h"
 #include "baseplan/pipeline/scenario_plan.h"
 #include "baseplan/pipeline/scenario_regions.h"
+#include "baseplan/region/region_diagnosis.h"
 
 namespace baseplan::python {
 
@@ -112,6 +113,15 @@ void bindPipelineModule(py::module_& m) {
       .def("compute", &ScenarioRegionContext::compute, py::arg("options"),
            py::call_guard<py::gil_scoped_release>(),
            "compute_regions with reach_radius defaulted to the database's reach.")
+      .def(
+          "explain_empty_regions",
+          [](const ScenarioRegionContext& c, region::RegionSet& regions) {
+            region::explainEmptyRegions(c.problem(), regions);
+            return regions.message;
+          },
+          py::arg("regions"), py::call_guard<py::gil_scoped_release>(),
+          "Appends to regions.message why a region is empty (region.explain_empty_regions, as the "
+          "tools do); returns the message.")
       .def("set_grasps", &ScenarioRegionContext::setGrasps, py::arg("grasps"),
            "Replaces the model-based grasps (one GraspSet per global object index).");
   py::class_<ScenarioFloorOptions>(m, "ScenarioFloorOptions", "Floor map of a scenario.")

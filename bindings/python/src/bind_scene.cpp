@@ -12,6 +12,7 @@
 #include "baseplan/validity/configuration_checker.h"
 #include "baseplan/pipeline/scenario_regions.h"
 #include "baseplan/region/region_builder.h"
+#include "baseplan/region/region_diagnosis.h"
 #include "baseplan/region/region_io.h"
 #include "baseplan/scene/allowed_collisions.h"
 #include "baseplan/scene/collision_scene.h"
@@ -26,6 +27,21 @@ namespace {
 
 using robot::RobotModel;
 using ModelPtr = std::shared_ptr<RobotModel>;
+
+// The region problem of a scenario as the Python functions take it: its trays with `grasps`, the
+// robot's tool frame and base height, the solver and the checker.
+region::RegionProblem scenarioProblem(const scene::Scenario& s,
+                                      const std::vector<grasp::GraspSet>& grasps,
+                                      std::shared_ptr<ik::IkSolver> ik_solver,
+                                      std::shared_ptr<validity::ConfigurationChecker> checker) {
+  region::RegionProblem p;
+  p.trays = pipeline::trayTasks(s, grasps);
+  p.X_GraspTip = s.robot.gripper.X_GraspTip();  // the tool frame's axes
+  p.base_height = s.robot.base_height;          // base_link above the floor
+  p.ik = std::move(ik_solver);
+  p.checker = std::move(checker);
+  return p;
+}
 
 void bindSceneModule(py::module_& m) {
   using namespace scene;
@@ -526,19 +542,29 @@ void bindRegion(py::module_& m) {
       [](const scene::Scenario& s, const std::vector<grasp::GraspSet>& grasps,
          std::shared_ptr<ik::IkSolver> ik_solver,
          std::shared_ptr<validity::ConfigurationChecker> checker, const RegionOptions& o) {
-        RegionProblem p;
-        p.trays = pipeline::trayTasks(s, grasps);
-        p.X_GraspTip = s.robot.gripper.X_GraspTip();  // the tool frame's axes
-        p.base_height = s.robot.base_height;          // base_link above the floor
-        p.ik = std::move(ik_solver);
-        p.checker = std::move(checker);
-        return computeRegions(p, o);
+        return computeRegions(scenarioProblem(s, grasps, std::move(ik_solver), std::move(checker)),
+                              o);
       },
       py::arg("scenario"), py::arg("grasps"), py::arg("ik"), py::arg("checker"), py::arg("options"),
       py::call_guard<py::gil_scoped_release>(),
       "Every object's and tray's base region (paper V-B). grasps: one GraspSet per object by "
       "global object index (model_based_grasps). Status, not an exception, when a region is "
       "empty.");
+  m.def(
+      "explain_empty_regions",
+      [](const scene::Scenario& s, const std::vector<grasp::GraspSet>& grasps,
+         std::shared_ptr<ik::IkSolver> ik_solver,
+         std::shared_ptr<validity::ConfigurationChecker> checker, RegionSet& regions) {
+        explainEmptyRegions(scenarioProblem(s, grasps, std::move(ik_solver), std::move(checker)),
+                            regions);
+        return regions.message;
+      },
+      py::arg("scenario"), py::arg("grasps"), py::arg("ik"), py::arg("checker"),
+      py::arg("regions"), py::call_guard<py::gil_scoped_release>(),
+      "Appends to regions.message why a region is empty (an object no position reaches: the "
+      "region test taken apart, naming what the robot touches; a tray no one position serves: "
+      "the most targets one position reaches), with the arguments that computed `regions`. "
+      "Returns the message; nothing is added when the status is OK.");
 
   py::class_<GraspWitness>(m, "GraspWitness", "The configuration that made an object graspable.")
       .def_readonly("grasp", &GraspWitness::grasp, "index into the object's GraspSet")
@@ -552,12 +578,7 @@ void bindRegion(py::module_& m) {
          std::shared_ptr<ik::IkSolver> ik_solver,
          std::shared_ptr<validity::ConfigurationChecker> checker, const Eigen::Isometry3d& X,
          int tray, int object) -> py::object {
-        RegionProblem p;
-        p.trays = pipeline::trayTasks(s, grasps);
-        p.X_GraspTip = s.robot.gripper.X_GraspTip();  // the tool frame's axes
-        p.base_height = s.robot.base_height;          // base_link above the floor
-        p.ik = std::move(ik_solver);
-        p.checker = checker;
+        const RegionProblem p = scenarioProblem(s, grasps, std::move(ik_solver), checker);
         GraspWitness w;
         bool ok;
         {
