@@ -1,4 +1,4 @@
-# Fuzz harnesses of the loaders (see docs/FUZZING.md). Each fuzz_<name>.cpp defines
+# Fuzz harnesses of the loaders (scripts/fuzz says how to run them). Each fuzz_<name>.cpp defines
 # LLVMFuzzerTestOneInput and is built
 #  - with BASEPLAN_FUZZ=ON (clang): as the libFuzzer program fuzz_<name> (run by scripts/fuzz);
 #  - otherwise: as fuzz_<name>_replay (replay_main.cpp) with a ctest fuzz_<name>_regression that

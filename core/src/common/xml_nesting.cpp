@@ -66,4 +66,11 @@ void checkXmlNesting(const std::string& xml, const std::string& source, int max_
   }
 }
 
+std::string tinyXmlInput(const std::string& xml, const std::string& source) {
+  checkXmlNesting(xml, source);
+  std::string padded = xml;
+  padded.append(4, '\0');
+  return padded;
+}
+
 }  // namespace baseplan

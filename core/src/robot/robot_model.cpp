@@ -103,7 +103,8 @@ std::shared_ptr<const RobotModel> RobotModel::fromUrdfString(const std::string& 
     throw InputError(source + ": robot options: " + why);
   if (xml.find("<robot") == std::string::npos)
     throw InputError(source + ": expected URDF XML with a <robot> element, got none");
-  checkXmlNesting(xml, source);  // TinyXML recurses once per level (xml_nesting.h)
+  // Nesting bounded and NUL-padded for TinyXML (xml_nesting.h).
+  const std::string tinyxml_text = tinyXmlInput(xml, source);
   // urdfdom prints its own diagnostics on failure and returns null.
   urdf::ModelInterfaceSharedPtr urdf;
   UrdfdomMessages messages;
@@ -112,7 +113,7 @@ std::shared_ptr<const RobotModel> RobotModel::fromUrdfString(const std::string& 
     const std::lock_guard<std::mutex> lock(handler_mutex);
     console_bridge::useOutputHandler(&messages);
     try {
-      urdf = urdf::parseURDF(xml);
+      urdf = urdf::parseURDF(tinyxml_text);
     } catch (const std::exception& e) {
       console_bridge::restorePreviousOutputHandler();
       throw InputError(source + ": malformed URDF: " + e.what());

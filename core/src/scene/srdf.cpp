@@ -41,9 +41,10 @@ std::string escaped(const std::string& s) {
 AllowedCollisions parseSrdfAllowedCollisions(const std::string& xml,
                                              const robot::RobotModel& model,
                                              const std::string& source) {
-  checkXmlNesting(xml, source);  // TinyXML recurses once per level (xml_nesting.h)
+  // Nesting bounded and NUL-padded for TinyXML (xml_nesting.h).
+  const std::string tinyxml_text = tinyXmlInput(xml, source);
   TiXmlDocument doc;
-  doc.Parse(xml.c_str(), nullptr, TIXML_ENCODING_UTF8);
+  doc.Parse(tinyxml_text.c_str(), nullptr, TIXML_ENCODING_UTF8);
   if (doc.Error())
     throw InputError(source + ": malformed SRDF XML: " + doc.ErrorDesc() + " (line " +
                      std::to_string(doc.ErrorRow()) + ", column " + std::to_string(doc.ErrorCol()) +

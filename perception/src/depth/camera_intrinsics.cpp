@@ -1,6 +1,7 @@
 #include "baseplan/perception/camera_intrinsics.h"
 
 #include <cmath>
+#include <initializer_list>
 
 namespace baseplan::perception {
 
@@ -55,24 +56,33 @@ double number(const YAML::Node& n, const std::string& path, const std::string& f
   return v;
 }
 
+// The list a camera file gives under the first present of `keys` (ROS 2: k, d; ROS 1: K, D), or
+// as the `data` of the map `map_key` (OpenCV's and camera_calibration's layout): the node, and its
+// field name in `field` ("" when the file has none of them; the node is then undefined). Nodes are
+// copied, never assigned: assigning a missing key's node throws YAML::InvalidNode.
+YAML::Node listField(const YAML::Node& root, std::initializer_list<const char*> keys,
+                     const char* map_key, const char* map_expected, const std::string& path,
+                     std::string& field) {
+  for (const char* key : keys)
+    if (root[key]) {
+      field = key;
+      return root[key];
+    }
+  field.clear();
+  if (!root[map_key]) return YAML::Node();
+  const YAML::Node map = root[map_key];
+  if (!map.IsMap()) throw InputError::field(path, map_key, map_expected, describe(map));
+  field = std::string(map_key) + ".data";
+  return map["data"];
+}
+
 // The distortion coefficients, when the file has them, must all be 0 (the model is a pinhole).
 void refuseDistortion(const YAML::Node& root, const std::string& path) {
-  YAML::Node d;
   std::string field;
-  for (const char* key : {"D", "d"})
-    if (root[key]) {
-      d = root[key];
-      field = key;
-    }
-  if (field.empty() && root["distortion_coefficients"]) {
-    const YAML::Node dc = root["distortion_coefficients"];
-    if (!dc.IsMap())
-      throw InputError::field(path, "distortion_coefficients", "a map with data: [numbers]",
-                              describe(dc));
-    d = dc["data"];
-    field = "distortion_coefficients.data";
-  }
+  const YAML::Node d = listField(root, {"D", "d"}, "distortion_coefficients",
+                                 "a map with data: [numbers]", path, field);
   if (field.empty()) return;
+  if (!d) throw InputError::field(path, field, "a list of numbers", describe(d));
   if (!d.IsSequence()) throw InputError::field(path, field, "a list of numbers", describe(d));
   const std::string model =
       root["distortion_model"] && root["distortion_model"].IsScalar()
@@ -124,21 +134,9 @@ CameraIntrinsics parseCameraIntrinsics(const std::string& yaml, const std::strin
   CameraIntrinsics K;
   K.width = positiveInt(root, "width", "image_width", path);
   K.height = positiveInt(root, "height", "image_height", path);
-  YAML::Node matrix;
   std::string matrix_field;
-  if (root["K"]) {
-    matrix = root["K"];
-    matrix_field = "K";
-  } else if (root["k"]) {
-    matrix = root["k"];
-    matrix_field = "k";
-  } else if (root["camera_matrix"]) {
-    const YAML::Node cm = root["camera_matrix"];
-    if (!cm.IsMap())
-      throw InputError::field(path, "camera_matrix", "a map with data: [9 numbers]", describe(cm));
-    matrix = cm["data"];
-    matrix_field = "camera_matrix.data";
-  }
+  const YAML::Node matrix = listField(root, {"K", "k"}, "camera_matrix",
+                                      "a map with data: [9 numbers]", path, matrix_field);
   if (!matrix_field.empty()) {
     if (!matrix || !matrix.IsSequence() || matrix.size() != 9)
       throw InputError::field(path, matrix_field, "a list of 9 numbers (row-major 3x3)",

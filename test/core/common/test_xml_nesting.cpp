@@ -117,5 +117,36 @@ TEST(XmlNesting, DeepUrdfAndSrdfAreRefusedNamingTheLine) {
   EXPECT_TRUE(refused("<r><a b=\"/>\"><a b=\"/>\"></a></a></r>", 2)) << "a quoted \"/>\" closes no tag";
 }
 
+// TinyXML steps over a UTF-8 lead byte's whole sequence without looking at the bytes it skips: a
+// text ending in a lone lead byte (0xE1: three bytes) in an element's content made it read past
+// the text's terminating NUL and parse whatever lies behind (fuzz_urdf: a heap-buffer-overflow).
+// Here what lies behind the text is ours: TinyXML takes it into the document (as the element's
+// text) when the text is given as it is, and stops at tinyXmlInput's padding. Also 0xF0 (four
+// bytes) and after an entity's '&'.
+TEST(XmlNesting, TinyXmlInputStopsTinyXmlAtTheEndOfAText) {
+  const std::string behind = "<b x=\"behind the text\"/></r>";
+  const auto parsesBehind = [](const std::string& buffer) {
+    TiXmlDocument doc;
+    doc.Parse(buffer.c_str(), nullptr, TIXML_ENCODING_UTF8);
+    TiXmlPrinter printed;  // the document as TinyXML holds it
+    doc.Accept(&printed);
+    return std::string(printed.CStr()).find("behind the text") != std::string::npos;
+  };
+  for (const std::string text : {"<r>x\xe1", "<r>\xe1", "<r>&\xe1", "<r>x\xf0"}) {
+    SCOPED_TRACE(text);
+    // The text, its terminating NUL, then other bytes (as in memory after a std::string's buffer).
+    EXPECT_TRUE(parsesBehind(text + std::string(1, '\0') + behind))
+        << "TinyXML no longer reads past a truncated sequence: tinyXmlInput's padding may go";
+    const std::string padded = tinyXmlInput(text, "t.xml");
+    ASSERT_EQ(padded.size(), text.size() + 4);
+    EXPECT_EQ(padded.compare(0, text.size(), text), 0);
+    EXPECT_FALSE(parsesBehind(padded + behind));
+  }
+  // The URDF reader refuses such a file (malformed) instead of reading on.
+  EXPECT_THROW(
+      robot::RobotModel::fromUrdfString("<robot name=\"r\"><link name=\"a\">x\xe1", {}, "t.urdf"),
+      InputError);
+}
+
 }  // namespace
 }  // namespace baseplan

@@ -75,6 +75,22 @@ TEST(CameraIntrinsicsYaml, BadFilesNameFileAndField) {
 
   e = errorOf(writeFile(dir, "broken.yaml", "width: [640\n"));
   EXPECT_NE(e.find("broken.yaml"), std::string::npos) << e;
+
+  // A camera_matrix or distortion_coefficients map without its data: named, not a yaml-cpp
+  // exception (found by fuzz_camera_yaml: assigning a missing key's node throws InvalidNode).
+  e = errorOf(writeFile(dir, "nodata.yaml",
+                        "width: 640\nheight: 480\ncamera_matrix: {rows: 3, cols: 3}\n"));
+  EXPECT_NE(e.find("nodata.yaml: camera_matrix.data: expected a list of 9 numbers"),
+            std::string::npos)
+      << e;
+  EXPECT_NE(e.find("key missing"), std::string::npos) << e;
+  e = errorOf(writeFile(dir, "nodistortiondata.yaml",
+                        "width: 640\nheight: 480\nK: [525, 0, 320, 0, 525, 240, 0, 0, 1]\n"
+                        "distortion_coefficients: {rows: 1, cols: 5}\n"));
+  EXPECT_NE(e.find("nodistortiondata.yaml: distortion_coefficients.data: expected a list of "
+                   "numbers, got nothing (key missing)"),
+            std::string::npos)
+      << e;
 }
 
 // Lens distortion is never dropped silently: zero coefficients (any layout) load, a non-zero one

@@ -1,5 +1,6 @@
 #pragma once
-// A bound on how deeply the elements of an XML text nest, checked before an XML parser sees it.
+// What an XML text must pass before TinyXML sees it: a bound on how deeply its elements nest, and
+// (tinyXmlInput) NUL padding behind it.
 //
 // Why: TinyXML (which urdfdom reads URDF with, and which reads SRDF) parses and frees elements
 // recursively, one C++ call per level. A URDF with 200,000 nested elements killed
@@ -24,5 +25,13 @@ inline constexpr int kMaxXmlNesting = 64;
 /// "level <max_levels + 1> at line L") when elements nest deeper than `max_levels`.
 void checkXmlNesting(const std::string& xml, const std::string& source,
                      int max_levels = kMaxXmlNesting);
+
+/// `xml` as TinyXML may be given it (URDF through urdfdom, SRDF): checked by checkXmlNesting, and
+/// followed by 4 NUL bytes. Why: TinyXML 2.6 steps over a UTF-8 lead byte's whole sequence (up to 4
+/// bytes) without looking at the bytes it skips, so a text ending in a truncated sequence (a lone
+/// 0xE1 as its last byte) made it read past the end of the text (a heap-buffer-overflow found by
+/// fuzz_urdf). With the padding every such step ends on a NUL, where TinyXML stops. Throws as
+/// checkXmlNesting.
+std::string tinyXmlInput(const std::string& xml, const std::string& source);
 
 }  // namespace baseplan

@@ -1,0 +1,2 @@
+<robot name="r">
+  <link name="a">xá
