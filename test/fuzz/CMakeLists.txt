@@ -5,7 +5,7 @@
 #    runs it on its seeds from data/ (seeds.txt) and on its regression corpus corpus/<name>/ (every
 #    input a fuzz run found crashing, hanging or leaking, kept after the fix).
 set(BASEPLAN_FUZZ_HARNESSES scenario session database depth camera_yaml urdf allowed_collisions
-    octree)
+    octree srdf)
 set(fuzz_libs_scenario baseplan::scene)
 set(fuzz_libs_session baseplan::io)
 set(fuzz_libs_database baseplan::reach)
@@ -13,6 +13,7 @@ set(fuzz_libs_depth baseplan::perception)
 set(fuzz_libs_camera_yaml baseplan::perception)
 set(fuzz_libs_urdf baseplan::robot)
 set(fuzz_libs_allowed_collisions baseplan::scene)
+set(fuzz_libs_srdf baseplan::scene)
 set(fuzz_libs_octree baseplan::scene ${OCTOMAP_LIBRARIES})
 
 file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/seeds.txt" seed_lines REGEX "^[a-z_]+ ")
