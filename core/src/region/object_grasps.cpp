@@ -7,6 +7,7 @@ ObjectGrasps mapGrasps(const RegionProblem& p, int tray, int object, CheckerScra
   const ObjectTask& o = t.objects[object];
   const Eigen::Isometry3d X_MapObject = t.X_MapTray * o.X_TrayObject;
   ObjectGrasps out;
+  out.tip_apart = p.ik->candidatesReachTarget();
   const Eigen::Vector3d c = X_MapObject.translation();
   const Eigen::Isometry3d X_MapBase = basePose(p, c.x(), c.y(), t.base_yaw);
   for (const grasp::Grasp& g : o.grasps.grasps) {
@@ -14,10 +15,11 @@ ObjectGrasps mapGrasps(const RegionProblem& p, int tray, int object, CheckerScra
     GraspContext context;
     context.target_object = o.global_index;
     context.opening_width = g.opening_width;
-    out.tip_free.push_back(p.checker->isTipCollisionFree(
-                               X_MapBase, X_MapBase.inverse() * out.X_Map.back(), context, scratch)
-                               ? 1
-                               : 0);
+    const bool free =
+        !out.tip_apart || p.checker->isTipCollisionFree(
+                              X_MapBase, X_MapBase.inverse() * out.X_Map.back(), context, scratch);
+    out.tip_free.push_back(free ? 1 : 0);
+    out.tip_contact.push_back(free ? std::nullopt : p.checker->lastCollision(scratch));
   }
   return out;
 }

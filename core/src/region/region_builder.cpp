@@ -83,7 +83,7 @@ bool graspableByContinuation(const RegionProblem& p, const Eigen::Isometry3d& X_
     ++counts.c.tip_collisions;
     return false;
   }
-  context.tip_checked = true;
+  context.tip_checked = grasps.tip_apart;
   Eigen::VectorXd q;
   if (!p.ik->solveNear(X_BaseGrasp, seed, q)) return false;
   ++counts.c.candidates;
@@ -124,14 +124,12 @@ bool graspableByArm(const RegionProblem& p, const Eigen::Isometry3d& X_MapBase,
     context.target_object = global_object;
     context.opening_width = set.grasps[g].opening_width;
     // With candidates on the target, the gripper sits at the grasp whatever the configuration and
-    // the cell: one test per grasp (ik::IkSolver::candidatesReachTarget).
-    if (p.ik->candidatesReachTarget()) {
-      if (!grasps.tip_free[g]) {
-        ++counts.c.tip_collisions;
-        continue;
-      }
-      context.tip_checked = true;
+    // the cell: one test per grasp (object_grasps.h).
+    if (!grasps.tip_free[g]) {
+      ++counts.c.tip_collisions;
+      continue;
     }
+    context.tip_checked = grasps.tip_apart;
     const auto accept = [&](const Eigen::VectorXd& q, std::uint32_t id,
                             const Eigen::Isometry3d& X_target) {
       ++counts.c.candidates;

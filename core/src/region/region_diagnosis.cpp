@@ -116,11 +116,8 @@ UnreachableObjectDiagnosis diagnoseUnreachableObject(const RegionProblem& proble
   const auto scratch = problem.checker->makeScratch();
 
   // 1. The tip-rigid links at each grasp: the builder's own test.
-  detail::ObjectGrasps grasps = detail::mapGrasps(problem, tray, object, *scratch);
+  const detail::ObjectGrasps grasps = detail::mapGrasps(problem, tray, object, *scratch);
   d.grasps = static_cast<int>(grasps.X_Map.size());
-  // As the region test: the tip links apart only when every candidate reaches the grasp.
-  const bool tip_apart = problem.ik->candidatesReachTarget();
-  if (!tip_apart) grasps.tip_free.assign(grasps.tip_free.size(), 1);
   ContactTally tip, base, arm;
   for (int g = 0; g < d.grasps; ++g) {
     const double z = grasps.X_Map[g].translation().z();
@@ -128,15 +125,7 @@ UnreachableObjectDiagnosis diagnoseUnreachableObject(const RegionProblem& proble
     d.grasp_z_max = g == 0 ? z : std::max(d.grasp_z_max, z);
     if (grasps.tip_free[g]) continue;
     ++d.grasps_tip_blocked;
-    // Asked again so that this scratch's lastCollision names what the test hit.
-    const Eigen::Vector3d c = (task.X_MapTray * target.X_TrayObject).translation();
-    const Eigen::Isometry3d X_MapBase = basePose(problem, c.x(), c.y(), task.base_yaw);
-    GraspContext context;
-    context.target_object = target.global_index;
-    context.opening_width = target.grasps.grasps[g].opening_width;
-    problem.checker->isTipCollisionFree(X_MapBase, X_MapBase.inverse() * grasps.X_Map[g], context,
-                                        *scratch);
-    tip.add(problem.checker->lastCollision(*scratch));
+    tip.add(grasps.tip_contact[g]);
   }
   d.tip_contacts = tip.sorted();
 
@@ -161,7 +150,7 @@ UnreachableObjectDiagnosis diagnoseUnreachableObject(const RegionProblem& proble
       GraspContext context;
       context.target_object = target.global_index;
       context.opening_width = target.grasps.grasps[g].opening_width;
-      context.tip_checked = tip_apart;
+      context.tip_checked = grasps.tip_apart;
       context.self_checked = problem.checker->separatesSelfCollision();
       std::uint64_t seen = 0;
       problem.ik->forEachCandidate(

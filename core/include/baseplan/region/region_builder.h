@@ -178,8 +178,7 @@ struct RegionCounts {
   std::uint64_t voxel_skips = 0;      ///< of which rejected by mayHaveCandidates
   /// (cell, object, grasp) tests rejected because the links rigid with the tip collide at the
   /// grasp (ConfigurationChecker::isTipCollisionFree), before any IK candidate is checked; only
-  /// with a solver whose candidates reach the target (ik::IkSolver::candidatesReachTarget) and
-  /// for continuation (solveNear's solutions are exact)
+  /// with a solver whose candidates reach the target (ik::IkSolver::candidatesReachTarget)
   std::uint64_t tip_collisions = 0;
   /// With RegionOptions::share_candidates: distinct base-frame grasp poses whose self-collision-free
   /// IK candidates were computed (each shared by every cell, object and tray asking for it)
