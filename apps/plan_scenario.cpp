@@ -117,6 +117,7 @@ int main(int argc, char** argv) {
       if (!quiet) std::cerr << line << "\n";
     };
     const bp::scene::Scenario scenario = bp::scene::loadScenario(scenario_path);
+    bp::pipeline::requirePlannableTargets(scenario);
     const bp::OutputOptions output =
         bp::cli::checkScenarioOutput(out_dir, scenario, db.path, "plan_scenario", force);
     db.notice = log;

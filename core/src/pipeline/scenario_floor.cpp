@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <set>
+#include <sstream>
 
 #include "baseplan/common/error.h"
 #include "baseplan/scene/octree_file.h"
@@ -96,14 +97,28 @@ ScenarioFloorOptions resolveFloorOptions(const scene::Scenario& scenario,
 
 namespace {
 
-// scenarioFootprint with options already resolved (resolveFloorOptions).
+// The scenario element a footprint shape comes from, as its field and id: tables[2] "bench".
+std::string elementName(const char* list, std::size_t index, const std::string& id) {
+  return std::string(list) + "[" + std::to_string(index) + "] \"" + id + "\"";
+}
+
+// scenarioFootprint with options already resolved (resolveFloorOptions). `owners`, when given,
+// receives the element of every rect, then of every circle, in the footprint's order.
 FloorFootprint footprintWithResolved(const scene::Scenario& scenario,
-                                     const ScenarioFloorOptions& options) {
+                                     const ScenarioFloorOptions& options,
+                                     std::vector<std::string>* rect_owners = nullptr,
+                                     std::vector<std::string>* circle_owners = nullptr) {
   FloorFootprint fp;
+  // Every shape pushed since the last call belongs to `name`.
+  const auto owned = [&](const std::string& name) {
+    if (rect_owners) rect_owners->resize(fp.rects.size(), name);
+    if (circle_owners) circle_owners->resize(fp.circles.size(), name);
+  };
   const auto spansBody = [&](const Eigen::Vector2d& z) {
     return z.y() >= options.octomap_min_z && z.x() <= options.robot_height;
   };
-  for (const auto& t : scenario.tables) {
+  for (std::size_t i = 0; i < scenario.tables.size(); ++i) {
+    const scene::Table& t = scenario.tables[i];
     FloorRect r;
     r.centre = t.X_MapTable.translation().head<2>();
     r.half_extents = 0.5 * t.size;
@@ -111,6 +126,7 @@ FloorFootprint footprintWithResolved(const scene::Scenario& scenario,
     const double underside = t.X_MapTable.translation().z() - t.thickness;
     if (t.leg <= 0 || underside <= options.base_height) {
       fp.rects.push_back(r);
+      owned(elementName("tables", i, t.id));
       continue;
     }
     // Kick space: legs, and the top for the upper body only.
@@ -124,18 +140,25 @@ FloorFootprint footprintWithResolved(const scene::Scenario& scenario,
       leg.yaw = yawOf(part.X_MapBox);
       fp.rects.push_back(leg);
     }
+    owned(elementName("tables", i, t.id));
   }
-  for (const auto& s : scenario.shelves) {
+  for (std::size_t i = 0; i < scenario.shelves.size(); ++i) {
+    const scene::Shelf& s = scenario.shelves[i];
     FloorRect r;
     r.centre = s.X_MapShelf.translation().head<2>();
     r.half_extents = 0.5 * s.size.head<2>();
     r.yaw = yawOf(s.X_MapShelf);
     fp.rects.push_back(r);
+    owned(elementName("shelves", i, s.id));
   }
-  for (const auto& b : scenario.boxes)
+  for (std::size_t i = 0; i < scenario.boxes.size(); ++i) {
+    const scene::BoxShape& b = scenario.boxes[i];
     if (spansBody(boxHeightRange(b.X_MapBox, b.size)))
       fp.rects.push_back(boxFootprint(b.X_MapBox, b.size));
-  for (const auto& c : scenario.cylinders) {
+    owned(elementName("boxes", i, b.id));
+  }
+  for (std::size_t i = 0; i < scenario.cylinders.size(); ++i) {
+    const scene::CylinderShape& c = scenario.cylinders[i];
     const Eigen::Matrix3d R = c.X_MapCylinder.rotation();
     const Eigen::Vector3d size(2 * c.radius, 2 * c.radius, c.length);
     if (!spansBody(boxHeightRange(c.X_MapCylinder, size))) continue;
@@ -143,14 +166,17 @@ FloorFootprint footprintWithResolved(const scene::Scenario& scenario,
       fp.circles.push_back({c.X_MapCylinder.translation().head<2>(), c.radius});
     else
       fp.rects.push_back(boxFootprint(c.X_MapCylinder, size));
+    owned(elementName("cylinders", i, c.id));
   }
   if (options.include_trays)
-    for (const auto& t : scenario.trays) {
+    for (std::size_t i = 0; i < scenario.trays.size(); ++i) {
+      const scene::Tray& t = scenario.trays[i];
       FloorRect r = boxFootprint(t.X_MapTray, t.size);
       // A tray above the base (on a table with kick space) blocks the upper body only, as the top.
       if (t.X_MapTray.translation().z() - t.floor_thickness > options.base_height)
         r.inflation = options.upper_body_radius;
       fp.rects.push_back(r);
+      owned(elementName("trays", i, t.id));
     }
   return fp;
 }
@@ -208,31 +234,67 @@ std::shared_ptr<FloorMap> scenarioFloorMap(const scene::Scenario& scenario,
                                            const grid::BaseGrid& grid,
                                            const ScenarioFloorOptions& given) {
   const ScenarioFloorOptions options = resolveFloorOptions(scenario, given);
-  const FloorFootprint fp = footprintWithResolved(scenario, options);
+  std::vector<std::string> rect_owners, circle_owners;
+  const FloorFootprint fp = footprintWithResolved(scenario, options, &rect_owners, &circle_owners);
+  // The map's bounds: the base grid, start, goal and every shape, each named for the message below.
+  struct Extent {
+    Eigen::Vector2d lo, hi;
+    std::string name;
+  };
+  std::vector<Extent> extents;
+  const Eigen::Vector2d grid_lo(grid.origin_x - 0.5 * grid.step, grid.origin_y - 0.5 * grid.step);
+  const Eigen::Vector2d grid_hi = grid_lo + grid.step * Eigen::Vector2d(grid.nx, grid.ny);
+  extents.push_back({scenarioStart(scenario, grid), scenarioStart(scenario, grid), "start"});
+  extents.push_back({scenarioGoal(scenario, grid), scenarioGoal(scenario, grid), "goal"});
+  for (std::size_t i = 0; i < fp.rects.size(); ++i) {
+    const Eigen::Vector2d e = Eigen::Vector2d::Constant(fp.rects[i].half_extents.norm());
+    extents.push_back({fp.rects[i].centre - e, fp.rects[i].centre + e, rect_owners.at(i)});
+  }
+  for (std::size_t i = 0; i < fp.circles.size(); ++i) {
+    const Eigen::Vector2d e = Eigen::Vector2d::Constant(fp.circles[i].radius);
+    extents.push_back({fp.circles[i].centre - e, fp.circles[i].centre + e, circle_owners.at(i)});
+  }
+  Eigen::Vector2d lo = grid_lo, hi = grid_hi;
+  for (const Extent& x : extents) {
+    lo = lo.cwiseMin(x.lo);
+    hi = hi.cwiseMax(x.hi);
+  }
+  const Eigen::Vector2d m = Eigen::Vector2d::Constant(options.margin);
+  // Refused here, before any work, with the element that widens the map most (FloorMap itself
+  // would only give the bounds).
+  const double step = options.map.step;
+  const double nx = std::ceil((hi.x() - lo.x() + 2 * options.margin) / step) + 1;
+  const double ny = std::ceil((hi.y() - lo.y() + 2 * options.margin) / step) + 1;
+  if (!(nx * ny <= plan::kMaxFloorMapCells)) {
+    const Extent* farthest = nullptr;
+    double beyond = 0;
+    for (const Extent& x : extents) {
+      const double d = std::max((grid_lo - x.lo).maxCoeff(), (x.hi - grid_hi).maxCoeff());
+      if (d > beyond) beyond = d, farthest = &x;
+    }
+    std::ostringstream s;
+    s.precision(4);
+    s << "at most " << static_cast<long>(plan::kMaxFloorMapCells)
+      << " cells in the floor map of the routes (it covers the base grid, the start, the goal and "
+         "every obstacle, "
+      << options.margin << " m around)";
+    std::ostringstream g;
+    g.precision(6);
+    g << nx << " x " << ny << " cells at " << step << " m: x " << lo.x() - options.margin << " .. "
+      << hi.x() + options.margin << " m, y " << lo.y() - options.margin << " .. "
+      << hi.y() + options.margin << " m, the base grid x " << grid_lo.x() << " .. " << grid_hi.x()
+      << " m, y " << grid_lo.y() << " .. " << grid_hi.y() << " m";
+    if (farthest)
+      g << "; " << farthest->name << " reaches farthest beyond the base grid (" << beyond << " m)";
+    throw InputError::field(scenario.source.empty() ? std::string("scenario") : scenario.source,
+                            "floor map", s.str(), g.str());
+  }
   std::vector<Eigen::Vector2d> points;
   if (!scenario.octomap.empty())
     points = octomapFloorPoints(scenario.octomap, options.octomap_min_z, options.robot_height);
-  Eigen::Vector2d lo(grid.origin_x - 0.5 * grid.step, grid.origin_y - 0.5 * grid.step);
-  Eigen::Vector2d hi = lo + grid.step * Eigen::Vector2d(grid.nx, grid.ny);
-  const auto grow = [&](const Eigen::Vector2d& p) {
-    lo = lo.cwiseMin(p);
-    hi = hi.cwiseMax(p);
-  };
-  grow(scenarioStart(scenario, grid));
-  grow(scenarioGoal(scenario, grid));
-  for (const auto& r : fp.rects) {
-    const double e = r.half_extents.norm();
-    grow(r.centre - Eigen::Vector2d::Constant(e));
-    grow(r.centre + Eigen::Vector2d::Constant(e));
-  }
-  for (const auto& c : fp.circles) {
-    grow(c.centre - Eigen::Vector2d::Constant(c.radius));
-    grow(c.centre + Eigen::Vector2d::Constant(c.radius));
-  }
   // OctoMap points only widen the map when they are near the planning area (a large OctoMap of a
   // whole hall must not blow up the routing grid): keep those within the current bounds + margin.
   std::vector<Eigen::Vector2d> near;
-  const Eigen::Vector2d m = Eigen::Vector2d::Constant(options.margin);
   for (const auto& p : points)
     if ((p.array() >= (lo - m).array()).all() && (p.array() <= (hi + m).array()).all())
       near.push_back(p);

@@ -7,6 +7,7 @@
 #include "baseplan/common/error.h"
 #include "baseplan/plan/distance.h"
 #include "baseplan/plan/inscribed_circle.h"
+#include "baseplan/plan/intersections.h"
 
 namespace baseplan::pipeline {
 
@@ -87,10 +88,23 @@ std::string ScenarioPlanOptions::validate() const {
   return "";
 }
 
+void requirePlannableTargets(const scene::Scenario& scenario) {
+  const std::size_t targets = scenario.targetTrayIndices().size();
+  if (targets <= static_cast<std::size_t>(plan::kMaxPlanTrays)) return;
+  throw InputError::field(
+      scenario.source.empty() ? std::string("scenario") : scenario.source, "target_trays",
+      "at most " + std::to_string(plan::kMaxPlanTrays) +
+          " trays in one plan (the planner holds a set of trays in one 64-bit word; list the "
+          "trays of each plan in target_trays)",
+      std::to_string(targets) +
+          (scenario.target_trays.empty() ? " (none listed: every tray of the scenario)" : ""));
+}
+
 ScenarioPlan planScenario(const scene::Scenario& scenario, const region::RegionSet& regions,
                           const ScenarioPlanOptions& options) {
   const std::string err = options.validate();
   if (!err.empty()) throw InputError("ScenarioPlanOptions: " + err);
+  requirePlannableTargets(scenario);
   ScenarioPlan sp;
   sp.sigma = options.sigma >= 0 ? options.sigma : scenario.sigma;
   sp.trays = trayObjectMasks(scenario, regions, &sp.object_index);

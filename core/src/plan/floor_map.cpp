@@ -37,7 +37,7 @@ FloorMap::FloorMap(const Eigen::Vector2d& min_Map, const Eigen::Vector2d& max_Ma
                             vec(min_Map) + " .. " + vec(max_Map));
   const double nx = std::ceil((max_Map.x() - min_Map.x()) / options.step) + 1;
   const double ny = std::ceil((max_Map.y() - min_Map.y()) / options.step) + 1;
-  if (!(nx * ny <= 5e7))  // checked before the cast and the allocation
+  if (!(nx * ny <= kMaxFloorMapCells))  // checked before the cast and the allocation
     throw InputError::field("FloorMap", "bounds/step",
                             "at most 5e7 cells (the scene's extent over the floor map's step)",
                             std::to_string(nx) + " x " + std::to_string(ny) + " cells: " +

@@ -85,8 +85,9 @@ IntersectionResult enumerateIntersections(const grid::BaseGrid& grid,
   if (!gerr.empty())
     throw InputError::field("enumerateIntersections", "grid", "a valid BaseGrid", gerr);
   const int n = static_cast<int>(trays.size());
-  if (n > 64)
-    throw InputError::field("enumerateIntersections", "trays", "at most 64 trays",
+  if (n > kMaxPlanTrays)
+    throw InputError::field("enumerateIntersections", "trays",
+                            "at most " + std::to_string(kMaxPlanTrays) + " trays",
                             std::to_string(n));
   std::unordered_set<int> ids;
   for (int i = 0; i < n; ++i) {

@@ -13,6 +13,7 @@
 #include <tuple>
 
 #include "baseplan/common/error.h"
+#include "baseplan/plan/intersections.h"
 #include "infinity.h"
 
 namespace baseplan::plan {
@@ -129,8 +130,9 @@ struct Prepared {
 Prepared prepare(const std::vector<std::vector<int>>& candidate_trays,
                  const std::vector<int>& target_trays, const std::vector<int>& order,
                  bool canonical, const char* what) {
-  if (target_trays.size() > 64)
-    throw InputError::field(what, "target_trays", "at most 64 trays",
+  if (target_trays.size() > static_cast<std::size_t>(kMaxPlanTrays))
+    throw InputError::field(what, "target_trays",
+                            "at most " + std::to_string(kMaxPlanTrays) + " trays",
                             std::to_string(target_trays.size()));
   Prepared p;
   for (size_t i = 0; i < target_trays.size(); ++i)

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <mutex>
 #include <optional>
+#include <sstream>
 #include <thread>
 
 #include "baseplan/common/error.h"
@@ -445,14 +446,17 @@ BaseGrid makeBaseGrid(const std::vector<TrayTask>& trays, const RegionOptions& o
   if (const std::string e = options.validate(); !e.empty())
     throw InputError("makeBaseGrid: options." + e);
   double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
+  int tx0 = -1, ty0 = -1, tx1 = -1, ty1 = -1;  // the trays that set each bound (for the message)
   for (int t : trayList(trays, options)) {
     if (t < 0 || t >= static_cast<int>(trays.size()))
       throw InputError::field("makeBaseGrid", "options.trays", "indices of the problem's trays",
                               std::to_string(t));
     const double r = options.reach_radius;
     for (const Eigen::Vector2d& c : graspPoints(trays[t])) {
-      x0 = std::min(x0, c.x() - r), x1 = std::max(x1, c.x() + r);
-      y0 = std::min(y0, c.y() - r), y1 = std::max(y1, c.y() + r);
+      if (c.x() - r < x0) x0 = c.x() - r, tx0 = t;
+      if (c.x() + r > x1) x1 = c.x() + r, tx1 = t;
+      if (c.y() - r < y0) y0 = c.y() - r, ty0 = t;
+      if (c.y() + r > y1) y1 = c.y() + r, ty1 = t;
     }
   }
   BaseGrid g;
@@ -461,13 +465,25 @@ BaseGrid makeBaseGrid(const std::vector<TrayTask>& trays, const RegionOptions& o
   // The cell count is checked before anything is allocated (a far tray or a tiny step).
   const double cells = (std::ceil(x1 / s) - std::floor(x0 / s) + 1) *
                        (std::ceil(y1 / s) - std::floor(y0 / s) + 1);
-  if (!(cells <= grid::kMaxGridCells))
+  if (!(cells <= grid::kMaxGridCells)) {
+    // Name the two trays farthest apart along the longer side: usually a mistyped pose.
+    const bool along_x = x1 - x0 >= y1 - y0;
+    const int ta = along_x ? tx0 : ty0, tb = along_x ? tx1 : ty1;
+    std::ostringstream got;
+    got.precision(6);
+    got << cells << " cells (" << x1 - x0 << " m x " << y1 - y0 << " m at " << s << " m)";
+    if (ta >= 0 && tb >= 0 && ta != tb)
+      got << ": trays \"" << trays[ta].id << "\" at (" << trays[ta].X_MapTray.translation().x()
+          << ", " << trays[ta].X_MapTray.translation().y() << ") and \"" << trays[tb].id
+          << "\" at (" << trays[tb].X_MapTray.translation().x() << ", "
+          << trays[tb].X_MapTray.translation().y() << ") set its " << (along_x ? "x" : "y")
+          << " extent";
     throw InputError::field("base grid", "grid_step",
                             "a grid of at most " + std::to_string(grid::kMaxGridCells) +
-                                " cells over the trays' reach",
-                            std::to_string(cells) + " cells (" + std::to_string(x1 - x0) +
-                                " m x " + std::to_string(y1 - y0) + " m at " +
-                                std::to_string(s) + " m)");
+                                " cells over the trays' reach (a coarser grid step, or trays far "
+                                "apart planned separately)",
+                            got.str());
+  }
   const long ix0 = static_cast<long>(std::floor(x0 / s)),
              ix1 = static_cast<long>(std::ceil(x1 / s));
   const long iy0 = static_cast<long>(std::floor(y0 / s)),

@@ -198,10 +198,11 @@ Scenario read(const YAML::Node& root, const Reader& r, const std::string& defaul
       Table t;
       t.id = r.string(r.required(n[i], "id", f), f + ".id");
       t.X_MapTable = r.pose(r.required(n[i], "pose", f), f + ".pose");
-      const auto v = r.numbers(r.required(n[i], "size", f), f + ".size", 2,
-                               "two positive numbers [length, width]");
-      if (!(v[0] > 0 && v[1] > 0))
-        r.fail(f + ".size", "two positive numbers [length, width]", showYaml(n[i]["size"]));
+      const std::string size_form = "two positive numbers [length, width] of at most " +
+                                    showMetres(Reader::kMaxLength) + " m";
+      const auto v = r.numbers(r.required(n[i], "size", f), f + ".size", 2, size_form);
+      if (!(v[0] > 0 && v[1] > 0 && v[0] <= Reader::kMaxLength && v[1] <= Reader::kMaxLength))
+        r.fail(f + ".size", size_form, showYaml(n[i]["size"]));
       t.size = {v[0], v[1]};
       if (n[i]["thickness"]) t.thickness = r.positive(n[i]["thickness"], f + ".thickness");
       if (n[i]["leg"]) t.leg = r.nonNegative(n[i]["leg"], f + ".leg");

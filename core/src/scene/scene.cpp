@@ -174,14 +174,21 @@ std::string Scenario::validate() const {
         return f + ".targets[" + std::to_string(j) + "]: expected an object id of tray \"" + t.id +
                "\", got \"" + t.target_objects[j] + "\"";
   }
-  for (size_t i = 0; i < target_trays.size(); ++i)
+  std::set<std::string> targets;
+  for (size_t i = 0; i < target_trays.size(); ++i) {
     if (trayIndex(target_trays[i]) < 0)
       return "target_trays[" + std::to_string(i) + "]: expected a tray id, got \"" +
              target_trays[i] + "\"";
+    if (!targets.insert(target_trays[i]).second)
+      return "target_trays[" + std::to_string(i) + "]: expected each tray listed once, got \"" +
+             target_trays[i] + "\" again";
+  }
   for (size_t i = 0; i < tables.size(); ++i) {
     const Table& t = tables[i];
     const std::string f = "tables[" + std::to_string(i) + "]";
-    if (!(t.size.minCoeff() > 0)) return f + ".size: expected two positive numbers";
+    if (!(t.size.minCoeff() > 0) || !(t.size.maxCoeff() <= 1000))
+      return f + ".size: expected two positive numbers of at most 1000 m, got " +
+             std::to_string(t.size.x()) + ", " + std::to_string(t.size.y());
     if (!(t.X_MapTable.translation().z() > t.thickness) || !(t.thickness > 0))
       return f + ".height: expected a height above the top's thickness";
     if (t.leg < 0 || 2 * t.leg > t.size.minCoeff())

@@ -13,6 +13,7 @@
 #include "baseplan/io/session.h"
 #include "baseplan/perception/session_recorder.h"
 #include "baseplan/pipeline/scenario_floor.h"
+#include "baseplan/pipeline/scenario_plan.h"
 #include "baseplan/plan/distance.h"
 #include "baseplan/session/session_plan.h"
 
@@ -76,6 +77,7 @@ FillLevelExperiment runFillLevelExperiment(const scene::Scenario& scenario,
                                            const FillLevelOptions& options) {
   if (const std::string why = options.validate(); !why.empty())
     throw InputError("runFillLevelExperiment: options." + why);
+  pipeline::requirePlannableTargets(scenario);
   const std::vector<int> targets = scenario.targetTrayIndices();
   int rounds = 0;
   perception::SessionRecorderOptions record;

@@ -128,6 +128,7 @@ SessionPlan planSession(const io::Session& session, const pipeline::PlanningReso
     return out;
   }
   const scene::Scenario& scenario = out.perception.scenario;
+  pipeline::requirePlannableTargets(scenario);
 
   tell("regions", 0.0);
   t0 = std::chrono::steady_clock::now();

@@ -419,6 +419,61 @@ TEST(ScenarioPlanning, TheRobotsFootprintSizesTheFloorUnlessTheOptionsDo) {
   EXPECT_THROW(scenarioFloorMap(s, g, given), InputError);
 }
 
+TEST(ScenarioPlanning, AFloorMapTooLargeIsRefusedNamingWhatWidensIt) {
+  // 5e7 cells at 0.05 m is about a 354 m square. The base grid is 1.5 m x 1 m; a 300 m bench
+  // keeps the map within it (301 m + 2 m margin: about 3.7e7 cells), a box 400 m away does not.
+  scene::Scenario s;
+  s.source = "hall.yaml";
+  s.tables = {benchWithFrontAt045(0)};
+  s.tables[0].size = {0.6, 300.0};
+  grid::BaseGrid g;
+  g.origin_x = -1.0;
+  g.origin_y = -0.5;
+  g.step = 0.05;
+  g.nx = 30;
+  g.ny = 20;
+  EXPECT_NO_THROW(scenarioFloorMap(s, g));
+  scene::BoxShape crate;
+  crate.id = "crate";
+  crate.X_MapBox.translation() = Eigen::Vector3d(400.0, 0, 0.5);
+  crate.size = {1.0, 1.0, 1.0};
+  s.boxes = {crate};
+  try {
+    scenarioFloorMap(s, g);
+    ADD_FAILURE() << "a map of 400 m x 301 m at 0.05 m was built";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_EQ(m.rfind("hall.yaml: floor map: expected at most 50000000 cells", 0), 0u) << m;
+    // The box's footprint reaches 400.7 m, the grid ends at 0.525 m.
+    EXPECT_NE(m.find("boxes[0] \"crate\" reaches farthest beyond the base grid (400.2"),
+              std::string::npos)
+        << m;
+  }
+  // The same box within reach of the map is fine: nothing else changed.
+  s.boxes[0].X_MapBox.translation().x() = 3.0;
+  EXPECT_NO_THROW(scenarioFloorMap(s, g));
+}
+
+TEST(ScenarioPlanning, MoreTargetTraysThanOnePlanHoldsAreRefusedAtOnce) {
+  scene::Scenario s = test::benchScenario(std::vector<double>(plan::kMaxPlanTrays, 0.0), 4.0);
+  s.source = "many.yaml";
+  for (int i = 0; i < plan::kMaxPlanTrays; ++i) s.trays[i].id = "t" + std::to_string(i);
+  EXPECT_NO_THROW(requirePlannableTargets(s));
+  s.trays.push_back(s.trays.back());
+  s.trays.back().id = "extra";
+  try {
+    requirePlannableTargets(s);
+    ADD_FAILURE() << "65 target trays were taken";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_EQ(m.rfind("many.yaml: target_trays: expected at most 64 trays in one plan", 0), 0u)
+        << m;
+    EXPECT_NE(m.find("got 65 (none listed: every tray of the scenario)"), std::string::npos) << m;
+  }
+  s.target_trays = {"t0", "extra"};  // two of them: one plan
+  EXPECT_NO_THROW(requirePlannableTargets(s));
+}
+
 TEST(ScenarioPlanning, TraySpacingSweepWithRecomputedRegions) {
   // Two copies of the bench tray: close together their regions overlap widely, 2.4 m apart they
   // cannot (the coarse database's voxels reach at most about 1.2 m from the base axis).

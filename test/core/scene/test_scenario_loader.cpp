@@ -105,6 +105,28 @@ TEST_F(BadScenario, UnknownTrayId) {
   EXPECT_NE(e.find("\"t7\""), std::string::npos) << e;
 }
 
+TEST_F(BadScenario, TargetTrayListedTwice) {
+  const std::string e = error(good("", "target_trays: [t1, t1]\n"));
+  EXPECT_NE(e.find("s.yaml: target_trays[1]: expected each tray listed once, got \"t1\" again"),
+            std::string::npos)
+      << e;
+}
+
+TEST_F(BadScenario, TableLongerThanAnyHall) {
+  // A table size is bounded like every other length (1000 m), so that no floor map is sized from
+  // an overflowing extent (1e300 made its bounds infinite).
+  const std::string bench = "tables:\n  - {id: bench, pose: [1, 0, 0.45], size: [";
+  EXPECT_EQ(error(good("", bench + "1000, 3.5]}\n")), "");
+  for (const char* size : {"1000.5", "1e300"}) {
+    const std::string e = error(good("", bench + size + ", 3.5]}\n"));
+    EXPECT_NE(e.find("s.yaml: tables[0].size: expected two positive numbers [length, width] of "
+                     "at most 1000 m, got [" +
+                     std::string(size) + ", 3.5]"),
+              std::string::npos)
+        << e;
+  }
+}
+
 TEST_F(BadScenario, UnknownTargetObject) {
   const std::string e = error(good("    targets: [zz]\n"));
   EXPECT_NE(e.find("trays[0].targets[0]"), std::string::npos) << e;

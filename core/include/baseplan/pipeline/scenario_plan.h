@@ -60,8 +60,13 @@ struct ScenarioPlan : plan::SchemeResult {
   double floor_s = 0.0;  ///< building the floor map [s]
 };
 
-/// Plans the scheme on computed regions. Throws InputError on bad options or when the regions hold
-/// no target tray.
+/// Throws InputError, naming the scenario's file, when the scenario has more target trays than one
+/// plan can visit (plan::kMaxPlanTrays; with no target_trays every tray is a target). The tools
+/// call it before the regions, so that such a task is refused before minutes of work.
+void requirePlannableTargets(const scene::Scenario& scenario);
+
+/// Plans the scheme on computed regions. Throws InputError on bad options, when the regions hold
+/// no target tray, or when requirePlannableTargets refuses the scenario.
 ScenarioPlan planScenario(const scene::Scenario& scenario, const region::RegionSet& regions,
                           const ScenarioPlanOptions& options = {});
 

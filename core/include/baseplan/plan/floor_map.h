@@ -47,6 +47,9 @@ struct FloorFootprint {
   std::vector<FloorCircle> circles;
 };
 
+/// Most cells a FloorMap holds (one byte each): about a 350 m square at the default step.
+inline constexpr double kMaxFloorMapCells = 5e7;
+
 struct FloorMapOptions {
   double step = 0.05;              ///< cell size [m]
   double inflation_radius = 0.30;  ///< base radius [m] (Fetch: 0.30)

@@ -58,6 +58,11 @@ const char* toString(StopPlacement p);   ///< "inscribed_centre", "max_probabili
 AcceptanceRule parseAcceptanceRule(const std::string& text);
 StopPlacement parseStopPlacement(const std::string& text);
 
+/// Most trays one plan can visit: the intersections and the stop selection hold a set of trays
+/// as the bits of one 64-bit word (Intersection::tray_bits). A larger task is planned in parts
+/// (e.g. one plan per aisle, each naming its trays in the scenario's target_trays).
+inline constexpr int kMaxPlanTrays = 64;
+
 struct Intersection {
   std::vector<int> trays;          ///< tray ids, ascending
   std::uint64_t tray_bits = 0;     ///< bit i set for the i-th TrayMask of the input
@@ -125,8 +130,8 @@ struct IntersectionResult {
 /// The status as a snake_case word (for JSON and logs).
 const char* toString(IntersectionResult::Status status);
 
-/// Enumerates the intersections. Throws InputError on invalid options, more than 64 trays,
-/// duplicate tray ids or masks whose size differs from grid.size().
+/// Enumerates the intersections. Throws InputError on invalid options, more than kMaxPlanTrays
+/// trays, duplicate tray ids or masks whose size differs from grid.size().
 IntersectionResult enumerateIntersections(const grid::BaseGrid& grid,
                                           const std::vector<TrayMask>& trays,
                                           const IntersectionOptions& options = {});

@@ -79,7 +79,7 @@ const char* toString(CoverResult::Status status);
 
 /// candidate_trays[i]: the tray ids intersection i reaches. Candidates holding a tray that is not a
 /// target are not used. Searches in candidate index order (see the top of this header). Throws
-/// InputError on duplicate target ids or more than 64 targets.
+/// InputError on duplicate target ids or more than kMaxPlanTrays (intersections.h) targets.
 CoverResult minimumExactCovers(const std::vector<std::vector<int>>& candidate_trays,
                                const std::vector<int>& target_trays,
                                const CoverOptions& options = {});

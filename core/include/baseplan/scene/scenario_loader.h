@@ -35,7 +35,9 @@
 //       targets: [o1, o2]                # optional, default all objects
 //   start: [x, y, yaw]                   # optional
 //   goal: [x, y, yaw]                    # optional
-//   target_trays: [tray1, tray2]         # optional, default all trays
+//   target_trays: [tray1, tray2]         # optional, default all trays; each listed once, and a
+//                                        # plan visits at most 64 (plan::kMaxPlanTrays): a
+//                                        # larger task is planned in parts
 //   sigma: 0.1                           # optional
 //   task: {rule: probability, p_min: 0.95}  # optional: how the plan is chosen (planning_task.h)
 //
