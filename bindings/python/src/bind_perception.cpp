@@ -335,6 +335,9 @@ void bindCuboids(py::module_& m) {
       .def_readwrite("edge_height_step", &CuboidFitOptions::edge_height_step, "[m]")
       .def_readwrite("min_segment_pixels", &CuboidFitOptions::min_segment_pixels,
                      "smaller segments are ignored")
+      .def_readwrite("min_top_fraction", &CuboidFitOptions::min_top_fraction,
+                     "least share of a segment's flat pixels at its top height (fewer: a slope, "
+                     "refused)")
       .def_readwrite("refine", &CuboidFitOptions::refine, "refine with Ceres")
       .def("validate", &CuboidFitOptions::validate, "Empty string when valid, else what is wrong.");
   py::class_<FittedCuboid>(m, "FittedCuboid", "A fitted box in the tray frame.")
@@ -361,7 +364,9 @@ void bindCuboids(py::module_& m) {
       .def_readonly("floor_inliers", &CuboidFitResult::floor_inliers, "floor RANSAC inliers")
       .def_readonly("object_points", &CuboidFitResult::object_points, "points above the floor")
       .def_readonly("segment_count", &CuboidFitResult::segment_count,
-                    "segments before the size filter");
+                    "segments before the size filter")
+      .def_readonly("sloped_segments", &CuboidFitResult::sloped_segments,
+                    "segments refused as slopes (min_top_fraction)");
   m.def("fit_cuboids", &fitCuboids, py::arg("depth"), py::arg("intrinsics"),
         py::arg("X_TrayCamera"), py::arg("tray_inner_size"),
         py::arg("options") = CuboidFitOptions{}, py::call_guard<py::gil_scoped_release>(),
@@ -667,7 +672,8 @@ void bindTags(py::module_& m) {
   py::enum_<TrayLocalization::Status>(tl, "Status", "Status of the result.")
       .value("OK", TrayLocalization::Status::Ok)
       .value("NO_TAG_FOUND", TrayLocalization::Status::NoTagFound)
-      .value("UNKNOWN_TAG_ID", TrayLocalization::Status::UnknownTagId);
+      .value("UNKNOWN_TAG_ID", TrayLocalization::Status::UnknownTagId)
+      .value("NO_USABLE_POSE", TrayLocalization::Status::NoUsablePose);
   tl.def_readonly("status", &TrayLocalization::status, "status enum")
       .def_readonly("message", &TrayLocalization::message, "why (empty when OK)")
       .def_readonly("X_CameraTray", &TrayLocalization::X_CameraTray,
@@ -676,6 +682,8 @@ void bindTags(py::module_& m) {
       .def_readonly("X_MapTray", &TrayLocalization::X_MapTray, "4x4 tray pose in Map")
       .def_readonly("tag_poses", &TrayLocalization::tag_poses, "poses of the tags used")
       .def_readonly("unknown_ids", &TrayLocalization::unknown_ids, "detected ids not this tray's")
+      .def_readonly("unusable_ids", &TrayLocalization::unusable_ids,
+                    "this tray's detected ids that gave no pose (skipped)")
       .def_readonly("max_position_spread", &TrayLocalization::max_position_spread, "[m]")
       .def_readonly("max_angle_spread", &TrayLocalization::max_angle_spread, "[rad]")
       .def_property_readonly("ok", &TrayLocalization::ok, "status is OK");

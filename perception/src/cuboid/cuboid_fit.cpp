@@ -78,6 +78,8 @@ std::string CuboidFitOptions::validate() const {
   if (!positive(edge_height_step)) return "edge_height_step: expected positive";
   if (min_segment_pixels < 3) return "min_segment_pixels: expected >= 3";
   if (!positive(top_band)) return "top_band: expected positive";
+  if (!(min_top_fraction > 0 && min_top_fraction <= 1))
+    return "min_top_fraction: expected in (0, 1], got " + std::to_string(min_top_fraction);
   if (!positive(attach_margin)) return "attach_margin: expected positive";
   if (normal_step < 1) return "normal_step: expected >= 1, got " + std::to_string(normal_step);
   if (!(max_flat_tilt > 0 && max_flat_tilt < M_PI / 2))
@@ -260,6 +262,12 @@ CuboidFitResult fitCuboids(const cv::Mat& depth, const CameraIntrinsics& K,
     for (double h : heights)
       if (std::abs(h - h0) < opt.top_band) top_h.push_back(h);
     const double h_top = percentile(top_h, 0.5);
+    // A box's flat pixels are its top face, all at one height; a segment whose flat pixels mostly
+    // lie below its top band is a slope (a tilted board, a floor seen from a wrong tray pose).
+    if (static_cast<double>(top_h.size()) < opt.min_top_fraction * heights.size()) {
+      ++result.sloped_segments;
+      continue;
+    }
 
     // Top-face mask (holes closed), its outer contour, and the contour pixels' rays cut at h_top.
     int u0 = W, u1 = 0, v0 = H, v1 = 0;
@@ -374,6 +382,10 @@ CuboidFitResult fitCuboids(const cv::Mat& depth, const CameraIntrinsics& K,
     result.message = "no segment above the floor with at least " +
                      std::to_string(opt.min_segment_pixels) + " pixels (" +
                      std::to_string(result.object_points) + " object points)";
+    if (result.sloped_segments > 0)
+      result.message += "; " + std::to_string(result.sloped_segments) +
+                        " sloped surface(s) refused: their flat pixels are not at one height, as "
+                        "a box top's are (a tilted surface, or a wrong tray pose)";
   } else {
     result.status = CuboidFitStatus::kOk;
     result.message = std::to_string(result.cuboids.size()) + " boxes fitted";

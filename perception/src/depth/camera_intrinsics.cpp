@@ -2,8 +2,19 @@
 
 #include <cmath>
 #include <initializer_list>
+#include <sstream>
 
 namespace baseplan::perception {
+namespace {
+
+// A number for a message, to 6 significant digits (1e-09 stays visible).
+std::string num(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+}  // namespace
 
 std::string CameraIntrinsics::validate() const {
   if (width <= 0 || height <= 0 || width > kMaxImageSide || height > kMaxImageSide)
@@ -12,9 +23,10 @@ std::string CameraIntrinsics::validate() const {
   if (static_cast<long long>(width) * height > kMaxImagePixels)
     return "width and height: expected at most " + std::to_string(kMaxImagePixels) +
            " pixels, got " + std::to_string(width) + " x " + std::to_string(height);
-  if (!(fx > 0) || !(fy > 0) || !(fx <= kMaxFocalLength) || !(fy <= kMaxFocalLength))
-    return "fx, fy: expected positive focal lengths of at most " + std::to_string(kMaxFocalLength) +
-           " px, got " + std::to_string(fx) + ", " + std::to_string(fy);
+  if (!(fx >= kMinFocalLength) || !(fy >= kMinFocalLength) || !(fx <= kMaxFocalLength) ||
+      !(fy <= kMaxFocalLength))
+    return "fx, fy: expected focal lengths from " + num(kMinFocalLength) + " to " +
+           num(kMaxFocalLength) + " px, got " + num(fx) + ", " + num(fy);
   if (!(cx >= 0 && cx <= width) || !(cy >= 0 && cy <= height))
     return "cx, cy: expected the principal point inside the image (0 <= cx <= " +
            std::to_string(width) + ", 0 <= cy <= " + std::to_string(height) + "), got " +

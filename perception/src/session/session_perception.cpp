@@ -161,11 +161,15 @@ bool perceiveRegular(scene::Tray& tray, const io::TrayRecording& rec,
                      TrayPerception& tp) {
   const Eigen::Vector2d inner(tray.size.x() - 2 * tray.wall_thickness,
                               tray.size.y() - 2 * tray.wall_thickness);
+  std::string fit_messages;  // "depth_0.png: <why no box>; ..." for a tray without boxes
   for (const io::CameraFrame& frame : rec.depth_frames) {
     const CameraIntrinsics& K = intrinsics.get(frame.intrinsics);
     const cv::Mat depth = loadFrameDepth(frame, K);
     const Eigen::Isometry3d X_TrayCamera = tp.X_MapTray.inverse() * frame.X_MapCamera;
     const CuboidFitResult fit = fitCuboids(depth, K, X_TrayCamera, inner, options.cuboids);
+    if (fit.cuboids.empty())
+      fit_messages +=
+          (fit_messages.empty() ? "" : "; ") + fileName(frame.image) + ": " + fit.message;
     std::vector<std::string> ids;  // each fitted box's object id (the first frame's box it repeats)
     for (const FittedCuboid& box : fit.cuboids) {
       int same = -1;
@@ -184,7 +188,7 @@ bool perceiveRegular(scene::Tray& tray, const io::TrayRecording& rec,
                                drawBoxOverlay(depth, fit.cuboids, ids, X_TrayCamera, K));
   }
   if (tp.cuboids.empty()) {
-    tp.message = "tray " + tray.id + ": no box found in its depth frames";
+    tp.message = "tray " + tray.id + ": no box found in its depth frames (" + fit_messages + ")";
     return false;
   }
   tray.objects.clear();

@@ -50,6 +50,7 @@ TrayLocalization TrayLocalizer::localize(const std::vector<TagDetection>& detect
     return out;
   }
   std::vector<Eigen::Isometry3d> estimates;
+  std::string unusable;  // "tag 5: why; ..."
   for (const auto& d : detections) {
     const auto it = tags_.find(d.id);
     if (it == tags_.end()) {
@@ -62,13 +63,27 @@ TrayLocalization TrayLocalizer::localize(const std::vector<TagDetection>& detect
     po.max_iterations = options_.max_iterations;
     po.refine_on_image = options_.refine_on_image;
     po.image_refine = options_.image_refine;
-    out.tag_poses.push_back(image.empty() ? estimateTagPose(d, intrinsics, po)
-                                          : estimateTagPose(d, intrinsics, po, image));
+    // A detection is data: one whose corners give no pose in front of the camera (a false or
+    // degenerate quadrilateral) is skipped, not an error of the whole image.
+    try {
+      TagPose pose = image.empty() ? estimateTagPose(d, intrinsics, po)
+                                   : estimateTagPose(d, intrinsics, po, image);
+      out.tag_poses.push_back(std::move(pose));
+    } catch (const InputError& e) {
+      out.unusable_ids.push_back(d.id);
+      unusable += (unusable.empty() ? "tag " : "; tag ") + std::to_string(d.id) + ": " + e.what();
+      continue;
+    }
     estimates.push_back(out.tag_poses.back().X_CameraTag * it->second.X_TagTray);
   }
   std::ostringstream unknown;
   for (size_t i = 0; i < out.unknown_ids.size(); ++i)
     unknown << (i ? ", " : "") << out.unknown_ids[i];
+  if (estimates.empty() && !out.unusable_ids.empty()) {
+    out.status = TrayLocalization::Status::NoUsablePose;
+    out.message = "no usable pose of the tray's tags (" + unusable + ")";
+    return out;
+  }
   if (estimates.empty()) {
     out.status = TrayLocalization::Status::UnknownTagId;
     out.message = "none of the detected tag ids (" + unknown.str() + ") belongs to this tray";
@@ -94,6 +109,7 @@ TrayLocalization TrayLocalizer::localize(const std::vector<TagDetection>& detect
   std::ostringstream msg;
   msg << "tray from " << estimates.size() << " tag(s)";
   if (!out.unknown_ids.empty()) msg << "; ignored other ids: " << unknown.str();
+  if (!unusable.empty()) msg << "; skipped " << unusable;
   out.message = msg.str();
   return out;
 }
@@ -106,6 +122,8 @@ const char* toString(TrayLocalization::Status status) {
       return "no_tag_found";
     case TrayLocalization::Status::UnknownTagId:
       return "unknown_tag_id";
+    case TrayLocalization::Status::NoUsablePose:
+      return "no_usable_pose";
   }
   return "?";
 }

@@ -196,3 +196,47 @@ TEST(CuboidFit, EmptyTrayAndBadInput) {
   EXPECT_THROW(fitCuboids(render.depth, vgaCamera(), X_TC, {0.38, 0.28}, bad),
                baseplan::InputError);
 }
+
+TEST(CuboidFit, ASlopeIsRefusedAndTheBoxBesideItIsStillFitted) {
+  // A board tilted 0.3 rad about the tray's x axis (within max_flat_tilt, so its pixels count as
+  // flat): its flat pixels span heights 0.02 .. 0.08 m, of which only the top 8 mm band is at its
+  // top height. Beside it, a real box.
+  RenderScene scene;
+  addTray(scene, Eigen::Isometry3d::Identity());
+  RenderBox board;
+  board.size = {0.15, 0.2, 0.005};
+  board.X_WorldBox.translation() = Eigen::Vector3d(-0.09, 0, 0.05);
+  board.X_WorldBox.rotate(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX()));
+  board.id = 1;
+  const RenderBox real = box(0.1, 0.0, 0.2, {0.06, 0.04, 0.05}, 2);
+  scene.boxes.push_back(board);
+  scene.boxes.push_back(real);
+  const Eigen::Isometry3d X_TC = lookAt({0, -0.1, 0.6}, {0, 0, 0});
+  DepthRenderOptions ropt;
+  ropt.noise_sigma = 0.001;
+  const DepthRender render = renderDepth(scene, vgaCamera(), X_TC, ropt);
+  const CuboidFitResult r = fitCuboids(render.depth, vgaCamera(), X_TC, TrayGeometry{}.innerSize());
+  EXPECT_EQ(r.sloped_segments, 1) << r.message;
+  ASSERT_EQ(r.cuboids.size(), 1u) << r.message;
+  const Errors e = compare(r.cuboids[0], real);
+  EXPECT_LE(e.position, 0.005);
+  EXPECT_LE(e.size, 0.005);
+  // Without the check (any share accepted), the slope comes out as a second, phantom box.
+  CuboidFitOptions any;
+  any.min_top_fraction = 1e-6;
+  const CuboidFitResult old =
+      fitCuboids(render.depth, vgaCamera(), X_TC, TrayGeometry{}.innerSize(), any);
+  EXPECT_EQ(old.sloped_segments, 0);
+  EXPECT_EQ(old.cuboids.size(), 2u) << old.message;
+  // The board alone: no box, and the message says why.
+  scene.boxes.pop_back();
+  const DepthRender alone = renderDepth(scene, vgaCamera(), X_TC, ropt);
+  const CuboidFitResult none =
+      fitCuboids(alone.depth, vgaCamera(), X_TC, TrayGeometry{}.innerSize());
+  EXPECT_EQ(none.status, CuboidFitStatus::kNoObjects);
+  EXPECT_NE(none.message.find("1 sloped surface(s) refused"), std::string::npos) << none.message;
+  CuboidFitOptions bad;
+  bad.min_top_fraction = 0;
+  EXPECT_THROW(fitCuboids(alone.depth, vgaCamera(), X_TC, TrayGeometry{}.innerSize(), bad),
+               baseplan::InputError);
+}

@@ -72,6 +72,17 @@ TEST(CameraIntrinsicsYaml, BadFilesNameFileAndField) {
   e = errorOf(
       writeFile(dir, "zerof.yaml", "width: 640\nheight: 480\nfx: 0\nfy: 1\ncx: 1\ncy: 1\n"));
   EXPECT_NE(e.find("fx, fy"), std::string::npos) << e;
+  // Below 1 px a pinhole is no camera (a 1e-9 px lens gave tag poses with corners behind it);
+  // 1 px itself is accepted.
+  e = errorOf(
+      writeFile(dir, "tinyf.yaml", "width: 640\nheight: 480\nfx: 1e-9\nfy: 525\ncx: 1\ncy: 1\n"));
+  EXPECT_NE(e.find("tinyf.yaml: fx, fy: expected focal lengths from 1 to 1e+06 px, got 1e-09, 525"),
+            std::string::npos)
+      << e;
+  EXPECT_EQ(loadCameraIntrinsics(writeFile(dir, "onepx.yaml",
+                                           "width: 640\nheight: 480\nfx: 1\nfy: 1\ncx: 1\ncy: 1\n"))
+                .fx,
+            1.0);
 
   e = errorOf(writeFile(dir, "broken.yaml", "width: [640\n"));
   EXPECT_NE(e.find("broken.yaml"), std::string::npos) << e;

@@ -125,6 +125,29 @@ TEST(TrayLocalizer, StatusWithoutUsableTags) {
   ASSERT_EQ(unknown.unknown_ids.size(), 1u);
   EXPECT_EQ(unknown.unknown_ids[0], 42);
   EXPECT_NE(unknown.message.find("42"), std::string::npos);
+  // A detection of the tray's tag whose four corners coincide (a degenerate quadrilateral: no
+  // pose) is skipped with its reason, not thrown: alone it leaves no usable pose...
+  TagDetection degenerate;
+  degenerate.id = 5;
+  degenerate.corners.fill(Eigen::Vector2d(320, 240));
+  degenerate.centre = Eigen::Vector2d(320, 240);
+  TrayLocalization bad;
+  ASSERT_NO_THROW(bad = localizer.localize({degenerate}, K, Eigen::Isometry3d::Identity()));
+  EXPECT_EQ(bad.status, TrayLocalization::Status::NoUsablePose);
+  EXPECT_EQ(bad.unusable_ids, std::vector<int>{5});
+  EXPECT_EQ(bad.message.rfind("no usable pose of the tray's tags (tag 5: ", 0), 0u) << bad.message;
+  EXPECT_STREQ(toString(bad.status), "no_usable_pose");
+  // ...and beside a good detection of the tray's other tag, the tray is localised from that one.
+  TagPlacement six;
+  six.id = 6;
+  six.X_CameraTag = other.X_CameraTag;
+  const auto good = TagDetector().detect(renderTags({six}, K).image);
+  ASSERT_EQ(good.size(), 1u);
+  const TrayLocalization mixed =
+      localizer.localize({degenerate, good[0]}, K, Eigen::Isometry3d::Identity());
+  EXPECT_TRUE(mixed.ok()) << mixed.message;
+  EXPECT_EQ(mixed.tag_poses.size(), 1u);
+  EXPECT_NE(mixed.message.find("; skipped tag 5: "), std::string::npos) << mixed.message;
   EXPECT_THROW(TrayLocalizer({}), baseplan::InputError);
   EXPECT_THROW(TrayLocalizer({{1, TrayTag{0.0, Eigen::Isometry3d::Identity()}}}),
                baseplan::InputError);

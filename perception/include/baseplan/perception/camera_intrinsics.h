@@ -16,6 +16,9 @@ inline constexpr int kMaxImageSide = 32767;
 inline constexpr long long kMaxImagePixels = 1LL << 26;
 /// Largest focal length accepted [px] (a 1 m wide sensor of 1 um pixels at f = 1 m).
 inline constexpr double kMaxFocalLength = 1e6;
+/// Smallest focal length accepted [px]: even a 179 degree field of view over 640 px needs 2.8 px;
+/// below 1 px a pinhole model is no longer a camera (and tag poses degenerate).
+inline constexpr double kMinFocalLength = 1.0;
 
 struct CameraIntrinsics {
   int width = 0;          ///< image width [px]
@@ -24,8 +27,8 @@ struct CameraIntrinsics {
   double cx = 0, cy = 0;  ///< principal point [px]
 
   /// Empty when valid; otherwise says which field is wrong: the size within kMaxImageSide and
-  /// kMaxImagePixels, 0 < fx, fy <= kMaxFocalLength, the principal point inside the image
-  /// (0 <= cx <= width, 0 <= cy <= height).
+  /// kMaxImagePixels, kMinFocalLength <= fx, fy <= kMaxFocalLength, the principal point inside the
+  /// image (0 <= cx <= width, 0 <= cy <= height).
   std::string validate() const;
 
   /// The camera-frame point at depth z [m] (along the optical axis) seen at pixel (u, v).

@@ -3,7 +3,8 @@
 // interior, find the floor plane (RANSAC, perpendicular to the tray z), segment the objects above
 // it by region growing on the pixel grid (neighbours join only when their heights above the floor
 // differ by less than `edge_height_step`, so touching boxes split at the gap or height step between
-// them), then per segment: top face (points near the segment's top height), footprint rectangle
+// them), then per segment: top face (points near the segment's top height; a segment whose flat
+// pixels are mostly below it is a slope, not a box, and refused), footprint rectangle
 // (min-area rectangle of the top face's outline), height to the floor, and a Ceres refinement of
 // (x, y, yaw, length, width, height) on robust (Huber) point-to-surface residuals.
 //
@@ -39,6 +40,11 @@ struct CuboidFitOptions {
       0.012;  ///< non-flat pixels join a top face whose footprint is this close [m]
   int min_segment_pixels = 150;  ///< segments with fewer flat (top-face) pixels are ignored
   double top_band = 0.008;       ///< top face: points within this of the segment's top height [m]
+  /// Least share of a segment's flat pixels within top_band of its top height. A box top has all of
+  /// them there (1.0 on every box of the tests, the real capture included); a smooth slope seen
+  /// through the crop (a tilted board, or a tray floor under a wrong tray pose) has few (0.11 for
+  /// a flat image 0.5 rad off the tray floor) and is refused instead of fitted as a thin box.
+  double min_top_fraction = 0.5;
   bool refine = true;            ///< Ceres refinement of each box
   double huber_delta = 0.002;    ///< robust loss scale [m]
   int max_refine_iterations = 50;
@@ -75,6 +81,7 @@ struct CuboidFitResult {
   int floor_inliers = 0;
   int object_points = 0;  ///< points above the floor
   int segment_count = 0;  ///< segments (before the size filter)
+  int sloped_segments = 0;  ///< segments refused by min_top_fraction
 };
 
 /// Fits the boxes on the floor of a tray of inner size tray_inner_size (x, y) [m] seen in `depth`

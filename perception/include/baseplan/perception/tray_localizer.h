@@ -31,7 +31,9 @@ struct TrayLocalizerOptions {
 };
 
 struct TrayLocalization {
-  enum class Status { Ok, NoTagFound, UnknownTagId };
+  /// NoUsablePose: the tray's tags were detected, but no detection gave a pose (a degenerate
+  /// quadrilateral, or a pose with a corner behind the camera); the reasons are in `message`.
+  enum class Status { Ok, NoTagFound, UnknownTagId, NoUsablePose };
   Status status = Status::NoTagFound;
   std::string message;
   Eigen::Isometry3d X_CameraTray = Eigen::Isometry3d::Identity();
@@ -39,6 +41,7 @@ struct TrayLocalization {
   Eigen::Isometry3d X_MapTray = Eigen::Isometry3d::Identity();
   std::vector<TagPose> tag_poses;  ///< poses of the tray's tags that were used
   std::vector<int> unknown_ids;    ///< detected ids that are not this tray's
+  std::vector<int> unusable_ids;   ///< this tray's detected ids that gave no pose (skipped)
   double max_position_spread = 0;  ///< largest distance of a tag's tray estimate to the mean [m]
   double max_angle_spread = 0;     ///< largest rotation distance to the mean [rad]
   bool ok() const { return status == Status::Ok; }
@@ -58,7 +61,9 @@ class TrayLocalizer {
   /// Localises the tray from detections in an image taken with `intrinsics` by a camera at
   /// X_BaseCamera on a base at X_MapBase. Status NoTagFound when `detections` is empty,
   /// UnknownTagId when none of them is one of this tray's tags (their ids in unknown_ids); other
-  /// trays' tags beside this tray's are listed in unknown_ids with status Ok. Given `image` (the
+  /// trays' tags beside this tray's are listed in unknown_ids with status Ok. A detection of this
+  /// tray's tags whose pose cannot be estimated or refined is skipped (unusable_ids, and why in
+  /// `message`); NoUsablePose when that leaves none. Given `image` (the
   /// CV_8UC1 grey image of the detections), each tag pose is also refined on its pixels
   /// (options.refine_on_image, tag_image_refine.h).
   TrayLocalization localize(const std::vector<TagDetection>& detections,
