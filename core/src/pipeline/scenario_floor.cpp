@@ -2,6 +2,7 @@
 
 #include <octomap/OcTree.h>
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -186,6 +187,27 @@ FloorFootprint footprintWithResolved(const scene::Scenario& scenario,
 FloorFootprint scenarioFootprint(const scene::Scenario& scenario,
                                  const ScenarioFloorOptions& options) {
   return footprintWithResolved(scenario, resolveFloorOptions(scenario, options));
+}
+
+std::vector<std::string> floorObstaclesAt(const scene::Scenario& scenario, const Eigen::Vector2d& p,
+                                          const ScenarioFloorOptions& given) {
+  const ScenarioFloorOptions options = resolveFloorOptions(scenario, given);
+  std::vector<std::string> rect_owners, circle_owners, out;
+  const FloorFootprint fp = footprintWithResolved(scenario, options, &rect_owners, &circle_owners);
+  const auto add = [&out](const std::string& name) {
+    if (std::find(out.begin(), out.end(), name) == out.end()) out.push_back(name);
+  };
+  const double base = options.map.inflation_radius;
+  for (std::size_t i = 0; i < fp.rects.size(); ++i) {
+    const FloorRect& r = fp.rects[i];
+    const Eigen::Vector2d d = Eigen::Rotation2Dd(-r.yaw) * (p - r.centre);
+    const Eigen::Vector2d q = d.cwiseAbs() - r.half_extents;
+    const double distance = q.cwiseMax(0.0).norm() + std::min(q.maxCoeff(), 0.0);
+    if (distance <= (r.inflation < 0 ? base : r.inflation)) add(rect_owners.at(i));
+  }
+  for (std::size_t i = 0; i < fp.circles.size(); ++i)
+    if ((p - fp.circles[i].centre).norm() - fp.circles[i].radius <= base) add(circle_owners.at(i));
+  return out;
 }
 
 std::vector<Eigen::Vector2d> octomapFloorPoints(const std::string& path, double min_z,

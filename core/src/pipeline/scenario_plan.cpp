@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <sstream>
 
 #include "baseplan/common/error.h"
 #include "baseplan/plan/distance.h"
@@ -88,6 +89,30 @@ std::string ScenarioPlanOptions::validate() const {
   return "";
 }
 
+namespace {
+
+// A start or goal the scenario states must be a place the base can stand on: otherwise every route
+// fails, and the stop selection could only say "a stop, the start or the goal unreachable".
+void requireStandingRoom(const scene::Scenario& scenario, const FloorMap& floor,
+                         const ScenarioFloorOptions& options, const Eigen::Vector2d& p,
+                         const char* field) {
+  if (floor.shortestPath(p, p).status != FloorPath::Status::kStartBlocked) return;
+  const ScenarioFloorOptions resolved = resolveFloorOptions(scenario, options);
+  std::ostringstream expected, got;
+  expected << "a floor position the base can stand on (its centre at least " << resolved.base_radius
+           << " m from every floor obstacle, or within " << resolved.map.snap_radius
+           << " m of such a position)";
+  got << "(" << p.x() << ", " << p.y() << ")";
+  const std::vector<std::string> near = floorObstaclesAt(scenario, p, options);
+  for (std::size_t i = 0; i < near.size(); ++i)
+    got << (i == 0 ? ", too close to " : ", ") << near[i];
+  if (near.empty()) got << ", blocked on the floor map (the OctoMap, or outside the map)";
+  throw InputError::field(scenario.source.empty() ? std::string("scenario") : scenario.source,
+                          field, expected.str(), got.str());
+}
+
+}  // namespace
+
 void requirePlannableTargets(const scene::Scenario& scenario) {
   const std::size_t targets = scenario.targetTrayIndices().size();
   if (targets <= static_cast<std::size_t>(plan::kMaxPlanTrays)) return;
@@ -123,6 +148,9 @@ ScenarioPlan planScenario(const scene::Scenario& scenario, const region::RegionS
     const auto t0 = std::chrono::steady_clock::now();
     sp.floor = scenarioFloorMap(scenario, regions.grid, options.floor);
     sp.floor_s = seconds(t0);
+    if (scenario.has_start)
+      requireStandingRoom(scenario, *sp.floor, options.floor, sp.start, "start");
+    if (scenario.has_goal) requireStandingRoom(scenario, *sp.floor, options.floor, sp.goal, "goal");
     distance = std::make_unique<FloorMapDistance>(sp.floor);
   }
   PlanOptions po = options.plan;

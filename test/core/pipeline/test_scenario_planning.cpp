@@ -102,6 +102,36 @@ TEST(ScenarioPlanning, RouteGoesAroundAWallBetweenTwoTrays) {
   EXPECT_FALSE(sp.floor->isFree(Eigen::Vector2d(-0.6, 0.25)));  // 0.25 m from the wall
   EXPECT_TRUE(sp.floor->isFree(Eigen::Vector2d(-0.6, 0.40)));
   EXPECT_FALSE(sp.floor->isFree(Eigen::Vector2d(0.20, -1.0)));  // 0.25 m from the bench
+
+  // A stated start or goal the base cannot stand on is bad input naming what is in the way: 0.03 m
+  // from the wall (0.27 m from a free cell, beyond the 0.15 m snap radius), or on the bench.
+  s.source = "wall.yaml";
+  EXPECT_EQ(floorObstaclesAt(s, {-0.6, 0.05}), std::vector<std::string>{"boxes[0] \"wall\""});
+  EXPECT_EQ(floorObstaclesAt(s, {0.75, 1.6}), std::vector<std::string>{"tables[0] \"bench\""});
+  EXPECT_TRUE(floorObstaclesAt(s, {-0.6, 0.40}).empty());
+  const auto refusal = [&](const Eigen::Vector3d& start, const Eigen::Vector3d& goal) {
+    scene::Scenario t = s;
+    t.start = start;
+    t.goal = goal;
+    try {
+      planScenario(t, regions, po);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  std::string m = refusal({-0.6, 0.05, 0}, s.goal);
+  EXPECT_EQ(m.rfind("wall.yaml: start: expected a floor position the base can stand on (its centre "
+                    "at least 0.3 m from every floor obstacle, or within 0.15 m of such a "
+                    "position), got (-0.6, 0.05), too close to boxes[0] \"wall\"",
+                    0),
+            0u)
+      << m;
+  m = refusal(s.start, {0.75, 1.6, 0});
+  EXPECT_NE(m.find("wall.yaml: goal: "), std::string::npos) << m;
+  EXPECT_NE(m.find("too close to tables[0] \"bench\""), std::string::npos) << m;
+  // 0.18 m from the wall: the route snaps to a free cell 0.12 m away, as before.
+  EXPECT_EQ(refusal({-0.6, 0.2, 0}, s.goal), "");
 }
 
 TEST(ScenarioPlanning, UpdateSchemesUseTheObjectMasksAndThePairingOrder) {

@@ -60,6 +60,13 @@ ScenarioFloorOptions resolveFloorOptions(const scene::Scenario& scenario,
 plan::FloorFootprint scenarioFootprint(const scene::Scenario& scenario,
                                        const ScenarioFloorOptions& options = {});
 
+/// The scenario elements (as `tables[0] "bench"`) whose floor footprint, inflated as the floor map
+/// inflates it, covers the point p_Map; empty when none does (the point is free of them; an
+/// OctoMap may still block it).
+std::vector<std::string> floorObstaclesAt(const scene::Scenario& scenario,
+                                          const Eigen::Vector2d& p_Map,
+                                          const ScenarioFloorOptions& options = {});
+
 /// Occupied leaves of an OctoMap .bt file whose centre z is in [min_z, max_z], projected to xy
 /// (one point per occupied xy column at the tree's resolution; pruned leaves cover several). Throws
 /// InputError when the file cannot be read.
