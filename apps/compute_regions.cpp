@@ -94,6 +94,7 @@ int main(int argc, char** argv) {
     bp::pipeline::RegionCacheReport cached;
     bp::region::RegionSet regions =
         bp::pipeline::computeRegionsCached(context, options, cache, &cached);
+    bp::cli::warnRegionCacheFailures("compute_regions", cached);
     bp::region::explainEmptyRegions(context.problem(), regions);
     if (!quiet) {
       std::cerr << "regions: " << regions.seconds << " s\n";

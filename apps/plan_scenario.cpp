@@ -147,6 +147,7 @@ int main(int argc, char** argv) {
     cache.enabled = !no_cache;
     bp::pipeline::RegionCacheReport cached;
     bp::region::RegionSet regions = bp::pipeline::computeRegionsCached(ctx, ro, cache, &cached);
+    bp::cli::warnRegionCacheFailures("plan_scenario", cached);
     bp::region::explainEmptyRegions(ctx.problem(), regions);
     log("regions: " + std::to_string(regions.seconds) + " s, " + std::to_string(regions.grid.nx) +
         " x " + std::to_string(regions.grid.ny) + " cells");

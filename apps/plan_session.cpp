@@ -128,6 +128,7 @@ int main(int argc, char** argv) {
       if (region_progress && f > 0) region_progress(f);
     };
     const bp::session::SessionPlan result = bp::session::planSession(session, resources, options);
+    bp::cli::warnRegionCacheFailures("plan_session", result.cache);
     bp::session::writeSessionOutput(out_dir, session, result, output);
 
     if (!quiet) {

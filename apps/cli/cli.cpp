@@ -260,6 +260,11 @@ void addNoCacheFlag(CLI::App& app, bool& no_cache) {
                "$BASEPLAN_CACHE_DIR, $XDG_CACHE_HOME/baseplan or ~/.cache/baseplan)");
 }
 
+void warnRegionCacheFailures(const std::string& tool, const pipeline::RegionCacheReport& report) {
+  for (const std::string& line : report.store_failures)
+    std::cerr << tool << ": warning: region cache: " << line << "\n";
+}
+
 std::pair<std::string, std::string> robotUrdf(const std::string& urdf,
                                               const std::string& description) {
   if (!urdf.empty()) return {urdf, "--urdf"};

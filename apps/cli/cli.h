@@ -22,6 +22,7 @@
 
 #include "baseplan/common/atomic_file.h"
 #include "baseplan/pipeline/planning_resources.h"
+#include "baseplan/pipeline/region_cache.h"
 #include "baseplan/robot/robot_model.h"
 #include "baseplan/scene/planning_task.h"
 #include "baseplan/scene/scenario_loader.h"
@@ -108,6 +109,10 @@ void addQuietFlag(CLI::App& app, bool& quiet);
 /// --no-cache into `no_cache`: compute every tray's region instead of using the region cache
 /// (pipeline/region_cache.h; its folder named in the help).
 void addNoCacheFlag(CLI::App& app, bool& no_cache);
+
+/// Prints each of the region cache's store failures as "<tool>: warning: region cache: <line>"
+/// (also under --quiet: the plan is complete, but the next run computes those trays again).
+void warnRegionCacheFailures(const std::string& tool, const pipeline::RegionCacheReport& report);
 
 /// The URDF a tool uses and who named it: `urdf` (--urdf) when given, which overrides the
 /// description's key; else the urdf: key of the robot description `description` (--robot). The

@@ -367,10 +367,20 @@ region::RegionSet computeRegionsCached(const ScenarioRegionContext& context,
     const std::string key = trayRegionKey(context, options, t);
     keys.push_back(key);
     const region::TrayTask& task = context.problem().trays[t];
-    std::ifstream in(folder / (key + ".bpreg"), std::ios::binary);
+    const fs::path entry = folder / (key + ".bpreg");
+    std::error_code status_error;
+    const fs::file_type type = fs::status(entry, status_error).type();
+    if (type != fs::file_type::regular) {  // nor is a FIFO opened (it would block)
+      missing.push_back(t);
+      why.push_back(task.id + (type == fs::file_type::not_found || status_error
+                                   ? ": no entry"
+                                   : ": unreadable entry (not a regular file)"));
+      continue;
+    }
+    std::ifstream in(entry, std::ios::binary);
     if (!in) {
       missing.push_back(t);
-      why.push_back(task.id + ": no entry");
+      why.push_back(task.id + ": unreadable entry");
       continue;
     }
     char magic[8];
@@ -423,28 +433,34 @@ region::RegionSet computeRegionsCached(const ScenarioRegionContext& context,
     std::error_code ec;
     fs::create_directories(folder, ec);
     if (ec)
-      throw InputError(folder.string() + ": cannot create the region cache folder: " +
-                       ec.message());
-    for (size_t i = 0; i < computed.trays.size(); ++i) {
+      rep.store_failures.push_back(folder.string() + ": cannot create the region cache folder (" +
+                                   ec.message() + "): " + std::to_string(computed.trays.size()) +
+                                   " computed tray(s) not stored");
+    for (size_t i = 0; i < computed.trays.size() && !ec; ++i) {
       const region::TrayRegion& tr = computed.trays[i];
       const auto k = std::find(trays.begin(), trays.end(), tr.tray) - trays.begin();
       const Dependencies deps = dependenciesOf(
           i < computed.records.size() ? computed.records[i] : validity::QueryRecord(), prims,
           tr.tray);
-      writeFileAtomic((folder / (keys[k] + ".bpreg")).string(), [&](std::ostream& f) {
-        f.write(kMagic, 8);
-        writeDependencies(f, deps);
-        writeMask(f, computed.grid, tr.domain);
-        writeMask(f, computed.grid, tr.mask);
-        std::vector<const region::ObjectRegion*> objects;
-        for (const region::ObjectRegion& orr : computed.objects)
-          if (orr.tray == tr.tray) objects.push_back(&orr);
-        std::sort(objects.begin(), objects.end(),
-                  [](auto* a, auto* b) { return a->object < b->object; });
-        const std::uint32_t n = static_cast<std::uint32_t>(objects.size());
-        f.write(reinterpret_cast<const char*>(&n), sizeof n);
-        for (const region::ObjectRegion* orr : objects) writeMask(f, computed.grid, orr->mask);
-      });
+      const std::string entry = (folder / (keys[k] + ".bpreg")).string();
+      try {
+        writeFileAtomic(entry, [&](std::ostream& f) {
+          f.write(kMagic, 8);
+          writeDependencies(f, deps);
+          writeMask(f, computed.grid, tr.domain);
+          writeMask(f, computed.grid, tr.mask);
+          std::vector<const region::ObjectRegion*> objects;
+          for (const region::ObjectRegion& orr : computed.objects)
+            if (orr.tray == tr.tray) objects.push_back(&orr);
+          std::sort(objects.begin(), objects.end(),
+                    [](auto* a, auto* b) { return a->object < b->object; });
+          const std::uint32_t n = static_cast<std::uint32_t>(objects.size());
+          f.write(reinterpret_cast<const char*>(&n), sizeof n);
+          for (const region::ObjectRegion* orr : objects) writeMask(f, computed.grid, orr->mask);
+        });
+      } catch (const std::exception& e) {  // the regions stand; only this entry is not stored
+        rep.store_failures.push_back("tray " + tr.tray_id + " not stored: " + e.what());
+      }
     }
     computed.records.clear();
   }

@@ -9,6 +9,8 @@
 #include <fstream>
 #include <set>
 
+#include <sys/stat.h>
+
 #include "baseplan/pipeline/region_cache.h"
 #include "baseplan/region/region_diagnosis.h"
 #include "baseplan/scene/collision_primitives.h"
@@ -244,6 +246,45 @@ TEST_F(RegionCacheTest, KeysFollowTheIkMethodAndTheMarginAndACorruptEntryIsRecom
   const region::RegionSet again = computeRegionsCached(analytic_context, one, cache, &report);
   EXPECT_EQ(report.trays_computed, 1);
   expectSameMasks(cold, again);
+}
+
+TEST_F(RegionCacheTest, ACacheThatCannotBeReadOrWrittenCostsTimeNotThePlan) {
+  const ScenarioRegionContext context(*scenario_, *resources_, analytic());
+  region::RegionOptions two = options();
+  two.trays = {0, 2};
+  const region::RegionSet reference = context.compute(two);
+  const std::string key0 = trayRegionKey(context, two, 0), key2 = trayRegionKey(context, two, 2);
+  RegionCacheOptions cache;
+  RegionCacheReport report;
+  // The cache's regions folder is a regular file: nothing can be stored, the regions stand.
+  cache.dir = ::baseplan::test::makeTempDir("region_cache_file");
+  std::ofstream(cache.dir + "/regions") << "not a folder";
+  expectSameMasks(reference, computeRegionsCached(context, two, cache, &report));
+  ASSERT_EQ(report.store_failures.size(), 1u);
+  EXPECT_NE(report.store_failures[0].find("cannot create the region cache folder"),
+            std::string::npos)
+      << report.store_failures[0];
+  // Tray 0's entry is a folder and tray 2's a FIFO (which would block a reader): both are
+  // recomputed, the FIFO is replaced by the entry, the folder stays and is reported.
+  cache.dir = ::baseplan::test::makeTempDir("region_cache_odd_entries");
+  const std::string regions = cache.dir + "/regions/";
+  std::filesystem::create_directories(regions + key0 + ".bpreg");
+  ASSERT_EQ(::mkfifo((regions + key2 + ".bpreg").c_str(), 0600), 0);
+  expectSameMasks(reference, computeRegionsCached(context, two, cache, &report));
+  EXPECT_EQ(report.trays_computed, 2);
+  ASSERT_EQ(report.recomputed.size(), 2u);
+  EXPECT_NE(report.recomputed[0].find("not a regular file"), std::string::npos);
+  EXPECT_NE(report.recomputed[1].find("not a regular file"), std::string::npos);
+  ASSERT_EQ(report.store_failures.size(), 1u);
+  EXPECT_EQ(
+      report.store_failures[0].rfind("tray " + context.problem().trays[0].id + " not stored: ", 0),
+      0u)
+      << report.store_failures[0];
+  EXPECT_TRUE(std::filesystem::is_directory(regions + key0 + ".bpreg"));
+  EXPECT_TRUE(std::filesystem::is_regular_file(regions + key2 + ".bpreg"));
+  // The next run reads tray 2 from the cache.
+  computeRegionsCached(context, two, cache, &report);
+  EXPECT_EQ(report.trays_from_cache, 1);
 }
 
 }  // namespace

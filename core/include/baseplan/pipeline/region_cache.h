@@ -62,6 +62,10 @@ struct RegionCacheReport {
   /// regions depended on (<primitive ids>)", or "<tray>: unreadable entry".
   std::vector<std::string> recomputed;
   std::string dir;  ///< the cache folder used (empty when disabled)
+  /// Why trays computed now could not be stored (the folder cannot be made, an entry's path is a
+  /// folder, the disk is full...): one line per failure. The regions returned are unaffected; the
+  /// tools print these as warnings, and the next run computes those trays again.
+  std::vector<std::string> store_failures;
   double seconds = 0.0;
 };
 
@@ -78,7 +82,9 @@ std::string trayRegionKey(const ScenarioRegionContext& context, region::RegionOp
 /// context.compute(options), with every requested tray whose entry exists read from the cache and
 /// the others computed (in one computeRegions call) and stored. The result equals a cold
 /// context.compute(options) in masks, statuses and messages; counts and seconds cover the trays
-/// computed now. Throws InputError as compute(); an unreadable entry is recomputed and replaced.
+/// computed now. Throws InputError as compute(); an unreadable entry (or one that is not a regular
+/// file) is recomputed and replaced; a cache that cannot be written is reported in
+/// report->store_failures, not thrown.
 region::RegionSet computeRegionsCached(const ScenarioRegionContext& context,
                                        region::RegionOptions options,
                                        const RegionCacheOptions& cache = {},
