@@ -255,10 +255,10 @@ std::string ReachabilityDb::robotRecord(const robot::RobotModel& model) {
 }
 
 bool ReachabilityDb::isDatabaseFile(const std::string& path) {
+  if (!std::filesystem::is_regular_file(path)) return false;  // before opening: a FIFO blocks
   std::ifstream in(path, std::ios::binary);
   char magic[8];
-  return std::filesystem::is_regular_file(path) && in.read(magic, 8) &&
-         std::memcmp(magic, kMagic, 8) == 0;
+  return in.read(magic, 8) && std::memcmp(magic, kMagic, 8) == 0;
 }
 
 double ReachabilityDb::recordedTorsoHeight(const std::string& path) {
