@@ -353,6 +353,17 @@ TEST(ScenarioPlanning, FootprintKeepsBodyHeightObstaclesOnly) {
   EXPECT_EQ(scenarioFootprint(s, no_trays).rects.size(), 2u);
 }
 
+// A base grid 1.5 m x 1 m at 0.05 m in front of the bench (x -1.0 .. 0.5, y -0.5 .. 0.5).
+grid::BaseGrid aisleGrid() {
+  grid::BaseGrid g;
+  g.origin_x = -1.0;
+  g.origin_y = -0.5;
+  g.step = 0.05;
+  g.nx = 30;
+  g.ny = 20;
+  return g;
+}
+
 // A bench top 0.55 m high and 0.03 m thick, 0.6 x 2 m, its front edge at x = 0.45, on legs of this
 // size (0: a solid block).
 scene::Table benchWithFrontAt045(double leg) {
@@ -410,12 +421,7 @@ TEST(ScenarioPlanning, TheRobotsFootprintSizesTheFloorUnlessTheOptionsDo) {
   high.X_MapBox.translation() = Eigen::Vector3d(-0.5, 0, 1.35);
   high.size = {0.1, 0.1, 0.3};
   s.boxes = {high};
-  grid::BaseGrid g;
-  g.origin_x = -1.0;
-  g.origin_y = -0.5;
-  g.step = 0.05;
-  g.nx = 30;
-  g.ny = 20;
+  const grid::BaseGrid g = aisleGrid();
   const auto free = [&](const ScenarioFloorOptions& o, double x, double y = 0.0) {
     return scenarioFloorMap(s, g, o)->isFree({x, y});
   };
@@ -456,12 +462,7 @@ TEST(ScenarioPlanning, AFloorMapTooLargeIsRefusedNamingWhatWidensIt) {
   s.source = "hall.yaml";
   s.tables = {benchWithFrontAt045(0)};
   s.tables[0].size = {0.6, 300.0};
-  grid::BaseGrid g;
-  g.origin_x = -1.0;
-  g.origin_y = -0.5;
-  g.step = 0.05;
-  g.nx = 30;
-  g.ny = 20;
+  const grid::BaseGrid g = aisleGrid();
   EXPECT_NO_THROW(scenarioFloorMap(s, g));
   scene::BoxShape crate;
   crate.id = "crate";
