@@ -282,8 +282,8 @@ std::shared_ptr<FloorMap> scenarioFloorMap(const scene::Scenario& scenario,
     hi = hi.cwiseMax(x.hi);
   }
   const Eigen::Vector2d m = Eigen::Vector2d::Constant(options.margin);
-  // Refused here, before any work, with the element that widens the map most (FloorMap itself
-  // would only give the bounds).
+  // Refused here, before the OctoMap is read or the map allocated, naming the element that widens
+  // the map most (FloorMap itself would only give the bounds).
   const double step = options.map.step;
   const double nx = std::ceil((hi.x() - lo.x() + 2 * options.margin) / step) + 1;
   const double ny = std::ceil((hi.y() - lo.y() + 2 * options.margin) / step) + 1;
