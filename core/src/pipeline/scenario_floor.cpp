@@ -80,8 +80,7 @@ ScenarioFloorOptions resolveFloorOptions(const scene::Scenario& scenario,
                                          const ScenarioFloorOptions& options) {
   const scene::BaseFootprint& robot = scenario.robot.footprint;
   if (const std::string e = robot.validate(); !e.empty())
-    throw InputError((scenario.source.empty() ? std::string("scenario") : scenario.source) +
-                     ": robot.footprint." + e);
+    throw InputError(scenario.sourceName() + ": robot.footprint." + e);
   ScenarioFloorOptions o = options;
   const auto fill = [](double& v, double from_robot) {
     if (std::isnan(v)) v = from_robot;
@@ -285,9 +284,8 @@ std::shared_ptr<FloorMap> scenarioFloorMap(const scene::Scenario& scenario,
   // Refused here, before the OctoMap is read or the map allocated, naming the element that widens
   // the map most (FloorMap itself would only give the bounds).
   const double step = options.map.step;
-  const double nx = std::ceil((hi.x() - lo.x() + 2 * options.margin) / step) + 1;
-  const double ny = std::ceil((hi.y() - lo.y() + 2 * options.margin) / step) + 1;
-  if (!(nx * ny <= plan::kMaxFloorMapCells)) {
+  const Eigen::Vector2d cells = FloorMap::cellCounts(lo - m, hi + m, step);
+  if (!(cells.x() * cells.y() <= plan::kMaxFloorMapCells)) {
     const Extent* farthest = nullptr;
     double beyond = 0;
     for (const Extent& x : extents) {
@@ -302,14 +300,14 @@ std::shared_ptr<FloorMap> scenarioFloorMap(const scene::Scenario& scenario,
       << options.margin << " m around)";
     std::ostringstream g;
     g.precision(6);
-    g << nx << " x " << ny << " cells at " << step << " m: x " << lo.x() - options.margin << " .. "
-      << hi.x() + options.margin << " m, y " << lo.y() - options.margin << " .. "
-      << hi.y() + options.margin << " m, the base grid x " << grid_lo.x() << " .. " << grid_hi.x()
-      << " m, y " << grid_lo.y() << " .. " << grid_hi.y() << " m";
+    g << cells.x() << " x " << cells.y() << " cells at " << step << " m: x "
+      << lo.x() - options.margin << " .. " << hi.x() + options.margin << " m, y "
+      << lo.y() - options.margin << " .. " << hi.y() + options.margin << " m, the base grid x "
+      << grid_lo.x() << " .. " << grid_hi.x() << " m, y " << grid_lo.y() << " .. " << grid_hi.y()
+      << " m";
     if (farthest)
       g << "; " << farthest->name << " reaches farthest beyond the base grid (" << beyond << " m)";
-    throw InputError::field(scenario.source.empty() ? std::string("scenario") : scenario.source,
-                            "floor map", s.str(), g.str());
+    throw InputError::field(scenario.sourceName(), "floor map", s.str(), g.str());
   }
   std::vector<Eigen::Vector2d> points;
   if (!scenario.octomap.empty())

@@ -107,8 +107,7 @@ void requireStandingRoom(const scene::Scenario& scenario, const FloorMap& floor,
   for (std::size_t i = 0; i < near.size(); ++i)
     got << (i == 0 ? ", too close to " : ", ") << near[i];
   if (near.empty()) got << ", blocked on the floor map (the OctoMap, or outside the map)";
-  throw InputError::field(scenario.source.empty() ? std::string("scenario") : scenario.source,
-                          field, expected.str(), got.str());
+  throw InputError::field(scenario.sourceName(), field, expected.str(), got.str());
 }
 
 }  // namespace
@@ -117,7 +116,7 @@ void requirePlannableTargets(const scene::Scenario& scenario) {
   const std::size_t targets = scenario.targetTrayIndices().size();
   if (targets <= static_cast<std::size_t>(plan::kMaxPlanTrays)) return;
   throw InputError::field(
-      scenario.source.empty() ? std::string("scenario") : scenario.source, "target_trays",
+      scenario.sourceName(), "target_trays",
       "at most " + std::to_string(plan::kMaxPlanTrays) +
           " trays in one plan (the planner holds a set of trays in one 64-bit word; list the "
           "trays of each plan in target_trays)",

@@ -26,6 +26,12 @@ std::string FloorMapOptions::validate() const {
   return {};
 }
 
+Eigen::Vector2d FloorMap::cellCounts(const Eigen::Vector2d& min_Map, const Eigen::Vector2d& max_Map,
+                                     double step) {
+  return {std::ceil((max_Map.x() - min_Map.x()) / step) + 1,
+          std::ceil((max_Map.y() - min_Map.y()) / step) + 1};
+}
+
 FloorMap::FloorMap(const Eigen::Vector2d& min_Map, const Eigen::Vector2d& max_Map,
                    const FloorMapOptions& options)
     : options_(options) {
@@ -35,8 +41,8 @@ FloorMap::FloorMap(const Eigen::Vector2d& min_Map, const Eigen::Vector2d& max_Ma
       !(max_Map.y() > min_Map.y()))
     throw InputError::field("FloorMap", "bounds", "finite min < max",
                             vec(min_Map) + " .. " + vec(max_Map));
-  const double nx = std::ceil((max_Map.x() - min_Map.x()) / options.step) + 1;
-  const double ny = std::ceil((max_Map.y() - min_Map.y()) / options.step) + 1;
+  const Eigen::Vector2d n = cellCounts(min_Map, max_Map, options.step);
+  const double nx = n.x(), ny = n.y();
   if (!(nx * ny <= kMaxFloorMapCells))  // checked before the cast and the allocation
     throw InputError::field("FloorMap", "bounds/step",
                             "at most 5e7 cells (the scene's extent over the floor map's step)",

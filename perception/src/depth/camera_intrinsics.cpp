@@ -94,8 +94,7 @@ void refuseDistortion(const YAML::Node& root, const std::string& path) {
   const YAML::Node d = listField(root, {"D", "d"}, "distortion_coefficients",
                                  "a map with data: [numbers]", path, field);
   if (field.empty()) return;
-  if (!d) throw InputError::field(path, field, "a list of numbers", describe(d));
-  if (!d.IsSequence()) throw InputError::field(path, field, "a list of numbers", describe(d));
+  if (!d || !d.IsSequence()) throw InputError::field(path, field, "a list of numbers", describe(d));
   const std::string model =
       root["distortion_model"] && root["distortion_model"].IsScalar()
           ? " (distortion_model " + root["distortion_model"].Scalar() + ")"

@@ -76,6 +76,10 @@ class FloorMap {
   FloorMap(const Eigen::Vector2d& min_Map, const Eigen::Vector2d& max_Map,
            const FloorMapOptions& options = {});
   /// Map covering the footprint's bounding box grown by `margin` [m] and by the extra points.
+  /// Cells along x and y of a map covering [min, max] at `step` (as doubles: the count is checked
+  /// against kMaxFloorMapCells before anything is cast or allocated; huge or NaN for bad bounds).
+  static Eigen::Vector2d cellCounts(const Eigen::Vector2d& min_Map, const Eigen::Vector2d& max_Map,
+                                    double step);
   static FloorMap fromFootprint(const FloorFootprint& footprint,
                                 const std::vector<Eigen::Vector2d>& extra_points, double margin,
                                 const FloorMapOptions& options = {});

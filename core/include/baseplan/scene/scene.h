@@ -173,6 +173,8 @@ struct RobotSettings {
 struct Scenario {
   std::string name;
   std::string source;  ///< the YAML file it was loaded from ("" when built in code)
+  /// What messages name it by: `source`, or "scenario" when built in code.
+  std::string sourceName() const { return source.empty() ? std::string("scenario") : source; }
   RobotSettings robot;
   std::vector<Tray> trays;
   std::vector<Table> tables;
