@@ -200,7 +200,8 @@ def test_stated_tray_pose_and_graspability_from_python(tmp_path):
     head = (head.replace("scenario: scenario.yaml", "scenario: %s/scenario.yaml" % src)
             .replace("image: bin1/", "image: %s/bin1/" % src)
             .replace("intrinsics: camera.yaml", "intrinsics: %s/camera.yaml" % src))
-    text = "allow_absolute_paths: true\ngraspability: {levels: 6, level_step: 0.009}\n" + head
+    text = ("allow_absolute_paths: true\n"
+            "graspability: {levels: 6, level_step: 0.009, pile_above_rim: 0.15}\n" + head)
     folder = tmp_path / "stated"
     folder.mkdir()
     (folder / "session.yaml").write_text(text)
@@ -210,6 +211,7 @@ def test_stated_tray_pose_and_graspability_from_python(tmp_path):
     assert r.pose_stated and len(r.tag_images) == 0
     assert np.allclose(np.asarray(r.X_MapTray)[:3, 3], [0.64, -0.5, 0.56])
     assert (s.graspability.levels, s.graspability.level_step) == (6, 0.009)
+    assert s.graspability.pile_above_rim == 0.15
     options = session.SessionPerceptionOptions()
     options.overlays = False
     perceived = session.perceive_session(s, options)
@@ -217,3 +219,5 @@ def test_stated_tray_pose_and_graspability_from_python(tmp_path):
     assert t.ok and t.pose_stated and t.tags_detected == 0, t.message
     assert np.array_equal(np.asarray(t.X_MapTray), np.asarray(r.X_MapTray))
     assert abs(t.correction_m - 0.02) < 1e-12
+    # the stated pose is 2 cm off the tags' one: every grasp still lies inside the bin
+    assert len(t.grasps_outside_bin) == len(r.depth_frames) and sum(t.grasps_outside_bin) == 0

@@ -45,7 +45,9 @@ void bindIo(py::module_& m) {
                                   "Graspability settings the session states (0: not stated).")
       .def(py::init<>())
       .def_readwrite("levels", &SessionGraspability::levels, "depth levels")
-      .def_readwrite("level_step", &SessionGraspability::level_step, "[m] between levels");
+      .def_readwrite("level_step", &SessionGraspability::level_step, "[m] between levels")
+      .def_readwrite("pile_above_rim", &SessionGraspability::pile_above_rim,
+                     "[m] grasps kept up to this above the rim (negative: not stated)");
   py::class_<Session>(m, "Session", "A recorded session (session.yaml).")
       .def_readonly("name", &Session::name, "session name")
       .def_readonly("folder", &Session::folder, "absolute folder")
@@ -107,6 +109,10 @@ void bindSession(py::module_& m) {
       .def_readwrite("grasp_union", &SessionPerceptionOptions::grasp_union,
                      "perception.GraspUnionOptions")
       .def_readwrite("box_merge_distance", &SessionPerceptionOptions::box_merge_distance, "[m]")
+      .def_readwrite("pile_above_rim", &SessionPerceptionOptions::pile_above_rim,
+                     "[m] random bins: grasps kept from the floor up to this above the rim")
+      .def_readwrite("bin_slack", &SessionPerceptionOptions::bin_slack,
+                     "[m] random bins: slack of the bin's walls and floor for that check")
       .def_readwrite("ground_truth", &SessionPerceptionOptions::ground_truth,
                      "skip perception: the scenario's poses and objects")
       .def_readwrite("overlays", &SessionPerceptionOptions::overlays, "keep overlay images")
@@ -129,6 +135,8 @@ void bindSession(py::module_& m) {
                     "of which refined on the image")
       .def_readonly("cuboids", &TrayPerception::cuboids, "regular: perception.FittedCuboid list")
       .def_readonly("grasps_per_capture", &TrayPerception::grasps_per_capture, "random")
+      .def_readonly("grasps_outside_bin", &TrayPerception::grasps_outside_bin,
+                    "random: per frame, grasps dropped as outside the bin")
       .def_readonly("united_grasps", &TrayPerception::united_grasps, "random")
       .def_readonly("targets", &TrayPerception::targets, "objects or grasp groups");
   py::enum_<SessionPerception::Status>(m, "SessionPerceptionStatus")

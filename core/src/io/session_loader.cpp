@@ -126,12 +126,15 @@ Session read(const YAML::Node& root, const YamlReader& r, const std::string& fol
   }
 
   if (const YAML::Node g = root["graspability"]) {
-    r.checkKeys(g, "graspability", {"levels", "level_step"});
+    r.checkKeys(g, "graspability", {"levels", "level_step", "pile_above_rim"});
     if (g["levels"])
       s.graspability.levels = r.integerIn(g["levels"], "graspability.levels", 1, 100);
     if (g["level_step"])
       s.graspability.level_step =
           r.numberIn(g["level_step"], "graspability.level_step", 1e-4, 0.2, " m");
+    if (g["pile_above_rim"])
+      s.graspability.pile_above_rim =
+          r.numberIn(g["pile_above_rim"], "graspability.pile_above_rim", 0.0, 1.0, " m");
   }
 
   const YAML::Node recs = r.required(root, "recordings", "");

@@ -6,9 +6,11 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <exception>
 #include <filesystem>
 #include <map>
+#include <numeric>
 #include <set>
 #include <thread>
 
@@ -90,6 +92,23 @@ cv::Mat binOpeningMask(const scene::Tray& tray, const Eigen::Isometry3d& X_TrayC
     both &= m;
   }
   return both;
+}
+
+// Removes the grasps whose centre, in the tray frame, lies outside the bin's inner volume (walls
+// and floor with `slack`, up to `pile_above_rim` above the rim). Returns how many it removed.
+int dropGraspsOutsideBin(const scene::Tray& tray, const Eigen::Isometry3d& X_TrayCamera,
+                         double pile_above_rim, double slack, std::vector<ImageGrasp>& grasps) {
+  const double hx = 0.5 * tray.size.x() - tray.wall_thickness + slack;
+  const double hy = 0.5 * tray.size.y() - tray.wall_thickness + slack;
+  const double z_top = tray.size.z() - tray.floor_thickness + pile_above_rim + slack;
+  const auto outside = [&](const ImageGrasp& g) {
+    const Eigen::Vector3d p = X_TrayCamera * g.X_CameraGrasp.translation();
+    return !(std::abs(p.x()) <= hx && std::abs(p.y()) <= hy && p.z() >= -slack && p.z() <= z_top);
+  };
+  const auto kept = std::remove_if(grasps.begin(), grasps.end(), outside);
+  const int removed = static_cast<int>(grasps.end() - kept);
+  grasps.erase(kept, grasps.end());
+  return removed;
 }
 
 Eigen::Isometry3d averagePoses(const std::vector<Eigen::Isometry3d>& poses) {
@@ -219,7 +238,11 @@ bool perceiveRandom(scene::Tray& tray, const io::TrayRecording& rec,
     if (graspability.levels > 0) g.num_levels = graspability.levels;
     if (graspability.level_step > 0) g.level_step = graspability.level_step;
     g.roi_mask = binOpeningMask(tray, X_TrayCamera, K, 0.5 * g.hand.opening_width);
-    const GraspabilityResult result = evaluateGraspability(depth, K, g);
+    GraspabilityResult result = evaluateGraspability(depth, K, g);
+    const double pile_above_rim =
+        graspability.pile_above_rim >= 0 ? graspability.pile_above_rim : options.pile_above_rim;
+    tp.grasps_outside_bin.push_back(
+        dropGraspsOutsideBin(tray, X_TrayCamera, pile_above_rim, options.bin_slack, result.grasps));
     tp.grasps_per_capture.push_back(static_cast<int>(result.grasps.size()));
     captures.push_back({result.grasps, X_TrayCamera});
     if (options.overlays) {
@@ -240,8 +263,15 @@ bool perceiveRandom(scene::Tray& tray, const io::TrayRecording& rec,
   }
   const grasp::GraspSet united = uniteGraspSets(captures, tray.id, options.grasp_union);
   tp.united_grasps = static_cast<int>(united.grasps.size());
+  const int outside =
+      std::accumulate(tp.grasps_outside_bin.begin(), tp.grasps_outside_bin.end(), 0);
+  const std::string outside_note =
+      outside == 0 ? std::string()
+                   : " (" + std::to_string(outside) +
+                         " grasp(s) outside the bin dropped: their centres lie beyond its walls, "
+                         "below its floor or more than pile_above_rim above its rim)";
   if (united.grasps.empty()) {
-    tp.message = "tray " + tray.id + ": no grasp found in its depth frames";
+    tp.message = "tray " + tray.id + ": no grasp found in its depth frames" + outside_note;
     return false;
   }
   const scene::RandomBinTargets targets =
@@ -251,7 +281,7 @@ bool perceiveRandom(scene::Tray& tray, const io::TrayRecording& rec,
   group_grasps = targets.grasps;
   tp.targets = static_cast<int>(targets.objects.size());
   tp.message = "tray " + tray.id + ": " + std::to_string(tp.united_grasps) + " grasps in " +
-               std::to_string(tp.targets) + " groups";
+               std::to_string(tp.targets) + " groups" + outside_note;
   return true;
 }
 
@@ -267,6 +297,10 @@ std::string SessionPerceptionOptions::validate() const {
   for (const auto& [name, why] : parts)
     if (!why.empty()) return std::string(name) + "." + why;
   if (!(box_merge_distance > 0)) return "box_merge_distance: expected a positive number of metres";
+  if (!(pile_above_rim >= 0 && pile_above_rim <= 1))
+    return "pile_above_rim: expected a height in [0, 1] m, got " + std::to_string(pile_above_rim);
+  if (!(bin_slack >= 0 && bin_slack <= 0.2))
+    return "bin_slack: expected a distance in [0, 0.2] m, got " + std::to_string(bin_slack);
   if (threads < 0) return "threads: expected >= 0 (0: all hardware threads), got " +
                           std::to_string(threads);
   return {};

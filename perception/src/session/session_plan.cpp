@@ -280,6 +280,7 @@ void writeSessionOutput(const std::string& out_dir, const io::Session& session,
         tj["boxes"] = boxes;
       } else {
         tj["grasps_per_capture"] = t.grasps_per_capture;
+        tj["grasps_outside_bin"] = t.grasps_outside_bin;
         tj["united_grasps"] = t.united_grasps;
       }
       nlohmann::json overlays = nlohmann::json::array();

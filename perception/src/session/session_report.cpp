@@ -15,6 +15,13 @@ namespace {
 
 using report::htmlEscape;
 
+// "N found outside the bin and dropped, " when a random bin's frames had such grasps, else "".
+std::string outsideBin(const TrayPerception& t) {
+  int n = 0;
+  for (int k : t.grasps_outside_bin) n += k;
+  return n == 0 ? std::string() : std::to_string(n) + " found outside the bin and dropped, ";
+}
+
 // "tags", "boxes" or "grasps" from an overlay file name "<tray>_<kind>_<k>.png".
 std::string overlayCaption(const std::string& file, const std::vector<TrayPerception>& trays) {
   std::string name = file.substr(file.find('/') + 1);
@@ -32,9 +39,8 @@ std::string overlayCaption(const std::string& file, const std::vector<TrayPercep
              std::to_string(t.cuboids.size()) +
              " distinct boxes over all frames); colour = depth, scale on the right";
     if (rest.rfind("grasps", 0) == 0)
-      return t.tray_id + ": grasps found in the depth image (" +
-             std::to_string(t.united_grasps) + " over all captures, " +
-             std::to_string(t.targets) +
+      return t.tray_id + ": grasps found in the depth image (" + std::to_string(t.united_grasps) +
+             " over all captures, " + outsideBin(t) + std::to_string(t.targets) +
              " grasp groups kept as targets). Kept: fingers red, closing axis green, centre "
              "blue; magenta: grasps of groups reachable from no base position (dropped); "
              "yellow: the bin interior searched";

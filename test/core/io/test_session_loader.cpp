@@ -362,6 +362,15 @@ TEST(SessionLoader, GraspabilitySettings) {
               {"graspability.levels"});
   expectError(errorOf(head + "graspability: {level_step: 1}\n" + kStatedPose),
               {"graspability.level_step", "got 1"});
+  EXPECT_LT(none.graspability.pile_above_rim, 0.0);  // not stated
+  EXPECT_EQ(loadSession(
+                makeSession(head + "graspability: {pile_above_rim: 0.25}\n" + kStatedPose).string())
+                .graspability.pile_above_rim,
+            0.25);
+  expectError(errorOf(head + "graspability: {pile_above_rim: -0.1}\n" + kStatedPose),
+              {"graspability.pile_above_rim", "got -0.1"});
+  expectError(errorOf(head + "graspability: {pile_above_rim: 2}\n" + kStatedPose),
+              {"graspability.pile_above_rim", "got 2"});
   expectError(errorOf(head + "graspability: {rotations: 8}\n" + kStatedPose),
               {"graspability.rotations", "unknown key \"rotations\""});
 }

@@ -6,6 +6,12 @@
 // perceived in it exactly as a tag-localised tray at the same pose.
 #include <gtest/gtest.h>
 
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include <algorithm>
+#include <limits>
+
 #include "baseplan/common/error.h"
 #include "baseplan/io/session.h"
 #include "baseplan/session/session_perception.h"
@@ -161,10 +167,124 @@ TEST(SessionPerception, SessionGraspabilitySettingsOverrideTheOptions) {
   EXPECT_NE(defaults.trays[0].grasps_per_capture, by_session.trays[0].grasps_per_capture);
 }
 
+// bin1's first capture with its pose stated `dz` metres below (dz < 0) or above the perceived one,
+// perceived with the given bin-volume bounds and overlays on (the kept grasps of each capture).
+TrayPerception perceiveShiftedBin(double dz, double pile_above_rim, double bin_slack) {
+  static const io::Session base = [] {
+    io::Session s = io::loadSession(::baseplan::test::sourcePath("data/sessions/demo_random"));
+    s.recordings.resize(1);  // bin1
+    s.recordings[0].depth_frames.resize(1);
+    return s;
+  }();
+  static const Eigen::Isometry3d X_MapTray = perceive(base, 1).trays.at(0).X_MapTray;
+  io::Session s = base;
+  s.recordings[0].tag_images.clear();
+  s.recordings[0].pose_stated = true;
+  s.recordings[0].X_MapTray = X_MapTray;
+  s.recordings[0].X_MapTray.translation().z() += dz;
+  SessionPerceptionOptions o;
+  o.threads = 1;
+  o.pile_above_rim = pile_above_rim;
+  o.bin_slack = bin_slack;
+  SessionPerception p = perceiveSession(s, o);
+  return p.trays.at(0);
+}
+
+// Heights (tray frame) of the grasps a capture kept.
+std::vector<double> keptHeights(const TrayPerception& t, const io::CameraFrame& frame) {
+  std::vector<double> z;
+  const Eigen::Isometry3d X_TrayCamera = t.X_MapTray.inverse() * frame.X_MapCamera;
+  for (const auto& g : t.grasp_views.at(0).result.grasps)
+    z.push_back((X_TrayCamera * g.X_CameraGrasp.translation()).z());
+  return z;
+}
+
+// The bin-volume check keeps exactly the grasps whose centre lies inside the bin, judged here from
+// the grasps a permissive run (pile_above_rim 1 m, slack 0.2 m) keeps. bin1 (rim 0.09 m above its
+// floor, its parts' grasps 0.02-0.06 m above it) is stated 0.15 m low, so its grasps appear 0.17 -
+// 0.21 m above the stated floor; the top bound is put in the widest gap between their heights.
+TEST(SessionPerception, GraspsOutsideTheBinAreDropped) {
+  const io::Session s = io::loadSession(::baseplan::test::sourcePath("data/sessions/demo_random"));
+  const io::CameraFrame& frame = s.recordings[0].depth_frames[0];
+  const TrayPerception all = perceiveShiftedBin(-0.15, 1.0, 0.2);
+  ASSERT_TRUE(all.ok) << all.message;
+  EXPECT_EQ(all.grasps_outside_bin, std::vector<int>{0});
+  std::vector<double> z = keptHeights(all, frame);
+  ASSERT_GE(z.size(), 4u);
+  std::vector<double> sorted = z;
+  std::sort(sorted.begin(), sorted.end());
+  EXPECT_GT(sorted.front(), 0.15);
+  size_t gap = 1;  // the widest gap among the middle half of the heights
+  for (size_t i = sorted.size() / 4; i < 3 * sorted.size() / 4; ++i)
+    if (i > 0 && sorted[i] - sorted[i - 1] > sorted[gap] - sorted[gap - 1]) gap = i;
+  const double top = 0.5 * (sorted[gap] + sorted[gap - 1]);
+  const double rim = 0.09, slack = 0.02;
+  const TrayPerception bounded = perceiveShiftedBin(-0.15, top - rim - slack, slack);
+  std::vector<double> expected;
+  for (double h : z)
+    if (h <= top) expected.push_back(h);
+  ASSERT_GT(expected.size(), 0u);
+  ASSERT_LT(expected.size(), z.size());
+  EXPECT_EQ(keptHeights(bounded, frame), expected);
+  EXPECT_EQ(bounded.grasps_per_capture, std::vector<int>{static_cast<int>(expected.size())});
+  EXPECT_EQ(bounded.grasps_outside_bin,
+            std::vector<int>{static_cast<int>(z.size() - expected.size())});
+  EXPECT_NE(bounded.message.find("outside the bin dropped"), std::string::npos) << bounded.message;
+
+  // Stated 0.15 m high, every grasp lies below the bin's floor: none is kept by default, and
+  // all of them with a slack of 0.2 m.
+  const TrayPerception high = perceiveShiftedBin(0.15, 0.1, 0.02);
+  EXPECT_FALSE(high.ok);
+  EXPECT_EQ(high.grasps_per_capture, std::vector<int>{0});
+  EXPECT_GT(high.grasps_outside_bin.at(0), 0);
+  EXPECT_NE(high.message.find("no grasp found"), std::string::npos) << high.message;
+  const TrayPerception high_slack = perceiveShiftedBin(0.15, 0.1, 0.2);
+  EXPECT_EQ(high_slack.grasps_outside_bin, std::vector<int>{0});
+  EXPECT_EQ(high_slack.grasps_per_capture.at(0), high.grasps_outside_bin.at(0));
+}
+
+// A depth frame of uniform random values (0-65 m, as a broken sensor might give) yields no target:
+// the grasps graspability finds in it lie far outside the bin.
+TEST(SessionPerception, NoiseDepthGivesNoTarget) {
+  io::Session s = io::loadSession(::baseplan::test::sourcePath("data/sessions/demo_random"));
+  s.recordings.resize(1);  // bin1
+  s.recordings[0].depth_frames.resize(1);
+  cv::Mat noise(480, 640, CV_16UC1);
+  cv::RNG rng(1);
+  rng.fill(noise, cv::RNG::UNIFORM, 0, 65536);
+  const std::string path = ::baseplan::test::makeTempDir("baseplan_noise") + "/depth.png";
+  ASSERT_TRUE(cv::imwrite(path, noise));
+  s.recordings[0].depth_frames[0].image = path;
+  SessionPerceptionOptions o;
+  o.threads = 1;
+  o.overlays = false;
+  const TrayPerception t = perceiveSession(s, o).trays.at(0);
+  EXPECT_FALSE(t.ok) << t.message;
+  EXPECT_EQ(t.grasps_per_capture, std::vector<int>{0});
+  EXPECT_GT(t.grasps_outside_bin.at(0), 0);
+  // The check is what removes them: with the widest bounds (1 m above the rim) phantom grasps
+  // remain.
+  o.pile_above_rim = 1.0;
+  o.bin_slack = 0.2;
+  EXPECT_GT(perceiveSession(s, o).trays.at(0).grasps_per_capture.at(0), 0);
+}
+
 TEST(SessionPerception, NegativeThreadsAreRefused) {
   SessionPerceptionOptions o;
   o.threads = -1;
   EXPECT_NE(o.validate().find("threads"), std::string::npos);
+}
+
+TEST(SessionPerception, BinVolumeBoundsOutOfRangeAreRefused) {
+  SessionPerceptionOptions o;
+  EXPECT_EQ(o.validate(), "");
+  o.pile_above_rim = -0.01;
+  EXPECT_NE(o.validate().find("pile_above_rim"), std::string::npos);
+  o.pile_above_rim = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_NE(o.validate().find("pile_above_rim"), std::string::npos);
+  o = {};
+  o.bin_slack = 0.5;
+  EXPECT_NE(o.validate().find("bin_slack"), std::string::npos);
 }
 
 }  // namespace

@@ -32,6 +32,9 @@
 //     levels: 10                       #   graspability.h num_levels, default 5: cut planes from
 //     level_step: 0.01                 #   the heap's top down, level_step [m] apart; a deep real
 //                                      #   heap needs more than the default 5 cm)
+//     pile_above_rim: 0.1              #   grasps are kept only inside the bin: between its floor
+//                                      #   and this height [m] above its rim (default 0.1; see
+//                                      #   SessionPerceptionOptions::pile_above_rim)
 //   recordings:                        # required: one entry per tray to perceive
 //     - tray: tray1                    # a tray id of the scenario
 //       placement: regular             # regular (cuboid fitting) | random (graspability)
@@ -108,6 +111,7 @@ struct SessionTask {
 struct SessionGraspability {
   int levels = 0;           ///< depth levels (GraspabilityOptions::num_levels), in [1, 100]
   double level_step = 0.0;  ///< [m] between cut planes, in (0, 0.2]
+  double pile_above_rim = -1.0;  ///< [m] in [0, 1]; negative: not stated
 };
 
 struct Session {

@@ -41,6 +41,14 @@ struct SessionPerceptionOptions {
   scene::RandomBinTargetOptions targets;
   /// Two frames' boxes closer than this (centre distance) are the same box [m].
   double box_merge_distance = 0.02;
+  /// Random bins: a grasp is kept only when its centre (X_TrayGrasp's origin, perceived tray frame:
+  /// z = 0 on the inner floor) lies inside the bin: within its inner walls in x and y, and from
+  /// its floor up to `pile_above_rim` above its rim in z, each with `bin_slack` to spare. Depth
+  /// from outside the bin (sensor noise, something between camera and bin, the bin's
+  /// surroundings) then gives no target. A session may state pile_above_rim
+  /// (io::SessionGraspability).
+  double pile_above_rim = 0.1;  ///< parts may heap this far above the rim [m], in [0, 1]
+  double bin_slack = 0.02;      ///< depth noise and tray pose error allowed [m], in [0, 0.2]
   /// Skip perception: use the scenario's tray poses and objects as ground truth.
   bool ground_truth = false;
   /// Keep overlay images (detected tags, fitted boxes, graspability) in the result.
@@ -78,7 +86,11 @@ struct TrayPerception {
   int tags_detected = 0;
   int tags_refined_on_image = 0;      ///< of those, poses refined on the image (tag_image_refine.h)
   std::vector<perception::FittedCuboid> cuboids;  ///< regular: boxes in the perceived tray frame
-  std::vector<int> grasps_per_capture;  ///< random: grasps found in each depth frame
+  std::vector<int>
+      grasps_per_capture;  ///< random: grasps found in each depth frame (inside the bin)
+  /// random: per depth frame, grasps dropped because their centre lies outside the bin
+  /// (SessionPerceptionOptions::pile_above_rim)
+  std::vector<int> grasps_outside_bin;
   int united_grasps = 0;                ///< random: |G_1 ∪ … ∪ G_n|
   int targets = 0;                      ///< objects (regular) or grasp groups (random)
   std::vector<std::pair<std::string, cv::Mat>> overlays;  ///< (file name, BGR image)
