@@ -11,12 +11,13 @@
 #include <sstream>
 
 #include "../common/yaml_reader.h"
-#include "planning_task_yaml.h"
-#include "robot_description_yaml.h"
-#include "baseplan/scene/robot_description.h"
 #include "baseplan/common/error.h"
+#include "baseplan/common/format.h"
 #include "baseplan/common/input_file.h"
 #include "baseplan/common/pose.h"
+#include "baseplan/scene/robot_description.h"
+#include "planning_task_yaml.h"
+#include "robot_description_yaml.h"
 
 namespace baseplan::scene {
 namespace {
@@ -46,6 +47,28 @@ YAML::Node list(const Reader& r, const YAML::Node& n, const std::string& field) 
     r.fail(field, "at most " + std::to_string(kMaxListItems) + " items",
            std::to_string(n.size()));
   return n;
+}
+
+// Two trays of a stated scenario may touch but not interpenetrate (a copied entry, a wrong
+// coordinate): by more than kTrayOverlapTolerance. Perceived scenarios are not checked here
+// (their poses carry the localisation's error).
+constexpr double kTrayOverlapTolerance = 0.001;  // [m]
+void refuseOverlappingTrays(const Reader& r, const std::vector<Tray>& trays) {
+  std::vector<double> reach;  // bounding sphere radius about the tray body's centre
+  for (const Tray& t : trays) reach.push_back(0.5 * t.size.norm());
+  const auto centre = [](const Tray& t) {
+    return t.X_MapTray * Eigen::Vector3d(0, 0, 0.5 * t.size.z() - t.floor_thickness);
+  };
+  for (size_t i = 0; i < trays.size(); ++i)
+    for (size_t j = i + 1; j < trays.size(); ++j) {
+      if ((centre(trays[i]) - centre(trays[j])).norm() >= reach[i] + reach[j]) continue;
+      const double depth = trayPenetration(trays[i], trays[j]);
+      if (depth > kTrayOverlapTolerance)
+        r.fail("trays[" + std::to_string(j) + "]",
+               "a tray apart from every other (trays may touch)",
+               "\"" + trays[j].id + "\" overlapping trays[" + std::to_string(i) + "] \"" +
+                   trays[i].id + "\" by " + fixed(depth, 3) + " m");
+    }
 }
 
 BoxShape readBox(const Reader& r, const YAML::Node& n, const std::string& f) {
@@ -274,6 +297,7 @@ Scenario read(const YAML::Node& root, const Reader& r, const std::string& defaul
 
   // Cross-field consistency (unique ids, targets that exist, objects inside trays, ...).
   if (const std::string e = s.validate(); !e.empty()) throw InputError(r.source() + ": " + e);
+  refuseOverlappingTrays(r, s.trays);
   return s;
 }
 

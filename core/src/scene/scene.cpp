@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <set>
 #include <sstream>
 
@@ -218,6 +219,35 @@ std::string Scenario::validate() const {
     return "robot.torso_height: expected >= 0, got " + std::to_string(robot.torso_height);
   if (const std::string e = grasps.validate(); !e.empty()) return "grasps." + e;
   return {};
+}
+
+double trayPenetration(const Tray& a, const Tray& b) {
+  // Each tray body as a centre and half extents in the map frame (separating axis theorem).
+  struct Body {
+    Eigen::Vector3d centre, half;
+    Eigen::Matrix3d axes;
+  };
+  const auto body = [](const Tray& t) {
+    const double f = t.floor_thickness;
+    return Body{t.X_MapTray * Eigen::Vector3d(0, 0, 0.5 * t.size.z() - f), 0.5 * t.size,
+                t.X_MapTray.linear()};
+  };
+  const Body A = body(a), B = body(b);
+  const Eigen::Vector3d d = B.centre - A.centre;
+  const auto radius = [](const Body& s, const Eigen::Vector3d& axis) {
+    return (s.axes.transpose() * axis).cwiseAbs().dot(s.half);
+  };
+  double least = std::numeric_limits<double>::infinity();
+  const auto test = [&](Eigen::Vector3d axis) {
+    const double n = axis.norm();
+    if (n < 1e-9) return;  // parallel edges: covered by the face axes
+    axis /= n;
+    least = std::min(least, radius(A, axis) + radius(B, axis) - std::abs(d.dot(axis)));
+  };
+  for (int i = 0; i < 3; ++i) test(A.axes.col(i)), test(B.axes.col(i));
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) test(A.axes.col(i).cross(B.axes.col(j)));
+  return least;
 }
 
 std::vector<grasp::GraspSet> modelBasedGrasps(const Scenario& scenario) {

@@ -2,12 +2,15 @@
 // file, field, expected and got.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <tuple>
 
 #include "baseplan/common/error.h"
 #include "baseplan/scene/scenario_loader.h"
+#include "baseplan/scene/scene.h"
 #include "test_utils/test_paths.h"
 
 namespace baseplan::scene {
@@ -110,6 +113,60 @@ TEST_F(BadScenario, TargetTrayListedTwice) {
   EXPECT_NE(e.find("s.yaml: target_trays[1]: expected each tray listed once, got \"t1\" again"),
             std::string::npos)
       << e;
+}
+
+TEST_F(BadScenario, OverlappingTraysAreRefusedTouchingOnesLoad) {
+  // t1: 0.4 x 0.3 x 0.1 m at (1, 0, 0.5), its body z in [0.49, 0.59]; a second tray t2 of the same
+  // size at `pose`.
+  const auto with = [&](const std::string& pose) {
+    return error(good() + "  - id: t2\n    pose: " + pose + "\n");
+  };
+  EXPECT_EQ(with("[1.4, 0, 0.5, 0, 0, 0]"), "");  // side by side, touching
+  EXPECT_EQ(with("[1, 0, 0.6, 0, 0, 0]"), "");    // stacked, touching
+  // Turned 45 degrees 0.5 m away: the bounding spheres meet (0.255 m each), the boxes do not
+  // (t2 reaches x = 1.5 - 0.247 > 1.2).
+  EXPECT_EQ(with("[1.5, 0, 0.5, 0, 0, 0.7853981634]"), "");
+  const std::string e = with("[1.35, 0, 0.5, 0, 0, 0]");
+  EXPECT_NE(e.find("s.yaml: trays[1]: expected a tray apart from every other (trays may touch), "
+                   "got \"t2\" overlapping trays[0] \"t1\" by 0.050 m"),
+            std::string::npos)
+      << e;
+  EXPECT_NE(with("[1, 0, 0.5, 0, 0, 0]").find("by 0.100 m"), std::string::npos);  // a copy
+}
+
+// trayPenetration against hand-derived depths, under several world frames (the same rigid motion
+// applied to both trays leaves the depth unchanged).
+TEST(TrayPenetration, HandDerivedDepthsInSeveralWorldFrames) {
+  Tray a, b;  // 0.4 x 0.3 x 0.1 m, body z in [-0.01, 0.09]
+  const auto place = [](double x, double y, double z, double yaw) {
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.translation() = Eigen::Vector3d(x, y, z);
+    X.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    return X;
+  };
+  struct Case {
+    Eigen::Isometry3d X_b;
+    double depth;
+  };
+  const Case cases[] = {
+      {place(0.35, 0, 0, 0), 0.05},        // overlap 0.05 in x
+      {place(0.3, 0, 0, M_PI / 2), 0.05},  // turned: half extents 0.15 in x, 0.2 in y
+      {place(0, 0.25, 0, 0), 0.05},        // overlap 0.05 in y
+      {place(0, 0, 0.08, 0), 0.02},        // stacked 0.02 too low
+      {place(0.5, 0, 0, 0), -0.1},         // 0.1 apart in x
+      {place(0, 0, 0, 0), 0.1},            // the same pose: the height is the least overlap
+  };
+  const Eigen::Isometry3d frames[] = {
+      Eigen::Isometry3d::Identity(), place(3, -2, 0.7, 1.0),
+      Eigen::Isometry3d(Eigen::Translation3d(0.1, 0.2, 0.3) *
+                        Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()))};
+  for (const Eigen::Isometry3d& W : frames)
+    for (const Case& c : cases) {
+      a.X_MapTray = W;
+      b.X_MapTray = W * c.X_b;
+      EXPECT_NEAR(trayPenetration(a, b), c.depth, 1e-9) << c.X_b.translation().transpose();
+      EXPECT_NEAR(trayPenetration(b, a), c.depth, 1e-9);
+    }
 }
 
 TEST_F(BadScenario, TableLongerThanAnyHall) {

@@ -55,7 +55,8 @@
 namespace baseplan::scene {
 
 /// Reads and validates a scenario file. Throws InputError (missing or unreadable file, malformed
-/// YAML, missing field, wrong type, non-positive size, unknown tray or object id, unreadable
+/// YAML, missing field, wrong type, non-positive size, unknown tray or object id, two trays whose
+/// bodies interpenetrate by more than 1 mm (touching is fine; scene.h trayPenetration), unreadable
 /// OctoMap...).
 Scenario loadScenario(const std::string& path);
 

@@ -202,6 +202,12 @@ struct Scenario {
   std::string validate() const;
 };
 
+/// How deep the bodies of two trays (the box each one's floor and walls fill: x in ±L/2, y in ±W/2,
+/// z in [-floor_thickness, height - floor_thickness] of its frame) interpenetrate [m]: the smallest
+/// overlap of their projections over the 15 separating axes of two boxes. 0 or negative when they
+/// are apart or only touch (then minus the widest gap found).
+double trayPenetration(const Tray& a, const Tray& b);
+
 /// Model-based grasps (grasp::cuboidGrasps with scenario.grasps) of every object of the scenario,
 /// indexed by Scenario::globalObjectIndex. The opening range is the tighter of scenario.grasps'
 /// and the robot's gripper's (robot.gripper.min_opening/max_opening): an object whose widths all
