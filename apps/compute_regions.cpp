@@ -24,7 +24,7 @@ namespace bp = baseplan;
 
 int main(int argc, char** argv) {
   CLI::App app{"Base regions (per object and per tray) of a scenario", "compute_regions"};
-  std::string scenario_path, out_dir, ik_name;
+  std::string scenario_path, out_dir;
   double grid_step = 0.02;
   int threads = 0, kdl_attempts = 10;
   bool neighbourhood = false, no_grow = false, quiet = false, no_cache = false, force = false;
@@ -34,11 +34,8 @@ int main(int argc, char** argv) {
                  "output folder: new, empty or a previous result (replaced atomically when done)")
       ->required();
   bp::cli::addForceFlag(app, force);
-  bp::cli::addRegionIkOption(app, ik_name);
-  double border_step = bp::pipeline::RegionIkOptions{}.border_free_joint_step;
-  bp::cli::addBorderStepOption(app, border_step);
-  std::string border_scope = bp::region::toString(bp::pipeline::RegionIkOptions{}.border_scope);
-  bp::cli::addBorderScopeOption(app, border_scope);
+  bp::cli::RegionIkFlags region_flags;
+  bp::cli::addRegionIkFlags(app, region_flags);
   bp::cli::addDatabaseOptions(app, db);
   app.add_option("--grid-step", grid_step, "base grid step [m]")
       ->capture_default_str()
@@ -69,9 +66,10 @@ int main(int argc, char** argv) {
     // The IK in use, said on stderr (the analytic IK falls back to query_refined on an arm without
     // its structure).
     const auto model = bp::scene::loadScenarioRobot(scenario);
-    const bp::pipeline::RegionIkChoice choice = bp::pipeline::chooseRegionIk(
-        *model, ik_name == "query" && neighbourhood ? bp::pipeline::RegionIk::kQueryNeighbourhood
-                                                    : bp::pipeline::parseRegionIk(ik_name));
+    const bp::pipeline::RegionIkChoice choice =
+        bp::pipeline::chooseRegionIk(*model, region_flags.ik == "query" && neighbourhood
+                                                 ? bp::pipeline::RegionIk::kQueryNeighbourhood
+                                                 : bp::pipeline::parseRegionIk(region_flags.ik));
     if (!quiet) std::cerr << choice.line << "\n";
     ik.method = choice.method;
     bp::cli::useCachedDatabase(db, *model, quiet);
@@ -81,8 +79,7 @@ int main(int argc, char** argv) {
     if (!quiet)
       std::cerr << bp::cli::databaseLine(resources, db, bp::pipeline::toString(ik.method)) << "\n";
     ik.kdl_attempts = kdl_attempts;
-    ik.border_free_joint_step = border_step;
-    ik.border_scope = bp::region::parseBorderScope(border_scope);
+    region_flags.applyBorderTo(ik);
     const bp::pipeline::ScenarioRegionContext context(scenario, resources, ik);
     bp::region::RegionOptions options;
     options.grid_step = grid_step;

@@ -49,7 +49,7 @@ json stopsPerRound(const bp::plan::SchemeResult& r) {
 int main(int argc, char** argv) {
   CLI::App app{"Plan the base stops of a scenario (regions -> intersections -> stops -> route)",
                "plan_scenario"};
-  std::string scenario_path, out_dir, scheme_name = "all", ik_name;
+  std::string scenario_path, out_dir, scheme_name = "all";
   std::string update_stops_name = "fewest";
   double sigma = -1.0, grid_step = 0.02, yaw_std = 0.0;
   int monte_carlo = 0, threads = 0, repeat = 1, max_covers = 0;
@@ -74,11 +74,8 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"fewest", "static"}, CLI::ignore_case))
       ->capture_default_str();
   bp::cli::addDatabaseOptions(app, db);
-  bp::cli::addRegionIkOption(app, ik_name);
-  double border_step = bp::pipeline::RegionIkOptions{}.border_free_joint_step;
-  bp::cli::addBorderStepOption(app, border_step);
-  std::string border_scope = bp::region::toString(bp::pipeline::RegionIkOptions{}.border_scope);
-  bp::cli::addBorderScopeOption(app, border_scope);
+  bp::cli::RegionIkFlags region_flags;
+  bp::cli::addRegionIkFlags(app, region_flags);
   app.add_option("--grid-step", grid_step, "base grid step [m]")
       ->capture_default_str()
       ->check(bp::cli::finiteIn(0.001, 1.0, " m"));
@@ -125,7 +122,7 @@ int main(int argc, char** argv) {
     // its structure).
     const auto model = bp::scene::loadScenarioRobot(scenario);
     const bp::pipeline::RegionIkChoice choice =
-        bp::pipeline::chooseRegionIk(*model, bp::pipeline::parseRegionIk(ik_name));
+        bp::pipeline::chooseRegionIk(*model, bp::pipeline::parseRegionIk(region_flags.ik));
     log(choice.line);
     bp::cli::useCachedDatabase(db, *model, quiet);
     db.needed = bp::pipeline::databaseNeeded(choice.method, db);
@@ -134,8 +131,7 @@ int main(int argc, char** argv) {
     log(bp::cli::databaseLine(resources, db, bp::pipeline::toString(choice.method)));
     bp::pipeline::RegionIkOptions region_ik;
     region_ik.method = choice.method;
-    region_ik.border_free_joint_step = border_step;
-    region_ik.border_scope = bp::region::parseBorderScope(border_scope);
+    region_flags.applyBorderTo(region_ik);
     const bp::pipeline::ScenarioRegionContext ctx(scenario, resources, region_ik);
     bp::region::RegionOptions ro;
     ro.grid_step = grid_step;

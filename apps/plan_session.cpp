@@ -27,7 +27,7 @@ int main(int argc, char** argv) {
       "frames, computes the base regions and plans the fewest, most robust stops and the shortest "
       "route.",
       "plan_session"};
-  std::string session_path, out_dir, db_path, ik_name;
+  std::string session_path, out_dir, db_path;
   bool ground_truth = false, quiet = false, force = false, no_cache = false;
   double grid_step = 0.02, sigma = -1.0;
   int threads = 0;
@@ -51,11 +51,8 @@ int main(int argc, char** argv) {
   app.add_option("--threads", threads, "worker threads (0: all cores)")
       ->capture_default_str()
       ->check(CLI::Range(0, 1024));
-  bp::cli::addRegionIkOption(app, ik_name);
-  double border_step = bp::pipeline::RegionIkOptions{}.border_free_joint_step;
-  bp::cli::addBorderStepOption(app, border_step);
-  std::string border_scope = bp::region::toString(bp::pipeline::RegionIkOptions{}.border_scope);
-  bp::cli::addBorderScopeOption(app, border_scope);
+  bp::cli::RegionIkFlags region_flags;
+  bp::cli::addRegionIkFlags(app, region_flags);
   bp::cli::addPlanningTaskOptions(app, task);
   app.add_flag("--ground-truth", ground_truth,
                "skip perception: plan with the scenario's own tray poses and objects");
@@ -95,7 +92,7 @@ int main(int argc, char** argv) {
     // its structure).
     const auto model = bp::scene::loadScenarioRobot(session.scenario);
     const bp::pipeline::RegionIkChoice choice =
-        bp::pipeline::chooseRegionIk(*model, bp::pipeline::parseRegionIk(ik_name));
+        bp::pipeline::chooseRegionIk(*model, bp::pipeline::parseRegionIk(region_flags.ik));
     log(choice.line);
     const bp::pipeline::RegionIk region_ik = choice.method;
     db.needed = bp::pipeline::databaseNeeded(region_ik, db);
@@ -115,8 +112,7 @@ int main(int argc, char** argv) {
     options.cache.enabled = !no_cache;
     options.perception.ground_truth = ground_truth;
     options.ik.method = region_ik;
-    options.ik.border_free_joint_step = border_step;
-    options.ik.border_scope = bp::region::parseBorderScope(border_scope);
+    region_flags.applyBorderTo(options.ik);
     std::string last_stage;
     std::function<void(double)> region_progress;
     options.progress = [&](const std::string& stage, double f) {

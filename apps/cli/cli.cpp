@@ -219,23 +219,26 @@ void addRegionIkOption(CLI::App& app, std::string& name) {
       ->capture_default_str();
 }
 
-void addBorderStepOption(CLI::App& app, double& step) {
-  app.add_option("--border-step", step,
+void addRegionIkFlags(CLI::App& app, RegionIkFlags& flags) {
+  addRegionIkOption(app, flags.ik);
+  app.add_option("--border-step", flags.border_step,
                  "analytic: search the cells next to each region again with the free joint every "
                  "this many rad (0.01 finds the collision-free windows the 0.05 rad sweep steps "
                  "over; 0: off, as before issue 14)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1.0));
-}
-
-void addBorderScopeOption(CLI::App& app, std::string& scope) {
-  app.add_option("--border-scope", scope,
+  app.add_option("--border-scope", flags.border_scope,
                  "with the border search: the cells next to each tray's region (trays: complete "
                  "tray regions, one object's search per failing cell) or next to every object's "
                  "region (objects: complete object regions too, for the update schemes' object "
                  "subsets; about one search per object per cell)")
       ->check(CLI::IsMember({"trays", "objects"}))
       ->capture_default_str();
+}
+
+void RegionIkFlags::applyBorderTo(pipeline::RegionIkOptions& options) const {
+  options.border_free_joint_step = border_step;
+  options.border_scope = region::parseBorderScope(border_scope);
 }
 
 OutputOptions checkScenarioOutput(const std::string& out_dir, const scene::Scenario& scenario,

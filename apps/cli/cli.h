@@ -23,6 +23,8 @@
 #include "baseplan/common/atomic_file.h"
 #include "baseplan/pipeline/planning_resources.h"
 #include "baseplan/pipeline/region_cache.h"
+#include "baseplan/pipeline/region_ik.h"
+#include "baseplan/region/region_builder.h"
 #include "baseplan/robot/robot_model.h"
 #include "baseplan/scene/planning_task.h"
 #include "baseplan/scene/scenario_loader.h"
@@ -86,10 +88,18 @@ std::string databaseLine(const pipeline::PlanningResources& resources,
 
 /// --ik with the choices of pipeline::regionIkNames() into `name` (default analytic).
 void addRegionIkOption(CLI::App& app, std::string& name);
-/// --border-step: RegionIkOptions::border_free_joint_step (its default; 0: off).
-void addBorderStepOption(CLI::App& app, double& step);
-/// --border-scope trays|objects: RegionIkOptions::border_scope's name (region::BorderScope).
-void addBorderScopeOption(CLI::App& app, std::string& scope);
+
+/// The region tools' IK flags (compute_regions, plan_scenario, plan_session), with
+/// RegionIkOptions' defaults: --ik, --border-step (RegionIkOptions::border_free_joint_step; 0:
+/// off) and --border-scope trays|objects (RegionIkOptions::border_scope, region::BorderScope).
+struct RegionIkFlags {
+  std::string ik;  ///< a name of pipeline::regionIkNames() (addRegionIkFlags sets "analytic")
+  double border_step = pipeline::RegionIkOptions{}.border_free_joint_step;
+  std::string border_scope = region::toString(pipeline::RegionIkOptions{}.border_scope);
+  /// border_step and border_scope into `options` (the IK itself is chosen with `ik`).
+  void applyBorderTo(pipeline::RegionIkOptions& options) const;
+};
+void addRegionIkFlags(CLI::App& app, RegionIkFlags& flags);
 
 /// How the plan is chosen (scene/planning_task.h), each flag overriding the scenario's or session's
 /// task: --rule radius|probability, --p-min P, --plan-p-min P, --placement

@@ -188,29 +188,36 @@ IntersectionResult enumerateIntersections(const grid::BaseGrid& grid,
     std::vector<int> members;
     int index;
   };
-  std::vector<Node> level;
-  std::unordered_map<std::uint64_t, int> kept;  // bits -> intersection index (extendable ones)
-  for (int i = 0; i < n; ++i) {
-    ++result.visited;
-    Intersection x =
-        make({i}, std::uint64_t{1} << i, trays[i].mask, CellBox{0, grid.nx - 1, 0, grid.ny - 1});
+  using KeptIndex = std::unordered_map<std::uint64_t, int>;  // bits -> intersection index
+  // Records a made intersection: an empty one is only counted; a non-empty one is kept, and enters
+  // the level `into` when it may be extended (or thin ones are not pruned).
+  const auto record = [&](Intersection x, std::vector<int> members, std::uint64_t bits,
+                          std::vector<Node>& into, KeptIndex& into_kept) {
     if (x.cell_count == 0) {
       ++result.empty;
-      continue;
+      return;
     }
     if (!x.robust) ++result.thin;
     const bool keep = extend || !options.prune_thin;
     result.intersections.push_back(std::move(x));
     if (keep) {
-      level.push_back({{i}, static_cast<int>(result.intersections.size()) - 1});
-      kept[std::uint64_t{1} << i] = level.back().index;
+      into.push_back({std::move(members), static_cast<int>(result.intersections.size()) - 1});
+      into_kept[bits] = into.back().index;
     }
+  };
+  std::vector<Node> level;
+  KeptIndex kept;  // the extendable ones
+  for (int i = 0; i < n; ++i) {
+    ++result.visited;
+    const std::uint64_t bits = std::uint64_t{1} << i;
+    Intersection x = make({i}, bits, trays[i].mask, CellBox{0, grid.nx - 1, 0, grid.ny - 1});
+    record(std::move(x), {i}, bits, level, kept);
   }
   std::vector<CellBox> tray_box(n);
   for (const Intersection& x : result.intersections) tray_box[__builtin_ctzll(x.tray_bits)] = x.box;
   for (int k = 2; k <= max_order && level.size() >= 2; ++k) {
     std::vector<Node> next;
-    std::unordered_map<std::uint64_t, int> next_kept;
+    KeptIndex next_kept;
     // Join two kept (k-1)-subsets sharing their first k-2 members (level is sorted
     // lexicographically).
     for (size_t a = 0; a < level.size(); ++a) {
@@ -246,17 +253,7 @@ IntersectionResult enumerateIntersections(const grid::BaseGrid& grid,
             mask.cells[c] = xa.mask.cells[c] & mt.cells[c];
           }
         Intersection x = make(members, bits, std::move(mask), box);
-        if (x.cell_count == 0) {
-          ++result.empty;
-          continue;
-        }
-        if (!x.robust) ++result.thin;
-        const bool keep = extend || !options.prune_thin;
-        result.intersections.push_back(std::move(x));
-        if (keep) {
-          next.push_back({std::move(members), static_cast<int>(result.intersections.size()) - 1});
-          next_kept[bits] = next.back().index;
-        }
+        record(std::move(x), std::move(members), bits, next, next_kept);
       }
     }
     level = std::move(next);

@@ -83,6 +83,29 @@ SchemeRound makeRound(int round, Plan plan) {
   return r;
 }
 
+// The start both scheme families share. A static scheme (Reg/ALL, Rand/ALL) plans `all_targets`
+// once, repeats that plan in every round (at least one) and is then complete: returns true. An
+// update scheme gets its stop budget (UpdateStops::kStaticCount: the stop count of the static
+// plan of `all_targets`; else `all_targets` is not used): returns false.
+bool planStaticOrBudget(bool is_static, int rounds, const grid::BaseGrid& grid,
+                        const std::vector<TrayMask>& all_targets, const Eigen::Vector2d& start,
+                        const Eigen::Vector2d& goal, const DistanceModel& distance,
+                        const PlanOptions& options, UpdateStops update_stops,
+                        SchemeResult& result) {
+  if (is_static) {
+    result.static_plan = true;
+    const Plan plan = planSequence(grid, all_targets, start, goal, distance, options);
+    for (int r = 0; r < std::max(rounds, 1); ++r) result.rounds.push_back(makeRound(r, plan));
+    finish(result);
+    return true;
+  }
+  result.update_stops = update_stops;
+  if (update_stops == UpdateStops::kStaticCount)
+    result.stop_budget = static_cast<int>(
+        planSequence(grid, all_targets, start, goal, distance, options).stops.size());
+  return false;
+}
+
 }  // namespace
 
 const char* toString(UpdateStops u) { return u == UpdateStops::kStaticCount ? "static" : "fewest"; }
@@ -173,17 +196,13 @@ SchemeResult runRegularScheme(Scheme scheme, const grid::BaseGrid& grid,
   }
   SchemeResult result;
   result.scheme = scheme;
-  if (scheme == Scheme::kRegAll) {
-    result.static_plan = true;
-    const Plan plan = planSequence(grid, allObjectTargets(trays), start, goal, distance, options);
-    for (int r = 0; r < std::max(rounds, 1); ++r) result.rounds.push_back(makeRound(r, plan));
-    finish(result);
+  const bool is_static = scheme == Scheme::kRegAll;
+  if (planStaticOrBudget(is_static, rounds, grid,
+                         is_static || update_stops == UpdateStops::kStaticCount
+                             ? allObjectTargets(trays)
+                             : std::vector<TrayMask>{},
+                         start, goal, distance, options, update_stops, result))
     return result;
-  }
-  result.update_stops = update_stops;
-  if (update_stops == UpdateStops::kStaticCount)
-    result.stop_budget = static_cast<int>(
-        planSequence(grid, allObjectTargets(trays), start, goal, distance, options).stops.size());
   const PlanOptions round_options = roundOptions(options, update_stops, result.stop_budget);
   for (int r = 0; r < rounds; ++r) {
     std::vector<TrayMask> targets;
@@ -243,20 +262,13 @@ SchemeResult runRandomScheme(Scheme scheme, const grid::BaseGrid& grid,
   }
   SchemeResult result;
   result.scheme = scheme;
+  const bool is_static = scheme == Scheme::kRandAll;
   std::vector<TrayMask> all_targets;
-  if (scheme == Scheme::kRandAll || update_stops == UpdateStops::kStaticCount)
+  if (is_static || update_stops == UpdateStops::kStaticCount)
     for (const auto& tr : trays) all_targets.push_back({tr.tray_id, tr.all_mask, tr.yaw, {}});
-  if (scheme == Scheme::kRandAll) {
-    result.static_plan = true;
-    const Plan plan = planSequence(grid, all_targets, start, goal, distance, options);
-    for (int r = 0; r < std::max(rounds, 1); ++r) result.rounds.push_back(makeRound(r, plan));
-    finish(result);
+  if (planStaticOrBudget(is_static, rounds, grid, all_targets, start, goal, distance, options,
+                         update_stops, result))
     return result;
-  }
-  result.update_stops = update_stops;
-  if (update_stops == UpdateStops::kStaticCount)
-    result.stop_budget = static_cast<int>(
-        planSequence(grid, all_targets, start, goal, distance, options).stops.size());
   const PlanOptions round_options = roundOptions(options, update_stops, result.stop_budget);
   for (int r = 0; r < rounds; ++r) {
     std::vector<TrayMask> targets;
