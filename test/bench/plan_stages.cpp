@@ -248,6 +248,24 @@ BENCHMARK(BM_SchemeRobustness)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
 
+// The Monte Carlo execution check's figures as counters: whole-plan and mean per-stop success at
+// the inscribed centres and at the centroids, the centroids' mean offset, the mean radius.
+void countExecutionCheck(benchmark::State& state, const Plan& plan, const ExecutionCheck& r) {
+  state.counters["stops"] = plan.stops.size();
+  state.counters["plan_success_centre"] = r.plan_success_centre;
+  state.counters["plan_success_centroid"] = r.plan_success_naive;
+  double mc = 0, mn = 0, off = 0;
+  for (size_t k = 0; k < r.stops.size(); ++k) {
+    mc += r.stops[k].success_centre / r.stops.size();
+    mn += r.stops[k].success_naive / r.stops.size();
+    off += (plan.stops[k].naive_position - plan.stops[k].position).norm() / r.stops.size();
+  }
+  state.counters["stop_success_centre"] = mc;
+  state.counters["stop_success_centroid"] = mn;
+  state.counters["centroid_offset_m"] = off;
+  state.counters["mean_radius_m"] = plan.meanInscribedRadius();
+}
+
 // Monte Carlo execution check of the Reg/ALL row plan at sigma = 0.10 m. Off-grid predicate: an
 // object is graspable when the base lies inside that object's (continuous) ellipse.
 void BM_ExecutionCheck(benchmark::State& state) {
@@ -268,19 +286,7 @@ void BM_ExecutionCheck(benchmark::State& state) {
   o.trials = 10000;
   ExecutionCheck r;
   for (auto _ : state) r = checkExecution(plan, pred, o);
-  state.counters["stops"] = plan.stops.size();
-  state.counters["plan_success_centre"] = r.plan_success_centre;
-  state.counters["plan_success_centroid"] = r.plan_success_naive;
-  double mc = 0, mn = 0, centroid_off = 0;
-  for (size_t k = 0; k < r.stops.size(); ++k) {
-    mc += r.stops[k].success_centre / r.stops.size();
-    mn += r.stops[k].success_naive / r.stops.size();
-    centroid_off += (plan.stops[k].naive_position - plan.stops[k].position).norm() / r.stops.size();
-  }
-  state.counters["stop_success_centre"] = mc;
-  state.counters["stop_success_centroid"] = mn;
-  state.counters["centroid_offset_m"] = centroid_off;
-  state.counters["mean_radius_m"] = plan.meanInscribedRadius();
+  countExecutionCheck(state, plan, r);
 }
 BENCHMARK(BM_ExecutionCheck)->Unit(benchmark::kMillisecond)->Iterations(1);
 
@@ -312,19 +318,7 @@ void BM_ExecutionCheckLobed(benchmark::State& state) {
   o.trials = 10000;
   ExecutionCheck r;
   for (auto _ : state) r = checkExecution(plan, pred, o);
-  state.counters["stops"] = plan.stops.size();
-  state.counters["plan_success_centre"] = r.plan_success_centre;
-  state.counters["plan_success_centroid"] = r.plan_success_naive;
-  double mc = 0, mn = 0, off = 0;
-  for (size_t k = 0; k < r.stops.size(); ++k) {
-    mc += r.stops[k].success_centre / r.stops.size();
-    mn += r.stops[k].success_naive / r.stops.size();
-    off += (plan.stops[k].naive_position - plan.stops[k].position).norm() / r.stops.size();
-  }
-  state.counters["stop_success_centre"] = mc;
-  state.counters["stop_success_centroid"] = mn;
-  state.counters["centroid_offset_m"] = off;
-  state.counters["mean_radius_m"] = plan.meanInscribedRadius();
+  countExecutionCheck(state, plan, r);
   // The model's P (success_probability.h) beside the Monte Carlo fractions.
   double pc = 0, pm = 0, mx = 0;
   for (size_t k = 0; k < r.stops.size(); ++k) {

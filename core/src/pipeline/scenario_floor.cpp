@@ -132,23 +132,15 @@ FloorFootprint footprintWithResolved(const scene::Scenario& scenario,
     // Kick space: legs, and the top for the upper body only.
     r.inflation = options.upper_body_radius;
     fp.rects.push_back(r);
-    for (const scene::BoxShape& part : t.parts()) {
-      if (part.id != t.id + "/leg") continue;
-      FloorRect leg;
-      leg.centre = part.X_MapBox.translation().head<2>();
-      leg.half_extents = 0.5 * part.size.head<2>();
-      leg.yaw = yawOf(part.X_MapBox);
-      fp.rects.push_back(leg);
-    }
+    for (const scene::BoxShape& part : t.parts())
+      if (part.id == t.id + "/leg") fp.rects.push_back(boxFootprint(part.X_MapBox, part.size));
     owned(elementName("tables", i, t.id));
   }
   for (std::size_t i = 0; i < scenario.shelves.size(); ++i) {
     const scene::Shelf& s = scenario.shelves[i];
-    FloorRect r;
-    r.centre = s.X_MapShelf.translation().head<2>();
-    r.half_extents = 0.5 * s.size.head<2>();
-    r.yaw = yawOf(s.X_MapShelf);
-    fp.rects.push_back(r);
+    // X_MapShelf is at the centre of its footprint on the floor; the box's centre is above it.
+    fp.rects.push_back(
+        boxFootprint(s.X_MapShelf * Eigen::Translation3d(0, 0, 0.5 * s.size.z()), s.size));
     owned(elementName("shelves", i, s.id));
   }
   for (std::size_t i = 0; i < scenario.boxes.size(); ++i) {
