@@ -127,6 +127,9 @@ void readRobotKeys(const Reader& r, const YAML::Node& n, const std::string& fiel
     r.sequence(n["arm_joints"], f("arm_joints"));
     if (n["arm_joints"].size() > kMaxJoints)
       r.fail(f("arm_joints"), "at most 1000 joints", std::to_string(n["arm_joints"].size()));
+    if (n["arm_joints"].size() == 0)  // not "the default": that is the key left out
+      r.fail(f("arm_joints"), "the arm's joint names (leave the key out for the default arm)",
+             "an empty list");
     s.arm_joints = r.strings(n["arm_joints"], f("arm_joints"));
   }
   if (n["ignored_collision_links"]) {

@@ -106,6 +106,9 @@ TEST(RobotDescription, BadConfigurationNamesTheField) {
                         "robot.tip_link (the reachability database and the IK need them), got 5"));
   EXPECT_THAT(loadError(u, ", arm_joints: [shoulder_pan_joint]"),
               HasSubstr("robot.arm_joints[1]: expected the movable joints"));
+  EXPECT_THAT(loadError(u, ", arm_joints: []"),
+              HasSubstr("robot.arm_joints: expected the arm's joint names (leave the key out for "
+                        "the default arm), got an empty list"));
   EXPECT_THAT(loadError(u, ", joint_values: {nope_joint: 1}"),
               HasSubstr("robot.held_joints/joint_values[nope_joint]: expected a movable joint of the URDF"));
   EXPECT_THAT(loadError(u, ", held_joints: {torso_lift_joint: 0.9}"),
