@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "baseplan/common/error.h"
+#include "baseplan/common/format.h"
 #include "baseplan/io/session.h"
 #include "baseplan/pipeline/region_ik.h"
 #include "baseplan/scene/robot_description.h"
@@ -63,12 +64,6 @@ int run(CLI::App& app, int argc, char** argv, const std::function<int()>& body) 
 
 namespace {
 
-std::string shortNumber(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
 // The number in `text`, or why it is none.
 std::string parseNumber(const std::string& text, double& v) {
   char* end = nullptr;
@@ -89,7 +84,7 @@ const CLI::Validator kFinite(
     "FINITE");
 
 CLI::Validator finiteIn(double lo, double hi, const std::string& unit, const std::string& note) {
-  const std::string range = "[" + shortNumber(lo) + ", " + shortNumber(hi) + "]" + unit;
+  const std::string range = "[" + significant(lo) + ", " + significant(hi) + "]" + unit;
   return CLI::Validator(
       [lo, hi, range, note](std::string& text) {
         double v = 0;
@@ -101,7 +96,7 @@ CLI::Validator finiteIn(double lo, double hi, const std::string& unit, const std
 }
 
 CLI::Validator positiveAtMost(double hi, const std::string& unit) {
-  const std::string range = "(0, " + shortNumber(hi) + "]" + unit;
+  const std::string range = "(0, " + significant(hi) + "]" + unit;
   return CLI::Validator(
       [hi, range](std::string& text) {
         double v = 0;

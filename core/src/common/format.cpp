@@ -15,4 +15,10 @@ std::string fixed(double v, int digits) {
   return s;
 }
 
+std::string significant(double v, int digits) {
+  char buffer[64];  // at most 17 significant digits are asked for: "-1.2345678901234567e-308"
+  std::snprintf(buffer, sizeof buffer, "%.*g", digits, v);
+  return buffer;
+}
+
 }  // namespace baseplan

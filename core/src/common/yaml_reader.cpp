@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "baseplan/common/error.h"
+#include "baseplan/common/format.h"
 #include "baseplan/common/input_file.h"
 #include "baseplan/common/pose.h"
 
@@ -18,12 +19,6 @@ namespace baseplan::detail {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string shortNumber(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
 
 // Walks the parser's events (before any node is built) and refuses what parseStrictYaml refuses.
 class StrictChecker : public YAML::EventHandler {
@@ -226,7 +221,7 @@ double YamlReader::numberIn(const YAML::Node& n, const std::string& field, doubl
                             const std::string& unit) const {
   const double v = number(n, field);
   if (!(v >= lo && v <= hi))
-    fail(field, "a number in [" + shortNumber(lo) + ", " + shortNumber(hi) + "]" + unit,
+    fail(field, "a number in [" + significant(lo) + ", " + significant(hi) + "]" + unit,
          showYaml(n));
   return v;
 }
@@ -234,14 +229,14 @@ double YamlReader::numberIn(const YAML::Node& n, const std::string& field, doubl
 double YamlReader::positive(const YAML::Node& n, const std::string& field, double max) const {
   const double v = number(n, field);
   if (!(v > 0) || !(v <= max))
-    fail(field, "a positive number (at most " + shortNumber(max) + ")", showYaml(n));
+    fail(field, "a positive number (at most " + significant(max) + ")", showYaml(n));
   return v;
 }
 
 double YamlReader::nonNegative(const YAML::Node& n, const std::string& field, double max) const {
   const double v = number(n, field);
   if (!(v >= 0) || !(v <= max))
-    fail(field, "a non-negative number (at most " + shortNumber(max) + ")", showYaml(n));
+    fail(field, "a non-negative number (at most " + significant(max) + ")", showYaml(n));
   return v;
 }
 
@@ -305,8 +300,7 @@ std::vector<double> YamlReader::numbers(const YAML::Node& n, const std::string& 
 
 Eigen::Vector3d YamlReader::positiveSize3(const YAML::Node& n, const std::string& field,
                                           double max) const {
-  const std::string what =
-      "three positive numbers [x, y, z] of at most " + shortNumber(max) + " m";
+  const std::string what = "three positive numbers [x, y, z] of at most " + significant(max) + " m";
   const auto v = numbers(n, field, 3, what);
   for (double x : v)
     if (!(x > 0) || !(x <= max)) fail(field, what, showYaml(n));
@@ -318,9 +312,9 @@ constexpr double kMaxAngle = 100.0;  // [rad]
 }
 
 Eigen::Isometry3d YamlReader::pose(const YAML::Node& n, const std::string& field) const {
-  const std::string what = "[x, y, z, roll, pitch, yaw] or [x, y, z] (|x|, |y|, |z| <= " +
-                           shortNumber(kMaxLength) + " m, |angles| <= " +
-                           shortNumber(kMaxAngle) + " rad)";
+  const std::string what =
+      "[x, y, z, roll, pitch, yaw] or [x, y, z] (|x|, |y|, |z| <= " + significant(kMaxLength) +
+      " m, |angles| <= " + significant(kMaxAngle) + " rad)";
   if (!n.IsSequence() || (n.size() != 6 && n.size() != 3)) fail(field, what, showYaml(n));
   const auto v = numbers(n, field, n.size(), what);
   for (size_t i = 0; i < v.size(); ++i)
@@ -332,8 +326,8 @@ Eigen::Isometry3d YamlReader::pose(const YAML::Node& n, const std::string& field
 }
 
 Eigen::Vector3d YamlReader::planar(const YAML::Node& n, const std::string& field) const {
-  const std::string what = "[x, y, yaw] (|x|, |y| <= " + shortNumber(kMaxLength) +
-                           " m, |yaw| <= " + shortNumber(kMaxAngle) + " rad)";
+  const std::string what = "[x, y, yaw] (|x|, |y| <= " + significant(kMaxLength) +
+                           " m, |yaw| <= " + significant(kMaxAngle) + " rad)";
   const auto v = numbers(n, field, 3, what);
   if (std::abs(v[0]) > kMaxLength || std::abs(v[1]) > kMaxLength || std::abs(v[2]) > kMaxAngle)
     fail(field, what, showYaml(n));

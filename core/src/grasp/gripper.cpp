@@ -4,20 +4,15 @@
 #include <set>
 #include <sstream>
 
+#include "baseplan/common/format.h"
+
 namespace baseplan::grasp {
 namespace {
 
-std::string show(const Eigen::Vector3d& v) {
+std::string showVector(const Eigen::Vector3d& v) {
   std::ostringstream s;
   s.precision(15);
   s << "[" << v.x() << ", " << v.y() << ", " << v.z() << "]";
-  return s.str();
-}
-
-std::string show(double v) {
-  std::ostringstream s;
-  s.precision(15);
-  s << v;
   return s.str();
 }
 
@@ -27,22 +22,22 @@ constexpr double kAxisTolerance = 1e-9;
 
 std::string Gripper::validate() const {
   if (!(closed_gap >= 0) || !std::isfinite(closed_gap))
-    return "closed_gap: expected a finite gap >= 0 [m], got " + show(closed_gap);
+    return "closed_gap: expected a finite gap >= 0 [m], got " + significant(closed_gap, 15);
   if (!(min_opening >= 0) || !std::isfinite(min_opening))
-    return "min_opening: expected a finite width >= 0 [m], got " + show(min_opening);
+    return "min_opening: expected a finite width >= 0 [m], got " + significant(min_opening, 15);
   if (!(max_opening > 0) || !std::isfinite(max_opening))
-    return "max_opening: expected a finite width > 0 [m], got " + show(max_opening);
+    return "max_opening: expected a finite width > 0 [m], got " + significant(max_opening, 15);
   if (min_opening > max_opening)
-    return "min_opening: expected at most max_opening (" + show(max_opening) + "), got " +
-           show(min_opening);
+    return "min_opening: expected at most max_opening (" + significant(max_opening, 15) +
+           "), got " + significant(min_opening, 15);
   for (const auto& [name, axis] :
        {std::pair<const char*, const Eigen::Vector3d*>{"approach_axis", &approach_axis},
         {"closing_axis", &closing_axis}})
     if (!axis->allFinite() || std::abs(axis->norm() - 1.0) > kAxisTolerance)
-      return std::string(name) + ": expected a unit vector, got " + show(*axis);
+      return std::string(name) + ": expected a unit vector, got " + showVector(*axis);
   if (std::abs(approach_axis.dot(closing_axis)) > kAxisTolerance)
-    return "closing_axis: expected an axis orthogonal to approach_axis " + show(approach_axis) +
-           ", got " + show(closing_axis);
+    return "closing_axis: expected an axis orthogonal to approach_axis " +
+           showVector(approach_axis) + ", got " + showVector(closing_axis);
   if (finger_joints) {
     std::set<std::string> seen;
     for (size_t i = 0; i < finger_joints->size(); ++i) {

@@ -9,10 +9,10 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
-#include <sstream>
 
 #include "baseplan/common/atomic_file.h"
 #include "baseplan/common/error.h"
+#include "baseplan/common/format.h"
 #include "baseplan/scene/collision_scene.h"
 
 namespace baseplan::pipeline {
@@ -32,12 +32,6 @@ namespace {
 
 bool close(double a, double b) { return std::abs(a - b) <= 1e-9 * (1 + std::abs(a) + std::abs(b)); }
 
-std::string number(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
 // Throws InputError when the loaded database differs from a parameter the options state.
 void checkStatedParameters(const reach::ReachabilityDb& db, const std::string& path,
                            const DatabaseOptions& o) {
@@ -51,9 +45,9 @@ void checkStatedParameters(const reach::ReachabilityDb& db, const std::string& p
              close(want.first[j], got.first[j]);
     if (!same) {
       std::string steps;
-      for (int j = 0; j < got.dof(); ++j) steps += (j ? ", " : "") + number(got.step[j]);
+      for (int j = 0; j < got.dof(); ++j) steps += (j ? ", " : "") + significant(got.step[j]);
       throw InputError::field(path, "joint step",
-                              number(o.joint_step) + " rad (stated by " + by + ")",
+                              significant(o.joint_step) + " rad (stated by " + by + ")",
                               "a database of joint steps [" + steps +
                                   "] rad; use a database built with the stated step, or remove "
                                   "the stated step");
@@ -61,12 +55,12 @@ void checkStatedParameters(const reach::ReachabilityDb& db, const std::string& p
   }
   if (o.check_xyz_resolution && !close(o.xyz_resolution, db.voxelGrid().xyz_resolution))
     throw InputError::field(path, "xyz_resolution",
-                            number(o.xyz_resolution) + " m (stated by " + by + ")",
-                            number(db.voxelGrid().xyz_resolution) + " m in the file");
+                            significant(o.xyz_resolution) + " m (stated by " + by + ")",
+                            significant(db.voxelGrid().xyz_resolution) + " m in the file");
   if (o.check_rpy_resolution && !close(o.rpy_resolution, db.voxelGrid().rpy_resolution))
     throw InputError::field(path, "rpy_resolution",
-                            number(o.rpy_resolution) + " rad (stated by " + by + ")",
-                            number(db.voxelGrid().rpy_resolution) + " rad in the file");
+                            significant(o.rpy_resolution) + " rad (stated by " + by + ")",
+                            significant(db.voxelGrid().rpy_resolution) + " rad in the file");
 }
 
 // An exclusive flock on a folder, released on destruction.

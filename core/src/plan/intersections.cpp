@@ -10,6 +10,7 @@
 #include <unordered_set>
 
 #include "baseplan/common/error.h"
+#include "baseplan/common/format.h"
 
 namespace baseplan::plan {
 
@@ -25,11 +26,6 @@ namespace {
 std::string lower(std::string t) {
   for (char& c : t) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return t;
-}
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4g", v);
-  return buf;
 }
 }  // namespace
 
@@ -148,7 +144,8 @@ IntersectionResult enumerateIntersections(const grid::BaseGrid& grid,
     const bool radius_ok = c.radius >= options.sigma;
     extend = radius_ok;
     if (options.rule == AcceptanceRule::kRadius && !radius_ok) {
-      x.refusal = "inscribed radius " + num(c.radius) + " m < sigma " + num(options.sigma) + " m";
+      x.refusal = "inscribed radius " + significant(c.radius, 4) + " m < sigma " +
+                  significant(options.sigma, 4) + " m";
       return x;
     }
     // Success probabilities.
@@ -174,8 +171,8 @@ IntersectionResult enumerateIntersections(const grid::BaseGrid& grid,
       // Every superset has P <= p_max everywhere: extendable while p_max >= p_min.
       extend = x.p_max >= options.p_min;
       if (x.p_position < options.p_min) {
-        x.refusal = "success probability " + num(x.p_position) + " at the " +
-                    toString(options.placement) + " < p_min " + num(options.p_min);
+        x.refusal = "success probability " + significant(x.p_position, 4) + " at the " +
+                    toString(options.placement) + " < p_min " + significant(options.p_min, 4);
         return x;
       }
     }

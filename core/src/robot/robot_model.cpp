@@ -16,9 +16,9 @@
 #include <functional>
 #include <iostream>
 #include <mutex>
-#include <sstream>
 
 #include "baseplan/common/error.h"
+#include "baseplan/common/format.h"
 #include "baseplan/common/input_file.h"
 #include "baseplan/common/xml_nesting.h"
 
@@ -74,12 +74,6 @@ Eigen::Isometry3d toIsometry(const urdf::Pose& p) {
                    .toRotationMatrix();
   X.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
   return X;
-}
-
-std::string formatNumber(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
 }
 
 }  // namespace
@@ -259,8 +253,9 @@ std::shared_ptr<const RobotModel> RobotModel::fromUrdfString(const std::string& 
           if ((joint.type == JointType::kRevolute || joint.type == JointType::kPrismatic) &&
               !(joint.lower <= joint.upper && std::abs(joint.lower) <= kMaxUrdfLength &&
                 std::abs(joint.upper) <= kMaxUrdfLength))
-            throw InputError::field(source, "joint '" + uj->name + "' limits", "finite lower <= upper (at most 1000 in size)",
-                                    formatNumber(joint.lower) + " / " + formatNumber(joint.upper));
+            throw InputError::field(source, "joint '" + uj->name + "' limits",
+                                    "finite lower <= upper (at most 1000 in size)",
+                                    significant(joint.lower) + " / " + significant(joint.upper));
           const int joint_index = static_cast<int>(model->joints_.size());
           model->joints_.push_back(joint);
           const int child_index = static_cast<int>(model->links_.size());
@@ -305,8 +300,8 @@ std::shared_ptr<const RobotModel> RobotModel::fromUrdfString(const std::string& 
     if (joint.type != JointType::kContinuous && (value < joint.lower || value > joint.upper))
       throw InputError::field(
           source, "fixed_joint_values[" + name + "]",
-          "a value in [" + formatNumber(joint.lower) + ", " + formatNumber(joint.upper) + "]",
-          formatNumber(value));
+          "a value in [" + significant(joint.lower) + ", " + significant(joint.upper) + "]",
+          significant(value));
     model->held_values_[j] = value;
   }
   for (size_t j = 0; j < model->joints_.size(); ++j) {

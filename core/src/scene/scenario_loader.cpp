@@ -8,7 +8,6 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
-#include <sstream>
 
 #include "../common/yaml_reader.h"
 #include "baseplan/common/error.h"
@@ -21,14 +20,6 @@
 
 namespace baseplan::scene {
 namespace {
-
-// A length [m] for a message, to 15 significant digits (0.1 shows as 0.1).
-std::string showMetres(double v) {
-  std::ostringstream s;
-  s.precision(15);
-  s << v;
-  return s.str();
-}
 
 namespace fs = std::filesystem;
 
@@ -195,12 +186,12 @@ Scenario read(const YAML::Node& root, const Reader& r, const std::string& defaul
       o.max_opening = r.positive(g["max_opening"], "grasps.max_opening");
       if (o.max_opening > s.robot.gripper.max_opening)
         r.fail("grasps.max_opening",
-               "at most the gripper's max_opening " + showMetres(s.robot.gripper.max_opening) +
+               "at most the gripper's max_opening " + significant(s.robot.gripper.max_opening, 15) +
                    " m (robot.gripper" +
                    (s.robot.gripper_source.empty() ? std::string(", the default")
                                                    : std::string(" in ") + s.robot.gripper_source) +
                    ")",
-               showMetres(o.max_opening));
+               significant(o.max_opening, 15));
     }
     if (g["clearance"]) o.clearance = r.nonNegative(g["clearance"], "grasps.clearance");
     if (g["depth"]) o.depth = r.positive(g["depth"], "grasps.depth");
@@ -222,7 +213,7 @@ Scenario read(const YAML::Node& root, const Reader& r, const std::string& defaul
       t.id = r.string(r.required(n[i], "id", f), f + ".id");
       t.X_MapTable = r.pose(r.required(n[i], "pose", f), f + ".pose");
       const std::string size_form = "two positive numbers [length, width] of at most " +
-                                    showMetres(Reader::kMaxLength) + " m";
+                                    significant(Reader::kMaxLength, 15) + " m";
       const auto v = r.numbers(r.required(n[i], "size", f), f + ".size", 2, size_form);
       if (!(v[0] > 0 && v[1] > 0 && v[0] <= Reader::kMaxLength && v[1] <= Reader::kMaxLength))
         r.fail(f + ".size", size_form, showYaml(n[i]["size"]));

@@ -2,19 +2,10 @@
 
 #include <cmath>
 #include <initializer_list>
-#include <sstream>
+
+#include "baseplan/common/format.h"
 
 namespace baseplan::perception {
-namespace {
-
-// A number for a message, to 6 significant digits (1e-09 stays visible).
-std::string num(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
-}  // namespace
 
 std::string CameraIntrinsics::validate() const {
   if (width <= 0 || height <= 0 || width > kMaxImageSide || height > kMaxImageSide)
@@ -25,8 +16,8 @@ std::string CameraIntrinsics::validate() const {
            " pixels, got " + std::to_string(width) + " x " + std::to_string(height);
   if (!(fx >= kMinFocalLength) || !(fy >= kMinFocalLength) || !(fx <= kMaxFocalLength) ||
       !(fy <= kMaxFocalLength))
-    return "fx, fy: expected focal lengths from " + num(kMinFocalLength) + " to " +
-           num(kMaxFocalLength) + " px, got " + num(fx) + ", " + num(fy);
+    return "fx, fy: expected focal lengths from " + significant(kMinFocalLength) + " to " +
+           significant(kMaxFocalLength) + " px, got " + significant(fx) + ", " + significant(fy);
   if (!(cx >= 0 && cx <= width) || !(cy >= 0 && cy <= height))
     return "cx, cy: expected the principal point inside the image (0 <= cx <= " +
            std::to_string(width) + ", 0 <= cy <= " + std::to_string(height) + "), got " +

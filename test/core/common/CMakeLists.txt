@@ -10,3 +10,4 @@ baseplan_add_test(test_xml_nesting SOURCES test_xml_nesting.cpp
 # Decoded again by OpenCV's imgcodecs, the second method (the library links only libpng).
 find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
 baseplan_add_test(test_png_encode SOURCES test_png_encode.cpp LIBS baseplan::common ${OpenCV_LIBS})
+baseplan_add_test(test_format SOURCES test_format.cpp LIBS baseplan::common)
