@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 import baseplan
-from baseplan import io, ik, pipeline, plan, region, session
+from baseplan import io, ik, pipeline, plan, region, scene, session
 from conftest import COARSE, ROOT, schema_problems
 
 PACKAGE = pathlib.Path(baseplan.__file__).parent
@@ -221,3 +221,73 @@ def test_stated_tray_pose_and_graspability_from_python(tmp_path):
     assert abs(t.correction_m - 0.02) < 1e-12
     # the stated pose is 2 cm off the tags' one: every grasp still lies inside the bin
     assert len(t.grasps_outside_bin) == len(r.depth_frames) and sum(t.grasps_outside_bin) == 0
+
+
+def test_region_cache_from_python(tmp_path, coarse_db_file, exp1_scenario):
+    """compute_regions_cached: a cold run computes and stores every tray, a second run reads them
+    all, and both give the regions of an uncached compute; moving one tray recomputes it and the
+    neighbours whose regions depended on its geometry, and the result equals a cold compute."""
+    sc = scene.load_scenario(str(exp1_scenario))
+    db_options = pipeline.DatabaseOptions()
+    db_options.path = str(coarse_db_file)
+    resources = pipeline.load_planning_resources(sc, db_options)
+    ro = region.RegionOptions()
+    ro.grid_step = 0.1
+    ro.trays = sc.target_tray_indices()
+    ctx = pipeline.ScenarioRegionContext(sc, resources, pipeline.RegionIk.QUERY)
+    cold = ctx.compute(ro)
+    cache = pipeline.RegionCacheOptions()
+    cache.dir = str(tmp_path / "cache")
+    n = len(ro.trays)
+
+    def same_masks(a, b):
+        assert [t.tray_id for t in a.trays] == [t.tray_id for t in b.trays]
+        for x, y in zip(a.trays, b.trays):
+            np.testing.assert_array_equal(x.mask, y.mask)
+        for x, y in zip(a.objects, b.objects):
+            np.testing.assert_array_equal(x.mask, y.mask)
+
+    first, report = pipeline.compute_regions_cached(ctx, ro, cache)
+    assert (report.trays_computed, report.trays_from_cache) == (n, 0)
+    assert report.dir == cache.dir and report.store_failures == []
+    assert all(line.endswith(": no entry") for line in report.recomputed)
+    assert pipeline.region_cache_log(report)[0].startswith("0 trays from the region cache")
+    same_masks(first, cold)
+    second, report = pipeline.compute_regions_cached(ctx, ro, cache)
+    assert (report.trays_computed, report.trays_from_cache) == (0, n)
+    same_masks(second, cold)
+    key = pipeline.tray_region_key(ctx, ro, ro.trays[0])
+    assert len(key) == 32 and all(c in "0123456789abcdef" for c in key)
+
+    # The first target tray 5 cm further along x: only it is computed again.
+    text = exp1_scenario.read_text()
+    moved = scene.load_scenario(str(exp1_scenario))
+    trays = moved.trays  # a copy: changed, then set back
+    pose = np.asarray(trays[ro.trays[0]].X_MapTray).copy()
+    pose[0, 3] += 0.05
+    trays[ro.trays[0]].X_MapTray = pose
+    moved.trays = trays
+    assert np.asarray(moved.trays[ro.trays[0]].X_MapTray)[0, 3] == pytest.approx(pose[0, 3])
+    ctx_moved = pipeline.ScenarioRegionContext(moved, resources, pipeline.RegionIk.QUERY)
+    third, report = pipeline.compute_regions_cached(ctx_moved, ro, cache)
+    # The moved tray's key changed; a neighbour whose regions its walls touched is computed again
+    # and says so; the rest come from the cache.
+    moved_id = moved.trays[ro.trays[0]].id
+    assert report.recomputed[0] == moved_id + ": no entry", report.recomputed
+    for line in report.recomputed[1:]:
+        assert "the scene changed within what its regions depended on (" + moved_id + "/" in line
+    assert report.trays_computed == len(report.recomputed) < n
+    assert report.trays_from_cache == n - report.trays_computed
+    assert text == exp1_scenario.read_text()
+    same_masks(third, ctx_moved.compute(ro))
+
+
+def test_floor_obstacles_at_names_what_blocks_a_point():
+    sc = scene.load_scenario(str(ROOT / "data" / "scenarios" / "paper_exp1.yaml"))
+    assert sc.tables, "paper_exp1 has a bench"
+    table = sc.tables[0]
+    centre = np.asarray(table.X_MapTable)[:2, 3]
+    names = pipeline.floor_obstacles_at(sc, centre)
+    assert any(n.startswith("tables[0]") for n in names), names
+    assert pipeline.floor_obstacles_at(sc, centre + np.array([100.0, 100.0])) == []
+    pipeline.require_plannable_targets(sc)  # 9 trays or fewer: no error

@@ -7,6 +7,7 @@
 
 #include "baseplan/pipeline/plan_document.h"
 #include "baseplan/pipeline/planning_resources.h"
+#include "baseplan/pipeline/region_cache.h"
 #include "baseplan/pipeline/region_ik.h"
 #include "baseplan/pipeline/scenario_floor.h"
 #include "baseplan/pipeline/scenario_plan.h"
@@ -124,6 +125,41 @@ void bindPipelineModule(py::module_& m) {
           "tools do); returns the message.")
       .def("set_grasps", &ScenarioRegionContext::setGrasps, py::arg("grasps"),
            "Replaces the model-based grasps (one GraspSet per global object index).");
+  py::class_<RegionCacheOptions>(m, "RegionCacheOptions",
+                                 "The region cache (pipeline/region_cache.h).")
+      .def(py::init<>())
+      .def_readwrite("enabled", &RegionCacheOptions::enabled, "read and write the cache")
+      .def_readwrite("dir", &RegionCacheOptions::dir, "cache folder; empty: default_cache_dir()");
+  py::class_<RegionCacheReport>(m, "RegionCacheReport",
+                                "What compute_regions_cached read, computed and could not store.")
+      .def(py::init<>())
+      .def_readonly("trays_from_cache", &RegionCacheReport::trays_from_cache, "trays read")
+      .def_readonly("trays_computed", &RegionCacheReport::trays_computed, "trays computed now")
+      .def_readonly("recomputed", &RegionCacheReport::recomputed,
+                    "per tray computed now, why (\"<tray>: no entry\", ...)")
+      .def_readonly("dir", &RegionCacheReport::dir, "the cache folder used (empty: disabled)")
+      .def_readonly("store_failures", &RegionCacheReport::store_failures,
+                    "why trays computed now could not be stored (one line each)")
+      .def_readonly("seconds", &RegionCacheReport::seconds, "[s]");
+  m.def("default_cache_dir", &defaultCacheDir,
+        "$BASEPLAN_CACHE_DIR, else $XDG_CACHE_HOME/baseplan, else ~/.cache/baseplan.");
+  m.def(
+      "compute_regions_cached",
+      [](const ScenarioRegionContext& context, const region::RegionOptions& options,
+         const RegionCacheOptions& cache) {
+        RegionCacheReport report;
+        region::RegionSet regions = computeRegionsCached(context, options, cache, &report);
+        return std::make_pair(std::move(regions), std::move(report));
+      },
+      py::arg("context"), py::arg("options"), py::arg("cache") = RegionCacheOptions{},
+      py::call_guard<py::gil_scoped_release>(),
+      "context.compute(options) with the trays whose cache entry exists read from the region "
+      "cache and the others computed and stored: (RegionSet, RegionCacheReport). The regions "
+      "equal a cold compute.");
+  m.def("region_cache_log", &regionCacheLog, py::arg("report"),
+        "The lines the tools log for a RegionCacheReport.");
+  m.def("tray_region_key", &trayRegionKey, py::arg("context"), py::arg("options"), py::arg("tray"),
+        "Tray index `tray`'s region cache key (32 hex digits).");
   py::class_<ScenarioFloorOptions>(m, "ScenarioFloorOptions", "Floor map of a scenario.")
       .def(py::init<>())
       .def_readwrite("map", &ScenarioFloorOptions::map, "FloorMapOptions")
@@ -144,6 +180,12 @@ void bindPipelineModule(py::module_& m) {
   m.def("scenario_floor_map", &scenarioFloorMap, py::arg("scenario"), py::arg("grid"),
         py::arg("options") = ScenarioFloorOptions{},
         "FloorMap covering grid, start, goal and obstacles (inflated by the base radius).");
+  m.def("floor_obstacles_at", &floorObstaclesAt, py::arg("scenario"), py::arg("p_Map"),
+        py::arg("options") = ScenarioFloorOptions{},
+        "The scenario elements (e.g. 'tables[0] \"bench\"') whose inflated floor footprint "
+        "covers the point (x, y) [m]: where the base cannot stand.");
+  m.def("require_plannable_targets", &requirePlannableTargets, py::arg("scenario"),
+        "Raises InputError when the scenario's target trays are more than one plan holds (64).");
   m.def("scenario_start", &scenarioStart, py::arg("scenario"), py::arg("grid"),
         "Start (x, y) in Map [m] (default: the grid's (x_min, y_min) corner).");
   m.def("scenario_goal", &scenarioGoal, py::arg("scenario"), py::arg("grid"),
