@@ -248,9 +248,17 @@ BENCHMARK(BM_SchemeRobustness)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
 
-// The Monte Carlo execution check's figures as counters: whole-plan and mean per-stop success at
-// the inscribed centres and at the centroids, the centroids' mean offset, the mean radius.
-void countExecutionCheck(benchmark::State& state, const Plan& plan, const ExecutionCheck& r) {
+// The Monte Carlo execution check (sigma 0.10 m, 10000 trials) timed, and its figures as counters:
+// whole-plan and mean per-stop success at the inscribed centres and at the centroids, the
+// centroids' mean offset, the mean radius.
+template <typename Predicate>
+ExecutionCheck measureExecutionCheck(benchmark::State& state, const Plan& plan,
+                                     const Predicate& pred) {
+  ExecutionCheckOptions o;
+  o.sigma = 0.10;
+  o.trials = 10000;
+  ExecutionCheck r;
+  for (auto _ : state) r = checkExecution(plan, pred, o);
   state.counters["stops"] = plan.stops.size();
   state.counters["plan_success_centre"] = r.plan_success_centre;
   state.counters["plan_success_centroid"] = r.plan_success_naive;
@@ -264,6 +272,7 @@ void countExecutionCheck(benchmark::State& state, const Plan& plan, const Execut
   state.counters["stop_success_centroid"] = mn;
   state.counters["centroid_offset_m"] = off;
   state.counters["mean_radius_m"] = plan.meanInscribedRadius();
+  return r;
 }
 
 // Monte Carlo execution check of the Reg/ALL row plan at sigma = 0.10 m. Off-grid predicate: an
@@ -281,12 +290,7 @@ void BM_ExecutionCheck(benchmark::State& state) {
     const Eigen::Vector2d d = p - c;
     return d.x() * d.x() / (a * a) + d.y() * d.y() / (b * b) <= 1.0;
   };
-  ExecutionCheckOptions o;
-  o.sigma = 0.10;
-  o.trials = 10000;
-  ExecutionCheck r;
-  for (auto _ : state) r = checkExecution(plan, pred, o);
-  countExecutionCheck(state, plan, r);
+  const ExecutionCheck r = measureExecutionCheck(state, plan, pred);
 }
 BENCHMARK(BM_ExecutionCheck)->Unit(benchmark::kMillisecond)->Iterations(1);
 
@@ -313,12 +317,7 @@ void BM_ExecutionCheckLobed(benchmark::State& state) {
   const auto pred = [&](const Eigen::Vector2d& p, double, int tray_id, int) {
     return inside(p, tray_id - 1);
   };
-  ExecutionCheckOptions o;
-  o.sigma = 0.10;
-  o.trials = 10000;
-  ExecutionCheck r;
-  for (auto _ : state) r = checkExecution(plan, pred, o);
-  countExecutionCheck(state, plan, r);
+  const ExecutionCheck r = measureExecutionCheck(state, plan, pred);
   // The model's P (success_probability.h) beside the Monte Carlo fractions.
   double pc = 0, pm = 0, mx = 0;
   for (size_t k = 0; k < r.stops.size(); ++k) {
