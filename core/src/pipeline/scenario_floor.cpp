@@ -17,6 +17,8 @@ namespace baseplan::pipeline {
 using plan::FloorFootprint;
 using plan::FloorMap;
 using plan::FloorRect;
+using plan::RectDistance;
+using plan::circleDistance;
 
 namespace {
 
@@ -188,16 +190,14 @@ std::vector<std::string> floorObstaclesAt(const scene::Scenario& scenario, const
   const auto add = [&out](const std::string& name) {
     if (std::find(out.begin(), out.end(), name) == out.end()) out.push_back(name);
   };
+  // The floor map's own test: a shape blocks the points within its inflation of it.
   const double base = options.map.inflation_radius;
   for (std::size_t i = 0; i < fp.rects.size(); ++i) {
     const FloorRect& r = fp.rects[i];
-    const Eigen::Vector2d d = Eigen::Rotation2Dd(-r.yaw) * (p - r.centre);
-    const Eigen::Vector2d q = d.cwiseAbs() - r.half_extents;
-    const double distance = q.cwiseMax(0.0).norm() + std::min(q.maxCoeff(), 0.0);
-    if (distance <= (r.inflation < 0 ? base : r.inflation)) add(rect_owners.at(i));
+    if (RectDistance(r)(p) <= (r.inflation < 0 ? base : r.inflation)) add(rect_owners.at(i));
   }
   for (std::size_t i = 0; i < fp.circles.size(); ++i)
-    if ((p - fp.circles[i].centre).norm() - fp.circles[i].radius <= base) add(circle_owners.at(i));
+    if (circleDistance(fp.circles[i], p) <= base) add(circle_owners.at(i));
   return out;
 }
 
@@ -257,8 +257,9 @@ std::shared_ptr<FloorMap> scenarioFloorMap(const scene::Scenario& scenario,
   std::vector<Extent> extents;
   const Eigen::Vector2d grid_lo(grid.origin_x - 0.5 * grid.step, grid.origin_y - 0.5 * grid.step);
   const Eigen::Vector2d grid_hi = grid_lo + grid.step * Eigen::Vector2d(grid.nx, grid.ny);
-  extents.push_back({scenarioStart(scenario, grid), scenarioStart(scenario, grid), "start"});
-  extents.push_back({scenarioGoal(scenario, grid), scenarioGoal(scenario, grid), "goal"});
+  const Eigen::Vector2d start = scenarioStart(scenario, grid), goal = scenarioGoal(scenario, grid);
+  extents.push_back({start, start, "start"});
+  extents.push_back({goal, goal, "goal"});
   for (std::size_t i = 0; i < fp.rects.size(); ++i) {
     const Eigen::Vector2d e = Eigen::Vector2d::Constant(fp.rects[i].half_extents.norm());
     extents.push_back({fp.rects[i].centre - e, fp.rects[i].centre + e, rect_owners.at(i)});

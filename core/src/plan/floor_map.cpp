@@ -98,15 +98,24 @@ void FloorMap::addRect(const FloorRect& rect) {
   const double c = std::cos(rect.yaw), s = std::sin(rect.yaw);
   const double ex = std::abs(c) * rect.half_extents.x() + std::abs(s) * rect.half_extents.y();
   const double ey = std::abs(s) * rect.half_extents.x() + std::abs(c) * rect.half_extents.y();
-  blockWhere(
-      rect.centre - Eigen::Vector2d(ex, ey), rect.centre + Eigen::Vector2d(ex, ey),
-      [&](const Eigen::Vector2d& p) {
-        const Eigen::Vector2d d = p - rect.centre;
-        const Eigen::Vector2d local(c * d.x() + s * d.y(), -s * d.x() + c * d.y());
-        const Eigen::Vector2d out = (local.cwiseAbs() - rect.half_extents).cwiseMax(0.0);
-        return out.norm();
-      },
-      rect.inflation);
+  blockWhere(rect.centre - Eigen::Vector2d(ex, ey), rect.centre + Eigen::Vector2d(ex, ey),
+             RectDistance(rect), rect.inflation);
+}
+
+RectDistance::RectDistance(const FloorRect& rect)
+    : centre_(rect.centre),
+      half_extents_(rect.half_extents),
+      cos_(std::cos(rect.yaw)),
+      sin_(std::sin(rect.yaw)) {}
+
+double RectDistance::operator()(const Eigen::Vector2d& p) const {
+  const Eigen::Vector2d d = p - centre_;
+  const Eigen::Vector2d local(cos_ * d.x() + sin_ * d.y(), -sin_ * d.x() + cos_ * d.y());
+  return (local.cwiseAbs() - half_extents_).cwiseMax(0.0).norm();
+}
+
+double circleDistance(const FloorCircle& circle, const Eigen::Vector2d& p) {
+  return std::max(0.0, (p - circle.centre).norm() - circle.radius);
 }
 
 void FloorMap::addCircle(const FloorCircle& circle) {
@@ -114,9 +123,8 @@ void FloorMap::addCircle(const FloorCircle& circle) {
     throw InputError::field("FloorMap::addCircle", "circle", "finite centre and radius >= 0",
                             vec(circle.centre) + ", r = " + std::to_string(circle.radius));
   const Eigen::Vector2d e = Eigen::Vector2d::Constant(circle.radius);
-  blockWhere(circle.centre - e, circle.centre + e, [&](const Eigen::Vector2d& p) {
-    return std::max(0.0, (p - circle.centre).norm() - circle.radius);
-  });
+  blockWhere(circle.centre - e, circle.centre + e,
+             [&](const Eigen::Vector2d& p) { return circleDistance(circle, p); });
 }
 
 void FloorMap::addFootprint(const FloorFootprint& footprint) {

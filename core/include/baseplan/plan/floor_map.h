@@ -47,6 +47,22 @@ struct FloorFootprint {
   std::vector<FloorCircle> circles;
 };
 
+/// Distance [m] from a Map point to a rectangle (0 on or inside it), the rectangle's rotation
+/// computed once: the test FloorMap::addRect blocks a cell by (its centre within the rectangle's
+/// inflation of it).
+class RectDistance {
+ public:
+  explicit RectDistance(const FloorRect& rect);
+  double operator()(const Eigen::Vector2d& p_Map) const;
+
+ private:
+  Eigen::Vector2d centre_, half_extents_;
+  double cos_, sin_;
+};
+
+/// Distance [m] from a Map point to a circle (0 on or inside it), as FloorMap::addCircle tests it.
+double circleDistance(const FloorCircle& circle, const Eigen::Vector2d& p_Map);
+
 /// Most cells a FloorMap holds (one byte each): about a 350 m square at the default step.
 inline constexpr double kMaxFloorMapCells = 5e7;
 
