@@ -47,12 +47,10 @@ constexpr double kTrayOverlapTolerance = 0.001;  // [m]
 void refuseOverlappingTrays(const Reader& r, const std::vector<Tray>& trays) {
   std::vector<double> reach;  // bounding sphere radius about the tray body's centre
   for (const Tray& t : trays) reach.push_back(0.5 * t.size.norm());
-  const auto centre = [](const Tray& t) {
-    return t.X_MapTray * Eigen::Vector3d(0, 0, 0.5 * t.size.z() - t.floor_thickness);
-  };
   for (size_t i = 0; i < trays.size(); ++i)
     for (size_t j = i + 1; j < trays.size(); ++j) {
-      if ((centre(trays[i]) - centre(trays[j])).norm() >= reach[i] + reach[j]) continue;
+      if ((trays[i].bodyCentreInMap() - trays[j].bodyCentreInMap()).norm() >= reach[i] + reach[j])
+        continue;
       const double depth = trayPenetration(trays[i], trays[j]);
       if (depth > kTrayOverlapTolerance)
         r.fail("trays[" + std::to_string(j) + "]",

@@ -163,8 +163,7 @@ std::string Scenario::validate() const {
       if (!(o.size.minCoeff() > 0) || !o.size.allFinite())
         return g + ".size: expected three positive numbers, got " + vec(o.size);
       const Eigen::Vector3d p = o.X_TrayObject.translation();
-      const double hx = 0.5 * t.size.x() - t.wall_thickness,
-                   hy = 0.5 * t.size.y() - t.wall_thickness;
+      const double hx = t.innerHalfExtents().x(), hy = t.innerHalfExtents().y();
       if (std::abs(p.x()) > hx || std::abs(p.y()) > hy || p.z() < 0)
         return g +
                ".pose: expected the object centre inside the tray (|x| <= " + std::to_string(hx) +
@@ -228,9 +227,7 @@ double trayPenetration(const Tray& a, const Tray& b) {
     Eigen::Matrix3d axes;
   };
   const auto body = [](const Tray& t) {
-    const double f = t.floor_thickness;
-    return Body{t.X_MapTray * Eigen::Vector3d(0, 0, 0.5 * t.size.z() - f), 0.5 * t.size,
-                t.X_MapTray.linear()};
+    return Body{t.bodyCentreInMap(), 0.5 * t.size, t.X_MapTray.linear()};
   };
   const Body A = body(a), B = body(b);
   const Eigen::Vector3d d = B.centre - A.centre;

@@ -74,15 +74,15 @@ bool projectPoints(const std::vector<Eigen::Vector3d>& p_Tray,
 // The tray's opening (the inner rectangle at the walls' top), shrunk by `margin`, as an image mask.
 cv::Mat binOpeningMask(const scene::Tray& tray, const Eigen::Isometry3d& X_TrayCamera,
                        const CameraIntrinsics& K, double margin) {
-  const double hx = 0.5 * tray.size.x() - tray.wall_thickness - margin;
-  const double hy = 0.5 * tray.size.y() - tray.wall_thickness - margin;
+  const double hx = tray.innerHalfExtents().x() - margin;
+  const double hy = tray.innerHalfExtents().y() - margin;
   const double z_floor = 0.0;
   cv::Mat mask = cv::Mat::zeros(K.height, K.width, CV_8UC1);
   if (hx <= 0 || hy <= 0) return mask;
   // The opening seen from the camera: the intersection of the inner rectangle at the floor and at
   // the rim, so that grasp centres near a wall, hidden by it or on it, are excluded.
   cv::Mat both = cv::Mat::zeros(K.height, K.width, CV_8UC1) + 255;
-  for (double z : {z_floor, tray.size.z() - tray.floor_thickness}) {
+  for (double z : {z_floor, tray.rimHeight()}) {
     std::vector<cv::Point> px;
     if (!projectPoints({{-hx, -hy, z}, {hx, -hy, z}, {hx, hy, z}, {-hx, hy, z}}, X_TrayCamera, K,
                        px))
@@ -98,9 +98,9 @@ cv::Mat binOpeningMask(const scene::Tray& tray, const Eigen::Isometry3d& X_TrayC
 // and floor with `slack`, up to `pile_above_rim` above the rim). Returns how many it removed.
 int dropGraspsOutsideBin(const scene::Tray& tray, const Eigen::Isometry3d& X_TrayCamera,
                          double pile_above_rim, double slack, std::vector<ImageGrasp>& grasps) {
-  const double hx = 0.5 * tray.size.x() - tray.wall_thickness + slack;
-  const double hy = 0.5 * tray.size.y() - tray.wall_thickness + slack;
-  const double z_top = tray.size.z() - tray.floor_thickness + pile_above_rim + slack;
+  const double hx = tray.innerHalfExtents().x() + slack;
+  const double hy = tray.innerHalfExtents().y() + slack;
+  const double z_top = tray.rimHeight() + pile_above_rim + slack;
   const auto outside = [&](const ImageGrasp& g) {
     const Eigen::Vector3d p = X_TrayCamera * g.X_CameraGrasp.translation();
     return !(std::abs(p.x()) <= hx && std::abs(p.y()) <= hy && p.z() >= -slack && p.z() <= z_top);

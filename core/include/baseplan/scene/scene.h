@@ -71,6 +71,16 @@ struct Tray {
   /// Floor and four walls as boxes in the Tray frame (ids "<tray>/floor",
   /// "<tray>/wall_{-x,+x,-y,+y}").
   std::vector<BoxShape> partsInTrayFrame() const;
+  /// Half length and half width of the inside, between the walls [m] (Tray frame, centred).
+  Eigen::Vector2d innerHalfExtents() const {
+    return 0.5 * size.head<2>() - Eigen::Vector2d::Constant(wall_thickness);
+  }
+  /// Height of the walls' top above the inner floor (z = 0 of the Tray frame) [m].
+  double rimHeight() const { return size.z() - floor_thickness; }
+  /// Centre of the tray's body, the box its floor and walls fill, in the Map frame [m].
+  Eigen::Vector3d bodyCentreInMap() const {
+    return X_MapTray * Eigen::Vector3d(0, 0, 0.5 * size.z() - floor_thickness);
+  }
   /// The base yaw to use at this tray (approach_yaw or the default).
   double baseYaw() const;
   /// Indices into `objects` of the target objects (all when target_objects is empty).
