@@ -79,7 +79,7 @@ int main(int argc, char** argv) {
     if (!quiet)
       std::cerr << bp::cli::databaseLine(resources, db, bp::pipeline::toString(ik.method)) << "\n";
     ik.kdl_attempts = kdl_attempts;
-    region_flags.applyBorderTo(ik);
+    region_flags.applyTo(ik);
     const bp::pipeline::ScenarioRegionContext context(scenario, resources, ik);
     bp::region::RegionOptions options;
     options.grid_step = grid_step;

@@ -131,7 +131,7 @@ int main(int argc, char** argv) {
     log(bp::cli::databaseLine(resources, db, bp::pipeline::toString(choice.method)));
     bp::pipeline::RegionIkOptions region_ik;
     region_ik.method = choice.method;
-    region_flags.applyBorderTo(region_ik);
+    region_flags.applyTo(region_ik);
     const bp::pipeline::ScenarioRegionContext ctx(scenario, resources, region_ik);
     bp::region::RegionOptions ro;
     ro.grid_step = grid_step;

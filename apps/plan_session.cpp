@@ -112,7 +112,7 @@ int main(int argc, char** argv) {
     options.cache.enabled = !no_cache;
     options.perception.ground_truth = ground_truth;
     options.ik.method = region_ik;
-    region_flags.applyBorderTo(options.ik);
+    region_flags.applyTo(options.ik);
     std::string last_stage;
     std::function<void(double)> region_progress;
     options.progress = [&](const std::string& stage, double f) {

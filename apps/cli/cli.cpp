@@ -205,9 +205,9 @@ void addRegionIkOption(CLI::App& app, std::string& name) {
   if (name.empty()) name = "analytic";
   app.add_option("--ik", name,
                  "IK of the region test: analytic (closed form, every branch over the sampled free "
-                 "joint, exact; no database query), query_refined (the grasp voxel's database "
-                 "configurations "
-                 "refined onto the exact grasp, exact), query (the paper's voxel query), "
+                 "joint, exact within reach, --reach-tolerance at its limit; no database query), "
+                 "query_refined (the grasp voxel's database configurations refined onto the grasp "
+                 "to 0.5 mm / 5 mrad), query (the paper's voxel query), "
                  "query_neighbourhood (and the neighbouring voxels), query_filtered (the "
                  "neighbourhood within one voxel size of the grasp) or kdl (KDL LMA)")
       ->check(CLI::IsMember(pipeline::regionIkNames()))
@@ -229,11 +229,23 @@ void addRegionIkFlags(CLI::App& app, RegionIkFlags& flags) {
                  "subsets; about one search per object per cell)")
       ->check(CLI::IsMember({"trays", "objects"}))
       ->capture_default_str();
+  app.add_option(
+         "--reach-tolerance", flags.reach_tolerance,
+         "analytic: a grasp just beyond the arm's reach is accepted when moving it by at "
+         "most M metres and RAD radians brings it within reach (the tolerances within which "
+         "query_refined accepts a grasp; 0,0: exact grasps only)")
+      ->expected(2)
+      ->delimiter(',')
+      ->type_name("M,RAD")
+      ->check(CLI::Range(0.0, 0.1))
+      ->capture_default_str();
 }
 
-void RegionIkFlags::applyBorderTo(pipeline::RegionIkOptions& options) const {
+void RegionIkFlags::applyTo(pipeline::RegionIkOptions& options) const {
   options.border_free_joint_step = border_step;
   options.border_scope = region::parseBorderScope(border_scope);
+  options.reach_position_tolerance = reach_tolerance.at(0);
+  options.reach_orientation_tolerance = reach_tolerance.at(1);
 }
 
 OutputOptions checkScenarioOutput(const std::string& out_dir, const scene::Scenario& scenario,

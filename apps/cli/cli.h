@@ -19,6 +19,7 @@
 #include <stdexcept>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "baseplan/common/atomic_file.h"
 #include "baseplan/pipeline/planning_resources.h"
@@ -91,13 +92,18 @@ void addRegionIkOption(CLI::App& app, std::string& name);
 
 /// The region tools' IK flags (compute_regions, plan_scenario, plan_session), with
 /// RegionIkOptions' defaults: --ik, --border-step (RegionIkOptions::border_free_joint_step; 0:
-/// off) and --border-scope trays|objects (RegionIkOptions::border_scope, region::BorderScope).
+/// off), --border-scope trays|objects (RegionIkOptions::border_scope, region::BorderScope) and
+/// --reach-tolerance M,RAD (RegionIkOptions::reach_position_tolerance and
+/// reach_orientation_tolerance; 0,0: exact grasps only).
 struct RegionIkFlags {
   std::string ik;  ///< a name of pipeline::regionIkNames() (addRegionIkFlags sets "analytic")
   double border_step = pipeline::RegionIkOptions{}.border_free_joint_step;
   std::string border_scope = region::toString(pipeline::RegionIkOptions{}.border_scope);
-  /// border_step and border_scope into `options` (the IK itself is chosen with `ik`).
-  void applyBorderTo(pipeline::RegionIkOptions& options) const;
+  std::vector<double> reach_tolerance = {pipeline::RegionIkOptions{}.reach_position_tolerance,
+                                         pipeline::RegionIkOptions{}.reach_orientation_tolerance};
+  /// border_step, border_scope and reach_tolerance into `options` (the IK itself is chosen with
+  /// `ik`).
+  void applyTo(pipeline::RegionIkOptions& options) const;
 };
 void addRegionIkFlags(CLI::App& app, RegionIkFlags& flags);
 

@@ -2,8 +2,9 @@
 // configuration (issue 16): paper_exp1 through plan_scenario and the bundled demo_regular session
 // through plan_session, compared with the plans main (34b813d) wrote, kept in
 // test/apps/expected/fetch_plans_main.json (how they were made is in its _comment).
-// main had no border search (issue 14 made it the default later): both runs pass --border-step 0,
-// so that what is compared is the robot's configuration, not the regions' completeness.
+// main had no border search and no grasp tolerance at the reach limit (issue 14 made both the
+// default later): both runs pass --border-step 0 --reach-tolerance 0,0, so that what is compared is
+// the robot's configuration, not the regions' completeness.
 
 #include <gtest/gtest.h>
 
@@ -60,7 +61,8 @@ class FetchRegression : public ::testing::Test {
 TEST_F(FetchRegression, PaperExp1GivesMainsPlan) {
   const AppRun run = runApp(std::string(PLAN_APP) + " --scenario " +
                             shellQuote(sourcePath("data/scenarios/paper_exp1.yaml")) +
-                            " --no-cache --border-step 0 --out " + shellQuote(dir_ + "/exp1"));
+                            " --no-cache --border-step 0 --reach-tolerance 0,0 --out " +
+                            shellQuote(dir_ + "/exp1"));
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const json plan = readJson(dir_ + "/exp1/plan.json");
   const json& want = expected_["paper_exp1"];
@@ -86,10 +88,10 @@ TEST_F(FetchRegression, DemoRegularSessionGivesMainsPlan) {
                    shellQuote(db))
                 .exit_code,
             0);
-  const AppRun run = runApp(std::string(PLAN_SESSION_APP) + " " +
-                            shellQuote(sourcePath("data/sessions/demo_regular")) + " --db " +
-                            shellQuote(db) + " --border-step 0 --quiet --out " +
-                            shellQuote(dir_ + "/demo"));
+  const AppRun run =
+      runApp(std::string(PLAN_SESSION_APP) + " " +
+             shellQuote(sourcePath("data/sessions/demo_regular")) + " --db " + shellQuote(db) +
+             " --border-step 0 --reach-tolerance 0,0 --quiet --out " + shellQuote(dir_ + "/demo"));
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const json plan = readJson(dir_ + "/demo/plan.json");
   // The plan document (docs/schema/plan.schema.json) lists a static scheme's plan once, where

@@ -10,9 +10,9 @@
 //     lacks is diagnosed: its witness refined exactly (Ceres, 1e-6 m / 1e-5 rad) and checked in a
 //     fresh collision scene; if exact, the analytic solution of the same branch at the witness's
 //     free-joint value, and the free-joint window around it in which that branch stays within the
-//     limits and collision-free (scanned every 1e-4 rad). Every (object, cell) that analytic has and
-//     query_refined lacks is confirmed on analytic's witness (Ceres refinement from it, exact FK, a
-//     fresh FCL scene). With TODAY_REGIONS_JSON (compute_regions' regions.json of main, e.g.
+//     limits and collision-free (scanned every 1e-4 rad). Every (object, cell) that analytic has
+//     and query_refined lacks is confirmed on analytic's witness (Ceres refinement from it, exact
+//     FK, a fresh FCL scene). With TODAY_REGIONS_JSON (compute_regions' regions.json of main, e.g.
 //     query_refined), tray masks are compared with it too.
 //
 //   bench_region_check complete SCENARIO
@@ -21,14 +21,17 @@
 //     every ring cell when fewer), each searched for the objects whose mask lacks the cell: every
 //     grasp, the analytic IK at free-joint values lo + (k + 1/2) BASEPLAN_FINE_STEP (default
 //     0.0013 rad, a grid offset from the solver's) and both ends of the free joint's range, every
-//     branch, the full collision check. A cell where every target object is then graspable is a tray-level
-//     miss; an (object, cell) found feasible is an object-level miss. Each miss is confirmed by the
-//     independent check (Ceres + FK + a fresh FCL scene).
+//     branch, the full collision check. A cell where every target object is then graspable is a
+//     tray-level miss; an (object, cell) found feasible is an object-level miss. Each miss is
+//     confirmed by the independent check (Ceres + FK + a fresh FCL scene).
 //
 // Environment: BASEPLAN_PAPER_DB (default /work/ref/fetch_t038.bpdb), BASEPLAN_PADDING (default 0),
 // BASEPLAN_BASE_HEIGHT (default 0), BASEPLAN_FREE_STEP (analytic's sampling step, default the
 // RegionIkOptions default), BASEPLAN_BORDER_STEP (analytic's border search step, default the
-// RegionIkOptions default, 0: off), BASEPLAN_THREADS (default 2).
+// RegionIkOptions default, 0: off), BASEPLAN_REACH_TOLERANCE ("M,RAD": analytic's grasp tolerance
+// at the reach limit, default the RegionIkOptions default; "0,0": exact grasps only),
+// BASEPLAN_THREADS (default 2). Confirmations count exact ones and those within that tolerance
+// (no exact solution near the witness; its own FK within the tolerance) separately.
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -123,11 +126,22 @@ bp::pipeline::RegionIkOptions ikOptions(bp::pipeline::RegionIk method) {
   if (const char* s = std::getenv("BASEPLAN_FREE_STEP"); s && *s) o.free_joint_step = std::stod(s);
   if (const char* s = std::getenv("BASEPLAN_BORDER_STEP"); s && *s)
     o.border_free_joint_step = std::stod(s);
+  if (const char* s = std::getenv("BASEPLAN_REACH_TOLERANCE"); s && *s) {
+    const std::string v = s;
+    const size_t comma = v.find(',');
+    o.reach_position_tolerance = std::stod(v.substr(0, comma));
+    o.reach_orientation_tolerance =
+        comma == std::string::npos ? 0.0 : std::stod(v.substr(comma + 1));
+  }
   return o;
 }
 
 // The independent check of one (object, cell) witness: Ceres from the witness onto the exact grasp,
-// then a fresh FCL scene with the same margin.
+// then a fresh FCL scene with the same margin (kExact). When that finds no collision-free exact
+// solution, the witness itself: within the joint limits, its FK within the grasp tolerance of the
+// regions' analytic IK (RegionIkOptions::reach_*_tolerance) and collision-free in the fresh scene
+// (kWithinTolerance).
+enum Confirmation { kNotConfirmed = 0, kExact = 1, kWithinTolerance = 2 };
 struct Independent {
   const World& world;
   std::shared_ptr<const bp::scene::CollisionScene> fresh;
@@ -138,17 +152,32 @@ struct Independent {
         fresh(bp::scene::makeCollisionScene(w.paper.model, w.scenario, 0, w.padding)),
         scratch(fresh->makeScratch()),
         chain(*w.paper.model) {}
-  bool check(const bp::region::RegionProblem& problem, const bp::region::ObjectRegion& orr,
-             const Eigen::Vector2d& p, double yaw, const Eigen::Isometry3d& X_BaseGrasp,
-             const Eigen::VectorXd& q, int grasp, Eigen::VectorXd* exact = nullptr) {
+  Confirmation check(const bp::region::RegionProblem& problem, const bp::region::ObjectRegion& orr,
+                     const Eigen::Vector2d& p, double yaw, const Eigen::Isometry3d& X_BaseGrasp,
+                     const Eigen::VectorXd& q, int grasp, Eigen::VectorXd* exact = nullptr) {
     const bp::ik::RefineResult r = bp::ik::refineIk(chain, X_BaseGrasp, q);
     if (exact) *exact = r.q;
-    if (!r.converged()) return false;
     const Eigen::Isometry3d X_MapBase = bp::region::basePose(problem, p.x(), p.y(), yaw);
     bp::validity::GraspContext context{
         orr.global_object,
         problem.trays[orr.tray].objects[orr.object].grasps.grasps[grasp].opening_width};
-    return fresh->isCollisionFree(X_MapBase, r.q, bp::ik::kNoConfigId, context, *scratch);
+    if (r.converged() &&
+        fresh->isCollisionFree(X_MapBase, r.q, bp::ik::kNoConfigId, context, *scratch))
+      return kExact;
+    for (int i = 0; i < chain.dof(); ++i)
+      if (!chain.joints()[i].continuous &&
+          (q[i] < chain.joints()[i].lower - 1e-9 || q[i] > chain.joints()[i].upper + 1e-9))
+        return kNotConfirmed;
+    const bp::pipeline::RegionIkOptions tolerance = ikOptions(bp::pipeline::RegionIk::kAnalytic);
+    const Eigen::Isometry3d X = chain.tipPose(q);
+    if ((X.translation() - X_BaseGrasp.translation()).norm() >
+            tolerance.reach_position_tolerance + 1e-6 ||
+        Eigen::AngleAxisd(X_BaseGrasp.linear().transpose() * X.linear()).angle() >
+            tolerance.reach_orientation_tolerance + 1e-6)
+      return kNotConfirmed;
+    return fresh->isCollisionFree(X_MapBase, q, bp::ik::kNoConfigId, context, *scratch)
+               ? kWithinTolerance
+               : kNotConfirmed;
   }
 };
 
@@ -275,7 +304,7 @@ int compare(const std::string& scenario_path, const std::string& today_json) {
   std::printf("\n%-6s %8s %8s %8s | %7s %7s | %9s %9s %9s | %8s %8s\n", "tray", "analytic",
               "q_refnd", "today", "only_q", "only_a", "obj_onlyq", "obj_onlya", "confirmed",
               "today-a", "a-today");
-  int total_only_q = 0, total_only_a = 0, total_today_missing = 0;
+  int total_only_q = 0, total_only_a = 0, total_today_missing = 0, total_confirmed_tol = 0;
   struct Missing {
     std::string what;
     Eigen::Vector2d p;
@@ -291,7 +320,7 @@ int compare(const std::string& scenario_path, const std::string& today_json) {
     int only_q = 0, only_a = 0;
     for (const auto& c : cq) only_q += !ca.count(c);
     for (const auto& c : ca) only_a += !cq.count(c);
-    int obj_only_q = 0, obj_only_a = 0, confirmed = 0;
+    int obj_only_q = 0, obj_only_a = 0, confirmed = 0, confirmed_tol = 0;
     int today_minus_a = -1, a_minus_today = -1;
     if (today.count(ta.tray_id)) {
       today_minus_a = a_minus_today = 0;
@@ -307,8 +336,20 @@ int compare(const std::string& scenario_path, const std::string& today_json) {
       for (const auto& [cell, w] : oa.witnesses) {
         if (sq.count(keyOf(A, cell))) continue;
         ++obj_only_a;
-        confirmed += independent.check(an_paper.problem(), oa, A.grid.cellCentre(cell), ta.yaw,
-                                       w.X_BaseGrasp, w.q, w.grasp);
+        const Confirmation how = independent.check(an_paper.problem(), oa, A.grid.cellCentre(cell),
+                                                   ta.yaw, w.X_BaseGrasp, w.q, w.grasp);
+        confirmed += how != kNotConfirmed;
+        if (how == kNotConfirmed && std::getenv("DBG")) {
+          const Eigen::Isometry3d X = chain.tipPose(w.q);
+          std::printf("DBG %s/%s cell (%.2f,%.2f) dp %.3e dr %.3e q", ta.tray_id.c_str(),
+                      oa.object_id.c_str(), A.grid.cellCentre(cell).x(),
+                      A.grid.cellCentre(cell).y(),
+                      (X.translation() - w.X_BaseGrasp.translation()).norm(),
+                      Eigen::AngleAxisd(w.X_BaseGrasp.linear().transpose() * X.linear()).angle());
+          for (int i = 0; i < w.q.size(); ++i) std::printf(" %.4f", w.q[i]);
+          std::printf("\n");
+        }
+        confirmed_tol += how == kWithinTolerance;
       }
       // Cells only query_refined has: diagnosed.
       for (const auto& [cell, w] : oq.witnesses) {
@@ -316,8 +357,8 @@ int compare(const std::string& scenario_path, const std::string& today_json) {
         ++obj_only_q;
         const Eigen::Vector2d p = Q.grid.cellCentre(cell);
         Eigen::VectorXd exact;
-        const bool ok = independent.check(qr.problem(), oq, p, ta.yaw, w.X_BaseGrasp, w.q,
-                                          w.grasp, &exact);
+        const bool ok = independent.check(qr.problem(), oq, p, ta.yaw, w.X_BaseGrasp, w.q, w.grasp,
+                                          &exact) == kExact;
         std::string d;
         char line[512];
         if (!ok) {
@@ -377,6 +418,7 @@ int compare(const std::string& scenario_path, const std::string& today_json) {
     }
     total_only_q += only_q;
     total_only_a += only_a;
+    total_confirmed_tol += confirmed_tol;
     std::printf("%-6s %8.4f %8.4f %8s | %7d %7d | %9d %9d %9d | %8d %8d\n", ta.tray_id.c_str(),
                 A.area(ta.mask), Q.area(tq.mask),
                 today.count(ta.tray_id)
@@ -391,6 +433,10 @@ int compare(const std::string& scenario_path, const std::string& today_json) {
               "for every object analytic lacks there, %d where some object has none (query_refined "
               "accepted its 0.5 mm / 5 mrad DLS tolerance)\n",
               tray_cells_genuine, tray_cells_inexact);
+  std::printf(
+      "of the (object, cell) pairs only analytic has, confirmed only within the grasp "
+      "tolerance (no exact solution): %d\n",
+      total_confirmed_tol);
   std::printf("\ndiagnosis of the (object, cell) pairs only query_refined has:\n");
   for (const auto& [d, n] : diagnosis) std::printf("  %5d  %s\n", n, d.c_str());
   for (const auto& e : examples) std::printf("  %s\n", e.c_str());
@@ -515,8 +561,8 @@ int complete(const std::string& scenario_path) {
             continue;
           }
           ++res.object_miss;
-          const bool ok =
-              independent.check(an.problem(), orr, p, tr.yaw, X_BaseGrasp, q, grasp);
+          const bool ok = independent.check(an.problem(), orr, p, tr.yaw, X_BaseGrasp, q, grasp) !=
+                          kNotConfirmed;
           res.confirmed += ok;
           std::lock_guard<std::mutex> lock(mutex);
           if (examples.size() < 40) {

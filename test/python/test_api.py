@@ -105,6 +105,8 @@ def test_repr_of_options_and_scenario_types():
         (pipeline.DatabaseOptions, "joint_step", 0.0),
         (pipeline.DatabaseOptions, "xyz_resolution", float("nan")),
         (pipeline.RegionIkOptions, "kdl_attempts", 0),
+        (pipeline.RegionIkOptions, "reach_position_tolerance", 0.05),
+        (pipeline.RegionIkOptions, "reach_orientation_tolerance", -1e-3),
         (ik.KdlIkOptions, "max_attempts", 0),
         (session.SessionPlanOptions, "grid_step", -1.0),
     ],

@@ -42,6 +42,10 @@ void bindPipelineModule(py::module_& m) {
                      "analytic: the border search's free-joint spacing [rad]; 0: none")
       .def_readwrite("border_scope", &RegionIkOptions::border_scope,
                      "region.BorderScope: the tray regions' rings or every object region's")
+      .def_readwrite("reach_position_tolerance", &RegionIkOptions::reach_position_tolerance,
+                     "analytic: grasp tolerance at the reach limit, translation [m]; 0: exact")
+      .def_readwrite("reach_orientation_tolerance", &RegionIkOptions::reach_orientation_tolerance,
+                     "analytic: grasp tolerance at the reach limit, turn [rad]; 0: exact")
       .def("validate", &RegionIkOptions::validate, "Empty string when valid, else what is wrong.");
   m.def("parse_region_ik", &parseRegionIk, py::arg("name"),
         "'query', 'query_neighbourhood', 'query_filtered', 'query_refined', 'kdl' or 'analytic' "

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "baseplan/common/error.h"
+#include "baseplan/common/format.h"
 #include "baseplan/common/pose.h"
 #include "required_model.h"
 
@@ -118,6 +119,12 @@ std::string AnalyticIkOptions::validate() const {
     return "free_joint_step: expected > 0";
   if (!(position_tolerance > 0)) return "position_tolerance: expected > 0";
   if (!(orientation_tolerance > 0)) return "orientation_tolerance: expected > 0";
+  if (!(reach_position_tolerance >= 0 && reach_position_tolerance <= 0.01))
+    return "reach_position_tolerance: expected in [0, 0.01] m, got " +
+           significant(reach_position_tolerance);
+  if (!(reach_orientation_tolerance >= 0 && reach_orientation_tolerance <= 0.1))
+    return "reach_orientation_tolerance: expected in [0, 0.1] rad, got " +
+           significant(reach_orientation_tolerance);
   if (!(near_distance > 0)) return "near_distance: expected > 0";
   if (const std::string why = dls.validate(); !why.empty()) return "dls." + why;
   return {};
@@ -216,6 +223,8 @@ AnalyticIk::AnalyticIk(std::shared_ptr<const robot::RobotModel> model,
   distanceRange(e.w, e.r, structure_.W, structure_.S, lower_[c + 2], upper_[c + 2], elbow_min_,
                 elbow_max_);
   const double tip_from_wrist = (M_.translation() - structure_.W).norm();
+  reach_slack_ =
+      options_.reach_position_tolerance + options_.reach_orientation_tolerance * tip_from_wrist;
   if (structure_.free_joint >= 0) {
     const Twist& f = twists_[structure_.free_joint];
     const Vec3 d = structure_.S - f.r;
@@ -223,10 +232,78 @@ AnalyticIk::AnalyticIk(std::shared_ptr<const robot::RobotModel> model,
     shoulder_radius_ = (d - f.w * shoulder_height_).norm();
     const bool vertical = std::abs(std::abs(f.w.z()) - 1.0) < 1e-9;
     max_horizontal_reach_ = f.r.head<2>().norm() + (vertical ? shoulder_radius_ : d.norm()) +
-                            elbow_max_ + tip_from_wrist;
+                            elbow_max_ + tip_from_wrist + reach_slack_;
   } else {
-    max_horizontal_reach_ = structure_.S.head<2>().norm() + elbow_max_ + tip_from_wrist;
+    max_horizontal_reach_ =
+        structure_.S.head<2>().norm() + elbow_max_ + tip_from_wrist + reach_slack_;
   }
+}
+
+bool AnalyticIk::moveIntoReach(Eigen::Isometry3d& g, double q_free,
+                               Eigen::Isometry3d& target) const {
+  const int f = structure_.free_joint;
+  const auto targetOf = [&](const Eigen::Isometry3d& moved) {
+    return (f >= 0 ? twistMotion(twists_[f].w, twists_[f].r, q_free)
+                   : Eigen::Isometry3d::Identity()) *
+           moved * M_;
+  };
+  const Vec3& S = structure_.S;
+  const Vec3 gW = g * structure_.W;
+  const double delta = (gW - S).norm();
+  if (delta >= elbow_min_ && delta <= elbow_max_) {
+    target = targetOf(g);
+    return true;
+  }
+  const double p_tol = options_.reach_position_tolerance;
+  const double r_tol = options_.reach_orientation_tolerance;
+  if (p_tol == 0 && r_tol == 0) return false;
+  // Aim just inside the range, so that the elbow's subproblem keeps its (double) root.
+  constexpr double kInside = 1e-9;  // [m]
+  const bool beyond = delta > elbow_max_;
+  const double goal = beyond ? elbow_max_ - kInside : elbow_min_ + kInside;
+  const Vec3 P = g * M_.translation();  // the target's tip point
+  const Vec3 v = gW - P;
+  // Turning v about the tip point towards the direction W must move (towards S when beyond the
+  // reach, away from it when too near) changes |W - S| fastest.
+  const Vec3 towards = beyond ? Vec3(S - gW) : Vec3(gW - S);
+  Vec3 axis = v.cross(towards);
+  const bool can_turn = r_tol > 0 && axis.norm() > 1e-12 * v.norm() * towards.norm();
+  if (can_turn) axis.normalize();
+  const auto turned = [&](double theta) {  // the rigid turn about P, and the translation needed
+    Eigen::Isometry3d D = Eigen::Isometry3d::Identity();
+    if (theta > 0) {
+      D.linear() = Eigen::AngleAxisd(theta, axis).toRotationMatrix();
+      D.translation() = P - D.linear() * P;
+    }
+    return D;
+  };
+  const auto shortfall = [&](const Eigen::Isometry3d& D) {  // translation still needed [m]
+    const double d = (D * gW - S).norm();
+    return beyond ? d - goal : goal - d;
+  };
+  double theta = 0.0;
+  if (shortfall(turned(0.0)) > p_tol) {
+    if (!can_turn || shortfall(turned(r_tol)) > p_tol) return false;
+    // A turn after which the translation suffices, bisected between none and the largest (over so
+    // small an angle the shortfall decreases with the turn, so this is the smallest).
+    double lo = 0.0, hi = r_tol;
+    for (int k = 0; k < 40; ++k) {
+      const double mid = 0.5 * (lo + hi);
+      (shortfall(turned(mid)) > p_tol ? lo : hi) = mid;
+    }
+    theta = hi;
+  }
+  const Eigen::Isometry3d D = turned(theta);
+  const Vec3 W1 = D * gW;
+  const double d1 = (W1 - S).norm();
+  const double need = std::clamp(beyond ? d1 - goal : goal - d1, 0.0, p_tol);
+  if (d1 < 1e-12) return false;
+  const Vec3 unit = (beyond ? Vec3(S - W1) : Vec3(W1 - S)) / d1;
+  Eigen::Isometry3d moved = Eigen::Isometry3d::Identity();
+  moved.translation() = need * unit;
+  g = moved * D * g;
+  target = targetOf(g);
+  return true;
 }
 
 int AnalyticIk::solveAt(const Eigen::Isometry3d& T, double q_free, AnalyticSolutions& out) const {
@@ -237,6 +314,8 @@ int AnalyticIk::solveAt(const Eigen::Isometry3d& T, double q_free, AnalyticSolut
     if (!continuous_[f] && (q_free < lower_[f] - 1e-12 || q_free > upper_[f] + 1e-12)) return 0;
     g = twistMotion(twists_[f].w, twists_[f].r, -q_free) * g;
   }
+  Eigen::Isometry3d target;  // what the solutions reach: T itself when it is within reach
+  if (!moveIntoReach(g, q_free, target)) return 0;
   const Vec3& S = structure_.S;
   const Vec3& W = structure_.W;
   const Vec3 gW = g * W;
@@ -299,8 +378,8 @@ int AnalyticIk::solveAt(const Eigen::Isometry3d& T, double q_free, AnalyticSolut
           q.resize(n);
           for (int i = 0; i < n; ++i) q[i] = values[i][idx[i]];
           const Eigen::Isometry3d X = chain_.tipPose(q);
-          const double dp = (X.translation() - T.translation()).norm();
-          const double dr = Eigen::AngleAxisd(T.linear().transpose() * X.linear()).angle();
+          const double dp = (X.translation() - target.translation()).norm();
+          const double dr = Eigen::AngleAxisd(target.linear().transpose() * X.linear()).angle();
           if (dp <= options_.position_tolerance && dr <= options_.orientation_tolerance)
             ++out.count;
           int i = 0;
@@ -331,7 +410,9 @@ std::vector<double> AnalyticIk::freeJointSamples(const Eigen::Isometry3d& T) con
     if (a * b < 1e-15) return base <= d * d ? M_PI : 0.0;
     return std::acos(std::clamp((base - d * d) / (2 * a * b), -1.0, 1.0));
   };
-  const double amin = angle(elbow_min_), amax = angle(elbow_max_);
+  // The grasp tolerance moves W by up to reach_slack_ (moveIntoReach).
+  const double amin = angle(std::max(0.0, elbow_min_ - reach_slack_));
+  const double amax = angle(elbow_max_ + reach_slack_);
   // Windows [theta0 + amin, theta0 + amax] and [theta0 - amax, theta0 - amin], every 2 pi shift
   // intersected with [lo, hi].
   std::vector<std::pair<double, double>> windows;
@@ -411,7 +492,7 @@ bool AnalyticIk::mayHaveCandidates(const Eigen::Isometry3d& T) const {
   const Vec3 W_target = T * (M_inv_ * structure_.W);
   double dmin, dmax;
   const int f = structure_.free_joint;
-  constexpr double kSlack = 1e-9;  // [m]
+  const double slack = 1e-9 + reach_slack_;  // [m] (the grasp tolerance moves W by up to this)
   if (f >= 0) {
     const Twist& t = twists_[f];
     // Over a full turn of the free joint |W - S| spans [sqrt((a - b)^2 + h^2),
@@ -422,13 +503,13 @@ bool AnalyticIk::mayHaveCandidates(const Eigen::Isometry3d& T) const {
     const double a = std::sqrt(std::max(0.0, u.squaredNorm() - hu * hu));
     const double b = std::sqrt(std::max(0.0, v.squaredNorm() - hv * hv));
     const double h2 = (hu - hv) * (hu - hv);
-    if ((a - b) * (a - b) + h2 > (elbow_max_ + kSlack) * (elbow_max_ + kSlack)) return false;
-    if ((a + b) * (a + b) + h2 < (elbow_min_ - kSlack) * (elbow_min_ - kSlack)) return false;
+    if ((a - b) * (a - b) + h2 > (elbow_max_ + slack) * (elbow_max_ + slack)) return false;
+    if ((a + b) * (a + b) + h2 < (elbow_min_ - slack) * (elbow_min_ - slack)) return false;
     distanceRange(t.w, t.r, structure_.S, W_target, lower_[f], upper_[f], dmin, dmax);
   } else {
     dmin = dmax = (W_target - structure_.S).norm();
   }
-  return dmax >= elbow_min_ - kSlack && dmin <= elbow_max_ + kSlack;
+  return dmax >= elbow_min_ - slack && dmin <= elbow_max_ + slack;
 }
 
 double AnalyticIk::nearestAdmissible(int i, double raw, double near, bool& ok) const {
@@ -461,6 +542,8 @@ bool AnalyticIk::solveBranchNear(const Eigen::Isometry3d& T, const Eigen::Vector
       return false;
     g = twistMotion(twists_[f].w, twists_[f].r, -seed[f]) * g;
   }
+  Eigen::Isometry3d target;
+  if (!moveIntoReach(g, f >= 0 ? seed[f] : 0.0, target)) return false;
   const auto diff = [&](int i, double v) {
     return continuous_[i] ? std::abs(std::remainder(v - seed[i], 2 * M_PI)) : std::abs(v - seed[i]);
   };
@@ -521,8 +604,8 @@ bool AnalyticIk::solveBranchNear(const Eigen::Isometry3d& T, const Eigen::Vector
   for (int i = 0; i < n; ++i)
     if (diff(i, out[i]) > options_.near_distance) return false;
   const Eigen::Isometry3d X = chain_.tipPose(out);
-  if ((X.translation() - T.translation()).norm() > options_.position_tolerance ||
-      Eigen::AngleAxisd(T.linear().transpose() * X.linear()).angle() >
+  if ((X.translation() - target.translation()).norm() > options_.position_tolerance ||
+      Eigen::AngleAxisd(target.linear().transpose() * X.linear()).angle() >
           options_.orientation_tolerance)
     return false;
   q = out;

@@ -292,6 +292,8 @@ std::string trayRegionKey(const ScenarioRegionContext& context, region::RegionOp
   h.add(ik.free_joint_step);
   h.add(ik.border_free_joint_step);
   h.add(std::string(region::toString(ik.border_scope)));
+  h.add(ik.reach_position_tolerance);
+  h.add(ik.reach_orientation_tolerance);
   if (ik.method != RegionIk::kAnalytic) {
     const reach::ReachabilityDb& db = *context.resources().db;
     h.add(db.model().hash());

@@ -54,6 +54,10 @@ std::string RegionIkOptions::validate() const {
     return "free_joint_step: expected > 0, got " + std::to_string(free_joint_step);
   if (!(border_free_joint_step >= 0) || !std::isfinite(border_free_joint_step))
     return "border_free_joint_step: expected >= 0, got " + std::to_string(border_free_joint_step);
+  ik::AnalyticIkOptions analytic;
+  analytic.reach_position_tolerance = reach_position_tolerance;
+  analytic.reach_orientation_tolerance = reach_orientation_tolerance;
+  if (std::string why = analytic.validate(); !why.empty()) return why;
   return {};
 }
 
@@ -126,6 +130,8 @@ std::shared_ptr<const ik::IkSolver> makeRegionIk(const PlanningResources& resour
     case RegionIk::kAnalytic: {
       ik::AnalyticIkOptions ao;
       ao.free_joint_step = options.free_joint_step;
+      ao.reach_position_tolerance = options.reach_position_tolerance;
+      ao.reach_orientation_tolerance = options.reach_orientation_tolerance;
       return std::make_shared<ik::AnalyticIk>(resources.model, ao);
     }
   }
@@ -140,6 +146,8 @@ std::shared_ptr<const ik::IkSolver> makeRegionBorderIk(const PlanningResources& 
   if (!resources.model) throw InputError("makeRegionBorderIk: resources without a robot model");
   ik::AnalyticIkOptions ao;
   ao.free_joint_step = options.border_free_joint_step;
+  ao.reach_position_tolerance = options.reach_position_tolerance;
+  ao.reach_orientation_tolerance = options.reach_orientation_tolerance;
   return std::make_shared<ik::AnalyticIk>(resources.model, ao);
 }
 

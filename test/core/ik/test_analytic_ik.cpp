@@ -228,7 +228,9 @@ TEST(AnalyticIk, SweepVisitsAllFreeJointSamplesAndSolveNearStaysOnTheBranch) {
 
 TEST(AnalyticIk, NecessaryConditionAndReachBound) {
   const auto model = test::fetchModel();
-  const AnalyticIk ik(model);
+  AnalyticIkOptions exact_only;
+  exact_only.reach_position_tolerance = exact_only.reach_orientation_tolerance = 0;
+  const AnalyticIk ik(model, exact_only);
   std::mt19937_64 rng(12);
   double max_seen = 0;
   for (int trial = 0; trial < 20000; ++trial) {
@@ -240,6 +242,11 @@ TEST(AnalyticIk, NecessaryConditionAndReachBound) {
   // By hand: pan axis 0.03265 m ahead of base_link, shoulder 0.117 m from it, S to W at most
   // 0.352 + 0.3215 m, W to the tip 0.1385 + 0.16645 m.
   EXPECT_NEAR(ik.maxHorizontalReach(), 0.03265 + 0.117 + 0.352 + 0.3215 + 0.1385 + 0.16645, 1e-6);
+  // With the default grasp tolerance the wrist point may move 0.5 mm, plus 5 mrad times W's
+  // distance from the tip (0.1385 + 0.16645 m, straight at q = 0), beyond.
+  EXPECT_NEAR(
+      AnalyticIk(model).maxHorizontalReach(),
+      0.03265 + 0.117 + 0.352 + 0.3215 + 0.1385 + 0.16645 + 5e-4 + 5e-3 * (0.1385 + 0.16645), 1e-6);
   // Far away: no candidates.
   Eigen::Isometry3d far = Eigen::Isometry3d::Identity();
   far.translation() = Eigen::Vector3d(1.5, 0, 1.0);
@@ -247,6 +254,97 @@ TEST(AnalyticIk, NecessaryConditionAndReachBound) {
   int visited = 0;
   ik.forEachCandidate(far, [&](const Eigen::VectorXd&, std::uint32_t) { return ++visited, false; });
   EXPECT_EQ(visited, 0);
+}
+
+// The grasp tolerance at the reach limit. A target is made just out of reach by hand: from a
+// configuration with the elbow straight (|W - S| at its largest) or at its limit (at its smallest),
+// the tip is translated by eps along S -> W (away from S, or towards it), which moves W by eps
+// along that line. At the configuration's free-joint value:
+//   - eps under the position tolerance: solutions whose tip is eps from the target (the
+//     translation back), orientation exact; none with the tolerance at 0, 0;
+//   - eps over the position tolerance, the wrist bent so that a turn about the tip moves W along
+//     S -> W: solutions within both tolerances, with a turn;
+//   - eps over what both can move W: none.
+// Within reach the tolerance changes nothing.
+TEST(AnalyticIk, GraspToleranceAtTheReachLimit) {
+  const auto model = test::fetchModel();
+  const AnalyticIk tolerant(model);  // defaults: 0.5 mm, 5 mrad
+  AnalyticIkOptions exact_options;
+  exact_options.reach_position_tolerance = exact_options.reach_orientation_tolerance = 0;
+  const AnalyticIk exact(model, exact_options);
+  const int lift = model->jointIndex("shoulder_lift_joint"),
+            wrist = model->jointIndex("wrist_flex_joint");
+  robot::RobotData data(*model);
+  struct Case {
+    const char* what;
+    double elbow;  // elbow_flex [rad]
+    double eps;    // W moved along S -> W by this [m] (negative: towards S)
+    int expect;    // 0: no solution, 1: translation only, 2: with a turn
+  };
+  const double elbow_upper = model->armChain().joints()[3].upper;
+  const Case cases[] = {
+      {"straight, 0.3 mm beyond", 0.0, 3e-4, 1},
+      {"straight, 1.5 mm beyond", 0.0, 1.5e-3, 2},
+      {"straight, 3 mm beyond", 0.0, 3e-3, 0},
+      {"folded at the limit, 0.3 mm too near", elbow_upper, -3e-4, 1},
+      {"folded at the limit, 3 mm too near", elbow_upper, -3e-3, 0},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.what);
+    // Upper arm level, wrist bent 90 degrees: W - tip is then at right angles to S -> W.
+    Eigen::VectorXd q(7);
+    q << 0.3, 0.2, 0.4, c.elbow, -0.5, M_PI / 2, 0.7;
+    robot::forwardKinematics(*model, data, q);
+    const Eigen::Vector3d S = data.X_RootJoint[lift].translation();
+    const Eigen::Vector3d W = data.X_RootJoint[wrist].translation();
+    Eigen::Isometry3d target = robot::tipPose(*model, q);
+    target.translation() += c.eps * (W - S).normalized();
+    AnalyticSolutions with, without;
+    tolerant.solveAt(target, q[0], with);
+    exact.solveAt(target, q[0], without);
+    EXPECT_EQ(without.count, 0);
+    if (c.expect == 0) {
+      EXPECT_EQ(with.count, 0);
+      continue;
+    }
+    ASSERT_GT(with.count, 0);
+    for (int k = 0; k < with.count; ++k) {
+      const Eigen::VectorXd qk = with.q[k];
+      const Eigen::Isometry3d X = robot::tipPose(*model, qk);
+      const double dp = (X.translation() - target.translation()).norm();
+      const double dr = Eigen::AngleAxisd(target.linear().transpose() * X.linear()).angle();
+      EXPECT_LE(dp, 5e-4 + 1e-6);
+      EXPECT_LE(dr, 5e-3 + 1e-6);
+      if (c.expect == 1) {
+        EXPECT_NEAR(dp, std::abs(c.eps), 1e-6);
+        EXPECT_LT(dr, 1e-6);
+      } else {
+        EXPECT_NEAR(dp, 5e-4, 1e-6);  // the whole translation, then the turn
+        EXPECT_GT(dr, 1e-3);
+      }
+      for (int i = 0; i < 7; ++i)
+        if (!model->armChain().joints()[i].continuous) {
+          EXPECT_GE(qk[i], model->armChain().joints()[i].lower);
+          EXPECT_LE(qk[i], model->armChain().joints()[i].upper);
+        }
+    }
+    // The continuation step reaches the same answer from the configuration.
+    Eigen::VectorXd near;
+    EXPECT_TRUE(tolerant.solveBranchNear(target, q, near));
+    EXPECT_FALSE(exact.solveBranchNear(target, q, near));
+    EXPECT_TRUE(tolerant.mayHaveCandidates(target));
+  }
+  // Within reach: the same solutions, exact.
+  std::mt19937_64 rng(5);
+  for (int trial = 0; trial < 200; ++trial) {
+    const Eigen::VectorXd q = test::randomConfiguration(*model, rng);
+    const Eigen::Isometry3d target = robot::tipPose(*model, q);
+    AnalyticSolutions with, without;
+    tolerant.solveAt(target, q[0], with);
+    exact.solveAt(target, q[0], without);
+    ASSERT_EQ(with.count, without.count);
+    for (int k = 0; k < with.count; ++k) EXPECT_LT((with.q[k] - without.q[k]).norm(), 1e-12);
+  }
 }
 
 }  // namespace

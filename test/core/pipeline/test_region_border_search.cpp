@@ -7,12 +7,16 @@
 //    tray, object and grasp poses and the cell's base pose (1e-6 m, 1e-6 rad), and the checker's
 //    full test (nothing skipped, a fresh scratch) accepts it;
 //  - of the cells a fine step finds everywhere, fewer are missing than without it.
+// These runs accept exact grasps only (reach tolerance 0, 0); the grasp tolerance at the reach
+// limit is tested on its own (GraspToleranceOnlyAddsCellsWithinIt).
 // Both scopes (region::BorderScope): every object region's ring, and the default, the tray
 // regions' rings; for the latter, brute force over each final tray region's ring (every target
 // object searched at every ring cell with the border solver alone, region::objectGraspableAt)
 // confirms that no ring cell is reachable for all targets: the tray regions are closed.
 // No reachability database is loaded: the analytic IK needs none (DatabaseOptions::needed).
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "baseplan/common/pose.h"
 #include "baseplan/pipeline/scenario_regions.h"
@@ -28,14 +32,18 @@ struct Regions {
   std::shared_ptr<const ScenarioRegionContext> context;
 };
 
+// Exact grasps only unless a grasp tolerance at the reach limit is given (reach_p [m], reach_r
+// [rad]; RegionIkOptions::reach_*_tolerance).
 Regions compute(const scene::Scenario& scenario, const PlanningResources& resources, double step,
-                double border_step,
-                region::BorderScope scope = region::BorderScope::kObjectRegions) {
+                double border_step, region::BorderScope scope = region::BorderScope::kObjectRegions,
+                double reach_p = 0.0, double reach_r = 0.0) {
   RegionIkOptions ik;
   ik.method = RegionIk::kAnalytic;
   ik.free_joint_step = step;
   ik.border_free_joint_step = border_step;
   ik.border_scope = scope;
+  ik.reach_position_tolerance = reach_p;
+  ik.reach_orientation_tolerance = reach_r;
   Regions run;
   run.context = std::make_shared<ScenarioRegionContext>(scenario, resources, ik);
   region::RegionOptions o;
@@ -46,11 +54,23 @@ Regions compute(const scene::Scenario& scenario, const PlanningResources& resour
   return run;
 }
 
-// (object, cell) pairs of `a` that `b` lacks (same grid: same scenario, trays and step).
+// The cell of `to` at the centre of cell c of `from` (same step; -1 when outside `to`). The grids
+// of two runs differ when their sampling radii do (the grasp tolerance widens the reach bound).
+int cellIn(const grid::BaseGrid& from, int c, const grid::BaseGrid& to) {
+  const Eigen::Vector2d p = from.cellCentre(c);
+  const long ix = std::lround((p.x() - to.origin_x) / to.step);
+  const long iy = std::lround((p.y() - to.origin_y) / to.step);
+  if (ix < 0 || iy < 0 || ix >= to.nx || iy >= to.ny) return -1;
+  return to.index(static_cast<int>(ix), static_cast<int>(iy));
+}
+bool hasCell(const grid::RegionMask& mask, int c) { return c >= 0 && mask.test(c); }
+
+// (object, cell) pairs of `a` that `b` lacks (same scenario, trays and step).
 int missing(const region::RegionSet& a, const region::RegionSet& b) {
   int n = 0;
   for (size_t o = 0; o < a.objects.size(); ++o)
-    for (int c = 0; c < a.grid.size(); ++c) n += a.objects[o].mask.test(c) && !b.objects[o].mask.test(c);
+    for (int c = 0; c < a.grid.size(); ++c)
+      n += a.objects[o].mask.test(c) && !hasCell(b.objects[o].mask, cellIn(a.grid, c, b.grid));
   return n;
 }
 
@@ -59,14 +79,16 @@ int missingTrayCells(const region::RegionSet& a, const region::RegionSet& b) {
   int n = 0;
   for (size_t t = 0; t < a.trays.size(); ++t)
     for (int c = 0; c < a.grid.size(); ++c)
-      n += a.trays[t].mask.test(c) && !b.trays[t].mask.test(c);
+      n += a.trays[t].mask.test(c) && !hasCell(b.trays[t].mask, cellIn(a.grid, c, b.grid));
   return n;
 }
 
 // Every (object, cell) of `bordered` that `coarse` lacks: its witness is an exact, collision-free
-// solution (FK against the grasp pose computed here; the checker's full test). Returns how many.
+// solution (FK against the grasp pose computed here, within tol_p [m] and tol_r [rad]; the
+// checker's full test). Returns how many.
 int expectAddedCellsExact(const Regions& bordered, const Regions& coarse,
-                          const PlanningResources& resources) {
+                          const PlanningResources& resources, double tol_p = 1e-6,
+                          double tol_r = 1e-6) {
   const region::RegionProblem& p = bordered.context->problem();
   const auto& checker = bordered.context->checker();
   auto scratch = checker.makeScratch();
@@ -76,7 +98,9 @@ int expectAddedCellsExact(const Regions& bordered, const Regions& coarse,
     const region::ObjectRegion& orr = bordered.regions.objects[o];
     const region::ObjectTask& task = p.trays[orr.tray].objects[orr.object];
     for (const auto& [cell, w] : orr.witnesses) {
-      if (coarse.regions.objects[o].mask.test(cell)) continue;
+      if (hasCell(coarse.regions.objects[o].mask,
+                  cellIn(bordered.regions.grid, cell, coarse.regions.grid)))
+        continue;
       ++added;
       const region::TrayRegion* tr = nullptr;
       for (const auto& t : bordered.regions.trays)
@@ -93,9 +117,9 @@ int expectAddedCellsExact(const Regions& bordered, const Regions& coarse,
                                             task.X_TrayObject *
                                             task.grasps.grasps[w.grasp].X_ObjectGrasp;
       const Eigen::Isometry3d fk = robot::tipPose(model, w.q);
-      EXPECT_LT((fk.translation() - X_BaseGrasp.translation()).norm(), 1e-6)
+      EXPECT_LT((fk.translation() - X_BaseGrasp.translation()).norm(), tol_p)
           << orr.object_id << " cell " << cell;
-      EXPECT_LT(Eigen::AngleAxisd(fk.linear().transpose() * X_BaseGrasp.linear()).angle(), 1e-6)
+      EXPECT_LT(Eigen::AngleAxisd(fk.linear().transpose() * X_BaseGrasp.linear()).angle(), tol_r)
           << orr.object_id << " cell " << cell;
       validity::GraspContext context;
       context.target_object = task.global_index;
@@ -155,6 +179,48 @@ TEST(RegionBorderSearch, AddsOnlyExactCollisionFreeCellsAndRecoversFineStepCells
               "border search, %d with it (0.05 rad); %d added, %llu border searches\n",
               without, with, added,
               static_cast<unsigned long long>(bordered.regions.counts.border_searches));
+}
+
+// The grasp tolerance at the reach limit (the defaults, 0.5 mm and 5 mrad) only adds cells, and
+// every (object, cell) it adds has a collision-free witness whose tip is within it of the grasp
+// (checked here as above) and that is not exact (else the exact run would have the cell).
+TEST(RegionBorderSearch, GraspToleranceOnlyAddsCellsWithinIt) {
+  const Fixture f = loadRow9();
+  const RegionIkOptions defaults;
+  const Regions exact =
+      compute(f.scenario, f.resources, 0.05, 0.01, region::BorderScope::kTrayRegions);
+  const Regions tolerant =
+      compute(f.scenario, f.resources, 0.05, 0.01, region::BorderScope::kTrayRegions,
+              defaults.reach_position_tolerance, defaults.reach_orientation_tolerance);
+  EXPECT_EQ(missing(exact.regions, tolerant.regions), 0);
+  EXPECT_EQ(missingTrayCells(exact.regions, tolerant.regions), 0);
+  const int added =
+      expectAddedCellsExact(tolerant, exact, f.resources, defaults.reach_position_tolerance + 1e-6,
+                            defaults.reach_orientation_tolerance + 1e-6);
+  EXPECT_GT(added, 0);
+  int inexact = 0;
+  const robot::RobotModel& model = *f.resources.model;
+  const region::RegionProblem& p = tolerant.context->problem();
+  for (size_t o = 0; o < tolerant.regions.objects.size(); ++o) {
+    const region::ObjectRegion& orr = tolerant.regions.objects[o];
+    for (const auto& [cell, w] : orr.witnesses) {
+      if (w.grasp < 0 || hasCell(exact.regions.objects[o].mask,
+                                 cellIn(tolerant.regions.grid, cell, exact.regions.grid)))
+        continue;
+      const Eigen::Vector2d xy = tolerant.regions.grid.cellCentre(cell);
+      double yaw = 0;
+      for (const auto& t : tolerant.regions.trays)
+        if (t.tray == orr.tray) yaw = t.yaw;
+      const region::ObjectTask& task = p.trays[orr.tray].objects[orr.object];
+      const Eigen::Isometry3d X_BaseGrasp = region::basePose(p, xy.x(), xy.y(), yaw).inverse() *
+                                            p.trays[orr.tray].X_MapTray * task.X_TrayObject *
+                                            task.grasps.grasps[w.grasp].X_ObjectGrasp;
+      inexact +=
+          (robot::tipPose(model, w.q).translation() - X_BaseGrasp.translation()).norm() > 1e-6;
+    }
+  }
+  EXPECT_EQ(inexact, added);
+  std::printf("grasp tolerance: %d (object, cell) pairs added\n", added);
 }
 
 TEST(RegionBorderSearch, TrayScopeClosesEveryTrayRegionAndAddsOnlyExactCells) {

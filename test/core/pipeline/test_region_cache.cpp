@@ -215,6 +215,13 @@ TEST_F(RegionCacheTest, KeysFollowTheIkMethodAndTheMarginAndACorruptEntryIsRecom
   const ScenarioRegionContext refined_context(*scenario_, *resources_, refined);
   EXPECT_NE(trayRegionKey(analytic_context, options(), 0),
             trayRegionKey(refined_context, options(), 0));
+  // The grasp tolerance at the reach limit, each of its two values.
+  for (int which = 0; which < 2; ++which) {
+    RegionIkOptions exact = analytic();
+    (which == 0 ? exact.reach_position_tolerance : exact.reach_orientation_tolerance) = 0;
+    const ScenarioRegionContext c(*scenario_, *resources_, exact);
+    EXPECT_NE(trayRegionKey(analytic_context, options(), 0), trayRegionKey(c, options(), 0));
+  }
   scene::Scenario padded = *scenario_;
   padded.robot.padding += 0.001;
   const ScenarioRegionContext padded_context(padded, *resources_, analytic());

@@ -25,14 +25,27 @@
 //                                                    -> wrist, subproblems 2 and 1 (0-2).
 // Up to 8 branches per free-joint value. Angles are mapped into the joint limits (continuous joints
 // into [-pi, pi); bounded joints: every value + 2 k pi within [lower, upper]); each solution is
-// verified by FK (AnalyticIkOptions tolerances) before it is returned, so what comes back is exact.
+// verified by FK (AnalyticIkOptions tolerances) before it is returned.
 // Singular cases (a point on an axis) give one representative value for the free angle.
+//
+// Grasp tolerance (AnalyticIkOptions::reach_position_tolerance, reach_orientation_tolerance). A
+// target whose wrist point lies just beyond the elbow's reach (|g W - S| above the largest or below
+// the smallest distance the elbow spans, at that free-joint value) has no exact solution. Within
+// the tolerances it is moved into reach, and the solutions of the moved target are returned:
+//   - first translated towards (or away from) the shoulder, by at most the position tolerance;
+//   - when that is not enough, also turned about the tip point, by the smallest angle (at most the
+//     orientation tolerance) that brings the wrist point within reach, then translated.
+// Such a solution's tip is within (position tolerance, orientation tolerance) of the target; a
+// target within reach is solved exactly. These are the tolerances within which query_refined
+// (RefinedIk, DLS) accepts a grasp, so both methods accept the same grasps at the reach limit;
+// 0 and 0 solve exact targets only.
 //
 // As an ik::IkSolver: forEachCandidate sweeps the free joint over its limits (free_joint_step
 // apart, starting at the value that turns the arm's plane towards the target and moving away from
 // it on both sides) and visits every solution; solveNear solves at the seed's free-joint value and
-// returns the branch nearest the seed, falling back to damped least squares from the seed (dls_ik.h)
-// when that value has no solution; mayHaveCandidates is an exact necessary condition on |W - S|.
+// returns the branch nearest the seed, falling back to damped least squares from the seed
+// (dls_ik.h) when that value has no solution; mayHaveCandidates is an exact necessary condition on
+// |W - S| (widened by what the grasp tolerance can move W).
 //
 // Frames: the chain's root frame (base_link). Units m, rad. Immutable, thread-safe.
 
@@ -64,9 +77,14 @@ AnalyticStructure detectAnalyticStructure(const robot::ArmChain& chain, double t
 struct AnalyticIkOptions {
   /// Spacing of the free joint's samples in forEachCandidate [rad] (> 0).
   double free_joint_step = 0.05;
-  /// A solution is returned when its FK pose is within these of the target [m], [rad].
+  /// A solution is returned when its FK pose is within these of the (possibly moved) target [m],
+  /// [rad] (> 0).
   double position_tolerance = 1e-6;
   double orientation_tolerance = 1e-6;
+  /// Grasp tolerance at the reach limit (see above) [m], [rad] (>= 0, at most 0.01 m and 0.1 rad):
+  /// by default DLS's planning tolerances, those of query_refined.
+  double reach_position_tolerance = DlsOptions{}.position_tolerance;
+  double reach_orientation_tolerance = DlsOptions{}.orientation_tolerance;
   /// solveNear: the nearest branch is taken when no joint differs from the seed by more than
   /// this [rad]; otherwise (a branch switch) damped least squares from the seed decides.
   double near_distance = 0.5;
@@ -99,7 +117,8 @@ class AnalyticIk final : public IkSolver {
   const AnalyticIkOptions& options() const { return options_; }
 
   /// Every solution for X_RootTip with the free joint at q_free (ignored for a 6-joint arm; a value
-  /// outside the free joint's limits gives none). Replaces `out`; returns out.count.
+  /// outside the free joint's limits gives none), the target moved into reach within the grasp
+  /// tolerance when it lies just beyond (see above). Replaces `out`; returns out.count.
   int solveAt(const Eigen::Isometry3d& X_RootTip, double q_free, AnalyticSolutions& out) const;
 
   /// The free-joint samples of forEachCandidate for X_RootTip, in visiting order (a single 0 for a
@@ -116,7 +135,8 @@ class AnalyticIk final : public IkSolver {
       const Eigen::Isometry3d& X_RootTip, double q_free,
       const std::function<bool(const Eigen::VectorXd& q, std::uint32_t id)>& visit) const override;
   /// Necessary condition: some shoulder position of the free joint's range lies within the elbow's
-  /// reach of the wrist point (exact bounds of |W - S|; never false for a reachable pose).
+  /// reach of the wrist point, widened by the grasp tolerance's (exact bounds of |W - S|; never
+  /// false for a pose solveAt can solve).
   bool mayHaveCandidates(const Eigen::Isometry3d& X_RootTip) const override;
   bool solveNear(const Eigen::Isometry3d& X_RootTip, const Eigen::VectorXd& seed,
                  Eigen::VectorXd& q) const override;
@@ -130,10 +150,18 @@ class AnalyticIk final : public IkSolver {
   const char* name() const override { return "analytic"; }
 
   /// Largest horizontal distance of the tip origin from the root's z axis over all configurations
-  /// (an upper bound from the chain's link lengths) [m]: a sampling radius that cannot clip a region.
+  /// (an upper bound from the chain's link lengths, plus the grasp tolerance's reach) [m]: a
+  /// sampling radius that cannot clip a region.
   double maxHorizontalReach() const { return max_horizontal_reach_; }
 
  private:
+  // g = exp(xi_f q_f)^-1 T M^-1 moved so that |g W - S| lies within the elbow's range, by a
+  // translation of at most reach_position_tolerance after a turn about the tip point of at most
+  // reach_orientation_tolerance (g unchanged when it is within range); `target` is the tip pose
+  // the moved g stands for, exp(xi_f q_f) g M (T when unchanged). False when the tolerances cannot
+  // bring it within range.
+  bool moveIntoReach(Eigen::Isometry3d& g, double q_free, Eigen::Isometry3d& target) const;
+
   // Joint i's admissible value raw + 2 k pi nearest `near` (continuous: wrapped); ok false when
   // none lies within the limits.
   double nearestAdmissible(int i, double raw, double near, bool& ok) const;
@@ -153,6 +181,9 @@ class AnalyticIk final : public IkSolver {
   std::vector<char> continuous_;
   // |exp(xi_c3 q) W - S| over the elbow's range [m].
   double elbow_min_ = 0.0, elbow_max_ = 0.0;
+  // The most the grasp tolerance can move the wrist point: reach_position_tolerance +
+  // reach_orientation_tolerance |W - tip| [m].
+  double reach_slack_ = 0.0;
   // The free joint's circle of shoulder points: S's distance from the free axis, its height along
   // the axis relative to r_f [m].
   double shoulder_radius_ = 0.0, shoulder_height_ = 0.0;

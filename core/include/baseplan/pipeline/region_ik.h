@@ -4,13 +4,16 @@
 //
 //   query                DbIkQuery: the configurations of the grasp's voxel (the paper's IK query)
 //   query_neighbourhood  DbIkQuery over the voxel and its 3^6 - 1 neighbours
-//   query_filtered       the neighbourhood, keeping configurations within one voxel size (FilteredIk)
-//   query_refined        the voxel's configurations refined onto the exact grasp (RefinedIk), with
-//                        the 26 + 6 near neighbours as fallback seeds — every tool's default
+//   query_filtered       the neighbourhood, keeping configurations within one voxel size
+//   (FilteredIk) query_refined        the voxel's configurations refined onto the grasp (RefinedIk,
+//   DLS to
+//                        0.5 mm / 5 mrad), with the 26 + 6 near neighbours as fallback seeds
 //   kdl                  KDL LMA with restarts, only where the neighbourhood is non-empty
 //                        (PrefilteredIk)
 //   analytic             the closed-form IK (ik/analytic_ik.h) over the free joint sampled every
-//                        RegionIkOptions::free_joint_step: every branch, exact, no database
+//                        RegionIkOptions::free_joint_step: every branch, exact within reach and
+//                        within the grasp tolerance at the reach limit, no database; every
+//                        tool's default
 //                        (the database is not asked; the sampling radius is the chain's reach
 //                        bound, AnalyticIk::maxHorizontalReach)
 
@@ -18,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "baseplan/ik/analytic_ik.h"
 #include "baseplan/ik/ik_solver.h"
 #include "baseplan/pipeline/planning_resources.h"
 #include "baseplan/region/region_builder.h"
@@ -33,7 +37,7 @@ RegionIk parseRegionIk(const std::string& name);
 std::vector<std::string> regionIkNames();
 
 struct RegionIkOptions {
-  RegionIk method = RegionIk::kQuery;  ///< the tools pass query_refined (their default)
+  RegionIk method = RegionIk::kQuery;  ///< the tools pass analytic (their default)
   int kdl_attempts = 10;  ///< kdl: LMA solves per grasp at most (>= 1)
   /// analytic: spacing of the free joint's samples [rad] (> 0). The trade-off, measured with
   /// bench_region_check complete on paper_row9 (500 cells just outside each of the 9 regions):
@@ -51,6 +55,13 @@ struct RegionIkOptions {
   /// Which cells the border search looks at (region::BorderScope): the rings of the tray regions
   /// (the default) or of every object's region.
   region::BorderScope border_scope = region::BorderScope::kTrayRegions;
+  /// analytic: the grasp tolerance at the reach limit (ik::AnalyticIkOptions): a grasp whose wrist
+  /// point lies just beyond the elbow's reach is moved into it by at most this translation [m] and
+  /// turn [rad]. The defaults are those within which query_refined accepts a grasp; with them
+  /// paper_row9's analytic tray masks contain every query_refined cell (at 0 and 0, 17 of its
+  /// cells are missing: bench_region_check compare). 0 and 0: exact grasps only.
+  double reach_position_tolerance = ik::AnalyticIkOptions{}.reach_position_tolerance;
+  double reach_orientation_tolerance = ik::AnalyticIkOptions{}.reach_orientation_tolerance;
 
   std::string validate() const;
 };
