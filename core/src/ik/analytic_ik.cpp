@@ -269,7 +269,7 @@ bool AnalyticIk::moveIntoReach(Eigen::Isometry3d& g, double q_free,
   Vec3 axis = v.cross(towards);
   const bool can_turn = r_tol > 0 && axis.norm() > 1e-12 * v.norm() * towards.norm();
   if (can_turn) axis.normalize();
-  const auto turned = [&](double theta) {  // the rigid turn about P, and the translation needed
+  const auto turned = [&](double theta) {  // the rigid turn by theta about the tip point P
     Eigen::Isometry3d D = Eigen::Isometry3d::Identity();
     if (theta > 0) {
       D.linear() = Eigen::AngleAxisd(theta, axis).toRotationMatrix();
