@@ -218,7 +218,7 @@ void addRegionIkFlags(CLI::App& app, RegionIkFlags& flags) {
   addRegionIkOption(app, flags.ik);
   app.add_option("--border-step", flags.border_step,
                  "analytic: search the cells next to each region again with the free joint every "
-                 "this many rad (0.01 finds the collision-free windows the 0.05 rad sweep steps "
+                 "this many rad (0.002 finds the collision-free windows the 0.05 rad sweep steps "
                  "over; 0: off, as before issue 14)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1.0));

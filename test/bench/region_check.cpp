@@ -63,6 +63,7 @@
 #include "baseplan/scene/allowed_collisions.h"
 #include "baseplan/scene/collision_scene.h"
 #include "baseplan/scene/scenario_loader.h"
+#include "witness_check.h"
 
 namespace bp = baseplan;
 
@@ -136,12 +137,9 @@ bp::pipeline::RegionIkOptions ikOptions(bp::pipeline::RegionIk method) {
   return o;
 }
 
-// The independent check of one (object, cell) witness: Ceres from the witness onto the exact grasp,
-// then a fresh FCL scene with the same margin (kExact). When that finds no collision-free exact
-// solution, the witness itself: within the joint limits, its FK within the grasp tolerance of the
-// regions' analytic IK (RegionIkOptions::reach_*_tolerance) and collision-free in the fresh scene
-// (kWithinTolerance).
-enum Confirmation { kNotConfirmed = 0, kExact = 1, kWithinTolerance = 2 };
+// The independent check of one (object, cell) witness (witness_check.h), with the grasp tolerance
+// of the regions' analytic IK (RegionIkOptions::reach_*_tolerance).
+using bp::bench::Confirmation;
 struct Independent {
   const World& world;
   std::shared_ptr<const bp::scene::CollisionScene> fresh;
@@ -155,29 +153,14 @@ struct Independent {
   Confirmation check(const bp::region::RegionProblem& problem, const bp::region::ObjectRegion& orr,
                      const Eigen::Vector2d& p, double yaw, const Eigen::Isometry3d& X_BaseGrasp,
                      const Eigen::VectorXd& q, int grasp, Eigen::VectorXd* exact = nullptr) {
-    const bp::ik::RefineResult r = bp::ik::refineIk(chain, X_BaseGrasp, q);
-    if (exact) *exact = r.q;
     const Eigen::Isometry3d X_MapBase = bp::region::basePose(problem, p.x(), p.y(), yaw);
     bp::validity::GraspContext context{
         orr.global_object,
         problem.trays[orr.tray].objects[orr.object].grasps.grasps[grasp].opening_width};
-    if (r.converged() &&
-        fresh->isCollisionFree(X_MapBase, r.q, bp::ik::kNoConfigId, context, *scratch))
-      return kExact;
-    for (int i = 0; i < chain.dof(); ++i)
-      if (!chain.joints()[i].continuous &&
-          (q[i] < chain.joints()[i].lower - 1e-9 || q[i] > chain.joints()[i].upper + 1e-9))
-        return kNotConfirmed;
     const bp::pipeline::RegionIkOptions tolerance = ikOptions(bp::pipeline::RegionIk::kAnalytic);
-    const Eigen::Isometry3d X = chain.tipPose(q);
-    if ((X.translation() - X_BaseGrasp.translation()).norm() >
-            tolerance.reach_position_tolerance + 1e-6 ||
-        Eigen::AngleAxisd(X_BaseGrasp.linear().transpose() * X.linear()).angle() >
-            tolerance.reach_orientation_tolerance + 1e-6)
-      return kNotConfirmed;
-    return fresh->isCollisionFree(X_MapBase, q, bp::ik::kNoConfigId, context, *scratch)
-               ? kWithinTolerance
-               : kNotConfirmed;
+    return bp::bench::checkWitness(chain, *fresh, *scratch, X_MapBase, X_BaseGrasp, q, context,
+                                   tolerance.reach_position_tolerance,
+                                   tolerance.reach_orientation_tolerance, exact);
   }
 };
 
@@ -338,18 +321,8 @@ int compare(const std::string& scenario_path, const std::string& today_json) {
         ++obj_only_a;
         const Confirmation how = independent.check(an_paper.problem(), oa, A.grid.cellCentre(cell),
                                                    ta.yaw, w.X_BaseGrasp, w.q, w.grasp);
-        confirmed += how != kNotConfirmed;
-        if (how == kNotConfirmed && std::getenv("DBG")) {
-          const Eigen::Isometry3d X = chain.tipPose(w.q);
-          std::printf("DBG %s/%s cell (%.2f,%.2f) dp %.3e dr %.3e q", ta.tray_id.c_str(),
-                      oa.object_id.c_str(), A.grid.cellCentre(cell).x(),
-                      A.grid.cellCentre(cell).y(),
-                      (X.translation() - w.X_BaseGrasp.translation()).norm(),
-                      Eigen::AngleAxisd(w.X_BaseGrasp.linear().transpose() * X.linear()).angle());
-          for (int i = 0; i < w.q.size(); ++i) std::printf(" %.4f", w.q[i]);
-          std::printf("\n");
-        }
-        confirmed_tol += how == kWithinTolerance;
+        confirmed += how != Confirmation::kNotConfirmed;
+        confirmed_tol += how == Confirmation::kWithinTolerance;
       }
       // Cells only query_refined has: diagnosed.
       for (const auto& [cell, w] : oq.witnesses) {
@@ -358,7 +331,7 @@ int compare(const std::string& scenario_path, const std::string& today_json) {
         const Eigen::Vector2d p = Q.grid.cellCentre(cell);
         Eigen::VectorXd exact;
         const bool ok = independent.check(qr.problem(), oq, p, ta.yaw, w.X_BaseGrasp, w.q, w.grasp,
-                                          &exact) == kExact;
+                                          &exact) == Confirmation::kExact;
         std::string d;
         char line[512];
         if (!ok) {
@@ -562,7 +535,7 @@ int complete(const std::string& scenario_path) {
           }
           ++res.object_miss;
           const bool ok = independent.check(an.problem(), orr, p, tr.yaw, X_BaseGrasp, q, grasp) !=
-                          kNotConfirmed;
+                          Confirmation::kNotConfirmed;
           res.confirmed += ok;
           std::lock_guard<std::mutex> lock(mutex);
           if (examples.size() < 40) {

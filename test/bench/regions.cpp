@@ -4,8 +4,9 @@
 // seeds refined to the exact grasp by damped least squares, continuation along grid rows; the
 // default of the apps) and with KDL's LMA IK solver instead, side by side in one run. After the
 // timed runs it prints, per method, each tray's region area and the time ratio to the IK query, and
-// the agreement of an independent check (Ceres refinement of the chosen configuration to the exact
-// grasp, FK, FCL) on a sample of interior and border cells.
+// the agreement of an independent check (witness_check.h: Ceres refinement of the chosen
+// configuration to the exact grasp, FK, FCL; or the configuration's own FK within the grasp
+// tolerance, FCL) on a sample of interior and border cells.
 //
 // Environment:
 //   BASEPLAN_PAPER_DB      database file for the scenario's torso height 0.38 m (default
@@ -21,7 +22,7 @@
 //   BASEPLAN_BASE_HEIGHT   base_link above the floor [m] (default 0, as before issue 14)
 //   BASEPLAN_FREE_STEP     analytic: free-joint sample spacing [rad] (default 0.05)
 //   BASEPLAN_BORDER_STEP   analytic_border: the border search's free-joint spacing [rad] (default
-//                          0.01, RegionIkOptions::border_free_joint_step)
+//                          RegionIkOptions::border_free_joint_step)
 //
 // analytic: the closed-form IK (ik/analytic_ik.h) over the free joint every 0.05 rad, the tip-rigid
 // links checked once per grasp, continuation and growing as query_refined; its sampling radius is
@@ -30,12 +31,11 @@
 // at BASEPLAN_BORDER_STEP, on the rings of the tray regions, region::BorderScope::kTrayRegions);
 // analytic_border_objects: the same on the rings of every object's region (kObjectRegions). After
 // the table, per tray: the cells only query_refined has and the cells only analytic has, each of
-// the latter confirmed (or not) by the independent check on its witness (Ceres refinement to the
-// exact grasp, FK, a fresh FCL scene). analytic_border_whole_arm: analytic_border with the tip
-// pre-test off (the solver says its candidates do not reach the target,
-// ik::IkSolver::candidatesReachTarget, so every candidate is checked whole, the gripper included,
-// as before stop 27 for every robot): the pre-test's share of the time, and the same masks (printed
-// after the table).
+// the latter confirmed (or not) by the independent check on its witness (witness_check.h).
+// analytic_border_whole_arm: analytic_border with the tip pre-test off (the solver says its
+// candidates do not reach the target, ik::IkSolver::candidatesReachTarget, so every candidate is
+// checked whole, the gripper included, as before stop 27 for every robot): the pre-test's share of
+// the time, and the same masks (printed after the table).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -50,17 +50,18 @@
 #include "baseplan/common/pose.h"
 #include "baseplan/ik/analytic_ik.h"
 #include "baseplan/ik/ceres_refine.h"
-#include "baseplan/ik/kdl_ik_solver.h"
 #include "baseplan/ik/db_ik_query.h"
-#include "baseplan/reach/reachability_db.h"
 #include "baseplan/ik/filtered_ik.h"
+#include "baseplan/ik/kdl_ik_solver.h"
 #include "baseplan/ik/prefiltered_ik.h"
 #include "baseplan/ik/refined_ik.h"
 #include "baseplan/pipeline/scenario_regions.h"
+#include "baseplan/reach/reachability_db.h"
 #include "baseplan/region/region_builder.h"
 #include "baseplan/robot/kinematics.h"
 #include "baseplan/scene/collision_scene.h"
 #include "baseplan/scene/scenario_loader.h"
+#include "witness_check.h"
 
 namespace bp = baseplan;
 
@@ -107,7 +108,9 @@ Setup& setup() {
     bp::ik::AnalyticIkOptions ao;
     ao.free_joint_step = std::stod(env("BASEPLAN_FREE_STEP", "0.05"));
     out.analytic = std::make_shared<bp::ik::AnalyticIk>(out.model, ao);
-    ao.free_joint_step = std::stod(env("BASEPLAN_BORDER_STEP", "0.01"));
+    ao.free_joint_step =
+        std::stod(env("BASEPLAN_BORDER_STEP",
+                      std::to_string(bp::pipeline::RegionIkOptions{}.border_free_joint_step)));
     out.analytic_border = std::make_shared<bp::ik::AnalyticIk>(out.model, ao);
     out.padding = std::stod(env("BASEPLAN_PADDING", "0"));
     out.base_height = std::stod(env("BASEPLAN_BASE_HEIGHT", "0"));
@@ -167,12 +170,16 @@ struct Outcome {
   double seconds = 0, seconds_per_tray = 0;
   std::vector<double> areas;
   int checked = 0, confirmed = 0, border = 0, border_confirmed = 0;
+  int within_tolerance = 0;  // of the confirmed: only within the grasp tolerance
   std::uint64_t candidates = 0;
 };
 std::map<std::string, Outcome>& outcomes() {
   static std::map<std::string, Outcome> m;
   return m;
 }
+
+// The grasp tolerance of the independent check (witness_check.h): the analytic IK's default.
+const bp::ik::AnalyticIkOptions kGraspTolerance;
 
 // Independent check on up to `limit` sampled (cell, object) pairs of the object regions.
 void independentCheck(const bp::region::RegionProblem& problem, const bp::region::RegionSet& r,
@@ -206,15 +213,16 @@ void independentCheck(const bp::region::RegionProblem& problem, const bp::region
                                      [](const auto& e, int cell) { return e.first < cell; });
     if (it == orr.witnesses.end() || it->first != c) continue;  // cannot happen: kept per cell
     const bp::region::GraspWitness& w = it->second;
-    const bp::ik::RefineResult refined = bp::ik::refineIk(chain, w.X_BaseGrasp, w.q);
     bp::validity::GraspContext context{
         orr.global_object,
         problem.trays[orr.tray].objects[orr.object].grasps.grasps[w.grasp].opening_width};
-    const bool ok =
-        refined.converged() &&
-        fresh->isCollisionFree(X_MapBase, refined.q, bp::ik::kNoConfigId, context, *fresh_scratch);
+    const bp::bench::Confirmation how = bp::bench::checkWitness(
+        chain, *fresh, *fresh_scratch, X_MapBase, w.X_BaseGrasp, w.q, context,
+        kGraspTolerance.reach_position_tolerance, kGraspTolerance.reach_orientation_tolerance);
+    const bool ok = how != bp::bench::Confirmation::kNotConfirmed;
     ++out.checked;
     out.confirmed += ok;
+    out.within_tolerance += how == bp::bench::Confirmation::kWithinTolerance;
     out.border += is_border;
     out.border_confirmed += ok && is_border;
   }
@@ -342,11 +350,11 @@ int main(int argc, char** argv) {
   for (const auto& [name, o] : m) {
     std::printf(
         "%-10s %8.2f s for %zu trays = %.3f s per tray (x%.1f of query)  candidates %llu"
-        "  independent check %d/%d = %.3f (border %d/%d)\n",
+        "  independent check %d/%d = %.3f (border %d/%d; %d only within the grasp tolerance)\n",
         name.c_str(), o.seconds, o.areas.size(), o.seconds_per_tray,
         ref > 0 ? o.seconds_per_tray / ref : 0.0, static_cast<unsigned long long>(o.candidates),
         o.confirmed, o.checked, o.checked ? double(o.confirmed) / o.checked : 0.0,
-        o.border_confirmed, o.border);
+        o.border_confirmed, o.border, o.within_tolerance);
   }
   // query_refined vs analytic, cell by cell (grids may differ: compared by cell centre).
   if (m.count("query_refined") && m.count("analytic")) {
@@ -393,13 +401,14 @@ int main(int argc, char** argv) {
           const Eigen::Vector2d p = B.grid.cellCentre(cell);
           const Eigen::Isometry3d X_MapBase =
               bp::region::basePose(problem, p.x(), p.y(), B.trays[t].yaw);
-          const bp::ik::RefineResult refined = bp::ik::refineIk(chain, w.X_BaseGrasp, w.q);
           bp::validity::GraspContext context{
               ob.global_object,
               s.tasks[ob.tray].objects[ob.object].grasps.grasps[w.grasp].opening_width};
-          confirmed += refined.converged() &&
-                       fresh->isCollisionFree(X_MapBase, refined.q, bp::ik::kNoConfigId, context,
-                                              *scratch);
+          confirmed +=
+              bp::bench::checkWitness(chain, *fresh, *scratch, X_MapBase, w.X_BaseGrasp, w.q,
+                                      context, kGraspTolerance.reach_position_tolerance,
+                                      kGraspTolerance.reach_orientation_tolerance) !=
+              bp::bench::Confirmation::kNotConfirmed;
         }
       }
       std::printf("%-6s %10.4f %10.4f %8d %8d | %10d %10d %10d\n", A.trays[t].tray_id.c_str(),

@@ -426,8 +426,10 @@ std::vector<double> AnalyticIk::freeJointSamples(const Eigen::Isometry3d& T) con
       }
     }
   }
-  // The regular samples inside a window, and each window's midpoint (a window narrower than the
-  // step would otherwise be missed).
+  // The regular samples inside a window, and each window's midpoint and ends (a window narrower
+  // than the step would otherwise be missed; an end where amin = 0 is theta0 itself, where |W - S|
+  // is smallest: the only values at which a target just beyond the reach may be solvable within the
+  // grasp tolerance).
   std::vector<double> samples;
   const int count = static_cast<int>(std::floor((hi - lo) / step + 1e-9)) + 1;
   for (int k = 0; k < count; ++k) {
@@ -438,7 +440,11 @@ std::vector<double> AnalyticIk::freeJointSamples(const Eigen::Isometry3d& T) con
         break;
       }
   }
-  for (const auto& [s0, s1] : windows) samples.push_back(0.5 * (s0 + s1));
+  for (const auto& [s0, s1] : windows) {
+    samples.push_back(0.5 * (s0 + s1));
+    samples.push_back(s0);
+    samples.push_back(s1);
+  }
   std::sort(samples.begin(), samples.end());
   samples.erase(std::unique(samples.begin(), samples.end(),
                             [](double x, double y) { return std::abs(x - y) < 1e-12; }),

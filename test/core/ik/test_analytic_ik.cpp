@@ -3,6 +3,7 @@
 // the reachability database's stored configurations, the necessary condition and the reach bound.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <random>
 #include <regex>
@@ -187,14 +188,18 @@ TEST(AnalyticIk, SweepVisitsAllFreeJointSamplesAndSolveNearStaysOnTheBranch) {
   options.free_joint_step = 0.1;
   const AnalyticIk ik(model, options);
   // A target straight ahead within easy reach: the elbow spans |W - S| for every pan value, so
-  // every regular sample of [-1.6056, 1.6056] in steps of 0.1 (33) and the midpoints of the two
-  // windows either side of the pan pointing at the target are visited, the sample nearest that
-  // pan value (0) first.
+  // the two windows either side of the pan pointing at the target (0) are [-1.6056, 0] and
+  // [0, 1.6056]. Visited: every regular sample of [-1.6056, 1.6056] in steps of 0.1 (33), the
+  // windows' midpoints (2) and their ends not already among them (0 and 1.6056), the pan value 0
+  // first.
   Eigen::Isometry3d ahead = Eigen::Isometry3d::Identity();
   ahead.translation() = Eigen::Vector3d(0.9, 0.0, 0.8);
   const std::vector<double> samples = ik.freeJointSamples(ahead);
-  EXPECT_EQ(samples.size(), 35u);
-  EXPECT_NEAR(samples.front(), 0.0, 0.05);
+  EXPECT_EQ(samples.size(), 37u);
+  EXPECT_NEAR(samples.front(), 0.0, 1e-12);
+  EXPECT_NE(std::find_if(samples.begin(), samples.end(),
+                         [](double v) { return std::abs(v - 1.6056) < 1e-12; }),
+            samples.end());
   std::mt19937_64 rng(9);
   int with_candidates = 0;
   const int trials = 400;

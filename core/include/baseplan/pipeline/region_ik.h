@@ -44,14 +44,18 @@ struct RegionIkOptions {
   /// 0.05 misses 18 of 4500 cells (collision-free windows narrower than the step), 0.02 misses 5,
   /// 0.01 none; demo_regular's regions take 1.0 s at 0.05 and 5.7 s at 0.01.
   double free_joint_step = 0.05;
-  /// analytic: the free-joint step of the border search (RegionProblem::border_ik: the cells next to
-  /// a region that continuation does not reach are searched once at this step) [rad]; 0: none.
+  /// analytic: the free-joint step of the border search (RegionProblem::border_ik: the cells next
+  /// to a region that continuation does not reach are searched once at this step) [rad]; 0: none.
   /// Without it bench_region_check complete finds 18 and 7 tray-level misses on paper_row9 and
-  /// paper_exp1 (of 4500 and 2000 cells just outside the tray regions); at 0.01 none. Its cost
-  /// depends on border_scope: on the tray regions' rings (the default) a failing cell costs one
-  /// object's search; on every object region's ring it cost about 3x the region time on
-  /// demo_regular's perceived trays, whose base-frame grasp poses are not shared between cells.
-  double border_free_joint_step = 0.01;
+  /// paper_exp1 (of 4500 and 2000 cells just outside the tray regions); at 0.01 none there, but
+  /// factory40 keeps 22 of its 6344 cells next to a tray region and warehouse_aisle24 4 of 12000
+  /// (collision-free windows 0.006-0.027 rad wide); at 0.002 none on the four layouts, for 18 %
+  /// more region time on paper_row9 (0.80 s against 0.68 s) and 27 % on demo_regular's
+  /// plan_session (2.43 s against 1.91 s). Its cost depends on border_scope: on the tray regions'
+  /// rings (the default) a failing cell costs one object's search; on every object region's ring
+  /// it cost about 3x the region time on demo_regular's perceived trays, whose base-frame grasp
+  /// poses are not shared between cells.
+  double border_free_joint_step = 0.002;
   /// Which cells the border search looks at (region::BorderScope): the rings of the tray regions
   /// (the default) or of every object's region.
   region::BorderScope border_scope = region::BorderScope::kTrayRegions;
