@@ -61,10 +61,13 @@ class RegionCacheTest : public ::testing::Test {
     o.trays = {0, 2, 3, 4, 5};
     return o;
   }
+  // Coarse steps (the sweep's and the border search's) keep the runs short; what is tested is the
+  // cache, not the regions' completeness.
   static RegionIkOptions analytic() {
     RegionIkOptions ik;
     ik.method = RegionIk::kAnalytic;
     ik.free_joint_step = 0.2;
+    ik.border_free_joint_step = 0.01;
     return ik;
   }
   static scene::Scenario* scenario_;
