@@ -41,8 +41,9 @@
 // 0 and 0 solve exact targets only.
 //
 // As an ik::IkSolver: forEachCandidate sweeps the free joint over its limits (free_joint_step
-// apart, starting at the value that turns the arm's plane towards the target and moving away from
-// it on both sides) and visits every solution; solveNear solves at the seed's free-joint value and
+// apart within the windows where the elbow can span |W - S|, plus each window's midpoint and ends,
+// starting at the value that turns the arm's plane towards the target and moving away from it on
+// both sides) and visits every solution; solveNear solves at the seed's free-joint value and
 // returns the branch nearest the seed, falling back to damped least squares from the seed
 // (dls_ik.h) when that value has no solution; mayHaveCandidates is an exact necessary condition on
 // |W - S| (widened by what the grasp tolerance can move W).

@@ -5,8 +5,8 @@
 //   query                DbIkQuery: the configurations of the grasp's voxel (the paper's IK query)
 //   query_neighbourhood  DbIkQuery over the voxel and its 3^6 - 1 neighbours
 //   query_filtered       the neighbourhood, keeping configurations within one voxel size
-//   (FilteredIk) query_refined        the voxel's configurations refined onto the grasp (RefinedIk,
-//   DLS to
+//                        (FilteredIk)
+//   query_refined        the voxel's configurations refined onto the grasp (RefinedIk, DLS to
 //                        0.5 mm / 5 mrad), with the 26 + 6 near neighbours as fallback seeds
 //   kdl                  KDL LMA with restarts, only where the neighbourhood is non-empty
 //                        (PrefilteredIk)
