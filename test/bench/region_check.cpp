@@ -145,6 +145,7 @@ struct Independent {
   std::shared_ptr<const bp::scene::CollisionScene> fresh;
   std::unique_ptr<bp::validity::CheckerScratch> scratch;
   bp::robot::ArmChain chain;
+  bp::pipeline::RegionIkOptions tolerance = ikOptions(bp::pipeline::RegionIk::kAnalytic);
   explicit Independent(const World& w)
       : world(w),
         fresh(bp::scene::makeCollisionScene(w.paper.model, w.scenario, 0, w.padding)),
@@ -157,7 +158,6 @@ struct Independent {
     bp::validity::GraspContext context{
         orr.global_object,
         problem.trays[orr.tray].objects[orr.object].grasps.grasps[grasp].opening_width};
-    const bp::pipeline::RegionIkOptions tolerance = ikOptions(bp::pipeline::RegionIk::kAnalytic);
     return bp::bench::checkWitness(chain, *fresh, *scratch, X_MapBase, X_BaseGrasp, q, context,
                                    tolerance.reach_position_tolerance,
                                    tolerance.reach_orientation_tolerance, exact);

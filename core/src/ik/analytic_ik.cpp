@@ -239,19 +239,13 @@ AnalyticIk::AnalyticIk(std::shared_ptr<const robot::RobotModel> model,
   }
 }
 
-bool AnalyticIk::moveIntoReach(Eigen::Isometry3d& g, double q_free,
+bool AnalyticIk::moveIntoReach(Eigen::Isometry3d& g, double q_free, const Eigen::Isometry3d& T,
                                Eigen::Isometry3d& target) const {
-  const int f = structure_.free_joint;
-  const auto targetOf = [&](const Eigen::Isometry3d& moved) {
-    return (f >= 0 ? twistMotion(twists_[f].w, twists_[f].r, q_free)
-                   : Eigen::Isometry3d::Identity()) *
-           moved * M_;
-  };
   const Vec3& S = structure_.S;
   const Vec3 gW = g * structure_.W;
   const double delta = (gW - S).norm();
   if (delta >= elbow_min_ && delta <= elbow_max_) {
-    target = targetOf(g);
+    target = T;
     return true;
   }
   const double p_tol = options_.reach_position_tolerance;
@@ -302,7 +296,10 @@ bool AnalyticIk::moveIntoReach(Eigen::Isometry3d& g, double q_free,
   Eigen::Isometry3d moved = Eigen::Isometry3d::Identity();
   moved.translation() = need * unit;
   g = moved * D * g;
-  target = targetOf(g);
+  const int f = structure_.free_joint;
+  target =
+      (f >= 0 ? twistMotion(twists_[f].w, twists_[f].r, q_free) : Eigen::Isometry3d::Identity()) *
+      g * M_;
   return true;
 }
 
@@ -315,7 +312,7 @@ int AnalyticIk::solveAt(const Eigen::Isometry3d& T, double q_free, AnalyticSolut
     g = twistMotion(twists_[f].w, twists_[f].r, -q_free) * g;
   }
   Eigen::Isometry3d target;  // what the solutions reach: T itself when it is within reach
-  if (!moveIntoReach(g, q_free, target)) return 0;
+  if (!moveIntoReach(g, q_free, T, target)) return 0;
   const Vec3& S = structure_.S;
   const Vec3& W = structure_.W;
   const Vec3 gW = g * W;
@@ -549,7 +546,7 @@ bool AnalyticIk::solveBranchNear(const Eigen::Isometry3d& T, const Eigen::Vector
     g = twistMotion(twists_[f].w, twists_[f].r, -seed[f]) * g;
   }
   Eigen::Isometry3d target;
-  if (!moveIntoReach(g, f >= 0 ? seed[f] : 0.0, target)) return false;
+  if (!moveIntoReach(g, f >= 0 ? seed[f] : 0.0, T, target)) return false;
   const auto diff = [&](int i, double v) {
     return continuous_[i] ? std::abs(std::remainder(v - seed[i], 2 * M_PI)) : std::abs(v - seed[i]);
   };

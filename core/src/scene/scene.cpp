@@ -163,7 +163,8 @@ std::string Scenario::validate() const {
       if (!(o.size.minCoeff() > 0) || !o.size.allFinite())
         return g + ".size: expected three positive numbers, got " + vec(o.size);
       const Eigen::Vector3d p = o.X_TrayObject.translation();
-      const double hx = t.innerHalfExtents().x(), hy = t.innerHalfExtents().y();
+      const Eigen::Vector2d inner = t.innerHalfExtents();
+      const double hx = inner.x(), hy = inner.y();
       if (std::abs(p.x()) > hx || std::abs(p.y()) > hy || p.z() < 0)
         return g +
                ".pose: expected the object centre inside the tray (|x| <= " + std::to_string(hx) +

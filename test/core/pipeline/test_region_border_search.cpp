@@ -85,10 +85,11 @@ int missingTrayCells(const region::RegionSet& a, const region::RegionSet& b) {
 
 // Every (object, cell) of `bordered` that `coarse` lacks: its witness is an exact, collision-free
 // solution (FK against the grasp pose computed here, within tol_p [m] and tol_r [rad]; the
-// checker's full test). Returns how many.
+// checker's full test). Returns how many; `inexact` (when given) counts those whose FK position is
+// more than 1e-6 m from the grasp.
 int expectAddedCellsExact(const Regions& bordered, const Regions& coarse,
                           const PlanningResources& resources, double tol_p = 1e-6,
-                          double tol_r = 1e-6) {
+                          double tol_r = 1e-6, int* inexact = nullptr) {
   const region::RegionProblem& p = bordered.context->problem();
   const auto& checker = bordered.context->checker();
   auto scratch = checker.makeScratch();
@@ -117,8 +118,9 @@ int expectAddedCellsExact(const Regions& bordered, const Regions& coarse,
                                             task.X_TrayObject *
                                             task.grasps.grasps[w.grasp].X_ObjectGrasp;
       const Eigen::Isometry3d fk = robot::tipPose(model, w.q);
-      EXPECT_LT((fk.translation() - X_BaseGrasp.translation()).norm(), tol_p)
-          << orr.object_id << " cell " << cell;
+      const double position_error = (fk.translation() - X_BaseGrasp.translation()).norm();
+      EXPECT_LT(position_error, tol_p) << orr.object_id << " cell " << cell;
+      if (inexact) *inexact += position_error > 1e-6;
       EXPECT_LT(Eigen::AngleAxisd(fk.linear().transpose() * X_BaseGrasp.linear()).angle(), tol_r)
           << orr.object_id << " cell " << cell;
       validity::GraspContext context;
@@ -194,31 +196,11 @@ TEST(RegionBorderSearch, GraspToleranceOnlyAddsCellsWithinIt) {
               defaults.reach_position_tolerance, defaults.reach_orientation_tolerance);
   EXPECT_EQ(missing(exact.regions, tolerant.regions), 0);
   EXPECT_EQ(missingTrayCells(exact.regions, tolerant.regions), 0);
+  int inexact = 0;
   const int added =
       expectAddedCellsExact(tolerant, exact, f.resources, defaults.reach_position_tolerance + 1e-6,
-                            defaults.reach_orientation_tolerance + 1e-6);
+                            defaults.reach_orientation_tolerance + 1e-6, &inexact);
   EXPECT_GT(added, 0);
-  int inexact = 0;
-  const robot::RobotModel& model = *f.resources.model;
-  const region::RegionProblem& p = tolerant.context->problem();
-  for (size_t o = 0; o < tolerant.regions.objects.size(); ++o) {
-    const region::ObjectRegion& orr = tolerant.regions.objects[o];
-    for (const auto& [cell, w] : orr.witnesses) {
-      if (w.grasp < 0 || hasCell(exact.regions.objects[o].mask,
-                                 cellIn(tolerant.regions.grid, cell, exact.regions.grid)))
-        continue;
-      const Eigen::Vector2d xy = tolerant.regions.grid.cellCentre(cell);
-      double yaw = 0;
-      for (const auto& t : tolerant.regions.trays)
-        if (t.tray == orr.tray) yaw = t.yaw;
-      const region::ObjectTask& task = p.trays[orr.tray].objects[orr.object];
-      const Eigen::Isometry3d X_BaseGrasp = region::basePose(p, xy.x(), xy.y(), yaw).inverse() *
-                                            p.trays[orr.tray].X_MapTray * task.X_TrayObject *
-                                            task.grasps.grasps[w.grasp].X_ObjectGrasp;
-      inexact +=
-          (robot::tipPose(model, w.q).translation() - X_BaseGrasp.translation()).norm() > 1e-6;
-    }
-  }
   EXPECT_EQ(inexact, added);
   std::printf("grasp tolerance: %d (object, cell) pairs added\n", added);
 }

@@ -159,9 +159,10 @@ class AnalyticIk final : public IkSolver {
   // g = exp(xi_f q_f)^-1 T M^-1 moved so that |g W - S| lies within the elbow's range, by a
   // translation of at most reach_position_tolerance after a turn about the tip point of at most
   // reach_orientation_tolerance (g unchanged when it is within range); `target` is the tip pose
-  // the moved g stands for, exp(xi_f q_f) g M (T when unchanged). False when the tolerances cannot
-  // bring it within range.
-  bool moveIntoReach(Eigen::Isometry3d& g, double q_free, Eigen::Isometry3d& target) const;
+  // the moved g stands for, exp(xi_f q_f) g M, and T itself when g is unchanged (no work on the
+  // common path). False when the tolerances cannot bring it within range.
+  bool moveIntoReach(Eigen::Isometry3d& g, double q_free, const Eigen::Isometry3d& T,
+                     Eigen::Isometry3d& target) const;
 
   // Joint i's admissible value raw + 2 k pi nearest `near` (continuous: wrapped); ok false when
   // none lies within the limits.
