@@ -10,6 +10,7 @@
 #include "baseplan/common/error.h"
 #include "baseplan/perception/cuboid_fit.h"
 #include "baseplan/perception/depth_io.h"
+#include "baseplan/perception/library_messages.h"
 #include "cli/cli.h"
 
 using namespace baseplan::perception;
@@ -58,6 +59,7 @@ int main(int argc, char** argv) {
                             "fit_cuboids --depth data/sessions/demo_regular/tray1/depth_0.png "
                             "--intrinsics data/sessions/demo_regular/camera.yaml --min-pixels 300 --region 1.0");
   return baseplan::cli::run(app, argc, argv, [&] {
+    silenceLibraryMessages();  // PCL's own messages: our results report the same
     if (!intrinsics_path.empty()) K = loadCameraIntrinsics(intrinsics_path);
     if (auto e = K.validate(); !e.empty()) throw baseplan::InputError("intrinsics: " + e);
     DepthLoadOptions lopt;

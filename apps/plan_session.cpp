@@ -16,6 +16,7 @@
 #include "baseplan/session/session_plan.h"
 #include "baseplan/pipeline/region_ik.h"
 #include "baseplan/scene/collision_scene.h"
+#include "baseplan/perception/library_messages.h"
 #include "cli/cli.h"
 
 namespace bp = baseplan;
@@ -60,6 +61,7 @@ int main(int argc, char** argv) {
   bp::cli::addQuietFlag(app, quiet);
   bp::cli::setExample(app, "plan_session data/sessions/demo_regular --out /tmp/session_plan");
   return bp::cli::run(app, argc, argv, [&] {
+    bp::perception::silenceLibraryMessages();  // PCL's own messages: our results report the same
     const auto t0 = std::chrono::steady_clock::now();
     auto log = [&](const std::string& s) {
       if (!quiet) std::cerr << s << std::endl;

@@ -24,7 +24,7 @@ set(src "${CMAKE_CURRENT_SOURCE_DIR}/src")
 baseplan_add_module(perception
   INCLUDE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/include"
   SOURCES
-    ${src}/cuboid/plane_fit.cpp ${src}/cuboid/cuboid_fit.cpp
+    ${src}/cuboid/plane_fit.cpp ${src}/cuboid/cuboid_fit.cpp ${src}/cuboid/library_messages.cpp
     ${src}/depth/camera_intrinsics.cpp ${src}/depth/depth_image.cpp ${src}/depth/depth_io.cpp
     ${src}/depth/image_file.cpp ${src}/depth/lzf_decompress.cpp ${src}/depth/opencv_decode.cpp
     ${src}/depth/pcd_depth.cpp ${src}/depth/png_decode.cpp

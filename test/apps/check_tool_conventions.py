@@ -6,8 +6,9 @@
   usage    an unknown option exits 2;
   missing  a missing input file exits 3 and the message names the file;
   bad      an input file with bad content exits 3 and the message names the file;
-  no plan  where an input has no solution (the coarse database's plan, a depth frame without a box
-           as large as asked), exit 4 with the reason on stderr, even with --quiet;
+  no plan  where an input has no solution (the coarse database's plan, a depth frame whose points
+           are collinear, so that it has no plane), exit 4 with the reason on stderr, even with
+           --quiet, and no line there but the tool's own ("<tool>: ...") and warnings;
   quiet    a small successful run with --quiet exits 0 with nothing on stderr (a line with
            "warning:" is allowed: warnings are not silenced);
   stdout   stdout of that run, and of the same run without --quiet, is one JSON document or empty
@@ -28,6 +29,7 @@ import json
 import re
 import os
 import shutil
+import struct
 import subprocess
 import sys
 import tempfile
@@ -54,6 +56,17 @@ def main():
         shutil.rmtree(tmp, ignore_errors=True)
 
 
+def write_npy_float32(path, rows):
+    """rows (a list of equal-length lists) as a little-endian float32 .npy file (format 1.0)."""
+    header = "{'descr': '<f4', 'fortran_order': False, 'shape': (%d, %d), }" % (len(rows),
+                                                                              len(rows[0]))
+    header += " " * (63 - (10 + len(header)) % 64) + "\n"  # the data starts at a multiple of 64
+    with open(path, "wb") as f:
+        f.write(b"\x93NUMPY\x01\x00" + struct.pack("<H", len(header)) + header.encode("latin1"))
+        for row in rows:
+            f.write(struct.pack("<%df" % len(row), *row))
+
+
 def run_all(apps, src, tmp, env, table_path):
     def S(p):
         return os.path.join(src, p)
@@ -77,6 +90,9 @@ def run_all(apps, src, tmp, env, table_path):
     os.makedirs(bad_session)
     shutil.copy(bad_yaml, os.path.join(bad_session, "session.yaml"))
     grid = ["--grid-step", "0.05"]
+    collinear_depth = T("collinear.npy")
+    write_npy_float32(collinear_depth, [[1.0 if v == 24 else float("nan") for u in range(64)]
+                                        for v in range(48)])
 
     # tool: (a successful small run, its input replaced by a missing and a bad file, the option or
     # position of that input is given as a function of the path)
@@ -125,8 +141,9 @@ def run_all(apps, src, tmp, env, table_path):
                 os.path.join(regular, "camera.yaml"), "--min-pixels", "300", "--region", "1.0"],
             bad=lambda p: ["--depth", p, "--intrinsics", os.path.join(regular, "camera.yaml")],
             bad_file=bad_bin,
-            no_plan=["--depth", os.path.join(regular, "tray1/depth_0.png"), "--intrinsics",
-                     os.path.join(regular, "camera.yaml"), "--min-pixels", "100000"]),
+            # Depth only along one image row: its points are collinear, so there is no plane.
+            no_plan=["--depth", collinear_depth, "--width", "64", "--height", "48", "--fx",
+                     "60", "--fy", "60", "--cx", "31.5", "--cy", "23.5"]),
         "graspability_overlay": dict(
             ok=["--depth", os.path.join(rand, "bin1/depth_0.png"), "--intrinsics",
                 os.path.join(rand, "camera.yaml"), "--out", T("grasps.png")],
@@ -198,8 +215,13 @@ def run_all(apps, src, tmp, env, table_path):
 
         if "no_plan" in spec:
             code, out, err = run(tool, spec["no_plan"] + ["--quiet"])
-            check(tool, "no plan", code == 4 and err.strip() != "" and is_json_or_empty(out),
-                  f"exit {code}, stderr {err.strip()[:200]!r}")
+            # The reason is the tool's own: no line from a library it uses (PCL prints one line
+            # per RANSAC sample on a degenerate depth crop, see library_messages.h).
+            foreign = [l for l in err.splitlines()
+                       if l.strip() and not l.startswith(tool + ":") and "warning:" not in l]
+            check(tool, "no plan", code == 4 and err.strip() != "" and not foreign
+                  and is_json_or_empty(out),
+                  f"exit {code}, stderr {err.strip()[:200]!r}, not the tool's {foreign[:3]!r}")
         else:
             results[tool]["no plan"] = None
 

@@ -163,3 +163,26 @@ def test_octomap_from_a_plane(tmp_path):
     assert pc.octree_leaf_count(str(path)) > 0
     with pytest.raises(baseplan.InputError):
         pc.octree_leaf_count(str(tmp_path / "missing.bt"))
+
+
+def test_silence_library_messages_stops_pcls_ransac_flood():
+    # Collinear points: PCL's RANSAC prints one "collinear" line per sample on stderr, and
+    # fit_plane reports no plane. Each run in a fresh interpreter (the setting is process-wide),
+    # stderr read at the file descriptor (PCL writes there, not through sys.stderr).
+    import subprocess
+    import sys
+    code = ("import numpy as np\n"
+            "from baseplan import perception as pc\n"
+            "{silence}"
+            "pts = np.stack([np.linspace(0, 1, 50), np.zeros(50), np.ones(50)], axis=1)\n"
+            "r = pc.fit_plane(pts)\n"
+            "print(r.found, r.message)\n")
+    runs = {}
+    for name, silence in (("loud", ""), ("silenced", "pc.silence_library_messages()\n")):
+        p = subprocess.run([sys.executable, "-c", code.format(silence=silence)],
+                           capture_output=True, text=True, timeout=120)
+        assert p.returncode == 0, p.stderr[-2000:]
+        assert p.stdout.strip() == "False RANSAC found no plane"
+        runs[name] = p.stderr
+    assert runs["loud"].count("collinear") >= 100
+    assert runs["silenced"] == ""

@@ -22,6 +22,7 @@
 #include "baseplan/perception/graspability.h"
 #include "baseplan/perception/graspability_overlay.h"
 #include "baseplan/perception/hand_model.h"
+#include "baseplan/perception/library_messages.h"
 #include "baseplan/perception/octomap_builder.h"
 #include "baseplan/perception/plane_fit.h"
 #include "baseplan/perception/point_cloud.h"
@@ -326,6 +327,10 @@ void bindCuboids(py::module_& m) {
       },
       py::arg("points"), py::arg("options") = PlaneFitOptions{},
       "Dominant plane of (N, 3) points by RANSAC (PCL), NaN points skipped.");
+  m.def("silence_library_messages", &silenceLibraryMessages,
+        "Turns off PCL's own console messages for the whole process (e.g. one 'Sample points too "
+        "similar or collinear!' line per RANSAC sample on collinear points); fit_plane's result "
+        "reports the same failure. See library_messages.h.");
 
   py::class_<CuboidFitOptions>(m, "CuboidFitOptions", "Options of fit_cuboids (see cuboid_fit.h).")
       .def(py::init<>())
