@@ -13,10 +13,10 @@
 #include "baseplan/common/atomic_file.h"
 #include "baseplan/common/error.h"
 #include "baseplan/io/session.h"
-#include "baseplan/session/session_plan.h"
+#include "baseplan/perception/library_messages.h"
 #include "baseplan/pipeline/region_ik.h"
 #include "baseplan/scene/collision_scene.h"
-#include "baseplan/perception/library_messages.h"
+#include "baseplan/session/session_plan.h"
 #include "cli/cli.h"
 
 namespace bp = baseplan;

@@ -162,3 +162,57 @@ def test_an_unreachable_object_is_explained(model, coarse_db):
     assert message.startswith(before + "; why: ")
     assert "put the robot's base into a collision" in message
     assert "with pallet" in message  # what the robot meets, by the box's id
+
+
+def test_the_diagnosis_is_data_too(model, coarse_db):
+    # The same blocked scenario: the diagnosis behind the message, field by field.
+    blocked = YAML.replace(
+        "trays:", "boxes:\n  - {id: pallet, pose: [0.9, 0.0, 0.1, 0, 0, 0], size: [3.0, 3.0, 0.2]}"
+        "\ntrays:")
+    sc = scene.load_scenario_from_string(blocked, str(ROOT))
+    checker, solver, grasps, regions = query_regions(sc, model, coarse_db, 0.1)
+    o = region.first_unreachable_object(regions)
+    assert (o.tray_id, o.tray) == ("t1", 0) and o.object_id in ("a", "b")
+    assert region.mask_count(o.mask) == 0
+    d = region.diagnose_unreachable_object(sc, grasps, solver, checker, regions, o.tray, o.object)
+    assert (d.tray_id, d.object_id) == ("t1", o.object_id)
+    assert d.grasps == len(grasps[o.global_object].grasps) > 0
+    # The pallet lies under every cell: each tested cell's fixed links collide, so no (cell, grasp)
+    # pair reaches the IK, and what they touch is the pallet.
+    assert d.cells > 0 and d.cells_base_blocked == d.cells
+    assert d.pairs == 0 and d.candidates == 0 and d.free_candidates == 0
+    assert d.base_contacts and d.base_contacts[0].contact.other == "pallet"
+    assert not d.base_contacts[0].contact.self and d.base_contacts[0].count > 0
+    # Independently: the checker refuses the base at the diagnosed tray's cells.
+    tray = regions.trays[0]
+    g = regions.grid
+    for cell in np.flatnonzero(tray.domain)[:: max(1, int(tray.domain.sum()) // 20)]:
+        x, y = g.cell_centre(int(cell))
+        assert not checker.is_base_collision_free(baseplan.planar_pose(x, y, tray.yaw))
+    message = region.explain_empty_regions(sc, grasps, solver, checker, regions)
+    assert d.explanation() in message
+    assert repr(d).startswith("UnreachableObjectDiagnosis(tray_id='t1', object_id=")
+    opts = region.UnreachableObjectOptions()
+    with pytest.raises(baseplan.InputError):
+        opts.max_cells = 0
+    with pytest.raises(baseplan.InputError):
+        region.diagnose_unreachable_object(sc, grasps, solver, checker, regions, 0, 7)
+
+
+def test_empty_tray_diagnosis_counts_as_the_masks_do(exp1_tray1):
+    # From the masks alone: the most targets one cell of the domain serves, the lowest such cell,
+    # recomputed here with numpy.
+    sc, model, db, checker, solver, grasps, regions = exp1_tray1
+    tray = regions.trays[0]
+    targets = [o for o in regions.objects if o.tray == tray.tray and o.object in tray.target_objects]
+    counts = np.sum([o.mask & tray.domain for o in targets], axis=0)
+    d = region.diagnose_empty_tray_region(regions, tray.tray)
+    assert d.tray_id == tray.tray_id and d.targets == len(targets)
+    assert d.most_from_one == counts.max()
+    best = int(np.argmax(counts))
+    np.testing.assert_allclose(d.best_cell, regions.grid.cell_centre(best))
+    assert sorted(d.best_objects) == sorted(o.object_id for o in targets if o.mask[best])
+    if region.mask_count(tray.mask) > 0:  # every target shares a cell with every other
+        assert d.most_from_one == len(targets) and d.apart_a == "" and d.apart_b == ""
+    if regions.status == region.RegionStatus.OK:
+        assert region.first_unreachable_object(regions) is None

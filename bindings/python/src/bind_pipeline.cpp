@@ -127,6 +127,17 @@ void bindPipelineModule(py::module_& m) {
           py::arg("regions"), py::call_guard<py::gil_scoped_release>(),
           "Appends to regions.message why a region is empty (region.explain_empty_regions, as the "
           "tools do); returns the message.")
+      .def(
+          "diagnose_unreachable_object",
+          [](const ScenarioRegionContext& c, const region::RegionSet& regions, int tray, int object,
+             const region::UnreachableObjectOptions& o) {
+            return region::diagnoseUnreachableObject(c.problem(), regions, tray, object, o);
+          },
+          py::arg("regions"), py::arg("tray"), py::arg("object"),
+          py::arg("options") = region::UnreachableObjectOptions{},
+          py::call_guard<py::gil_scoped_release>(),
+          "region.diagnose_unreachable_object on this context's problem (indices as "
+          "region.first_unreachable_object gives them).")
       .def("set_grasps", &ScenarioRegionContext::setGrasps, py::arg("grasps"),
            "Replaces the model-based grasps (one GraspSet per global object index).");
   py::class_<RegionCacheOptions>(m, "RegionCacheOptions",

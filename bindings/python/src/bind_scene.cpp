@@ -566,6 +566,102 @@ void bindRegion(py::module_& m) {
       "the most targets one position reaches), with the arguments that computed `regions`. "
       "Returns the message; nothing is added when the status is OK.");
 
+  // The diagnosis behind explain_empty_regions' text, as data (region/region_diagnosis.h).
+  py::class_<validity::CollisionContact>(m, "CollisionContact",
+                                         "What a robot link touched (configuration_checker.h).")
+      .def_readonly("link", &validity::CollisionContact::link, "the robot link in contact")
+      .def_readonly("other", &validity::CollisionContact::other,
+                    "the scene primitive's id, or the other link when self")
+      .def_readonly("self", &validity::CollisionContact::self,
+                    "a collision of the robot with itself");
+  py::class_<RejectionCount>(m, "RejectionCount", "One kind of rejection and how often.")
+      .def_readonly("contact", &RejectionCount::contact,
+                    "CollisionContact (names empty when the checker cannot tell)")
+      .def_readonly("count", &RejectionCount::count, "how often");
+  py::class_<UnreachableObjectOptions>(m, "UnreachableObjectOptions",
+                                       "Options of diagnose_unreachable_object.")
+      .def(py::init<>())
+      .def_readwrite("max_cells", &UnreachableObjectOptions::max_cells,
+                     "at most this many cells of the sampling area are tested, evenly spread (> 0)")
+      .def("validate", &UnreachableObjectOptions::validate,
+           "Empty string when valid, else what is wrong.");
+  using UOD = UnreachableObjectDiagnosis;
+  py::class_<UOD>(m, "UnreachableObjectDiagnosis",
+                  "Why an object has no base region: the region test taken apart at a sample of "
+                  "the tray's cells (region_diagnosis.h says which test counts what).")
+      .def_readonly("tray_id", &UOD::tray_id, "tray id")
+      .def_readonly("object_id", &UOD::object_id, "object id")
+      .def_readonly("grasps", &UOD::grasps, "the object's grasps")
+      .def_readonly("grasps_tip_blocked", &UOD::grasps_tip_blocked,
+                    "of which the links rigid with the tip collide at the grasp")
+      .def_readonly("tip_contacts", &UOD::tip_contacts,
+                    "what those links touch (RejectionCount list, most first)")
+      .def_readonly("cells", &UOD::cells, "cells of the sampling area tested")
+      .def_readonly("cells_base_blocked", &UOD::cells_base_blocked,
+                    "of which the fixed links (base, torso, head) collide")
+      .def_readonly("base_contacts", &UOD::base_contacts, "what the fixed links touch")
+      .def_readonly("pairs", &UOD::pairs, "(cell, grasp) pairs tested with the IK")
+      .def_readonly("pairs_without_ik", &UOD::pairs_without_ik,
+                    "of which the IK gives no candidate")
+      .def_readonly("cells_with_ik", &UOD::cells_with_ik,
+                    "free cells where some grasp has a candidate")
+      .def_readonly("candidates", &UOD::candidates, "candidates of the other pairs, all checked")
+      .def_readonly("self_collisions", &UOD::self_collisions, "of which in self collision")
+      .def_readonly("free_candidates", &UOD::free_candidates,
+                    "of which accepted (nonzero: the region missed a cell)")
+      .def_readonly("arm_contacts", &UOD::arm_contacts,
+                    "what the other candidates touch, and the self-collision pairs")
+      .def_readonly("grasp_z_min", &UOD::grasp_z_min, "lowest grasp above the floor, Map z [m]")
+      .def_readonly("grasp_z_max", &UOD::grasp_z_max, "highest grasp above the floor [m]")
+      .def_readonly("base_height", &UOD::base_height, "base_link above the floor [m]")
+      .def("explanation", &UOD::explanation, "One paragraph for a user.");
+  using ETD = EmptyTrayRegionDiagnosis;
+  py::class_<ETD>(m, "EmptyTrayRegionDiagnosis",
+                  "Why a tray whose objects are each reachable has no region, from their masks.")
+      .def_readonly("tray_id", &ETD::tray_id, "tray id")
+      .def_readonly("targets", &ETD::targets, "the tray's target objects")
+      .def_readonly("most_from_one", &ETD::most_from_one,
+                    "the most targets whose regions share one cell")
+      .def_readonly("best_cell", &ETD::best_cell, "such a cell's centre (x, y) in Map [m]")
+      .def_readonly("best_objects", &ETD::best_objects, "the targets reached from best_cell")
+      .def_readonly("apart_a", &ETD::apart_a,
+                    "two targets whose regions share no cell, farthest apart (empty: none)")
+      .def_readonly("apart_b", &ETD::apart_b, "the other of the two")
+      .def_readonly("apart_distance", &ETD::apart_distance,
+                    "centre distance of their closest cells [m]")
+      .def("explanation", &ETD::explanation, "One paragraph for a user.");
+  m.def(
+      "first_unreachable_object",
+      [](const RegionSet& regions) -> py::object {
+        const ObjectRegion* o = firstUnreachableObject(regions);
+        if (!o) return py::none();
+        return py::cast(*o);
+      },
+      py::arg("regions"),
+      "The ObjectRegion (a copy) that regions.status UNREACHABLE_OBJECT names: the first target "
+      "object, tray by tray, whose region is empty; None when there is none. Its tray and "
+      "object are the indices diagnose_unreachable_object takes.");
+  m.def(
+      "diagnose_unreachable_object",
+      [](const scene::Scenario& s, const std::vector<grasp::GraspSet>& grasps,
+         std::shared_ptr<ik::IkSolver> ik_solver,
+         std::shared_ptr<validity::ConfigurationChecker> checker, const RegionSet& regions,
+         int tray, int object, const UnreachableObjectOptions& o) {
+        return diagnoseUnreachableObject(
+            scenarioProblem(s, grasps, std::move(ik_solver), std::move(checker)), regions, tray,
+            object, o);
+      },
+      py::arg("scenario"), py::arg("grasps"), py::arg("ik"), py::arg("checker"), py::arg("regions"),
+      py::arg("tray"), py::arg("object"), py::arg("options") = UnreachableObjectOptions{},
+      py::call_guard<py::gil_scoped_release>(),
+      "Why object `object` (index into the tray's objects) of tray `tray` (index into the "
+      "scenario's trays) has no region, with the arguments that computed `regions`: an "
+      "UnreachableObjectDiagnosis. Raises InputError for indices out of range or a tray not "
+      "computed.");
+  m.def("diagnose_empty_tray_region", &diagnoseEmptyTrayRegion, py::arg("regions"), py::arg("tray"),
+        "Why tray `tray` (index into the scenario's trays) has no region although each target "
+        "is reachable: an EmptyTrayRegionDiagnosis from the target masks.");
+
   py::class_<GraspWitness>(m, "GraspWitness", "The configuration that made an object graspable.")
       .def_readonly("grasp", &GraspWitness::grasp, "index into the object's GraspSet")
       .def_readonly("q", &GraspWitness::q, "[rad]")

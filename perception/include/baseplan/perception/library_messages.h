@@ -7,7 +7,8 @@
 // then "RANSAC found no model.", while PlaneFitResult says "RANSAC found no plane". PCL's
 // verbosity is one setting for the whole process, so the library leaves it alone; the program
 // that owns stderr decides. Every tool of apps/ that perceives turns these messages off at start,
-// so that --quiet means quiet; Python scripts can call baseplan.perception.silence_library_messages().
+// so that --quiet means quiet; Python scripts can call
+// baseplan.perception.silence_library_messages().
 
 namespace baseplan::perception {
 
