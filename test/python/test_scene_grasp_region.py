@@ -147,14 +147,19 @@ def test_region_rle_round_trip(exp1_tray1):
     np.testing.assert_array_equal(region.decode_rle(runs, m.size), m)
 
 
-def test_an_unreachable_object_is_explained(model, coarse_db):
-    # The small scenario with a 0.2 m pallet on the floor under every base position of the
-    # sampling area (x -0.6 ... 2.4, y -1.5 ... 1.5): the base collides wherever it could stand.
+def blocked_by_a_pallet(model, coarse_db):
+    """The small scenario with a 0.2 m pallet on the floor under every base position of the
+    sampling area (x -0.6 ... 2.4, y -1.5 ... 1.5): the base collides wherever it could stand.
+    (scenario, checker, solver, grasps, regions) at a 0.1 m grid."""
     blocked = YAML.replace(
         "trays:", "boxes:\n  - {id: pallet, pose: [0.9, 0.0, 0.1, 0, 0, 0], size: [3.0, 3.0, 0.2]}"
         "\ntrays:")
     sc = scene.load_scenario_from_string(blocked, str(ROOT))
-    checker, solver, grasps, regions = query_regions(sc, model, coarse_db, 0.1)
+    return (sc,) + query_regions(sc, model, coarse_db, 0.1)
+
+
+def test_an_unreachable_object_is_explained(model, coarse_db):
+    sc, checker, solver, grasps, regions = blocked_by_a_pallet(model, coarse_db)
     assert regions.status == region.RegionStatus.UNREACHABLE_OBJECT
     before = regions.message
     message = region.explain_empty_regions(sc, grasps, solver, checker, regions)
@@ -166,11 +171,7 @@ def test_an_unreachable_object_is_explained(model, coarse_db):
 
 def test_the_diagnosis_is_data_too(model, coarse_db):
     # The same blocked scenario: the diagnosis behind the message, field by field.
-    blocked = YAML.replace(
-        "trays:", "boxes:\n  - {id: pallet, pose: [0.9, 0.0, 0.1, 0, 0, 0], size: [3.0, 3.0, 0.2]}"
-        "\ntrays:")
-    sc = scene.load_scenario_from_string(blocked, str(ROOT))
-    checker, solver, grasps, regions = query_regions(sc, model, coarse_db, 0.1)
+    sc, checker, solver, grasps, regions = blocked_by_a_pallet(model, coarse_db)
     o = region.first_unreachable_object(regions)
     assert (o.tray_id, o.tray) == ("t1", 0) and o.object_id in ("a", "b")
     assert region.mask_count(o.mask) == 0
