@@ -534,8 +534,17 @@ bool objectGraspableAt(const RegionProblem& problem, const Eigen::Isometry3d& X_
     hint.grasp = seed->grasp;
     hint.q = seed->q;
   }
-  return graspableByArm(problem, X_MapBase, grasps, target.grasps, global, scratch, counts,
-                        witness, &hint);
+  if (graspableByArm(problem, X_MapBase, grasps, target.grasps, global, scratch, counts, witness,
+                     &hint))
+    return true;
+  // The regions' borders hold cells that only the border solver's finer search finds (narrow
+  // collision-free windows between `ik`'s samples): the off-grid test searches as they were found,
+  // else a Monte Carlo arrival near such a border fails where the region says it succeeds.
+  if (!problem.border_ik) return false;
+  RegionProblem border;  // graspableByArm reads only the solver and the checker
+  border.ik = problem.border_ik;
+  border.checker = problem.checker;
+  return graspableByArm(border, X_MapBase, grasps, target.grasps, global, scratch, counts, witness);
 }
 
 const GraspWitness* nearestWitness(const RegionSet& regions, const ObjectRegion& region,

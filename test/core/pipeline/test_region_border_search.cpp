@@ -172,6 +172,27 @@ TEST(RegionBorderSearch, AddsOnlyExactCollisionFreeCellsAndRecoversFineStepCells
   const int added = expectAddedCellsExact(bordered, coarse, resources);
   EXPECT_GT(added, 0);
 
+  // The off-grid test (region::objectGraspableAt, the Monte Carlo arrivals' test) accepts every
+  // added cell at its centre, without a seed: it searches with the border solver too.
+  {
+    const region::RegionProblem& p = bordered.context->problem();
+    auto scratch = p.checker->makeScratch();
+    int tested = 0, refused = 0;
+    for (size_t o = 0; o < bordered.regions.objects.size(); ++o) {
+      const region::ObjectRegion& orr = bordered.regions.objects[o];
+      const double yaw = p.trays[orr.tray].base_yaw;
+      for (int c = 0; c < bordered.regions.grid.size(); ++c) {
+        if (!orr.mask.test(c) || coarse.regions.objects[o].mask.test(c)) continue;
+        const Eigen::Vector2d xy = bordered.regions.grid.cellCentre(c);
+        ++tested;
+        refused += !region::objectGraspableAt(p, region::basePose(p, xy.x(), xy.y(), yaw), orr.tray,
+                                              orr.object, *scratch);
+      }
+    }
+    EXPECT_EQ(tested, added);
+    EXPECT_EQ(refused, 0) << "of " << tested << " cells the border search added";
+  }
+
   // Closer to the fine step's regions.
   const int without = missing(fine.regions, coarse.regions);
   const int with = missing(fine.regions, bordered.regions);

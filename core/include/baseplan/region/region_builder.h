@@ -226,7 +226,9 @@ void updateTrayRegions(RegionSet& regions);
 /// tray `tray` is graspable from X_MapBase (the same test as one cell of computeRegions, including
 /// the fixed links' collision). `scratch` from problem.checker->makeScratch(), one per thread.
 /// `seed` (optional, e.g. the witness of the nearest grid cell) is tried first by continuation
-/// (IkSolver::solveNear), as the grid does from the neighbouring cell.
+/// (IkSolver::solveNear), as the grid does from the neighbouring cell. When problem.ik finds no
+/// collision-free solution and problem.border_ik is set, that solver's search is tried too, as the
+/// border search tries it at the cells next to a region: the test accepts what the regions accept.
 bool objectGraspableAt(const RegionProblem& problem, const Eigen::Isometry3d& X_MapBase, int tray,
                        int object, CheckerScratch& scratch, GraspWitness* witness = nullptr,
                        const GraspWitness* seed = nullptr);
