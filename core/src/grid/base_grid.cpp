@@ -36,15 +36,30 @@ RegionMask& RegionMask::operator|=(const RegionMask& other) {
 RegionMask operator&(RegionMask a, const RegionMask& b) { return a &= b; }
 RegionMask operator|(RegionMask a, const RegionMask& b) { return a |= b; }
 
+int BaseGrid::cellAt(const Eigen::Vector2d& p) const {
+  const double fx = std::round((p.x() - origin_x) / step),
+               fy = std::round((p.y() - origin_y) / step);
+  if (!(fx >= 0 && fy >= 0 && fx < nx && fy < ny)) return -1;  // NaN too
+  return index(static_cast<int>(fx), static_cast<int>(fy));
+}
+
+int neighbourCell(const BaseGrid& grid, int c, int d) {
+  static constexpr int dx[4] = {-1, 1, 0, 0}, dy[4] = {0, 0, -1, 1};
+  const int jx = grid.ix(c) + dx[d], jy = grid.iy(c) + dy[d];
+  return jx < 0 || jy < 0 || jx >= grid.nx || jy >= grid.ny ? -1 : grid.index(jx, jy);
+}
+
+bool nextToMask(const BaseGrid& grid, const RegionMask& mask, int c) {
+  for (int d = 0; d < 4; ++d)
+    if (const int n = neighbourCell(grid, c, d); n >= 0 && mask.test(n)) return true;
+  return false;
+}
+
 RegionMask resampleMask(const RegionMask& mask, const BaseGrid& from, const BaseGrid& to) {
   RegionMask out(to.size());
   for (int c = 0; c < from.size() && c < mask.size(); ++c) {
     if (!mask.test(c)) continue;
-    const Eigen::Vector2d p = from.cellCentre(c);
-    const long ix = std::lround((p.x() - to.origin_x) / to.step);
-    const long iy = std::lround((p.y() - to.origin_y) / to.step);
-    if (ix >= 0 && iy >= 0 && ix < to.nx && iy < to.ny)
-      out.set(to.index(static_cast<int>(ix), static_cast<int>(iy)));
+    if (const int k = to.cellAt(from.cellCentre(c)); k >= 0) out.set(k);
   }
   return out;
 }

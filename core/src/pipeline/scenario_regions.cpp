@@ -84,7 +84,23 @@ plan::GraspablePredicate ScenarioRegionContext::graspablePredicate(
     const region::ObjectRegion* o = seeds->object(tray, object);
     return o != nullptr ? region::nearestWitness(*seeds, *o, p, kSeedRadius) : nullptr;
   };
-  return [self, scratches, seedFor](const Eigen::Vector2d& p, double yaw, int tray, int object) {
+  // The border solver's search (RegionProblem::border_ik) where the region builder ran it: at an
+  // arrival whose grid cell is in the object's region or next to it. Farther out the builder
+  // searched with problem.ik only, and so does this test (the finer search there would accept
+  // arrivals the region does not hold, and it is the costly part of a failing test).
+  auto without_border = std::make_shared<region::RegionProblem>(problem_);
+  without_border->border_ik = nullptr;
+  const auto problemAt = [self, seeds, without_border](const Eigen::Vector2d& p, int tray,
+                                                       int object) -> const region::RegionProblem& {
+    if (seeds == nullptr || !self->problem_.border_ik) return self->problem_;
+    const region::ObjectRegion* o = seeds->object(tray, object);
+    const int c = seeds->grid.cellAt(p);
+    if (o == nullptr || c < 0) return *without_border;
+    return o->mask.test(c) || grid::nextToMask(seeds->grid, o->mask, c) ? self->problem_
+                                                                        : *without_border;
+  };
+  return [self, scratches, seedFor, problemAt](const Eigen::Vector2d& p, double yaw, int tray,
+                                               int object) {
     validity::CheckerScratch* scratch = nullptr;
     {
       std::lock_guard<std::mutex> lock(scratches->mutex);
@@ -98,10 +114,10 @@ plan::GraspablePredicate ScenarioRegionContext::graspablePredicate(
                               std::to_string(tray));
     const Eigen::Isometry3d X_MapBase = region::basePose(self->problem_, p.x(), p.y(), yaw);
     if (object >= 0)
-      return region::objectGraspableAt(self->problem_, X_MapBase, tray, object, *scratch, nullptr,
-                                       seedFor(p, tray, object));
+      return region::objectGraspableAt(problemAt(p, tray, object), X_MapBase, tray, object,
+                                       *scratch, nullptr, seedFor(p, tray, object));
     for (int j : sc.trays[tray].targetIndices())
-      if (!region::objectGraspableAt(self->problem_, X_MapBase, tray, j, *scratch, nullptr,
+      if (!region::objectGraspableAt(problemAt(p, tray, j), X_MapBase, tray, j, *scratch, nullptr,
                                      seedFor(p, tray, j)))
         return false;
     return true;

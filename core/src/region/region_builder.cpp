@@ -166,20 +166,6 @@ bool graspableByArm(const RegionProblem& p, const Eigen::Isometry3d& X_MapBase,
   return false;
 }
 
-// The d-th 4-neighbour of cell c in a fixed order (-x, +x, -y, +y); -1 off the grid.
-int neighbourCell(const BaseGrid& grid, int c, int d) {
-  static constexpr int dx[4] = {-1, 1, 0, 0}, dy[4] = {0, 0, -1, 1};
-  const int jx = grid.ix(c) + dx[d], jy = grid.iy(c) + dy[d];
-  return jx < 0 || jy < 0 || jx >= grid.nx || jy >= grid.ny ? -1 : grid.index(jx, jy);
-}
-
-// Whether cell c lies next to (4-neighbour of) a cell of `mask`.
-bool nextToMask(const BaseGrid& grid, const RegionMask& mask, int c) {
-  for (int d = 0; d < 4; ++d)
-    if (const int n = neighbourCell(grid, c, d); n >= 0 && mask.test(n)) return true;
-  return false;
-}
-
 // Grows one object's region by continuation from its witnesses (see computeRegions): rounds over
 // the cells of the domain next to the last round's new cells (first: the whole region), each tried
 // from those neighbours' witnesses in a fixed order (-x, +x, -y, +y); accepted cells join the

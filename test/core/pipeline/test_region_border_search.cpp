@@ -173,11 +173,16 @@ TEST(RegionBorderSearch, AddsOnlyExactCollisionFreeCellsAndRecoversFineStepCells
   EXPECT_GT(added, 0);
 
   // The off-grid test (region::objectGraspableAt, the Monte Carlo arrivals' test) accepts every
-  // added cell at its centre, without a seed: it searches with the border solver too.
+  // added cell at its centre, without a seed: it searches with the border solver too. So does the
+  // execution check's predicate, which runs that search at the cells in or next to a region.
   {
     const region::RegionProblem& p = bordered.context->problem();
     auto scratch = p.checker->makeScratch();
-    int tested = 0, refused = 0;
+    // Its seeds without their witnesses: no continuation, the cell's own witness would decide.
+    region::RegionSet masks_only = bordered.regions;
+    for (region::ObjectRegion& o : masks_only.objects) o.witnesses.clear();
+    const plan::GraspablePredicate predicate = bordered.context->graspablePredicate(&masks_only);
+    int tested = 0, refused = 0, refused_by_predicate = 0;
     for (size_t o = 0; o < bordered.regions.objects.size(); ++o) {
       const region::ObjectRegion& orr = bordered.regions.objects[o];
       const double yaw = p.trays[orr.tray].base_yaw;
@@ -187,10 +192,12 @@ TEST(RegionBorderSearch, AddsOnlyExactCollisionFreeCellsAndRecoversFineStepCells
         ++tested;
         refused += !region::objectGraspableAt(p, region::basePose(p, xy.x(), xy.y(), yaw), orr.tray,
                                               orr.object, *scratch);
+        refused_by_predicate += !predicate(xy, yaw, orr.tray, orr.object);
       }
     }
     EXPECT_EQ(tested, added);
     EXPECT_EQ(refused, 0) << "of " << tested << " cells the border search added";
+    EXPECT_EQ(refused_by_predicate, 0) << "of " << tested << " cells the border search added";
   }
 
   // Closer to the fine step's regions.

@@ -36,6 +36,9 @@ struct BaseGrid {
   Eigen::Vector2d cellCentre(int ix, int iy) const {
     return {origin_x + step * ix, origin_y + step * iy};
   }
+  /// The cell whose centre is nearest the Map point p [m] (the cell holding p); -1 outside the
+  /// grid.
+  int cellAt(const Eigen::Vector2d& p) const;
   /// Empty when valid.
   std::string validate() const;
 };
@@ -61,6 +64,11 @@ struct RegionMask {
 };
 
 RegionMask operator&(RegionMask a, const RegionMask& b);
+
+/// The d-th 4-neighbour of cell c in a fixed order (d = 0..3: -x, +x, -y, +y); -1 off the grid.
+int neighbourCell(const BaseGrid& grid, int c, int d);
+/// Whether cell c lies next to (is a 4-neighbour of) a cell of `mask`.
+bool nextToMask(const BaseGrid& grid, const RegionMask& mask, int c);
 
 /// The mask `mask` of grid `from` on grid `to` (same step): every member cell of `from` sets the
 /// cell of `to` whose centre is nearest its centre (when inside `to`). For grids shifted by whole

@@ -61,7 +61,10 @@ class ScenarioRegionContext {
   /// with region::objectGraspableAt at planarPose(x, y, yaw). Keeps one CheckerScratch per calling
   /// thread. The context must outlive the predicate. With `seeds` (regions computed with
   /// RegionOptions::keep_witnesses; must outlive the predicate too), each test first continues from
-  /// the witness of the object's nearest region cell (within 0.5 m), as the grid itself does.
+  /// the witness of the object's nearest region cell (within 0.5 m), as the grid itself does, and
+  /// the border solver (RegionProblem::border_ik) is searched only where the region builder
+  /// searched it: at arrivals whose cell is in the object's region or next to it (without seeds:
+  /// everywhere; see region::objectGraspableAt).
   plan::GraspablePredicate graspablePredicate(const region::RegionSet* seeds = nullptr) const;
 
  private:

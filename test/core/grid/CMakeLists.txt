@@ -1,0 +1,1 @@
+baseplan_add_test(test_base_grid SOURCES test_base_grid.cpp LIBS baseplan::grid)
