@@ -13,7 +13,10 @@
 // inscribed-circle centre, its naive stop (the intersection's centroid, snapped into the region)
 // and its argmax of the modelled success probability (PlanStop::max_position), so the comparison is
 // paired; positions that coincide are tested once. The model's P (success_probability.h, without
-// yaw error) is what these fractions estimate.
+// yaw error) is what these fractions estimate when the stop's region is the AND of exactly the
+// objects assigned to it (ALL, updateT). Under updateR a round's region holds every object still in
+// the tray while the stop picks the round's object only, so there P is a lower bound of these
+// fractions (paper_row9, updateR, 1000 trials: a round-0 stop with P 0.896 succeeded 0.983).
 
 #include <Eigen/Core>
 #include <cstdint>
