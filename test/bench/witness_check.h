@@ -13,6 +13,7 @@
 // Frames: X_MapBase (the cell's base pose), X_BaseGrasp (the grasp in base_link).
 #include <Eigen/Geometry>
 
+#include "baseplan/common/pose.h"
 #include "baseplan/ik/ceres_refine.h"
 #include "baseplan/robot/arm_chain.h"
 #include "baseplan/scene/collision_scene.h"
@@ -37,8 +38,7 @@ inline Confirmation checkWitness(const robot::ArmChain& chain, const scene::Coll
       return Confirmation::kNotConfirmed;
   const Eigen::Isometry3d X = chain.tipPose(q);
   if ((X.translation() - X_BaseGrasp.translation()).norm() > tol_position + 1e-6 ||
-      Eigen::AngleAxisd(X_BaseGrasp.linear().transpose() * X.linear()).angle() >
-          tol_orientation + 1e-6)
+      rotationDistance(X_BaseGrasp.linear(), X.linear()) > tol_orientation + 1e-6)
     return Confirmation::kNotConfirmed;
   return fresh.isCollisionFree(X_MapBase, q, ik::kNoConfigId, context, scratch)
              ? Confirmation::kWithinTolerance

@@ -57,11 +57,7 @@ Regions compute(const scene::Scenario& scenario, const PlanningResources& resour
 // The cell of `to` at the centre of cell c of `from` (same step; -1 when outside `to`). The grids
 // of two runs differ when their sampling radii do (the grasp tolerance widens the reach bound).
 int cellIn(const grid::BaseGrid& from, int c, const grid::BaseGrid& to) {
-  const Eigen::Vector2d p = from.cellCentre(c);
-  const long ix = std::lround((p.x() - to.origin_x) / to.step);
-  const long iy = std::lround((p.y() - to.origin_y) / to.step);
-  if (ix < 0 || iy < 0 || ix >= to.nx || iy >= to.ny) return -1;
-  return to.index(static_cast<int>(ix), static_cast<int>(iy));
+  return to.cellAt(from.cellCentre(c));
 }
 bool hasCell(const grid::RegionMask& mask, int c) { return c >= 0 && mask.test(c); }
 
